@@ -1,0 +1,144 @@
+"""Locating, building and loading WordNet 3.0 for NLTK without NLTK's downloader.
+
+NLTK's downloader cannot reach its host on our machines, so the data comes from
+Debian's ``wordnet-base`` and ``wordnet-sense-index`` packages (Princeton WordNet 3.0,
+installed under ``/usr/share/wordnet``). NLTK's reader needs two things Debian lacks:
+real files rather than symlinks, and a ``lexnames`` file (its contents are fixed by the
+WordNet 3.0 format, documented in the ``lexnames(5WN)`` man page, so they live here).
+
+``python -m parsec_tui.core.wordnet_data --install`` copies the corpus into
+``<venv>/nltk_data/corpora/wordnet``, which is on NLTK's default search path.
+"""
+
+from __future__ import annotations
+
+import argparse
+import shutil
+import sys
+import time
+from pathlib import Path
+
+DEBIAN_WORDNET_DIR = Path("/usr/share/wordnet")
+
+# The 45 lexicographer files of WordNet 3.0 (lexnames(5WN)), with the syntactic
+# category NLTK expects in the third column (1 noun, 2 verb, 3 adjective, 4 adverb).
+LEXNAMES = (
+    "adj.all adj.pert adv.all noun.Tops noun.act noun.animal noun.artifact "
+    "noun.attribute noun.body noun.cognition noun.communication noun.event "
+    "noun.feeling noun.food noun.group noun.location noun.motive noun.object "
+    "noun.person noun.phenomenon noun.plant noun.possession noun.process "
+    "noun.quantity noun.relation noun.shape noun.state noun.substance noun.time "
+    "verb.body verb.change verb.cognition verb.communication verb.competition "
+    "verb.consumption verb.contact verb.creation verb.emotion verb.motion "
+    "verb.perception verb.possession verb.social verb.stative verb.weather adj.ppl"
+).split()
+_CATEGORY = {"noun": 1, "verb": 2, "adj": 3, "adv": 4}
+
+REQUIRED_FILES = [
+    f"{kind}.{pos}" for kind in ("data", "index") for pos in ("noun", "verb", "adj", "adv")
+] + [f"{pos}.exc" for pos in ("noun", "verb", "adj", "adv")]
+
+INSTALL_HINT = (
+    "WordNet 3.0 for NLTK was not found.\n"
+    "Install it with:  make setup   (runs scripts/bootstrap.sh)\n"
+    "or by hand:       apt-get install wordnet-base wordnet-sense-index && "
+    ".venv/bin/python -m parsec_tui.core.wordnet_data --install"
+)
+
+
+class WordNetMissing(RuntimeError):
+    """WordNet is neither on NLTK's path nor buildable from Debian's copy."""
+
+
+def lexnames_text() -> str:
+    return "".join(
+        f"{i:02d}\t{name}\t{_CATEGORY[name.split('.')[0]]}\n" for i, name in enumerate(LEXNAMES)
+    )
+
+
+def default_install_root() -> Path:
+    """``<sys.prefix>/nltk_data``: NLTK searches it by default, and it lives in our venv."""
+    return Path(sys.prefix) / "nltk_data"
+
+
+def build_corpus(source: Path = DEBIAN_WORDNET_DIR, root: Path | None = None) -> Path:
+    """Copy Debian's WordNet into ``root/corpora/wordnet`` in the layout NLTK reads."""
+    root = root or default_install_root()
+    missing = [f for f in REQUIRED_FILES if not (source / f).is_file()]
+    if missing:
+        raise WordNetMissing(f"{source} lacks {', '.join(missing)}.\n{INSTALL_HINT}")
+    target = root / "corpora" / "wordnet"
+    target.mkdir(parents=True, exist_ok=True)
+    for path in source.iterdir():
+        if path.is_file():
+            # copyfile follows symlinks and writes a real file: NLTK refuses symlinks.
+            shutil.copyfile(path.resolve(), target / path.name)
+    (target / "lexnames").write_text(lexnames_text())
+    return target
+
+
+def _nltk_has_wordnet() -> bool:
+    import nltk
+
+    try:
+        nltk.data.find("corpora/wordnet")
+        return True
+    except LookupError:
+        try:
+            nltk.data.find("corpora/wordnet.zip")
+            return True
+        except LookupError:
+            return False
+
+
+def ensure_wordnet() -> None:
+    """Make WordNet findable by NLTK, building it from Debian's copy when needed."""
+    if _nltk_has_wordnet():
+        return
+    if all((DEBIAN_WORDNET_DIR / f).is_file() for f in REQUIRED_FILES):
+        build_corpus()
+        import nltk
+
+        root = str(default_install_root())
+        if root not in nltk.data.path:
+            nltk.data.path.insert(0, root)
+        return
+    raise WordNetMissing(INSTALL_HINT)
+
+
+_WORDNET = None
+
+
+def load_wordnet():
+    """The NLTK WordNet reader, loaded once per process (it takes a few seconds)."""
+    global _WORDNET
+    if _WORDNET is None:
+        ensure_wordnet()
+        from nltk.corpus import wordnet
+
+        wordnet.ensure_loaded()
+        _WORDNET = wordnet
+    return _WORDNET
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--install", action="store_true", help="build the corpus if missing")
+    parser.add_argument("--force", action="store_true", help="rebuild even if NLTK finds one")
+    args = parser.parse_args(argv)
+    try:
+        if args.force:
+            print(f"WordNet copied to {build_corpus()}")
+        elif args.install:
+            ensure_wordnet()
+        t0 = time.perf_counter()
+        wn = load_wordnet()
+        print(f"WordNet {wn.get_version()} loaded in {time.perf_counter() - t0:.2f} s")
+    except WordNetMissing as exc:
+        print(exc, file=sys.stderr)
+        return 1
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

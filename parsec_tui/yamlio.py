@@ -1,0 +1,97 @@
+"""YAML loading that remembers where every value came from.
+
+Scenario and domain files are written by people, so a bad field must be reported with
+its file, line and name. ``load_yaml`` returns plain Python data (dict, list, str, int,
+float, bool, None) plus a side table of source positions; ``FileError`` formats the
+message ("scenarios/handoff.yaml, line 12, field 'skill.goal': expected 7 numbers").
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+
+class FileError(ValueError):
+    """A human-readable problem in a scenario, domain, script or corpus file."""
+
+    def __init__(self, path: str | Path, message: str, line: int | None = None, field: str | None = None):
+        self.path = str(path)
+        self.line = line
+        self.field = field
+        where = self.path
+        if line is not None:
+            where += f", line {line}"
+        if field:
+            where += f", field '{field}'"
+        super().__init__(f"{where}: {message}")
+
+
+@dataclass
+class Doc:
+    """Parsed YAML data and the line of each value, keyed by dotted field path."""
+
+    path: Path
+    data: Any
+    lines: dict[str, int]
+
+    def line(self, field: str) -> int | None:
+        """Line of ``field``, or of its nearest parent that has one."""
+        while field:
+            if field in self.lines:
+                return self.lines[field]
+            field = field.rpartition(".")[0]
+        return self.lines.get("")
+
+    def error(self, field: str, message: str) -> FileError:
+        return FileError(self.path, message, self.line(field), field or None)
+
+
+def _to_python(node: yaml.Node, path: str, lines: dict[str, int], loader: yaml.SafeLoader) -> Any:
+    lines[path] = node.start_mark.line + 1
+    if isinstance(node, yaml.MappingNode):
+        out: dict[str, Any] = {}
+        for key_node, value_node in node.value:
+            key = loader.construct_object(key_node, deep=True)
+            key = str(key)
+            child = f"{path}.{key}" if path else key
+            if key in out:
+                raise FileError(loader.name, f"duplicate key '{key}'", key_node.start_mark.line + 1, child)
+            lines[child] = key_node.start_mark.line + 1
+            out[key] = _to_python(value_node, child, lines, loader)
+            lines[child] = key_node.start_mark.line + 1
+        return out
+    if isinstance(node, yaml.SequenceNode):
+        return [_to_python(item, f"{path}[{i}]", lines, loader) for i, item in enumerate(node.value)]
+    return loader.construct_object(node, deep=True)
+
+
+def parse_yaml(text: str, path: str | Path = "<string>") -> Doc:
+    loader = yaml.SafeLoader(text)
+    loader.name = str(path)
+    try:
+        node = loader.get_single_node()
+    except yaml.MarkedYAMLError as exc:
+        mark = exc.problem_mark or exc.context_mark
+        raise FileError(path, f"not valid YAML: {exc.problem or exc}", mark.line + 1 if mark else None) from None
+    finally:
+        loader.dispose()
+    lines: dict[str, int] = {}
+    data = _to_python(node, "", lines, loader) if node is not None else None
+    return Doc(Path(path), data, lines)
+
+
+def load_yaml(path: str | Path) -> Doc:
+    path = Path(path)
+    try:
+        text = path.read_text(encoding="utf-8")
+    except FileNotFoundError:
+        raise FileError(path, "file not found") from None
+    except UnicodeDecodeError as exc:
+        raise FileError(path, f"not UTF-8 text ({exc.reason} at byte {exc.start})") from None
+    except OSError as exc:
+        raise FileError(path, f"cannot be read ({exc.strerror})") from None
+    return parse_yaml(text, path)

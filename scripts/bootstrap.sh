@@ -1,0 +1,44 @@
+#!/usr/bin/env bash
+# Installs everything parsec-tui needs on a fresh Debian machine, and nothing that is
+# already there: Debian packages, the Python 3.12 virtualenv in .venv/, the project and
+# its dev extras, and an NLTK-readable WordNet 3.0 built from Debian's copy.
+# Idempotent: `make run` and `make test` call it whenever pyproject.toml or this file changes.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+APT_PACKAGES=(wordnet-base wordnet-sense-index espeak-ng sox libportaudio2)
+
+missing=()
+for p in "${APT_PACKAGES[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+    echo "bootstrap: installing Debian packages: ${missing[*]}"
+    SUDO=""
+    [ "$(id -u)" -eq 0 ] || SUDO="sudo"
+    $SUDO apt-get update -qq
+    DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+# Python 3.12: pyenv's shim honours .python-version; fall back to any python3.12 on PATH.
+PY=""
+for cand in python3.12 "$HOME/.pyenv/versions/3.12.1/bin/python3.12" python3; do
+    if command -v "$cand" >/dev/null 2>&1 && "$cand" -c 'import sys; sys.exit(sys.version_info[:2] != (3, 12))' 2>/dev/null; then
+        PY="$cand"; break
+    fi
+done
+if [ -z "$PY" ]; then
+    echo "bootstrap: Python 3.12 is required (pyenv install 3.12, or apt-get install python3.12)" >&2
+    exit 1
+fi
+
+if [ ! -x .venv/bin/python ]; then
+    echo "bootstrap: creating .venv with $("$PY" --version)"
+    "$PY" -m venv .venv
+fi
+.venv/bin/python -m pip install -q --upgrade pip
+.venv/bin/python -m pip install -q -e '.[dev]'
+
+# WordNet for NLTK, in the venv's own nltk_data (on NLTK's default search path).
+.venv/bin/python -m parsec_tui.core.wordnet_data --install
+echo "bootstrap: ready"
