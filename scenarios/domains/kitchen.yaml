@@ -112,7 +112,7 @@ types:
       gripper:
         label: the robot's gripper
         exact: [gripper, hand, claw, fingers, grip, grasp]
-        similar: [hand.n.01, claw.n.01, gripper.n.01, grip.n.01]
+        similar: [hand.n.01, claw.n.01, clamp.n.01, grip.n.01]
       elbow:
         label: the robot's elbow
         exact: [elbow, joint, link]
@@ -160,25 +160,25 @@ functions:
     question: Should {0} be above {1} while I pour?
     render: keep {0} above {1} during the pour
     exact: [above, over, into, onto, top]
-    similar: [above.r.01, over.r.01, top.n.01]
+    similar: [above.r.02, over.r.04, top.n.01]
   - name: above
     params: [robots, objects]
     question: Should {0} be above {1} while I pour?
     render: keep {0} above {1} during the pour
     exact: [above, over, top]
-    similar: [above.r.01, over.r.01]
+    similar: [above.r.02, over.r.04]
   - name: below
     params: [objects, objects]
     question: Should {0} stay below {1}?
     render: keep {0} below {1}
     exact: [below, under, underneath, beneath, low, lower]
-    similar: [below.r.01, under.r.01, low.a.01]
+    similar: [below.r.01, under.r.07, low.a.01]
   - name: below
     params: [robots, objects]
     question: Should {0} stay below {1}?
     render: keep {0} below {1}
     exact: [below, under, underneath, beneath, low, lower]
-    similar: [below.r.01, under.r.01, low.a.01]
+    similar: [below.r.01, under.r.07, low.a.01]
   - name: min_distance
     params: [objects, humans, distance]
     question: Should I keep {0} away from {1}?
