@@ -1,0 +1,144 @@
+"""The Markdown report: tables, the Fig. 4/5 style plots, and plain H1/H2 verdicts."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+from parsec_tui.evaluation.plots import plot_by_explanation, plot_by_skill
+from parsec_tui.evaluation.results import AVERAGINGS, BINS, ScenarioResult
+from parsec_tui.evaluation.stats import ALPHA, H1_TEXT, H2_TEXT, Verdict, format_p
+
+AVERAGING_TITLE = {"by_explanation": "by explanation", "by_skill": "by skill"}
+
+
+@dataclass
+class RunInfo:
+    command: str
+    trials: int
+    seed: int
+    jobs: int
+    elapsed_s: float  # the trials, after WordNet and trees were loaded
+    setup_s: float  # loading scenarios, WordNet, trees (in the workers)
+    corpora: dict[str, str]  # scenario name -> explanations file
+
+
+def _cell(x: float | None, digits: int = 1) -> str:
+    return "–" if x is None else f"{x:.{digits}f}"
+
+
+def _escape(text: str) -> str:
+    return text.replace("|", "\\|")
+
+
+def _verdict_cell(v: Verdict) -> str:
+    mark = {"holds": "**holds**", "contradicted": "**contradicted**"}.get(v.status, v.status)
+    return mark
+
+
+def verdict_sentences(results: list[ScenarioResult]) -> list[str]:
+    """One plain sentence per hypothesis and averaging: where it holds and where not."""
+    lines = []
+    for name, text in (("H1", H1_TEXT), ("H2", H2_TEXT)):
+        for averaging in AVERAGINGS:
+            holds, fails = [], []
+            for r in results:
+                for bin_name in BINS:
+                    a = r.analysis(bin_name, averaging)
+                    v = a.h1 if name == "H1" else a.h2
+                    where = f"{r.scenario}/{bin_name}"
+                    (holds if v.holds else fails).append(where if v.holds else f"{where} ({v.status})")
+            lines.append(
+                f"- **{name}** ({text}), {AVERAGING_TITLE[averaging]}: holds in "
+                f"{len(holds)} of {len(holds) + len(fails)} task/bin cells"
+                + (f" — {', '.join(holds)}" if holds else "")
+                + (f"; does **not** hold in {', '.join(fails)}." if fails else ".")
+            )
+    return lines
+
+
+def write_report(results: list[ScenarioResult], directory: str | Path, info: RunInfo) -> Path:
+    directory = Path(directory)
+    directory.mkdir(parents=True, exist_ok=True)
+    fig4 = plot_by_explanation(results, directory / "fig4_by_explanation.png")
+    fig5 = plot_by_skill(results, directory / "fig5_by_skill.png")
+    methods = list(dict.fromkeys(m for r in results for m in r.methods))
+    out: list[str] = []
+    w = out.append
+    w("# PARSEC evaluation: questions until the intended constraint is found\n")
+    w(f"Command: `{info.command}`\n")
+    w(
+        f"{info.trials} trials per explanation (trial t uses seed {info.seed}+t, so the child order "
+        f"is shuffled differently in each trial), methods {', '.join(methods)}, simulated user "
+        f"answering for the scenario's intended constraint. Metric: yes/no questions asked until the "
+        f"dialogue ends (follow-up value questions counted separately). Statistics: one-way ANOVA and "
+        f"Tukey HSD, α = {ALPHA}. {info.jobs} worker process(es); trials took {info.elapsed_s:.1f} s "
+        f"after {info.setup_s:.1f} s of setup (WordNet, trees).\n"
+    )
+    w("Explanations: " + ", ".join(f"{r.scenario}: `{info.corpora.get(r.scenario, '?')}` "
+                                    f"({len(r.explanations)}: {len(r.rows('high'))} high, "
+                                    f"{len(r.rows('low'))} low)" for r in results) + "\n")
+
+    w("## Verdicts\n")
+    w(f"H1: {H1_TEXT}. H2: {H2_TEXT}. *holds* = every claimed difference is in the claimed "
+      "direction and significant in Tukey's HSD; *not significant* = right direction, not "
+      "significant; *does not hold* = some difference goes the other way; *contradicted* = some "
+      "difference goes significantly the other way.\n")
+    w("\n".join(verdict_sentences(results)) + "\n")
+    w("| task | bin | ANOVA by explanation | H1 | H2 | ANOVA by skill | H1 | H2 |")
+    w("|---|---|---|---|---|---|---|---|")
+    for r in results:
+        for bin_name in BINS:
+            e, s = r.analysis(bin_name, "by_explanation"), r.analysis(bin_name, "by_skill")
+            w(f"| {r.scenario} | {bin_name} | {e.anova.describe()} | {_verdict_cell(e.h1)} | "
+              f"{_verdict_cell(e.h2)} | {s.anova.describe()} | {_verdict_cell(s.h1)} | {_verdict_cell(s.h2)} |")
+    w("")
+
+    w("## Mean yes/no questions\n")
+    w("| task | method | combined | high | low | sd by explanation | sd by skill | found | follow-ups |")
+    w("|---|---|---|---|---|---|---|---|---|")
+    for r in results:
+        for m in r.methods:
+            by_e, by_s = r.by_explanation(m), r.by_skill(m)
+            w(f"| {r.scenario} | {m} | {_cell(r.mean_questions(m))} | {_cell(r.mean_questions(m, 'high'))} | "
+              f"{_cell(r.mean_questions(m, 'low'))} | {_cell(float(by_e.std(ddof=1)) if by_e.size > 1 else None)} | "
+              f"{_cell(float(by_s.std(ddof=1)) if by_s.size > 1 else None, 2)} | "
+              f"{r.found_rate(m):.0%} | {_cell(r.mean_followups(m), 2)} |")
+    w("")
+    w(f"![Fig. 4 style: by explanation, per quality bin]({fig4.name})\n")
+    w("*By explanation* (cf. the paper's Fig. 4): each explanation's mean over trials, averaged per "
+      "quality bin; error bars are one standard deviation over the bin's explanations.\n")
+    w(f"![Fig. 5 style: by skill]({fig5.name})\n")
+    w("*By skill* (cf. the paper's Fig. 5): each trial's mean over all explanations, averaged over "
+      "trials; error bars are one standard deviation over trials.\n")
+
+    for r in results:
+        w(f"## {r.title or r.scenario} (`{r.scenario}`)\n")
+        w(f"Intended constraint: `{' and '.join(r.target)}`.\n")
+        for averaging in AVERAGINGS:
+            w(f"### Tukey HSD, {AVERAGING_TITLE[averaging]}\n")
+            w("| bin | ANOVA | pair | mean difference | 95% CI | p | significant |")
+            w("|---|---|---|---|---|---|---|")
+            for bin_name in BINS:
+                a = r.analysis(bin_name, averaging)
+                if not a.tukey:
+                    w(f"| {bin_name} | {a.anova.describe()} | – | – | – | – | – |")
+                for k, p in enumerate(a.tukey):
+                    anova = a.anova.describe() if k == 0 else ""
+                    w(f"| {bin_name if k == 0 else ''} | {anova} | {p.a} − {p.b} | {p.diff:+.2f} | "
+                      f"[{p.ci[0]:+.2f}, {p.ci[1]:+.2f}] | {format_p(p.p)} | {'yes' if p.significant() else 'no'} |")
+            w("")
+        w("### Per explanation (mean yes/no questions over trials; found rate if below 100%)\n")
+        w("| # | quality | explanation | " + " | ".join(r.methods) + " |")
+        w("|---|---|---|" + "---|" * len(r.methods))
+        for i, e in enumerate(r.explanations):
+            cells = []
+            for m, table in r.methods.items():
+                cell = f"{table.questions[i].mean():.1f}"
+                found = table.found[i].mean()
+                cells.append(cell if found == 1.0 else f"{cell} ({found:.0%} found)")
+            w(f"| {i + 1} | {e.quality or '–'} | {_escape(e.text)} | " + " | ".join(cells) + " |")
+        w("")
+    path = directory / "report.md"
+    path.write_text("\n".join(out) + "\n", encoding="utf-8")
+    return path

@@ -1,0 +1,192 @@
+"""The study's tables and what is computed from them.
+
+For each scenario and method the runner fills an explanations x trials table of yes/no
+questions (the paper's metric; follow-up value questions are kept apart), follow-ups and
+whether the intended constraint was found. ``ScenarioResult`` averages it the paper's
+two ways and runs the statistics per quality bin; ``scenario_record`` is its JSON form.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from dataclasses import dataclass, field
+from functools import cached_property
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from parsec_tui.evaluation.corpus import Explanation
+from parsec_tui.evaluation.stats import Anova, TukeyPair, Verdict, one_way_anova, tukey_hsd, verdict
+
+BINS = ("low", "high", "combined")  # the paper's Fig. 4 order
+AVERAGINGS = ("by_explanation", "by_skill")
+
+
+@dataclass
+class MethodTable:
+    """One method on one scenario: rows are explanations, columns are trials."""
+
+    method: str
+    questions: np.ndarray  # yes/no questions until the dialogue ended
+    followups: np.ndarray  # value questions (e.g. "how far?") on the way
+    found: np.ndarray  # bool: the dialogue ended on the intended constraint
+
+
+@dataclass(frozen=True)
+class Analysis:
+    """ANOVA, Tukey HSD and the two hypotheses for one bin and one way of averaging."""
+
+    groups: dict[str, np.ndarray]
+    anova: Anova
+    tukey: list[TukeyPair]
+    h1: Verdict
+    h2: Verdict
+
+
+@dataclass
+class ScenarioResult:
+    scenario: str
+    title: str
+    target: list[str]  # keys of the intended constraints
+    explanations: list[Explanation]
+    trials: int
+    seed: int
+    methods: dict[str, MethodTable] = field(default_factory=dict)
+
+    def rows(self, bin_name: str) -> np.ndarray:
+        """Indices of the explanations in a quality bin ("combined" = all of them)."""
+        if bin_name == "combined":
+            return np.arange(len(self.explanations))
+        return np.array([i for i, e in enumerate(self.explanations) if e.quality == bin_name], dtype=int)
+
+    def by_explanation(self, method: str, bin_name: str = "combined") -> np.ndarray:
+        """One value per explanation in the bin: its mean over trials."""
+        table = self.methods[method].questions[self.rows(bin_name)]
+        return table.mean(axis=1) if table.size else np.zeros(0)
+
+    def by_skill(self, method: str, bin_name: str = "combined") -> np.ndarray:
+        """One value per trial: the mean over the bin's explanations."""
+        table = self.methods[method].questions[self.rows(bin_name)]
+        return table.mean(axis=0) if table.size else np.zeros(0)
+
+    def mean_questions(self, method: str, bin_name: str = "combined") -> float | None:
+        table = self.methods[method].questions[self.rows(bin_name)]
+        return float(table.mean()) if table.size else None
+
+    def found_rate(self, method: str) -> float:
+        return float(self.methods[method].found.mean())
+
+    def mean_followups(self, method: str) -> float:
+        return float(self.methods[method].followups.mean())
+
+    def analysis(self, bin_name: str, averaging: str) -> Analysis:
+        return self._analyses[(bin_name, averaging)]
+
+    @cached_property
+    def _analyses(self) -> dict[tuple[str, str], Analysis]:
+        out = {}
+        for bin_name in BINS:
+            for averaging in AVERAGINGS:
+                average = self.by_explanation if averaging == "by_explanation" else self.by_skill
+                groups = {m: average(m, bin_name) for m in self.methods}
+                pairs = tukey_hsd(groups)
+                out[(bin_name, averaging)] = Analysis(
+                    groups, one_way_anova(groups), pairs, verdict("H1", pairs), verdict("H2", pairs)
+                )
+        return out
+
+
+# --- JSON ---------------------------------------------------------------------------
+
+
+def _num(x: float | None, digits: int = 4) -> float | None:
+    """JSON has no nan/inf: undefined statistics become null."""
+    if x is None or not math.isfinite(x):
+        return None
+    return round(float(x), digits)
+
+
+def _anova_json(a: Anova) -> dict[str, Any]:
+    out: dict[str, Any] = {"F": _num(a.F), "df": list(a.df), "p": _num(a.p, 8)}
+    if a.note:
+        out["note"] = a.note
+    return out
+
+
+def _tukey_json(pairs: list[TukeyPair], averaging: str, bin_name: str) -> list[dict[str, Any]]:
+    return [
+        {
+            "a": p.a, "b": p.b, "averaging": averaging, "bin": bin_name,
+            "mean_a": _num(p.mean_a), "mean_b": _num(p.mean_b), "mean_diff": _num(p.diff),
+            "p": _num(p.p, 8), "ci": [_num(p.ci[0]), _num(p.ci[1])], "significant": p.significant(),
+        }
+        for p in pairs
+    ]
+
+
+def _verdict_json(v: Verdict) -> dict[str, Any]:
+    return {
+        "status": v.status,
+        "comparisons": [
+            {"lower": c.lower, "higher": c.higher, "mean_diff": _num(c.diff), "p": _num(c.p, 8), "status": c.status()}
+            for c in v.comparisons
+        ],
+    }
+
+
+def scenario_record(result: ScenarioResult) -> dict[str, Any]:
+    methods = {}
+    for name, table in result.methods.items():
+        per_explanation = [
+            {
+                "text": e.text,
+                "quality": e.quality,
+                "mean_questions": _num(float(table.questions[i].mean())),
+                "found_rate": _num(float(table.found[i].mean())),
+                "mean_followups": _num(float(table.followups[i].mean())),
+            }
+            for i, e in enumerate(result.explanations)
+        ]
+        methods[name] = {
+            "mean_questions": _num(result.mean_questions(name)),
+            "found_rate": _num(result.found_rate(name)),
+            "mean_followups": _num(result.mean_followups(name)),
+            "by_quality": {q: _num(result.mean_questions(name, q)) for q in ("high", "low")},
+            "per_explanation": per_explanation,
+        }
+    analyses = {
+        bin_name: {
+            averaging: {
+                "anova": _anova_json(result.analysis(bin_name, averaging).anova),
+                "tukey": _tukey_json(result.analysis(bin_name, averaging).tukey, averaging, bin_name),
+                "H1": _verdict_json(result.analysis(bin_name, averaging).h1),
+                "H2": _verdict_json(result.analysis(bin_name, averaging).h2),
+            }
+            for averaging in AVERAGINGS
+        }
+        for bin_name in BINS
+    }
+    return {
+        "scenario": result.scenario,
+        "title": result.title,
+        "target": " and ".join(result.target),
+        "targets": list(result.target),
+        "trials": result.trials,
+        "seed": result.seed,
+        "explanations": len(result.explanations),
+        "methods": methods,
+        # The combined bin, as the issue's schema asks; every bin is under "analyses".
+        "anova": {a: analyses["combined"][a]["anova"] for a in AVERAGINGS},
+        "tukey": [t for a in AVERAGINGS for t in analyses["combined"][a]["tukey"]],
+        "analyses": analyses,
+    }
+
+
+def write_json(results: list[ScenarioResult], path: str | Path) -> None:
+    path = Path(path)
+    if path.parent != Path(""):
+        path.parent.mkdir(parents=True, exist_ok=True)
+    doc = {"scenarios": [scenario_record(r) for r in results]}
+    path.write_text(json.dumps(doc, indent=2, ensure_ascii=False) + "\n", encoding="utf-8")

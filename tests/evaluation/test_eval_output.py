@@ -1,0 +1,97 @@
+"""The JSON schema of `eval --json` and the Markdown report, on a synthetic study."""
+
+import json
+
+import numpy as np
+import pytest
+
+from parsec_tui.evaluation.corpus import Explanation
+from parsec_tui.evaluation.report import RunInfo, write_report
+from parsec_tui.evaluation.results import MethodTable, ScenarioResult, write_json
+
+METHOD_MEANS = {"nlp": 30.0, "tree": 15.0, "tree-nlp": 5.0}
+
+
+def synthetic_result(name="handoff", n_explanations=6, trials=8, seed=0) -> ScenarioResult:
+    rng = np.random.default_rng(seed)
+    explanations = [
+        Explanation(f"explanation {i} | with a bar", "high" if i % 2 else "low", i + 1) for i in range(n_explanations)
+    ]
+    result = ScenarioResult(name, name.title(), ["upright(cup, angle)"], explanations, trials, 100)
+    for method, mean in METHOD_MEANS.items():
+        questions = rng.poisson(mean, size=(n_explanations, trials)).astype(float)
+        found = np.ones_like(questions, dtype=bool)
+        found[0, 0] = method != "nlp"  # one miss, so found_rate < 1 shows up
+        result.methods[method] = MethodTable(method, questions, np.ones_like(questions), found)
+    return result
+
+
+def check_number(x, nullable=False):
+    assert (nullable and x is None) or isinstance(x, (int, float)), x
+
+
+def check_anova(a):
+    assert set(a) >= {"F", "df", "p"}
+    check_number(a["F"], nullable=True)
+    check_number(a["p"], nullable=True)
+    assert len(a["df"]) == 2 and all(isinstance(d, int) for d in a["df"])
+
+
+def test_json_schema(tmp_path):
+    results = [synthetic_result("handoff"), synthetic_result("pouring", seed=1)]
+    path = tmp_path / "sub" / "eval.json"
+    write_json(results, path)
+    doc = json.loads(path.read_text(encoding="utf-8"))
+    assert list(doc) == ["scenarios"] and len(doc["scenarios"]) == 2
+    record = doc["scenarios"][0]
+    assert record["scenario"] == "handoff" and record["target"] == "upright(cup, angle)"
+    assert set(record["methods"]) == set(METHOD_MEANS)
+    for name, method in record["methods"].items():
+        for key in ("mean_questions", "found_rate", "mean_followups"):
+            check_number(method[key])
+        assert set(method["by_quality"]) == {"high", "low"}
+        for q in method["by_quality"].values():
+            check_number(q)
+        assert len(method["per_explanation"]) == 6
+        for row in method["per_explanation"]:
+            assert set(row) >= {"text", "quality", "mean_questions", "found_rate"}
+            assert row["quality"] in ("high", "low")
+    assert record["methods"]["nlp"]["found_rate"] == pytest.approx(1 - 1 / 48, abs=1e-4)
+    assert record["methods"]["nlp"]["per_explanation"][0]["text"] == "explanation 0 | with a bar"
+    # The paper's degrees of freedom: 3 methods x 6 explanations, 3 methods x 8 trials.
+    check_anova(record["anova"]["by_explanation"])
+    check_anova(record["anova"]["by_skill"])
+    assert record["anova"]["by_explanation"]["df"] == [2, 15]
+    assert record["anova"]["by_skill"]["df"] == [2, 21]
+    assert len(record["tukey"]) == 6  # 3 pairs x 2 averagings
+    for pair in record["tukey"]:
+        assert set(pair) >= {"a", "b", "mean_diff", "p", "ci", "significant", "averaging"}
+        assert isinstance(pair["significant"], bool)
+    for bin_name in ("low", "high", "combined"):
+        for averaging in ("by_explanation", "by_skill"):
+            cell = record["analyses"][bin_name][averaging]
+            check_anova(cell["anova"])
+            assert cell["H1"]["status"] == "holds" and cell["H2"]["status"] == "holds"
+
+
+def test_json_undefined_statistics_are_null(tmp_path):
+    # One explanation: no spread by explanation, so ANOVA by explanation is undefined.
+    result = synthetic_result(n_explanations=1)
+    write_json([result], tmp_path / "one.json")
+    record = json.loads((tmp_path / "one.json").read_text())["scenarios"][0]
+    assert record["anova"]["by_explanation"]["F"] is None
+    assert record["methods"]["nlp"]["by_quality"]["high"] is None
+    assert record["analyses"]["combined"]["by_explanation"]["H1"]["status"] == "n/a"
+
+
+def test_report_writes_markdown_and_plots(tmp_path):
+    results = [synthetic_result(t, seed=k) for k, t in enumerate(["handoff", "pouring", "cleaning"])]
+    info = RunInfo("parsec-tui eval ...", 8, 100, 2, 1.5, 3.0, {"handoff": "scenarios/explanations/handoff.txt"})
+    path = write_report(results, tmp_path / "report", info)
+    text = path.read_text(encoding="utf-8")
+    assert (tmp_path / "report" / "fig4_by_explanation.png").stat().st_size > 1000
+    assert (tmp_path / "report" / "fig5_by_skill.png").stat().st_size > 1000
+    assert "## Verdicts" in text and "**H1**" in text and "**H2**" in text
+    assert "holds in 9 of 9 task/bin cells" in text
+    assert "F(2, 15) = " in text and "F(2, 21) = " in text
+    assert "explanation 0 \\| with a bar" in text  # table cells escape the bar
