@@ -75,12 +75,12 @@ types:
   humans:
     kind: discrete
     noun: a person
-    exact: [person, human, people, someone, somebody, user, me, i, my, you, he, she, him, her]
+    exact: [person, human, people, someone, somebody, user, me, my, myself]
     similar: [person.n.01, people.n.01, human.n.01]
     values:
       alex:
-        label: Alex (seated at the table)
-        exact: [alex, me, i, my, myself, seated, sitting, user, operator]
+        label: Alex
+        exact: [alex, me, my, myself, seated, sitting, user, operator]
         similar: [person.n.01, user.n.01, operator.n.02]
       alex_head:
         label: Alex's head
@@ -91,7 +91,7 @@ types:
         exact: [hand, hands, arm, arms, finger, fingers, wrist]
         similar: [hand.n.01, arm.n.01, finger.n.01]
       sam:
-        label: Sam (standing by the counter)
+        label: Sam
         exact: [sam, standing, visitor, guest, colleague, coworker]
         similar: [visitor.n.01, guest.n.01, colleague.n.01]
       child:

@@ -1,0 +1,375 @@
+"""The robot's vocabulary for one scene (PARSEC Sec. III): parameter types, their
+values, the constraint functions over them, and the parameterised constraints.
+
+Notation follows the paper: S̄ are the parameter types, P maps each type to its valid
+values, C̄ are the constraint functions, and every element d of the working
+dictionary D = S̄ ∪ P carries exact-match words E and WordNet similarity words N.
+A domain is loaded from a YAML file (see ``scenarios/domains/kitchen.yaml`` for the
+documented format).
+"""
+
+from __future__ import annotations
+
+import re
+import string
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from parsec_tui.yamlio import Doc, FileError, load_yaml
+
+# SI units a lifted type is stored in, and how a value of that unit is shown.
+LIFTED_UNITS = {"m", "deg", "m/s"}
+
+
+def format_quantity(unit: str, value: float) -> str:
+    """A lifted value as people say it: 0.3 m -> "30 cm", 20 deg -> "20°"."""
+    if unit == "m":
+        if abs(value) < 1.0:
+            return f"{value * 100:.0f} cm"
+        return f"{value:.2f} m"
+    if unit == "deg":
+        return f"{value:.0f}°"
+    if unit == "m/s":
+        if abs(value) < 1.0:
+            return f"{value * 100:.0f} cm/s"
+        return f"{value:.2f} m/s"
+    return f"{value:g} {unit}"
+
+
+@dataclass(frozen=True)
+class ParamValue:
+    """One element of P: a grounded value (``cup``) or a lifted identifier (``distance``)."""
+
+    name: str
+    type: str
+    label: str
+    exact: frozenset[str]
+    similar: tuple[str, ...]
+
+
+@dataclass(frozen=True)
+class ParamType:
+    """One element of S̄: a discrete type (objects) or a lifted quantity (distance)."""
+
+    name: str
+    kind: str  # "discrete" | "lifted"
+    noun: str
+    exact: frozenset[str]
+    similar: tuple[str, ...]
+    values: tuple[str, ...]  # value names; a lifted type has exactly one, itself
+    unit: str | None = None
+    phrase: str | None = None
+
+    @property
+    def lifted(self) -> bool:
+        return self.kind == "lifted"
+
+
+@dataclass(frozen=True)
+class ConstraintFunction:
+    """One constraint variant of C̄: a predicate family over typed parameters."""
+
+    name: str
+    params: tuple[str, ...]
+    question: str
+    render_template: str
+    followup: str | None = None
+    symmetric: bool = False
+    exact: frozenset[str] = frozenset()
+    similar: tuple[str, ...] = ()
+
+    @property
+    def variant(self) -> str:
+        return f"{self.name}({', '.join(self.params)})"
+
+
+@dataclass(frozen=True)
+class Constraint:
+    """A fully parameterised constraint: a leaf of the PARSEC tree.
+
+    ``args`` holds value names in the predicate's argument order; a lifted argument
+    holds its type name until the user gives a value, which lands in ``lifted``
+    (SI units, keyed by lifted type).
+    """
+
+    function: ConstraintFunction
+    args: tuple[str, ...]
+    lifted: tuple[tuple[str, float], ...] = ()
+
+    @property
+    def name(self) -> str:
+        return self.function.name
+
+    @property
+    def key(self) -> str:
+        """Identity of the leaf, independent of lifted values."""
+        return f"{self.function.name}({', '.join(self.args)})"
+
+    @property
+    def parameters(self) -> frozenset[str]:
+        """The node's parameter set V (as a set, the way tree nodes compare)."""
+        return frozenset(self.args)
+
+    def lifted_types(self, domain: "Domain") -> list[str]:
+        return [t for t in self.function.params if domain.types[t].lifted]
+
+    def value(self, lifted_type: str) -> float | None:
+        return dict(self.lifted).get(lifted_type)
+
+    def with_value(self, lifted_type: str, value: float) -> "Constraint":
+        values = dict(self.lifted)
+        values[lifted_type] = float(value)
+        return Constraint(self.function, self.args, tuple(sorted(values.items())))
+
+    def is_resolved(self, domain: "Domain") -> bool:
+        return all(self.value(t) is not None for t in self.lifted_types(domain))
+
+    def _labels(self, domain: "Domain") -> list[str]:
+        labels = []
+        for arg, ptype in zip(self.args, self.function.params):
+            t = domain.types[ptype]
+            if t.lifted:
+                v = self.value(ptype)
+                labels.append(format_quantity(t.unit or "", v) if v is not None else (t.phrase or t.noun))
+            else:
+                labels.append(domain.values[arg].label)
+        return labels
+
+    def question(self, domain: "Domain") -> str:
+        return _capitalise(self.function.question.format(*self._labels(domain)))
+
+    def followup(self, domain: "Domain") -> str:
+        template = self.function.followup or "What value should I use?"
+        return _capitalise(template.format(*self._labels(domain)))
+
+    def render(self, domain: "Domain") -> str:
+        return self.function.render_template.format(*self._labels(domain))
+
+    def to_json(self) -> dict[str, Any]:
+        return {"key": self.key, "function": self.function.name, "args": list(self.args),
+                "values": dict(self.lifted)}
+
+
+def _capitalise(text: str) -> str:
+    return text[:1].upper() + text[1:]
+
+
+@dataclass
+class Domain:
+    """The working dictionary D = S̄ ∪ P plus the constraint functions C̄."""
+
+    name: str
+    types: dict[str, ParamType]
+    values: dict[str, ParamValue]
+    functions: list[ConstraintFunction]
+    path: Path | None = None
+    _constraints: dict[str, Constraint] = field(default_factory=dict, repr=False)
+
+    def element(self, name: str) -> ParamType | ParamValue:
+        """An element of D by name: a value first (lifted values share their type's name)."""
+        return self.values.get(name) or self.types[name]
+
+    def elements(self) -> list[ParamType | ParamValue]:
+        """Every element of D that carries E and N words: types and discrete values."""
+        out: list[ParamType | ParamValue] = list(self.types.values())
+        out += [v for v in self.values.values() if not self.types[v.type].lifted]
+        return out
+
+    def type_of(self, value_name: str) -> ParamType:
+        return self.types[self.values[value_name].type]
+
+    def constraint(self, spec: str) -> Constraint:
+        """Parse ``"min_distance(arm, alex, distance)"`` into a leaf constraint."""
+        m = re.fullmatch(r"\s*([A-Za-z_]\w*)\s*\(([^()]*)\)\s*", spec)
+        if not m:
+            raise ValueError(f"'{spec}' is not of the form name(arg, arg, ...)")
+        name, args = m.group(1), tuple(a.strip() for a in m.group(2).split(",") if a.strip())
+        for arg in args:
+            if arg not in self.values:
+                raise ValueError(f"'{arg}' in '{spec}' is not a value of the domain")
+        types = tuple(self.values[a].type for a in args)
+        for fn in self.functions:
+            if fn.name == name and fn.params == types:
+                return Constraint(fn, args)
+        names = sorted({fn.variant for fn in self.functions if fn.name == name})
+        if not names:
+            raise ValueError(f"'{name}' is not a constraint function of the domain")
+        raise ValueError(f"'{spec}' matches no variant of {name}: {', '.join(names)}")
+
+    def vocabulary(self) -> set[str]:
+        """Every word the domain knows (E words, labels, synset lemmas): for speech LMs."""
+        words: set[str] = set()
+
+        def add_text(text: str) -> None:
+            for w in re.findall(r"[a-z']+", text.lower()):
+                words.add(w.strip("'"))
+
+        for el in self.elements():
+            words.update(el.exact)
+            for s in el.similar:
+                add_text(s.split(".")[0].replace("_", " "))
+            add_text(getattr(el, "label", "") or el.name.replace("_", " "))
+        for t in self.types.values():
+            add_text(t.noun)
+            if t.phrase:
+                add_text(t.phrase)
+        for fn in self.functions:
+            words.update(fn.exact)
+            for template in (fn.question, fn.render_template, fn.followup or ""):
+                add_text(re.sub(r"\{\d+\}", " ", template))
+        words.discard("")
+        return words
+
+
+# ---------------------------------------------------------------- loading
+
+
+def _words(doc: Doc, where: str, value: Any) -> frozenset[str]:
+    if value is None:
+        return frozenset()
+    if not isinstance(value, list) or not all(isinstance(w, str) for w in value):
+        raise doc.error(where, "expected a list of words, e.g. [cup, mug]")
+    return frozenset(w.strip().lower() for w in value if w.strip())
+
+
+def _similar(doc: Doc, where: str, value: Any) -> tuple[str, ...]:
+    if value is None:
+        return ()
+    if not isinstance(value, list) or not all(isinstance(w, str) for w in value):
+        raise doc.error(where, "expected a list of WordNet synsets or lemmas, e.g. [cup.n.01]")
+    for w in value:
+        if not re.fullmatch(r"[a-z_\-']+(\.[nvasr]\.\d\d)?", w):
+            raise doc.error(where, f"'{w}' is neither a lemma nor a synset name like cup.n.01")
+    return tuple(value)
+
+
+def _text(doc: Doc, where: str, mapping: dict, key: str, required: bool = True) -> str | None:
+    value = mapping.get(key)
+    if value is None:
+        if required:
+            raise doc.error(where, f"missing '{key}'")
+        return None
+    if not isinstance(value, str):
+        raise doc.error(f"{where}.{key}", "expected text")
+    return value
+
+
+def _check_keys(doc: Doc, where: str, mapping: dict, allowed: set[str]) -> None:
+    for key in mapping:
+        if key not in allowed:
+            raise doc.error(f"{where}.{key}" if where else key,
+                            f"unknown field '{key}' (expected one of: {', '.join(sorted(allowed))})")
+
+
+def _template(doc: Doc, where: str, template: str, arity: int) -> str:
+    fields = {int(f) for _, f, _, _ in string.Formatter().parse(template) if f and f.isdigit()}
+    bad = [f for _, f, _, _ in string.Formatter().parse(template) if f and not f.isdigit()]
+    if bad or any(f >= arity for f in fields):
+        raise doc.error(where, f"template '{template}' may only use {{0}}..{{{arity - 1}}}")
+    return template
+
+
+def domain_from_doc(doc: Doc, prefix: str = "") -> Domain:
+    """Build a Domain from parsed YAML; ``prefix`` is the field path of the domain in ``doc``."""
+    data = doc.data
+    for part in filter(None, prefix.split(".")):
+        data = data[part]
+    at = (lambda f: f"{prefix}.{f}" if prefix else f)
+    if not isinstance(data, dict):
+        raise doc.error(prefix, "a domain must be a mapping with 'types' and 'functions'")
+    _check_keys(doc, prefix, data, {"name", "types", "functions"})
+    types_data = data.get("types")
+    if not isinstance(types_data, dict) or not types_data:
+        raise doc.error(at("types"), "expected a mapping of parameter types")
+    types: dict[str, ParamType] = {}
+    values: dict[str, ParamValue] = {}
+    for tname, t in types_data.items():
+        where = at(f"types.{tname}")
+        if not isinstance(t, dict):
+            raise doc.error(where, "expected a mapping")
+        _check_keys(doc, where, t, {"kind", "noun", "unit", "phrase", "exact", "similar", "values"})
+        kind = t.get("kind", "discrete")
+        if kind not in ("discrete", "lifted"):
+            raise doc.error(f"{where}.kind", f"'{kind}' is not 'discrete' or 'lifted'")
+        exact = _words(doc, f"{where}.exact", t.get("exact")) | {tname.lower()}
+        similar = _similar(doc, f"{where}.similar", t.get("similar"))
+        noun = _text(doc, where, t, "noun", required=False) or tname
+        if kind == "lifted":
+            unit = t.get("unit")
+            if unit not in LIFTED_UNITS:
+                raise doc.error(f"{where}.unit", f"lifted types need a unit, one of {sorted(LIFTED_UNITS)}")
+            if "values" in t:
+                raise doc.error(f"{where}.values", "a lifted type has no listed values")
+            types[tname] = ParamType(tname, kind, noun, exact, similar, (tname,), unit,
+                                     _text(doc, where, t, "phrase", required=False))
+            values[tname] = ParamValue(tname, tname, noun, exact, similar)
+            continue
+        vals = t.get("values")
+        if not isinstance(vals, dict) or not vals:
+            raise doc.error(f"{where}.values", "a discrete type needs a mapping of values")
+        for vname, v in vals.items():
+            vwhere = f"{where}.values.{vname}"
+            v = v or {}
+            if not isinstance(v, dict):
+                raise doc.error(vwhere, "expected a mapping with label, exact, similar")
+            _check_keys(doc, vwhere, v, {"label", "exact", "similar"})
+            if vname in values or vname in types_data:
+                raise doc.error(vwhere, f"value name '{vname}' is used twice in the domain")
+            values[vname] = ParamValue(
+                vname, tname,
+                _text(doc, vwhere, v, "label", required=False) or vname.replace("_", " "),
+                _words(doc, f"{vwhere}.exact", v.get("exact")) | {vname.lower()},
+                _similar(doc, f"{vwhere}.similar", v.get("similar")),
+            )
+        types[tname] = ParamType(tname, kind, noun, exact, similar, tuple(vals), None, None)
+
+    funcs_data = data.get("functions")
+    if not isinstance(funcs_data, list) or not funcs_data:
+        raise doc.error(at("functions"), "expected a list of constraint functions")
+    functions: list[ConstraintFunction] = []
+    seen: set[str] = set()
+    for i, f in enumerate(funcs_data):
+        where = at(f"functions[{i}]")
+        if not isinstance(f, dict):
+            raise doc.error(where, "expected a mapping with name, params, question, render")
+        _check_keys(doc, where, f, {"name", "params", "symmetric", "question", "followup", "render",
+                                    "exact", "similar"})
+        name = _text(doc, where, f, "name")
+        params = f.get("params")
+        if not isinstance(params, list) or not all(isinstance(p, str) for p in params):
+            raise doc.error(f"{where}.params", "expected a list of parameter types")
+        for p in params:
+            if p not in types:
+                raise doc.error(f"{where}.params", f"'{p}' is not a type of this domain "
+                                                  f"({', '.join(types)})")
+        arity = len(params)
+        lifted = [p for p in params if types[p].lifted]
+        followup = _text(doc, where, f, "followup", required=False)
+        if lifted and not followup:
+            raise doc.error(where, f"has a lifted parameter ({lifted[0]}) so it needs a 'followup' question")
+        fn = ConstraintFunction(
+            name=name,
+            params=tuple(params),
+            question=_template(doc, f"{where}.question", _text(doc, where, f, "question"), arity),
+            render_template=_template(doc, f"{where}.render", _text(doc, where, f, "render"), arity),
+            followup=_template(doc, f"{where}.followup", followup, arity) if followup else None,
+            symmetric=bool(f.get("symmetric", False)),
+            exact=_words(doc, f"{where}.exact", f.get("exact")),
+            similar=_similar(doc, f"{where}.similar", f.get("similar")),
+        )
+        if fn.variant in seen:
+            raise doc.error(where, f"{fn.variant} is declared twice")
+        seen.add(fn.variant)
+        functions.append(fn)
+    return Domain(str(data.get("name") or doc.path.stem), types, values, functions, doc.path)
+
+
+def load_domain(path: str | Path) -> Domain:
+    return domain_from_doc(load_yaml(path))
+
+
+__all__ = [
+    "Constraint", "ConstraintFunction", "Domain", "FileError", "ParamType", "ParamValue",
+    "domain_from_doc", "format_quantity", "load_domain",
+]

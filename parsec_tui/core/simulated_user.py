@@ -1,0 +1,56 @@
+"""A simulated user who wants one (or several) known constraints and answers truthfully.
+
+A type node is relevant when the intended constraint has a parameter of that type; a
+combination when it is a subset of the intended constraint's parameters; a leaf when it
+is the intended constraint. Follow-ups get the intended lifted value. With ``noise`` > 0
+each yes/no answer is flipped with that probability, and with ``unsure`` > 0 the user
+says "not sure" with that probability (for robustness studies).
+"""
+
+from __future__ import annotations
+
+import random
+from collections.abc import Sequence
+
+from parsec_tui.core.domain import Constraint, Domain
+from parsec_tui.core.engine import VALUE, Answer, Question
+from parsec_tui.core.tree import TYPE, Node
+
+
+class SimulatedUser:
+    def __init__(self, domain: Domain, intended: Constraint | Sequence[Constraint], *,
+                 noise: float = 0.0, unsure: float = 0.0, seed: int | None = None):
+        self.domain = domain
+        self.intended = [intended] if isinstance(intended, Constraint) else list(intended)
+        if not self.intended:
+            raise ValueError("a simulated user needs at least one intended constraint")
+        self.noise = noise
+        self.unsure = unsure
+        self.rng = random.Random(seed)
+
+    def wants(self, node: Node) -> bool:
+        """The truthful answer: is ``node`` part of some intended constraint?"""
+        return any(self._part_of(node, c) for c in self.intended)
+
+    def _part_of(self, node: Node, c: Constraint) -> bool:
+        if node.constraint is not None:
+            return node.constraint.key == c.key
+        if node.kind == TYPE:
+            return node.params[0] in c.function.params
+        return node.param_set <= c.parameters
+
+    def respond(self, question: Question) -> Answer:
+        if question.kind == VALUE:
+            for c in self.intended:
+                if question.proposed is not None and c.key == question.proposed.key:
+                    value = c.value(question.lifted_type)
+                    if value is None:
+                        raise ValueError(f"the intended {c.key} has no {question.lifted_type} value")
+                    return Answer.of_value(value)
+            raise ValueError(f"asked a value for {question.proposed}, which is not intended")
+        if self.unsure and self.rng.random() < self.unsure:
+            return Answer.unsure()
+        truth = self.wants(question.node)
+        if self.noise and self.rng.random() < self.noise:
+            truth = not truth
+        return Answer.yes() if truth else Answer.no()

@@ -1,0 +1,152 @@
+"""The PARSEC tree (Algorithm 3).
+
+root → parameter types (and zero-argument functions) → parameter-value combinations of
+growing size, each parent a subset of its child → fully parameterised constraints at
+the leaves. A combination is a *set* of distinct values (``{cup, bowl}``); a leaf is an
+ordered assignment (``above(cup, bowl)`` and ``above(bowl, cup)`` share the parent
+``{cup, bowl}``). Lifted types appear as a single value named after the type
+(``distance``) and are resolved by a follow-up question once a leaf is confirmed.
+
+The structure is a DAG: ``{cup, alex, distance}`` has the parents ``{cup, alex}``,
+``{cup, distance}`` and ``{alex, distance}``, exactly as Algorithm 3 adds an edge from
+every previous-level subset.
+"""
+
+from __future__ import annotations
+
+import itertools
+from dataclasses import dataclass, field
+
+from parsec_tui.core.domain import Constraint, Domain
+
+ROOT, TYPE, FUNCTION, COMBO, LEAF = "root", "type", "function", "combo", "leaf"
+
+
+@dataclass(eq=False)
+class Node:
+    """One tree node. ``params`` is its parameter set V (value names, or a type name)."""
+
+    id: int
+    kind: str
+    params: tuple[str, ...]
+    constraint: Constraint | None = None
+    children: list["Node"] = field(default_factory=list)
+    parents: list["Node"] = field(default_factory=list)
+    level: int = 0
+
+    @property
+    def param_set(self) -> frozenset[str]:
+        return frozenset(self.params)
+
+    @property
+    def is_leaf(self) -> bool:
+        return self.kind in (LEAF, FUNCTION)
+
+    def __repr__(self) -> str:
+        if self.constraint is not None:
+            return f"Node({self.constraint.key})"
+        return f"Node({self.kind}:{'+'.join(self.params)})"
+
+    def label(self, domain: Domain) -> str:
+        """Short text for tree displays."""
+        if self.kind == ROOT:
+            return "constraints"
+        if self.constraint is not None:
+            return self.constraint.key
+        if self.kind == TYPE:
+            return self.params[0]
+        return " + ".join(self.params)
+
+    def question(self, domain: Domain) -> str:
+        """The yes/no question for this node, in natural wording."""
+        if self.constraint is not None:
+            return self.constraint.question(domain)
+        if self.kind == TYPE:
+            return f"Is the problem about {domain.types[self.params[0]].noun}?"
+        names = [domain.values[p].label for p in self.params]  # a lifted value's label is its noun
+        if len(names) == 1:
+            return f"Is it about {names[0]}?"
+        return f"Is it about {', '.join(names[:-1])} and {names[-1]}?"
+
+
+class ParsecTree:
+    """All nodes of the PARSEC tree for one domain, built once."""
+
+    def __init__(self, domain: Domain, nodes: list[Node]):
+        self.domain = domain
+        self.nodes = nodes
+        self.root = nodes[0]
+        self.leaves = [n for n in nodes if n.is_leaf]
+        self.by_key = {n.constraint.key: n for n in self.leaves if n.constraint is not None}
+        # Which types a node involves: a "no" to a type rules out every node that has it.
+        self.node_types: list[frozenset[str]] = [
+            frozenset(
+                n.params if n.kind == TYPE else (domain.values[p].type for p in n.params)
+            )
+            for n in nodes
+        ]
+
+    def leaf(self, key: str) -> Node:
+        return self.by_key[key]
+
+    def __len__(self) -> int:
+        return len(self.nodes)
+
+    @classmethod
+    def build(cls, domain: Domain) -> "ParsecTree":
+        """Algorithm 3 (CreatePARSECTree)."""
+        nodes: list[Node] = []
+
+        def add(kind: str, params: tuple[str, ...], level: int, constraint: Constraint | None = None) -> Node:
+            node = Node(len(nodes), kind, params, constraint, level=level)
+            nodes.append(node)
+            return node
+
+        def link(parent: Node, child: Node) -> None:
+            parent.children.append(child)
+            child.parents.append(parent)
+
+        root = add(ROOT, (), 0)
+        for fn in domain.functions:  # lines 5-8: zero-argument functions hang off the root
+            if not fn.params:
+                link(root, add(FUNCTION, (), 1, Constraint(fn, ())))
+        prev_level: list[Node] = []
+        for tname in domain.types:  # lines 10-13
+            node = add(TYPE, (tname,), 1)
+            link(root, node)
+            prev_level.append(node)
+
+        max_args = max((len(fn.params) for fn in domain.functions), default=0)
+        for i in range(1, max_args + 1):  # lines 14-27
+            combos: dict[frozenset[str], Node] = {}
+            leaves_by_combo: dict[frozenset[str], list[Constraint]] = {}
+            for fn in domain.functions:
+                for positions in itertools.combinations(range(len(fn.params)), i):
+                    pools = [domain.types[fn.params[p]].values for p in positions]
+                    for assignment in itertools.product(*pools):
+                        combo = frozenset(assignment)
+                        if len(combo) < i:  # a value cannot fill two slots
+                            continue
+                        if combo not in combos:
+                            combos[combo] = add(COMBO, tuple(sorted(combo, key=_order(domain))), i + 1)
+                        if i == len(fn.params):
+                            if fn.symmetric and list(assignment) != sorted(assignment, key=_order(domain)):
+                                continue
+                            leaves_by_combo.setdefault(combo, []).append(Constraint(fn, tuple(assignment)))
+            prev_sets = [(p, p.param_set) for p in prev_level]
+            for combo, node in combos.items():
+                for p_node, p_set in prev_sets:
+                    is_type_parent = p_node.kind == TYPE and i == 1 and next(iter(combo)) in \
+                        domain.types[p_node.params[0]].values
+                    if is_type_parent or (p_node.kind == COMBO and p_set < combo):
+                        link(p_node, node)
+                for constraint in leaves_by_combo.get(combo, []):
+                    link(node, add(LEAF, constraint.args, i + 2, constraint))
+            prev_level = list(combos.values())
+        return cls(domain, nodes)
+
+
+def _order(domain: Domain):
+    """Sort values in domain order (the order a person wrote them), not alphabetically."""
+    index = {name: i for i, name in enumerate(domain.values)}
+    return lambda name: index[name]

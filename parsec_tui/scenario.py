@@ -1,0 +1,145 @@
+"""Scenario files: one faulty skill, its scene, its domain and the fix it needs.
+
+The fields every driver needs are read here (no Drake):
+
+    name: handoff                       # short id
+    title: Hand the cup to Alex         # one line shown to the user
+    description: ...                    # what the robot does and how it fails
+    domain: domains/kitchen.yaml        # the vocabulary (path relative to this file)
+    intended:                           # the fix a truthful simulated user asks for
+      - constraint: upright(cup, angle)
+        values: {angle: 20 deg}         # lifted values, with units (deg, cm, m, m/s, ...)
+    example_explanation: keep the cup upright
+
+The planning sections (``scene``, ``skill``, ``intent``) are validated by
+``parsec_tui.planning`` from ``Scenario.doc``, so their errors carry line numbers too.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from functools import lru_cache
+from pathlib import Path
+
+from parsec_tui.core.domain import Constraint, Domain, domain_from_doc, load_domain
+from parsec_tui.yamlio import Doc, FileError, load_yaml
+
+COMMON_FIELDS = {"name", "title", "description", "domain", "intended", "example_explanation",
+                 "failure_summary"}
+PLANNING_FIELDS = {"scene", "skill", "intent", "planner"}
+SI_UNIT = {"m": "m", "deg": "degree", "m/s": "m/s"}
+
+SCENARIO_DIR = Path(__file__).resolve().parent.parent / "scenarios"
+
+
+@dataclass
+class Scenario:
+    name: str
+    title: str
+    description: str
+    domain: Domain
+    intended: list[Constraint]
+    example_explanation: str
+    path: Path
+    doc: Doc = field(repr=False)
+    failure_summary: str = ""
+
+
+def parse_quantity_text(text: str | float | int, unit: str) -> float:
+    """A value from a file ("20 deg", "30 cm", 0.3) in the SI unit ``unit``."""
+    if isinstance(text, (int, float)) and not isinstance(text, bool):
+        return float(text)
+    registry = _registry()
+    try:
+        quantity = registry.Quantity(str(text).replace("°", " degree"))
+        if quantity.dimensionless and not isinstance(quantity.magnitude, str):
+            return float(quantity.magnitude)
+        return float(quantity.to(SI_UNIT[unit]).magnitude)
+    except Exception as exc:  # pint raises several unrelated error types
+        raise ValueError(f"'{text}' is not a quantity in {unit} ({exc.__class__.__name__})") from None
+
+
+@lru_cache(maxsize=1)
+def _registry():
+    from pint import UnitRegistry
+
+    return UnitRegistry()
+
+
+def resolve_path(path: str | Path) -> Path:
+    """A scenario by path, or by name from the project's scenarios/ ("handoff")."""
+    p = Path(path)
+    if p.exists():
+        return p
+    for candidate in (SCENARIO_DIR / p, SCENARIO_DIR / f"{p}.yaml"):
+        if candidate.exists():
+            return candidate
+    known = ", ".join(sorted(x.stem for x in SCENARIO_DIR.glob("*.yaml")))
+    raise FileError(p, f"no such scenario file (the project's scenarios: {known})")
+
+
+def load_scenario(path: str | Path) -> Scenario:
+    path = resolve_path(path)
+    doc = load_yaml(path)
+    data = doc.data
+    if not isinstance(data, dict):
+        raise doc.error("", "a scenario must be a mapping of fields (name, title, domain, ...)")
+    for key in data:
+        if key not in COMMON_FIELDS | PLANNING_FIELDS:
+            raise doc.error(key, f"unknown field '{key}' (expected: "
+                                 f"{', '.join(sorted(COMMON_FIELDS | PLANNING_FIELDS))})")
+    for key in ("name", "title", "domain"):
+        if key not in data:
+            raise doc.error("", f"missing field '{key}'")
+    domain_field = data["domain"]
+    if isinstance(domain_field, str):
+        domain = load_domain(path.parent / domain_field)
+    elif isinstance(domain_field, dict):
+        domain = domain_from_doc(doc, "domain")
+    else:
+        raise doc.error("domain", "expected a path to a domain file or an inline domain mapping")
+
+    intended: list[Constraint] = []
+    items = data.get("intended") or []
+    if not isinstance(items, list):
+        raise doc.error("intended", "expected a list of {constraint: ..., values: {...}}")
+    for i, item in enumerate(items):
+        where = f"intended[{i}]"
+        if isinstance(item, str):
+            item = {"constraint": item}
+        if not isinstance(item, dict) or "constraint" not in item:
+            raise doc.error(where, "expected {constraint: name(arg, ...), values: {type: value}}")
+        try:
+            constraint = domain.constraint(str(item["constraint"]))
+        except ValueError as exc:
+            raise doc.error(f"{where}.constraint", str(exc)) from None
+        values = item.get("values") or {}
+        if not isinstance(values, dict):
+            raise doc.error(f"{where}.values", "expected a mapping like {distance: 30 cm}")
+        for lifted_type, raw in values.items():
+            if lifted_type not in constraint.lifted_types(domain):
+                raise doc.error(f"{where}.values.{lifted_type}",
+                                f"{constraint.key} has no lifted parameter '{lifted_type}'")
+            try:
+                constraint = constraint.with_value(
+                    lifted_type, parse_quantity_text(raw, domain.types[lifted_type].unit))
+            except ValueError as exc:
+                raise doc.error(f"{where}.values.{lifted_type}", str(exc)) from None
+        missing = [t for t in constraint.lifted_types(domain) if constraint.value(t) is None]
+        if missing:
+            raise doc.error(where, f"needs a value for {', '.join(missing)} (e.g. values: {{{missing[0]}: ...}})")
+        intended.append(constraint)
+
+    def text(key: str) -> str:
+        value = data.get(key, "")
+        if value is None:
+            return ""
+        if not isinstance(value, str):
+            raise doc.error(key, "expected text")
+        return value.strip()
+
+    return Scenario(
+        name=text("name"), title=text("title"), description=text("description"), domain=domain,
+        intended=intended, example_explanation=text("example_explanation"), path=path, doc=doc,
+        failure_summary=text("failure_summary"),
+    )
