@@ -19,6 +19,7 @@ from collections.abc import Generator, Iterable
 from dataclasses import dataclass, field
 from typing import Any, Literal
 
+from parsec_tui.core.answers import AnswerError
 from parsec_tui.core.domain import Constraint, Domain
 from parsec_tui.core.feedback import ElementScores, FeedbackScorer
 from parsec_tui.core.grounding import Grounding
@@ -27,10 +28,6 @@ from parsec_tui.core.tree import TYPE, Node, ParsecTree
 
 YES_NO, VALUE = "yes_no", "value"
 AnswerKind = Literal["yes", "no", "value", "unsure", "correction"]
-
-
-class AnswerError(ValueError):
-    """An answer that does not fit the question; the message is meant for the user."""
 
 
 @dataclass(frozen=True)

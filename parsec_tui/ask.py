@@ -1,0 +1,103 @@
+"""``parsec-tui ask``: one constraint-discovery dialogue in a plain terminal.
+
+Interactive on stdin/stdout (y/n answers, values for follow-ups), or answered by the
+scenario's simulated user with ``--simulate``. Drives the core Dialogue, nothing else.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import time
+
+from parsec_tui.core.engine import Answer, AnswerError, Dialogue, Question
+from parsec_tui.core.feedback import FeedbackScorer
+from parsec_tui.core.simulated_user import SimulatedUser
+from parsec_tui.core.tree import ParsecTree
+from parsec_tui.scenario import load_scenario
+
+DEFAULT_METHOD = "tree-nlp"
+
+
+def add_parser(subparsers) -> None:
+    from parsec_tui.core.methods import available_methods
+
+    p = subparsers.add_parser("ask", help="find one constraint from an explanation (no planning)",
+                              description=__doc__.splitlines()[0])
+    p.add_argument("scenario", help="scenario file, or a name from scenarios/ (handoff, pouring, cleaning)")
+    p.add_argument("explanation", help="what went wrong, in your own words")
+    p.add_argument("--method", default=DEFAULT_METHOD, choices=available_methods(),
+                   help=f"query method (default {DEFAULT_METHOD})")
+    p.add_argument("--simulate", action="store_true",
+                   help="answer with the simulated user who wants the scenario's intended fix")
+    p.add_argument("--seed", type=int, default=0, help="seed for the tie-breaking shuffle")
+    p.add_argument("--json", action="store_true", help="print the result as JSON")
+
+
+def _prompt(question: Question) -> str:
+    hint = " [y/n]" if question.kind == "yes_no" else ""
+    print(f"robot: {question.text}{hint}", flush=True)
+    line = sys.stdin.readline()
+    if line == "":
+        raise EOFError
+    return line.strip()
+
+
+def run(args: argparse.Namespace) -> int:
+    explanation = args.explanation.strip()
+    if not explanation:
+        print("parsec-tui: the explanation is empty; say in a few words what went wrong, "
+              "e.g. \"you spilled the cup\"", file=sys.stderr)
+        return 2
+    scenario = load_scenario(args.scenario)
+    tree = ParsecTree.build(scenario.domain)
+    scorer = FeedbackScorer(scenario.domain)
+    t0 = time.perf_counter()
+    scores = scorer.score(explanation)
+    score_seconds = time.perf_counter() - t0
+    if not args.json and not scores.values:
+        print("robot: I did not recognise any of those words, so I will ask step by step.")
+    dialogue = Dialogue(tree, scorer, explanation, args.method, seed=args.seed, scores=scores)
+    user = SimulatedUser(scenario.domain, scenario.intended) if args.simulate else None
+    if user is None and not scenario.intended and args.simulate:
+        print("parsec-tui: this scenario names no intended fix to simulate", file=sys.stderr)
+        return 2
+
+    question = dialogue.question
+    while question is not None:
+        if user is not None:
+            answer = user.respond(question)
+            if not args.json:
+                print(f"robot: {question.text}\nuser:  {answer}")
+            question = dialogue.answer(answer)
+            continue
+        try:
+            text = _prompt(question)
+        except EOFError:
+            print("parsec-tui: input ended before the dialogue finished", file=sys.stderr)
+            return 2
+        try:
+            question = dialogue.answer(text)
+        except AnswerError as exc:
+            print(f"robot: {exc}")
+
+    outcome = dialogue.outcome
+    if args.json:
+        record = outcome.to_json(scenario.domain)
+        record["scenario"] = scenario.name
+        record["explanation"] = explanation
+        record["score_seconds"] = round(score_seconds, 4)
+        if user is not None:
+            record["intended"] = [c.key for c in scenario.intended]
+            record["correct"] = bool(outcome.constraint and outcome.constraint.key in record["intended"])
+        print(json.dumps(record, indent=2))
+    elif outcome.found:
+        print(f"robot: I will {outcome.constraint.render(scenario.domain)}. "
+              f"({outcome.yes_no_questions} yes/no questions, {outcome.followups} follow-ups)")
+    else:
+        print("robot: I could not find a constraint that matches; try explaining it differently.")
+    return 0 if outcome.found else 1
+
+
+__all__ = ["add_parser", "run", "Answer"]
