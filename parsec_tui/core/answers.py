@@ -1,0 +1,372 @@
+"""Reading a person's answer to a question: yes, no, not sure, a correction, or a value.
+
+The reading is lexical polarity with negation scope, not a list of accepted sentences:
+
+- a few standard lexicons say which words affirm ("yes", "sure", "correct", "right"),
+  deny ("no", "nope", "wrong"), hedge ("maybe", "partly", "perhaps"), are epistemic
+  ("sure", "know", "idea", "certain") or are completeness adverbs ("really", "quite",
+  "exactly", "entirely");
+- a negator ("not", "never", "n't", and "no" right before a noun-like polarity word)
+  flips the next polarity word within a short window: "not wrong" affirms, "not correct"
+  denies; a negated epistemic word is uncertainty ("not sure", "I don't know", "no idea"),
+  a negated intensifier is a soft denial ("not really"), a negated completeness word is
+  a partial answer ("not quite", "not entirely") and so counts as unsure;
+- belief verbs carry the polarity of what follows ("I think so", "I don't think so");
+- when signals conflict, the last one wins (people self-correct: "yes... no, wait").
+
+Words that are none of these and no function word are *content*: "no, the bowl" and
+"not the cup, the plate" are corrections; what is kept as the correction's text is the
+content that was not itself negated ("the plate"), so the dialogue can jump to it.
+
+Quantities ("30 cm", "a bit farther") are read by :mod:`parsec_tui.core.quantities`.
+On a yes/no question about a constraint with a lifted value, an answer that names a value
+("yes, but 40 cm", "no, 40 cm", "a bit farther") confirms the constraint with that value:
+it comes back as ``kind="value"``.
+"""
+
+from __future__ import annotations
+
+import re
+from typing import Any
+
+from parsec_tui.core.quantities import DISPLAY_UNITS, Quantity, find_quantities, format_si, parse_quantity
+
+
+class AnswerError(ValueError):
+    """The answer could not be read; ``str(error)`` is fit to show to the user."""
+
+
+AFFIRM = {
+    "yes", "yeah", "yea", "yep", "yup", "ya", "yah", "aye", "y", "sure", "correct", "right",
+    "ok", "okay", "k", "kk", "absolutely", "definitely", "certainly", "exactly", "indeed",
+    "affirmative", "true", "totally", "precisely", "agreed", "agree", "fine", "good",
+    "perfect", "yes please", "please", "do", "go", "uh-huh", "mhm", "course", "obviously",
+    "confirm", "confirmed", "alright", "great", "yess", "yesss", "si", "ja",
+}
+DENY = {
+    "no", "nope", "nah", "naw", "n", "nay", "wrong", "incorrect", "false", "negative",
+    "never", "nix", "noo", "nooo", "disagree", "stop", "dont", "don't",
+}
+HEDGE = {
+    "maybe", "perhaps", "possibly", "partly", "partially", "somewhat", "kinda", "sorta",
+    "unsure", "uncertain", "unclear", "depends", "dunno", "idk", "hmm", "hm", "whatever",
+    "mixed", "both", "either", "halfway", "somehow",
+}
+# Negated, these mean "I can't say": not sure, don't know, no idea, not certain.
+EPISTEMIC = {"sure", "certain", "know", "idea", "clue", "positive", "remember", "tell", "say"}
+# Negated, "really"/"particularly" soften a denial: "not really" is no.
+INTENSIFIERS = {"really", "particularly", "especially", "actually", "much", "at_all"}
+# Negated, these say "partly": not quite, not exactly, not entirely.
+COMPLETENESS = {"quite", "exactly", "entirely", "completely", "fully", "totally", "all", "always"}
+BELIEF = {"think", "believe", "guess", "suppose", "reckon", "expect", "hope"}
+NEGATORS = {"not", "never", "no", "n't", "without", "hardly"}
+# Multi-word hedges whose words are each harmless: "sort of", "kind of", "in part".
+HEDGE_PHRASES = ("sort of", "kind of", "in part", "to some extent",
+                 "more or less", "up to you", "you decide", "you choose", "hard to say",
+                 "who knows", "doesn't matter", "does not matter", "not sure")
+# Function words and discourse fillers: neither polarity nor content.
+FUNCTION_WORDS = set("""
+a an the this that these those it its it's is are was were be been being am i me my mine
+you your yours we our us he she they them his her their of to in on at by for with from
+as and or but so then than too very just also please well oh ah um uh er like actually
+meant mean said say saying should would could can will shall may might must do does did
+have has had having there here what which who whom when where why how one ones thing
+some any all more most much many really quite i'm you're that's what's let's thanks
+thank wait sorry hey ok okay instead rather about again still now yet go ahead
+least most than within under over below above minimum maximum max min tops make keep
+""".split())
+
+_CONTRACTIONS = [
+    (re.compile(r"\b(do|does|did|is|are|was|were|have|has|had|would|should|could|must|need)n'?t\b"), r"\1 not"),
+    (re.compile(r"\bcan'?t\b"), "can not"), (re.compile(r"\bcannot\b"), "can not"),
+    (re.compile(r"\bwon'?t\b"), "will not"), (re.compile(r"\bain'?t\b"), "is not"),
+    (re.compile(r"\bdunno\b"), "do not know"), (re.compile(r"\bidk\b"), "i do not know"),
+    (re.compile(r"\bat all\b"), "at_all"),  # "not at all": one negative-polarity intensifier
+]
+_TOKEN = re.compile(r"[a-z_]+(?:[-'][a-z]+)*|[0-9]+(?:\.[0-9]+)?|[,;.!?]")
+_CLAUSE_BREAK = {",", ";", ".", "!", "?", "but", "rather", "instead"}
+
+
+def _normalise(text: str) -> str:
+    text = text.lower().replace("\u2019", "'").strip()
+    for pattern, replacement in _CONTRACTIONS:
+        text = pattern.sub(replacement, text)
+    return text
+
+
+def _tokens(text: str) -> list[str]:
+    return _TOKEN.findall(text)
+
+
+def polarity(text: str) -> str | None:
+    """'yes', 'no', 'unsure' or None (no polarity word at all) for an answer's words."""
+    normalised = _normalise(text)
+    # "sort of", "up to you", ...: each is a hedge as a whole.
+    signals: list[tuple[int, str]] = []
+    for phrase in HEDGE_PHRASES:
+        for match in re.finditer(r"\b" + re.escape(phrase) + r"\b", normalised):
+            signals.append((match.start(), "unsure"))
+    tokens = _tokens(normalised)
+    # character offsets of tokens, to order phrase signals with token signals
+    offsets, cursor = [], 0
+    for token in tokens:
+        cursor = normalised.index(token, cursor)
+        offsets.append(cursor)
+        cursor += len(token)
+    i = 0
+    pending_negation_at: int | None = None
+    while i < len(tokens):
+        token = tokens[i]
+        if token in _CLAUSE_BREAK:
+            if pending_negation_at is not None:
+                signals.append((offsets[pending_negation_at], "no"))
+            pending_negation_at = None
+            i += 1
+            continue
+        negated = pending_negation_at is not None and i - pending_negation_at <= 3
+        if token in NEGATORS:
+            # "no" before a non-polarity word is itself a "no" ("no, the bowl"); before
+            # an epistemic word it negates it ("no idea").
+            nxt = tokens[i + 1] if i + 1 < len(tokens) else None
+            if token == "no" and nxt not in EPISTEMIC | COMPLETENESS | INTENSIFIERS:
+                if negated:
+                    signals.append((offsets[i], "yes"))  # "not no" is rare; treat as double negation
+                    pending_negation_at = None
+                else:
+                    signals.append((offsets[i], "no"))
+                i += 1
+                continue
+            if negated:  # "not never": double negation cancels
+                pending_negation_at = None
+            else:
+                pending_negation_at = i
+            i += 1
+            continue
+        signal = None
+        if token in BELIEF:
+            # "I think so" carries the polarity of "so"/"not" that follows.
+            rest = tokens[i + 1:i + 3]
+            if "so" in rest or not rest:
+                signal = "no" if negated else "yes"
+            elif rest and rest[0] == "not":
+                signal = "no"
+                i += 1
+            if signal:
+                signals.append((offsets[i], signal))
+                pending_negation_at = None
+            i += 1
+            continue
+        if token in EPISTEMIC and negated:
+            signal = "unsure"
+        elif token in COMPLETENESS and negated:
+            signal = "unsure"
+        elif token in INTENSIFIERS and negated:
+            signal = "no"
+        elif token in HEDGE:
+            signal = "unsure"
+        elif token in AFFIRM:
+            # "do", "go", "please" affirm in "yes do it", "go ahead", not in "do the bowl"
+            if token not in ("do", "go", "please") or _only_function_words_around(tokens, i):
+                signal = "no" if negated else "yes"
+        elif token in DENY:
+            signal = "yes" if negated else "no"
+        if signal is not None:
+            signals.append((offsets[i], signal))
+            pending_negation_at = None
+        i += 1
+    if pending_negation_at is not None:
+        signals.append((offsets[pending_negation_at], "no"))
+    if not signals:
+        return None
+    signals.sort()
+    kinds = {kind for _, kind in signals}
+    if "unsure" in kinds:
+        return "unsure"
+    return signals[-1][1]  # people self-correct: the last word stands
+
+
+def _only_function_words_around(tokens: list[str], i: int) -> bool:
+    """'do', 'go', 'please' affirm only in 'yes do it', 'go ahead', 'please': not before content."""
+    others = [t for j, t in enumerate(tokens) if j != i and t not in _CLAUSE_BREAK]
+    return all(t in FUNCTION_WORDS or t in AFFIRM for t in others)
+
+
+def content_words(text: str) -> list[str]:
+    """Words that are neither polarity nor function words: what a correction names."""
+    words = []
+    for token in _tokens(_normalise(text)):
+        if token in _CLAUSE_BREAK or token in FUNCTION_WORDS or token in NEGATORS:
+            continue
+        if token in AFFIRM | DENY | HEDGE | EPISTEMIC | INTENSIFIERS | COMPLETENESS | BELIEF:
+            continue
+        if re.fullmatch(r"[0-9.]+", token):
+            continue
+        words.append(token)
+    return words
+
+
+def correction_text(text: str) -> str:
+    """The part of an answer that names what was meant, without what was negated.
+
+    "not the cup, the plate" -> "the plate"; "no, the bowl" -> "the bowl";
+    "the plate, not the cup" -> "the plate"; "no, not the cup" -> "".
+    """
+    normalised = _normalise(text)
+    clauses = re.split(r"[,;.!?]|\bbut\b|\brather\b|\binstead\b|\bi meant\b|\bi mean\b", normalised)
+    kept = []
+    for clause in clauses:
+        words = _tokens(clause)
+        if not words:
+            continue
+        if any(w in ("not", "never", "n't") for w in words):
+            continue  # the negated part names what was wrong
+        if words[0] == "no" and len(words) > 1 and words[1] not in EPISTEMIC:
+            words = words[1:]  # "no the bowl" without a comma
+        if content_words(" ".join(words)):
+            kept.append(" ".join(words))
+    return " ".join(kept).strip()
+
+
+def rejected_text(text: str) -> str:
+    """The negated content of an answer: "not the cup, the plate" -> "the cup"."""
+    normalised = _normalise(text)
+    rejected = []
+    for clause in re.split(r"[,;.!?]|\bbut\b|\brather\b|\binstead\b", normalised):
+        words = _tokens(clause)
+        for k, w in enumerate(words):
+            if w in ("not", "never", "n't"):
+                tail = " ".join(words[k + 1:])
+                if content_words(tail):
+                    rejected.append(tail)
+                break
+    return " ".join(rejected)
+
+
+# --------------------------------------------------------------------------- Answer
+
+
+def _answer_class():
+    # Lazy: the engine imports this module, so importing it at the top would be circular.
+    try:
+        from parsec_tui.core.engine import Answer
+    except ImportError:  # the engine is not there yet: same fields, per ARCHITECTURE.md
+        return _ProvisionalAnswer
+    return Answer
+
+
+class _ProvisionalAnswer:
+    def __init__(self, kind: str, value: float | None = None, text: str = ""):
+        self.kind, self.value, self.text = kind, value, text
+
+    def __repr__(self) -> str:
+        return f"Answer(kind={self.kind!r}, value={self.value!r}, text={self.text!r})"
+
+
+def _make(kind: str, text: str, value: float | None = None) -> Any:
+    return _answer_class()(kind=kind, value=value, text=text)
+
+
+def _question_attr(question, name, default=None):
+    return getattr(question, name, default) if question is not None else default
+
+
+def _proposed_value(question) -> float | None:
+    proposed = _question_attr(question, "proposed")
+    lifted = _question_attr(question, "lifted_type")
+    if proposed is None or lifted is None:
+        return None
+    try:
+        return proposed.value(lifted)
+    except Exception:
+        return None
+
+
+def _measured_value(question) -> float | None:
+    return _question_attr(question, "measured")
+
+
+def _quantity_value(quantity: Quantity, question) -> float | None:
+    """SI value of an answer's quantity; relative ones resolve against the question's value."""
+    if quantity.relative is None:
+        return quantity.value
+    base = _proposed_value(question)
+    if base is None:
+        base = _measured_value(question)
+    return quantity.relative.resolve(base)
+
+
+def _examples(lifted_type: str) -> str:
+    return {
+        "distance": "'30 cm', 'one foot' or 'half a metre'",
+        "angle": "'10 degrees' or '15°'",
+        "speed": "'5 cm/s' or 'ten centimetres per second'",
+    }.get(lifted_type, "a number with its unit")
+
+
+def parse_answer(text: str, question=None):
+    """Read ``text`` as the answer to ``question`` (an engine Question, or None for yes/no).
+
+    Returns an engine ``Answer``; raises :class:`AnswerError` with a message for the user
+    when the text is neither an answer of the question's kind nor "not sure".
+    """
+    raw = (text or "").strip()
+    kind = _question_attr(question, "kind", "yes_no")
+    lifted = _question_attr(question, "lifted_type")
+    if not raw:
+        raise AnswerError("I didn't get an answer. Please say yes, no or not sure.")
+
+    if kind == "value":
+        default_unit = DISPLAY_UNITS.get(lifted) if lifted else None
+        quantity = parse_quantity(raw, lifted, default_unit=default_unit) if lifted else None
+        if quantity is not None:
+            value = _quantity_value(quantity, question)
+            if value is not None:
+                return _make("value", raw, value)
+        said = polarity(raw)
+        if said == "unsure" or said == "no" and not content_words(raw):
+            return _make("unsure", raw)
+        if said == "yes" and _proposed_value(question) is not None:
+            return _make("value", raw, _proposed_value(question))
+        other = [q for q in find_quantities(raw) if q.lifted_type != lifted]
+        if other:
+            raise AnswerError(
+                f"That sounds like {other[0].lifted_type}, but I asked for {_noun(lifted)}: "
+                f"say it like {_examples(lifted)}, or 'not sure'.")
+        raise AnswerError(
+            f"I need {_noun(lifted)}: say it like {_examples(lifted)}, or 'not sure'.")
+
+    # yes/no question. A value for the constraint's own lifted parameter confirms it.
+    said = polarity(raw)
+    if lifted:
+        quantity = parse_quantity(raw, lifted)
+        if quantity is not None and said != "unsure" and not correction_text_without_quantities(raw, quantity):
+            value = _quantity_value(quantity, question)
+            if value is not None:
+                return _make("value", raw, value)
+    content = correction_text(raw)
+    if content and said in ("no", None):
+        return _make("correction", content)
+    if said in ("yes", "no", "unsure"):
+        return _make(said, raw)
+    raise AnswerError(
+        f"I didn't catch a yes or a no in \"{raw}\". Please answer yes, no or not sure, "
+        "or say what you meant, like \"no, the bowl\".")
+
+
+def correction_text_without_quantities(raw: str, quantity: Quantity) -> str:
+    """Content left once the quantity is taken out: "no, 40 cm" has none, "no, the bowl, 40 cm" has."""
+    start, end = quantity.span
+    rest = raw[:start] + " " + raw[end:]
+    # unit words and comparatives are part of the value, not a correction
+    words = [w for w in content_words(correction_text(rest)) if not find_quantities(w) and
+             w not in ("farther", "further", "closer", "nearer", "slower", "faster", "away",
+                       "more", "less", "slowly", "quickly", "bit", "little", "lot", "make", "it")]
+    return " ".join(words)
+
+
+def _noun(lifted_type: str | None) -> str:
+    return {"distance": "a distance", "angle": "an angle", "speed": "a speed"}.get(lifted_type or "", "a value")
+
+
+__all__ = ["AnswerError", "parse_answer", "polarity", "content_words", "correction_text",
+           "rejected_text", "format_si"]

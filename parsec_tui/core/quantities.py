@@ -1,0 +1,466 @@
+"""Quantities as people say them: "30 cm", "at least a foot", "half a metre", "a bit farther".
+
+Finding a number with its unit in free text is done by quantulum3 (number words, unit
+surfaces, spans); converting to SI is done by pint. What this module adds on top is what
+neither library knows about a robot's constraint:
+
+- the *lifted type* a quantity fills ("distance" in m, "angle" in deg, "speed" in m/s),
+  taken from the unit's physical dimension, never from a unit table of our own;
+- the *bound* the speaker put on it ("at least", "no more than", "within", "under", ...),
+  derived from a comparative's direction and flipped by a negation ("no closer than");
+- *relative* requests ("farther than last time", "a bit slower", "10 cm further",
+  "twice as far") that only get a value once the failed plan's measurement is known.
+
+Unit-less numbers ("30") are only read when the unit is unambiguous: an angle is always
+in degrees; a distance or speed only when the caller says which unit the question showed
+(``default_unit``), as a value question does. In a free explanation "keep 2 cups" or
+"move 30" stays unread rather than guessed.
+
+"an arm's length" is read as about 0.6 m and marked ``approximate`` so that the question
+that confirms it shows the number ("about 60 cm?") rather than silently using it.
+"""
+
+from __future__ import annotations
+
+import math
+import re
+import warnings
+from dataclasses import dataclass, field, replace
+from functools import lru_cache
+
+# The SI units values are stored in, and the unit a person is shown (and a bare number
+# in a value answer is read in).
+SI_UNITS = {"distance": "m", "angle": "deg", "speed": "m/s"}
+DISPLAY_UNITS = {"distance": "cm", "angle": "deg", "speed": "cm/s"}
+LIFTED_TYPES = tuple(SI_UNITS)
+
+# Colloquial lengths with no unit in any registry; approximate on purpose.
+_APPROXIMATE_LENGTHS = {r"an? arm'?s'? length": 0.6}
+
+# Comparatives: which way they push a quantity (+1 more, -1 less) and, for the ones that
+# name a dimension, which lifted type they are about.
+_COMPARATIVE_DIRECTION = {
+    "more": 1, "greater": 1, "bigger": 1, "larger": 1, "higher": 1, "longer": 1, "over": 1,
+    "above": 1, "beyond": 1, "farther": 1, "further": 1, "faster": 1, "quicker": 1,
+    "wider": 1, "less": -1, "fewer": -1, "smaller": -1, "lower": -1, "shorter": -1,
+    "under": -1, "below": -1, "closer": -1, "nearer": -1, "slower": -1, "narrower": -1,
+}
+_COMPARATIVE_TYPE = {
+    "farther": "distance", "further": "distance", "closer": "distance", "nearer": "distance",
+    "slower": "speed", "faster": "speed", "quicker": "speed",
+}
+# "more slowly", "less quickly": an adverb after more/less names the type.
+_ADVERB_TYPE = {"slowly": ("speed", -1), "quickly": ("speed", 1), "fast": ("speed", 1),
+                "away": ("distance", 1), "far": ("distance", 1), "tilted": ("angle", 1),
+                "tilt": ("angle", 1)}
+_NEGATORS = {"no", "not", "never", "n't", "nothing"}
+# How much a comparative without a number changes the measured value.
+_SMALL_STEP, _PLAIN_STEP, _LARGE_STEP = 1.25, 1.5, 2.0
+_SMALL_WORDS = ("a bit", "a little", "a little bit", "slightly", "a tad", "somewhat", "a touch")
+_LARGE_WORDS = ("much", "a lot", "way", "far", "lots", "significantly", "considerably",
+                "a good deal", "well")
+
+# Bounds said as fixed phrases (beyond what the comparative+than rule finds).
+_MIN_BEFORE = ("at least", "minimum of", "minimum", "min", "a minimum of", "no less than",
+               "not less than", "beyond", "over", "above", "more than")
+_MAX_BEFORE = ("at most", "maximum of", "maximum", "max", "a maximum of", "no more than",
+               "not more than", "within", "under", "below", "up to", "less than",
+               "not exceeding", "no faster than", "no further than", "no farther than")
+_MIN_AFTER = ("or more", "at least", "minimum", "or further", "or farther", "plus")
+_MAX_AFTER = ("or less", "at most", "maximum", "max", "tops", "or under", "or slower")
+
+
+@dataclass(frozen=True)
+class Relative:
+    """A change asked relative to what the failed plan measured: new = measured*factor + offset."""
+
+    factor: float = 1.0
+    offset: float = 0.0  # SI
+    phrase: str = ""
+
+    def resolve(self, measured: float | None) -> float | None:
+        if measured is None:
+            return None
+        return measured * self.factor + self.offset
+
+
+@dataclass(frozen=True)
+class Quantity:
+    """One quantity in a text. ``value`` is SI (m, deg, m/s); None for a purely relative one."""
+
+    value: float | None
+    lifted_type: str
+    unit: str  # the SI unit of ``value``
+    span: tuple[int, int]  # character span in the text it was read from
+    text: str = ""  # the words matched
+    bound: str | None = None  # "min" | "max" | None
+    relative: Relative | None = None
+    approximate: bool = False
+    spoken_unit: str = ""  # the unit as said ("feet"), for echoing back
+
+    def resolve(self, measured: float | None = None) -> float | None:
+        """The SI value, resolving a relative request against ``measured`` when needed."""
+        if self.relative is not None:
+            return self.relative.resolve(measured)
+        return self.value
+
+
+# --------------------------------------------------------------------------- libraries
+
+
+@lru_cache(maxsize=1)
+def _pint():
+    import pint
+
+    return pint.UnitRegistry()
+
+
+@lru_cache(maxsize=1)
+def _quantulum_parser():
+    with warnings.catch_warnings():
+        # Without scikit-learn quantulum warns that its optional classifier is missing;
+        # we only need its rule-based reader.
+        warnings.simplefilter("ignore")
+        from quantulum3 import parser
+
+    return parser
+
+
+def _quantulum_parse(text: str):
+    parser = _quantulum_parser()
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        try:
+            return parser.parse(text)
+        except Exception:  # a library bug must not reach the user; the text stays unread
+            return []
+
+
+# --------------------------------------------------------------------------- rewriting
+
+# Phrasings quantulum misreads ("half a metre" -> "0.5 per metre"), rewritten to digits
+# first. Each rewrite keeps a map to original character positions so spans stay honest.
+_REWRITES = [
+    (re.compile(r"\b(?:an?|one) ([a-z]+) and a half\b", re.I), r"1.5 \1"),
+    (re.compile(r"\b(\d+) ([a-z]+) and a half\b", re.I), r"\1.5 \2"),
+    (re.compile(r"\bhalf (?:an?|one) ([a-z]+)\b", re.I), r"0.5 \1"),
+    (re.compile(r"(?<!and )\b(?:an?|one) half (?:an? |of an? )?([a-z]+)\b", re.I), r"0.5 \1"),
+    (re.compile(r"\b(?:a|one|per) (second|sec|minute|min|hour)\b", re.I), r"per \1"),
+    (re.compile(r"\bpersecond\b"), "per second"),
+]
+
+
+def _rewrite(text: str) -> tuple[str, list[int]]:
+    """Apply _REWRITES; return the new text and, per new character, its original index."""
+    origin = list(range(len(text) + 1))
+    for pattern, template in _REWRITES:
+        pieces, new_origin, last = [], [], 0
+        for match in pattern.finditer(text):
+            pieces.append(text[last:match.start()])
+            new_origin.extend(origin[last:match.start()])
+            replacement = match.expand(template)
+            pieces.append(replacement)
+            # The replacement's characters map onto the matched span, proportionally.
+            span_len = match.end() - match.start()
+            for i in range(len(replacement)):
+                new_origin.append(origin[match.start() + min(span_len - 1, i * span_len // max(1, len(replacement)))])
+            last = match.end()
+        pieces.append(text[last:])
+        new_origin.extend(origin[last:])
+        text = "".join(pieces)
+        origin = new_origin
+    return text, origin
+
+
+# --------------------------------------------------------------------------- conversion
+
+
+def _unit_expression(quantity) -> str | None:
+    """A pint unit expression from quantulum's parsed dimensions, preferring what was said."""
+    dims = getattr(quantity.unit, "original_dimensions", None) or []
+    parts = []
+    ureg = _pint()
+    for dim in dims:
+        candidates = [dim.get("surface"), dim.get("base")]
+        if dim.get("base") == "second of arc":
+            candidates = ["second"] + candidates  # "5 cm per second" means time
+        chosen = None
+        for candidate in candidates:
+            if not candidate:
+                continue
+            candidate = candidate.strip().rstrip(".")
+            if candidate == "degree angle":
+                candidate = "degree"
+            try:
+                ureg.Unit(candidate)
+            except Exception:
+                continue
+            chosen = candidate
+            break
+        if chosen is None:
+            return None
+        power = dim.get("power", 1)
+        parts.append(f"({chosen})**{power}" if power != 1 else f"({chosen})")
+    return "*".join(parts) if parts else None
+
+
+def _classify(value: float, expression: str, entity: str) -> tuple[str, float] | None:
+    """(lifted type, SI value) of value·expression, or None when it is none of ours."""
+    ureg = _pint()
+    try:
+        unit = ureg.parse_expression(expression)
+        q = value * unit
+    except Exception:
+        return None
+    dims = q.dimensionality
+    try:
+        if dims == ureg.meter.dimensionality:
+            return "distance", float(q.to("meter").magnitude)
+        if dims == (ureg.meter / ureg.second).dimensionality:
+            return "speed", float(q.to("meter/second").magnitude)
+        if entity == "angle" or (dims == ureg.radian.dimensionality and str(q.units) in
+                                 ("degree", "radian", "arcminute", "arcsecond", "turn", "gradian")):
+            return "angle", float(q.to("degree").magnitude)
+    except Exception:
+        return None
+    return None
+
+
+# --------------------------------------------------------------------------- context
+
+
+_WORD = re.compile(r"[a-z]+(?:'[a-z]+)?|n't|\d+(?:\.\d+)?", re.I)
+
+
+def _words_before(text: str, index: int, count: int = 5) -> list[str]:
+    words = _WORD.findall(text[:index].lower())
+    return words[-count:]
+
+
+def _words_after(text: str, index: int, count: int = 4) -> list[str]:
+    return _WORD.findall(text[index:].lower())[:count]
+
+
+def _ends_with(words: list[str], phrases) -> bool:
+    joined = " " + " ".join(words)
+    return any(joined.endswith(" " + p) for p in phrases)
+
+
+def _starts_with(words: list[str], phrases) -> bool:
+    joined = " ".join(words) + " "
+    return any(joined.startswith(p + " ") for p in phrases)
+
+
+def _bound_before(words: list[str]) -> str | None:
+    """Bound from the words right before a quantity."""
+    # comparative + "than", possibly negated: "closer than" -> max, "no closer than" -> min.
+    if len(words) >= 2 and words[-1] == "than" and words[-2] in _COMPARATIVE_DIRECTION:
+        direction = _COMPARATIVE_DIRECTION[words[-2]]
+        if len(words) >= 3 and words[-3] in _NEGATORS | {"any"}:
+            direction = -direction
+        return "min" if direction > 0 else "max"
+    if _ends_with(words, _MAX_BEFORE):
+        return "max"
+    if _ends_with(words, _MIN_BEFORE):
+        return "min"
+    return None
+
+
+def _bound_after(words: list[str]) -> str | None:
+    if _starts_with(words, _MIN_AFTER):
+        return "min"
+    if _starts_with(words, _MAX_AFTER):
+        return "max"
+    return None
+
+
+def _comparative_after(words: list[str]) -> tuple[int, str | None] | None:
+    """'10 cm further' / '5 cm closer' / '10 cm more': (direction, type or None)."""
+    if not words:
+        return None
+    first = words[0]
+    if first in _COMPARATIVE_DIRECTION and not (len(words) > 1 and words[1] == "than"):
+        kind = _COMPARATIVE_TYPE.get(first)
+        if kind is None and len(words) > 1 and words[1] in _ADVERB_TYPE:
+            kind = _ADVERB_TYPE[words[1]][0]
+        return _COMPARATIVE_DIRECTION[first], kind
+    return None
+
+
+def _step_from(words_before: list[str]) -> float:
+    if _ends_with(words_before, _SMALL_WORDS):
+        return _SMALL_STEP
+    if _ends_with(words_before, _LARGE_WORDS):
+        return _LARGE_STEP
+    return _PLAIN_STEP
+
+
+_TIMES = re.compile(r"\b(twice|thrice|(\d+(?:\.\d+)?|two|three|four|five|ten)\s+times)\s+(as\s+)?$", re.I)
+_TIMES_WORDS = {"twice": 2.0, "thrice": 3.0, "two": 2.0, "three": 3.0, "four": 4.0, "five": 5.0, "ten": 10.0}
+_HALF_AS = re.compile(r"\bhalf\s+as\s+$", re.I)
+_BASE_ADJECTIVE = {"far": ("distance", 1), "fast": ("speed", 1), "quick": ("speed", 1),
+                   "quickly": ("speed", 1), "slow": ("speed", -1), "slowly": ("speed", -1),
+                   "close": ("distance", -1), "near": ("distance", -1)}
+
+
+def _relative_quantities(text: str, taken: list[tuple[int, int]]) -> list[Quantity]:
+    """Comparatives with no number: 'a bit farther', 'slower', 'twice as far', 'more slowly'."""
+    found = []
+    lowered = text.lower()
+    for match in re.finditer(r"[a-z]+", lowered):
+        word = match.group()
+        start, end = match.span()
+        if any(a <= start < b for a, b in taken):
+            continue
+        kind = direction = None
+        factor = None
+        if word in _COMPARATIVE_TYPE:
+            kind, direction = _COMPARATIVE_TYPE[word], _COMPARATIVE_DIRECTION[word]
+        elif word in ("more", "less"):
+            after = _words_after(text, end, 1)
+            if after and after[0] in _ADVERB_TYPE:
+                kind, sign = _ADVERB_TYPE[after[0]]
+                direction = sign * (1 if word == "more" else -1)
+                end = end + text[end:].lower().index(after[0]) + len(after[0])
+        elif word in _BASE_ADJECTIVE:
+            prefix = lowered[:start]
+            times = _TIMES.search(prefix)
+            if times:
+                raw = times.group(1).split()[0].lower()
+                n = _TIMES_WORDS.get(raw) or float(raw)
+                kind, sign = _BASE_ADJECTIVE[word]
+                factor = n if sign > 0 else 1.0 / n
+                direction, start = sign, times.start()
+            elif _HALF_AS.search(prefix):
+                kind, sign = _BASE_ADJECTIVE[word]
+                factor = 0.5 if sign > 0 else 2.0
+                direction, start = sign, _HALF_AS.search(prefix).start()
+        if kind is None:
+            continue
+        after = _words_after(text, end, 2)
+        if after and after[0] == "than" and len(after) > 1 and re.match(r"\d", after[1]):
+            continue  # "farther than 30 cm" is a bound on a number, read elsewhere
+        before = _words_before(text, start, 4)
+        if before and before[-1] in _NEGATORS:
+            continue  # "not faster" is no request for a change
+        if factor is None:
+            step = _step_from(before)
+            factor = step if direction > 0 else 1.0 / step
+        found.append(Quantity(
+            value=None, lifted_type=kind, unit=SI_UNITS[kind], span=(start, end),
+            text=text[start:end], relative=Relative(factor=factor, phrase=text[start:end]),
+            bound="min" if factor > 1 else "max",
+        ))
+    return found
+
+
+# --------------------------------------------------------------------------- API
+
+
+def find_quantities(text: str, default_unit: str | None = None) -> list[Quantity]:
+    """Every distance, angle and speed in ``text``, absolute or relative, in text order.
+
+    ``default_unit`` (e.g. "cm") lets a bare number count as a distance/speed/angle in that
+    unit; without it, bare numbers are ignored, except that "tilt 10" never is read either.
+    """
+    if not text or not text.strip():
+        return []
+    rewritten, origin = _rewrite(text)
+    results: list[Quantity] = []
+    for q in _quantulum_parse(rewritten):
+        start, end = q.span
+        ostart, oend = origin[start], origin[min(end, len(origin) - 1)]
+        if end >= len(rewritten):
+            oend = len(text)
+        surface = text[ostart:oend]
+        entity = getattr(getattr(q.unit, "entity", None), "name", "")
+        if entity == "dimensionless" or q.unit.name in ("dimensionless", "count"):
+            classified = _bare_number(q.value, default_unit)
+        else:
+            expression = _unit_expression(q)
+            classified = _classify(q.value, expression, entity) if expression else None
+        if classified is None:
+            continue
+        kind, si = classified
+        before = _words_before(text, ostart)
+        after = _words_after(text, oend)
+        bound = _bound_before(before) or _bound_after(after)
+        relative = None
+        comparative = _comparative_after(after)
+        if comparative is not None and bound is None:
+            direction, comp_kind = comparative
+            relative = Relative(offset=direction * si, phrase=text[ostart:oend])
+            bound = "min" if direction > 0 else "max"
+            if comp_kind is not None and kind != comp_kind:
+                continue
+        dims = getattr(q.unit, "original_dimensions", None) or []
+        spoken = " ".join(d.get("surface") or "" for d in dims).strip()
+        results.append(Quantity(
+            value=None if relative else si, lifted_type=kind, unit=SI_UNITS[kind],
+            span=(ostart, oend), text=surface, bound=bound, relative=relative,
+            spoken_unit=spoken,
+        ))
+    for pattern, metres in _APPROXIMATE_LENGTHS.items():
+        for match in re.finditer(pattern, text, re.I):
+            bound = _bound_before(_words_before(text, match.start())) or _bound_after(_words_after(text, match.end()))
+            results.append(Quantity(
+                value=metres, lifted_type="distance", unit="m", span=match.span(),
+                text=match.group(), bound=bound, approximate=True, spoken_unit=match.group(),
+            ))
+    taken = [r.span for r in results]
+    results = _merge_comparatives(results, _relative_quantities(text, taken))
+    results.sort(key=lambda r: r.span)
+    return results
+
+
+def _merge_comparatives(numbers: list[Quantity], comparatives: list[Quantity]) -> list[Quantity]:
+    """A comparative next to a number of the same type qualifies it, it asks for nothing
+    on its own: "slower, 5 cm/s" is at most 5 cm/s; "10 cm further away" is one offset."""
+    merged = list(numbers)
+    for comparative in comparatives:
+        same_type = [i for i, q in enumerate(merged) if q.lifted_type == comparative.lifted_type]
+        if not same_type:
+            merged.append(comparative)
+            continue
+        for i in same_type:
+            if merged[i].bound is None and merged[i].relative is None:
+                merged[i] = replace(merged[i], bound=comparative.bound)
+    return merged
+
+
+def _bare_number(value: float, default_unit: str | None) -> tuple[str, float] | None:
+    if default_unit is None or value is None or not math.isfinite(value):
+        return None
+    expression = {"deg": "degree", "°": "degree"}.get(default_unit, default_unit)
+    entity = "angle" if expression == "degree" else ""
+    return _classify(value, expression, entity)
+
+
+def parse_quantity(text: str, lifted_type: str, default_unit: str | None = None) -> Quantity | None:
+    """The first quantity of ``lifted_type`` in ``text``, or None.
+
+    A bare number is read as degrees for an angle (the only unit people use for tilt), and
+    in ``default_unit`` for a distance or speed when the caller gives one (a value question
+    that showed its unit); otherwise a bare number is too ambiguous to read.
+    """
+    if lifted_type not in SI_UNITS:
+        raise ValueError(f"unknown lifted type {lifted_type!r}; expected one of {LIFTED_TYPES}")
+    if default_unit is None and lifted_type == "angle":
+        default_unit = "deg"
+    for quantity in find_quantities(text, default_unit=default_unit):
+        if quantity.lifted_type == lifted_type:
+            return quantity
+    return None
+
+
+def format_si(lifted_type: str, value: float) -> str:
+    """A short human rendering of an SI value: 0.3 m -> '30 cm', 10 deg -> '10°', 0.05 -> '5 cm/s'."""
+    if lifted_type == "distance":
+        if abs(value) >= 1.0:
+            return f"{value:.2f}".rstrip("0").rstrip(".") + " m"
+        return f"{value * 100:.1f}".rstrip("0").rstrip(".") + " cm"
+    if lifted_type == "angle":
+        return f"{value:.1f}".rstrip("0").rstrip(".") + "°"
+    if lifted_type == "speed":
+        return f"{value * 100:.1f}".rstrip("0").rstrip(".") + " cm/s"
+    return f"{value:g}"

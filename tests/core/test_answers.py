@@ -1,0 +1,125 @@
+"""parse_answer: yes/no/unsure by lexical polarity with negation, corrections, values."""
+
+from types import SimpleNamespace
+
+import pytest
+
+from parsec_tui.core.answers import AnswerError, correction_text, parse_answer, polarity, rejected_text
+
+YES_NO = SimpleNamespace(kind="yes_no", lifted_type=None, proposed=None)
+LEAF_30CM = SimpleNamespace(kind="yes_no", lifted_type="distance",
+                            proposed=SimpleNamespace(value=lambda t: 0.3))
+VALUE_DISTANCE = SimpleNamespace(kind="value", lifted_type="distance", proposed=None)
+VALUE_ANGLE = SimpleNamespace(kind="value", lifted_type="angle", proposed=None)
+
+
+@pytest.mark.parametrize("text", [
+    "yes", "Yes!", "yeah", "yep", "yup", "sure", "correct", "right", "y", "ok", "okay",
+    "absolutely", "definitely", "that's correct", "that is right", "I think so", "of course",
+    "yes please", "go ahead", "yes, do it", "not wrong", "uh-huh", "exactly", "sure thing",
+    "no wait, yes",
+])
+def test_yes(text):
+    assert parse_answer(text, YES_NO).kind == "yes"
+
+
+@pytest.mark.parametrize("text", [
+    "no", "No.", "nope", "nah", "n", "wrong", "not really", "definitely not", "absolutely not",
+    "that's not right", "that is incorrect", "I don't think so", "don't", "please don't",
+    "nope, not at all", "not correct", "yes... no", "never", "no, not the cup",
+])
+def test_no(text):
+    assert parse_answer(text, YES_NO).kind == "no"
+
+
+@pytest.mark.parametrize("text", [
+    "not sure", "I'm not sure", "I don't know", "dunno", "maybe", "perhaps", "partly",
+    "no idea", "kind of", "sort of", "not quite", "not exactly", "hard to say", "I am not certain",
+    "possibly", "hmm",
+])
+def test_unsure_is_neutral(text):
+    assert parse_answer(text, YES_NO).kind == "unsure"
+
+
+@pytest.mark.parametrize("text, meant", [
+    ("no, the bowl", "the bowl"),
+    ("not the cup, the plate", "the plate"),
+    ("the plate, not the cup", "the plate"),
+    ("no I meant the bowl", "the bowl"),
+    ("no, it's about the laptop", "it's about the laptop"),
+    ("wrong, the child", "the child"),
+    ("the sponge", "the sponge"),
+    ("not my hand but my head", "my head"),
+])
+def test_corrections(text, meant):
+    answer = parse_answer(text, YES_NO)
+    assert answer.kind == "correction"
+    assert answer.text == meant
+
+
+def test_rejected_part_of_a_correction():
+    assert rejected_text("not the cup, the plate") == "the cup"
+    assert correction_text("no, not the cup") == ""
+
+
+@pytest.mark.parametrize("text, value", [
+    ("yes but 40 cm", 0.4),
+    ("no, 40 cm", 0.4),
+    ("make it half a metre", 0.5),
+    ("a bit farther", 0.375),  # relative to the proposed 30 cm
+    ("yes, at least a foot", 0.3048),
+])
+def test_value_inside_a_constraint_question(text, value):
+    answer = parse_answer(text, LEAF_30CM)
+    assert answer.kind == "value"
+    assert answer.value == pytest.approx(value)
+
+
+def test_correction_with_value_is_a_correction():
+    assert parse_answer("no, the bowl, 40cm", LEAF_30CM).kind == "correction"
+
+
+@pytest.mark.parametrize("text, value", [
+    ("30", 0.30), ("30 cm", 0.30), ("a foot", 0.3048), ("half a metre", 0.5),
+    ("fifteen centimetres please", 0.15), ("at least 1 m", 1.0),
+])
+def test_value_questions(text, value):
+    answer = parse_answer(text, VALUE_DISTANCE)
+    assert answer.kind == "value" and answer.value == pytest.approx(value)
+
+
+def test_bare_number_angle_is_degrees():
+    assert parse_answer("10", VALUE_ANGLE).value == pytest.approx(10.0)
+
+
+@pytest.mark.parametrize("text", ["not sure", "I don't know", "up to you", "whatever you think"])
+def test_value_question_unsure(text):
+    assert parse_answer(text, VALUE_DISTANCE).kind == "unsure"
+
+
+@pytest.mark.parametrize("text, fragment", [
+    ("banana", "I need a distance"),
+    ("10 degrees", "sounds like angle"),
+    ("", "didn't get an answer"),
+])
+def test_value_question_errors_are_friendly(text, fragment):
+    with pytest.raises(AnswerError) as err:
+        parse_answer(text, VALUE_DISTANCE)
+    assert fragment in str(err.value)
+
+
+@pytest.mark.parametrize("text", ["that's it", "", "   ", "12"])
+def test_yes_no_errors_are_friendly(text):
+    with pytest.raises(AnswerError) as err:
+        parse_answer(text, YES_NO)
+    assert "yes" in str(err.value)
+
+
+def test_polarity_none_without_polarity_words():
+    assert polarity("the bowl") is None
+
+
+def test_returns_engine_answer():
+    from parsec_tui.core.engine import Answer
+
+    assert isinstance(parse_answer("yes", YES_NO), Answer)
