@@ -132,8 +132,12 @@ class DialogueState:
         self.scorer = scorer
         self.node_scores = score_tree(tree, scores.values)
         self.rng = random.Random(seed)
-        # One random key per node = a shuffled child order, fixed for this dialogue.
-        self.tiebreak = [self.rng.random() for _ in tree.nodes]
+        # One random key per node = a shuffled child order, fixed for this dialogue
+        # (the paper's shuffled trials). seed=None keeps the domain's own order.
+        if seed is None:
+            self.tiebreak = [float(n.id) for n in tree.nodes]
+        else:
+            self.tiebreak = [self.rng.random() for _ in tree.nodes]
         self.grounding = grounding
         self.answers: dict[int, str] = {}  # node id -> answer kind
         self.pruned = [False] * len(tree.nodes)

@@ -1,0 +1,43 @@
+"""`parsec-tui ask` end to end, as a user runs it."""
+
+import json
+import subprocess
+import sys
+
+import pytest
+
+CASES = [
+    ("handoff", "keep the cup upright", "upright(cup, angle)"),
+    ("pouring", "pour it into the bowl, not onto the table", "above(cup, bowl)"),
+    ("cleaning", "you came way too close to me", "min_distance(arm, alex, distance)"),
+]
+
+
+def _ask(*args, stdin=""):
+    return subprocess.run([sys.executable, "-m", "parsec_tui.cli", "ask", *args],
+                          capture_output=True, text=True, input=stdin, timeout=120)
+
+
+@pytest.mark.parametrize("scenario, explanation, expected", CASES)
+def test_simulated_ask_finds_the_intended_constraint(scenario, explanation, expected):
+    result = _ask(f"scenarios/{scenario}.yaml", explanation, "--simulate", "--json")
+    assert result.returncode == 0, result.stderr
+    record = json.loads(result.stdout)
+    assert record["found"] and record["constraint"] == expected
+    assert record["yes_no_questions"] == len([q for q in record["questions"] if q["kind"] == "yes_no"])
+
+
+def test_interactive_ask_reads_answers_from_stdin():
+    # tree method on handoff: answer "no" to everything until input runs out -> clear error
+    result = _ask("handoff", "keep the cup upright", "--method", "nlp", stdin="yep\n20 degrees\n")
+    assert result.returncode == 0, result.stderr
+    assert "keep the cup upright" in result.stdout.lower()
+
+
+def test_bad_input_gets_a_message_not_a_traceback():
+    for args, stdin in [(("handoff", "   "), ""), (("nowhere", "x"), ""),
+                        (("handoff", "keep the cup upright"), "banana\n")]:
+        result = _ask(*args, stdin=stdin)
+        assert result.returncode != 0
+        assert "Traceback" not in result.stderr + result.stdout
+        assert result.stderr.strip() or "robot:" in result.stdout

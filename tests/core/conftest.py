@@ -1,0 +1,45 @@
+import pytest
+
+from parsec_tui.core.domain import domain_from_doc
+from parsec_tui.yamlio import parse_yaml
+
+TINY_DOMAIN = """
+name: tiny
+types:
+  objects:
+    noun: one of the objects
+    exact: [object]
+    values:
+      cup: {label: the cup, exact: [mug]}
+      bowl: {label: the bowl}
+  humans:
+    noun: a person
+    exact: [person]
+    values:
+      alex: {label: Alex, exact: [me]}
+  distance:
+    kind: lifted
+    unit: m
+    noun: a distance
+    phrase: some distance
+    exact: [close, far]
+functions:
+  - name: above
+    params: [objects, objects]
+    question: Should {0} be above {1}?
+    render: keep {0} above {1}
+  - name: min_distance
+    params: [objects, humans, distance]
+    question: Should I keep {0} away from {1}?
+    followup: How far should {0} stay from {1}?
+    render: keep {0} at least {2} from {1}
+"""
+
+
+def make_domain(text: str = TINY_DOMAIN):
+    return domain_from_doc(parse_yaml(text, "tiny.yaml"))
+
+
+@pytest.fixture
+def tiny():
+    return make_domain()

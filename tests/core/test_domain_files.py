@@ -1,0 +1,68 @@
+"""Domain and scenario files: the shipped ones load; broken ones say field and line."""
+
+from pathlib import Path
+
+import pytest
+
+from parsec_tui.core.domain import load_domain
+from parsec_tui.core.tree import ParsecTree
+from parsec_tui.scenario import load_scenario
+from parsec_tui.yamlio import FileError
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+def test_kitchen_domain_is_a_real_search():
+    domain = load_domain(ROOT / "scenarios/domains/kitchen.yaml")
+    tree = ParsecTree.build(domain)
+    assert len([t for t in domain.types.values() if t.lifted]) == 3
+    assert len(domain.functions) >= 13
+    assert len(tree.leaves) >= 400
+
+
+@pytest.mark.parametrize("name", ["handoff", "pouring", "cleaning"])
+def test_shipped_scenarios_load_with_an_intended_fix(name):
+    scenario = load_scenario(ROOT / f"scenarios/{name}.yaml")
+    assert scenario.intended and all(c.is_resolved(scenario.domain) for c in scenario.intended)
+
+
+def _write(tmp_path, text, name="s.yaml"):
+    (tmp_path / "domains").mkdir(exist_ok=True)
+    (tmp_path / "domains/kitchen.yaml").write_text((ROOT / "scenarios/domains/kitchen.yaml").read_text())
+    path = tmp_path / name
+    path.write_text(text)
+    return path
+
+
+def test_unknown_constraint_names_field_and_line(tmp_path):
+    path = _write(tmp_path, "name: x\ntitle: t\ndomain: domains/kitchen.yaml\nintended:\n"
+                            "  - constraint: upright(teapot, angle)\n")
+    with pytest.raises(FileError) as err:
+        load_scenario(path)
+    msg = str(err.value)
+    assert "line 5" in msg and "intended[0].constraint" in msg and "teapot" in msg
+
+
+def test_bad_unit_names_field_and_line(tmp_path):
+    path = _write(tmp_path, "name: x\ntitle: t\ndomain: domains/kitchen.yaml\nintended:\n"
+                            "  - constraint: upright(cup, angle)\n    values: {angle: 20 kg}\n")
+    with pytest.raises(FileError, match=r"line 6.*intended\[0\]\.values\.angle"):
+        load_scenario(path)
+
+
+def test_unknown_field_and_bad_yaml(tmp_path):
+    with pytest.raises(FileError, match="line 2.*unknown field 'titel'"):
+        load_scenario(_write(tmp_path, "name: x\ntitel: t\n"))
+    with pytest.raises(FileError, match="not valid YAML"):
+        load_scenario(_write(tmp_path, "name: [x\n"))
+    with pytest.raises(FileError, match="no such scenario file"):
+        load_scenario(tmp_path / "missing.yaml")
+
+
+def test_domain_errors_point_at_the_function(tmp_path):
+    text = (ROOT / "scenarios/domains/kitchen.yaml").read_text().replace(
+        "params: [objects, speed]", "params: [objects, sped]")
+    path = tmp_path / "d.yaml"
+    path.write_text(text)
+    with pytest.raises(FileError, match=r"functions\[\d+\]\.params.*'sped' is not a type"):
+        load_domain(path)

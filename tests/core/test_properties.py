@@ -1,0 +1,100 @@
+"""Properties of the tree and the engine on random domains (hypothesis)."""
+
+from hypothesis import HealthCheck, assume, given, settings
+from hypothesis import strategies as st
+
+from parsec_tui.core.domain import domain_from_doc
+from parsec_tui.core.engine import Dialogue
+from parsec_tui.core.feedback import ElementScores
+from parsec_tui.core.simulated_user import SimulatedUser
+from parsec_tui.core.tree import LEAF, ROOT, TYPE, ParsecTree
+from parsec_tui.yamlio import Doc
+
+TYPES = {"objects": "discrete", "humans": "discrete", "distance": "lifted", "angle": "lifted"}
+
+
+@st.composite
+def domains(draw):
+    n_objects = draw(st.integers(1, 4))
+    n_humans = draw(st.integers(1, 3))
+    types = {
+        "objects": {"values": {f"o{i}": {} for i in range(n_objects)}},
+        "humans": {"values": {f"h{i}": {} for i in range(n_humans)}},
+        "distance": {"kind": "lifted", "unit": "m"},
+        "angle": {"kind": "lifted", "unit": "deg"},
+    }
+    signatures = draw(st.lists(
+        st.lists(st.sampled_from(sorted(TYPES)), min_size=1, max_size=3), min_size=1, max_size=4))
+    functions, seen = [], set()
+    for i, params in enumerate(signatures):
+        lifted = [p for p in params if TYPES[p] == "lifted"]
+        if len(lifted) != len(set(lifted)) or tuple(params) in seen:
+            continue  # one value per lifted type: it cannot fill two slots
+        seen.add(tuple(params))
+        fn = {"name": f"f{i}", "params": params, "question": "q?", "render": "r"}
+        if lifted:
+            fn["followup"] = "how much?"
+        functions.append(fn)
+    if not functions:
+        functions = [{"name": "f", "params": ["objects"], "question": "q?", "render": "r"}]
+    data = {"name": "random", "types": types, "functions": functions}
+    return domain_from_doc(Doc(path=__import__("pathlib").Path("random.yaml"), data=data, lines={}))
+
+
+def _reachable(tree):
+    seen, stack = set(), [tree.root]
+    while stack:
+        node = stack.pop()
+        if node.id in seen:
+            continue
+        seen.add(node.id)
+        stack.extend(node.children)
+    return seen
+
+
+settings.register_profile("parsec", deadline=None, max_examples=60,
+                          suppress_health_check=[HealthCheck.too_slow])
+settings.load_profile("parsec")
+
+
+@given(domains())
+def test_every_leaf_is_reachable_and_parents_are_subsets(domain):
+    tree = ParsecTree.build(domain)
+    reachable = _reachable(tree)
+    assert all(leaf.id in reachable for leaf in tree.leaves)
+    for node in tree.nodes:
+        for child in node.children:
+            if node.kind == ROOT:
+                continue
+            if node.kind == TYPE:
+                assert domain.values[child.params[0]].type == node.params[0]
+            elif child.kind == LEAF:
+                assert child.param_set == node.param_set
+            else:
+                assert node.param_set < child.param_set
+
+
+@given(domains(), st.data())
+def test_simulated_user_always_reaches_the_intended_leaf(domain, data):
+    tree = ParsecTree.build(domain)
+    assume(tree.leaves)  # e.g. f(objects, objects) with a single object has no leaf
+    leaf = data.draw(st.sampled_from(tree.leaves))
+    intended = leaf.constraint
+    for t in intended.lifted_types(domain):
+        intended = intended.with_value(t, 0.5)
+    values = {name: data.draw(st.sampled_from([0.0, 0.3, 0.8, 1.0]))
+              for name in list(domain.types) + list(domain.values)}
+    method = data.draw(st.sampled_from(["nlp", "tree", "tree-nlp"]))
+    seed = data.draw(st.integers(0, 1000))
+    dialogue = Dialogue(tree, None, "random", method, seed=seed, scores=ElementScores("random", values))
+    user = SimulatedUser(domain, intended)
+    asked = []
+    while dialogue.question is not None:
+        q = dialogue.question
+        if q.kind == "yes_no":
+            asked.append(q.node.id)
+        dialogue.answer(user.respond(q))
+    assert dialogue.outcome.found
+    assert dialogue.outcome.constraint == intended
+    assert len(asked) == len(set(asked)), "a question was asked twice"
+    assert dialogue.outcome.yes_no_questions <= len(tree.nodes)

@@ -1,0 +1,67 @@
+"""Algorithm 3 on a domain small enough to check by hand."""
+
+from parsec_tui.core.tree import COMBO, LEAF, ROOT, TYPE, ParsecTree
+
+
+def _by_params(tree):
+    return {(n.kind, n.params if n.constraint is None else n.constraint.key): n for n in tree.nodes}
+
+
+def test_tiny_tree_nodes_and_edges(tiny):
+    tree = ParsecTree.build(tiny)
+    kinds = [n.kind for n in tree.nodes]
+    assert kinds.count(ROOT) == 1
+    assert kinds.count(TYPE) == 3
+    # {cup} {bowl} {alex} {distance}; {cup,bowl} {cup,alex} {bowl,alex} {cup,distance}
+    # {bowl,distance} {alex,distance}; {cup,alex,distance} {bowl,alex,distance}
+    assert kinds.count(COMBO) == 12
+    assert sorted(n.constraint.key for n in tree.leaves) == [
+        "above(bowl, cup)", "above(cup, bowl)",
+        "min_distance(bowl, alex, distance)", "min_distance(cup, alex, distance)",
+    ]
+    nodes = _by_params(tree)
+    objects = nodes[(TYPE, ("objects",))]
+    assert [c.params for c in objects.children] == [("cup",), ("bowl",)]
+    assert [c.params for c in nodes[(TYPE, ("distance",))].children] == [("distance",)]
+    cup_alex_d = nodes[(COMBO, ("cup", "alex", "distance"))]
+    assert sorted(p.params for p in cup_alex_d.parents) == [
+        ("alex", "distance"), ("cup", "alex"), ("cup", "distance")]
+    assert [c.constraint.key for c in cup_alex_d.children] == ["min_distance(cup, alex, distance)"]
+    cup_bowl = nodes[(COMBO, ("cup", "bowl"))]
+    assert sorted(c.constraint.key for c in cup_bowl.children) == ["above(bowl, cup)", "above(cup, bowl)"]
+    # a value never fills two slots: there is no above(cup, cup)
+    assert "above(cup, cup)" not in tree.by_key
+
+
+def test_every_parent_is_a_subset_of_its_children(tiny):
+    tree = ParsecTree.build(tiny)
+    for node in tree.nodes:
+        for child in node.children:
+            if node.kind == ROOT:
+                continue
+            if node.kind == TYPE:
+                assert tiny.values[child.params[0]].type == node.params[0]
+            elif child.kind == LEAF:
+                assert child.param_set == node.param_set
+            else:
+                assert node.param_set < child.param_set
+
+
+def test_symmetric_functions_get_one_leaf_per_pair():
+    from tests.core.conftest import TINY_DOMAIN, make_domain
+
+    text = TINY_DOMAIN.replace("  - name: above\n    params: [objects, objects]\n",
+                               "  - name: apart\n    params: [objects, objects]\n    symmetric: true\n")
+    tree = ParsecTree.build(make_domain(text))
+    assert [k for k in tree.by_key if k.startswith("apart")] == ["apart(cup, bowl)"]
+
+
+def test_questions_read_naturally(tiny):
+    tree = ParsecTree.build(tiny)
+    nodes = _by_params(tree)
+    assert nodes[(TYPE, ("humans",))].question(tiny) == "Is the problem about a person?"
+    assert nodes[(COMBO, ("cup", "distance"))].question(tiny) == "Is it about the cup and a distance?"
+    leaf = tree.leaf("min_distance(cup, alex, distance)")
+    assert leaf.question(tiny) == "Should I keep the cup away from Alex?"
+    c = leaf.constraint.with_value("distance", 0.3)
+    assert c.render(tiny) == "keep the cup at least 30 cm from Alex"
