@@ -18,8 +18,7 @@ class RunInfo:
     trials: int
     seed: int
     jobs: int
-    elapsed_s: float  # the trials, after WordNet and trees were loaded
-    setup_s: float  # loading scenarios, WordNet, trees (in the workers)
+    timing: str  # RunTiming.describe()
     corpora: dict[str, str]  # scenario name -> explanations file
 
 
@@ -36,24 +35,29 @@ def _verdict_cell(v: Verdict) -> str:
     return mark
 
 
+STATUS_ORDER = ("holds", "not significant", "does not hold", "contradicted", "n/a")
+STATUS_PHRASE = {"holds": "holds", "not significant": "right direction but not significant",
+                 "does not hold": "does not hold", "contradicted": "is contradicted", "n/a": "cannot be tested"}
+
+
 def verdict_sentences(results: list[ScenarioResult]) -> list[str]:
     """One plain sentence per hypothesis and averaging: where it holds and where not."""
     lines = []
     for name, text in (("H1", H1_TEXT), ("H2", H2_TEXT)):
         for averaging in AVERAGINGS:
-            holds, fails = [], []
+            cells: dict[str, list[str]] = {s: [] for s in STATUS_ORDER}
             for r in results:
                 for bin_name in BINS:
                     a = r.analysis(bin_name, averaging)
-                    v = a.h1 if name == "H1" else a.h2
-                    where = f"{r.scenario}/{bin_name}"
-                    (holds if v.holds else fails).append(where if v.holds else f"{where} ({v.status})")
-            lines.append(
-                f"- **{name}** ({text}), {AVERAGING_TITLE[averaging]}: holds in "
-                f"{len(holds)} of {len(holds) + len(fails)} task/bin cells"
-                + (f" — {', '.join(holds)}" if holds else "")
-                + (f"; does **not** hold in {', '.join(fails)}." if fails else ".")
-            )
+                    cells[(a.h1 if name == "H1" else a.h2).status].append(f"{r.scenario}/{bin_name}")
+            total = sum(len(v) for v in cells.values())
+            parts = [f"{STATUS_PHRASE[s]} in {', '.join(where)}" for s, where in cells.items()
+                     if where and s != "holds"]
+            held = cells["holds"]
+            head = (f"holds in {len(held)} of {total} task/bin cells"
+                    + (f" ({', '.join(held)})" if held and len(held) < total else ""))
+            lines.append(f"- **{name}** ({text}), {AVERAGING_TITLE[averaging]}: {head}"
+                         + (f"; {'; '.join(parts)}." if parts else "."))
     return lines
 
 
@@ -72,8 +76,9 @@ def write_report(results: list[ScenarioResult], directory: str | Path, info: Run
         f"is shuffled differently in each trial), methods {', '.join(methods)}, simulated user "
         f"answering for the scenario's intended constraint. Metric: yes/no questions asked until the "
         f"dialogue ends (follow-up value questions counted separately). Statistics: one-way ANOVA and "
-        f"Tukey HSD, α = {ALPHA}. {info.jobs} worker process(es); trials took {info.elapsed_s:.1f} s "
-        f"after {info.setup_s:.1f} s of setup (WordNet, trees).\n"
+        f"Tukey HSD, α = {ALPHA}. The same seed is used for every method and explanation within a "
+        f"trial, so the tree method, which ignores the explanation, gives every explanation the "
+        f"same numbers. Speed: {info.timing}.\n"
     )
     w("Explanations: " + ", ".join(f"{r.scenario}: `{info.corpora.get(r.scenario, '?')}` "
                                     f"({len(r.explanations)}: {len(r.rows('high'))} high, "

@@ -39,6 +39,14 @@ class Anova:
         f_text = "inf" if math.isinf(self.F) else f"{self.F:.2f}"
         return f"F({self.df[0]}, {self.df[1]}) = {f_text}, {format_p(self.p)}"
 
+    def compact(self) -> str:
+        """``F(2,51)=3.9 p=.027`` for narrow terminal tables."""
+        if self.F is None or self.p is None:
+            return "n/a"
+        f_text = "inf" if math.isinf(self.F) else f"{self.F:.1f}"
+        p_text = "p<.0001" if self.p < 0.0001 else f"p={self.p:.4f}".replace("0.", ".", 1)
+        return f"F({self.df[0]},{self.df[1]})={f_text} {p_text}"
+
 
 @dataclass(frozen=True)
 class TukeyPair:

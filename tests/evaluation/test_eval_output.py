@@ -86,7 +86,7 @@ def test_json_undefined_statistics_are_null(tmp_path):
 
 def test_report_writes_markdown_and_plots(tmp_path):
     results = [synthetic_result(t, seed=k) for k, t in enumerate(["handoff", "pouring", "cleaning"])]
-    info = RunInfo("parsec-tui eval ...", 8, 100, 2, 1.5, 3.0, {"handoff": "scenarios/explanations/handoff.txt"})
+    info = RunInfo("parsec-tui eval ...", 8, 100, 2, "1.5 s", {"handoff": "scenarios/explanations/handoff.txt"})
     path = write_report(results, tmp_path / "report", info)
     text = path.read_text(encoding="utf-8")
     assert (tmp_path / "report" / "fig4_by_explanation.png").stat().st_size > 1000

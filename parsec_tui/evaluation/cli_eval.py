@@ -1,0 +1,159 @@
+"""``parsec-tui eval``: the paper's Sec. IV study with simulated users (no Drake).
+
+    parsec-tui eval scenarios/handoff.yaml scenarios/pouring.yaml scenarios/cleaning.yaml \\
+        --trials 100 --report out/eval
+"""
+
+from __future__ import annotations
+
+import argparse
+import shlex
+import sys
+from pathlib import Path
+
+from parsec_tui.yamlio import FileError
+
+DEFAULT_TRIALS = 100
+DEFAULT_SEED = 0
+
+
+def add_parser(subparsers) -> None:
+    p = subparsers.add_parser(
+        "eval", help="questions per method over an explanations corpus (ANOVA, Tukey, report)",
+        description="Run every scenario x method x explanation x trial with the simulated user, "
+                    "then compare the methods (one-way ANOVA, Tukey HSD) by explanation and by skill, "
+                    "per quality bin.",
+    )
+    p.add_argument("scenarios", nargs="+", metavar="SCENARIO",
+                   help="scenario file, or a name from scenarios/ (handoff, pouring, cleaning)")
+    p.add_argument("--explanations", metavar="FILE",
+                   help="explanations corpus for the (single) scenario; default "
+                        "scenarios/explanations/<scenario name>.txt")
+    p.add_argument("--methods", metavar="M1,M2,...",
+                   help="comma-separated query methods (default: every registered method)")
+    p.add_argument("--trials", type=int, default=DEFAULT_TRIALS,
+                   help=f"shuffled trials per explanation and method (default {DEFAULT_TRIALS})")
+    p.add_argument("--seed", type=int, default=DEFAULT_SEED,
+                   help=f"trial t uses seed SEED+t (default {DEFAULT_SEED})")
+    p.add_argument("--jobs", type=int, default=None,
+                   help="worker processes (default: the number of CPUs)")
+    p.add_argument("--json", metavar="FILE", help="write the results as JSON")
+    p.add_argument("--report", metavar="DIR", help="write report.md and the PNG plots into DIR")
+    p.add_argument("--quiet", action="store_true", help="no progress bar or tables")
+
+
+def _error(message: str) -> int:
+    print(f"parsec-tui eval: {message}", file=sys.stderr)
+    return 2
+
+
+def _methods(spec: str | None) -> list[str]:
+    from parsec_tui.core.methods import available_methods
+
+    known = available_methods()
+    if not spec:
+        return known
+    methods = list(dict.fromkeys(m.strip() for m in spec.split(",") if m.strip()))
+    unknown = [m for m in methods if m not in known]
+    if unknown:
+        raise ValueError(f"unknown method{'s' if len(unknown) > 1 else ''} {', '.join(unknown)} "
+                         f"(available: {', '.join(known)})")
+    if not methods:
+        raise ValueError(f"--methods is empty (available: {', '.join(known)})")
+    return methods
+
+
+def build_tasks(scenario_args: list[str], explanations: str | None):
+    from parsec_tui.evaluation.corpus import load_corpus
+    from parsec_tui.evaluation.runner import Task, default_corpus
+    from parsec_tui.scenario import load_scenario
+
+    tasks = []
+    for arg in scenario_args:
+        scenario = load_scenario(arg)
+        if not scenario.intended:
+            raise FileError(scenario.path, "names no intended constraint, so there is nothing for the "
+                                           "simulated user to want (add an 'intended' list)")
+        corpus = Path(explanations) if explanations else default_corpus(scenario.path, scenario.name)
+        if not explanations and not corpus.exists():
+            raise FileError(corpus, f"no explanations corpus for scenario '{scenario.name}' "
+                                    "(write one, or pass --explanations FILE)")
+        tasks.append(Task(str(scenario.path), scenario.name, scenario.title,
+                          tuple(c.key for c in scenario.intended), tuple(load_corpus(corpus)), str(corpus)))
+    names = [t.name for t in tasks]
+    if len(set(names)) < len(names):
+        raise ValueError(f"a scenario is given twice ({', '.join(names)})")
+    return tasks
+
+
+def run(args: argparse.Namespace) -> int:
+    from rich.console import Console
+
+    from parsec_tui.core.wordnet_data import ensure_wordnet
+    from parsec_tui.evaluation.runner import TrialError, default_jobs, run_study
+
+    if args.trials < 1:
+        return _error("--trials must be at least 1")
+    if args.jobs is not None and args.jobs < 1:
+        return _error("--jobs must be at least 1")
+    if args.explanations and len(args.scenarios) != 1:
+        return _error("--explanations runs one corpus against one scenario; give exactly one SCENARIO")
+    try:
+        methods = _methods(args.methods)
+    except ValueError as exc:
+        return _error(str(exc))
+    try:
+        tasks = build_tasks(args.scenarios, args.explanations)
+    except ValueError as exc:
+        if isinstance(exc, FileError):
+            raise  # the CLI prints file errors with file and line
+        return _error(str(exc))
+    ensure_wordnet()  # fail here with the install hint, not inside a worker
+    jobs = args.jobs or default_jobs()
+    jobs = min(jobs, sum(len(t.explanations) for t in tasks))
+
+    console = Console(stderr=False)
+    err_console = Console(stderr=True)
+    total = sum(len(t.explanations) for t in tasks) * len(methods) * args.trials
+    try:
+        from parsec_tui.evaluation.terminal import progress_bar
+
+        with progress_bar(total, err_console, enabled=not args.quiet) as advance:
+            results, timing = run_study(tasks, methods, args.trials, args.seed, jobs, advance)
+    except TrialError as exc:
+        return _error(f"a dialogue misbehaved (a bug in the query method): {exc}")
+
+    if not args.quiet:
+        from parsec_tui.evaluation.terminal import hypotheses_table, results_table
+
+        console.print(results_table(results))
+        console.print(hypotheses_table(results))
+        console.print(timing.describe(jobs))
+    written = []
+    try:
+        if args.json:
+            from parsec_tui.evaluation.results import write_json
+
+            write_json(results, args.json)
+            written.append(args.json)
+        if args.report:
+            from parsec_tui.evaluation.report import RunInfo, write_report
+
+            command = "parsec-tui " + " ".join(shlex.quote(a) for a in sys.argv[1:]) if sys.argv[1:2] == ["eval"] \
+                else _reconstruct(args, methods)
+            info = RunInfo(command, args.trials, args.seed, jobs, timing.describe(jobs),
+                           {t.name: t.corpus_path for t in tasks})
+            written.append(str(write_report(results, args.report, info)))
+    except OSError as exc:
+        return _error(f"cannot write {exc.filename or 'the output'}: {exc.strerror}")
+    for path in written:
+        console.print(f"wrote {path}")
+    return 0
+
+
+def _reconstruct(args: argparse.Namespace, methods: list[str]) -> str:
+    parts = ["parsec-tui", "eval", *args.scenarios, "--methods", ",".join(methods),
+             "--trials", str(args.trials), "--seed", str(args.seed)]
+    if args.explanations:
+        parts += ["--explanations", args.explanations]
+    return " ".join(shlex.quote(p) for p in parts)

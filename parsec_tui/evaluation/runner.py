@@ -1,0 +1,220 @@
+"""Run the study: every scenario x explanation x method x trial, in worker processes.
+
+A work unit is one (scenario, explanation): the worker scores the explanation once
+(WordNet is the expensive part) and reuses the scores for every method and trial.
+Trial t uses seed ``seed + t``, so the dialogue's shuffled child order differs per trial
+but is the same for every method and explanation in that trial (as in the paper's
+100 shuffled trials). Each worker loads WordNet and builds the trees once, in its
+initializer.
+"""
+
+from __future__ import annotations
+
+import os
+import time
+from collections.abc import Callable, Sequence
+from concurrent.futures import FIRST_EXCEPTION, ProcessPoolExecutor, wait
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from parsec_tui.evaluation.corpus import Explanation
+from parsec_tui.evaluation.results import MethodTable, ScenarioResult
+
+
+@dataclass(frozen=True)
+class Task:
+    """One scenario of the study, in a form that pickles cheaply to workers."""
+
+    scenario_path: str
+    name: str
+    title: str
+    target: tuple[str, ...]
+    explanations: tuple[Explanation, ...]
+    corpus_path: str
+
+
+@dataclass(frozen=True)
+class UnitResult:
+    task: int
+    explanation: int
+    questions: dict[str, list[int]]  # method -> per trial
+    followups: dict[str, list[int]]
+    found: dict[str, list[bool]]
+    seconds: float  # wall time inside the unit
+    cpu_seconds: float  # CPU time inside the unit (the machine may be shared)
+
+
+class TrialError(RuntimeError):
+    """A dialogue misbehaved (a core bug, not bad input); the message says which."""
+
+
+# --- worker side ----------------------------------------------------------------------
+
+_WORKER: dict = {}
+
+
+def init_worker(scenario_paths: Sequence[str], load_wordnet: bool = True) -> None:
+    """Per process: load the scenarios, build each domain's tree and scorer once."""
+    from parsec_tui.core.feedback import FeedbackScorer
+    from parsec_tui.core.tree import ParsecTree
+    from parsec_tui.scenario import load_scenario
+
+    started = time.perf_counter()
+    contexts = {}
+    try:
+        for path in scenario_paths:
+            scenario = load_scenario(path)
+            scorer = FeedbackScorer(scenario.domain)
+            if load_wordnet:
+                scorer.wn  # noqa: B018 - load now, not inside the first timed unit
+            contexts[path] = (scenario, ParsecTree.build(scenario.domain), scorer)
+    except Exception as exc:  # noqa: BLE001
+        # An initializer that raises breaks the pool with a worker traceback; keep the
+        # error and hand it to the parent from the first task instead.
+        _WORKER["error"] = exc
+    _WORKER["contexts"] = contexts
+    _WORKER["setup_s"] = time.perf_counter() - started
+
+
+def _worker_context(path: str):
+    if "error" in _WORKER:
+        raise _WORKER["error"]
+    return _WORKER["contexts"][path]
+
+
+def run_unit(task_index: int, task: Task, explanation_index: int, methods: Sequence[str],
+             trials: int, seed: int) -> UnitResult:
+    from parsec_tui.core.engine import Dialogue
+    from parsec_tui.core.simulated_user import SimulatedUser
+
+    started, cpu_started = time.perf_counter(), time.process_time()
+    scenario, tree, scorer = _worker_context(task.scenario_path)
+    explanation = task.explanations[explanation_index].text
+    scores = scorer.score(explanation)  # once per explanation, for all methods and trials
+    targets = set(task.target)
+    limit = len(tree.nodes) + 16  # a method may ask each node at most once, plus follow-ups
+    questions: dict[str, list[int]] = {}
+    followups: dict[str, list[int]] = {}
+    found: dict[str, list[bool]] = {}
+    for method in methods:
+        q_row, f_row, found_row = [], [], []
+        for trial in range(trials):
+            user = SimulatedUser(scenario.domain, scenario.intended, seed=seed + trial)
+            dialogue = Dialogue(tree, scorer, explanation, method, seed=seed + trial, scores=scores)
+            question, asked = dialogue.question, 0
+            while question is not None:
+                asked += 1
+                if asked > limit:
+                    raise TrialError(f"method '{method}' asked more than {limit} questions on "
+                                     f"{task.name}: {explanation!r} (seed {seed + trial})")
+                question = dialogue.answer(user.respond(question))
+            outcome = dialogue.outcome
+            q_row.append(outcome.yes_no_questions)
+            f_row.append(outcome.followups)
+            found_row.append(outcome.constraint is not None and outcome.constraint.key in targets)
+        questions[method], followups[method], found[method] = q_row, f_row, found_row
+    return UnitResult(task_index, explanation_index, questions, followups, found,
+                      time.perf_counter() - started, time.process_time() - cpu_started)
+
+
+def worker_setup_seconds() -> float:
+    return _WORKER.get("setup_s", 0.0)
+
+
+# --- parent side ----------------------------------------------------------------------
+
+
+@dataclass
+class RunTiming:
+    wall_s: float  # everything, including worker start-up
+    setup_s: float  # the slowest worker's initializer (WordNet, trees)
+    unit_s: float  # the sum of the work units' wall time, all workers
+    cpu_s: float  # the sum of the work units' CPU time, all workers
+    dialogues: int
+
+    @property
+    def trials_s(self) -> float:
+        """Wall time once WordNet is loaded: what the speed target is about."""
+        return max(self.wall_s - self.setup_s, 0.0)
+
+    def describe(self, jobs: int) -> str:
+        per = 1000 * self.cpu_s / max(self.dialogues, 1)
+        return (f"{self.dialogues} dialogues in {self.trials_s:.1f} s wall on {jobs} process(es), after "
+                f"{self.setup_s:.1f} s setup (WordNet, trees); {self.cpu_s:.1f} CPU-s in the trials "
+                f"({per:.2f} ms per dialogue, so {self.cpu_s / jobs:.1f} s on {jobs} idle core(s))")
+
+
+def _setup_probe(_: int) -> float:
+    if "error" in _WORKER:
+        raise _WORKER["error"]
+    time.sleep(0.3)  # long enough that every worker picks up one probe
+    return worker_setup_seconds()
+
+
+def run_study(tasks: Sequence[Task], methods: Sequence[str], trials: int, seed: int, jobs: int,
+              progress: Callable[[int], None] | None = None) -> tuple[list[ScenarioResult], RunTiming]:
+    """Run everything; ``progress(n)`` is called with the dialogues just finished."""
+    paths = list(dict.fromkeys(t.scenario_path for t in tasks))
+    units = [(i, t, k) for i, t in enumerate(tasks) for k in range(len(t.explanations))]
+    per_unit = len(methods) * trials
+    started = time.perf_counter()
+    results: list[UnitResult] = []
+    if jobs <= 1:
+        init_worker(paths)
+        setup_s = _setup_probe(0) if "error" in _WORKER else worker_setup_seconds()
+        for i, task, k in units:
+            results.append(run_unit(i, task, k, methods, trials, seed))
+            if progress:
+                progress(per_unit)
+    else:
+        with ProcessPoolExecutor(max_workers=jobs, initializer=init_worker, initargs=(paths,)) as pool:
+            # Start every worker (and load WordNet) before the timed part begins.
+            setup_s = max(pool.map(_setup_probe, range(jobs)))
+            futures = [pool.submit(run_unit, i, task, k, methods, trials, seed) for i, task, k in units]
+            pending = set(futures)
+            try:
+                while pending:
+                    done, pending = wait(pending, timeout=0.2, return_when=FIRST_EXCEPTION)
+                    for future in done:
+                        results.append(future.result())  # re-raises a worker's error here
+                        if progress:
+                            progress(per_unit)
+            except BaseException:
+                for future in pending:
+                    future.cancel()
+                raise
+    timing = RunTiming(time.perf_counter() - started, setup_s, sum(r.seconds for r in results),
+                       sum(r.cpu_seconds for r in results), len(units) * per_unit)
+    return assemble(tasks, methods, trials, seed, results), timing
+
+
+def assemble(tasks: Sequence[Task], methods: Sequence[str], trials: int, seed: int,
+             units: Sequence[UnitResult]) -> list[ScenarioResult]:
+    out = []
+    for i, task in enumerate(tasks):
+        n = len(task.explanations)
+        shape = (n, trials)
+        arrays = {m: (np.zeros(shape), np.zeros(shape), np.zeros(shape, dtype=bool)) for m in methods}
+        for unit in units:
+            if unit.task != i:
+                continue
+            for m in methods:
+                arrays[m][0][unit.explanation] = unit.questions[m]
+                arrays[m][1][unit.explanation] = unit.followups[m]
+                arrays[m][2][unit.explanation] = unit.found[m]
+        result = ScenarioResult(task.name, task.title, list(task.target), list(task.explanations), trials, seed)
+        for m in methods:
+            result.methods[m] = MethodTable(m, *arrays[m])
+        out.append(result)
+    return out
+
+
+def default_jobs() -> int:
+    return os.cpu_count() or 1
+
+
+def default_corpus(scenario_path: Path, name: str) -> Path:
+    """``scenarios/explanations/<name>.txt`` beside the scenario file."""
+    return scenario_path.parent / "explanations" / f"{name or scenario_path.stem}.txt"

@@ -1,0 +1,106 @@
+"""The runner and the eval command on the real scenarios, with a few trials."""
+
+import json
+
+import numpy as np
+import pytest
+
+from parsec_tui.cli import main
+from parsec_tui.core.engine import DialogueState
+from parsec_tui.core.methods import METHODS, QueryMethod, register_method
+from parsec_tui.evaluation.cli_eval import build_tasks
+from parsec_tui.evaluation.runner import run_study
+
+CORPUS = "high|Keep the cup upright so it does not spill.\nlow|that was bad\n\n# a comment\nlow|be careful\n"
+
+
+@pytest.fixture
+def corpus(tmp_path):
+    path = tmp_path / "handoff_small.txt"
+    path.write_text(CORPUS, encoding="utf-8")
+    return path
+
+
+def test_study_tables_and_determinism(corpus):
+    tasks = build_tasks(["handoff"], str(corpus))
+    methods = ["nlp", "tree", "tree-nlp"]
+    (serial,), timing = run_study(tasks, methods, trials=4, seed=7, jobs=1)
+    assert timing.dialogues == 3 * 3 * 4 and timing.cpu_s > 0
+    assert [e.quality for e in serial.explanations] == ["high", "low", "low"]
+    for m in methods:
+        table = serial.methods[m]
+        assert table.questions.shape == (3, 4)
+        assert table.found.all()  # a truthful simulated user always reaches the target
+        assert (table.questions >= 1).all()
+        assert (table.followups == 1).all()  # upright(cup, angle) asks the angle once
+    # The tree method ignores the explanation and trial t has the same seed for all.
+    tree = serial.methods["tree"].questions
+    assert (tree == tree[0]).all()
+    assert len(set(tree[0])) > 1  # ...but the shuffles differ between trials
+    # A clear explanation beats a vague one for the methods that read it.
+    assert serial.by_explanation("tree-nlp")[0] < serial.by_explanation("tree-nlp")[1]
+    # Same seeds in two worker processes give the same numbers.
+    (parallel,), _ = run_study(tasks, methods, trials=4, seed=7, jobs=2)
+    for m in methods:
+        assert np.array_equal(serial.methods[m].questions, parallel.methods[m].questions)
+
+
+def test_eval_command_writes_json_and_report(corpus, tmp_path, capsys):
+    out = tmp_path / "out"
+    code = main(["eval", "handoff", "--explanations", str(corpus), "--trials", "3", "--jobs", "1",
+                 "--methods", "tree-nlp,nlp", "--json", str(out / "e.json"), "--report", str(out)])
+    assert code == 0
+    record = json.loads((out / "e.json").read_text())["scenarios"][0]
+    assert record["scenario"] == "handoff" and record["target"] == "upright(cup, angle)"
+    assert list(record["methods"]) == ["tree-nlp", "nlp"]
+    assert record["anova"]["by_skill"]["df"] == [1, 4]
+    assert (out / "report.md").exists() and (out / "fig4_by_explanation.png").exists()
+    printed = capsys.readouterr().out
+    assert "tree-nlp" in printed and "wrote" in printed
+
+
+@pytest.mark.parametrize(
+    "argv, message",
+    [
+        (["eval", "handoff", "--methods", "nlp,psychic"], "unknown method psychic (available: "),
+        (["eval", "handoff", "pouring", "--explanations", "x.txt"], "exactly one SCENARIO"),
+        (["eval", "handoff", "--trials", "0"], "--trials must be at least 1"),
+        (["eval", "handoff", "--jobs", "0"], "--jobs must be at least 1"),
+        (["eval", "no_such_scenario"], "no such scenario file"),
+        (["eval", "handoff", "--explanations", "missing.txt"], "missing.txt: file not found"),
+    ],
+)
+def test_bad_input_gives_one_clear_line(argv, message, capsys):
+    assert main(argv) == 2
+    err = capsys.readouterr().err
+    assert message in err
+    assert "Traceback" not in err and len(err.strip().splitlines()) == 1
+
+
+def test_bad_corpus_line_is_reported_with_its_line(tmp_path, capsys):
+    bad = tmp_path / "bad.txt"
+    bad.write_text("high|fine\nmedium|not a label\n", encoding="utf-8")
+    assert main(["eval", "handoff", "--explanations", str(bad)]) == 2
+    assert f"{bad}, line 2: unknown quality label 'medium'" in capsys.readouterr().err
+
+
+@pytest.fixture
+def leaf_order_method():
+    @register_method("test-leaf-order", "ask the leaves in tree order (a test plug-in)")
+    class LeafOrder(QueryMethod):
+        def run(self, state: DialogueState, explanation: str):
+            for leaf in state.tree.leaves:
+                if (yield from state.ask(leaf)) == "yes":
+                    return (yield from state.resolve(leaf.constraint))
+            return None
+
+    yield "test-leaf-order"
+    del METHODS["test-leaf-order"]
+
+
+def test_a_registered_method_plugs_in_by_name(leaf_order_method, corpus):
+    tasks = build_tasks(["handoff"], str(corpus))
+    (result,), _ = run_study(tasks, [leaf_order_method, "tree"], trials=2, seed=0, jobs=1)
+    table = result.methods[leaf_order_method]
+    assert table.found.all()
+    assert len(set(table.questions.ravel())) == 1  # deterministic order: same count everywhere
