@@ -68,7 +68,7 @@ skill:
                                             # ("while I pour" constraints such as above() apply here)
   seed_deg: [0, -40, 0, 80, 0, 50, 0]      # joint angles the inverse kinematics starts from
   duration: {min: 1.0, max: 8.0, cost: 1.0} # seconds; cost per second
-  path_length_cost: 1.0
+  path_energy_cost: 1.0
   control_points: 10                        # B-spline control points of the trajectory
   constraint_samples: 12                    # normalised times each bound is enforced at
   verify_samples: 120                       # dense samples the verifier checks (>= 100)

@@ -1,0 +1,399 @@
+"""Every constraint function of the domain, with its two faces.
+
+1. The paper's Boolean predicate over a state (``holds_at(q, v)``), built on a per-state
+   quantity a person understands (``measure``: tilt in deg, distance in m, ...).
+2. An optimisation encoding for ``KinematicTrajectoryOptimization``: a **bound** at sampled
+   normalised times s, tightened by a margin because it only holds at the samples, or a
+   **cost** (squared violation of the same bound, on the B-spline control points).
+
+The lifted value the user gave (30 cm, 20 deg) feeds both faces.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+from pydrake.multibody.inverse_kinematics import (
+    AngleBetweenVectorsConstraint,
+    MinimumDistanceLowerBoundConstraint,
+    PointToPointDistanceConstraint,
+    PositionConstraint,
+)
+from pydrake.solvers import MathematicalProgram
+
+from parsec_tui.planning.world import PlanningWorld
+
+MODES = ("bound", "cost")
+
+# How much tighter a bound is than the user's value, so the path also holds between samples.
+MARGINS = {"angle": 4.0, "distance": 0.02, "position": 0.01, "speed_fraction": 0.1}
+# Cost-face weights: penalty per squared unit of the bound's violation.
+COST_WEIGHTS = {"upright": 2000.0, "above": 5000.0, "below": 5000.0, "min_distance": 5000.0,
+                "max_distance": 5000.0, "max_speed": 500.0}
+
+
+class EncodingError(ValueError):
+    """A constraint that cannot be turned into an optimisation term (message for the user)."""
+
+
+@dataclass(frozen=True)
+class ActiveConstraint:
+    """A core Constraint plus how the planner should use it ("bound" or "cost")."""
+
+    constraint: Any  # parsec_tui.core.domain.Constraint
+    mode: str = "bound"
+
+    def __post_init__(self):
+        if self.mode not in MODES:
+            raise ValueError(f"mode must be one of {MODES}, not {self.mode!r}")
+
+    @property
+    def key(self) -> str:
+        return self.constraint.key
+
+
+@dataclass(frozen=True)
+class Term:
+    """One Drake constraint of a bound face, applied at normalised time s."""
+
+    evaluator: Any
+    s: float
+    on_velocity: bool  # evaluator takes [q; qdot] instead of q
+
+
+def _lifted(constraint, name: str) -> float | None:
+    return constraint.value(name)
+
+
+class ConstraintModel:
+    """Both faces of one constraint, for one world and skill."""
+
+    family = ""
+    unit = ""
+    worst = "max"  # how the per-state measure aggregates over a path: max or min
+    quantity = ""  # plain words for the measured quantity
+
+    def __init__(self, world: PlanningWorld, skill, constraint):
+        self.world = world
+        self.skill = skill
+        self.constraint = constraint
+        self.args = tuple(constraint.args)
+
+    # --- predicate face ---
+    def measure(self, q: np.ndarray, v: np.ndarray | None = None) -> float:
+        raise NotImplementedError
+
+    def threshold(self) -> float | None:
+        raise NotImplementedError
+
+    def holds_at(self, q: np.ndarray, v: np.ndarray | None = None) -> bool:
+        limit = self.threshold()
+        value = self.measure(q, v)
+        if limit is None:
+            raise EncodingError(f"'{self.constraint.key}' has no value yet")
+        return value <= limit + 1e-9 if self.worst == "max" else value >= limit - 1e-9
+
+    def segment(self) -> tuple[float, float]:
+        """Normalised-time range the constraint applies over."""
+        return (0.0, 1.0)
+
+    def moves(self) -> bool:
+        """Whether the robot's motion can change the predicate (else it is fixed by the scene)."""
+        return any(self.world.moves(a) for a in self.args)
+
+    def format(self, value: float) -> str:
+        if self.unit == "deg":
+            return f"{value:.0f}°"
+        if self.unit == "m":
+            return f"{value * 100:.0f} cm"
+        if self.unit == "m/s":
+            return f"{value * 100:.0f} cm/s"
+        return f"{value:.3g}"
+
+    # --- optimisation face ---
+    def terms(self, samples: list[float]) -> list[Term]:
+        raise NotImplementedError
+
+
+class Upright(ConstraintModel):
+    """upright(objects|robots, angle): the tilt of the value's z axis from vertical is at most angle.
+
+    Objects are upright when their z axis points up; robot parts when it points down.
+    """
+
+    family, unit, worst, quantity = "upright", "deg", "max", "tilt from vertical"
+
+    def _reference(self) -> np.ndarray:
+        return np.array([0.0, 0.0, -1.0]) if self.args[0] in ("arm", "gripper", "elbow") else np.array([0, 0, 1.0])
+
+    def measure(self, q, v=None):
+        axis = self.world.axis(self.args[0], q)
+        return math.degrees(math.acos(float(np.clip(axis @ self._reference(), -1.0, 1.0))))
+
+    def threshold(self):
+        return _lifted(self.constraint, "angle")
+
+    def moves(self):
+        return self.world.moves(self.args[0])
+
+    def terms(self, samples):
+        limit = self.threshold() - MARGINS["angle"]
+        if limit <= 0:
+            raise EncodingError(f"{self.threshold():.0f}° is too strict to plan with; allow at least "
+                                f"{MARGINS['angle'] + 1:.0f}°")
+        frame, _ = self.world.reference(self.args[0])
+        w = self.world
+        return [Term(AngleBetweenVectorsConstraint(w.plant, w.plant.world_frame(), self._reference(), frame,
+                                                   np.array([0, 0, 1.0]), 0.0, math.radians(limit), w.plant_context),
+                     s, False) for s in samples]
+
+
+class _Footprint:
+    def footprint_of(self, value: str, q):
+        w = self.world
+        if value in w.footprints:
+            fp = w.footprints[value]
+            return fp.centre, fp.bottom, fp.top, fp.radius
+        # A moving thing (the held cup, a robot part): a small disc around its point.
+        p = w.point(value, q)
+        return p[:2], p[2] - 0.05, p[2] + 0.05, 0.04
+
+
+class Above(_Footprint, ConstraintModel):
+    """above(a, b) during the action: a's point is over b's footprint and higher than b's top.
+
+    The measure is the horizontal offset from b's centre (m); the predicate also needs height.
+    """
+
+    family, unit, worst, quantity = "above", "m", "max", "horizontal offset from the centre"
+
+    def measure(self, q, v=None):
+        centre, _, _, _ = self.footprint_of(self.args[1], q)
+        return float(np.linalg.norm(self.world.point(self.args[0], q)[:2] - centre))
+
+    def threshold(self):
+        return self.world.footprints[self.args[1]].radius if self.args[1] in self.world.footprints else 0.04
+
+    def holds_at(self, q, v=None):
+        centre, _, top, radius = self.footprint_of(self.args[1], q)
+        p = self.world.point(self.args[0], q)
+        return float(np.linalg.norm(p[:2] - centre)) <= radius + 1e-9 and p[2] >= top - 1e-9
+
+    def segment(self):
+        return tuple(self.skill.action_segment)
+
+    def moves(self):
+        return self.world.moves(self.args[0]) or self.world.moves(self.args[1])
+
+    def terms(self, samples):
+        a, b = self.args
+        if self.world.moves(b) or not self.world.moves(a):
+            raise EncodingError(f"I can only plan 'above' for a part the robot moves over a fixed object; "
+                                f"'{self.constraint.key}' is not of that kind")
+        fp = self.world.footprints[b]
+        half = max(fp.radius - MARGINS["position"], 0.005) / math.sqrt(2.0)  # square inside the disc
+        lb = np.array([fp.centre[0] - half, fp.centre[1] - half, fp.top + MARGINS["position"]])
+        ub = np.array([fp.centre[0] + half, fp.centre[1] + half, fp.top + 1.5])
+        frame, point = self.world.reference(a)
+        w = self.world
+        return [Term(PositionConstraint(w.plant, w.plant.world_frame(), lb, ub, frame, point, w.plant_context), s, False)
+                for s in samples]
+
+
+class Below(_Footprint, ConstraintModel):
+    """below(a, b): a's point stays lower than b's bottom; measure is the height above that bottom (m)."""
+
+    family, unit, worst, quantity = "below", "m", "max", "height above the other's base"
+
+    def measure(self, q, v=None):
+        _, bottom, _, _ = self.footprint_of(self.args[1], q)
+        return float(self.world.point(self.args[0], q)[2] - bottom)
+
+    def threshold(self):
+        return 0.0
+
+    def moves(self):
+        return self.world.moves(self.args[0]) or self.world.moves(self.args[1])
+
+    def terms(self, samples):
+        a, b = self.args
+        if self.world.moves(b) or not self.world.moves(a):
+            raise EncodingError(f"I can only plan 'below' for a part the robot moves under a fixed object; "
+                                f"'{self.constraint.key}' is not of that kind")
+        bottom = self.world.footprints[b].bottom - MARGINS["position"]
+        lb, ub = np.array([-10.0, -10.0, -10.0]), np.array([10.0, 10.0, bottom])
+        frame, point = self.world.reference(a)
+        w = self.world
+        return [Term(PositionConstraint(w.plant, w.plant.world_frame(), lb, ub, frame, point, w.plant_context), s, False)
+                for s in samples]
+
+
+class MinDistance(ConstraintModel):
+    """min_distance(a, b, distance): the signed distance between their geometries is at least distance."""
+
+    family, unit, worst, quantity = "min_distance", "m", "min", "closest distance"
+
+    def measure(self, q, v=None):
+        return self.world.signed_distance(self.args[0], self.args[1], q)
+
+    def threshold(self):
+        return _lifted(self.constraint, "distance")
+
+    def moves(self):
+        return self.world.moves(self.args[0]) or self.world.moves(self.args[1])
+
+    def terms(self, samples):
+        ctx = self.world.distance_context(self.args[0], self.args[1])
+        bound = self.threshold() + MARGINS["distance"]
+        return [Term(MinimumDistanceLowerBoundConstraint(self.world.plant, bound, ctx.plant_context,
+                                                         influence_distance_offset=0.1), s, False)
+                for s in samples]
+
+
+class MaxDistance(ConstraintModel):
+    """max_distance(a, b, distance): their reference points stay within distance of each other."""
+
+    family, unit, worst, quantity = "max_distance", "m", "max", "distance between their centres"
+
+    def measure(self, q, v=None):
+        return float(np.linalg.norm(self.world.point(self.args[0], q) - self.world.point(self.args[1], q)))
+
+    def threshold(self):
+        return _lifted(self.constraint, "distance")
+
+    def moves(self):
+        return self.world.moves(self.args[0]) or self.world.moves(self.args[1])
+
+    def terms(self, samples):
+        limit = self.threshold() - MARGINS["distance"]
+        if limit <= 0:
+            raise EncodingError(f"{self.format(self.threshold())} is too close to plan with")
+        (fa, pa), (fb, pb) = self.world.reference(self.args[0]), self.world.reference(self.args[1])
+        w = self.world
+        return [Term(PointToPointDistanceConstraint(w.plant, fa, pa, fb, pb, 0.0, limit, w.plant_context), s, False)
+                for s in samples]
+
+
+class MaxSpeed(ConstraintModel):
+    """max_speed(a, speed): the speed of a's reference point is at most speed (m/s)."""
+
+    family, unit, worst, quantity = "max_speed", "m/s", "max", "top speed"
+
+    def measure(self, q, v=None):
+        if v is None or not self.world.moves(self.args[0]):
+            return 0.0
+        return float(np.linalg.norm(self.world.point_velocity(self.args[0], q, v)))
+
+    def threshold(self):
+        return _lifted(self.constraint, "speed")
+
+    def moves(self):
+        return self.world.moves(self.args[0])
+
+    def terms(self, samples):
+        limit = self.threshold() * (1.0 - MARGINS["speed_fraction"])
+        evaluator = _speed_constraint(self.world, self.args[0], limit)
+        return [Term(evaluator, s, True) for s in samples]
+
+
+def _speed_constraint(world: PlanningWorld, value: str, limit: float):
+    """A Drake constraint on [q; qdot]: squared speed of the value's point <= limit^2."""
+    from pydrake.autodiffutils import AutoDiffXd
+    from pydrake.multibody.tree import JacobianWrtVariable
+
+    plant_ad = world.plant.ToAutoDiffXd()
+    context_ad = plant_ad.CreateDefaultContext()
+    frame, point = world.reference(value)
+    frame_ad = plant_ad.get_frame(frame.index())
+    nq = world.nq
+
+    def squared_speed(x):
+        q, v = x[:nq], x[nq:]
+        if x.dtype == object:
+            plant_ad.SetPositions(context_ad, q)
+            jac = plant_ad.CalcJacobianTranslationalVelocity(
+                context_ad, JacobianWrtVariable.kV, frame_ad, point.astype(object) * AutoDiffXd(1.0),
+                plant_ad.world_frame(), plant_ad.world_frame())
+        else:
+            world.plant.SetPositions(world.plant_context, q)
+            jac = world.plant.CalcJacobianTranslationalVelocity(
+                world.plant_context, JacobianWrtVariable.kV, frame, point, world.plant.world_frame(),
+                world.plant.world_frame())
+        vel = jac @ v
+        return np.array([vel @ vel])
+
+    prog = MathematicalProgram()
+    x = prog.NewContinuousVariables(2 * nq)
+    binding = prog.AddConstraint(squared_speed, np.array([0.0]), np.array([limit ** 2]), x)
+    evaluator = binding.evaluator()
+    evaluator._keepalive = (plant_ad, context_ad, prog)  # the closure needs these alive
+    return evaluator
+
+
+FAMILIES = {"upright": Upright, "above": Above, "below": Below, "min_distance": MinDistance,
+            "max_distance": MaxDistance, "max_speed": MaxSpeed}
+
+
+def model_for(world: PlanningWorld, skill, constraint) -> ConstraintModel:
+    cls = FAMILIES.get(constraint.function.name)
+    if cls is None:
+        raise EncodingError(f"the planner has no encoding for '{constraint.function.name}' "
+                            f"(it knows {', '.join(FAMILIES)})")
+    return cls(world, skill, constraint)
+
+
+def sample_times(segment: tuple[float, float], n: int) -> list[float]:
+    return [float(s) for s in np.linspace(segment[0], segment[1], n)]
+
+
+# --- the cost face: the same bound, as a squared violation on the control points --------------
+
+def _value(x):
+    return x.value() if hasattr(x, "value") else float(x)
+
+
+def add_penalty(kto, term: Term, weight: float):
+    """Add ``weight * |violation of term at s|^2`` as a cost over the active control points.
+
+    KinematicTrajectoryOptimization has no path cost at a sampled s, so q(s) and qdot(s)
+    are formed from the B-spline basis (linear in the control points; qdot divides by T).
+    """
+    basis = kto.basis()
+    n = basis.num_basis_functions()
+    h = 1e-4
+
+    def weights(s):
+        s = min(max(s, 0.0), 1.0)
+        return np.array([basis.EvaluateBasisFunctionI(i, s) for i in range(n)])
+
+    w = weights(term.s)
+    s_lo, s_hi = max(term.s - h, 0.0), min(term.s + h, 1.0)
+    dw = (weights(s_hi) - weights(s_lo)) / (s_hi - s_lo)
+    used = [i for i in range(n) if abs(w[i]) > 1e-12 or (term.on_velocity and abs(dw[i]) > 1e-12)]
+    w, dw = w[used], dw[used]
+    cps = kto.control_points()
+    nq = cps.shape[0]
+    variables = np.concatenate([cps[:, i] for i in used] + ([np.array([kto.duration()])] if term.on_velocity else []))
+    evaluator = term.evaluator
+    lb, ub = evaluator.lower_bound(), evaluator.upper_bound()
+    k = len(used)
+
+    def cost(z):
+        points = z[: nq * k].reshape(k, nq)
+        q = w @ points
+        x = np.concatenate([q, (dw @ points) / z[-1]]) if term.on_velocity else q
+        y = evaluator.Eval(x)
+        total = 0.0 * y[0]
+        for j in range(len(y)):
+            yj = _value(y[j])
+            if yj < lb[j]:
+                total = total + (lb[j] - y[j]) ** 2
+            elif yj > ub[j]:
+                total = total + (y[j] - ub[j]) ** 2
+        return weight * total
+
+    binding = kto.get_mutable_prog().AddCost(cost, variables)
+    return binding

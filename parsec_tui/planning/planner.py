@@ -1,0 +1,404 @@
+"""Plan a scenario's skill with user constraints, then verify the result densely.
+
+``PlanningProblem.from_scenario(scenario)`` builds the plant once (and solves the
+inverse kinematics of the skill's start and demonstration); ``plan(active)`` builds a
+fresh ``KinematicTrajectoryOptimization`` with the skill's hard parts, its learned soft
+cost, and each active constraint as a bound or a cost, solves it with SNOPT, samples the
+result densely and checks every active constraint's predicate and the scenario's intent.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass, field
+from typing import Any, Callable
+
+import numpy as np
+from pydrake.multibody.inverse_kinematics import (
+    AngleBetweenVectorsConstraint,
+    InverseKinematics,
+    PositionConstraint,
+)
+from pydrake.planning import KinematicTrajectoryOptimization
+from pydrake.solvers import SnoptSolver, SolverOptions
+from pydrake.trajectories import BsplineTrajectory
+
+from parsec_tui.planning.constraints import (
+    COST_WEIGHTS,
+    ActiveConstraint,
+    ConstraintModel,
+    EncodingError,
+    add_penalty,
+    model_for,
+    sample_times,
+)
+from parsec_tui.planning.spec import METRICS, CupPose, PlanningSpec, load_planning_spec
+from parsec_tui.planning.world import PlanningWorld
+
+ProgressCallback = Callable[[str, float], None]
+
+
+class PlanningFault(Exception):
+    """A problem the user can act on (message in plain words)."""
+
+
+@dataclass
+class PlanResult:
+    success: bool  # solver succeeded AND every active constraint and the intent hold densely
+    solver_success: bool
+    intent_ok: bool
+    solve_seconds: float
+    verify_seconds: float
+    metrics: dict[str, float]
+    violations: list[str]  # plain words, one per failed predicate or intent check
+    constraints: list[str]  # keys of the active constraints, with their mode
+    fault: str | None = None  # why the plan failed and what to try (None when it worked)
+    samples: dict[str, list[float]] = field(default_factory=dict)  # "t" plus one series per metric
+    trajectory: Any = None  # BsplineTrajectory (None when nothing was solved)
+    solver_status: str = ""
+    constraint_violations: int = 0  # how many of ``violations`` are active constraints (they come first)
+
+    def to_json(self) -> dict[str, Any]:
+        return {
+            "success": self.success,
+            "solver_success": self.solver_success,
+            "intent_ok": self.intent_ok,
+            "solve_seconds": round(self.solve_seconds, 4),
+            "verify_seconds": round(self.verify_seconds, 4),
+            "metrics": {k: round(v, 4) for k, v in self.metrics.items()},
+            "violations": self.violations,
+            "constraints": self.constraints,
+            "fault": self.fault,
+        }
+
+
+class Cancelled(Exception):
+    pass
+
+
+class PlanningProblem:
+    """One scenario's planning problem: world, skill, intent; re-planned with new constraints."""
+
+    def __init__(self, spec: PlanningSpec, domain: Any = None, doc: Any = None):
+        self.spec = spec
+        self.domain = domain
+        self.world = PlanningWorld(spec.scene)
+        self.skill = spec.skill
+        self.intent = spec.intent
+        plant = self.world.plant
+        self.q_lower = plant.GetPositionLowerLimits()
+        self.q_upper = plant.GetPositionUpperLimits()
+        self.v_lower = plant.GetVelocityLowerLimits()
+        self.v_upper = plant.GetVelocityUpperLimits()
+        self.cup_frame, _ = self.world.reference(spec.scene.held)
+        self.solver = SnoptSolver()
+        self.q_start = self._ik(self.skill.start, np.radians(self.skill.seed_deg), doc, "skill.start")
+        self.demo_q: list[tuple[float, np.ndarray]] = []
+        previous = self.q_start
+        for i, waypoint in enumerate(self.skill.demonstration):
+            previous = self._ik(waypoint, previous, doc, f"skill.demonstration.waypoints[{i}]")
+            self.demo_q.append((waypoint.s, previous))
+        self.last_good: PlanResult | None = None
+        self._models: dict[str, ConstraintModel] = {}
+
+    @classmethod
+    def from_scenario(cls, scenario) -> "PlanningProblem":
+        spec = load_planning_spec(scenario.doc, scenario.domain)
+        return cls(spec, scenario.domain, scenario.doc)
+
+    # --- set-up -------------------------------------------------------------------------
+
+    def _ik(self, pose: CupPose, seed: np.ndarray, doc, where: str) -> np.ndarray:
+        """Joint angles that put the held cup at ``pose``; a clear file error if unreachable."""
+        plant = self.world.plant
+        ik = InverseKinematics(plant, with_joint_limits=True)
+        p = np.array(pose.position)
+        ik.AddPositionConstraint(self.cup_frame, np.zeros(3), plant.world_frame(), p - 0.003, p + 0.003)
+        tilt = math.radians(pose.tilt_deg)
+        ik.AddAngleBetweenVectorsConstraint(plant.world_frame(), np.array([0, 0, 1.0]), self.cup_frame,
+                                            np.array([0, 0, 1.0]), max(tilt - math.radians(0.5), 0.0),
+                                            tilt + math.radians(0.5))
+        q = ik.q()
+        ik.get_mutable_prog().AddQuadraticErrorCost(np.eye(self.world.nq), seed, q)
+        result = self.solver.Solve(ik.prog(), seed)
+        if not result.is_success():
+            message = (f"the robot cannot put the cup at {list(pose.position)} tilted {pose.tilt_deg:g}° "
+                       f"(inverse kinematics failed); move the point closer to the robot or change the tilt")
+            if doc is not None:
+                raise doc.error(where, message)
+            raise PlanningFault(f"{where}: {message}")
+        return result.GetSolution(q)
+
+    def model(self, constraint) -> ConstraintModel:
+        key = f"{constraint.key}{constraint.lifted}"
+        if key not in self._models:
+            self._models[key] = model_for(self.world, self.skill, constraint)
+        return self._models[key]
+
+    def render(self, constraint) -> str:
+        if self.domain is not None:
+            try:
+                return constraint.render(self.domain)
+            except (KeyError, AttributeError):
+                pass
+        return constraint.key
+
+    def _initial_guess(self, kto: KinematicTrajectoryOptimization, use_last: bool) -> BsplineTrajectory:
+        """The last good plan (re-plans start near it), else the demonstration interpolated."""
+        if use_last and self.last_good is not None and self.last_good.trajectory is not None \
+                and self.last_good.trajectory.num_control_points() == kto.num_control_points():
+            return self.last_good.trajectory
+        knots_s = [0.0] + [s for s, _ in self.demo_q]
+        knots_q = np.array([self.q_start] + [q for _, q in self.demo_q])
+        n = kto.num_control_points()
+        points = [np.array([np.interp(s, knots_s, knots_q[:, j]) for j in range(self.world.nq)]).reshape(-1, 1)
+                  for s in np.linspace(0, 1, n)]
+        return BsplineTrajectory(kto.basis(), points)
+
+    def _build(self, active: list[ActiveConstraint], samples: int | None):
+        skill, world, plant = self.skill, self.world, self.world.plant
+        kto = KinematicTrajectoryOptimization(world.nq, skill.control_points, 4)
+        prog = kto.get_mutable_prog()
+        kto.AddDurationCost(skill.duration_cost)
+        kto.AddPathEnergyCost(skill.path_energy_cost)  # smooth; the path-length norm stalls SNOPT (info 41)
+        kto.AddPositionBounds(self.q_lower, self.q_upper)
+        kto.AddVelocityBounds(self.v_lower, self.v_upper)
+        kto.AddDurationConstraint(skill.duration_min, skill.duration_max)
+        kto.AddPathPositionConstraint(self.q_start, self.q_start, 0.0)
+        zero = np.zeros((world.nq, 1))
+        kto.AddPathVelocityConstraint(zero, zero, 0.0)
+        kto.AddPathVelocityConstraint(zero, zero, 1.0)
+        goal = np.array(skill.goal.position)
+        tol = np.array(skill.goal_tolerance)
+        goal_binding = kto.AddPathPositionConstraint(
+            PositionConstraint(plant, plant.world_frame(), goal - tol, goal + tol, self.cup_frame, np.zeros(3),
+                               world.plant_context), 1.0)
+        goal_binding.evaluator().set_description("the skill's goal (cup position at the end)")
+        if skill.goal_tilt_deg is not None:
+            t = math.radians(skill.goal_tilt_deg)
+            b = kto.AddPathPositionConstraint(AngleBetweenVectorsConstraint(
+                plant, plant.world_frame(), np.array([0, 0, 1.0]), self.cup_frame, np.array([0, 0, 1.0]),
+                max(t - math.radians(10), 0.0), t + math.radians(10), world.plant_context), 1.0)
+            b.evaluator().set_description("the skill's goal (cup tilt at the end)")
+        # The learned soft cost: stay near the demonstrated configurations.
+        basis = kto.basis()
+        cps = kto.control_points()
+        for s, q_demo in self.demo_q:
+            w = np.array([basis.EvaluateBasisFunctionI(i, s) for i in range(basis.num_basis_functions())])
+            used = [i for i in range(len(w)) if abs(w[i]) > 1e-12]
+            m = np.kron(w[used].reshape(1, -1), np.eye(world.nq))
+            weight = skill.demonstration_weight
+            prog.AddQuadraticCost(2 * weight * m.T @ m, -2 * weight * m.T @ q_demo, weight * q_demo @ q_demo,
+                                  np.concatenate([cps[:, i] for i in used]), is_convex=True)
+        # The user's constraints.
+        for item in active:
+            model = self.model(item.constraint)
+            if not model.moves():
+                continue  # fixed by the scene; the verifier reports it if it does not hold
+            n = samples or skill.constraint_samples
+            for term in model.terms(sample_times(model.segment(), n)):
+                if item.mode == "bound":
+                    if term.on_velocity:
+                        binding = kto.AddVelocityConstraintAtNormalizedTime(term.evaluator, term.s)
+                    else:
+                        binding = kto.AddPathPositionConstraint(term.evaluator, term.s)
+                    binding.evaluator().set_description(f"{item.key} at s={term.s:.2f}")
+                else:
+                    add_penalty(kto, term, COST_WEIGHTS[model.family] / n)
+        return kto
+
+    # --- planning -----------------------------------------------------------------------
+
+    def plan(self, active: list[ActiveConstraint] | None = None, *, samples: int | None = None,
+             progress: ProgressCallback | None = None, cancel: Callable[[], bool] | None = None,
+             seed_from_last: bool = True) -> PlanResult:
+        """Plan with ``active`` constraints, verify densely; never raises for planning problems."""
+        active = list(active or [])
+        keys = [f"{a.key} [{a.mode}]" for a in active]
+        report = progress or (lambda stage, fraction: None)
+        cancelled = cancel or (lambda: False)
+        try:
+            static_faults = self._static_faults(active)
+            if static_faults:
+                return self._failed(keys, " ".join(static_faults), 0.0)
+            report("building", 0.0)
+            kto = self._build(active, samples)
+            kto.SetInitialGuess(self._initial_guess(kto, seed_from_last))
+            if cancelled():
+                raise Cancelled()
+            report("solving", 0.1)
+            options = SolverOptions()
+            options.SetOption(self.solver.id(), "Time limit", float(self.skill.timeout_s))
+            options.SetOption(self.solver.id(), "Major iterations limit", 1000)
+            start = time.perf_counter()
+            result = self.solver.Solve(kto.prog(), None, options)
+            solve_seconds = time.perf_counter() - start
+            if cancelled():
+                raise Cancelled()
+            report("verifying", 0.8)
+            trajectory = kto.ReconstructTrajectory(result)
+            plan = self.verify(trajectory, active)
+            plan.solve_seconds = solve_seconds
+            plan.solver_success = result.is_success()
+            plan.constraints = keys
+            plan.solver_status = str(result.get_solution_result()).split(".")[-1]
+            plan.success = plan.solver_success and plan.success
+            if solve_seconds > self.skill.timeout_s:
+                plan.success = False
+                plan.fault = (f"The planner took {solve_seconds:.1f} s, more than the {self.skill.timeout_s:g} s "
+                              f"allowed. Try fewer constraints, a looser value, or making one a cost.")
+            elif not plan.solver_success:
+                plan.fault = self._solver_fault(result, kto, active)
+            elif plan.constraint_violations:
+                plan.fault = ("The plan breaks a constraint between the points the planner checked: "
+                              + "; ".join(plan.violations[:plan.constraint_violations])
+                              + ". Try a stricter value, more sample points, or a bound instead of a cost.")
+            elif not plan.intent_ok:
+                plan.fault = (f"The plan does not do what is needed ({self.intent.summary}): "
+                              + "; ".join(plan.violations) + ".")
+            report("done", 1.0)
+            if plan.success:
+                self.last_good = plan
+            return plan
+        except Cancelled:
+            return self._failed(keys, "Planning was cancelled; the last good plan is kept.", 0.0)
+        except EncodingError as exc:
+            return self._failed(keys, f"{exc}.", 0.0)
+
+    def _failed(self, keys, fault: str, solve_seconds: float) -> PlanResult:
+        return PlanResult(False, False, False, solve_seconds, 0.0, {}, [], keys, fault=fault)
+
+    def _static_faults(self, active: list[ActiveConstraint]) -> list[str]:
+        """Constraints on things the robot does not move: they hold or not whatever the plan."""
+        faults = []
+        for item in active:
+            model = self.model(item.constraint)
+            if model.threshold() is None:
+                faults.append(f"'{item.key}' has no value yet; say how much ({model.unit}).")
+                continue
+            if not model.moves() and not model.holds_at(self.q_start, None):
+                faults.append(f"I cannot {self.render(item.constraint)}: none of it moves with the robot "
+                              f"({model.quantity} is {model.format(model.measure(self.q_start))}). "
+                              f"Remove this constraint.")
+        return faults
+
+    def _solver_fault(self, result, kto, active: list[ActiveConstraint]) -> str:
+        names = []
+        try:
+            names = list(result.GetInfeasibleConstraintNames(kto.prog()))
+        except RuntimeError:
+            pass
+        blamed = [a for a in active if any(n.startswith(a.key) for n in names)]
+        hard = sorted({n for n in names if n.startswith("the skill")})
+        status = str(result.get_solution_result()).split(".")[-1]
+        if blamed:
+            what = "; ".join(self.render(a.constraint) for a in blamed)
+        elif active:
+            what = "; ".join(self.render(a.constraint) for a in active)
+        else:
+            what = "the trained skill itself"
+        also = f" (it also conflicts with {', '.join(hard)})" if hard else ""
+        return (f"I could not find a motion that can {what}{also} [solver: {status}]. "
+                f"Try relaxing the value, making it a cost instead of a bound, or removing a constraint. "
+                f"The last good plan is kept.")
+
+    # --- verification ---------------------------------------------------------------------
+
+    def sample(self, trajectory, n: int | None = None):
+        n = n or self.skill.verify_samples
+        times = np.linspace(trajectory.start_time(), trajectory.end_time(), n)
+        qs = trajectory.vector_values(times).T
+        vs = trajectory.MakeDerivative(1).vector_values(times).T
+        return times, qs, vs
+
+    def verify(self, trajectory, active: list[ActiveConstraint], n: int | None = None) -> PlanResult:
+        """Evaluate every active predicate and the intent on >= 100 samples of ``trajectory``."""
+        start = time.perf_counter()
+        times, qs, vs = self.sample(trajectory, n)
+        duration = times[-1] - times[0]
+        s_of = (times - times[0]) / duration if duration > 0 else np.zeros_like(times)
+        series = self.metric_series(qs, s_of)
+        metrics = self.metrics_from(series, s_of)
+        metrics["duration_s"] = float(duration)
+        violations = []
+        for item in active:
+            model = self.model(item.constraint)
+            seg = model.segment()
+            worst_value, worst_time, ok = None, 0.0, True
+            for t, s, q, v in zip(times, s_of, qs, vs):
+                if not seg[0] - 1e-9 <= s <= seg[1] + 1e-9:
+                    continue
+                value = model.measure(q, v)
+                if worst_value is None or (value > worst_value if model.worst == "max" else value < worst_value):
+                    worst_value, worst_time = value, t
+                if not model.holds_at(q, v):
+                    ok = False
+            if not ok:
+                violations.append(f"{self.render(item.constraint)} does not hold: {model.quantity} reaches "
+                                  f"{model.format(worst_value)} at t = {worst_time:.2f} s")
+        constraint_violations = len(violations)
+        intent_ok = True
+        for check in self.intent.checks:
+            value = metrics.get(check.metric)
+            if value is None or not check.holds(value):
+                intent_ok = False
+                violations.append(self._intent_words(check, value))
+        verify_seconds = time.perf_counter() - start
+        success = not violations
+        samples = {"t": [float(t) for t in times]}
+        samples.update({k: [float(x) for x in v] for k, v in series.items()})
+        return PlanResult(success, True, intent_ok, 0.0, verify_seconds, metrics, violations, [],
+                          samples=samples, trajectory=trajectory, constraint_violations=constraint_violations)
+
+    def _intent_words(self, check, value: float | None) -> str:
+        limit = check.at_most if check.at_most is not None else check.at_least
+        if value is None:
+            return f"{METRICS[check.metric]} could not be measured"
+        if check.metric == "max_cup_tilt_deg":
+            return f"the cup tilts up to {value:.0f}° ({check.bound_words()}° is acceptable)"
+        if check.metric == "closest_to_person_m":
+            return (f"the robot comes within {value * 100:.0f} cm of {self.spec.scene.person.capitalize()} "
+                    f"(at least {limit * 100:.0f} cm is acceptable)")
+        return (f"the pour is {value * 100:.0f} cm from the {self.skill.target}'s centre "
+                f"(at most {limit * 100:.0f} cm is acceptable)")
+
+    def metric_series(self, qs: np.ndarray, s_of: np.ndarray) -> dict[str, np.ndarray]:
+        world, scene = self.world, self.spec.scene
+        tilt, dist, offset = [], [], []
+        target = self.skill.target
+        for q in qs:
+            axis = world.axis(scene.held, q)
+            tilt.append(math.degrees(math.acos(float(np.clip(axis[2], -1.0, 1.0)))))
+            dist.append(world.signed_distance("arm", scene.person, q))
+            if target is not None:
+                centre = world.footprints[target].centre
+                offset.append(float(np.linalg.norm(world.point(scene.held, q)[:2] - centre)))
+        series = {"cup_tilt_deg": np.array(tilt), "distance_to_person_m": np.array(dist)}
+        if target is not None:
+            series["offset_from_target_m"] = np.array(offset)
+        return series
+
+    def metrics_from(self, series: dict[str, np.ndarray], s_of: np.ndarray) -> dict[str, float]:
+        metrics = {"max_cup_tilt_deg": float(series["cup_tilt_deg"].max()),
+                   "closest_to_person_m": float(series["distance_to_person_m"].min())}
+        if "offset_from_target_m" in series:
+            seg = self.skill.action_segment
+            mask = (s_of >= seg[0] - 1e-9) & (s_of <= seg[1] + 1e-9)
+            metrics["pour_offset_m"] = float(series["offset_from_target_m"][mask].max())
+        return metrics
+
+
+def describe_metrics(metrics: dict[str, float]) -> str:
+    """Metrics in words: 'cup tilt up to 63°, closest to Alex 12 cm, pour 25 cm from the bowl centre'."""
+    parts = []
+    if "max_cup_tilt_deg" in metrics:
+        parts.append(f"cup tilt up to {metrics['max_cup_tilt_deg']:.0f}°")
+    if "closest_to_person_m" in metrics:
+        parts.append(f"closest to the person {metrics['closest_to_person_m'] * 100:.0f} cm")
+    if "pour_offset_m" in metrics:
+        parts.append(f"pour {metrics['pour_offset_m'] * 100:.0f} cm from the target's centre")
+    return ", ".join(parts)
+
+
+__all__ = ["PlanningProblem", "PlanResult", "PlanningFault", "describe_metrics", "METRICS"]

@@ -1,0 +1,188 @@
+"""The Drake world of one scenario: Sawyer + scene models in MultibodyPlant + SceneGraph.
+
+Built once per scenario (~10 ms). Knows, for every value name of the domain, which
+geometries make it up (for distances), which frame and point stand for it (for positions
+and tilts), and for static objects their footprint (for above/below).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+from pydrake.geometry import CollisionFilterDeclaration, GeometrySet, Role, SceneGraph
+from pydrake.math import RigidTransform, RollPitchYaw
+from pydrake.multibody.parsing import Parser
+from pydrake.multibody.plant import AddMultibodyPlantSceneGraph, MultibodyPlant
+from pydrake.systems.framework import DiagramBuilder
+
+from parsec_tui.planning.spec import ROBOT_PART_FRAMES, ROBOT_PARTS, SceneSpec
+
+MODELS_DIR = Path(__file__).resolve().parents[2] / "models"
+
+
+@dataclass(frozen=True)
+class Footprint:
+    """A static object's extent as above/below see it."""
+
+    centre: np.ndarray  # xy
+    bottom: float
+    top: float
+    radius: float
+
+
+@dataclass
+class DistanceContext:
+    """A diagram context whose collision filters leave only pairs between two geometry sets.
+
+    Kept alive for the whole program: Drake constraints hold raw pointers into it.
+    """
+
+    diagram_context: object
+    plant_context: object
+    scene_graph_context: object
+    pairs: int
+
+
+class PlanningWorld:
+    def __init__(self, scene: SceneSpec, source: str | Path = "<scenario>"):
+        self.scene = scene
+        builder = DiagramBuilder()
+        plant, scene_graph = AddMultibodyPlantSceneGraph(builder, time_step=0.0)
+        self.plant: MultibodyPlant = plant
+        self.scene_graph: SceneGraph = scene_graph
+        parser = Parser(plant)
+        parser.package_map().AddPackageXml(str(MODELS_DIR / "package.xml"))
+        self.robot = parser.AddModels(url=scene.robot_model)[0]
+        plant.WeldFrames(plant.world_frame(), plant.GetFrameByName("pedestal", self.robot))
+        self.instances: dict[str, object] = {}
+        for placement in list(scene.objects.values()) + list(scene.humans.values()):
+            instance = parser.AddModels(url=placement.model)[0]
+            plant.RenameModelInstance(instance, placement.name)
+            body = plant.get_body(plant.GetBodyIndices(instance)[0])
+            pose = RigidTransform(RollPitchYaw(0, 0, math.radians(placement.yaw_deg)), list(placement.position))
+            plant.WeldFrames(plant.world_frame(), body.body_frame(), pose)
+            self.instances[placement.name] = instance
+        if scene.held is not None:
+            instance = parser.AddModels(url=scene.held_model)[0]
+            plant.RenameModelInstance(instance, scene.held)
+            body = plant.get_body(plant.GetBodyIndices(instance)[0])
+            plant.WeldFrames(plant.GetFrameByName("held_cup", self.robot), body.body_frame())
+            self.instances[scene.held] = instance
+        plant.Finalize()
+        self.meshcat_visualizer = None
+        self.builder = builder
+        self.diagram = builder.Build()
+        self.diagram_context = self.diagram.CreateDefaultContext()
+        self.plant_context = plant.GetMyContextFromRoot(self.diagram_context)
+        self.nq = plant.num_positions()
+        self._distance_contexts: dict[tuple, DistanceContext] = {}
+        self._geometry_cache: dict[str, tuple] = {}
+        self.footprints = {
+            name: Footprint(np.array(p.position[:2]), p.position[2], p.position[2] + p.height, p.radius)
+            for name, p in scene.objects.items()
+        }
+
+    # --- what a value name stands for ---------------------------------------------------
+
+    def moves(self, value: str) -> bool:
+        """Whether the robot's motion changes this value's pose."""
+        return value in ROBOT_PARTS or value == self.scene.held
+
+    def reference(self, value: str) -> tuple[object, np.ndarray]:
+        """(frame, point in it) that stands for ``value`` in position-based predicates."""
+        plant = self.plant
+        if value in ROBOT_PART_FRAMES:
+            frame = plant.GetFrameByName(ROBOT_PART_FRAMES[value], self.robot)
+            point = np.array([0.0, 0.0, 0.1]) if value == "gripper" else np.zeros(3)
+            return frame, point
+        if value == self.scene.held:
+            return plant.get_body(plant.GetBodyIndices(self.instances[value])[0]).body_frame(), np.zeros(3)
+        if value in self.scene.objects:
+            body = plant.get_body(plant.GetBodyIndices(self.instances[value])[0])
+            return body.body_frame(), np.array([0.0, 0.0, self.scene.objects[value].height / 2])
+        person = self._person_of(value)
+        body = plant.get_body(plant.GetBodyIndices(self.instances[person])[0])
+        return body.body_frame(), np.array([0.0, 0.0, 1.0])
+
+    def _person_of(self, value: str) -> str:
+        if value in self.scene.humans:
+            return value
+        return self.scene.body_parts[value].person
+
+    def geometries(self, value: str) -> tuple:
+        """Proximity geometry ids that make up ``value``."""
+        if value in self._geometry_cache:
+            return self._geometry_cache[value]
+        plant = self.plant
+        inspector = self.scene_graph.model_inspector()
+        if value in ROBOT_PARTS:
+            bodies = [plant.GetBodyByName(name, self.robot) for name in ROBOT_PARTS[value]]
+            prefix = ""
+        else:
+            person_or_object = self._person_of(value) if value not in self.instances else value
+            bodies = [plant.get_body(i) for i in plant.GetBodyIndices(self.instances[person_or_object])]
+            prefix = self.scene.body_parts[value].prefix if value in self.scene.body_parts else ""
+        ids = []
+        for body in bodies:
+            for gid in plant.GetCollisionGeometriesForBody(body):
+                # Plant-scoped names look like "alex::hand_left"; match the local part.
+                local = inspector.GetName(gid).split("::")[-1]
+                if local.startswith(prefix):
+                    ids.append(gid)
+        if not ids:
+            raise ValueError(f"no collision geometry stands for '{value}' in the scene")
+        self._geometry_cache[value] = tuple(ids)
+        return self._geometry_cache[value]
+
+    def distance_context(self, a: str, b: str) -> DistanceContext:
+        """A context where only (a, b) geometry pairs are checked (robot self-pairs, table, ... filtered)."""
+        key = tuple(sorted((a, b)))
+        if key in self._distance_contexts:
+            return self._distance_contexts[key]
+        diagram_context = self.diagram.CreateDefaultContext()
+        sg_context = self.scene_graph.GetMyMutableContextFromRoot(diagram_context)
+        all_ids = GeometrySet(list(self.scene_graph.model_inspector().GetAllGeometryIds(Role.kProximity)))
+        set_a, set_b = GeometrySet(list(self.geometries(a))), GeometrySet(list(self.geometries(b)))
+        manager = self.scene_graph.collision_filter_manager(sg_context)
+        manager.Apply(CollisionFilterDeclaration().ExcludeWithin(all_ids))
+        manager.Apply(CollisionFilterDeclaration().AllowBetween(set_a, set_b))
+        ctx = DistanceContext(diagram_context, self.plant.GetMyMutableContextFromRoot(diagram_context), sg_context,
+                              len(self.geometries(a)) * len(self.geometries(b)))
+        self._distance_contexts[key] = ctx
+        return ctx
+
+    # --- evaluations at a configuration ---------------------------------------------------
+
+    def signed_distance(self, a: str, b: str, q: np.ndarray) -> float:
+        """Smallest signed distance between the geometries of a and b at configuration q (m)."""
+        ctx = self.distance_context(a, b)
+        self.plant.SetPositions(ctx.plant_context, q)
+        query = self.scene_graph.get_query_output_port().Eval(ctx.scene_graph_context)
+        pairs = query.ComputeSignedDistancePairwiseClosestPoints(max_distance=100.0)
+        if pairs:
+            return min(p.distance for p in pairs)
+        # Both sets static (anchored pairs are always filtered): measure pair by pair.
+        return min(query.ComputeSignedDistancePairClosestPoints(ga, gb).distance
+                   for ga in self.geometries(a) for gb in self.geometries(b))
+
+    def point(self, value: str, q: np.ndarray) -> np.ndarray:
+        frame, p = self.reference(value)
+        self.plant.SetPositions(self.plant_context, q)
+        return self.plant.CalcPointsPositions(self.plant_context, frame, p.reshape(3, 1), self.plant.world_frame())[:, 0]
+
+    def axis(self, value: str, q: np.ndarray) -> np.ndarray:
+        """The z axis of the value's frame, in world coordinates."""
+        frame, _ = self.reference(value)
+        self.plant.SetPositions(self.plant_context, q)
+        return self.plant.CalcRelativeTransform(self.plant_context, self.plant.world_frame(), frame).rotation().matrix()[:, 2]
+
+    def point_velocity(self, value: str, q: np.ndarray, v: np.ndarray) -> np.ndarray:
+        from pydrake.multibody.tree import JacobianWrtVariable
+        frame, p = self.reference(value)
+        self.plant.SetPositions(self.plant_context, q)
+        jac = self.plant.CalcJacobianTranslationalVelocity(
+            self.plant_context, JacobianWrtVariable.kV, frame, p, self.plant.world_frame(), self.plant.world_frame())
+        return jac @ v
