@@ -1,0 +1,141 @@
+"""The TUI's only doorway to the core and the planner (imported lazily: the first screen
+must not wait for WordNet or pydrake). Everything here is a thin call into
+``parsec_tui.core`` / ``parsec_tui.planning``; no part of the algorithm lives here.
+"""
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any, Callable
+
+from .widgets.constraints import ActiveConstraint
+
+
+# ---------------------------------------------------------------- scenario + tree
+def load(path: str | Path) -> tuple[Any, Any]:
+    from parsec_tui.core.tree import ParsecTree
+    from parsec_tui.scenario import load_scenario
+
+    scenario = load_scenario(path)
+    return scenario, ParsecTree.build(scenario.domain)
+
+
+def describe_node(node: Any, domain: Any) -> str:
+    """Tree label: plain words for leaves, the parameter set for inner nodes."""
+    constraint = getattr(node, "constraint", None)
+    if constraint is not None:
+        return constraint.key
+    return node.label(domain)
+
+
+# ---------------------------------------------------------------- scorer
+def real_scorer(scenario: Any) -> Any:
+    from parsec_tui.core.feedback import FeedbackScorer
+
+    scorer = FeedbackScorer(scenario.domain)
+    scorer.score("the cup")  # loads WordNet and the domain's synsets now, in the worker
+    return scorer
+
+
+# ---------------------------------------------------------------- dialogue
+def new_dialogue(tree: Any, scorer: Any, explanation: str, method: str, seed: int | None,
+                 grounding: Any = None, active: list[Any] = ()) -> Any:
+    from parsec_tui.core.engine import Dialogue
+
+    return Dialogue(tree, scorer, explanation, method, seed=seed,
+                    exclude=[c.key for c in active], grounding=grounding)
+
+
+def parse_answer(text: str, question: Any) -> Any:
+    from parsec_tui.core.answers import parse_answer as parse
+
+    return parse(text, question)
+
+
+def answer_of(kind: str) -> Any:
+    from parsec_tui.core.engine import Answer
+
+    return {"yes": Answer.yes, "no": Answer.no, "unsure": Answer.unsure}[kind]()
+
+
+def candidates(dialogue: Any, domain: Any, count: int = 4) -> list[str]:
+    """The best-ranked open leaves, as the engine scores them."""
+    state = getattr(dialogue, "state", None)
+    if state is None:
+        return []
+    leaves = [n for n in state.tree.leaves if state.is_open(n)]
+    best = state.by_score(leaves)[:count]
+    return [f"{n.constraint.key}  ({state.node_scores[n.id]:.2f})" for n in best if n.constraint is not None]
+
+
+def outcome_record(outcome: Any, domain: Any) -> dict[str, Any]:
+    try:
+        return dict(outcome.to_json(domain))
+    except Exception:  # an older/newer Outcome: keep what is sure to be there
+        constraint = getattr(outcome, "constraint", None)
+        return {"constraint": key(constraint) if constraint is not None else None}
+
+
+def key(constraint: Any) -> str:
+    return getattr(constraint, "key", str(constraint))
+
+
+def active_constraint(constraint: Any, domain: Any) -> ActiveConstraint:
+    values = []
+    for lifted_type in constraint.lifted_types(domain):
+        v = constraint.value(lifted_type)
+        if v is not None:
+            from parsec_tui.core.domain import format_quantity
+
+            values.append(format_quantity(domain.types[lifted_type].unit or "", v))
+    return ActiveConstraint(constraint, constraint.render(domain), ", ".join(values))
+
+
+# ---------------------------------------------------------------- planner
+class PlannerUnavailable(RuntimeError):
+    pass
+
+
+def real_planner(scenario: Any) -> Any:
+    try:
+        from parsec_tui import planning  # noqa: F401  (pydrake is imported here, in a worker)
+    except ImportError as exc:
+        raise PlannerUnavailable(f"the planner is not installed ({exc})") from None
+    factory = getattr(planning, "make_planner", None) or getattr(planning, "Planner", None)
+    if factory is None:
+        raise PlannerUnavailable("the planning package has no planner yet")
+    return factory(scenario)
+
+
+def plan(planner: Any, active: list[ActiveConstraint], *, progress: Callable[..., None],
+         cancelled: Callable[[], bool]) -> Any:
+    constraints = [a.constraint for a in active]
+    modes = {a.constraint.key: a.mode for a in active}
+    return planner.plan(constraints, modes=modes, progress=progress, cancelled=cancelled)
+
+
+def grounding(result: Any) -> Any:
+    """The failed plan as evidence for the dialogue, when the planner offers it."""
+    if result is None:
+        return None
+    return getattr(result, "grounding", None)
+
+
+# ---------------------------------------------------------------- script export
+def to_script(records: list[dict[str, Any]], scenario_path: Path) -> str:
+    from .transcript import script_lines
+
+    header = [f"# parsec-tui session on {scenario_path}",
+              f"# replay: parsec-tui run {scenario_path} --script THIS_FILE"]
+    return "\n".join([*header, *script_lines(records)]) + "\n"
+
+
+# ---------------------------------------------------------------- errors
+def friendly(exc: BaseException) -> str:
+    """One line for the person; never a traceback."""
+    text = str(exc).strip() or exc.__class__.__name__
+    name = exc.__class__.__name__
+    if name in ("FileError", "AnswerError", "WordNetMissing", "PlannerUnavailable"):
+        return text
+    if isinstance(exc, MemoryError):
+        return "out of memory"
+    return f"{text} ({name})"

@@ -1,0 +1,49 @@
+"""The help screen: what the robot is doing and every key (taken from the live bindings)."""
+from __future__ import annotations
+
+from rich.table import Table
+from rich.text import Text
+from textual.binding import Binding
+from textual.containers import VerticalScroll
+from textual.screen import ModalScreen
+from textual.widgets import Static
+
+INTRO = (
+    "The robot ran a skill and it failed. Tell it in your own words what went wrong; "
+    "it then asks yes/no questions, one at a time, to find the rule it broke, adds that rule "
+    "as a constraint and plans the skill again. If the skill still fails it asks you again."
+)
+
+# (keys, what) for keys that belong to widgets, shown next to the app's own bindings.
+WIDGET_KEYS = [
+    ("y / n / u", "answer Yes / No / Not sure (when a yes/no question is asked)"),
+    ("i", "type an answer in words instead (\"yes\", \"nope\", \"not sure\")"),
+    ("enter", "send what you typed"),
+    ("tab / shift+tab", "move between the panes"),
+    ("x / delete", "remove the selected constraint (in the Constraints pane)"),
+    ("m", "switch the selected constraint between bound (must hold) and cost (preferred)"),
+    ("ctrl+p", "command palette: every action by name"),
+    ("ctrl+q", "quit (the session is already saved as it goes)"),
+]
+
+
+class HelpScreen(ModalScreen[None]):
+    BINDINGS = [Binding("escape,q,f1,question_mark", "dismiss", "Close help", id="help.close")]
+
+    def __init__(self, app_bindings: list[tuple[str, str]]) -> None:
+        super().__init__()
+        self.app_bindings = app_bindings
+
+    def compose(self):
+        table = Table(show_header=False, box=None, padding=(0, 2, 0, 0))
+        table.add_column(style="bold")
+        table.add_column()
+        for keys, what in [*self.app_bindings, *WIDGET_KEYS]:
+            table.add_row(keys, what)
+        with VerticalScroll(id="help-box") as box:
+            box.border_title = "Help — esc closes"
+            yield Static(Text(INTRO), id="help-intro")
+            yield Static(table, id="help-keys")
+
+    def action_dismiss(self) -> None:
+        self.dismiss(None)

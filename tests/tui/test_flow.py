@@ -1,0 +1,232 @@
+"""Pilot tests of the whole TUI flow: explanation → questions → constraint → re-plan."""
+from __future__ import annotations
+
+import json
+import time
+
+import pytest
+
+from .conftest import SCENARIOS, SIZE, drive, make_app, settle, type_text
+from .fakes import FakePlanner
+
+EXPLANATIONS = {
+    "handoff": "you spilled my coffee",
+    "pouring": "the water should go into the bowl",
+    "cleaning": "you came too close to me",
+}
+
+
+@pytest.mark.parametrize("name", SCENARIOS)
+async def test_whole_flow_repairs_the_skill(name, data_dir):
+    app = make_app(name, data_dir=data_dir)
+    async with app.run_test(size=SIZE) as pilot:
+        await drive(app, pilot, EXPLANATIONS[name])
+        assert app.phase == "done", [t.text for t in app.conversation.turns]
+        assert [a.constraint.key for a in app.active] == [c.key for c in app.scenario.intended]
+        assert app.active[0].constraint == app.scenario.intended[0]  # value included
+        assert app.plan_pane.state == "success"
+        texts = [t.text for t in app.conversation.turns]
+        assert any(t.startswith("Done") for t in texts)
+        assert app.tree_pane.tree_view.marked()  # asked nodes are marked in the tree
+        # the planner saw no constraint first (the failing run), then the repair
+        assert app.planner.calls[0] == [] and app.planner.calls[-1] == [app.active[0].constraint.key]
+    records = [json.loads(line) for line in app.transcript.path.read_text().splitlines()]
+    events = [r["event"] for r in records]
+    assert events[0] == "scenario" and "explanation" in events and "constraint" in events
+    assert records[-1]["event"] == "plan" and records[-1]["success"] is True
+
+
+async def test_first_screen_says_how_the_skill_failed_without_waiting():
+    started = time.monotonic()
+    app = make_app("handoff")
+    async with app.run_test(size=SIZE) as pilot:
+        await pilot.pause()
+        while not app.conversation.turns and time.monotonic() - started < 5:
+            await pilot.pause(0.05)
+        assert time.monotonic() - started < 2.0
+        assert "the cup tilted 44°" in app.conversation.turns[0].text
+        assert app.answer_bar.mode == "explain"
+
+
+async def test_typed_words_answer_yes_no_questions():
+    app = make_app("handoff")
+    async with app.run_test(size=SIZE) as pilot:
+        await settle(app, pilot, until=lambda a: a.phase == "explain")
+        await type_text(app, pilot, "the cup tilted too much")
+        await settle(app, pilot, until=lambda a: a.phase == "asking")
+        first = app.question
+        await type_text(app, pilot, "nope")
+        await settle(app, pilot, until=lambda a: a.phase == "asking")
+        assert app.tree_pane.tree_view.marks[id(first.node)] == "no"
+        assert app.conversation.turns[-2].text == "nope"
+
+
+async def test_a_bad_answer_gets_a_friendly_line_and_the_question_stays():
+    app = make_app("handoff")
+    async with app.run_test(size=SIZE) as pilot:
+        await settle(app, pilot, until=lambda a: a.phase == "explain")
+        await type_text(app, pilot, "keep the cup upright")
+        await settle(app, pilot, until=lambda a: a.phase == "asking")
+        while app.question.kind != "value":
+            key = "y" if app.question.node.constraint is None or app.question.node.constraint.key == "upright(cup, angle)" else "n"
+            await pilot.press(key)
+            await settle(app, pilot, until=lambda a: a.phase == "asking")
+        value_question = app.question
+        await type_text(app, pilot, "banana")
+        await settle(app, pilot, until=lambda a: a.phase == "asking")
+        assert app.conversation.turns[-1].who == "error"
+        assert app.question is value_question
+        await type_text(app, pilot, "a foot")  # a distance for an angle question: also refused
+        await settle(app, pilot, until=lambda a: a.phase == "asking")
+        assert app.conversation.turns[-1].who == "error"
+        await type_text(app, pilot, "20°")
+        await settle(app, pilot, until=lambda a: a.phase in ("done", "explain"))
+        assert app.phase == "done"
+        assert app.active[0].value == "20°"
+
+
+async def test_undo_removes_the_constraint_and_plans_again():
+    app = make_app("handoff")
+    async with app.run_test(size=SIZE) as pilot:
+        await drive(app, pilot, EXPLANATIONS["handoff"])
+        assert app.phase == "done"
+        await pilot.press("ctrl+z")
+        await settle(app, pilot, until=lambda a: a.phase in ("explain", "done"))
+        assert app.active == []
+        assert app.planner.calls[-1] == []
+        assert app.plan_pane.state == "failed"
+        assert app.phase == "explain"
+        assert any(r["event"] == "undo" for r in app.transcript.records)
+
+
+async def test_still_failing_asks_again_then_an_infeasible_value_is_reported():
+    """Algorithm 1's loop: a constraint that does not fix the skill leads to a new question round."""
+    app = make_app("cleaning")
+    async with app.run_test(size=SIZE) as pilot:
+        await settle(app, pilot, until=lambda a: a.phase == "explain" and a.planner is not None)
+        await type_text(app, pilot, "you came too close to me")
+        await settle(app, pilot, until=lambda a: a.phase == "asking")
+        while app.question.kind != "value":
+            node = app.question.node
+            wanted = {"humans", "robots", "distance", "alex", "arm"}
+            key = "y" if set(node.params) <= wanted and (node.constraint is None or node.constraint.key == "min_distance(arm, alex, distance)") else "n"
+            await pilot.press(key)
+            await settle(app, pilot, until=lambda a: a.phase == "asking")
+        await type_text(app, pilot, "3 m")  # the fake planner finds no plan farther than 2 m
+        await settle(app, pilot, until=lambda a: a.phase in ("explain", "done"))
+        assert app.phase == "explain"
+        assert app.plan_pane.state == "failed"
+        assert "still fails" in app.conversation.turns[-1].text
+        assert app.answer_bar.mode == "explain"  # ready for the next explanation
+
+
+class BrokenPlanner(FakePlanner):
+    def plan(self, constraints, **kwargs):
+        if constraints:
+            raise RuntimeError("SNOPT exited with code 41")
+        return super().plan(constraints, **kwargs)
+
+
+async def test_a_planner_fault_is_one_line_not_a_traceback():
+    app = make_app("handoff", planner=lambda s: BrokenPlanner(s))
+    async with app.run_test(size=SIZE) as pilot:
+        await drive(app, pilot, EXPLANATIONS["handoff"])
+        assert app.phase == "explain"
+        errors = [t.text for t in app.conversation.turns if t.who == "error"]
+        assert errors and "SNOPT exited with code 41" in errors[-1]
+        assert app.plan_pane.state == "failed"
+
+
+async def test_a_planner_that_cannot_load_leaves_the_dialogue_usable():
+    def no_planner(scenario):
+        raise ImportError("No module named 'pydrake'")
+
+    app = make_app("handoff", planner=no_planner)
+    async with app.run_test(size=SIZE) as pilot:
+        await settle(app, pilot, until=lambda a: a.phase == "explain" and a.scorer is not None)
+        assert any("pydrake" in t.text for t in app.conversation.turns if t.who == "error")
+        await type_text(app, pilot, "the cup tilted")
+        await settle(app, pilot, until=lambda a: a.phase == "asking")
+        assert app.question is not None
+
+
+async def test_a_long_plan_can_be_cancelled():
+    app = make_app("handoff", planner=lambda s: FakePlanner(s, delay=20.0))
+    async with app.run_test(size=SIZE) as pilot:
+        await settle(app, pilot, until=lambda a: a.scenario is not None)
+        await pilot.pause(0.3)
+        assert app.plan_pane.state == "planning"
+        app.phase = "planning"  # the first run counts as a plan too
+        await pilot.press("escape")
+        await settle(app, pilot, until=lambda a: a.plan_pane.state != "planning")
+        assert app.plan_pane.state == "idle"
+        assert "cancel" in app.conversation.turns[-1].text.lower()
+
+
+async def test_a_broken_scenario_file_is_explained_and_another_can_be_picked():
+    app = make_app("broken")
+    async with app.run_test(size=SIZE) as pilot:
+        await settle(app, pilot, until=lambda a: a.phase == "broken")
+        error = app.conversation.turns[-1]
+        assert error.who == "error" and "broken.yaml" in error.text and "ctrl+o" in error.text
+        await pilot.press("ctrl+o")
+        await pilot.pause()
+        from parsec_tui.tui.screens.scenario_picker import ScenarioPicker
+
+        assert isinstance(app.screen, ScenarioPicker)
+        picker = app.screen
+        index = [p.stem for p in picker.files].index("pouring")
+        picker.query_one("OptionList").highlighted = index
+        await pilot.press("enter")
+        await settle(app, pilot, until=lambda a: a.phase == "explain" and a.scenario is not None)
+        assert app.scenario.name == "pouring"
+
+
+async def test_restart_forgets_constraints(data_dir):
+    app = make_app("handoff", data_dir=data_dir)
+    async with app.run_test(size=SIZE) as pilot:
+        await drive(app, pilot, EXPLANATIONS["handoff"])
+        first = app.transcript.path
+        await pilot.press("ctrl+r")
+        await settle(app, pilot, until=lambda a: a.phase == "explain" and a.plan_pane.state == "failed")
+        assert app.active == [] and app.transcript.path != first
+        assert len(app.conversation.turns) == 1
+
+
+async def test_save_writes_a_script_and_a_plain_transcript(data_dir):
+    app = make_app("handoff", data_dir=data_dir)
+    async with app.run_test(size=SIZE) as pilot:
+        await drive(app, pilot, EXPLANATIONS["handoff"])
+        await pilot.press("ctrl+s")
+        await pilot.pause()
+    saved = [r for r in app.transcript.records if r["event"] == "saved"][0]
+    from pathlib import Path
+
+    script = Path(saved["script"]).read_text()
+    assert f"explain: {EXPLANATIONS['handoff']}" in script
+    assert "answer: yes" in script
+    assert "Robot:" in Path(saved["text"]).read_text()
+
+
+async def test_help_lists_the_keys_and_closes():
+    app = make_app("handoff")
+    async with app.run_test(size=SIZE) as pilot:
+        await pilot.press("f1")
+        await pilot.pause()
+        from parsec_tui.tui.screens.help import HelpScreen
+
+        assert isinstance(app.screen, HelpScreen)
+        keys = [k for k, _ in app.screen.app_bindings]
+        assert {"ctrl+z", "ctrl+r", "ctrl+o", "ctrl+s", "f5", "escape"} <= set(keys)
+        await pilot.press("escape")
+        await pilot.pause()
+        assert not isinstance(app.screen, HelpScreen)
+
+
+async def test_every_action_is_in_the_command_palette():
+    app = make_app("handoff")
+    async with app.run_test(size=SIZE) as pilot:
+        await settle(app, pilot, until=lambda a: a.phase == "explain")
+        titles = {c.title for c in app.get_system_commands(app.screen)}
+        assert {"Help", "Undo last constraint", "Plan again", "Cancel plan", "Restart",
+                "Switch scenario", "Save session"} <= titles
