@@ -17,6 +17,7 @@ The planning sections (``scene``, ``skill``, ``intent``) are validated by
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass, field
 from functools import lru_cache
 from pathlib import Path
@@ -28,6 +29,9 @@ COMMON_FIELDS = {"name", "title", "description", "domain", "intended", "example_
                  "failure_summary"}
 PLANNING_FIELDS = {"scene", "skill", "intent", "planner"}
 SI_UNIT = {"m": "m", "deg": "degree", "m/s": "m/s"}
+_FILE_UNITS = {"m": ("m", 1.0), "cm": ("m", 0.01), "mm": ("m", 0.001), "deg": ("deg", 1.0),
+               "°": ("deg", 1.0), "degree": ("deg", 1.0), "degrees": ("deg", 1.0),
+               "m/s": ("m/s", 1.0), "cm/s": ("m/s", 0.01)}
 
 SCENARIO_DIR = Path(__file__).resolve().parent.parent / "scenarios"
 
@@ -49,6 +53,10 @@ def parse_quantity_text(text: str | float | int, unit: str) -> float:
     """A value from a file ("20 deg", "30 cm", 0.3) in the SI unit ``unit``."""
     if isinstance(text, (int, float)) and not isinstance(text, bool):
         return float(text)
+    # The units scenario files are usually written in, without importing pint (~1 s).
+    m = re.fullmatch(r"\s*([-+]?\d+(?:\.\d*)?|\.\d+)\s*(m|cm|mm|deg|°|degrees?|m/s|cm/s)\s*", str(text))
+    if m and _FILE_UNITS[m.group(2)][0] == unit:
+        return float(m.group(1)) * _FILE_UNITS[m.group(2)][1]
     registry = _registry()
     try:
         quantity = registry.Quantity(str(text).replace("°", " degree"))
