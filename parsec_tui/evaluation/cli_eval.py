@@ -113,6 +113,8 @@ def run(args: argparse.Namespace) -> int:
     jobs = min(jobs, sum(len(t.explanations) for t in tasks))
 
     console = Console(stderr=False)
+    if not console.is_terminal:
+        console = Console(stderr=False, width=120)  # a file or pipe: no need to squeeze tables
     err_console = Console(stderr=True)
     total = sum(len(t.explanations) for t in tasks) * len(methods) * args.trials
     try:
@@ -131,9 +133,9 @@ def run(args: argparse.Namespace) -> int:
         console.print(timing.describe(jobs))
     written = []
     try:
-        if args.json:
-            from parsec_tui.evaluation.results import write_json
+        from parsec_tui.evaluation.results import write_json
 
+        if args.json:
             write_json(results, args.json)
             written.append(args.json)
         if args.report:
@@ -144,6 +146,9 @@ def run(args: argparse.Namespace) -> int:
             info = RunInfo(command, args.trials, args.seed, jobs, timing.describe(jobs),
                            {t.name: t.corpus_path for t in tasks})
             written.append(str(write_report(results, args.report, info)))
+            if not args.json:  # the report's raw numbers live beside it
+                write_json(results, Path(args.report) / "eval.json")
+                written.append(str(Path(args.report) / "eval.json"))
     except OSError as exc:
         return _error(f"cannot write {exc.filename or 'the output'}: {exc.strerror}")
     for path in written:

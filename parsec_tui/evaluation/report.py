@@ -61,6 +61,48 @@ def verdict_sentences(results: list[ScenarioResult]) -> list[str]:
     return lines
 
 
+def _tukey_table(w, r: ScenarioResult, averaging: str, family: str, only: set[str] | None = None) -> None:
+    w("| bin | ANOVA | pair | mean difference | 95% CI | p | significant |")
+    w("|---|---|---|---|---|---|---|")
+    for bin_name in BINS:
+        a = r.analysis(bin_name, averaging, family)
+        pairs = [p for p in a.tukey if only is None or {p.a, p.b} & only]
+        if not pairs:
+            w(f"| {bin_name} | {a.anova.describe()} | – | – | – | – | – |")
+        for k, p in enumerate(pairs):
+            anova = a.anova.describe() if k == 0 else ""
+            w(f"| {bin_name if k == 0 else ''} | {anova} | {p.a} − {p.b} | {p.diff:+.2f} | "
+              f"[{p.ci[0]:+.2f}, {p.ci[1]:+.2f}] | {format_p(p.p)} | {'yes' if p.significant() else 'no'} |")
+    w("")
+
+
+def _recognised_cell(r: ScenarioResult, index: int, top: int = 4) -> str:
+    rec = r.recognised(index)
+    if not rec:
+        return "nothing"
+    cells = [f"{name} {v:.2f}" for name, v in list(rec.items())[:top]]
+    return ", ".join(cells) + (f" (+{len(rec) - top})" if len(rec) > top else "")
+
+
+def _misleading(r: ScenarioResult) -> str:
+    """Plain facts about the corpus against the methods that read it."""
+    lines = []
+    blank = [i for i in range(len(r.explanations)) if not r.recognised(i)]
+    lines.append(f"- {len(blank)} of {len(r.explanations)} explanations had no word the domain recognises"
+                 + (f" ({', '.join(f'#{i + 1}' for i in blank)})" if blank else "") + ".")
+    if "tree" in r.methods and "tree-nlp" in r.methods:
+        worse = [i for i in range(len(r.explanations))
+                 if r.methods["tree-nlp"].questions[i].mean() > r.methods["tree"].questions[i].mean()]
+        lines.append(f"- tree-nlp needed more questions than tree on {len(worse)} of {len(r.explanations)} "
+                     "explanations" + (f" ({', '.join(f'#{i + 1}' for i in worse)})" if worse else "") + ".")
+    if "nlp" in r.methods and "tree-nlp" in r.methods:
+        worse = [i for i in range(len(r.explanations))
+                 if r.methods["tree-nlp"].questions[i].mean() > r.methods["nlp"].questions[i].mean()]
+        lines.append(f"- tree-nlp needed more questions than nlp on {len(worse)} of {len(r.explanations)} "
+                     "explanations" + (f" ({', '.join(f'#{i + 1}' for i in worse)})" if worse else "") + ".")
+    return "\n".join(lines) + "\n"
+
+
 def write_report(results: list[ScenarioResult], directory: str | Path, info: RunInfo) -> Path:
     directory = Path(directory)
     directory.mkdir(parents=True, exist_ok=True)
@@ -90,6 +132,10 @@ def write_report(results: list[ScenarioResult], directory: str | Path, info: Run
       "significant; *does not hold* = some difference goes the other way; *contradicted* = some "
       "difference goes significantly the other way.\n")
     w("\n".join(verdict_sentences(results)) + "\n")
+    if any(r.has_extra_methods for r in results):
+        w("The verdicts and this table test the paper's three methods as their own family (more "
+          "methods in a Tukey family would change its p-values); every method run is compared in "
+          "each task's *All methods* section.\n")
     w("| task | bin | ANOVA by explanation | H1 | H2 | ANOVA by skill | H1 | H2 |")
     w("|---|---|---|---|---|---|---|---|")
     for r in results:
@@ -121,28 +167,27 @@ def write_report(results: list[ScenarioResult], directory: str | Path, info: Run
         w(f"## {r.title or r.scenario} (`{r.scenario}`)\n")
         w(f"Intended constraint: `{' and '.join(r.target)}`.\n")
         for averaging in AVERAGINGS:
-            w(f"### Tukey HSD, {AVERAGING_TITLE[averaging]}\n")
-            w("| bin | ANOVA | pair | mean difference | 95% CI | p | significant |")
-            w("|---|---|---|---|---|---|---|")
-            for bin_name in BINS:
-                a = r.analysis(bin_name, averaging)
-                if not a.tukey:
-                    w(f"| {bin_name} | {a.anova.describe()} | – | – | – | – | – |")
-                for k, p in enumerate(a.tukey):
-                    anova = a.anova.describe() if k == 0 else ""
-                    w(f"| {bin_name if k == 0 else ''} | {anova} | {p.a} − {p.b} | {p.diff:+.2f} | "
-                      f"[{p.ci[0]:+.2f}, {p.ci[1]:+.2f}] | {format_p(p.p)} | {'yes' if p.significant() else 'no'} |")
-            w("")
+            w(f"### Tukey HSD, {AVERAGING_TITLE[averaging]} (nlp, tree, tree-nlp)\n")
+            _tukey_table(w, r, averaging, "paper")
+        if r.has_extra_methods:
+            extra = [m for m in r.family("all") if m not in r.family("paper")]
+            for averaging in AVERAGINGS:
+                w(f"### All methods, {AVERAGING_TITLE[averaging]}: ANOVA over {', '.join(r.family('all'))}; "
+                  f"Tukey pairs with {', '.join(extra)}\n")
+                _tukey_table(w, r, averaging, "all", only=set(extra))
+        w(_misleading(r))
         w("### Per explanation (mean yes/no questions over trials; found rate if below 100%)\n")
-        w("| # | quality | explanation | " + " | ".join(r.methods) + " |")
-        w("|---|---|---|" + "---|" * len(r.methods))
+        w("*recognised*: the dictionary elements the explanation scored (v, III-C), best first.\n")
+        w("| # | quality | explanation | recognised | " + " | ".join(r.methods) + " |")
+        w("|---|---|---|---|" + "---|" * len(r.methods))
         for i, e in enumerate(r.explanations):
             cells = []
             for m, table in r.methods.items():
                 cell = f"{table.questions[i].mean():.1f}"
                 found = table.found[i].mean()
                 cells.append(cell if found == 1.0 else f"{cell} ({found:.0%} found)")
-            w(f"| {i + 1} | {e.quality or '–'} | {_escape(e.text)} | " + " | ".join(cells) + " |")
+            w(f"| {i + 1} | {e.quality or '–'} | {_escape(e.text)} | {_recognised_cell(r, i)} | "
+              + " | ".join(cells) + " |")
         w("")
     path = directory / "report.md"
     path.write_text("\n".join(out) + "\n", encoding="utf-8")

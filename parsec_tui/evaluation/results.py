@@ -22,6 +22,11 @@ from parsec_tui.evaluation.stats import Anova, TukeyPair, Verdict, one_way_anova
 
 BINS = ("low", "high", "combined")  # the paper's Fig. 4 order
 AVERAGINGS = ("by_explanation", "by_skill")
+PAPER_METHODS = ("nlp", "tree", "tree-nlp")
+# H1/H2 are about the paper's three methods, so they are tested in a family of exactly
+# those three (adding methods to a Tukey family changes its p-values); "all" compares
+# every method that was run.
+FAMILIES = ("paper", "all")
 
 
 @dataclass
@@ -38,6 +43,7 @@ class MethodTable:
 class Analysis:
     """ANOVA, Tukey HSD and the two hypotheses for one bin and one way of averaging."""
 
+    methods: list[str]
     groups: dict[str, np.ndarray]
     anova: Anova
     tukey: list[TukeyPair]
@@ -54,6 +60,13 @@ class ScenarioResult:
     trials: int
     seed: int
     methods: dict[str, MethodTable] = field(default_factory=dict)
+    scores: list[dict[str, float]] = field(default_factory=list)  # per explanation: element -> v
+
+    def recognised(self, index: int) -> dict[str, float]:
+        """The explanation's non-zero element scores, best first (empty: nothing recognised)."""
+        if index >= len(self.scores):
+            return {}
+        return dict(sorted(self.scores[index].items(), key=lambda kv: (-kv[1], kv[0])))
 
     def rows(self, bin_name: str) -> np.ndarray:
         """Indices of the explanations in a quality bin ("combined" = all of them)."""
@@ -81,21 +94,31 @@ class ScenarioResult:
     def mean_followups(self, method: str) -> float:
         return float(self.methods[method].followups.mean())
 
-    def analysis(self, bin_name: str, averaging: str) -> Analysis:
-        return self._analyses[(bin_name, averaging)]
+    def family(self, name: str) -> list[str]:
+        if name == "paper":
+            return [m for m in PAPER_METHODS if m in self.methods]
+        return list(self.methods)
+
+    @property
+    def has_extra_methods(self) -> bool:
+        return len(self.family("all")) > len(self.family("paper"))
+
+    def analysis(self, bin_name: str, averaging: str, family: str = "paper") -> Analysis:
+        return self._analysis(bin_name, averaging, tuple(self.family(family)))
 
     @cached_property
-    def _analyses(self) -> dict[tuple[str, str], Analysis]:
-        out = {}
-        for bin_name in BINS:
-            for averaging in AVERAGINGS:
-                average = self.by_explanation if averaging == "by_explanation" else self.by_skill
-                groups = {m: average(m, bin_name) for m in self.methods}
-                pairs = tukey_hsd(groups)
-                out[(bin_name, averaging)] = Analysis(
-                    groups, one_way_anova(groups), pairs, verdict("H1", pairs), verdict("H2", pairs)
-                )
-        return out
+    def _cache(self) -> dict:
+        return {}
+
+    def _analysis(self, bin_name: str, averaging: str, methods: tuple[str, ...]) -> Analysis:
+        key = (bin_name, averaging, methods)
+        if key not in self._cache:
+            average = self.by_explanation if averaging == "by_explanation" else self.by_skill
+            groups = {m: average(m, bin_name) for m in methods}
+            pairs = tukey_hsd(groups)
+            self._cache[key] = Analysis(list(methods), groups, one_way_anova(groups), pairs,
+                                        verdict("H1", pairs), verdict("H2", pairs))
+        return self._cache[key]
 
 
 # --- JSON ---------------------------------------------------------------------------
@@ -146,6 +169,7 @@ def scenario_record(result: ScenarioResult) -> dict[str, Any]:
                 "mean_questions": _num(float(table.questions[i].mean())),
                 "found_rate": _num(float(table.found[i].mean())),
                 "mean_followups": _num(float(table.followups[i].mean())),
+                "scores": result.recognised(i),
             }
             for i, e in enumerate(result.explanations)
         ]
@@ -156,17 +180,18 @@ def scenario_record(result: ScenarioResult) -> dict[str, Any]:
             "by_quality": {q: _num(result.mean_questions(name, q)) for q in ("high", "low")},
             "per_explanation": per_explanation,
         }
+    def cell(bin_name: str, averaging: str, family: str) -> dict[str, Any]:
+        a = result.analysis(bin_name, averaging, family)
+        out = {"methods": a.methods, "anova": _anova_json(a.anova),
+               "tukey": _tukey_json(a.tukey, averaging, bin_name)}
+        if family == "paper":
+            out["H1"], out["H2"] = _verdict_json(a.h1), _verdict_json(a.h2)
+        return out
+
     analyses = {
-        bin_name: {
-            averaging: {
-                "anova": _anova_json(result.analysis(bin_name, averaging).anova),
-                "tukey": _tukey_json(result.analysis(bin_name, averaging).tukey, averaging, bin_name),
-                "H1": _verdict_json(result.analysis(bin_name, averaging).h1),
-                "H2": _verdict_json(result.analysis(bin_name, averaging).h2),
-            }
-            for averaging in AVERAGINGS
-        }
-        for bin_name in BINS
+        family: {bin_name: {averaging: cell(bin_name, averaging, family) for averaging in AVERAGINGS}
+                 for bin_name in BINS}
+        for family in FAMILIES
     }
     return {
         "scenario": result.scenario,
@@ -177,9 +202,16 @@ def scenario_record(result: ScenarioResult) -> dict[str, Any]:
         "seed": result.seed,
         "explanations": len(result.explanations),
         "methods": methods,
-        # The combined bin, as the issue's schema asks; every bin is under "analyses".
-        "anova": {a: analyses["combined"][a]["anova"] for a in AVERAGINGS},
-        "tukey": [t for a in AVERAGINGS for t in analyses["combined"][a]["tukey"]],
+        # Every method run, combined bin (the issue's schema); each bin and the paper's
+        # three-method family with the H1/H2 verdicts are under "analyses".
+        "compared": result.family("all"),
+        "anova": {a: analyses["all"]["combined"][a]["anova"] for a in AVERAGINGS},
+        "tukey": [t for a in AVERAGINGS for t in analyses["all"]["combined"][a]["tukey"]],
+        "hypotheses": {
+            bin_name: {a: {h: analyses["paper"][bin_name][a][h]["status"] for h in ("H1", "H2")}
+                       for a in AVERAGINGS}
+            for bin_name in BINS
+        },
         "analyses": analyses,
     }
 

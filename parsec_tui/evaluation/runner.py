@@ -42,8 +42,10 @@ class UnitResult:
     questions: dict[str, list[int]]  # method -> per trial
     followups: dict[str, list[int]]
     found: dict[str, list[bool]]
+    scores: dict[str, float]  # the explanation's non-zero element scores v (III-C)
     seconds: float  # wall time inside the unit
     cpu_seconds: float  # CPU time inside the unit (the machine may be shared)
+    cpu_by_method: dict[str, float]  # CPU time of each method's dialogues
 
 
 class TrialError(RuntimeError):
@@ -98,7 +100,9 @@ def run_unit(task_index: int, task: Task, explanation_index: int, methods: Seque
     questions: dict[str, list[int]] = {}
     followups: dict[str, list[int]] = {}
     found: dict[str, list[bool]] = {}
+    cpu_by_method: dict[str, float] = {}
     for method in methods:
+        method_started = time.process_time()
         q_row, f_row, found_row = [], [], []
         for trial in range(trials):
             user = SimulatedUser(scenario.domain, scenario.intended, seed=seed + trial)
@@ -115,8 +119,10 @@ def run_unit(task_index: int, task: Task, explanation_index: int, methods: Seque
             f_row.append(outcome.followups)
             found_row.append(outcome.constraint is not None and outcome.constraint.key in targets)
         questions[method], followups[method], found[method] = q_row, f_row, found_row
-    return UnitResult(task_index, explanation_index, questions, followups, found,
-                      time.perf_counter() - started, time.process_time() - cpu_started)
+        cpu_by_method[method] = time.process_time() - method_started
+    recognised = {name: round(v, 3) for name, v in scores.values.items() if v > 0}
+    return UnitResult(task_index, explanation_index, questions, followups, found, recognised,
+                      time.perf_counter() - started, time.process_time() - cpu_started, cpu_by_method)
 
 
 def worker_setup_seconds() -> float:
@@ -133,6 +139,7 @@ class RunTiming:
     unit_s: float  # the sum of the work units' wall time, all workers
     cpu_s: float  # the sum of the work units' CPU time, all workers
     dialogues: int
+    ms_per_dialogue: dict[str, float]  # CPU milliseconds per dialogue, by method
 
     @property
     def trials_s(self) -> float:
@@ -143,7 +150,8 @@ class RunTiming:
         per = 1000 * self.cpu_s / max(self.dialogues, 1)
         return (f"{self.dialogues} dialogues in {self.trials_s:.1f} s wall on {jobs} process(es), after "
                 f"{self.setup_s:.1f} s setup (WordNet, trees); {self.cpu_s:.1f} CPU-s in the trials "
-                f"({per:.2f} ms per dialogue, so {self.cpu_s / jobs:.1f} s on {jobs} idle core(s))")
+                f"({per:.2f} ms per dialogue, so {self.cpu_s / jobs:.1f} s on {jobs} idle core(s)); "
+                "CPU ms per dialogue: " + ", ".join(f"{m} {v:.2f}" for m, v in self.ms_per_dialogue.items()))
 
 
 def _setup_probe(_: int) -> float:
@@ -185,8 +193,10 @@ def run_study(tasks: Sequence[Task], methods: Sequence[str], trials: int, seed: 
                 for future in pending:
                     future.cancel()
                 raise
+    per_method = {m: 1000 * sum(r.cpu_by_method[m] for r in results) / max(len(units) * trials, 1)
+                  for m in methods}
     timing = RunTiming(time.perf_counter() - started, setup_s, sum(r.seconds for r in results),
-                       sum(r.cpu_seconds for r in results), len(units) * per_unit)
+                       sum(r.cpu_seconds for r in results), len(units) * per_unit, per_method)
     return assemble(tasks, methods, trials, seed, results), timing
 
 
@@ -205,6 +215,10 @@ def assemble(tasks: Sequence[Task], methods: Sequence[str], trials: int, seed: i
                 arrays[m][1][unit.explanation] = unit.followups[m]
                 arrays[m][2][unit.explanation] = unit.found[m]
         result = ScenarioResult(task.name, task.title, list(task.target), list(task.explanations), trials, seed)
+        result.scores = [{} for _ in range(n)]
+        for unit in units:
+            if unit.task == i:
+                result.scores[unit.explanation] = unit.scores
         for m in methods:
             result.methods[m] = MethodTable(m, *arrays[m])
         out.append(result)

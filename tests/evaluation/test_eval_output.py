@@ -69,9 +69,24 @@ def test_json_schema(tmp_path):
         assert isinstance(pair["significant"], bool)
     for bin_name in ("low", "high", "combined"):
         for averaging in ("by_explanation", "by_skill"):
-            cell = record["analyses"][bin_name][averaging]
+            cell = record["analyses"]["paper"][bin_name][averaging]
             check_anova(cell["anova"])
             assert cell["H1"]["status"] == "holds" and cell["H2"]["status"] == "holds"
+
+
+def test_extra_methods_are_compared_but_do_not_enter_the_hypotheses(tmp_path):
+    result = synthetic_result()
+    table = result.methods["tree-nlp"]
+    result.methods["oracle"] = MethodTable("oracle", np.ones_like(table.questions), table.followups, table.found)
+    write_json([result], tmp_path / "x.json")
+    record = json.loads((tmp_path / "x.json").read_text())["scenarios"][0]
+    assert record["compared"] == ["nlp", "tree", "tree-nlp", "oracle"]
+    assert record["anova"]["by_explanation"]["df"] == [3, 20]  # every method run
+    assert len(record["tukey"]) == 2 * 6
+    paper = record["analyses"]["paper"]["combined"]["by_explanation"]
+    assert paper["methods"] == ["nlp", "tree", "tree-nlp"] and paper["anova"]["df"] == [2, 15]
+    assert "H1" not in record["analyses"]["all"]["combined"]["by_explanation"]
+    assert record["hypotheses"]["combined"]["by_skill"] == {"H1": "holds", "H2": "holds"}
 
 
 def test_json_undefined_statistics_are_null(tmp_path):
@@ -81,7 +96,8 @@ def test_json_undefined_statistics_are_null(tmp_path):
     record = json.loads((tmp_path / "one.json").read_text())["scenarios"][0]
     assert record["anova"]["by_explanation"]["F"] is None
     assert record["methods"]["nlp"]["by_quality"]["high"] is None
-    assert record["analyses"]["combined"]["by_explanation"]["H1"]["status"] == "n/a"
+    assert record["analyses"]["paper"]["combined"]["by_explanation"]["H1"]["status"] == "n/a"
+    assert record["hypotheses"]["combined"]["by_explanation"] == {"H1": "n/a", "H2": "n/a"}
 
 
 def test_report_writes_markdown_and_plots(tmp_path):

@@ -55,8 +55,17 @@ def test_eval_command_writes_json_and_report(corpus, tmp_path, capsys):
     assert list(record["methods"]) == ["tree-nlp", "nlp"]
     assert record["anova"]["by_skill"]["df"] == [1, 4]
     assert (out / "report.md").exists() and (out / "fig4_by_explanation.png").exists()
+    rows = record["methods"]["nlp"]["per_explanation"]
+    assert rows[0]["scores"]["cup"] == 1.0 and rows[1]["scores"] == {}  # "that was bad"
+    assert "| 2 | low | that was bad | nothing |" in (out / "report.md").read_text()
     printed = capsys.readouterr().out
     assert "tree-nlp" in printed and "wrote" in printed
+
+
+def test_report_alone_also_writes_its_json(corpus, tmp_path):
+    assert main(["eval", "handoff", "--explanations", str(corpus), "--trials", "2", "--jobs", "1",
+                 "--methods", "tree", "--quiet", "--report", str(tmp_path)]) == 0
+    assert json.loads((tmp_path / "eval.json").read_text())["scenarios"][0]["trials"] == 2
 
 
 @pytest.mark.parametrize(
