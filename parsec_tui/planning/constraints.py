@@ -94,7 +94,7 @@ class ConstraintModel:
         value = self.measure(q, v)
         if limit is None:
             raise EncodingError(f"'{self.constraint.key}' has no value yet")
-        return value <= limit + 1e-9 if self.worst == "max" else value >= limit - 1e-9
+        return bool(value <= limit + 1e-9 if self.worst == "max" else value >= limit - 1e-9)
 
     def segment(self) -> tuple[float, float]:
         """Normalised-time range the constraint applies over."""
@@ -180,7 +180,7 @@ class Above(_Footprint, ConstraintModel):
     def holds_at(self, q, v=None):
         centre, _, top, radius = self.footprint_of(self.args[1], q)
         p = self.world.point(self.args[0], q)
-        return float(np.linalg.norm(p[:2] - centre)) <= radius + 1e-9 and p[2] >= top - 1e-9
+        return bool(float(np.linalg.norm(p[:2] - centre)) <= radius + 1e-9 and p[2] >= top - 1e-9)
 
     def segment(self):
         return tuple(self.skill.action_segment)
@@ -295,7 +295,7 @@ class MaxSpeed(ConstraintModel):
 
     def terms(self, samples):
         limit = self.threshold() * (1.0 - MARGINS["speed_fraction"])
-        evaluator = _speed_constraint(self.world, self.args[0], limit)
+        evaluator, self._keepalive = _speed_constraint(self.world, self.args[0], limit)
         return [Term(evaluator, s, True) for s in samples]
 
 
@@ -328,9 +328,8 @@ def _speed_constraint(world: PlanningWorld, value: str, limit: float):
     prog = MathematicalProgram()
     x = prog.NewContinuousVariables(2 * nq)
     binding = prog.AddConstraint(squared_speed, np.array([0.0]), np.array([limit ** 2]), x)
-    evaluator = binding.evaluator()
-    evaluator._keepalive = (plant_ad, context_ad, prog)  # the closure needs these alive
-    return evaluator
+    # The closure needs the AutoDiff plant, its context and the program alive as long as the evaluator.
+    return binding.evaluator(), (plant_ad, context_ad, prog)
 
 
 FAMILIES = {"upright": Upright, "above": Above, "below": Below, "min_distance": MinDistance,

@@ -36,7 +36,7 @@ from parsec_tui.planning.constraints import (
 from parsec_tui.planning.spec import METRICS, CupPose, PlanningSpec, load_planning_spec
 from parsec_tui.planning.world import PlanningWorld
 
-ProgressCallback = Callable[[str, float], None]
+ProgressCallback = Callable[[float, str], None]  # (fraction done 0..1, stage in words)
 
 
 class PlanningFault(Exception):
@@ -58,6 +58,18 @@ class PlanResult:
     trajectory: Any = None  # BsplineTrajectory (None when nothing was solved)
     solver_status: str = ""
     constraint_violations: int = 0  # how many of ``violations`` are active constraints (they come first)
+    problem: Any = field(default=None, repr=False)
+
+    @property
+    def grounding(self):
+        """Evidence from this plan for the dialogue (a PlanGrounding), or None without a trajectory."""
+        if self.trajectory is None or self.problem is None:
+            return None
+        if getattr(self, "_grounding", None) is None:
+            from parsec_tui.planning.grounding import PlanGrounding
+
+            self._grounding = PlanGrounding(self.problem, self)
+        return self._grounding
 
     def to_json(self) -> dict[str, Any]:
         return {
@@ -210,33 +222,40 @@ class PlanningProblem:
 
     # --- planning -----------------------------------------------------------------------
 
-    def plan(self, active: list[ActiveConstraint] | None = None, *, samples: int | None = None,
-             progress: ProgressCallback | None = None, cancel: Callable[[], bool] | None = None,
+    def plan(self, active: list | None = None, *, modes: dict[str, str] | None = None,
+             samples: int | None = None, progress: ProgressCallback | None = None,
+             cancel: Callable[[], bool] | None = None, cancelled: Callable[[], bool] | None = None,
              seed_from_last: bool = True) -> PlanResult:
-        """Plan with ``active`` constraints, verify densely; never raises for planning problems."""
-        active = list(active or [])
+        """Plan with ``active`` constraints, verify densely; never raises for planning problems.
+
+        ``active`` holds ActiveConstraint items, or core Constraints whose mode comes from
+        ``modes`` (key -> "bound" | "cost", default bound). ``cancel()`` is polled between
+        stages (SNOPT itself cannot be interrupted; its time limit is skill.timeout_s).
+        """
+        active = [a if isinstance(a, ActiveConstraint) else ActiveConstraint(a, (modes or {}).get(a.key, "bound"))
+                  for a in (active or [])]
         keys = [f"{a.key} [{a.mode}]" for a in active]
-        report = progress or (lambda stage, fraction: None)
-        cancelled = cancel or (lambda: False)
+        report = progress or (lambda fraction, stage: None)
+        is_cancelled = cancel or cancelled or (lambda: False)
         try:
             static_faults = self._static_faults(active)
             if static_faults:
                 return self._failed(keys, " ".join(static_faults), 0.0)
-            report("building", 0.0)
+            report(0.0, "building the problem")
             kto = self._build(active, samples)
             kto.SetInitialGuess(self._initial_guess(kto, seed_from_last))
-            if cancelled():
+            if is_cancelled():
                 raise Cancelled()
-            report("solving", 0.1)
+            report(0.1, "solving")
             options = SolverOptions()
             options.SetOption(self.solver.id(), "Time limit", float(self.skill.timeout_s))
             options.SetOption(self.solver.id(), "Major iterations limit", 1000)
             start = time.perf_counter()
             result = self.solver.Solve(kto.prog(), None, options)
             solve_seconds = time.perf_counter() - start
-            if cancelled():
+            if is_cancelled():
                 raise Cancelled()
-            report("verifying", 0.8)
+            report(0.8, "verifying")
             trajectory = kto.ReconstructTrajectory(result)
             plan = self.verify(trajectory, active)
             plan.solve_seconds = solve_seconds
@@ -244,6 +263,7 @@ class PlanningProblem:
             plan.constraints = keys
             plan.solver_status = str(result.get_solution_result()).split(".")[-1]
             plan.success = plan.solver_success and plan.success
+            plan.problem = self
             if solve_seconds > self.skill.timeout_s:
                 plan.success = False
                 plan.fault = (f"The planner took {solve_seconds:.1f} s, more than the {self.skill.timeout_s:g} s "
@@ -257,7 +277,7 @@ class PlanningProblem:
             elif not plan.intent_ok:
                 plan.fault = (f"The plan does not do what is needed ({self.intent.summary}): "
                               + "; ".join(plan.violations) + ".")
-            report("done", 1.0)
+            report(1.0, "done")
             if plan.success:
                 self.last_good = plan
             return plan
@@ -267,7 +287,7 @@ class PlanningProblem:
             return self._failed(keys, f"{exc}.", 0.0)
 
     def _failed(self, keys, fault: str, solve_seconds: float) -> PlanResult:
-        return PlanResult(False, False, False, solve_seconds, 0.0, {}, [], keys, fault=fault)
+        return PlanResult(False, False, False, solve_seconds, 0.0, {}, [], keys, fault=fault, problem=self)
 
     def _static_faults(self, active: list[ActiveConstraint]) -> list[str]:
         """Constraints on things the robot does not move: they hold or not whatever the plan."""

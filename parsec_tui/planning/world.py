@@ -47,9 +47,11 @@ class DistanceContext:
 
 
 class PlanningWorld:
-    def __init__(self, scene: SceneSpec, source: str | Path = "<scenario>"):
+    def __init__(self, scene: SceneSpec, builder: DiagramBuilder | None = None):
+        """Build the world; with ``builder`` the caller adds more systems (a visualiser) and builds."""
         self.scene = scene
-        builder = DiagramBuilder()
+        own_builder = builder is None
+        builder = builder or DiagramBuilder()
         plant, scene_graph = AddMultibodyPlantSceneGraph(builder, time_step=0.0)
         self.plant: MultibodyPlant = plant
         self.scene_graph: SceneGraph = scene_graph
@@ -72,14 +74,14 @@ class PlanningWorld:
             plant.WeldFrames(plant.GetFrameByName("held_cup", self.robot), body.body_frame())
             self.instances[scene.held] = instance
         plant.Finalize()
-        self.meshcat_visualizer = None
-        self.builder = builder
-        self.diagram = builder.Build()
-        self.diagram_context = self.diagram.CreateDefaultContext()
-        self.plant_context = plant.GetMyContextFromRoot(self.diagram_context)
         self.nq = plant.num_positions()
         self._distance_contexts: dict[tuple, DistanceContext] = {}
         self._geometry_cache: dict[str, tuple] = {}
+        self._distance_memo: dict[tuple, float] = {}  # verification asks the same (pair, q) several times
+        if own_builder:
+            self.diagram = builder.Build()
+            self.diagram_context = self.diagram.CreateDefaultContext()
+            self.plant_context = plant.GetMyMutableContextFromRoot(self.diagram_context)
         self.footprints = {
             name: Footprint(np.array(p.position[:2]), p.position[2], p.position[2] + p.height, p.radius)
             for name, p in scene.objects.items()
@@ -158,15 +160,25 @@ class PlanningWorld:
 
     def signed_distance(self, a: str, b: str, q: np.ndarray) -> float:
         """Smallest signed distance between the geometries of a and b at configuration q (m)."""
+        memo_key = (a, b, q.tobytes())
+        if memo_key in self._distance_memo:
+            return self._distance_memo[memo_key]
         ctx = self.distance_context(a, b)
         self.plant.SetPositions(ctx.plant_context, q)
         query = self.scene_graph.get_query_output_port().Eval(ctx.scene_graph_context)
-        pairs = query.ComputeSignedDistancePairwiseClosestPoints(max_distance=100.0)
+        # A short search radius lets the broad phase skip far pairs; widen only if nothing is near.
+        pairs = query.ComputeSignedDistancePairwiseClosestPoints(max_distance=0.6) or \
+            query.ComputeSignedDistancePairwiseClosestPoints(max_distance=100.0)
         if pairs:
-            return min(p.distance for p in pairs)
-        # Both sets static (anchored pairs are always filtered): measure pair by pair.
-        return min(query.ComputeSignedDistancePairClosestPoints(ga, gb).distance
-                   for ga in self.geometries(a) for gb in self.geometries(b))
+            distance = min(p.distance for p in pairs)
+        else:
+            # Both sets static (anchored pairs are always filtered): measure pair by pair.
+            distance = min(query.ComputeSignedDistancePairClosestPoints(ga, gb).distance
+                           for ga in self.geometries(a) for gb in self.geometries(b))
+        if len(self._distance_memo) > 4096:
+            self._distance_memo.clear()
+        self._distance_memo[memo_key] = distance
+        return distance
 
     def point(self, value: str, q: np.ndarray) -> np.ndarray:
         frame, p = self.reference(value)

@@ -1,0 +1,139 @@
+"""``parsec-tui run``: repair a scenario's skill end to end (Algorithm 1) without the TUI.
+
+    parsec-tui run SCENARIO (--simulate | --script FILE) [--explanation TEXT] [--method M]
+                   [--mode bound|cost] [--json] [--meshcat] [--html FILE]
+
+Plans the trained skill, shows how it fails, takes the explanation, runs the dialogue
+(answered by the simulated user or by the script), adds the constraint, re-plans,
+verifies, and loops until the skill works or the person gives up. Exit code 0 when
+repaired, 1 when not, 2 for bad input.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+
+DEFAULT_METHOD = "tree-nlp"
+
+
+def add_parser(subparsers) -> None:
+    p = subparsers.add_parser("run", help="plan, explain, ask, re-plan and verify a scenario (no TUI)",
+                              description=__doc__.splitlines()[0])
+    p.add_argument("scenario", help="scenario file, or a name from scenarios/ (handoff, pouring, cleaning)")
+    who = p.add_mutually_exclusive_group(required=True)
+    who.add_argument("--simulate", action="store_true",
+                     help="answer with a simulated user who wants the scenario's intended fix")
+    who.add_argument("--script", metavar="FILE",
+                     help="replay explain:/answer: lines from FILE (format: parsec_tui/script.py)")
+    p.add_argument("--explanation", metavar="TEXT",
+                   help="what went wrong (default: the script's first explain: line, or the scenario's example)")
+    p.add_argument("--method", default=DEFAULT_METHOD, help=f"query method (default {DEFAULT_METHOD})")
+    p.add_argument("--mode", choices=("bound", "cost"), default="bound",
+                   help="how --simulate adds constraints (default bound; scripts say mode: per iteration)")
+    p.add_argument("--max-iterations", type=int, default=3, help="explanations to try before giving up (3)")
+    p.add_argument("--seed", type=int, default=0, help="seed for the dialogue's tie-breaking shuffle")
+    p.add_argument("--json", action="store_true", help="print the repair record as JSON")
+    p.add_argument("--meshcat", action="store_true", help="show the plans in Meshcat on localhost")
+    p.add_argument("--html", metavar="FILE", help="write a self-contained replay of the faulty and repaired plan")
+
+
+def _say(args, text: str) -> None:
+    if not args.json:
+        print(text, flush=True)
+
+
+def run(args: argparse.Namespace) -> int:
+    from parsec_tui.core.methods import available_methods
+    from parsec_tui.scenario import load_scenario
+    from parsec_tui.script import load_script
+
+    if args.method not in available_methods():
+        print(f"parsec-tui: unknown method '{args.method}' (known: {', '.join(available_methods())})",
+              file=sys.stderr)
+        return 2
+    if args.explanation is not None and not args.explanation.strip():
+        print("parsec-tui: the explanation is empty; say in a few words what went wrong", file=sys.stderr)
+        return 2
+    if args.max_iterations < 1:
+        print("parsec-tui: --max-iterations must be at least 1", file=sys.stderr)
+        return 2
+    scenario = load_scenario(args.scenario)
+    script = load_script(args.script) if args.script else None  # bad lines fail before any planning
+
+    _say(args, f"{scenario.title}: loading the robot and the scene…")
+    from parsec_tui.planning.planner import PlanningProblem, describe_metrics
+    from parsec_tui.planning.repair import ScriptResponder, SimulatedResponder, repair
+
+    problem = PlanningProblem.from_scenario(scenario)
+    if script is not None:
+        responder = ScriptResponder(script, args.explanation)
+    else:
+        responder = SimulatedResponder(scenario, args.explanation, mode=args.mode, seed=args.seed)
+
+    viewer = None
+    if args.meshcat or args.html:
+        from parsec_tui.planning.viz import PlanViewer
+
+        viewer = PlanViewer(problem)
+        _say(args, f"Meshcat: {viewer.url}")
+
+    def on_event(kind: str, data: dict) -> None:
+        if args.json:
+            return
+        if kind == "baseline":
+            plan = data["plan"]
+            state = "works" if plan.success else "fails"
+            print(f"trained skill {state}: {describe_metrics(plan.metrics)}")
+            for v in plan.violations:
+                print(f"  - {v}")
+            if plan.trajectory is None and plan.fault:
+                print(f"  {plan.fault}")
+        elif kind == "explanation":
+            print(f"\nuser:  {data['text']}")
+        elif kind == "question":
+            print(f"robot: {data['question'].text}\nuser:  {data['answer']}")
+        elif kind == "no_constraint":
+            print("robot: I could not find a constraint from that.")
+        elif kind == "constraint":
+            print(f"robot: I will {data['constraint'].render(scenario.domain)} ({data['mode']}); re-planning…")
+        elif kind == "undo":
+            print(f"robot: dropped {data['constraint']}")
+        elif kind == "plan":
+            plan = data["plan"]
+            state = "works" if plan.success else "still fails"
+            print(f"plan {state} ({plan.solve_seconds:.2f} s solve + {plan.verify_seconds:.2f} s check): "
+                  f"{describe_metrics(plan.metrics)}")
+            if plan.fault:
+                print(f"  {plan.fault}")
+            if viewer is not None and args.meshcat:
+                viewer.record([("plan", plan)])
+
+    if viewer is not None and args.meshcat:
+        pass  # the baseline is shown once it is planned (below, through the recording)
+    outcome = repair(problem, scenario, responder, method=args.method, max_iterations=args.max_iterations,
+                     seed=args.seed, on_event=on_event)
+    record = outcome.record
+    if viewer is not None:
+        plans = [("faulty", outcome.baseline)]
+        if outcome.final is not outcome.baseline:
+            plans.append(("repaired", outcome.final))
+        viewer.record(plans)
+        if args.html:
+            path = viewer.write_html(args.html)
+            record["html"] = str(path)
+            _say(args, f"replay written to {path}")
+    if args.json:
+        print(json.dumps(record, indent=2, ensure_ascii=False))
+    else:
+        if record["repaired"]:
+            print(f"\nrepaired: {describe_metrics(outcome.final.metrics)}")
+        else:
+            print("\nnot repaired" + (f": {record.get('note')}" if record.get("note") else ""))
+    if args.meshcat and not args.json:
+        try:
+            input("Meshcat is showing the plans; press Enter to quit. ")
+        except EOFError:
+            pass
+    return 0 if record["repaired"] else 1

@@ -1,0 +1,72 @@
+"""Evidence from the failed plan for the dialogue (implements ``parsec_tui.core.grounding.Grounding``).
+
+Every query is answered from samples of the failed (baseline) trajectory, so it costs
+no planning; results are cached per constraint because methods ask about many leaves.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+from parsec_tui.planning.constraints import EncodingError
+from parsec_tui.planning.planner import PlanningProblem, PlanResult
+
+GROUNDING_SAMPLES = 60  # enough to find the worst state of a smooth 10-point spline; cheap to repeat
+
+
+class PlanGrounding:
+    def __init__(self, problem: PlanningProblem, failed: PlanResult, samples: int = GROUNDING_SAMPLES):
+        if failed.trajectory is None:
+            raise ValueError("grounding needs a solved (if failed) trajectory")
+        self.problem = problem
+        self.failed = failed
+        times, self.qs, self.vs = problem.sample(failed.trajectory, samples)
+        span = times[-1] - times[0]
+        self.s = (times - times[0]) / span if span > 0 else times * 0.0
+        self._measured: dict[str, tuple[float, bool | None] | None] = {}
+
+    def _evaluate(self, constraint) -> tuple[float, bool | None] | None:
+        key = f"{constraint.key}{constraint.lifted}"
+        if key in self._measured:
+            return self._measured[key]
+        try:
+            model = self.problem.model(constraint)
+            seg = model.segment()
+            worst, ok = None, True
+            has_value = model.threshold() is not None
+            for s, q, v in zip(self.s, self.qs, self.vs):
+                if not seg[0] - 1e-9 <= s <= seg[1] + 1e-9:
+                    continue
+                value = model.measure(q, v)
+                if worst is None or (value > worst if model.worst == "max" else value < worst):
+                    worst = value
+                if has_value and not model.holds_at(q, v):
+                    ok = False
+            out = None if worst is None else (float(worst), (not ok) if has_value else None)
+        except (EncodingError, KeyError, ValueError):
+            out = None
+        self._measured[key] = out
+        return out
+
+    def violated(self, constraint: Any) -> bool | None:
+        out = self._evaluate(constraint)
+        return None if out is None else out[1]
+
+    def measured(self, constraint: Any) -> float | None:
+        out = self._evaluate(constraint)
+        return None if out is None else out[0]
+
+    def preview(self, constraint: Any) -> str | None:
+        out = self._evaluate(constraint)
+        if out is None:
+            return None
+        model = self.problem.model(constraint)
+        worst, violated = out
+        where = "during the action" if model.segment() != (0.0, 1.0) else "on the failed run"
+        words = {"max": "reaches", "min": "gets down to"}[model.worst]
+        sentence = f"{where.capitalize()}, the {model.quantity} {words} {model.format(worst)}"
+        if violated is None:
+            return sentence + "."
+        if violated:
+            return sentence + f"; adding this would change that (limit {model.format(model.threshold())})."
+        return sentence + "; this already holds, so adding it would change little."

@@ -1,0 +1,106 @@
+"""Scripts: what a person said in a repair session, replayable by ``parsec-tui run --script FILE``.
+
+A script is plain text, one turn per line (the TUI's "save session" writes the same format):
+
+    # a comment; blank lines are ignored
+    explain: You spilled the tea, keep the cup upright     <- starts a repair iteration
+    answer: yes                                            <- answers the next question
+    answer: no
+    answer: 20 degrees                                     <- a value for a follow-up question
+    mode: cost                                             <- optional: add this iteration's constraint as a cost
+    undo                                                   <- drop the constraint added last
+    give up                                                <- stop repairing
+
+Answers are read by the core answer parser, so anything the dialogue accepts works
+("y", "nope", "not sure", "30 cm", "a foot"). An ``explain:`` line whose iteration runs
+out of ``answer:`` lines ends that dialogue as "no constraint found". No Drake here.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from parsec_tui.yamlio import FileError
+
+KEYWORDS = ("explain", "answer", "mode")
+MODES = ("bound", "cost")
+
+
+@dataclass
+class ScriptLine:
+    line: int
+    text: str
+
+
+@dataclass
+class ScriptIteration:
+    """One explanation and the answers that follow it."""
+
+    explanation: ScriptLine
+    answers: list[ScriptLine] = field(default_factory=list)
+    mode: str = "bound"
+    undo_before: int = 0  # how many constraints to drop before this iteration
+
+
+@dataclass
+class Script:
+    path: Path
+    iterations: list[ScriptIteration]
+    gives_up: bool = False
+    trailing_undo: int = 0
+
+
+def parse_script(text: str, path: str | Path = "<script>") -> Script:
+    iterations: list[ScriptIteration] = []
+    pending_undo = 0
+    gives_up = False
+    for number, raw in enumerate(text.splitlines(), start=1):
+        line = raw.strip()
+        if not line or line.startswith("#"):
+            continue
+        if gives_up:
+            raise FileError(path, "nothing may follow 'give up'", number)
+        lowered = line.lower()
+        if lowered in ("give up", "giveup", "stop", "quit"):
+            gives_up = True
+            continue
+        if lowered == "undo":
+            pending_undo += 1
+            continue
+        keyword, sep, rest = line.partition(":")
+        keyword = keyword.strip().lower()
+        rest = rest.strip()
+        if not sep or keyword not in KEYWORDS:
+            raise FileError(path, f"expected 'explain: ...', 'answer: ...', 'mode: bound|cost', 'undo' or "
+                                  f"'give up', got '{line[:40]}'", number)
+        if not rest:
+            raise FileError(path, f"'{keyword}:' needs some text after it", number)
+        if keyword == "explain":
+            iterations.append(ScriptIteration(ScriptLine(number, rest), undo_before=pending_undo))
+            pending_undo = 0
+            continue
+        if not iterations:
+            raise FileError(path, f"'{keyword}:' before any 'explain:' line", number)
+        if keyword == "answer":
+            iterations[-1].answers.append(ScriptLine(number, rest))
+        else:
+            if rest.lower() not in MODES:
+                raise FileError(path, f"mode must be 'bound' or 'cost', not '{rest}'", number)
+            iterations[-1].mode = rest.lower()
+    if not iterations:
+        raise FileError(path, "the script has no 'explain:' line, so there is nothing to repair with")
+    return Script(Path(path), iterations, gives_up, pending_undo)
+
+
+def load_script(path: str | Path) -> Script:
+    path = Path(path)
+    try:
+        text = path.read_text(encoding="utf-8")
+    except FileNotFoundError:
+        raise FileError(path, "file not found") from None
+    except UnicodeDecodeError as exc:
+        raise FileError(path, f"not UTF-8 text ({exc.reason} at byte {exc.start})") from None
+    except OSError as exc:
+        raise FileError(path, f"cannot be read ({exc.strerror})") from None
+    return parse_script(text, path)

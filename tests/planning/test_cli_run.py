@@ -1,0 +1,59 @@
+"""parsec-tui run: JSON record, exit codes, clear one-line errors."""
+
+from __future__ import annotations
+
+import json
+
+from parsec_tui.cli import main
+
+
+def test_run_simulate_json_repairs_pouring(capsys):
+    rc = main(["run", "pouring", "--simulate", "--explanation", "Pour it into the bowl, not on the table.",
+               "--json"])
+    out = capsys.readouterr().out
+    record = json.loads(out)
+    assert rc == 0
+    assert record["baseline"]["success"] is False and "pour_offset_m" in record["baseline"]["metrics"]
+    assert record["repaired"] is True
+    (iteration,) = record["iterations"]
+    assert iteration["constraint"] == "above(cup, bowl)"
+    assert {"explanation", "yes_no_questions", "followups", "plan"} <= set(iteration)
+    assert iteration["plan"]["success"] is True and iteration["plan"]["solve_seconds"] < 1.0
+
+
+def test_run_writes_an_html_replay(tmp_path, capsys):
+    out = tmp_path / "replay.html"
+    rc = main(["run", "pouring", "--simulate", "--html", str(out)])
+    text = capsys.readouterr().out
+    assert rc == 0 and "repaired" in text
+    html = out.read_text()
+    assert html.startswith("<") and "meshcat" in html.lower() and len(html) > 100_000
+
+
+def test_bad_script_is_one_clear_line_with_exit_2(tmp_path, capsys):
+    script = tmp_path / "s.txt"
+    script.write_text("explain: it spilled\nplease: be careful\n")
+    rc = main(["run", "handoff", "--script", str(script)])
+    err = capsys.readouterr().err
+    assert rc == 2 and "line 2" in err and "Traceback" not in err
+
+
+def test_unknown_scenario_and_method_exit_2(capsys):
+    assert main(["run", "no-such-scenario", "--simulate"]) == 2
+    assert "no such scenario" in capsys.readouterr().err
+    assert main(["run", "handoff", "--simulate", "--method", "guess"]) == 2
+    assert "unknown method" in capsys.readouterr().err
+
+
+def test_bad_planning_section_names_field_and_line(tmp_path, capsys):
+    from pathlib import Path
+
+    source = Path(__file__).resolve().parents[2] / "scenarios" / "handoff.yaml"
+    text = source.read_text().replace("domain: domains/kitchen.yaml", f"domain: {source.parent}/domains/kitchen.yaml")
+    text = text.replace("  control_points: 10", "  control_points: ten")
+    bad = tmp_path / "bad.yaml"
+    bad.write_text(text)
+    line = next(i for i, l in enumerate(text.splitlines(), 1) if "control_points: ten" in l)
+    assert main(["run", str(bad), "--simulate"]) == 2
+    err = capsys.readouterr().err
+    assert f"line {line}" in err and "skill.control_points" in err and "expected a number" in err

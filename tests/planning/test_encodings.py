@@ -1,0 +1,97 @@
+"""Each encoding, as a bound and as a cost, on the scenarios' small (7-DoF, 10-point) problems.
+
+A bound must make the dense predicate hold; a cost must at least move the plan towards
+it compared with the unconstrained plan (costs give no guarantee).
+"""
+
+from __future__ import annotations
+
+import pytest
+
+from parsec_tui.planning import ActiveConstraint
+from tests.planning.conftest import constraint
+
+CASES = [
+    # scenario, constraint, values, metric to compare, "lower" or "higher" is better
+    ("handoff", "upright(cup, angle)", {"angle": 20.0}, "max_cup_tilt_deg", "lower"),
+    ("pouring", "above(cup, bowl)", {}, "pour_offset_m", "lower"),
+    ("cleaning", "min_distance(arm, alex, distance)", {"distance": 0.3}, "closest_to_person_m", "higher"),
+]
+
+
+@pytest.mark.parametrize("mode", ["bound", "cost"])
+@pytest.mark.parametrize("name,spec,values,metric,better", CASES)
+def test_encoding_moves_the_plan_and_the_bound_holds_densely(problem, name, spec, values, metric, better, mode):
+    p = problem(name)
+    baseline = p.plan([], seed_from_last=False)
+    c = constraint(name, spec, **values)
+    result = p.plan([ActiveConstraint(c, mode)], seed_from_last=False)
+    assert result.solver_success, result.fault
+    before, after = baseline.metrics[metric], result.metrics[metric]
+    assert (after < before) if better == "lower" else (after > before)
+    if mode == "bound":
+        assert result.success and result.intent_ok, result.violations
+        model = p.model(c)
+        times, qs, vs = p.sample(result.trajectory, 300)  # denser than the planner's own check
+        assert all(model.holds_at(q, v) for t, q, v in zip(times, qs, vs)
+                   if model.segment()[0] <= (t - times[0]) / (times[-1] - times[0]) <= model.segment()[1])
+
+
+def test_max_speed_bound_slows_the_cup(problem):
+    p = problem("handoff")
+    c = constraint("handoff", "max_speed(cup, speed)", speed=0.3)
+    model = p.model(c)
+    baseline = p.plan([], seed_from_last=False)
+    fastest_before = max(model.measure(q, v) for _, q, v in zip(*p.sample(baseline.trajectory)))
+    assert fastest_before > 0.3  # the trained skill moves the cup faster than that
+    result = p.plan([ActiveConstraint(c, "bound")], seed_from_last=False)
+    assert result.solver_success and not result.constraint_violations, result.fault
+    assert max(model.measure(q, v) for _, q, v in zip(*p.sample(result.trajectory))) <= 0.3
+    assert result.metrics["duration_s"] > baseline.metrics["duration_s"]
+
+
+def test_max_speed_cost_slows_the_cup(problem):
+    p = problem("handoff")
+    c = constraint("handoff", "max_speed(cup, speed)", speed=0.3)
+    model = p.model(c)
+    baseline = p.plan([], seed_from_last=False)
+    result = p.plan([ActiveConstraint(c, "cost")], seed_from_last=False)
+    assert result.solver_success, result.fault
+    speed = lambda plan: max(model.measure(q, v) for _, q, v in zip(*p.sample(plan.trajectory)))
+    assert speed(result) < speed(baseline)
+
+
+@pytest.mark.parametrize("mode", ["bound", "cost"])
+def test_max_distance_keeps_the_cup_near_the_bowl_during_the_whole_pour(problem, mode):
+    p = problem("pouring")
+    c = constraint("pouring", "max_distance(cup, bowl, distance)", distance=0.45)
+    model = p.model(c)
+    farthest = lambda plan: max(model.measure(q) for q in p.sample(plan.trajectory)[1])
+    baseline = p.plan([], seed_from_last=False)
+    assert farthest(baseline) > 0.45
+    result = p.plan([ActiveConstraint(c, mode)], seed_from_last=False)
+    assert result.solver_success, result.fault
+    assert farthest(result) < farthest(baseline)
+    if mode == "bound":
+        assert farthest(result) <= 0.45
+
+
+def test_the_users_value_flows_into_the_bound(problem):
+    p = problem("handoff")
+    loose = p.plan([ActiveConstraint(constraint("handoff", "upright(cup, angle)", angle=40.0))], seed_from_last=False)
+    tight = p.plan([ActiveConstraint(constraint("handoff", "upright(cup, angle)", angle=12.0))], seed_from_last=False)
+    assert loose.solver_success and tight.solver_success
+    assert not loose.constraint_violations and not tight.constraint_violations
+    assert tight.metrics["max_cup_tilt_deg"] <= 12.0 < loose.metrics["max_cup_tilt_deg"] <= 40.0
+
+
+def test_below_bound_is_reported_infeasible_in_plain_words(problem):
+    """The held cup cannot go under the vase's base (on the table) from a start above it."""
+    p = problem("pouring")
+    good = p.plan([], seed_from_last=False)
+    p.last_good = good
+    result = p.plan([ActiveConstraint(constraint("pouring", "below(cup, vase)"), "bound")])
+    assert not result.success and not result.solver_success
+    assert "keep the cup below the vase" in result.fault
+    assert "relax" in result.fault.lower() and "cost" in result.fault and "remov" in result.fault
+    assert p.last_good is good  # the last good plan is kept

@@ -1,0 +1,56 @@
+"""The run --script format (parsec_tui/script.py)."""
+
+from __future__ import annotations
+
+import pytest
+
+from parsec_tui.script import load_script, parse_script
+from parsec_tui.yamlio import FileError
+
+
+def test_iterations_answers_modes_and_undo():
+    script = parse_script("""
+# saved session
+explain: you spilled it
+answer: yes
+answer: 20 degrees
+mode: cost
+undo
+explain: also slower please
+answer: no
+give up
+""", "x.txt")
+    assert [i.explanation.text for i in script.iterations] == ["you spilled it", "also slower please"]
+    assert [a.text for a in script.iterations[0].answers] == ["yes", "20 degrees"]
+    assert script.iterations[0].answers[1].line == 5
+    assert script.iterations[0].mode == "cost" and script.iterations[1].mode == "bound"
+    assert script.iterations[1].undo_before == 1
+    assert script.gives_up
+
+
+@pytest.mark.parametrize("text,line,words", [
+    ("answer: yes\n", 1, "before any 'explain:'"),
+    ("explain: x\nsay: hello\n", 2, "expected 'explain: ...'"),
+    ("explain: x\nmode: maybe\n", 2, "bound' or 'cost"),
+    ("explain:\n", 1, "needs some text"),
+    ("explain: x\ngive up\nanswer: yes\n", 3, "nothing may follow"),
+])
+def test_bad_lines_name_their_line(text, line, words):
+    with pytest.raises(FileError) as err:
+        parse_script(text, "bad.txt")
+    assert f"line {line}" in str(err.value) and words in str(err.value)
+
+
+def test_empty_and_missing_scripts(tmp_path):
+    with pytest.raises(FileError, match="no 'explain:' line"):
+        parse_script("# nothing\n", "empty.txt")
+    with pytest.raises(FileError, match="file not found"):
+        load_script(tmp_path / "nope.txt")
+
+
+def test_script_module_does_not_import_drake():
+    import subprocess
+    import sys
+
+    code = "import sys, parsec_tui.script; sys.exit(1 if any(m.startswith('pydrake') for m in sys.modules) else 0)"
+    assert subprocess.run([sys.executable, "-c", code]).returncode == 0

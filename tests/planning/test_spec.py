@@ -1,0 +1,54 @@
+"""Scenario planning sections are validated with field names and line numbers."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from parsec_tui.planning import PlanningProblem, load_planning_spec
+from parsec_tui.scenario import load_scenario
+from parsec_tui.yamlio import FileError
+
+SOURCE = Path(__file__).resolve().parents[2] / "scenarios" / "handoff.yaml"
+
+
+def edited(tmp_path, old, new):
+    text = SOURCE.read_text().replace("domain: domains/kitchen.yaml", f"domain: {SOURCE.parent}/domains/kitchen.yaml")
+    assert old in text
+    path = tmp_path / "edited.yaml"
+    path.write_text(text.replace(old, new, 1))
+    line = next((i for i, l in enumerate(text.replace(old, new, 1).splitlines(), 1) if new.strip() and new.strip().split("\n")[0] in l), None)
+    return load_scenario(path), line
+
+
+@pytest.mark.parametrize("old,new,field,words", [
+    ("  timeout_s: 5.0", "  timeout_secs: 5.0", "skill.timeout_secs", "unknown field"),
+    ("    cup: [0.97, 0.0, 0.95]\n    tolerance", "    cup: [0.97, 0.0]\n    tolerance", "skill.goal.cup", "3 numbers"),
+    ("    - {metric: max_cup_tilt_deg, at_most: 25}", "    - {metric: spill_volume, at_most: 25}",
+     "intent.require[0].metric", "unknown metric"),
+    ("  action_segment: [0.8, 1.0]", "  action_segment: [0.9, 0.2]", "skill.action_segment", "start < end"),
+    ("    sponge: {model: sponge.sdf, position: [0.55, -0.3, 0.75], radius: 0.06, height: 0.03}\n", "",
+     "scene.objects", "'sponge' has no place in the scene"),
+])
+def test_bad_fields_are_named_with_their_line(tmp_path, old, new, field, words):
+    scenario, _ = edited(tmp_path, old, new)
+    with pytest.raises(FileError) as err:
+        load_planning_spec(scenario.doc, scenario.domain)
+    message = str(err.value)
+    assert f"field '{field}'" in message and words in message and ", line " in message
+
+
+def test_unreachable_waypoint_is_reported_at_its_line(tmp_path):
+    scenario, line = edited(tmp_path, "      - {s: 0.35, cup: [0.72, 0.25, 1.02], tilt_deg: 45}",
+                            "      - {s: 0.35, cup: [2.5, 0.25, 1.02], tilt_deg: 45}")
+    with pytest.raises(FileError) as err:
+        PlanningProblem.from_scenario(scenario)
+    assert f"line {line}" in str(err.value) and "cannot put the cup" in str(err.value)
+
+
+def test_the_three_scenarios_load():
+    for name in ("handoff", "pouring", "cleaning"):
+        scenario = load_scenario(name)
+        spec = load_planning_spec(scenario.doc, scenario.domain)
+        assert spec.scene.held == "cup" and spec.intent.checks

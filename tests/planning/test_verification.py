@@ -1,0 +1,109 @@
+"""Dense verification and plain-words faults."""
+
+from __future__ import annotations
+
+import dataclasses
+
+from parsec_tui.planning import ActiveConstraint
+from tests.planning.conftest import constraint
+
+
+def test_dense_verifier_catches_a_violation_between_the_sampled_points(problem):
+    """With the bound enforced only at s = 0 and s = 1 the solver succeeds, yet the cup
+    tilts in between; the dense check (>= 100 samples) must catch it."""
+    p = problem("handoff")
+    c = constraint("handoff", "upright(cup, angle)", angle=20.0)
+    result = p.plan([ActiveConstraint(c, "bound")], samples=2, seed_from_last=False)
+    assert result.solver_success
+    assert len(result.samples["t"]) >= 100
+    assert not result.success and result.constraint_violations == 1
+    assert "keep the cup upright" in result.violations[0] and "does not hold" in result.violations[0]
+    assert "between the points" in result.fault
+    # The tilt it found really is above 20 degrees, somewhere strictly between the samples.
+    tilt = result.samples["cup_tilt_deg"]
+    worst = max(range(len(tilt)), key=tilt.__getitem__)
+    assert tilt[worst] > 20.0 and 0 < worst < len(tilt) - 1
+
+
+def test_baseline_fails_its_intent_in_every_scenario(problem):
+    for name, metric in (("handoff", "max_cup_tilt_deg"), ("pouring", "pour_offset_m"),
+                         ("cleaning", "closest_to_person_m")):
+        result = problem(name).plan([], seed_from_last=False)
+        assert result.solver_success, (name, result.fault)
+        assert not result.intent_ok and not result.success, name
+        assert metric in result.metrics
+        assert "does not do what is needed" in result.fault
+
+
+def test_a_constraint_on_things_the_robot_does_not_move_is_reported_not_planned(problem):
+    p = problem("handoff")
+    result = p.plan([ActiveConstraint(constraint("handoff", "min_distance(laptop, alex, distance)", distance=0.2))])
+    assert not result.success and "none of it moves with the robot" in result.fault
+    assert "Remove this constraint" in result.fault
+
+
+def test_a_constraint_without_its_value_is_reported(problem):
+    p = problem("handoff")
+    result = p.plan([ActiveConstraint(constraint("handoff", "upright(cup, angle)"))])
+    assert not result.success and "no value yet" in result.fault
+
+
+def test_a_too_strict_value_is_reported_with_what_to_try(problem):
+    p = problem("handoff")
+    result = p.plan([ActiveConstraint(constraint("handoff", "upright(cup, angle)", angle=2.0))])
+    assert not result.success and "too strict" in result.fault
+
+
+def test_timeout_is_reported_and_the_last_good_plan_kept(problem):
+    p = problem("cleaning")
+    good = p.plan([], seed_from_last=False)
+    p.last_good = good
+    saved = p.skill
+    try:
+        p.skill = dataclasses.replace(saved, timeout_s=1e-4)
+        c = constraint("cleaning", "min_distance(arm, alex, distance)", distance=0.3)
+        result = p.plan([ActiveConstraint(c, "bound")])
+    finally:
+        p.skill = saved
+    assert not result.success
+    assert "more than the" in result.fault and "Try" in result.fault
+    assert p.last_good is good
+
+
+def test_cancel_before_solving_returns_a_cancelled_result(problem):
+    p = problem("handoff")
+    stages = []
+    result = p.plan([], progress=lambda fraction, stage: stages.append(stage), cancel=lambda: True)
+    assert not result.success and "cancelled" in result.fault
+    assert stages == ["building the problem"]
+
+
+def test_progress_reports_every_stage(problem):
+    p = problem("pouring")
+    seen = []
+    p.plan([], progress=lambda fraction, stage: seen.append((fraction, stage)))
+    assert [s for _, s in seen] == ["building the problem", "solving", "verifying", "done"]
+    assert [f for f, _ in seen] == sorted(f for f, _ in seen)
+
+
+def test_plain_constraints_with_modes_are_accepted(problem):
+    p = problem("handoff")
+    c = constraint("handoff", "upright(cup, angle)", angle=20.0)
+    result = p.plan([c], modes={c.key: "cost"}, seed_from_last=False)
+    assert result.constraints == ["upright(cup, angle) [cost]"]
+
+
+def test_grounding_on_the_failed_plan(problem):
+    p = problem("handoff")
+    baseline = p.plan([], seed_from_last=False)
+    g = baseline.grounding
+    upright = constraint("handoff", "upright(cup, angle)", angle=20.0)
+    assert g.violated(upright) is True
+    assert g.measured(upright) > 50
+    assert g.violated(constraint("handoff", "upright(cup, angle)", angle=80.0)) is False
+    unvalued = constraint("handoff", "upright(cup, angle)")
+    assert g.violated(unvalued) is None and g.measured(unvalued) > 50
+    assert "tilt" in g.preview(upright) and "°" in g.preview(upright)
+    far = constraint("handoff", "min_distance(arm, sam, distance)", distance=0.1)
+    assert g.violated(far) is False and g.measured(far) > 0.5
+    assert g.violated(constraint("handoff", "below(arm, cup)")) is not None  # evaluable, not plannable
