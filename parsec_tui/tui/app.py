@@ -51,6 +51,15 @@ COMMANDS = [
 ]
 
 
+def sentence(text: str) -> str:
+    """'the cup tilted 44°' -> 'The cup tilted 44°.'"""
+    text = text.strip()
+    if not text:
+        return ""
+    text = text[0].upper() + text[1:]
+    return text if text[-1] in ".!?" else text + "."
+
+
 class ParsecApp(App[int]):
     TITLE = "parsec-tui"
     CSS_PATH = ["app.tcss", "panes.tcss"]
@@ -106,6 +115,7 @@ class ParsecApp(App[int]):
         self.pending_explanation: str | None = None
         self.told_failure = False  # has the conversation said how the skill failed?
         self.plan_cancel = False  # read by the planner's cooperative cancel
+        self.plan_running = False  # a plan (the first run or a re-plan) is in a worker
         self.transcript = Transcript(path=None)
 
     # ------------------------------------------------------------------ layout
@@ -183,11 +193,12 @@ class ParsecApp(App[int]):
         failure = (getattr(self.scenario, "failure_summary", "") or "").strip()
         self.told_failure = bool(failure)
         if failure:  # known from the scenario file: the first screen says it at once
-            self.say("robot", f"{description} It failed: {failure}. What went wrong?".strip())
+            self.say("robot", f"{description} {sentence(failure)} What went wrong?".strip())
         else:
             self.say("robot", f"{description} Let me run the skill…".strip())
         self.set_phase("explain")
-        self.plan_pane.set_status("planning", "running the skill…")
+        self.plan_pane.set_status("planning", "running the skill… (esc cancels)")
+        self.plan_running = True
         self.load_planner_and_run(self.scenario)
         self.load_scorer(self.scenario)
 
@@ -222,6 +233,7 @@ class ParsecApp(App[int]):
 
     def on_planner_ready(self, message: PlannerReady) -> None:
         self.planner = message.planner
+        self.refresh_bindings()
 
     def _run_plan(self, planner: Any, active: list[ActiveConstraint], baseline: bool, started: float) -> None:
         """Runs in a worker thread."""
@@ -254,6 +266,7 @@ class ParsecApp(App[int]):
             return
         self.set_phase("planning")
         self.plan_pane.set_status("planning", "planning… (esc cancels)")
+        self.plan_running = True
         self.replan_worker(list(self.active))
 
     def on_plan_progress(self, message: PlanProgress) -> None:
@@ -262,8 +275,10 @@ class ParsecApp(App[int]):
             self.plan_pane.set_status("planning", f"planning… {message.text} (esc cancels)")
 
     def on_plan_finished(self, message: PlanFinished) -> None:
+        self.plan_running = False
         summary = summarize(message.result)
         self.last_summary = summary
+        self.call_after_refresh(self.refresh_bindings)
         self.plan_pane.show_result(summary, baseline=message.baseline)
         self.transcript.write(
             "plan",
@@ -291,6 +306,8 @@ class ParsecApp(App[int]):
             if not self.told_failure:
                 self.told_failure = True
                 self.say("robot", f"It failed: {summary.headline}. What went wrong?")
+            elif summary.headline and summary.headline.lower() not in self.conversation.turns[0].text.lower():
+                self.say("robot", f"I measured it: {summary.headline}.")
             return
         if summary.success:
             self.plan_pane.set_status("success", f"works now: {summary.headline}")
@@ -416,10 +433,14 @@ class ParsecApp(App[int]):
             self.say("robot", self.question.text)
             self.set_phase("asking")
             return
+        if message.what in ("cancelled", "plan", "planner"):
+            self.plan_running = False
+            self.refresh_bindings()
         if message.what == "cancelled":
             self.plan_pane.set_status("idle", "planning cancelled — F5 plans again, ctrl+z undoes")
             self.say("note", "Planning cancelled. F5 plans again; ctrl+z removes the last constraint.")
-            self.set_phase("explain")
+            if self.phase == "planning":
+                self.set_phase("explain")
             return
         if message.what == "scenario":
             self.plan_pane.set_status("failed", "no scenario")
@@ -442,9 +463,9 @@ class ParsecApp(App[int]):
         if action == "undo":
             return bool(self.active)
         if action == "cancel_plan":
-            return self.phase == "planning"
+            return self.plan_running
         if action == "replan":
-            return self.planner is not None and self.phase not in ("planning", "loading")
+            return self.planner is not None and not self.plan_running and self.phase != "loading"
         if action == "save":
             return self.scenario is not None
         return True
@@ -497,7 +518,7 @@ class ParsecApp(App[int]):
         self.start_replan()
 
     def action_cancel_plan(self) -> None:
-        if self.phase == "planning":
+        if self.plan_running:
             self.plan_cancel = True
             self.workers.cancel_group(self, "plan")
             self.plan_pane.set_status("planning", "cancelling…")

@@ -96,14 +96,12 @@ class PlannerUnavailable(RuntimeError):
 
 
 def real_planner(scenario: Any) -> Any:
+    """The Drake planning problem for the scenario (pydrake is imported here, in a worker)."""
     try:
-        from parsec_tui import planning  # noqa: F401  (pydrake is imported here, in a worker)
+        from parsec_tui.planning.planner import PlanningProblem
     except ImportError as exc:
-        raise PlannerUnavailable(f"the planner is not installed ({exc})") from None
-    factory = getattr(planning, "make_planner", None) or getattr(planning, "Planner", None)
-    if factory is None:
-        raise PlannerUnavailable("the planning package has no planner yet")
-    return factory(scenario)
+        raise PlannerUnavailable(f"the planner cannot start: {exc}") from None
+    return PlanningProblem.from_scenario(scenario)
 
 
 def plan(planner: Any, active: list[ActiveConstraint], *, progress: Callable[..., None],
@@ -134,7 +132,7 @@ def friendly(exc: BaseException) -> str:
     """One line for the person; never a traceback."""
     text = str(exc).strip() or exc.__class__.__name__
     name = exc.__class__.__name__
-    if name in ("FileError", "AnswerError", "WordNetMissing", "PlannerUnavailable"):
+    if name in ("FileError", "AnswerError", "WordNetMissing", "PlannerUnavailable", "PlanningFault", "EncodingError"):
         return text
     if isinstance(exc, MemoryError):
         return "out of memory"

@@ -46,6 +46,17 @@ async def settle(app, pilot, until=None, rounds: int = 60) -> None:
     raise AssertionError(f"app did not settle: phase={app.phase!r}")
 
 
+async def wait_until(pilot, condition, timeout: float = 20.0) -> None:
+    """Poll without waiting for workers (for a worker that is meant to keep running)."""
+    import time
+
+    end = time.monotonic() + timeout
+    while not condition():
+        if time.monotonic() > end:
+            raise AssertionError("condition not met in time")
+        await pilot.pause(0.05)
+
+
 def asking_or_idle(app) -> bool:
     return app.phase in ("asking", "explain", "done", "broken")
 

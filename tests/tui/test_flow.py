@@ -6,7 +6,7 @@ import time
 
 import pytest
 
-from .conftest import SCENARIOS, SIZE, drive, make_app, settle, type_text
+from .conftest import SCENARIOS, SIZE, drive, make_app, settle, type_text, wait_until
 from .fakes import FakePlanner
 
 EXPLANATIONS = {
@@ -44,7 +44,7 @@ async def test_first_screen_says_how_the_skill_failed_without_waiting():
         while not app.conversation.turns and time.monotonic() - started < 5:
             await pilot.pause(0.05)
         assert time.monotonic() - started < 2.0
-        assert "the cup tilted 44°" in app.conversation.turns[0].text
+        assert "the cup tilted 44°" in app.conversation.turns[0].text.lower()
         assert app.answer_bar.mode == "explain"
 
 
@@ -151,16 +151,14 @@ async def test_a_planner_that_cannot_load_leaves_the_dialogue_usable():
 
 
 async def test_a_long_plan_can_be_cancelled():
-    app = make_app("handoff", planner=lambda s: FakePlanner(s, delay=20.0))
+    app = make_app("handoff", planner=lambda s: FakePlanner(s, delay=30.0))
     async with app.run_test(size=SIZE) as pilot:
-        await settle(app, pilot, until=lambda a: a.scenario is not None)
-        await pilot.pause(0.3)
-        assert app.plan_pane.state == "planning"
-        app.phase = "planning"  # the first run counts as a plan too
+        await wait_until(pilot, lambda: app.plan_running and app.planner is not None)
         await pilot.press("escape")
-        await settle(app, pilot, until=lambda a: a.plan_pane.state != "planning")
+        await wait_until(pilot, lambda: not app.plan_running)
         assert app.plan_pane.state == "idle"
         assert "cancel" in app.conversation.turns[-1].text.lower()
+        assert app.phase == "explain"  # the person can still explain while nothing is planned
 
 
 async def test_a_broken_scenario_file_is_explained_and_another_can_be_picked():

@@ -10,16 +10,16 @@ from dataclasses import dataclass
 
 from textual import on
 from textual.binding import Binding
-from textual.containers import Horizontal
+from textual.containers import Horizontal, Vertical
 from textual.message import Message
 from textual.widgets import Button, Input, Static
 
 PLACEHOLDERS = {
-    "explain": "What went wrong? e.g. “you spilled my coffee” — Enter sends",
+    "explain": "say what went wrong, then Enter",
     "yes_no": "y / n / u — or i to type",
     "value": "type a value, then Enter",
     "busy": "one moment…",
-    "done": "the skill works now — type more feedback, or ctrl+r to start over",
+    "done": "it works — more feedback? or ctrl+r",
 }
 
 VALUE_EXAMPLES = {
@@ -29,7 +29,7 @@ VALUE_EXAMPLES = {
 }
 
 
-class AnswerBar(Horizontal):
+class AnswerBar(Vertical):
     BINDINGS = [
         Binding("y", "choose('yes')", "Yes", id="answer.yes"),
         Binding("n", "choose('no')", "No", id="answer.no"),
@@ -54,13 +54,15 @@ class AnswerBar(Horizontal):
         self.mode = "busy"
 
     def compose(self):
-        yield Input(placeholder=PLACEHOLDERS["busy"], id="answer-input")
-        yield Button("Yes (y)", id="btn-yes", variant="success", classes="choice")
-        yield Button("No (n)", id="btn-no", variant="error", classes="choice")
-        yield Button("Not sure (u)", id="btn-unsure", classes="choice")
-        # Push-to-talk lands here (parsec_tui/speech mounts its widget into #speech-slot).
-        with Horizontal(id="speech-slot"):
-            yield Static("speech: not available", id="speech-status")
+        with Horizontal(id="answer-row"):
+            yield Input(placeholder=PLACEHOLDERS["busy"], id="answer-input")
+            # Push-to-talk lands here (parsec_tui/speech mounts its widget into #speech-slot).
+            with Horizontal(id="speech-slot"):
+                yield Static("speech: not available", id="speech-status")
+        with Horizontal(id="choice-row"):
+            yield Button("Yes (y)", id="btn-yes", variant="success", classes="choice")
+            yield Button("No (n)", id="btn-no", variant="error", classes="choice")
+            yield Button("Not sure (u)", id="btn-unsure", classes="choice")
 
     @property
     def input(self) -> Input:
