@@ -6,7 +6,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from parsec_tui.evaluation.plots import plot_by_explanation, plot_by_skill
-from parsec_tui.evaluation.results import AVERAGINGS, BINS, ScenarioResult
+from parsec_tui.evaluation.results import AVERAGINGS, BINS, PAIRED_CLAIMS, ScenarioResult
 from parsec_tui.evaluation.stats import ALPHA, H1_TEXT, H2_TEXT, Verdict, format_p
 
 AVERAGING_TITLE = {"by_explanation": "by explanation", "by_skill": "by skill"}
@@ -143,6 +143,27 @@ def write_report(results: list[ScenarioResult], directory: str | Path, info: Run
             e, s = r.analysis(bin_name, "by_explanation"), r.analysis(bin_name, "by_skill")
             w(f"| {r.scenario} | {bin_name} | {e.anova.describe()} | {_verdict_cell(e.h1)} | "
               f"{_verdict_cell(e.h2)} | {s.anova.describe()} | {_verdict_cell(s.h1)} | {_verdict_cell(s.h2)} |")
+    w("")
+
+    w("### Supplementary: paired tests of the same claims\n")
+    w("Every method saw the same explanations and trial seeds, so the data are paired. Tukey's HSD "
+      "ignores the pairing and pools one variance over all methods, so nlp's long tail can hide a "
+      "real difference between the two tree methods. Wilcoxon signed-rank over explanations (by "
+      "explanation) and paired t over trials (by skill); mean difference in questions, negative = "
+      "the first method asks fewer. Not corrected for multiple comparisons; the verdicts above stay "
+      "with ANOVA + Tukey, as in the paper.\n")
+    pairs = [f"{a} − {b}" for a, b in PAIRED_CLAIMS]
+    w("| task | bin | averaging | " + " | ".join(pairs) + " |")
+    w("|---|---|---|" + "---|" * len(pairs))
+    for r in results:
+        for bin_name in BINS:
+            for averaging in AVERAGINGS:
+                tests = {(t.a, t.b): t for t in r.paired(bin_name, averaging)}
+                cells = []
+                for a, b in PAIRED_CLAIMS:
+                    t = tests.get((a, b))
+                    cells.append("–" if t is None or t.p is None else f"{t.mean_diff:+.1f}, {format_p(t.p)}")
+                w(f"| {r.scenario} | {bin_name} | {AVERAGING_TITLE[averaging]} | " + " | ".join(cells) + " |")
     w("")
 
     w("## Mean yes/no questions\n")

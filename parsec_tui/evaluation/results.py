@@ -18,11 +18,13 @@ from typing import Any
 import numpy as np
 
 from parsec_tui.evaluation.corpus import Explanation
-from parsec_tui.evaluation.stats import Anova, TukeyPair, Verdict, one_way_anova, tukey_hsd, verdict
+from parsec_tui.evaluation.stats import (Anova, PairedTest, TukeyPair, Verdict, one_way_anova, paired_test,
+                                         tukey_hsd, verdict)
 
 BINS = ("low", "high", "combined")  # the paper's Fig. 4 order
 AVERAGINGS = ("by_explanation", "by_skill")
 PAPER_METHODS = ("nlp", "tree", "tree-nlp")
+PAIRED_CLAIMS = (("tree-nlp", "nlp"), ("tree-nlp", "tree"), ("tree", "nlp"))  # lower, higher
 # H1/H2 are about the paper's three methods, so they are tested in a family of exactly
 # those three (adding methods to a Tukey family changes its p-values); "all" compares
 # every method that was run.
@@ -110,6 +112,13 @@ class ScenarioResult:
     def _cache(self) -> dict:
         return {}
 
+    def paired(self, bin_name: str, averaging: str) -> list[PairedTest]:
+        """Supplementary paired tests of the H1/H2 claims (see ``stats.paired_test``)."""
+        average = self.by_explanation if averaging == "by_explanation" else self.by_skill
+        test = "wilcoxon" if averaging == "by_explanation" else "paired t"
+        return [paired_test(a, average(a, bin_name), b, average(b, bin_name), test)
+                for a, b in PAIRED_CLAIMS if a in self.methods and b in self.methods]
+
     def _analysis(self, bin_name: str, averaging: str, methods: tuple[str, ...]) -> Analysis:
         key = (bin_name, averaging, methods)
         if key not in self._cache:
@@ -186,6 +195,8 @@ def scenario_record(result: ScenarioResult) -> dict[str, Any]:
                "tukey": _tukey_json(a.tukey, averaging, bin_name)}
         if family == "paper":
             out["H1"], out["H2"] = _verdict_json(a.h1), _verdict_json(a.h2)
+            out["paired"] = [{"a": t.a, "b": t.b, "test": t.test, "n": t.n, "mean_diff": _num(t.mean_diff),
+                              "p": _num(t.p, 8)} for t in result.paired(bin_name, averaging)]
         return out
 
     analyses = {

@@ -188,3 +188,38 @@ def verdict(hypothesis: str, pairs: Sequence[TukeyPair], alpha: float = ALPHA) -
     else:
         status = "does not hold"
     return Verdict(hypothesis, status, comparisons)
+
+
+# --- supplementary: paired comparisons ------------------------------------------------
+# Every method sees the same explanations and the same trial seeds, so the data are
+# paired; Tukey's HSD ignores that and pools one variance over all methods (nlp's long
+# tail then hides differences between the two tree methods). The report shows these
+# paired tests beside the paper's analysis; the verdicts stay with ANOVA + Tukey.
+
+
+@dataclass(frozen=True)
+class PairedTest:
+    a: str
+    b: str
+    mean_diff: float  # mean(a - b)
+    p: float | None
+    test: str  # "wilcoxon" (by explanation) | "paired t" (by skill)
+    n: int
+
+
+def paired_test(a_name: str, a: Sequence[float], b_name: str, b: Sequence[float], test: str) -> PairedTest:
+    x, y = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
+    d = x - y
+    n = len(d)
+    if n < 2:
+        return PairedTest(a_name, b_name, float(d.mean()) if n else 0.0, None, test, n)
+    if np.all(d == d[0]):
+        # Constant difference: no spread to test against; identical or certainly apart.
+        return PairedTest(a_name, b_name, float(d[0]), 1.0 if d[0] == 0 else 0.0, test, n)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        if test == "wilcoxon":
+            p = float(sps.wilcoxon(x, y, zero_method="wilcox").pvalue) if np.any(d != 0) else 1.0
+        else:
+            p = float(sps.ttest_rel(x, y).pvalue)
+    return PairedTest(a_name, b_name, float(d.mean()), p, test, n)

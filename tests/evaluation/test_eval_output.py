@@ -72,6 +72,9 @@ def test_json_schema(tmp_path):
             cell = record["analyses"]["paper"][bin_name][averaging]
             check_anova(cell["anova"])
             assert cell["H1"]["status"] == "holds" and cell["H2"]["status"] == "holds"
+            assert [(t["a"], t["b"]) for t in cell["paired"]] == [
+                ("tree-nlp", "nlp"), ("tree-nlp", "tree"), ("tree", "nlp")]
+            assert all(t["mean_diff"] < 0 for t in cell["paired"])
 
 
 def test_extra_methods_are_compared_but_do_not_enter_the_hypotheses(tmp_path):
@@ -107,6 +110,7 @@ def test_report_writes_markdown_and_plots(tmp_path):
     text = path.read_text(encoding="utf-8")
     assert (tmp_path / "report" / "fig4_by_explanation.png").stat().st_size > 1000
     assert (tmp_path / "report" / "fig5_by_skill.png").stat().st_size > 1000
+    assert "Supplementary: paired tests" in text
     assert "## Verdicts" in text and "**H1**" in text and "**H2**" in text
     assert "holds in 9 of 9 task/bin cells" in text
     assert "F(2, 15) = " in text and "F(2, 21) = " in text

@@ -85,3 +85,17 @@ def test_hypotheses_right_direction_but_not_significant():
 def test_hypotheses_need_the_three_methods():
     pairs = tukey_hsd({"nlp": [1, 2], "tree": [3, 4]})
     assert verdict("H1", pairs).status == "n/a"
+
+
+def test_paired_tests():
+    from parsec_tui.evaluation.stats import paired_test
+
+    # Wilcoxon signed-rank, n = 6, every difference negative: exact two-sided p = 2 / 2^6.
+    t = paired_test("tree-nlp", [1, 2, 3, 4, 5, 6], "tree", [2, 4, 6, 8, 10, 12], "wilcoxon")
+    assert t.mean_diff == pytest.approx(-3.5) and t.p == pytest.approx(2 / 64)
+    # Paired t on differences -1, -2, -3: t = -2 / (1 / sqrt 3) = -3.464 with 2 df.
+    t = paired_test("a", [1, 2, 3], "b", [2, 4, 6], "paired t")
+    assert t.p == pytest.approx(0.0742, abs=1e-3)
+    assert paired_test("a", [5, 5, 5], "b", [5, 5, 5], "wilcoxon").p == 1.0
+    assert paired_test("a", [4, 5, 6], "b", [5, 6, 7], "paired t").p == 0.0
+    assert paired_test("a", [4], "b", [5], "paired t").p is None
