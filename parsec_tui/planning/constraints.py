@@ -22,6 +22,7 @@ from pydrake.multibody.inverse_kinematics import (
     PointToPointDistanceConstraint,
     PositionConstraint,
 )
+from pydrake.autodiffutils import AutoDiffXd, ExtractGradient, ExtractValue, InitializeAutoDiff
 from pydrake.solvers import MathematicalProgram
 
 from parsec_tui.planning.world import PlanningWorld
@@ -31,7 +32,7 @@ MODES = ("bound", "cost")
 # How much tighter a bound is than the user's value, so the path also holds between samples.
 MARGINS = {"angle": 4.0, "distance": 0.02, "position": 0.01, "speed_fraction": 0.1}
 # Cost-face weights: penalty per squared unit of the bound's violation.
-COST_WEIGHTS = {"upright": 2000.0, "above": 5000.0, "below": 5000.0, "min_distance": 5000.0,
+COST_WEIGHTS = {"upright": 20000.0, "above": 5000.0, "below": 5000.0, "min_distance": 5000.0,
                 "max_distance": 5000.0, "max_speed": 500.0}
 
 
@@ -350,10 +351,6 @@ def sample_times(segment: tuple[float, float], n: int) -> list[float]:
 
 # --- the cost face: the same bound, as a squared violation on the control points --------------
 
-def _value(x):
-    return x.value() if hasattr(x, "value") else float(x)
-
-
 def add_penalty(kto, term: Term, weight: float):
     """Add ``weight * |violation of term at s|^2`` as a cost over the active control points.
 
@@ -379,20 +376,36 @@ def add_penalty(kto, term: Term, weight: float):
     evaluator = term.evaluator
     lb, ub = evaluator.lower_bound(), evaluator.upper_bound()
     k = len(used)
+    # x = A z for positions (and qdot = B z / T); the chain rule is done here in numpy, so the
+    # evaluator sees only x with identity derivatives (AutoDiff arithmetic in Python is slow).
+    a_map = np.kron(w.reshape(1, -1), np.eye(nq))
+    b_map = np.kron(dw.reshape(1, -1), np.eye(nq))
+
+    def penalty(x):
+        """(value, d value / d x) of the squared violation at x (double)."""
+        y_ad = evaluator.Eval(InitializeAutoDiff(x))
+        y, dy = ExtractValue(y_ad).ravel(), ExtractGradient(y_ad)
+        over = np.where(y < lb, y - lb, np.where(y > ub, y - ub, 0.0))
+        return weight * float(over @ over), 2.0 * weight * over @ dy
 
     def cost(z):
-        points = z[: nq * k].reshape(k, nq)
-        q = w @ points
-        x = np.concatenate([q, (dw @ points) / z[-1]]) if term.on_velocity else q
-        y = evaluator.Eval(x)
-        total = 0.0 * y[0]
-        for j in range(len(y)):
-            yj = _value(y[j])
-            if yj < lb[j]:
-                total = total + (lb[j] - y[j]) ** 2
-            elif yj > ub[j]:
-                total = total + (y[j] - ub[j]) ** 2
-        return weight * total
+        if z.dtype != object:
+            x = a_map @ z[: nq * k]
+            if term.on_velocity:
+                x = np.concatenate([x, b_map @ z[: nq * k] / z[-1]])
+            return penalty(x)[0]
+        z_value, z_grad = ExtractValue(z).ravel(), ExtractGradient(z)
+        points = z_value[: nq * k]
+        x = a_map @ points
+        dx_dz = np.hstack([a_map, np.zeros((nq, len(z) - nq * k))])
+        if term.on_velocity:
+            duration = z_value[-1]
+            velocity = b_map @ points
+            x = np.concatenate([x, velocity / duration])
+            dv_dz = np.hstack([b_map / duration, (-velocity / duration ** 2).reshape(-1, 1)])
+            dx_dz = np.vstack([dx_dz, dv_dz])
+        value, dvalue_dx = penalty(x)
+        return AutoDiffXd(value, dvalue_dx @ dx_dz @ z_grad)
 
     binding = kto.get_mutable_prog().AddCost(cost, variables)
     return binding

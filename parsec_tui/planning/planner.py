@@ -335,6 +335,7 @@ class PlanningProblem:
     def verify(self, trajectory, active: list[ActiveConstraint], n: int | None = None) -> PlanResult:
         """Evaluate every active predicate and the intent on >= 100 samples of ``trajectory``."""
         start = time.perf_counter()
+        self.world.forget_distances()  # the memo only serves repeated queries within this check
         times, qs, vs = self.sample(trajectory, n)
         duration = times[-1] - times[0]
         s_of = (times - times[0]) / duration if duration > 0 else np.zeros_like(times)

@@ -158,6 +158,10 @@ class PlanningWorld:
 
     # --- evaluations at a configuration ---------------------------------------------------
 
+    def forget_distances(self) -> None:
+        """Drop remembered distances (so a benchmark measures real queries)."""
+        self._distance_memo.clear()
+
     def signed_distance(self, a: str, b: str, q: np.ndarray) -> float:
         """Smallest signed distance between the geometries of a and b at configuration q (m)."""
         memo_key = (a, b, q.tobytes())
