@@ -285,6 +285,10 @@ class PlanningProblem:
             return self._failed(keys, "Planning was cancelled; the last good plan is kept.", 0.0)
         except EncodingError as exc:
             return self._failed(keys, f"{exc}.", 0.0)
+        except RuntimeError as exc:  # Drake refused the problem; say so instead of a traceback
+            first = str(exc).strip().splitlines()[0][:200] if str(exc).strip() else exc.__class__.__name__
+            return self._failed(keys, f"The planner failed ({first}). Try removing the last constraint "
+                                      f"or making it a cost. The last good plan is kept.", 0.0)
 
     def _failed(self, keys, fault: str, solve_seconds: float) -> PlanResult:
         return PlanResult(False, False, False, solve_seconds, 0.0, {}, [], keys, fault=fault, problem=self)

@@ -95,3 +95,15 @@ def test_below_bound_is_reported_infeasible_in_plain_words(problem):
     assert "keep the cup below the vase" in result.fault
     assert "relax" in result.fault.lower() and "cost" in result.fault and "remov" in result.fault
     assert p.last_good is good  # the last good plan is kept
+
+
+def test_below_cost_pulls_the_cup_down_without_being_able_to_satisfy_it(problem):
+    p = problem("pouring")
+    c = constraint("pouring", "below(cup, vase)")
+    model = p.model(c)
+    mean_height = lambda plan: sum(model.measure(q) for q in p.sample(plan.trajectory)[1]) / 120
+    baseline = p.plan([], seed_from_last=False)
+    result = p.plan([ActiveConstraint(c, "cost")], seed_from_last=False)
+    assert result.solver_success  # a cost never makes the problem infeasible ...
+    assert result.constraint_violations == 1 and not result.success  # ... and gives no guarantee
+    assert mean_height(result) < mean_height(baseline) - 0.02
