@@ -1,0 +1,25 @@
+"""Offline speech input: PocketSphinx (default, built-in English) or Vosk, adapted to a domain.
+
+The API the TUI, CLI and script runner use (see speech_input.py):
+
+    SpeechInput(engine="pocketsphinx", domain=None, vosk_model=None)
+        .start()  .describe()  .status_hint()  .microphone_notice()
+        .listen(mode, on_state, source=None) -> Transcript   (blocking; run in a worker)
+        .stop()                                              (push-to-talk released)
+        .transcribe_wav(path, mode) / .transcribe_samples(samples, mode)
+    Transcript(text, engine, audio_seconds, decode_seconds, mode, heard)
+    transcribe_file(path, scenario=None, mode="free", engine="pocketsphinx", vosk_model=None)
+    mode_for(question) -> "free" | "yes_no" | "value"
+    FakeAudioSource(wav_or_samples, realtime=False)   MicrophoneSource()
+    SpeechError (MicrophoneUnavailable, ModelDirError, EngineMissing, AudioFileError)
+"""
+
+from .audio import FakeAudioSource, MicrophoneSource
+from .errors import AudioFileError, EngineMissing, MicrophoneUnavailable, ModelDirError, SpeechError
+from .speech_input import DECODING, DONE, ENGINES, LISTENING, SpeechInput, Transcript, mode_for, transcribe_file
+
+__all__ = [
+    "AudioFileError", "DECODING", "DONE", "ENGINES", "EngineMissing", "FakeAudioSource", "LISTENING",
+    "MicrophoneSource", "MicrophoneUnavailable", "ModelDirError", "SpeechError", "SpeechInput", "Transcript",
+    "mode_for", "transcribe_file",
+]

@@ -1,0 +1,210 @@
+"""The two recognition engines behind one interface: PocketSphinx (default) and Vosk.
+
+``Engine.decode(samples, mode)`` turns one utterance (16 kHz int16) into text. ``mode`` is
+"free" (an explanation: the domain LM) or a grammar mode while a question is pending:
+"yes_no", "value", "value:distance", "value:angle", "value:speed" (see grammar.py). PocketSphinx ships a US-English acoustic model in its wheel, so it works with no
+download; Vosk needs a model directory (see ``config.resolve_vosk_model``).
+"""
+
+from __future__ import annotations
+
+import json
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from .adaptation import Adaptation, build_adaptation, normalise
+from .errors import EngineMissing, ModelDirError, SpeechError
+from .correction import PhraseSnapper
+from .grammar import GRAMMAR_MODES, answer_jsgf, answer_phrases, vosk_grammar
+from .vocabulary import DomainWords
+
+MODES = ("free",) + GRAMMAR_MODES
+MIN_SAMPLES = 1600  # 0.1 s at 16 kHz
+
+
+@dataclass
+class Decoding:
+    text: str
+    nbest: list[str]
+    decode_seconds: float
+
+
+class Engine:
+    name = "engine"
+    start_seconds = 0.0
+
+    def decode(self, samples: np.ndarray, mode: str = "free") -> Decoding:  # pragma: no cover
+        raise NotImplementedError
+
+    def stream(self, mode: str = "free"):  # pragma: no cover
+        raise NotImplementedError
+
+    def describe(self) -> str:
+        return self.name
+
+
+def _check_mode(mode: str) -> None:
+    if mode not in MODES:
+        raise SpeechError(f"unknown listening mode '{mode}' (expected one of {', '.join(MODES)})")
+
+
+@dataclass
+class PocketSphinxSettings:
+    # Tuned on generated sentences (bench.py --tune), not on the benchmark's test sentences.
+    lw: float = 6.5
+    wip: float = 0.65
+    beam: float = 1e-48
+    topn: int = 8  # more Gaussians per frame: +0.04 recall on the dev sentences, RTF still ~0.1
+    nbest: int = 0
+
+
+class PocketSphinxEngine(Engine):
+    """PocketSphinx with the domain LM + cut-down dictionary, and JSGF answer grammars."""
+
+    name = "pocketsphinx"
+
+    def __init__(self, words: DomainWords, adaptation: Adaptation | None = None,
+                 settings: PocketSphinxSettings | None = None):
+        started = time.perf_counter()
+        try:
+            import pocketsphinx
+        except ImportError:
+            raise EngineMissing("PocketSphinx is not installed (pip install pocketsphinx==5.1.1)") from None
+        self.settings = settings or PocketSphinxSettings()
+        self.adaptation = adaptation or build_adaptation(words)
+        model = Path(pocketsphinx.get_model_path()) / "en-us"
+        config = pocketsphinx.Config(
+            hmm=str(model / "en-us"), lm=str(self.adaptation.lm_path), dict=str(self.adaptation.dict_path),
+            lw=self.settings.lw, wip=self.settings.wip, beam=self.settings.beam, topn=self.settings.topn,
+            loglevel="FATAL",
+        )
+        try:
+            self.decoder = pocketsphinx.Decoder(config)
+        except (RuntimeError, ValueError) as exc:
+            raise SpeechError(f"PocketSphinx could not start with the domain model ({exc})") from None
+        self._lm_search = self.decoder.current_search()
+        # the cepstral mean carries over between utterances; restoring it makes a result depend
+        # on this utterance alone (tests, benchmark and users see the same thing for the same audio)
+        self._initial_cmn = self.decoder.get_cmn()
+        self.snappers: dict[str, PhraseSnapper] = {}
+        for mode in GRAMMAR_MODES:
+            try:
+                self.decoder.add_jsgf_string(mode, answer_jsgf(mode))
+            except (RuntimeError, ValueError) as exc:
+                raise SpeechError(f"PocketSphinx rejected the {mode} answer grammar ({exc})") from None
+            self.snappers[mode] = PhraseSnapper(answer_phrases(mode), self.adaptation.pronunciations)
+        self.start_seconds = time.perf_counter() - started
+
+    def _activate(self, mode: str) -> None:
+        _check_mode(mode)
+        self.decoder.activate_search(self._lm_search if mode == "free" else mode)
+
+    def decode(self, samples: np.ndarray, mode: str = "free") -> Decoding:
+        started = time.perf_counter()
+        self._activate(mode)
+        samples = np.asarray(samples, dtype=np.int16)
+        if len(samples) < MIN_SAMPLES:  # nothing said (push-to-talk tapped): the decoder rejects it
+            return Decoding("", [], time.perf_counter() - started)
+        d = self.decoder
+        d.set_cmn(self._initial_cmn)
+        d.start_utt()
+        try:
+            # whole utterance at once: measured better than 0.1 s streaming (cepstral normalisation)
+            d.process_raw(samples.tobytes(), full_utt=True)
+        finally:
+            d.end_utt()
+        hyp = d.hyp()
+        text = hyp.hypstr if hyp is not None else ""
+        nbest: list[str] = []
+        if mode == "free" and self.settings.nbest > 1:
+            try:
+                for i, h in enumerate(d.nbest()):
+                    if i >= self.settings.nbest or h is None:
+                        break
+                    nbest.append(h.hypstr)
+            except RuntimeError:
+                pass
+        text = normalise(text)
+        if mode in self.snappers:
+            text = self.snappers[mode].snap(text)  # a partial grammar path is no answer: complete it
+        return Decoding(text, [normalise(t) for t in nbest], time.perf_counter() - started)
+
+
+class VoskEngine(Engine):
+    """Vosk with a model directory; grammar mode via a JSON phrase list (SetGrammar)."""
+
+    name = "vosk"
+
+    def __init__(self, model_dir: str | Path, words: DomainWords | None = None,
+                 grammars: dict[str, list[str]] | None = None):
+        # grammars: mode -> phrases, for a model in another language (tests use Korean)
+        self.grammars = grammars or {}
+        started = time.perf_counter()
+        try:
+            import vosk
+        except ImportError:
+            raise EngineMissing("Vosk is not installed (pip install vosk==0.3.45)") from None
+        model_dir = Path(model_dir).expanduser()
+        check_vosk_model_dir(model_dir)
+        vosk.SetLogLevel(-2)  # -1 still prints a warning per grammar word the model lacks
+        try:
+            self.model = vosk.Model(str(model_dir))
+        except Exception as exc:  # vosk raises a bare Exception('Failed to create a model')
+            raise ModelDirError(f"{model_dir}: Vosk could not load this model ({exc}); "
+                                "is it a complete Vosk model directory?") from None
+        self.vosk = vosk
+        self.model_dir = model_dir
+        self.known = _vosk_words(model_dir)
+        self.start_seconds = time.perf_counter() - started
+
+    def describe(self) -> str:
+        return f"vosk ({self.model_dir.name})"
+
+    def recognizer(self, mode: str = "free"):
+        _check_mode(mode)
+        if mode == "free":
+            rec = self.vosk.KaldiRecognizer(self.model, 16000)
+        else:
+            phrases = self.grammars.get(mode)
+            grammar = json.dumps(phrases + ["[unk]"], ensure_ascii=False) if phrases else vosk_grammar(mode, self.known)
+            rec = self.vosk.KaldiRecognizer(self.model, 16000, grammar)
+        rec.SetWords(True)
+        return rec
+
+    def decode(self, samples: np.ndarray, mode: str = "free") -> Decoding:
+        started = time.perf_counter()
+        rec = self.recognizer(mode)
+        pieces = []
+        data = np.asarray(samples, dtype=np.int16)
+        step = 8000  # 0.5 s blocks: Vosk is a streaming recogniser
+        for i in range(0, len(data), step):
+            if rec.AcceptWaveform(data[i:i + step].tobytes()):
+                pieces.append(json.loads(rec.Result()).get("text", ""))
+        pieces.append(json.loads(rec.FinalResult()).get("text", ""))
+        text = " ".join(w for p in pieces for w in p.split() if w != "[unk]")
+        return Decoding(text if not text.isascii() else normalise(text), [], time.perf_counter() - started)
+
+
+def _vosk_words(model_dir: Path) -> set[str] | None:
+    """Words the model knows (graph/words.txt), or None when the model does not list them."""
+    for rel in ("graph/words.txt", "words.txt"):
+        path = model_dir / rel
+        if path.is_file():
+            with open(path, encoding="utf-8", errors="replace") as fh:
+                return {line.split()[0] for line in fh if line.strip()}
+    return None
+
+
+def check_vosk_model_dir(model_dir: Path) -> None:
+    """Raise ModelDirError with what is wrong when ``model_dir`` cannot be a Vosk model."""
+    if not model_dir.exists():
+        raise ModelDirError(f"Vosk model directory {model_dir} does not exist; download a model "
+                            "(e.g. vosk-model-small-en-us) and pass --vosk-model DIR")
+    if not model_dir.is_dir():
+        raise ModelDirError(f"{model_dir} is a file, not a Vosk model directory")
+    if not ((model_dir / "am" / "final.mdl").is_file() or (model_dir / "final.mdl").is_file()):
+        raise ModelDirError(f"{model_dir} is not a Vosk model directory (no am/final.mdl inside); "
+                            "point --vosk-model at the unpacked model folder")

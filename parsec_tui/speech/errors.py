@@ -1,0 +1,23 @@
+"""Speech errors whose message is fit to show a user as one line (no traceback)."""
+
+from __future__ import annotations
+
+
+class SpeechError(Exception):
+    """Speech input cannot be used as asked; ``str(exc)`` says why and what to do."""
+
+
+class EngineMissing(SpeechError):
+    """The Python package of a speech engine is not installed."""
+
+
+class ModelDirError(SpeechError):
+    """A Vosk model directory is missing, unreadable or not a Vosk model."""
+
+
+class MicrophoneUnavailable(SpeechError):
+    """No PortAudio library or no input device: typed input carries on."""
+
+
+class AudioFileError(SpeechError):
+    """A WAV file cannot be read or converted to 16 kHz mono 16-bit."""

@@ -1,0 +1,182 @@
+"""``SpeechInput``: the one speech front the TUI, the CLI and the script runner use.
+
+    speech = SpeechInput("pocketsphinx", domain=scenario.domain)   # cheap; engine loads on first use
+    speech.start()                                 # optional: load now (in a worker thread)
+    t = speech.listen("free", on_state=print)      # blocks until the utterance ends
+    t.text, t.engine, t.audio_seconds, t.decode_seconds
+
+Recognised text is noisy: show ``t.text`` to the user to confirm or edit before the
+dialogue uses it. No microphone / no PortAudio raises ``MicrophoneUnavailable`` (a
+``SpeechError``): show its message and carry on with typed input.
+"""
+
+from __future__ import annotations
+
+import threading
+from collections.abc import Callable
+from dataclasses import asdict, dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from .audio import SAMPLE_RATE, AudioSource, MicrophoneSource, collect, microphone_status, read_wav
+from .config import config_path, how_to_add_vosk_model, resolve_vosk_model
+from .engines import MODES, Engine, PocketSphinxEngine, VoskEngine
+from .errors import SpeechError
+from .vocabulary import DomainWords, load_domain_words
+
+ENGINES = ("pocketsphinx", "vosk")
+
+# listening states passed to on_state, in order
+LISTENING, DECODING, DONE = "listening", "decoding", "done"
+
+
+@dataclass(frozen=True)
+class Transcript:
+    """What was heard. ``text`` is after domain correction; ``heard`` is the engine's raw output."""
+
+    text: str
+    engine: str
+    audio_seconds: float
+    decode_seconds: float
+    mode: str = "free"
+    heard: str = ""
+
+    def as_json(self) -> dict[str, Any]:
+        """The ``transcribe --json`` object."""
+        d = asdict(self)
+        return {k: d[k] for k in ("text", "engine", "audio_seconds", "decode_seconds")}
+
+
+def mode_for(question: Any) -> str:
+    """Listening mode for a pending core ``Question`` (or None when the user explains freely)."""
+    kind = getattr(question, "kind", None)
+    if kind == "value":
+        lifted = getattr(question, "lifted_type", None)
+        return f"value:{lifted}" if f"value:{lifted}" in MODES else "value"
+    return "yes_no" if kind == "yes_no" else "free"
+
+
+class SpeechInput:
+    """One speech engine adapted to one domain, plus the microphone."""
+
+    def __init__(self, engine: str = "pocketsphinx", domain: Any = None,
+                 vosk_model: str | Path | None = None):
+        if engine not in ENGINES:
+            raise SpeechError(f"unknown speech engine '{engine}' (choose {' or '.join(ENGINES)})")
+        self.engine_name = engine
+        self.domain = domain
+        self.vosk_setting = resolve_vosk_model(vosk_model) if engine == "vosk" else None
+        if engine == "vosk" and self.vosk_setting.path is None:
+            raise SpeechError("the Vosk engine needs a model directory: unpack a Vosk model (e.g. "
+                              "vosk-model-small-en-us) and pass --vosk-model DIR, set $PARSEC_VOSK_MODEL, "
+                              f"or put vosk_model = \"DIR\" in {config_path()}")
+        self._words: DomainWords | None = None
+        self._engine: Engine | None = None
+        self._lock = threading.Lock()
+        self._source: AudioSource | None = None
+
+    # --- engine ---------------------------------------------------------------------------
+    @property
+    def words(self) -> DomainWords:
+        if self._words is None:
+            self._words = load_domain_words(self.domain)
+        return self._words
+
+    def start(self) -> Engine:
+        """Load the engine and build the domain adaptation (PocketSphinx: ~0.2 s)."""
+        with self._lock:
+            if self._engine is None:
+                if self.engine_name == "pocketsphinx":
+                    engine: Engine = PocketSphinxEngine(self.words)
+                else:
+                    engine = VoskEngine(self.vosk_setting.path, self.words)
+                self._engine = engine
+            return self._engine
+
+    @property
+    def started(self) -> bool:
+        return self._engine is not None
+
+    @property
+    def start_seconds(self) -> float:
+        return self._engine.start_seconds if self._engine else 0.0
+
+    def describe(self) -> str:
+        """Engine label for the UI, e.g. 'pocketsphinx (built-in English)'."""
+        if self.engine_name == "pocketsphinx":
+            return "pocketsphinx (built-in English)"
+        return f"vosk ({self.vosk_setting.path})"
+
+    def status_hint(self) -> str:
+        """What the UI shows about speech: the active engine, and how to add Vosk if not set."""
+        if self.engine_name == "vosk":
+            return f"Speech: Vosk, model {self.vosk_setting.path} (from {self.vosk_setting.source})"
+        setting = resolve_vosk_model()
+        if setting.path is None:
+            return how_to_add_vosk_model()
+        return (f"Speech: PocketSphinx (built-in English); a Vosk model is set ({setting.path}): "
+                "start with --engine vosk to use it")
+
+    # --- recognition ------------------------------------------------------------------------
+    def transcribe_samples(self, samples: np.ndarray, mode: str = "free") -> Transcript:
+        if mode not in MODES:
+            raise SpeechError(f"unknown listening mode '{mode}' (expected one of {', '.join(MODES)})")
+        engine = self.start()
+        result = engine.decode(samples, mode)
+        text = result.text
+        return Transcript(text=text, engine=self.engine_name, audio_seconds=round(len(samples) / SAMPLE_RATE, 3),
+                          decode_seconds=round(result.decode_seconds, 3), mode=mode, heard=result.text)
+
+    def transcribe_wav(self, path: str | Path, mode: str = "free") -> Transcript:
+        return self.transcribe_samples(read_wav(path), mode)
+
+    def listen(self, mode: str = "free", on_state: Callable[[str], None] | None = None,
+               source: AudioSource | None = None) -> Transcript:
+        """Record one utterance (microphone unless ``source`` is given) and recognise it.
+
+        Blocks: call it from a worker thread. ``on_state`` gets "listening", "decoding",
+        "done". Raises ``MicrophoneUnavailable`` when there is no usable microphone.
+        """
+        notify = on_state or (lambda state: None)
+        self.start()
+        source = source or MicrophoneSource()
+        self._source = source
+        try:
+            notify(LISTENING)
+            samples = collect(source)
+        finally:
+            self._source = None
+        notify(DECODING)
+        transcript = self.transcribe_samples(samples, mode)
+        notify(DONE)
+        return transcript
+
+    def stop(self) -> None:
+        """Push-to-talk released: end the current utterance now (safe from any thread)."""
+        source = self._source
+        if source is not None:
+            source.stop()
+
+    @staticmethod
+    def microphone_notice() -> str | None:
+        """None when a microphone can be used, else the notice to show (typed input carries on)."""
+        return microphone_status()
+
+
+_CACHE: dict[tuple, SpeechInput] = {}
+
+
+def transcribe_file(path: str | Path, scenario: Any = None, mode: str = "free",
+                    engine: str = "pocketsphinx", vosk_model: str | Path | None = None) -> Transcript:
+    """Recognise one WAV file (script turns that name a WAV); engines are reused per process.
+
+    ``scenario`` may be a Scenario, a Domain, a domain YAML path, or None (kitchen domain).
+    """
+    key = (engine, str(vosk_model), id(scenario) if scenario is not None and not isinstance(scenario, (str, Path))
+           else str(scenario))
+    speech = _CACHE.get(key)
+    if speech is None:
+        speech = _CACHE[key] = SpeechInput(engine, domain=scenario, vosk_model=vosk_model)
+    return speech.transcribe_wav(path, mode)
