@@ -238,6 +238,8 @@ class MinDistance(ConstraintModel):
     family, unit, worst, quantity = "min_distance", "m", "min", "closest distance"
 
     def measure(self, q, v=None):
+        if self.args[0] == self.args[1]:
+            return 0.0  # a thing is no distance from itself (and its self-penetration is costly to compute)
         return self.world.signed_distance(self.args[0], self.args[1], q)
 
     def threshold(self):

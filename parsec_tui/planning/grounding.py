@@ -24,6 +24,7 @@ class PlanGrounding:
         span = times[-1] - times[0]
         self.s = (times - times[0]) / span if span > 0 else times * 0.0
         self._measured: dict[str, tuple[float, bool | None] | None] = {}
+        problem.world.tabulate_distances(self.qs)
 
     def _evaluate(self, constraint) -> tuple[float, bool | None] | None:
         key = f"{constraint.key}{constraint.lifted}"
@@ -34,7 +35,10 @@ class PlanGrounding:
             seg = model.segment()
             worst, ok = None, True
             has_value = model.threshold() is not None
-            for s, q, v in zip(self.s, self.qs, self.vs):
+            states = zip(self.s, self.qs, self.vs)
+            if not model.moves():  # fixed by the scene: one state says it all
+                states = [(seg[0], self.qs[0], self.vs[0])]
+            for s, q, v in states:
                 if not seg[0] - 1e-9 <= s <= seg[1] + 1e-9:
                     continue
                 value = model.measure(q, v)

@@ -78,6 +78,8 @@ class PlanningWorld:
         self._distance_contexts: dict[tuple, DistanceContext] = {}
         self._geometry_cache: dict[str, tuple] = {}
         self._distance_memo: dict[tuple, float] = {}  # verification asks the same (pair, q) several times
+        self._tables: dict[bytes, dict] = {}  # q -> {(geometry, geometry): distance}, see tabulate_distances
+        self._table_context = None
         if own_builder:
             self.diagram = builder.Build()
             self.diagram_context = self.diagram.CreateDefaultContext()
@@ -164,9 +166,31 @@ class PlanningWorld:
 
     def signed_distance(self, a: str, b: str, q: np.ndarray) -> float:
         """Smallest signed distance between the geometries of a and b at configuration q (m)."""
+        if not (self.moves(a) or self.moves(b)):
+            q = np.zeros(0)  # fixed by the scene: one answer for every configuration
         memo_key = (a, b, q.tobytes())
         if memo_key in self._distance_memo:
             return self._distance_memo[memo_key]
+        table = self._tables.get(q.tobytes())
+        if table is not None:
+            distance = self._from_table(table, a, b)
+        else:
+            distance = None
+        if distance is None:
+            distance = self._query_pair(a, b, q if len(q) else np.zeros(self.nq))
+        if len(self._distance_memo) > 4096:
+            self._distance_memo.clear()
+        self._distance_memo[memo_key] = distance
+        return distance
+
+    def _query_pair(self, a: str, b: str, q: np.ndarray) -> float:
+        if not (self.moves(a) or self.moves(b)):
+            # Pair queries ignore collision filters, so the default context serves static pairs
+            # without building a filtered context for each.
+            sg_context = self.scene_graph.GetMyContextFromRoot(self.diagram_context)
+            query = self.scene_graph.get_query_output_port().Eval(sg_context)
+            return min(query.ComputeSignedDistancePairClosestPoints(ga, gb).distance
+                       for ga in self.geometries(a) for gb in self.geometries(b))
         ctx = self.distance_context(a, b)
         self.plant.SetPositions(ctx.plant_context, q)
         query = self.scene_graph.get_query_output_port().Eval(ctx.scene_graph_context)
@@ -174,15 +198,49 @@ class PlanningWorld:
         pairs = query.ComputeSignedDistancePairwiseClosestPoints(max_distance=0.6) or \
             query.ComputeSignedDistancePairwiseClosestPoints(max_distance=100.0)
         if pairs:
-            distance = min(p.distance for p in pairs)
-        else:
-            # Both sets static (anchored pairs are always filtered): measure pair by pair.
-            distance = min(query.ComputeSignedDistancePairClosestPoints(ga, gb).distance
-                           for ga in self.geometries(a) for gb in self.geometries(b))
-        if len(self._distance_memo) > 4096:
-            self._distance_memo.clear()
-        self._distance_memo[memo_key] = distance
-        return distance
+            return min(p.distance for p in pairs)
+        # Both sets static (anchored pairs are always filtered): measure pair by pair.
+        return min(query.ComputeSignedDistancePairClosestPoints(ga, gb).distance
+                   for ga in self.geometries(a) for gb in self.geometries(b))
+
+    def tabulate_distances(self, qs) -> None:
+        """Measure every moving-vs-other geometry pair at each q in one query per q.
+
+        Grounding asks about hundreds of (a, b) pairs on the same few dozen states; one
+        all-pairs query per state and table look-ups are ~50x cheaper than a query per pair.
+        """
+        if self._table_context is None:
+            diagram_context = self.diagram.CreateDefaultContext()
+            sg_context = self.scene_graph.GetMyMutableContextFromRoot(diagram_context)
+            inspector = self.scene_graph.model_inspector()
+            robot = set(self.geometries("arm"))
+            held = set(self.geometries(self.scene.held)) if self.scene.held else set()
+            others = set(inspector.GetAllGeometryIds(Role.kProximity)) - robot - held
+            manager = self.scene_graph.collision_filter_manager(sg_context)
+            manager.Apply(CollisionFilterDeclaration().ExcludeWithin(
+                GeometrySet(list(inspector.GetAllGeometryIds(Role.kProximity)))))
+            manager.Apply(CollisionFilterDeclaration().AllowBetween(GeometrySet(list(robot | held)),
+                                                                    GeometrySet(list(others))))
+            if held:
+                manager.Apply(CollisionFilterDeclaration().AllowBetween(GeometrySet(list(robot)),
+                                                                        GeometrySet(list(held))))
+            self._table_context = (diagram_context, self.plant.GetMyMutableContextFromRoot(diagram_context),
+                                   sg_context)
+        _, plant_context, sg_context = self._table_context
+        if len(self._tables) > 512:
+            self._tables.clear()
+        for q in qs:
+            self.plant.SetPositions(plant_context, q)
+            query = self.scene_graph.get_query_output_port().Eval(sg_context)
+            table = {}
+            for pair in query.ComputeSignedDistancePairwiseClosestPoints(max_distance=100.0):
+                table[(pair.id_A, pair.id_B)] = pair.distance
+                table[(pair.id_B, pair.id_A)] = pair.distance
+            self._tables[q.tobytes()] = table
+
+    def _from_table(self, table: dict, a: str, b: str) -> float | None:
+        values = [table[(ga, gb)] for ga in self.geometries(a) for gb in self.geometries(b) if (ga, gb) in table]
+        return min(values) if values else None
 
     def point(self, value: str, q: np.ndarray) -> np.ndarray:
         frame, p = self.reference(value)

@@ -127,3 +127,20 @@ def _all_leaves(domain):
 
     return [Constraint(fn, tuple(args)) for fn in domain.functions
             for args in itertools.product(*(domain.types[t].values for t in fn.params))]
+
+
+def test_tabulated_distances_equal_pair_queries(problem):
+    """Grounding reads distances from one all-pairs query per state; they must match the per-pair path."""
+    p = problem("cleaning")
+    w = p.world
+    q = p.demo_q[0][1]
+    w.tabulate_distances([q])
+    table = w._tables[q.tobytes()]
+    for a, b in [("arm", "alex"), ("gripper", "alex_hands"), ("cup", "table"), ("elbow", "laptop"), ("arm", "cup")]:
+        assert w._from_table(table, a, b) == pytest.approx(w._query_pair(a, b, q), abs=1e-9), (a, b)
+
+
+def test_a_thing_is_no_distance_from_itself(problem):
+    p = problem("handoff")
+    model = p.model(constraint("handoff", "min_distance(cup, cup, distance)", distance=0.1))
+    assert model.measure(p.q_start) == 0.0 and not model.holds_at(p.q_start)
