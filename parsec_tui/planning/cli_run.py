@@ -110,8 +110,6 @@ def run(args: argparse.Namespace) -> int:
             if viewer is not None and args.meshcat:
                 viewer.record([("plan", plan)])
 
-    if viewer is not None and args.meshcat:
-        pass  # the baseline is shown once it is planned (below, through the recording)
     outcome = repair(problem, scenario, responder, method=args.method, max_iterations=args.max_iterations,
                      seed=args.seed, on_event=on_event)
     record = outcome.record

@@ -32,7 +32,7 @@ MODES = ("bound", "cost")
 # How much tighter a bound is than the user's value, so the path also holds between samples.
 MARGINS = {"angle": 4.0, "distance": 0.02, "position": 0.01, "speed_fraction": 0.1}
 # Cost-face weights: penalty per squared unit of the bound's violation.
-COST_WEIGHTS = {"upright": 20000.0, "above": 5000.0, "below": 5000.0, "min_distance": 5000.0,
+COST_WEIGHTS = {"upright": 20000.0, "above": 5000.0, "below": 5000.0, "min_distance": 500.0,
                 "max_distance": 5000.0, "max_speed": 500.0}
 
 

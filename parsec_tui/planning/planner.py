@@ -229,8 +229,8 @@ class PlanningProblem:
         """Plan with ``active`` constraints, verify densely; never raises for planning problems.
 
         ``active`` holds ActiveConstraint items, or core Constraints whose mode comes from
-        ``modes`` (key -> "bound" | "cost", default bound). ``cancel()`` is polled between
-        stages (SNOPT itself cannot be interrupted; its time limit is skill.timeout_s).
+        ``modes`` (key -> "bound" | "cost", default bound). ``cancel()`` (or ``cancelled()``)
+        is polled between stages and at every SNOPT evaluation; skill.timeout_s likewise.
         """
         active = [a if isinstance(a, ActiveConstraint) else ActiveConstraint(a, (modes or {}).get(a.key, "bound"))
                   for a in (active or [])]
@@ -248,10 +248,20 @@ class PlanningProblem:
                 raise Cancelled()
             report(0.1, "solving")
             options = SolverOptions()
-            options.SetOption(self.solver.id(), "Time limit", float(self.skill.timeout_s))
             options.SetOption(self.solver.id(), "Major iterations limit", 1000)
             start = time.perf_counter()
-            result = self.solver.Solve(kto.prog(), None, options)
+            stop_reason = self._add_watchdog(kto, start + self.skill.timeout_s, is_cancelled)
+            try:
+                result = self.solver.Solve(kto.prog(), None, options)
+            except RuntimeError:
+                if stop_reason == ["cancelled"]:
+                    raise Cancelled() from None
+                if stop_reason == ["timeout"]:
+                    return self._failed(keys, f"The planner gave up after {self.skill.timeout_s:g} s "
+                                              f"(skill.timeout_s). Try fewer constraints, a looser value, or "
+                                              f"making one a bound instead of a cost. The last good plan is kept.",
+                                        time.perf_counter() - start)
+                raise
             solve_seconds = time.perf_counter() - start
             if is_cancelled():
                 raise Cancelled()
@@ -289,6 +299,26 @@ class PlanningProblem:
             first = str(exc).strip().splitlines()[0][:200] if str(exc).strip() else exc.__class__.__name__
             return self._failed(keys, f"The planner failed ({first}). Try removing the last constraint "
                                       f"or making it a cost. The last good plan is kept.", 0.0)
+
+    @staticmethod
+    def _add_watchdog(kto, deadline: float, is_cancelled: Callable[[], bool]) -> list[str]:
+        """A zero cost that aborts SNOPT on cancel or time-out (its own time limit is not honoured).
+
+        SNOPT calls it at every evaluation; raising makes Drake end Solve() with a RuntimeError.
+        """
+        reason: list[str] = []
+
+        def watchdog(x):
+            if is_cancelled():
+                reason.append("cancelled")
+                raise Cancelled()
+            if time.perf_counter() > deadline:
+                reason.append("timeout")
+                raise TimeoutError()
+            return 0.0 * x[0]
+
+        kto.get_mutable_prog().AddCost(watchdog, [kto.duration()])
+        return reason
 
     def _failed(self, keys, fault: str, solve_seconds: float) -> PlanResult:
         return PlanResult(False, False, False, solve_seconds, 0.0, {}, [], keys, fault=fault, problem=self)

@@ -54,19 +54,20 @@ def test_a_too_strict_value_is_reported_with_what_to_try(problem):
     assert not result.success and "too strict" in result.fault
 
 
-def test_timeout_is_reported_and_the_last_good_plan_kept(problem):
+def test_timeout_stops_the_solver_and_keeps_the_last_good_plan(problem):
     p = problem("cleaning")
     good = p.plan([], seed_from_last=False)
     p.last_good = good
     saved = p.skill
+    c = constraint("cleaning", "min_distance(arm, alex, distance)", distance=0.3)
     try:
-        p.skill = dataclasses.replace(saved, timeout_s=1e-4)
-        c = constraint("cleaning", "min_distance(arm, alex, distance)", distance=0.3)
-        result = p.plan([ActiveConstraint(c, "bound")])
+        p.skill = dataclasses.replace(saved, timeout_s=0.02)
+        result = p.plan([ActiveConstraint(c, "cost")])  # takes > 0.3 s when left alone
     finally:
         p.skill = saved
     assert not result.success
-    assert "more than the" in result.fault and "Try" in result.fault
+    assert "gave up after 0.02 s" in result.fault and "Try" in result.fault
+    assert result.solve_seconds < 0.2  # the watchdog stopped SNOPT, not the end of the solve
     assert p.last_good is good
 
 
@@ -76,6 +77,21 @@ def test_cancel_before_solving_returns_a_cancelled_result(problem):
     result = p.plan([], progress=lambda fraction, stage: stages.append(stage), cancel=lambda: True)
     assert not result.success and "cancelled" in result.fault
     assert stages == ["building the problem"]
+
+
+def test_cancel_while_solving_stops_snopt(problem):
+    p = problem("cleaning")
+    calls = []
+
+    def cancel():  # False for the check before solving, then True inside the solver
+        calls.append(1)
+        return len(calls) > 1
+
+    stages = []
+    c = constraint("cleaning", "min_distance(arm, alex, distance)", distance=0.3)
+    result = p.plan([ActiveConstraint(c, "cost")], progress=lambda f, stage: stages.append(stage), cancel=cancel)
+    assert "cancelled" in result.fault and stages[-1] == "solving"
+    assert result.solve_seconds == 0.0 and result.trajectory is None
 
 
 def test_progress_reports_every_stage(problem):
