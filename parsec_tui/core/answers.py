@@ -15,8 +15,9 @@ The reading is lexical polarity with negation scope, not a list of accepted sent
 - when signals conflict, the last one wins (people self-correct: "yes... no, wait").
 
 Words that are none of these and no function word are *content*: "no, the bowl" and
-"not the cup, the plate" are corrections; what is kept as the correction's text is the
-content that was not itself negated ("the plate"), so the dialogue can jump to it.
+"not the cup, the plate" are corrections (``Answer.text`` keeps the raw words);
+``correction_text`` is the content that was not negated ("the plate"), ``rejected_text``
+the content that was ("the cup"), so the dialogue can jump from one to the other.
 
 Quantities ("30 cm", "a bit farther") are read by :mod:`parsec_tui.core.quantities`.
 On a yes/no question about a constraint with a lifted value, an answer that names a value
@@ -345,7 +346,8 @@ def parse_answer(text: str, question=None):
                 return _make("value", raw, value)
     content = correction_text(raw)
     if content and said in ("no", None):
-        return _make("correction", content)
+        # the raw words: correction_text()/rejected_text() split them for the dialogue
+        return _make("correction", raw)
     if said in ("yes", "no", "unsure"):
         return _make(said, raw)
     raise AnswerError(

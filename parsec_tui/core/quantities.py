@@ -175,9 +175,13 @@ def _rewrite(text: str) -> tuple[str, list[int]]:
 # --------------------------------------------------------------------------- conversion
 
 
-def _unit_expression(quantity) -> str | None:
-    """A pint unit expression from quantulum's parsed dimensions, preferring what was said."""
-    dims = getattr(quantity.unit, "original_dimensions", None) or []
+def _unit_expression(quantity, keep: int | None = None) -> str | None:
+    """A pint unit expression from quantulum's parsed dimensions, preferring what was said.
+
+    ``keep`` uses only the first dimensions: quantulum sometimes glues a following word
+    on as a unit ("15 degrees at most" -> degree·ampere-turn, from "at").
+    """
+    dims = (getattr(quantity.unit, "original_dimensions", None) or [])[:keep]
     parts = []
     ureg = _pint()
     for dim in dims:
@@ -232,8 +236,8 @@ def _classify(value: float, expression: str, entity: str) -> tuple[str, float] |
 _WORD = re.compile(r"[a-z]+(?:'[a-z]+)?|n't|\d+(?:\.\d+)?", re.I)
 
 
-def _words_before(text: str, index: int, count: int = 5) -> list[str]:
-    words = _WORD.findall(text[:index].lower())
+def _words_before(text: str, index: int, count: int = 6) -> list[str]:
+    words = _WORD.findall(re.sub(r"n't\b", " not", text[:index].lower()))
     return words[-count:]
 
 
@@ -256,7 +260,8 @@ def _bound_before(words: list[str]) -> str | None:
     # comparative + "than", possibly negated: "closer than" -> max, "no closer than" -> min.
     if len(words) >= 2 and words[-1] == "than" and words[-2] in _COMPARATIVE_DIRECTION:
         direction = _COMPARATIVE_DIRECTION[words[-2]]
-        if len(words) >= 3 and words[-3] in _NEGATORS | {"any"}:
+        # "no closer than", "don't get nearer than": a negation shortly before flips it
+        if any(w in _NEGATORS | {"any"} for w in words[-5:-2]):
             direction = -direction
         return "min" if direction > 0 else "max"
     if _ends_with(words, _MAX_BEFORE):
@@ -377,8 +382,19 @@ def find_quantities(text: str, default_unit: str | None = None) -> list[Quantity
         if entity == "dimensionless" or q.unit.name in ("dimensionless", "count"):
             classified = _bare_number(q.value, default_unit)
         else:
-            expression = _unit_expression(q)
-            classified = _classify(q.value, expression, entity) if expression else None
+            classified = None
+            dims = getattr(q.unit, "original_dimensions", None) or []
+            for keep in range(len(dims), 0, -1):
+                expression = _unit_expression(q, keep)
+                classified = _classify(q.value, expression, "" if keep < len(dims) else entity) if expression else None
+                if classified is not None:
+                    if keep < len(dims):  # the span ends with the last dimension kept
+                        last = (dims[keep - 1].get("surface") or "").strip()
+                        cut = surface.lower().rfind(last.lower()) if last else -1
+                        if cut >= 0:
+                            oend = ostart + cut + len(last)
+                            surface = text[ostart:oend]
+                    break
         if classified is None:
             continue
         kind, si = classified

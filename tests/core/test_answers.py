@@ -54,7 +54,8 @@ def test_unsure_is_neutral(text):
 def test_corrections(text, meant):
     answer = parse_answer(text, YES_NO)
     assert answer.kind == "correction"
-    assert answer.text == meant
+    assert answer.text == text
+    assert correction_text(answer.text) == meant
 
 
 def test_rejected_part_of_a_correction():

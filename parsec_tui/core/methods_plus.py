@@ -1,0 +1,783 @@
+"""Query methods beyond the paper (issue 7): a posterior over leaves, questions by
+expected information gain, values read from the sentence, several constraints at once.
+
+Registered methods
+------------------
+* ``eig``        posterior over leaves + expected-information-gain questions + proposal
+                 stop rule; values from the sentence are confirmed inside the leaf question;
+                 failure-grounded when a Grounding is given; corrections and "not sure".
+* ``eig-multi``  ``eig``, then each further clause of the explanation ("... and stay away
+                 from my head") is searched for its own constraint, with a "nothing more"
+                 hypothesis that ends the search after one "no".
+
+The model (documented here because the numbers depend on it)
+------------------------------------------------------------
+Hypotheses are the leaves l (fully parameterised constraints). The posterior is
+
+    P(l | E, G, A) ∝ P(E | l) · P(G | l) · Π_t P(a_t | q_t, l)
+
+* Explanation E (semantic likelihood). A leaf's *components* are its predicate (the
+  function, merged with its lifted type: "upright"/"tilt" both speak for the predicate)
+  and each discrete argument. Each component of the intended constraint is mentioned
+  with probability θ; any other element is mentioned spuriously with probability φ.
+  The feedback scorer's v ∈ [0, 1] is read as the probability that the explanation
+  mentions the element, so a component contributes the ratio
+        r(v) = (θ·v + (1-θ)(1-v)) / (φ·v + (1-φ)(1-v)),
+  which rewards mentioned components (r(1) = θ/φ) and mildly penalises unmentioned ones
+  (r(0) = (1-θ)/(1-φ) < 1: an Occam factor against many-parameter leaves). Pronouns
+  are weaker mentions than nouns (v halved), a possessive before a matched noun
+  ("my coffee") is a modifier (v quartered). A quantity in the sentence is a mention
+  of its lifted type, and its bound ("at least" vs "within") agrees or disagrees with
+  the predicate's bound (min_distance is a minimum, max_* and upright a maximum). For
+  two same-typed arguments of an asymmetric relation, English puts the figure before
+  the relation word and the ground after it ("the cup over the bowl"), which orders them.
+* Grounding G (failure evidence). If l is the fix, the failed plan violates it, up to a
+  grounding error ε. Evidence about the other leaves does not depend on which one is
+  intended, so only l's own predicate matters: a violated leaf gets (1-ε)/q, a satisfied
+  one ε/(1-q), where q is the fraction of evaluated leaves the failed plan violates.
+* Answers A. The user answers truthfully with probability 1-η (yes iff the node is part
+  of l, as the simulated user and Algorithm 2 define relevance); "not sure" has the same
+  likelihood under every leaf, so it changes nothing; a correction is a "no" to the node
+  plus a new explanation weighed like E.
+
+Question choice: the node (type, combination or leaf) with the largest expected
+information gain H(P(yes)) - H(η) over the posterior. Stop rule: when the top leaf has
+posterior ≥ PROPOSE, ask it (the proposal is a leaf question and counts as a yes/no
+question); a "yes" that lifts it to ≥ ACCEPT ends the dialogue. Because no answer prunes
+anything, a noisy "no" can be undone: a contradicted branch regains mass and is re-asked
+(each node at most MAX_ASKS times).
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+import re
+from collections.abc import Generator, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from parsec_tui.core.domain import Constraint, Domain, format_quantity
+from parsec_tui.core.engine import VALUE, YES_NO, Answer, DialogueState, Question
+from parsec_tui.core.feedback import ElementScores, normalise
+from parsec_tui.core.methods import QueryMethod, register_method
+from parsec_tui.core.answers import correction_text, rejected_text
+from parsec_tui.core.quantities import Quantity, find_quantities
+from parsec_tui.core.tree import COMBO, LEAF, ROOT, TYPE, Node, ParsecTree
+
+# Model constants (chosen a priori and checked on the held-out set in tests/heldout/,
+# never fitted to the eval corpus).
+THETA = 0.7  # a component of the intended constraint is mentioned
+PHI = 0.03  # any other element is mentioned spuriously
+ETA_CAREFUL, ETA_CARELESS = 0.02, 0.15  # how often a user's yes/no is wrong
+USER_PRIOR = np.array([0.8, 0.2])  # P(careful), P(careless) before any answer
+EPSILON_GROUNDING = 0.05  # the failed plan's verdict on the intended constraint is wrong
+PROPOSE = 0.5  # propose the top leaf once it is this likely
+ACCEPT = 0.85  # a "yes" to a proposal ends the dialogue once the leaf is this likely
+MAX_ASKS = 4  # re-asking a node lets a contradicted (noisy) answer be corrected
+MAX_QUESTIONS = 80
+CLAUSE_BUDGET = 2  # questions at most for each further clause of eig-multi
+PRONOUN_WEIGHT, MODIFIER_WEIGHT = 0.8, 0.3
+BOUND_AGREEMENT = 3.0
+ORDER_AGREEMENT = 3.0
+
+# Closed-class English words (grammar, not tuned vocabulary).
+PRONOUNS = {"i", "me", "my", "mine", "myself", "you", "your", "yours", "yourself", "he", "him",
+            "his", "she", "her", "hers", "it", "its", "itself", "we", "us", "our", "they",
+            "them", "their", "someone", "somebody"}
+POSSESSIVES = {"my", "your", "his", "her", "its", "our", "their"}
+
+# Which way each predicate family bounds its lifted value (the planner's predicates).
+FAMILY_BOUND = {"min_distance": "min", "max_distance": "max", "max_speed": "max", "upright": "max"}
+
+
+# --------------------------------------------------------------------------- tree model
+
+
+@dataclass
+class LeafModel:
+    """Per tree: the leaves as hypotheses and which nodes a "yes" is true for."""
+
+    tree: ParsecTree
+    leaves: list[Node]
+    constraints: list[Constraint]
+    relevant: np.ndarray  # [node, leaf] bool: a truthful user says yes to node if l intended
+    askable: list[Node]
+    index: dict[int, int] = field(default_factory=dict)  # leaf node id -> hypothesis index
+    single: dict[str, Node] = field(default_factory=dict)  # element -> its one-parameter node
+
+    @classmethod
+    def of(cls, tree: ParsecTree) -> "LeafModel":
+        cached = _MODELS.get(id(tree))
+        if cached is not None and cached.tree is tree:
+            return cached
+        leaves = [n for n in tree.leaves if n.constraint is not None]
+        constraints = [n.constraint for n in leaves]
+        relevant = np.zeros((len(tree.nodes), len(leaves)), dtype=bool)
+        leaf_types = [set(c.function.params) for c in constraints]
+        leaf_params = [c.parameters for c in constraints]
+        for node in tree.nodes:
+            if node.kind == ROOT:
+                continue
+            for j, c in enumerate(constraints):
+                if node.constraint is not None:
+                    relevant[node.id, j] = node.constraint.key == c.key
+                elif node.kind == TYPE:
+                    relevant[node.id, j] = node.params[0] in leaf_types[j]
+                else:
+                    relevant[node.id, j] = node.param_set <= leaf_params[j]
+        askable = [n for n in tree.nodes if n.kind != ROOT]
+        model = cls(tree, leaves, constraints, relevant, askable)
+        model.index = {n.id: j for j, n in enumerate(leaves)}
+        # the node that asks about one value or type alone ("Is it about the bowl?")
+        model.single = {n.params[0]: n for n in tree.nodes if n.kind in (COMBO, TYPE) and len(n.params) == 1}
+        _MODELS[id(tree)] = model
+        return model
+
+
+_MODELS: dict[int, LeafModel] = {}
+
+
+# --------------------------------------------------------------------------- evidence
+
+
+def _ratio(v: float) -> float:
+    v = min(max(v, 0.0), 1.0)
+    return (THETA * v + (1 - THETA) * (1 - v)) / (PHI * v + (1 - PHI) * (1 - v))
+
+
+@dataclass
+class Evidence:
+    """What one text says about the domain: element mentions, predicate mentions, quantities."""
+
+    text: str
+    values: dict[str, float]  # element -> mention probability (after pronoun discounts)
+    positions: dict[str, int]  # element -> token index of its evidence word
+    function_scores: list[tuple[float, int | None]]  # per domain function variant
+    quantities: list[Quantity]
+    unknown: tuple[str, ...] = ()
+
+
+def _function_scores(state: DialogueState, tokens: Sequence[str]) -> list[tuple[float, int | None]]:
+    """v for each function variant from its own exact/similar words (the domain's
+    ``functions[].exact/similar``, meant for methods beyond the paper)."""
+    scorer = state.scorer
+    out = []
+    for fn in state.domain.functions:
+        best, where = 0.0, None
+        for i, word in enumerate(tokens):
+            v = _function_word_score(scorer, fn, word)
+            if v > best:
+                best, where = v, i
+        out.append((best, where))
+    return out
+
+
+_FN_CACHE: dict[tuple[int, str, str], float] = {}
+
+
+def _function_word_score(scorer, fn, word: str) -> float:
+    key = (id(scorer), fn.variant, word)
+    cached = _FN_CACHE.get(key)
+    if cached is not None:
+        return cached
+    if scorer is None:
+        forms = {word, word[:-1]} if word.endswith("s") else {word}
+        v = 1.0 if forms & fn.exact else 0.0
+    else:
+        forms = scorer._lemmas(word)
+        if forms & fn.exact:
+            v = 1.0
+        elif scorer.measure == "exact" or not fn.similar:
+            v = 0.0
+        else:
+            targets = _fn_targets(scorer, fn)
+            v = 0.0
+            for form in forms:
+                for s in scorer._word_synsets(form):
+                    for t in targets:
+                        v = max(v, scorer.synset_similarity(s, t))
+            if v < scorer.threshold:
+                v = 0.0
+    _FN_CACHE[key] = v
+    return v
+
+
+_FN_TARGETS: dict[tuple[int, str], list] = {}
+
+
+def _fn_targets(scorer, fn) -> list:
+    key = (id(scorer), fn.variant)
+    if key not in _FN_TARGETS:
+        _FN_TARGETS[key] = scorer._target_synsets(fn)
+    return _FN_TARGETS[key]
+
+
+def evidence_from(state: DialogueState, text: str, scores: ElementScores | None = None,
+                  learned: dict[str, dict[str, float]] | None = None) -> Evidence:
+    if scores is None:
+        if state.scorer is None:
+            scores = ElementScores(text, {})
+        else:
+            scores = state.scorer.score(text)
+    # Every word, stop words included: relation words ("over", "above", "under") are on
+    # the standard stop list, but they name the predicate.
+    tokens = normalise(text)
+    values: dict[str, float] = {}
+    positions: dict[str, int] = {}
+    for element, v in _explained_away(state.domain, scores, state.scorer).items():
+        word = scores.evidence.get(element)
+        index = tokens.index(word) if word in tokens else None
+        if word in PRONOUNS:
+            following = tokens[index + 1] if index is not None and index + 1 < len(tokens) else None
+            matched_next = following is not None and any(
+                w == following for e, w in scores.evidence.items() if e != element)
+            v *= MODIFIER_WEIGHT if (word in POSSESSIVES and matched_next) else PRONOUN_WEIGHT
+        values[element] = v
+        if index is not None:
+            positions[element] = index
+    # Words this user taught in earlier sessions.
+    for word in scores.unknown:
+        for element, weight in (learned or {}).get(word, {}).items():
+            if weight > values.get(element, 0.0):
+                values[element] = weight
+                if word in tokens:
+                    positions[element] = tokens.index(word)
+    return Evidence(text, values, positions, _function_scores(state, tokens),
+                    find_quantities(text), tuple(scores.unknown))
+
+
+def _explained_away(domain: Domain, scores: ElementScores, scorer=None) -> dict[str, float]:
+    """One word names one thing: when a word matches a value exactly, its WordNet
+    similarity to sibling values ("cup" ~ bowl 0.93) is no mention of them."""
+    by_word: dict[str, list[str]] = {}
+    for element, word in scores.evidence.items():
+        if element in domain.values and not domain.types[domain.values[element].type].lifted:
+            by_word.setdefault(word, []).append(element)
+    values = dict(scores.values)
+    if scorer is not None:
+        # A word that exactly names several values ("arm": the robot arm, Alex's arms)
+        # goes to the one the rest of the sentence also names ("robot arm").
+        support: dict[str, int] = {}
+        exact_by_token = []
+        for token in scores.tokens:
+            forms = scorer._lemmas(token)
+            hits = [name for name, value in domain.values.items()
+                    if not domain.types[value.type].lifted and forms & value.exact]
+            exact_by_token.append(hits)
+            for name in hits:
+                support[name] = support.get(name, 0) + 1
+        for hits in exact_by_token:
+            if len(hits) > 1:
+                most = max(support[h] for h in hits)
+                for h in hits:
+                    if support[h] < most and values.get(h, 0.0) >= 1.0:
+                        values[h] = support[h] / most
+    for word, elements in by_word.items():
+        best = max(values[e] for e in elements)
+        for e in elements:
+            if values[e] < best:
+                values[e] *= 1.0 - best
+    return values
+
+
+def log_prior(model: LeafModel) -> np.ndarray:
+    """Uniform over constraint variants, then over each variant's argument choices: the
+    user first means a kind of constraint (as the tree groups them), so a variant with
+    90 argument pairs does not outweigh one with 10."""
+    counts: dict[str, int] = {}
+    for c in model.constraints:
+        counts[c.function.variant] = counts.get(c.function.variant, 0) + 1
+    return np.array([-math.log(counts[c.function.variant]) for c in model.constraints])
+
+
+def leaf_log_likelihood(model: LeafModel, domain: Domain, ev: Evidence) -> np.ndarray:
+    """log P(E | l) for every leaf, up to a constant."""
+    fn_index = {fn.variant: i for i, fn in enumerate(domain.functions)}
+    quantity_types = {q.lifted_type for q in ev.quantities}
+    out = np.zeros(len(model.constraints))
+    for j, c in enumerate(model.constraints):
+        fn = c.function
+        v_fn, fn_pos = ev.function_scores[fn_index[fn.variant]]
+        lifted = [t for t in fn.params if domain.types[t].lifted]
+        v_pred = max([v_fn] + [ev.values.get(t, 0.0) for t in lifted]
+                     + [1.0 for t in lifted if t in quantity_types])
+        log = math.log(_ratio(v_pred))
+        discrete = [(a, t) for a, t in zip(c.args, fn.params) if not domain.types[t].lifted]
+        for arg, tname in discrete:
+            v_arg = max(ev.values.get(arg, 0.0), 0.5 * ev.values.get(tname, 0.0))
+            log += math.log(_ratio(v_arg))
+        # the bound the sentence put on a quantity agrees with the predicate's bound?
+        family_bound = FAMILY_BOUND.get(fn.name)
+        for q in ev.quantities:
+            if q.lifted_type in lifted and q.bound and family_bound:
+                log += math.log(BOUND_AGREEMENT if q.bound == family_bound else 1 / BOUND_AGREEMENT)
+        # figure before the relation word, ground after it
+        if (len(discrete) == 2 and not fn.symmetric and discrete[0][1] == discrete[1][1]
+                and fn_pos is not None):
+            log += math.log(_order_factor(ev.positions.get(discrete[0][0]),
+                                          ev.positions.get(discrete[1][0]), fn_pos))
+        out[j] = log
+    return out
+
+
+def _order_factor(figure: int | None, ground: int | None, relation: int) -> float:
+    score = 0
+    if figure is not None:
+        score += 1 if figure < relation else -1
+    if ground is not None:
+        score += 1 if ground > relation else -1
+    return ORDER_AGREEMENT ** (score / 2)
+
+
+def grounding_log_likelihood(model: LeafModel, state: DialogueState, ev: Evidence,
+                             value_for) -> tuple[np.ndarray, dict[str, bool | None]]:
+    """log P(G | l): violated leaves up, satisfied ones down; nothing without a Grounding."""
+    out = np.zeros(len(model.constraints))
+    verdicts: dict[str, bool | None] = {}
+    grounding = state.grounding
+    if grounding is None:
+        return out, verdicts
+    for c in model.constraints:
+        candidate = value_for(c)
+        try:
+            verdict = grounding.violated(candidate)
+        except Exception:  # a planner fault must not end the dialogue; it is no evidence
+            verdict = None
+        verdicts[c.key] = verdict
+    judged = [v for v in verdicts.values() if v is not None]
+    if not judged:
+        return out, verdicts
+    q = min(max(sum(judged) / len(judged), 1e-3), 1 - 1e-3)
+    up = math.log((1 - EPSILON_GROUNDING) / q)
+    down = math.log(EPSILON_GROUNDING / (1 - q))
+    for j, c in enumerate(model.constraints):
+        verdict = verdicts[c.key]
+        if verdict is True:
+            out[j] = up
+        elif verdict is False:
+            out[j] = down
+    return out, verdicts
+
+
+# --------------------------------------------------------------------------- values
+
+
+def _measured(state: DialogueState, constraint: Constraint) -> float | None:
+    if state.grounding is None:
+        return None
+    try:
+        return state.grounding.measured(constraint)
+    except Exception:
+        return None
+
+
+def value_from_sentence(state: DialogueState, ev: Evidence, constraint: Constraint
+                        ) -> tuple[Constraint, dict[str, Quantity]]:
+    """Fill the constraint's lifted values from quantities in the explanation.
+
+    With several quantities of one type, the one nearest (in the text) to the words that
+    named the constraint's arguments wins; a relative one ("a bit farther") is resolved
+    against what the failed plan measured, and stays unread without a measurement.
+    """
+    used: dict[str, Quantity] = {}
+    for lifted_type in constraint.lifted_types(state.domain):
+        if constraint.value(lifted_type) is not None:
+            continue
+        candidates = [q for q in ev.quantities if q.lifted_type == lifted_type]
+        if not candidates:
+            continue
+        anchors = [_char_position(ev.text, state, arg) for arg in constraint.args]
+        anchors = [a for a in anchors if a is not None]
+
+        def distance_to_args(q: Quantity) -> float:
+            if not anchors:
+                return 0.0
+            return min(abs(q.span[0] - a) for a in anchors)
+
+        absolute = [q for q in candidates if q.relative is None]
+        chosen = min(absolute or candidates, key=distance_to_args)
+        value = chosen.resolve(_measured(state, constraint))
+        if value is None or value <= 0:
+            continue
+        constraint = constraint.with_value(lifted_type, value)
+        used[lifted_type] = chosen
+    return constraint, used
+
+
+def _char_position(text: str, state: DialogueState, arg: str) -> int | None:
+    element = state.domain.values.get(arg)
+    if element is None:
+        return None
+    lowered = text.lower()
+    found = [m.start() for w in element.exact for m in re.finditer(r"\b" + re.escape(w) + r"\b", lowered)]
+    return min(found) if found else None
+
+
+def leaf_question(state: DialogueState, node: Node, constraint: Constraint,
+                  used: dict[str, Quantity]) -> Question:
+    """The proposal: the leaf question, with the value read from the sentence inside it,
+    and the consequence on the re-planned motion when the planner can preview it."""
+    domain = state.domain
+    if used:
+        text = f"Should I {constraint.render(domain)}?"
+        for lifted_type, q in used.items():
+            if q.approximate:
+                text = text[:-1] + f" (about {q.text}, roughly {format_quantity(domain.types[lifted_type].unit or '', constraint.value(lifted_type))})?"
+    else:
+        text = node.question(domain)
+    preview = None
+    if state.grounding is not None and constraint.is_resolved(domain):
+        try:
+            preview = state.grounding.preview(constraint)
+        except Exception:
+            preview = None
+    if preview:
+        text = f"If I {constraint.render(domain)}: {preview.strip()} Shall I?"
+    lifted = next(iter(used), None)
+    return Question(YES_NO, text, node, proposed=constraint, lifted_type=lifted,
+                    unit=domain.types[lifted].unit if lifted else None,
+                    suggested=constraint.value(lifted) if lifted else None)
+
+
+# --------------------------------------------------------------------------- learning
+
+
+@dataclass
+class WordLearning:
+    """Words a user taught: per user and domain, persisted as JSON in the user data dir.
+
+    Off by default so that evaluation never reads or writes a person's lexicon; the TUI
+    and ``ask`` turn it on with ``enable(user)``.
+    """
+
+    user: str | None = None
+    directory: Path | None = None
+
+    @property
+    def enabled(self) -> bool:
+        return self.user is not None
+
+    def enable(self, user: str | None = None, directory: str | Path | None = None) -> None:
+        if user is None:
+            import getpass
+
+            try:
+                user = getpass.getuser()
+            except Exception:
+                user = "default"
+        self.user = user
+        if directory is None:
+            import platformdirs
+
+            directory = Path(platformdirs.user_data_dir("parsec-tui")) / "lexicon"
+        self.directory = Path(directory)
+
+    def disable(self) -> None:
+        self.user = None
+
+    def _path(self, domain: Domain) -> Path:
+        safe = lambda s: re.sub(r"[^A-Za-z0-9_.-]", "_", s)  # noqa: E731
+        return self.directory / f"{safe(self.user)}--{safe(domain.name)}.json"
+
+    def load(self, domain: Domain) -> dict[str, dict[str, float]]:
+        """word -> {element: weight}; a word taught for several elements splits its weight."""
+        if not self.enabled:
+            return {}
+        try:
+            counts = json.loads(self._path(domain).read_text(encoding="utf-8"))
+        except (OSError, ValueError):
+            return {}
+        learned = {}
+        for word, per_element in counts.items() if isinstance(counts, dict) else ():
+            if not isinstance(per_element, dict):
+                continue
+            total = sum(float(n) for n in per_element.values() if isinstance(n, (int, float)))
+            if total <= 0:
+                continue
+            learned[word] = {e: 0.9 * float(n) / total for e, n in per_element.items()
+                             if e in domain.values or e in domain.types}
+        return learned
+
+    def teach(self, domain: Domain, words: Sequence[str], elements: Sequence[str]) -> None:
+        if not self.enabled or not words or not elements:
+            return
+        path = self._path(domain)
+        try:
+            counts = json.loads(path.read_text(encoding="utf-8"))
+            if not isinstance(counts, dict):
+                counts = {}
+        except (OSError, ValueError):
+            counts = {}
+        for word in words:
+            entry = counts.setdefault(word, {})
+            for element in elements:
+                entry[element] = entry.get(element, 0) + 1.0 / len(elements)
+        try:
+            path.parent.mkdir(parents=True, exist_ok=True)
+            tmp = path.with_suffix(".tmp")
+            tmp.write_text(json.dumps(counts, indent=1, sort_keys=True), encoding="utf-8")
+            os.replace(tmp, path)
+        except OSError:
+            pass  # failing to remember a word must not break the dialogue
+
+
+LEARNING = WordLearning()
+
+
+def _taught_elements(domain: Domain, ev: Evidence, confirmed: Sequence[Constraint]) -> list[str]:
+    """The confirmed constraint's arguments the explanation did not name: what unknown
+    words most likely meant ("put it in the Tupperware" -> bowl, and the held cup)."""
+    out = []
+    for c in confirmed:
+        for arg, tname in zip(c.args, c.function.params):
+            if domain.types[tname].lifted:
+                continue
+            if ev.values.get(arg, 0.0) < 0.5:
+                out.append(arg)
+    return list(dict.fromkeys(out))
+
+
+# --------------------------------------------------------------------------- search
+
+
+def _entropy(p: np.ndarray) -> np.ndarray:
+    p = np.clip(p, 1e-12, 1 - 1e-12)
+    return -(p * np.log2(p) + (1 - p) * np.log2(1 - p))
+
+
+@dataclass
+class Search:
+    """One posterior search for a constraint.
+
+    The user's reliability is unknown, so the posterior is a mixture over two error
+    rates (a careful user, ETA_CAREFUL, and a careless one, ETA_CARELESS) with prior
+    weights USER_PRIOR; answers that contradict each other shift weight to the careless
+    component, which then asks for more confirmation before accepting. ``none_log`` adds
+    a "no (further) constraint" hypothesis (used for the clauses of ``eig-multi``).
+    """
+
+    state: DialogueState
+    model: LeafModel
+    ev: Evidence
+    log_post: np.ndarray  # prior + explanation + grounding, shared by both components
+    none_log: float | None = None
+    asks: dict[int, int] = field(default_factory=dict)
+    exclude: set[str] = field(default_factory=set)
+    questions: int = 0
+    last_asked: int | None = None
+    found: Sequence[Constraint] = ()  # constraints already agreed on in this dialogue
+    budget: int = MAX_QUESTIONS
+    leaves_only: bool = False  # ask proposals only (a further clause is an offer)
+
+    def __post_init__(self):
+        self.etas = np.array([ETA_CAREFUL, ETA_CARELESS])
+        self.answer_log = np.tile(np.log(USER_PRIOR)[:, None], (1, len(self.model.constraints)))
+        self.none_answer_log = np.log(USER_PRIOR).copy()
+        self.excluded_mask = np.array([c.key in self.exclude for c in self.model.constraints])
+        # a node that is part of a constraint already found gets a "yes" whatever else
+        # the user wants: it tells nothing about the next one
+        self.settled = np.zeros(len(self.model.tree.nodes), dtype=bool)
+        for c in self.found:
+            j = next((k for k, x in enumerate(self.model.constraints) if x.key == c.key), None)
+            if j is not None:
+                self.settled |= self.model.relevant[:, j]
+
+    def joint(self) -> tuple[np.ndarray, np.ndarray]:
+        """Normalised P(leaf, reliability) [2, n] and P(none, reliability) [2]."""
+        logs = self.log_post[None, :] + self.answer_log
+        logs[:, self.excluded_mask] = -np.inf
+        none = (self.none_log + self.none_answer_log) if self.none_log is not None else np.full(2, -np.inf)
+        top = max(logs.max(), none.max())
+        p, p_none = np.exp(logs - top), np.exp(none - top)
+        total = p.sum() + p_none.sum()
+        return p / total, p_none / total
+
+    def posterior(self) -> tuple[np.ndarray, float]:
+        p, p_none = self.joint()
+        return p.sum(axis=0), float(p_none.sum())
+
+    def update(self, node: Node, said: str) -> None:
+        if said not in ("yes", "no"):
+            return  # "not sure" is equally likely under every leaf
+        if self.settled[node.id]:
+            return
+        rel = self.model.relevant[node.id][None, :]
+        etas = self.etas[:, None]
+        if said == "yes":
+            self.answer_log += np.where(rel, np.log(1 - etas), np.log(etas))
+            self.none_answer_log += np.log(etas[:, 0])
+        else:
+            self.answer_log += np.where(rel, np.log(etas), np.log(1 - etas))
+            self.none_answer_log += np.log(1 - etas[:, 0])
+
+    def add_evidence(self, ev: Evidence, weight: float = 1.0) -> None:
+        self.log_post += weight * leaf_log_likelihood(self.model, self.state.domain, ev)
+
+    def best_question(self) -> Node | None:
+        """The node with the largest expected information gain about the leaf."""
+        p, _ = self.joint()  # the none hypothesis answers "no" to everything
+        p_yes = self.model.relevant @ p.T  # [nodes, 2]
+        mass = p.sum(axis=1)  # [2]
+        etas = self.etas
+        yes = (p_yes * (1 - etas) + (mass - p_yes) * etas).sum(axis=1)
+        gains = _entropy(yes) - float((mass * _entropy(etas)).sum())
+        best, best_gain = None, 1e-6
+        tiebreak = self.state.tiebreak
+        for node in (self.model.leaves if self.leaves_only else self.model.askable):
+            # never the same question twice in a row; a few times in all, to undo a slip
+            if self.asks.get(node.id, 0) >= MAX_ASKS or node.id == self.last_asked or self.settled[node.id]:
+                continue
+            g = gains[node.id] - 1e-9 * tiebreak[node.id]
+            if g > best_gain:
+                best, best_gain = node, g
+        return best
+
+
+def _ask(state: DialogueState, question: Question) -> Generator[Question, Answer, Answer]:
+    answer = yield question
+    state.record(question, answer)
+    state.answers[question.node.id] = answer.kind
+    return answer
+
+
+def run_search(state: DialogueState, search: Search, value_for
+               ) -> Generator[Question, Answer, Constraint | None]:
+    """Ask until a proposal is accepted (returns it) or nothing is worth asking (None)."""
+    model = search.model
+    while search.questions < search.budget:
+        p, p_none = search.posterior()
+        if p_none >= ACCEPT:
+            return None
+        top = int(np.argmax(p))
+        leaf = model.leaves[top]
+        propose = (p[top] >= PROPOSE and search.asks.get(leaf.id, 0) < MAX_ASKS
+                   and leaf.id != search.last_asked)
+        node = leaf if propose else search.best_question()
+        if node is None:
+            if search.asks.get(leaf.id, 0) >= MAX_ASKS:
+                return None
+            node = leaf
+        search.asks[node.id] = search.asks.get(node.id, 0) + 1
+        search.questions += 1
+        search.last_asked = node.id
+        if node.constraint is not None:
+            constraint, used = value_for(node.constraint, with_used=True)
+            question = leaf_question(state, node, constraint, used)
+        else:
+            question = Question(YES_NO, node.question(state.domain), node)
+        answer = yield from _ask(state, question)
+        kind = answer.kind
+        if kind == "value" and node.constraint is not None:
+            # "no, 40 cm": the right constraint with another value
+            lifted = question.lifted_type or next(iter(node.constraint.lifted_types(state.domain)), None)
+            if lifted and answer.value is not None and answer.value > 0:
+                return question.proposed.with_value(lifted, answer.value)
+            kind = "yes"
+        if kind == "correction":
+            # "not the plate, the bowl": a no to this question, a yes to "is it about the
+            # bowl?" and a no to "is it about the plate?" (asked or not), plus the words
+            # as new explanation. The posterior then jumps to the leaves with the bowl.
+            search.update(node, "no")
+            correction = evidence_from(state, correction_text(answer.text) or answer.text)
+            for element, v in correction.values.items():
+                single = model.single.get(element)
+                if single is not None and v >= 0.8:
+                    search.update(single, "yes")
+            rejected = rejected_text(answer.text)
+            if rejected:
+                for element, v in evidence_from(state, rejected).values.items():
+                    single = model.single.get(element)
+                    if single is not None and v >= 0.8:
+                        search.update(single, "no")
+            search.add_evidence(correction)
+            continue
+        search.update(node, kind)
+        if kind == "yes" and node.constraint is not None:
+            p, _ = search.posterior()
+            if p[model.index[node.id]] >= ACCEPT or search.asks[node.id] >= MAX_ASKS:
+                return question.proposed
+    return None
+
+
+class _PosteriorMethod(QueryMethod):
+    multi = False
+
+    def run(self, state: DialogueState, explanation: str):
+        model = LeafModel.of(state.tree)
+        learned = LEARNING.load(state.domain)
+        ev = evidence_from(state, explanation, state.scores, learned)
+
+        def value_for(constraint: Constraint, with_used: bool = False):
+            filled, used = value_from_sentence(state, ev, constraint)
+            return (filled, used) if with_used else filled
+
+        log_post = log_prior(model) + leaf_log_likelihood(model, state.domain, ev)
+        ground, _ = grounding_log_likelihood(model, state, ev, value_for)
+        search = Search(state, model, ev, log_post + ground, exclude=set(state.excluded))
+        found: list[Constraint] = []
+        first = yield from run_search(state, search, value_for)
+        if first is None:
+            return None
+        found.append(first)
+        if self.multi:
+            clauses = []
+            for clause in further_clauses(explanation):
+                clause_ev = evidence_from(state, clause, None, learned)
+                clauses.append((clause_ev, leaf_log_likelihood(model, state.domain, clause_ev)))
+            if clauses:
+                # the clause that best explains the constraint just found is done
+                j_first = next(j for j, c in enumerate(model.constraints) if c.key == first.key)
+                explained = max(range(len(clauses)), key=lambda k: clauses[k][1][j_first] - clauses[k][1].max())
+                clauses = [c for k, c in enumerate(clauses) if k != explained]
+            for clause_ev, clause_log in clauses:
+                if not _names_a_predicate(clause_ev):
+                    continue
+                clause_log = clause_log + ground + log_prior(model)
+
+                def clause_value(constraint: Constraint, with_used: bool = False, _ev=clause_ev):
+                    filled, used = value_from_sentence(state, _ev, constraint)
+                    return (filled, used) if with_used else filled
+
+                # "nothing more" starts as likely as all the clause's leaves together, and
+                # a clause gets a few questions at most: it is an offer, not a new search
+                more = Search(state, model, clause_ev, clause_log, none_log=float(np.logaddexp.reduce(clause_log)),
+                              exclude={c.key for c in found} | set(state.excluded), found=list(found),
+                              budget=CLAUSE_BUDGET, leaves_only=True)
+                extra = yield from run_search(state, more, clause_value)
+                if extra is not None:
+                    found.append(extra)
+        resolved = []
+        for constraint in found:
+            if not constraint.is_resolved(state.domain):
+                constraint = yield from state.resolve(constraint)
+            resolved.append(constraint)
+        if LEARNING.enabled and ev.unknown:
+            LEARNING.teach(state.domain, ev.unknown, _taught_elements(state.domain, ev, resolved))
+        return resolved
+
+
+def further_clauses(explanation: str) -> list[str]:
+    """The coordinated clauses after the first ("keep it upright and stay away from me")."""
+    parts = re.split(r"\s*(?:;|\band also\b|\bas well as\b|\balso\b|\bplus\b|,?\s*\band\b)\s*",
+                     explanation, flags=re.I)
+    parts = [p.strip(" ,.!") for p in parts if p and len(p.split()) >= 2]
+    return parts if len(parts) >= 2 else []
+
+
+def _names_a_predicate(ev: Evidence) -> bool:
+    """A clause asks for its own constraint only if it names a relation or a quantity."""
+    return any(v >= 0.99 for v, _ in ev.function_scores) or bool(ev.quantities)
+
+
+@register_method("eig", "posterior over leaves (explanation + failed plan), information-gain questions, values confirmed in the question")
+class EIGMethod(_PosteriorMethod):
+    multi = False
+
+
+@register_method("eig-multi", "eig, and one more constraint per further clause of the explanation")
+class EIGMultiMethod(_PosteriorMethod):
+    multi = True

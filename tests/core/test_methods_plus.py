@@ -1,0 +1,198 @@
+"""The issue-7 methods (eig, eig-multi): posterior, information-gain questions, values in
+the question, corrections, "not sure", grounding, learned words, noisy users.
+
+Sentences here are written for the tests, not taken from any corpus."""
+
+from pathlib import Path
+
+import pytest
+
+from parsec_tui.core.domain import load_domain
+from parsec_tui.core.engine import Answer, Dialogue
+from parsec_tui.core.feedback import FeedbackScorer
+from parsec_tui.core.methods import available_methods
+from parsec_tui.core.simulated_user import SimulatedUser
+from parsec_tui.core.tree import ParsecTree
+
+ROOT = Path(__file__).resolve().parents[2]
+DEFAULT_VALUES = {"distance": 0.3, "angle": 20.0, "speed": 0.1}
+
+
+@pytest.fixture(scope="module")
+def kitchen():
+    domain = load_domain(ROOT / "scenarios/domains/kitchen.yaml")
+    return domain, ParsecTree.build(domain), FeedbackScorer(domain)
+
+
+def run(kitchen, text, intended, method="eig", noise=0.0, seed=0, grounding=None):
+    domain, tree, scorer = kitchen
+    wanted = []
+    for key in intended:
+        c = domain.constraint(key)
+        for lifted in c.lifted_types(domain):
+            c = c.with_value(lifted, DEFAULT_VALUES[lifted])
+        wanted.append(c)
+    user = SimulatedUser(domain, wanted, noise=noise, seed=seed)
+    dialogue = Dialogue(tree, scorer, text, method, seed=seed, grounding=grounding)
+    q = dialogue.question
+    while q is not None:
+        q = dialogue.answer(user.respond(q))
+    return dialogue.outcome
+
+
+def test_registered_for_eval():
+    assert {"eig", "eig-multi"} <= set(available_methods())
+
+
+@pytest.mark.parametrize("text, key, most", [
+    ("the mug must stay upright all the way", "upright(cup, angle)", 2),
+    ("put the cup over the bowl before pouring", "above(cup, bowl)", 2),
+    ("robot arm, keep away from me", "min_distance(arm, alex, distance)", 3),
+    ("the gripper moves too fast", "max_speed(gripper, speed)", 2),
+])
+def test_clear_explanations_take_one_or_two_questions(kitchen, text, key, most):
+    outcome = run(kitchen, text, [key])
+    assert outcome.constraint.key == key
+    assert outcome.yes_no_questions <= most
+
+
+def test_value_from_the_sentence_is_confirmed_inside_the_question(kitchen):
+    outcome = run(kitchen, "keep the mug upright, it may tilt fifteen degrees at most",
+                  ["upright(cup, angle)"])
+    assert outcome.constraint.value("angle") == pytest.approx(15.0)
+    assert outcome.followups == 0
+    asked = [q for q, _ in outcome.turns if q.proposed is not None and q.proposed.key == "upright(cup, angle)"]
+    assert "15°" in asked[-1].text
+
+
+def test_value_in_feet_is_converted(kitchen):
+    outcome = run(kitchen, "robot arm, stay two feet away from me", ["min_distance(arm, alex, distance)"])
+    assert outcome.constraint.value("distance") == pytest.approx(0.6096)
+    assert outcome.followups == 0
+
+
+def test_without_a_value_a_followup_is_asked(kitchen):
+    outcome = run(kitchen, "the mug must stay upright", ["upright(cup, angle)"])
+    assert outcome.followups == 1
+
+
+def _drive(kitchen, text, replies, method="eig"):
+    domain, tree, scorer = kitchen
+    dialogue = Dialogue(tree, scorer, text, method, seed=0)
+    asked = []
+    for reply in replies:
+        if dialogue.question is None:
+            break
+        asked.append(dialogue.question)
+        dialogue.answer(reply(dialogue.question) if callable(reply) else reply)
+    return dialogue, asked
+
+
+def test_correction_jumps_to_the_named_object(kitchen):
+    # the first proposal is about the cup and the plate; the correction moves to the bowl
+    dialogue, asked = _drive(kitchen, "the cup should be over the plate",
+                             ["not the plate, the bowl", "yes", "yes", "yes"])
+    assert asked[0].proposed is not None and asked[0].proposed.key == "above(cup, plate)"
+    assert "bowl" in asked[1].node.params and "plate" not in asked[1].node.params
+    assert dialogue.outcome.constraint.key == "above(cup, bowl)"
+
+
+def test_bare_correction_keeps_what_was_not_replaced(kitchen):
+    dialogue, asked = _drive(kitchen, "the cup should be over the plate", ["no, the bowl", "yes", "yes"])
+    assert asked[1].proposed is not None and "bowl" in asked[1].proposed.args
+
+
+def test_correction_typed_as_text(kitchen):
+    # the engine parses the raw reply; no exception reaches the caller
+    dialogue, asked = _drive(kitchen, "keep the mug upright", ["not the mug, the bottle", "yes", "20 degrees"])
+    assert asked[1].proposed.key == "upright(bottle, angle)"
+    assert dialogue.outcome.constraint.key == "upright(bottle, angle)"
+
+
+def test_not_sure_is_neutral_not_a_no(kitchen):
+    dialogue, asked = _drive(kitchen, "the cup should be over the bowl", ["not sure", "yes"])
+    # "not sure" did not rule the leaf out: it is proposed again after one other question
+    keys = [q.proposed.key if q.proposed is not None else None for q in asked]
+    assert keys[0] == "above(cup, bowl)"
+    dialogue2, asked2 = _drive(kitchen, "the cup should be over the bowl",
+                               ["not sure"] + ["yes"] * 6)
+    assert dialogue2.outcome is not None and dialogue2.outcome.constraint.key == "above(cup, bowl)"
+
+
+def test_a_different_value_in_the_answer(kitchen):
+    dialogue, asked = _drive(kitchen, "keep the mug upright, at most 15 degrees of tilt", ["no, 10 degrees"])
+    assert dialogue.outcome.constraint.value("angle") == pytest.approx(10.0)
+
+
+class FakeGrounding:
+    """A failed plan that violated only the listed constraints."""
+
+    def __init__(self, violated, measured=None, preview=None):
+        self._violated, self._measured, self._preview = set(violated), measured or {}, preview
+
+    def violated(self, c):
+        return c.key in self._violated
+
+    def measured(self, c):
+        return self._measured.get(c.key)
+
+    def preview(self, c):
+        return self._preview if c.key in self._violated else None
+
+
+def test_grounding_promotes_what_the_failed_plan_violated(kitchen):
+    # "that was bad" says nothing; the failed plan says which constraints it broke
+    grounding = FakeGrounding({"min_distance(arm, alex, distance)", "min_distance(cup, alex, distance)"})
+    outcome = run(kitchen, "that was bad", ["min_distance(arm, alex, distance)"], grounding=grounding)
+    assert outcome.constraint.key == "min_distance(arm, alex, distance)"
+    assert outcome.yes_no_questions <= 2
+
+
+def test_relative_value_resolved_against_the_failed_plan(kitchen):
+    grounding = FakeGrounding({"min_distance(arm, alex, distance)"},
+                              measured={"min_distance(arm, alex, distance)": 0.2})
+    outcome = run(kitchen, "robot arm, stay a bit farther from me", ["min_distance(arm, alex, distance)"],
+                  grounding=grounding)
+    assert outcome.constraint.value("distance") == pytest.approx(0.25)
+    assert outcome.followups == 0
+
+
+def test_preview_is_shown_in_the_question(kitchen):
+    grounding = FakeGrounding({"min_distance(arm, alex, distance)"},
+                              preview="the closest approach becomes 31 cm (it was 12 cm).")
+    domain, tree, scorer = kitchen
+    dialogue = Dialogue(tree, scorer, "robot arm, stay 30 cm away from me", "eig", grounding=grounding)
+    assert "closest approach becomes 31 cm" in dialogue.question.text
+    assert dialogue.question.text.startswith("If I keep the robot arm at least 30 cm from Alex")
+
+
+def test_two_constraints_from_one_explanation(kitchen):
+    outcome = run(kitchen, "keep the mug upright and stay away from my head",
+                  ["upright(cup, angle)", "min_distance(arm, alex_head, distance)"], method="eig-multi")
+    keys = {c.key for c in outcome.constraints}
+    assert "upright(cup, angle)" in keys
+    assert any(k.startswith("min_distance(") and "alex_head" in k for k in keys)
+
+
+def test_multi_stops_after_one_no_when_only_one_was_meant(kitchen):
+    outcome = run(kitchen, "keep the mug upright and carry it carefully", ["upright(cup, angle)"],
+                  method="eig-multi")
+    assert [c.key for c in outcome.constraints] == ["upright(cup, angle)"]
+
+
+@pytest.mark.parametrize("seed", range(8))
+def test_noisy_user_still_found(kitchen, seed):
+    outcome = run(kitchen, "put the cup over the bowl before pouring", ["above(cup, bowl)"],
+                  noise=0.1, seed=seed)
+    assert outcome.constraint is not None
+
+
+def test_user_that_rejects_everything_ends(kitchen):
+    domain, tree, scorer = kitchen
+    dialogue = Dialogue(tree, scorer, "the cup", "eig")
+    n = 0
+    while dialogue.question is not None:
+        dialogue.answer(Answer.no())
+        n += 1
+        assert n < 200
+    assert dialogue.outcome.constraint is None
