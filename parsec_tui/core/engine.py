@@ -279,7 +279,12 @@ class Dialogue:
             if answer.value <= 0:
                 raise AnswerError("The value has to be greater than zero.")
         elif answer.kind == "value":
-            raise AnswerError("Please answer yes or no.")
+            # A leaf question that confirms a value read from the sentence (it carries
+            # lifted_type) also takes another value: "no, 40 cm".
+            if self.question.lifted_type is None or answer.value is None:
+                raise AnswerError("Please answer yes or no.")
+            if answer.value <= 0:
+                raise AnswerError("The value has to be greater than zero.")
         self._advance(answer)
         return self.question
 
