@@ -47,6 +47,12 @@ class SimulatedUser:
                     if value is None:
                         raise ValueError(f"the intended {c.key} has no {question.lifted_type} value")
                     return Answer.of_value(value)
+            if self.noise or self.unsure:
+                # A noisy user can confirm a wrong leaf; asked its value, they give one
+                # of the same kind rather than the run stopping.
+                same_kind = [c.value(question.lifted_type) for c in self.intended
+                             if c.value(question.lifted_type) is not None]
+                return Answer.of_value(question.suggested or (same_kind[0] if same_kind else 1.0))
             raise ValueError(f"asked a value for {question.proposed}, which is not intended")
         if self.unsure and self.rng.random() < self.unsure:
             return Answer.unsure()
