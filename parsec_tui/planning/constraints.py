@@ -304,29 +304,36 @@ class MaxSpeed(ConstraintModel):
 
 def _speed_constraint(world: PlanningWorld, value: str, limit: float):
     """A Drake constraint on [q; qdot]: squared speed of the value's point <= limit^2."""
-    from pydrake.autodiffutils import AutoDiffXd
     from pydrake.multibody.tree import JacobianWrtVariable
 
     plant_ad = world.plant.ToAutoDiffXd()
     context_ad = plant_ad.CreateDefaultContext()
     frame, point = world.reference(value)
     frame_ad = plant_ad.get_frame(frame.index())
+    point_ad = np.array([AutoDiffXd(c) for c in point])
     nq = world.nq
 
+    def jacobian(q_value):
+        world.plant.SetPositions(world.plant_context, q_value)
+        return world.plant.CalcJacobianTranslationalVelocity(
+            world.plant_context, JacobianWrtVariable.kV, frame, point, world.plant.world_frame(),
+            world.plant.world_frame())
+
     def squared_speed(x):
-        q, v = x[:nq], x[nq:]
-        if x.dtype == object:
-            plant_ad.SetPositions(context_ad, q)
-            jac = plant_ad.CalcJacobianTranslationalVelocity(
-                context_ad, JacobianWrtVariable.kV, frame_ad, point.astype(object) * AutoDiffXd(1.0),
-                plant_ad.world_frame(), plant_ad.world_frame())
-        else:
-            world.plant.SetPositions(world.plant_context, q)
-            jac = world.plant.CalcJacobianTranslationalVelocity(
-                world.plant_context, JacobianWrtVariable.kV, frame, point, world.plant.world_frame(),
-                world.plant.world_frame())
-        vel = jac @ v
-        return np.array([vel @ vel])
+        if x.dtype != object:
+            vel = jacobian(x[:nq]) @ x[nq:]
+            return np.array([vel @ vel])
+        # Derivatives through a 7-wide AutoDiff (not the solver's ~30-wide one), chain rule in numpy.
+        x_value, x_grad = ExtractValue(x).ravel(), ExtractGradient(x)
+        q_value, v_value = x_value[:nq], x_value[nq:]
+        jac = jacobian(q_value)
+        vel = jac @ v_value
+        plant_ad.SetPositions(context_ad, InitializeAutoDiff(q_value).ravel())
+        jac_ad = plant_ad.CalcJacobianTranslationalVelocity(
+            context_ad, JacobianWrtVariable.kV, frame_ad, point_ad, plant_ad.world_frame(), plant_ad.world_frame())
+        dvel_dq = ExtractGradient(jac_ad @ v_value)  # 3 x nq
+        df_dx = np.concatenate([2.0 * vel @ dvel_dq, 2.0 * vel @ jac])
+        return np.array([AutoDiffXd(float(vel @ vel), df_dx @ x_grad)])
 
     prog = MathematicalProgram()
     x = prog.NewContinuousVariables(2 * nq)

@@ -107,3 +107,42 @@ def test_below_cost_pulls_the_cup_down_without_being_able_to_satisfy_it(problem)
     assert result.solver_success  # a cost never makes the problem infeasible ...
     assert result.constraint_violations == 1 and not result.success  # ... and gives no guarantee
     assert mean_height(result) < mean_height(baseline) - 0.02
+
+
+def test_speed_bound_gradient_matches_finite_differences(problem):
+    """The speed bound does its own chain rule; SNOPT trusts the gradient, so check it."""
+    import numpy as np
+    from pydrake.autodiffutils import ExtractGradient, ExtractValue, InitializeAutoDiff
+
+    from parsec_tui.planning.constraints import _speed_constraint
+
+    p = problem("handoff")
+    evaluator, _keep = _speed_constraint(p.world, "cup", 0.3)
+    x = np.concatenate([p.demo_q[0][1], [0.3, -0.2, 0.1, 0.4, 0.0, -0.3, 0.2]])
+    y = evaluator.Eval(InitializeAutoDiff(x))
+    numeric = np.array([(evaluator.Eval(x + e * 1e-6) - evaluator.Eval(x - e * 1e-6)) / 2e-6 for e in np.eye(14)]).T
+    assert ExtractValue(y).ravel() == pytest.approx(evaluator.Eval(x))
+    assert np.abs(ExtractGradient(y) - numeric).max() < 1e-6
+
+
+def test_cost_face_gradient_matches_finite_differences(problem):
+    """The cost face maps control points to q(s) itself; check value and gradient of one term."""
+    import numpy as np
+    from pydrake.autodiffutils import ExtractGradient, InitializeAutoDiff
+    from pydrake.planning import KinematicTrajectoryOptimization
+
+    from parsec_tui.planning.constraints import add_penalty
+
+    p = problem("handoff")
+    c = constraint("handoff", "upright(cup, angle)", angle=20.0)
+    kto = KinematicTrajectoryOptimization(7, 10, 4)
+    (term,) = p.model(c).terms([0.4])
+    binding = add_penalty(kto, term, 1000.0)
+    cost = binding.evaluator()
+    rng = np.random.default_rng(0)
+    z = np.concatenate([np.tile(p.demo_q[1][1], 4) + rng.normal(0, 0.3, 28)])[: cost.num_vars()]
+    value = cost.Eval(z)[0]
+    assert value > 0  # this configuration tilts the cup past the bound
+    grad = ExtractGradient(cost.Eval(InitializeAutoDiff(z)))[0]
+    numeric = np.array([(cost.Eval(z + e * 1e-6)[0] - cost.Eval(z - e * 1e-6)[0]) / 2e-6 for e in np.eye(len(z))])
+    assert np.abs(grad - numeric).max() < 1e-4 * max(1.0, np.abs(numeric).max())
