@@ -51,6 +51,19 @@ COMMANDS = [
 ]
 
 
+def live(handler):
+    """Skip a worker's message that arrives while the app is shutting down (no screen left)."""
+    import functools
+
+    @functools.wraps(handler)
+    def wrapper(self, *args, **kwargs):
+        if not self.screen_stack or self._exit_renderables or not self.is_running:
+            return None
+        return handler(self, *args, **kwargs)
+
+    return wrapper
+
+
 def sentence(text: str) -> str:
     """'the cup tilted 44°' -> 'The cup tilted 44°.'"""
     text = text.strip()
@@ -179,8 +192,10 @@ class ParsecApp(App[int]):
             return
         self.post_message(ScenarioLoaded(scenario, tree))
 
+    @live
     def on_scenario_loaded(self, message: ScenarioLoaded) -> None:
         self.scenario, self.parsec_tree = message.scenario, message.tree
+        self.scenario_path = Path(getattr(self.scenario, "path", self.scenario_path))  # "handoff" -> its file
         name = getattr(self.scenario, "name", self.scenario_path.stem)
         self.sub_title = getattr(self.scenario, "title", "") or name
         self.transcript = Transcript.start(self.data_dir, name)
@@ -213,6 +228,7 @@ class ParsecApp(App[int]):
         self._scorers[key] = scorer
         self.post_message(ScorerReady(scorer))
 
+    @live
     def on_scorer_ready(self, message: ScorerReady) -> None:
         self.scorer = message.scorer
         if self.pending_explanation is not None:
@@ -231,6 +247,7 @@ class ParsecApp(App[int]):
         self.post_message(PlannerReady(planner))
         self._run_plan(planner, [], baseline=True, started=started)
 
+    @live
     def on_planner_ready(self, message: PlannerReady) -> None:
         self.planner = message.planner
         self.refresh_bindings()
@@ -269,11 +286,13 @@ class ParsecApp(App[int]):
         self.plan_running = True
         self.replan_worker(list(self.active))
 
+    @live
     def on_plan_progress(self, message: PlanProgress) -> None:
         self.plan_pane.set_progress(message.fraction)
         if message.text:
             self.plan_pane.set_status("planning", f"planning… {message.text} (esc cancels)")
 
+    @live
     def on_plan_finished(self, message: PlanFinished) -> None:
         self.plan_running = False
         summary = summarize(message.result)
@@ -331,14 +350,7 @@ class ParsecApp(App[int]):
             self.transcript.write("explanation", text=text)
             self.begin_dialogue(text)
         elif self.phase == "asking" and self.question is not None:
-            try:
-                answer = backend.parse_answer(text, self.question)
-            except Exception as exc:  # AnswerError: a friendly line, then the same question
-                self.say("user", text)
-                self.say("error", backend.friendly(exc))
-                self.transcript.write("bad_answer", text=text, error=backend.friendly(exc))
-                return
-            self.give_answer(answer, text)
+            self.give_answer(None, text)  # read in the worker: the quantity reader can be slow
         elif self.phase == "loading":
             self.say("note", "One moment — the scenario is still loading.")
         else:
@@ -374,8 +386,10 @@ class ParsecApp(App[int]):
         self.post_message(DialogueStep(dialogue, question))
 
     @work(thread=True, exclusive=True, group="dialogue", exit_on_error=False, description="next question")
-    def dialogue_answer_worker(self, dialogue: Any, answer: Any) -> None:
+    def dialogue_answer_worker(self, dialogue: Any, answer: Any, said: str) -> None:
         try:
+            if answer is None:
+                answer = backend.parse_answer(said, dialogue.question)
             question = dialogue.answer(answer)
         except ValueError as exc:  # AnswerError: nothing changed, the same question stands
             self.post_message(BackgroundFailed("answer", backend.friendly(exc)))
@@ -383,22 +397,25 @@ class ParsecApp(App[int]):
         except Exception as exc:
             self.post_message(BackgroundFailed("dialogue", backend.friendly(exc)))
             return
-        self.post_message(DialogueStep(dialogue, question))
+        self.post_message(DialogueStep(dialogue, question, answered=(said, answer)))
 
     def give_answer(self, answer: Any, said: str) -> None:
-        question = self.question
+        """``answer`` None: the worker reads ``said`` with the core's parse_answer."""
         self.say("user", said)
-        self.transcript.write("answer", text=said, kind=getattr(answer, "kind", None),
-                              value=getattr(answer, "value", None), question=question.text)
-        self.asked = question
+        self.asked = self.question
         self.question = None
         self.set_phase("thinking")
-        self.dialogue_answer_worker(self.dialogue, answer)
+        self.dialogue_answer_worker(self.dialogue, answer, said)
 
+    @live
     def on_dialogue_step(self, message: DialogueStep) -> None:
         if self.phase != "thinking":
             return  # restarted meanwhile
         asked, self.asked = self.asked, None
+        if message.answered is not None and asked is not None:
+            said, answer = message.answered
+            self.transcript.write("answer", text=said, kind=getattr(answer, "kind", None),
+                                  value=getattr(answer, "value", None), question=asked.text)
         if asked is not None and asked.kind == "yes_no":
             turns = getattr(self.dialogue.state, "answers", {})
             self.tree_pane.tree_view.mark(asked.node, turns.get(asked.node.id, "unsure"))
@@ -425,12 +442,13 @@ class ParsecApp(App[int]):
         self.say("robot", f"Got it: I will {item.text}. Planning again…")
         self.start_replan()
 
+    @live
     def on_background_failed(self, message: BackgroundFailed) -> None:
         self.transcript.write("problem", what=message.what, text=message.text)
         if message.what == "answer" and self.asked is not None:
             self.question, self.asked = self.asked, None
-            self.say("error", message.text)
-            self.say("robot", self.question.text)
+            self.transcript.write("bad_answer", text=self.conversation.turns[-1].text, error=message.text)
+            self.say("error", message.text)  # the question stays just above: not repeated
             self.set_phase("asking")
             return
         if message.what in ("cancelled", "plan", "planner"):

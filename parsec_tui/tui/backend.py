@@ -33,7 +33,15 @@ def real_scorer(scenario: Any) -> Any:
 
     scorer = FeedbackScorer(scenario.domain)
     scorer.score("the cup")  # loads WordNet and the domain's synsets now, in the worker
+    warm_up_answers()
     return scorer
+
+
+def warm_up_answers() -> None:
+    """The quantity reader loads pint and quantulum3 on first use (seconds): do it here."""
+    from parsec_tui.core.quantities import parse_quantity
+
+    parse_quantity("30 cm", "distance")
 
 
 # ---------------------------------------------------------------- dialogue

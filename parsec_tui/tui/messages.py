@@ -48,10 +48,11 @@ class PlanFinished(Message):
 class DialogueStep(Message):
     """The engine moved: a new question, or the dialogue ended (question is None)."""
 
-    def __init__(self, dialogue: Any, question: Any) -> None:
+    def __init__(self, dialogue: Any, question: Any, answered: tuple[str, Any] | None = None) -> None:
         super().__init__()
         self.dialogue = dialogue
         self.question = question
+        self.answered = answered  # (what the person said, the Answer) that led here
 
 
 class BackgroundFailed(Message):

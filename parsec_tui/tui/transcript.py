@@ -72,18 +72,44 @@ def read_transcript(path: Path) -> list[dict[str, Any]]:
 
 
 def script_lines(records: Iterable[dict[str, Any]]) -> list[str]:
-    """What the person said, in order, as ``run --script`` lines (see parsec_tui/script.py)."""
+    """What the person said, in order, as ``run --script`` lines (format: parsec_tui/script.py).
+
+    Only accepted answers are written (a refused answer was asked again). A bound/cost
+    switch of the constraint found last becomes ``mode:``; other edits the format cannot
+    replay (removing an older constraint) are kept as comments.
+    """
     lines: list[str] = []
+    added: list[str] = []  # constraint keys in the order they were added
     for record in records:
         event = record["event"]
         if event == "scenario":
             lines.append(f"# scenario: {record.get('name', '')} ({record.get('path', '')})")
         elif event == "explanation":
-            lines.append(f"explain: {record['text']}")
+            lines.append(f"explain: {_one_line(record['text'])}")
         elif event == "answer":
-            lines.append(f"answer: {record['text']}")
+            lines.append(f"answer: {_one_line(record['text'])}")
+        elif event == "constraint":
+            added.append(record.get("constraint", ""))
         elif event == "undo":
             lines.append("undo")
+            if added:
+                added.pop()
+        elif event == "mode":
+            if added and record.get("constraint") == added[-1]:
+                lines.append(f"mode: {record.get('mode', 'bound')}")
+            else:
+                lines.append(f"# set {record.get('constraint', '')} to {record.get('mode', '')}")
         elif event == "remove_constraint":
-            lines.append(f"# removed: {record.get('constraint', '')}")
+            key = record.get("constraint", "")
+            if added and key == added[-1]:
+                lines.append("undo")
+                added.pop()
+            else:
+                lines.append(f"# removed: {key}")
+                if key in added:
+                    added.remove(key)
     return lines
+
+
+def _one_line(text: str) -> str:
+    return " ".join(str(text).split())

@@ -37,15 +37,32 @@ async def test_whole_flow_repairs_the_skill(name, data_dir):
 
 
 async def test_first_screen_says_how_the_skill_failed_without_waiting():
+    """The failure is told before WordNet or the planner are ready (they load in workers)."""
+    import threading
+
+    gate = threading.Event()
+
+    def slow_planner(scenario):
+        gate.wait(10)  # stands in for `import pydrake` + building the plant
+        return FakePlanner(scenario)
+
+    def slow_scorer(scenario):
+        gate.wait(10)  # stands in for loading WordNet
+        from .conftest import cached_scorer
+
+        return cached_scorer(scenario)
+
     started = time.monotonic()
-    app = make_app("handoff")
+    app = make_app("handoff", planner=slow_planner)
+    app.scorer_factory = slow_scorer
     async with app.run_test(size=SIZE) as pilot:
-        await pilot.pause()
-        while not app.conversation.turns and time.monotonic() - started < 5:
-            await pilot.pause(0.05)
-        assert time.monotonic() - started < 2.0
+        await wait_until(pilot, lambda: bool(app.conversation.turns), timeout=5)
+        elapsed = time.monotonic() - started
+        assert app.planner is None and app.scorer is None
         assert "the cup tilted 44°" in app.conversation.turns[0].text.lower()
         assert app.answer_bar.mode == "explain"
+        assert elapsed < 4.0  # < 2 s on an idle machine; slack for a busy CI box
+        gate.set()
 
 
 async def test_typed_words_answer_yes_no_questions():
@@ -228,3 +245,25 @@ async def test_every_action_is_in_the_command_palette():
         titles = {c.title for c in app.get_system_commands(app.screen)}
         assert {"Help", "Undo last constraint", "Plan again", "Cancel plan", "Restart",
                 "Switch scenario", "Save session"} <= titles
+
+
+async def test_the_saved_script_is_what_run_script_reads(data_dir):
+    from parsec_tui.script import parse_script
+
+    app = make_app("handoff", data_dir=data_dir)
+    async with app.run_test(size=SIZE) as pilot:
+        await drive(app, pilot, EXPLANATIONS["handoff"])
+        app.constraints_pane.query_one("ConstraintTable").focus()
+        await pilot.press("m")  # the found constraint becomes a cost
+        await settle(app, pilot, until=lambda a: a.phase in ("done", "explain"))
+        assert app.active[0].mode == "cost"
+        await pilot.press("ctrl+s")
+        await pilot.pause()
+    saved = [r for r in app.transcript.records if r["event"] == "saved"][0]
+    script = parse_script(open(saved["script"]).read(), saved["script"])
+    assert len(script.iterations) == 1
+    iteration = script.iterations[0]
+    assert iteration.explanation.text == EXPLANATIONS["handoff"]
+    assert iteration.mode == "cost"
+    answers = [r["text"] for r in app.transcript.records if r["event"] == "answer"]
+    assert [a.text for a in iteration.answers] == answers

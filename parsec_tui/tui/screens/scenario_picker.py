@@ -11,8 +11,12 @@ from textual.widgets.option_list import Option
 
 
 def scenario_files(current: Path) -> list[Path]:
-    folder = current.resolve().parent
-    return sorted(p for p in folder.glob("*.yaml") if p.is_file())
+    """The scenario files next to the current one, and the project's own scenarios/."""
+    from parsec_tui.scenario import SCENARIO_DIR
+
+    found = {p.resolve() for folder in (current.resolve().parent, SCENARIO_DIR)
+             for p in folder.glob("*.yaml") if p.is_file()}
+    return sorted(found, key=lambda p: (p.parent != current.resolve().parent, p.stem))
 
 
 class ScenarioPicker(ModalScreen[Path | None]):
@@ -33,7 +37,8 @@ class ScenarioPicker(ModalScreen[Path | None]):
             for path in self.files:
                 mark = "  (current)" if path == self.current else ""
                 title = self.titles.get(path, "")
-                label = f"{path.stem}{mark}" + (f" — {title}" if title else "")
+                where = "" if path.parent == self.current.parent else f"  [{path.parent.name}/]"
+                label = f"{path.stem}{mark}{where}" + (f" — {title}" if title else "")
                 options.append(Option(label, id=str(path)))
             yield OptionList(*options, id="picker-list")
 
