@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import argparse
 import statistics
+from pathlib import Path
 
 from parsec_tui.core.engine import Dialogue
 from parsec_tui.core.feedback import FeedbackScorer
@@ -41,11 +42,13 @@ def mean_questions(scorer, tree, scenario, texts, method, trials) -> float:
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--trials", type=int, default=10)
+    parser.add_argument("--corpus-dir", default=str(SCENARIO_DIR / "explanations"),
+                        help="folder with handoff.txt, pouring.txt, cleaning.txt (e.g. tests/heldout)")
     args = parser.parse_args(argv)
     scenarios = {t: load_scenario(SCENARIO_DIR / f"{t}.yaml") for t in TASKS}
     domain = scenarios["handoff"].domain
     tree = ParsecTree.build(domain)
-    corpus = {t: [e.text for e in load_corpus(SCENARIO_DIR / "explanations" / f"{t}.txt")] for t in TASKS}
+    corpus = {t: [e.text for e in load_corpus(Path(args.corpus_dir) / f"{t}.txt")] for t in TASKS}
     wordnet = FeedbackScorer(domain).wn
     print(f"{'measure':8}{'thr':>5}{'senses':>7}  " + "  ".join(f"{t:>15}" for t in TASKS) + "  tree-nlp mean")
     print(f"{'':20}  " + "  ".join(f"{'nlp / tree-nlp':>15}" for _ in TASKS))
