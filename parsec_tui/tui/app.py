@@ -489,10 +489,12 @@ class ParsecApp(App[int]):
         return True
 
     def action_help(self) -> None:
+        longer = {action: help_text for action, _, help_text in COMMANDS}
+        longer["quit"] = "Quit (the session is written to disk as it goes)"
         keys = []
         for binding in self.BINDINGS:
             if isinstance(binding, Binding):
-                keys.append((binding.key.split(",")[0], binding.description))
+                keys.append((binding.key.split(",")[0], longer.get(binding.action, binding.description)))
         self.push_screen(HelpScreen(keys))
 
     def _constraints_changed(self, note: str) -> None:
@@ -546,8 +548,10 @@ class ParsecApp(App[int]):
 
     def action_switch_scenario(self) -> None:
         titles = {}
-        if self.scenario is not None:
-            titles[self.scenario_path.resolve()] = getattr(self.scenario, "title", "")
+        from .screens.scenario_picker import scenario_files, scenario_title
+
+        for path in scenario_files(self.scenario_path):
+            titles[path] = scenario_title(path)
 
         def picked(path: Path | None) -> None:
             if path is not None:

@@ -23,7 +23,6 @@ WIDGET_KEYS = [
     ("x / delete", "remove the selected constraint (in the Constraints pane)"),
     ("m", "switch the selected constraint between bound (must hold) and cost (preferred)"),
     ("ctrl+p", "command palette: every action by name"),
-    ("ctrl+q", "quit (the session is already saved as it goes)"),
 ]
 
 

@@ -19,6 +19,17 @@ def scenario_files(current: Path) -> list[Path]:
     return sorted(found, key=lambda p: (p.parent != current.resolve().parent, p.stem))
 
 
+def scenario_title(path: Path) -> str:
+    """The file's ``title:`` (plain YAML read; a broken file just shows no title)."""
+    try:
+        import yaml
+
+        data = yaml.safe_load(path.read_text(encoding="utf-8"))
+        return str(data.get("title", "")) if isinstance(data, dict) else ""
+    except Exception:
+        return ""
+
+
 class ScenarioPicker(ModalScreen[Path | None]):
     BINDINGS = [Binding("escape", "cancel", "Cancel", id="picker.cancel")]
 

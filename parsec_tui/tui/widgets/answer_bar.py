@@ -35,6 +35,7 @@ class AnswerBar(Vertical):
         Binding("n", "choose('no')", "No", id="answer.no"),
         Binding("u", "choose('unsure')", "Not sure", id="answer.unsure"),
         Binding("i", "type_answer", "Type", id="answer.type"),
+        Binding("escape", "to_buttons", "Back to buttons", show=False, id="answer.buttons"),
     ]
 
     @dataclass
@@ -85,6 +86,8 @@ class AnswerBar(Vertical):
     def check_action(self, action: str, parameters: tuple[object, ...]) -> bool | None:
         if action in ("choose", "type_answer"):
             return self.mode == "yes_no"
+        if action == "to_buttons":  # otherwise escape goes on to the app (cancel plan)
+            return self.mode == "yes_no" and self.input.has_focus
         return True
 
     def action_choose(self, kind: str) -> None:
@@ -92,6 +95,9 @@ class AnswerBar(Vertical):
 
     def action_type_answer(self) -> None:
         self.input.focus()
+
+    def action_to_buttons(self) -> None:
+        self.query_one("#btn-yes", Button).focus()
 
     @on(Button.Pressed, ".choice")
     def _button(self, event: Button.Pressed) -> None:

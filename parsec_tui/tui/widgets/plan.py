@@ -18,7 +18,9 @@ class PlanPane(Vertical):
     def compose(self):
         yield Static("", id="plan-status")
         yield ProgressBar(total=1.0, show_eta=False, show_percentage=True, id="plan-progress")
-        yield DataTable(id="plan-metrics", cursor_type="none", show_cursor=False)
+        metrics = DataTable(id="plan-metrics", cursor_type="none", show_cursor=False)
+        metrics.can_focus = False  # display only: tab should not stop here
+        yield metrics
         yield PlotextPlot(id="plan-plot")
 
     def on_mount(self) -> None:
