@@ -76,6 +76,7 @@ ETA_CAREFUL, ETA_CARELESS = 0.02, 0.15  # how often a user's yes/no is wrong
 USER_PRIOR = np.array([0.8, 0.2])  # P(careful), P(careless) before any answer
 EPSILON_GROUNDING = 0.05  # the failed plan's verdict on the intended constraint is wrong
 PROPOSE = 0.5  # propose the top leaf once it is this likely
+BITS_TO_QUESTIONS = 1.5  # questions still needed per bit of posterior entropy (≥ 1 bit each)
 ACCEPT = 0.85  # a "yes" to a proposal ends the dialogue once the leaf is this likely
 MAX_ASKS = 4  # re-asking a node lets a contradicted (noisy) answer be corrected
 MAX_QUESTIONS = 80
@@ -108,6 +109,8 @@ class LeafModel:
     askable: list[Node]
     index: dict[int, int] = field(default_factory=dict)  # leaf node id -> hypothesis index
     single: dict[str, Node] = field(default_factory=dict)  # element -> its one-parameter node
+    relevant_float: np.ndarray | None = None
+    leaf_ids: np.ndarray | None = None  # node id of each hypothesis
 
     @classmethod
     def of(cls, tree: ParsecTree) -> "LeafModel":
@@ -132,6 +135,8 @@ class LeafModel:
         askable = [n for n in tree.nodes if n.kind != ROOT]
         model = cls(tree, leaves, constraints, relevant, askable)
         model.index = {n.id: j for j, n in enumerate(leaves)}
+        model.relevant_float = relevant.astype(float)
+        model.leaf_ids = np.array([n.id for n in leaves])
         # the node that asks about one value or type alone ("Is it about the bowl?")
         model.single = {n.params[0]: n for n in tree.nodes if n.kind in (COMBO, TYPE) and len(n.params) == 1}
         _MODELS[id(tree)] = model
@@ -333,33 +338,66 @@ def _order_factor(figure: int | None, ground: int | None, relation: int) -> floa
     return ORDER_AGREEMENT ** (score / 2)
 
 
-def grounding_log_likelihood(model: LeafModel, state: DialogueState, ev: Evidence,
-                             value_for) -> tuple[np.ndarray, dict[str, bool | None]]:
-    """log P(G | l): violated leaves up, satisfied ones down; nothing without a Grounding."""
-    out = np.zeros(len(model.constraints))
-    verdicts: dict[str, bool | None] = {}
+# Plausible limits a person might ask for, a priori (log-uniform between the two): a
+# leaf whose value is still unknown is violated by the failed plan with the probability
+# that such a limit would be broken by what the plan measured.
+THRESHOLD_RANGE = {"distance": (0.05, 1.0), "angle": (5.0, 60.0), "speed": (0.02, 0.5)}
+
+
+def _violation_probability(state: DialogueState, constraint: Constraint) -> float | None:
+    """P(the failed plan violates ``constraint``), marginalising an unknown limit."""
     grounding = state.grounding
-    if grounding is None:
+    movable = getattr(grounding, "movable", None)  # optional: can the motion change it at all?
+    if callable(movable):
+        try:
+            if movable(constraint) is False:
+                return 0.0  # fixed by the scene: adding it cannot be the repair
+        except Exception:
+            pass
+    try:
+        verdict = grounding.violated(constraint)
+    except Exception:  # a planner fault must not end the dialogue; it is no evidence
+        return None
+    if verdict is not None:
+        return 1.0 if verdict else 0.0
+    lifted = constraint.lifted_types(state.domain)
+    bound = FAMILY_BOUND.get(constraint.function.name)
+    if len(lifted) != 1 or bound is None or lifted[0] not in THRESHOLD_RANGE:
+        return None
+    try:
+        measured = grounding.measured(constraint)
+    except Exception:
+        return None
+    if measured is None or not math.isfinite(measured):
+        return None
+    low, high = THRESHOLD_RANGE[lifted[0]]
+    where = (math.log(max(measured, 1e-9)) - math.log(low)) / (math.log(high) - math.log(low))
+    below = min(max(where, 0.0), 1.0)  # P(limit < measured)
+    return 1.0 - below if bound == "min" else below
+
+
+def grounding_log_likelihood(model: LeafModel, state: DialogueState, ev: Evidence,
+                             value_for) -> tuple[np.ndarray, dict[str, float | None]]:
+    """log P(G | l): if l is the fix, the failed plan violates it (up to ε); evidence on
+    the other leaves is the same whichever is intended, so only l's own verdict counts,
+    relative to how often the plan violates a leaf at all (q)."""
+    out = np.zeros(len(model.constraints))
+    verdicts: dict[str, float | None] = {}
+    if state.grounding is None:
         return out, verdicts
     for c in model.constraints:
-        candidate = value_for(c)
-        try:
-            verdict = grounding.violated(candidate)
-        except Exception:  # a planner fault must not end the dialogue; it is no evidence
-            verdict = None
-        verdicts[c.key] = verdict
+        verdicts[c.key] = _violation_probability(state, value_for(c))
     judged = [v for v in verdicts.values() if v is not None]
     if not judged:
         return out, verdicts
     q = min(max(sum(judged) / len(judged), 1e-3), 1 - 1e-3)
-    up = math.log((1 - EPSILON_GROUNDING) / q)
-    down = math.log(EPSILON_GROUNDING / (1 - q))
     for j, c in enumerate(model.constraints):
-        verdict = verdicts[c.key]
-        if verdict is True:
-            out[j] = up
-        elif verdict is False:
-            out[j] = down
+        p = verdicts[c.key]
+        if p is None:
+            continue
+        fix = (1 - EPSILON_GROUNDING) * p + EPSILON_GROUNDING * (1 - p)  # P(G_l | l is the fix)
+        other = q * p + (1 - q) * (1 - p)  # P(G_l | some other leaf is)
+        out[j] = math.log(fix / other)
     return out, verdicts
 
 
@@ -618,22 +656,53 @@ class Search:
         self.log_post += weight * leaf_log_likelihood(self.model, self.state.domain, ev)
 
     def best_question(self) -> Node | None:
-        """The node with the largest expected information gain about the leaf."""
-        p, _ = self.joint()  # the none hypothesis answers "no" to everything
-        p_yes = self.model.relevant @ p.T  # [nodes, 2]
-        mass = p.sum(axis=1)  # [2]
-        etas = self.etas
-        yes = (p_yes * (1 - etas) + (mass - p_yes) * etas).sum(axis=1)
-        gains = _entropy(yes) - float((mass * _entropy(etas)).sum())
-        best, best_gain = None, 1e-6
+        """The node that minimises the expected number of questions still to ask.
+
+        Remaining questions after an answer are estimated by the entropy (bits) of the
+        posterior over leaves, and are zero after a "yes" that would accept a proposal,
+        so this is expected information gain that also values finishing: a leaf question
+        wins once its "yes" is likely enough to end the dialogue. (For choosing only, the
+        two reliability components are merged into their mass-weighted error rate; the
+        entropies then follow in closed form from two matrix-vector products.)
+        """
+        p_joint, p_none_joint = self.joint()
+        p = p_joint.sum(axis=0)
+        p_none = float(p_none_joint.sum())
+        mass = p_joint.sum(axis=1) + p_none_joint
+        eta = float((mass * self.etas).sum() / max(mass.sum(), 1e-300))
+        rel = self.model.relevant_float
+        plogp = np.where(p > 0, p * np.log2(np.where(p > 0, p, 1.0)), 0.0)
+        total_plogp = plogp.sum() + (p_none * math.log2(p_none) if p_none > 0 else 0.0)
+        in_mass = rel @ p  # P(node relevant)
+        in_plogp = rel @ plogp
+        out_mass = 1.0 - in_mass  # includes "none"
+        out_plogp = total_plogp - in_plogp
+
+        def entropy_after(a_in: float, a_out: float):
+            z = a_in * in_mass + a_out * out_mass
+            z = np.maximum(z, 1e-300)
+            s = (a_in * (in_plogp + in_mass * math.log2(a_in)) +
+                 a_out * (out_plogp + out_mass * math.log2(a_out)))
+            return z, np.log2(z) - s / z
+
+        p_yes, h_yes = entropy_after(1 - eta, eta)
+        p_no, h_no = entropy_after(eta, 1 - eta)
+        # a "yes" to a leaf that would be accepted leaves nothing to ask
+        leaf_ids = self.model.leaf_ids
+        accepted = p * (1 - eta) / np.maximum(p_yes[leaf_ids], 1e-300) >= ACCEPT
+        h_yes[leaf_ids[accepted]] = 0.0
+        costs = 1.0 + p_yes * h_yes + p_no * h_no
+        best, best_cost = None, math.inf
         tiebreak = self.state.tiebreak
         for node in (self.model.leaves if self.leaves_only else self.model.askable):
             # never the same question twice in a row; a few times in all, to undo a slip
             if self.asks.get(node.id, 0) >= MAX_ASKS or node.id == self.last_asked or self.settled[node.id]:
                 continue
-            g = gains[node.id] - 1e-9 * tiebreak[node.id]
-            if g > best_gain:
-                best, best_gain = node, g
+            if in_mass[node.id] < 1e-9 or out_mass[node.id] < 1e-9:
+                continue  # the answer is known: asking tells nothing
+            c = costs[node.id] + 1e-9 * tiebreak[node.id]
+            if c < best_cost:
+                best, best_cost = node, c
         return best
 
 
@@ -648,8 +717,13 @@ def run_search(state: DialogueState, search: Search, value_for
                ) -> Generator[Question, Answer, Constraint | None]:
     """Ask until a proposal is accepted (returns it) or nothing is worth asking (None)."""
     model = search.model
-    while search.questions < search.budget:
+    while True:
         p, p_none = search.posterior()
+        # a clause gets ``budget`` questions while "nothing more" is still plausible;
+        # once the user has confirmed there is something, the search runs in full
+        limit = search.budget if p_none >= 0.2 else MAX_QUESTIONS
+        if search.questions >= limit:
+            break
         if p_none >= ACCEPT:
             return None
         top = int(np.argmax(p))
@@ -746,7 +820,7 @@ class _PosteriorMethod(QueryMethod):
                 # a clause gets a few questions at most: it is an offer, not a new search
                 more = Search(state, model, clause_ev, clause_log, none_log=float(np.logaddexp.reduce(clause_log)),
                               exclude={c.key for c in found} | set(state.excluded), found=list(found),
-                              budget=CLAUSE_BUDGET, leaves_only=True)
+                              budget=CLAUSE_BUDGET)
                 extra = yield from run_search(state, more, clause_value)
                 if extra is not None:
                     found.append(extra)
