@@ -36,21 +36,22 @@ scene:
 
 skill:
   kind: clear
-  start: {cup: [0.68, 0.45, 0.80]}          # the cup on Alex's right, just above the table
+  start: {cup: [0.68, 0.45, 0.82]}          # the cup on Alex's right, just above the table
   goal:                                     # ... carried across to Alex's left
-    cup: [0.68, -0.45, 0.80]
+    cup: [0.68, -0.45, 0.82]
     tolerance: [0.03, 0.03, 0.03]
   demonstration:                            # the trained path swings out right in front of Alex
     weight: 10
     waypoints:
       - {s: 0.5, cup: [0.95, 0.0, 0.86]}
-      - {s: 1.0, cup: [0.68, -0.45, 0.80]}
+      - {s: 1.0, cup: [0.68, -0.45, 0.82]}
+  keep_clear: {objects: [table, laptop], clearance: 0.01}
   action_segment: [0.2, 0.8]                # the sweep across the table
   seed_deg: [0, -40, 0, 80, 0, 50, 0]
   duration: {min: 1.0, max: 8.0, cost: 1.0}
   path_energy_cost: 1.0
   control_points: 10
-  constraint_samples: 12
+  constraint_samples: 10
   verify_samples: 120
   timeout_s: 5.0
 

@@ -34,12 +34,12 @@ scene:
                                 #   radius (footprint, used by above/below), height}
     table:  {model: table.sdf,  position: [0.85, 0.0, 0.0], radius: 0.4, height: 0.75}
     bowl:   {model: bowl.sdf,   position: [0.75, -0.45, 0.75], radius: 0.09, height: 0.07}
-    laptop: {model: laptop.sdf, position: [1.02, 0.0, 0.75], radius: 0.16, height: 0.2}
+    laptop: {model: laptop.sdf, position: [1.1, 0.45, 0.75], yaw_deg: -30, radius: 0.16, height: 0.2}
     plate:  {model: plate.sdf,  position: [0.72, 0.5, 0.75], radius: 0.11, height: 0.015}
     book:   {model: book.sdf,   position: [1.08, -0.5, 0.75], yaw_deg: 20, radius: 0.12, height: 0.03}
     bottle: {model: bottle.sdf, position: [0.5, -0.62, 0.75], radius: 0.035, height: 0.25}
     vase:   {model: vase.sdf,   position: [0.5, 0.62, 0.75], radius: 0.05, height: 0.3}
-    phone:  {model: phone.sdf,  position: [1.1, 0.45, 0.75], radius: 0.08, height: 0.01}
+    phone:  {model: phone.sdf,  position: [1.12, -0.3, 0.75], radius: 0.08, height: 0.01}
     sponge: {model: sponge.sdf, position: [0.55, -0.3, 0.75], radius: 0.06, height: 0.03}
   humans:                       # <domain person>: {model, position of the frame on the floor, yaw_deg}
     alex:  {model: seated_person.sdf,   position: [1.62, 0.0, 0.0], yaw_deg: 180}
@@ -53,7 +53,7 @@ scene:
 # demonstration is a soft learned cost, so a user's constraint can override it.
 skill:
   kind: handoff
-  start: {cup: [0.6, 0.35, 0.80]}          # cup centre at the start; tilt_deg defaults to 0 (upright)
+  start: {cup: [0.6, 0.35, 0.82]}          # cup centre at the start; tilt_deg defaults to 0 (upright)
   goal:                                     # goal set: the cup centre ends inside this box
     cup: [0.97, 0.0, 0.95]
     tolerance: [0.04, 0.06, 0.04]           # half-widths of the box in x, y, z
@@ -64,13 +64,16 @@ skill:
       - {s: 0.35, cup: [0.72, 0.25, 1.02], tilt_deg: 45}
       - {s: 0.65, cup: [0.86, 0.1, 1.02], tilt_deg: 65}
       - {s: 1.0, cup: [0.97, 0.0, 0.95], tilt_deg: 40}
+  keep_clear:                               # hard: the robot and the cup never come closer than
+    objects: [table, laptop]                #   clearance (m) to these objects
+    clearance: 0.01
   action_segment: [0.8, 1.0]                # the part of the motion where the skill does its job
                                             # ("while I pour" constraints such as above() apply here)
   seed_deg: [0, -40, 0, 80, 0, 50, 0]      # joint angles the inverse kinematics starts from
   duration: {min: 1.0, max: 8.0, cost: 1.0} # seconds; cost per second
   path_energy_cost: 1.0
   control_points: 10                        # B-spline control points of the trajectory
-  constraint_samples: 12                    # normalised times each bound is enforced at
+  constraint_samples: 10                    # normalised times each bound is enforced at
   verify_samples: 120                       # dense samples the verifier checks (>= 100)
   timeout_s: 5.0                            # a re-plan that takes longer is reported as a time-out
 

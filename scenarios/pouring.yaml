@@ -48,12 +48,13 @@ skill:
       - {s: 0.5, cup: [0.72, -0.1, 1.03], tilt_deg: 10}
       - {s: 0.8, cup: [0.8, -0.25, 0.98], tilt_deg: 20}
       - {s: 1.0, cup: [0.8, -0.25, 0.96], tilt_deg: 100}
+  keep_clear: {objects: [table, laptop], clearance: 0.01}
   action_segment: [0.8, 1.0]                # the pour itself
   seed_deg: [0, -40, 0, 80, 0, 50, 0]
   duration: {min: 1.0, max: 8.0, cost: 1.0}
   path_energy_cost: 1.0
   control_points: 10
-  constraint_samples: 12
+  constraint_samples: 10
   verify_samples: 120
   timeout_s: 5.0
 

@@ -18,6 +18,7 @@ import numpy as np
 from pydrake.multibody.inverse_kinematics import (
     AngleBetweenVectorsConstraint,
     InverseKinematics,
+    MinimumDistanceLowerBoundConstraint,
     PositionConstraint,
 )
 from pydrake.planning import KinematicTrajectoryOptimization
@@ -26,6 +27,7 @@ from pydrake.trajectories import BsplineTrajectory
 
 from parsec_tui.planning.constraints import (
     COST_WEIGHTS,
+    MARGINS,
     ActiveConstraint,
     ConstraintModel,
     EncodingError,
@@ -111,6 +113,7 @@ class PlanningProblem:
         for i, waypoint in enumerate(self.skill.demonstration):
             previous = self._ik(waypoint, previous, doc, f"skill.demonstration.waypoints[{i}]")
             self.demo_q.append((waypoint.s, previous))
+        self.mover = "+".join(["arm"] + ([spec.scene.held] if spec.scene.held else []))  # what the motion moves
         self.last_good: PlanResult | None = None
         self._models: dict[str, ConstraintModel] = {}
 
@@ -193,6 +196,14 @@ class PlanningProblem:
                 plant, plant.world_frame(), np.array([0, 0, 1.0]), self.cup_frame, np.array([0, 0, 1.0]),
                 max(t - math.radians(10), 0.0), t + math.radians(10), world.plant_context), 1.0)
             b.evaluator().set_description("the skill's goal (cup tilt at the end)")
+        # Hard: the robot and the cup keep clear of the table (and whatever else the skill lists).
+        if skill.keep_clear:
+            ctx = world.distance_context(self.mover, skill.clear_of)
+            for s in sample_times((0.0, 1.0), samples or skill.constraint_samples):
+                b = kto.AddPathPositionConstraint(MinimumDistanceLowerBoundConstraint(
+                    plant, skill.clearance + MARGINS["distance"] / 2, ctx.plant_context,
+                    influence_distance_offset=0.05), s)
+                b.evaluator().set_description(f"the skill's clearance from the {', '.join(skill.keep_clear)}")
         # The learned soft cost: stay near the demonstrated configurations.
         basis = kto.basis()
         cps = kto.control_points()
@@ -249,6 +260,9 @@ class PlanningProblem:
             report(0.1, "solving")
             options = SolverOptions()
             options.SetOption(self.solver.id(), "Major iterations limit", 1000)
+            # Feasibility is what verification needs; optimality to 1e-3 (not 1e-6) is 2-5x faster
+            # and changes the cost by a fraction of a percent.
+            options.SetOption(self.solver.id(), "Major optimality tolerance", 1e-3)
             start = time.perf_counter()
             stop_reason = self._add_watchdog(kto, start + self.skill.timeout_s, is_cancelled)
             try:
@@ -377,6 +391,12 @@ class PlanningProblem:
         metrics = self.metrics_from(series, s_of)
         metrics["duration_s"] = float(duration)
         violations = []
+        if self.skill.keep_clear:
+            clearance = min(self.world.signed_distance(self.mover, self.skill.clear_of, q) for q in qs)
+            if clearance < self.skill.clearance - 1e-6:
+                violations.append(f"the robot comes within {clearance * 100:.1f} cm of the "
+                                  f"{' or '.join(self.skill.keep_clear)} (it must keep "
+                                  f"{self.skill.clearance * 100:.0f} cm clear)")
         for item in active:
             model = self.model(item.constraint)
             seg = model.segment()

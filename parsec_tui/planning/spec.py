@@ -90,9 +90,16 @@ class SkillSpec:
     duration_cost: float = 1.0
     path_energy_cost: float = 1.0
     control_points: int = 10
-    constraint_samples: int = 12
+    constraint_samples: int = 10
     verify_samples: int = 120
     timeout_s: float = 5.0
+    keep_clear: tuple[str, ...] = ()  # hard: robot and held cup never closer than clearance to these
+    clearance: float = 0.01
+
+    @property
+    def clear_of(self) -> str:
+        """The keep_clear objects as one geometry group name ("table+laptop")."""
+        return "+".join(self.keep_clear)
 
 
 @dataclass(frozen=True)
@@ -264,7 +271,7 @@ def _load_scene(r: _Reader, value: Any, domain: Any) -> SceneSpec:
 
 def _load_skill(r: _Reader, value: Any, scene: SceneSpec) -> SkillSpec:
     m = r.mapping(value, "skill")
-    allowed = {"kind", "start", "goal", "demonstration", "action_segment", "target", "seed_deg", "duration",
+    allowed = {"kind", "start", "goal", "demonstration", "action_segment", "target", "seed_deg", "duration", "keep_clear",
                "path_energy_cost", "control_points", "constraint_samples", "verify_samples", "timeout_s"}
     r.unknown(m, allowed, "skill")
     if scene.held is None:
@@ -291,6 +298,14 @@ def _load_skill(r: _Reader, value: Any, scene: SceneSpec) -> SkillSpec:
         target = r.text(target, "skill.target")
         if target not in scene.objects:
             raise r.err("skill.target", f"'{target}' is not one of scene.objects")
+    clear_m = r.mapping(m.get("keep_clear"), "skill.keep_clear", required=False)
+    r.unknown(clear_m, {"objects", "clearance"}, "skill.keep_clear")
+    keep_clear = clear_m.get("objects", [])
+    if not isinstance(keep_clear, list) or not all(isinstance(o, str) for o in keep_clear):
+        raise r.err("skill.keep_clear.objects", "expected a list of object names like [table, laptop]")
+    for i, name in enumerate(keep_clear):
+        if name not in scene.objects:
+            raise r.err(f"skill.keep_clear.objects[{i}]", f"'{name}' is not one of scene.objects")
     duration = r.mapping(m.get("duration", {}), "skill.duration")
     r.unknown(duration, {"min", "max", "cost"}, "skill.duration")
     d_min = r.number(duration.get("min", 1.0), "skill.duration.min", 0.1, 60)
@@ -311,9 +326,11 @@ def _load_skill(r: _Reader, value: Any, scene: SceneSpec) -> SkillSpec:
         duration_cost=r.number(duration.get("cost", 1.0), "skill.duration.cost", 0.0, 1e6),
         path_energy_cost=r.number(m.get("path_energy_cost", 1.0), "skill.path_energy_cost", 0.0, 1e6),
         control_points=int(r.number(m.get("control_points", 10), "skill.control_points", 5, 40)),
-        constraint_samples=int(r.number(m.get("constraint_samples", 12), "skill.constraint_samples", 2, 100)),
+        constraint_samples=int(r.number(m.get("constraint_samples", 10), "skill.constraint_samples", 2, 100)),
         verify_samples=int(r.number(m.get("verify_samples", 120), "skill.verify_samples", 100, 2000)),
         timeout_s=r.number(m.get("timeout_s", 5.0), "skill.timeout_s", 0.1, 600),
+        keep_clear=tuple(keep_clear),
+        clearance=r.number(clear_m.get("clearance", 0.01), "skill.keep_clear.clearance", 0.0, 1.0),
     )
 
 

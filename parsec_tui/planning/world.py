@@ -92,7 +92,9 @@ class PlanningWorld:
     # --- what a value name stands for ---------------------------------------------------
 
     def moves(self, value: str) -> bool:
-        """Whether the robot's motion changes this value's pose."""
+        """Whether the robot's motion changes this value's pose ("a+b" groups: any part)."""
+        if "+" in value:
+            return any(self.moves(part) for part in value.split("+"))
         return value in ROBOT_PARTS or value == self.scene.held
 
     def reference(self, value: str) -> tuple[object, np.ndarray]:
@@ -117,8 +119,12 @@ class PlanningWorld:
         return self.scene.body_parts[value].person
 
     def geometries(self, value: str) -> tuple:
-        """Proximity geometry ids that make up ``value``."""
+        """Proximity geometry ids that make up ``value`` (or the group "a+b+...")."""
         if value in self._geometry_cache:
+            return self._geometry_cache[value]
+        if "+" in value:
+            ids = {gid for part in value.split("+") for gid in self.geometries(part)}
+            self._geometry_cache[value] = tuple(sorted(ids, key=lambda g: g.get_value()))
             return self._geometry_cache[value]
         plant = self.plant
         inspector = self.scene_graph.model_inspector()

@@ -105,7 +105,7 @@ def test_below_cost_pulls_the_cup_down_without_being_able_to_satisfy_it(problem)
     baseline = p.plan([], seed_from_last=False)
     result = p.plan([ActiveConstraint(c, "cost")], seed_from_last=False)
     assert result.solver_success  # a cost never makes the problem infeasible ...
-    assert result.constraint_violations == 1 and not result.success  # ... and gives no guarantee
+    assert not result.success and any("below the vase" in v for v in result.violations)  # ... nor a guarantee
     assert mean_height(result) < mean_height(baseline) - 0.02
 
 

@@ -123,3 +123,20 @@ def test_grounding_on_the_failed_plan(problem):
     far = constraint("handoff", "min_distance(arm, sam, distance)", distance=0.1)
     assert g.violated(far) is False and g.measured(far) > 0.5
     assert g.violated(constraint("handoff", "below(arm, cup)")) is not None  # evaluable, not plannable
+
+
+def test_the_skill_keeps_the_robot_clear_of_the_table(problem):
+    """keep_clear is a hard part: without it the cleaning repair dips the arm into the table."""
+    p = problem("cleaning")
+    c = constraint("cleaning", "min_distance(arm, alex, distance)", distance=0.3)
+    clearance = lambda plan: min(p.world.signed_distance(p.mover, "table+laptop", q)
+                                 for q in p.sample(plan.trajectory, 300)[1])
+    with_clearance = p.plan([ActiveConstraint(c)], seed_from_last=False)
+    assert with_clearance.success and clearance(with_clearance) >= p.skill.clearance - 1e-6
+    saved = p.skill
+    try:
+        p.skill = dataclasses.replace(saved, keep_clear=())
+        without = p.plan([ActiveConstraint(c)], seed_from_last=False)
+    finally:
+        p.skill = saved
+    assert clearance(without) < 0.0
