@@ -267,3 +267,32 @@ async def test_the_saved_script_is_what_run_script_reads(data_dir):
     assert iteration.mode == "cost"
     answers = [r["text"] for r in app.transcript.records if r["event"] == "answer"]
     assert [a.text for a in iteration.answers] == answers
+
+
+async def test_buttons_answer_and_not_sure_is_accepted():
+    app = make_app("handoff")
+    async with app.run_test(size=SIZE) as pilot:
+        await settle(app, pilot, until=lambda a: a.phase == "explain")
+        await type_text(app, pilot, "the cup tilted too much")
+        await settle(app, pilot, until=lambda a: a.phase == "asking")
+        first = app.question
+        await pilot.click("#btn-unsure")
+        await settle(app, pilot, until=lambda a: a.phase == "asking")
+        assert app.conversation.turns[-2].text == "not sure"
+        assert app.question is not first
+        second = app.question
+        await pilot.click("#btn-no")
+        await settle(app, pilot, until=lambda a: a.phase == "asking")
+        assert app.tree_pane.tree_view.marks[id(second.node)] == "no"
+        await pilot.press("i")  # to the text box, then back to the buttons
+        assert app.focused is app.answer_bar.input
+        await pilot.press("escape")
+        await pilot.pause()
+        assert app.focused.id == "btn-yes"
+
+
+def test_an_unknown_method_is_one_line_and_exit_code_2(capsys):
+    from parsec_tui.tui import run_tui
+
+    assert run_tui("handoff", method="bogus") == 2
+    assert "unknown method 'bogus'" in capsys.readouterr().err

@@ -3,6 +3,10 @@
 Modes: ``explain`` (free text), ``yes_no`` (buttons focused so the y / n / u keys answer at
 once; ``i`` moves to the text box for typed words), ``value`` (text box for "30 cm"),
 ``busy`` (the robot is thinking; typing is kept but not submitted).
+
+Speech (parsec_tui/speech) plugs in here: mount its push-to-talk widget into
+``#speech-slot`` (replacing ``#speech-status``) and hand recognised text to
+``submit_spoken(text)``; it then goes the same way as typed text (core parse_answer).
 """
 from __future__ import annotations
 
@@ -82,6 +86,15 @@ class AnswerBar(Vertical):
         elif mode in ("explain", "value"):
             self.call_after_refresh(box.focus)
         self.refresh_bindings()
+
+    def submit_spoken(self, text: str) -> None:
+        """Recognised speech: treated exactly like text typed and sent with Enter."""
+        text = text.strip()
+        if text and self.mode != "busy":
+            self.post_message(self.Submitted(text))
+
+    def set_speech_status(self, text: str) -> None:
+        self.query_one("#speech-status", Static).update(text)
 
     def check_action(self, action: str, parameters: tuple[object, ...]) -> bool | None:
         if action in ("choose", "type_answer"):
