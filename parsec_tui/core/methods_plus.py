@@ -6,6 +6,7 @@ Registered methods
 * ``eig``        posterior over leaves + expected-information-gain questions + proposal
                  stop rule; values from the sentence are confirmed inside the leaf question;
                  failure-grounded when a Grounding is given; corrections and "not sure".
+* ``eig-robust`` ``eig`` that accepts a proposal only at posterior ≥ 0.97 (noisy users).
 * ``eig-multi``  ``eig``, then each further clause of the explanation ("... and stay away
                  from my head") is searched for its own constraint, with a "nothing more"
                  hypothesis that ends the search after one "no".
@@ -78,6 +79,7 @@ EPSILON_GROUNDING = 0.05  # the failed plan's verdict on the intended constraint
 PROPOSE = 0.5  # propose the top leaf once it is this likely
 BITS_TO_QUESTIONS = 1.5  # questions still needed per bit of posterior entropy (≥ 1 bit each)
 ACCEPT = 0.85  # a "yes" to a proposal ends the dialogue once the leaf is this likely
+ACCEPT_ROBUST = 0.97  # eig-robust: for users whose answers may be wrong
 MAX_ASKS = 4  # re-asking a node lets a contradicted (noisy) answer be corrected
 MAX_QUESTIONS = 80
 CLAUSE_BUDGET = 2  # questions at most for each further clause of eig-multi
@@ -610,11 +612,13 @@ class Search:
     found: Sequence[Constraint] = ()  # constraints already agreed on in this dialogue
     budget: int = MAX_QUESTIONS
     leaves_only: bool = False  # ask proposals only (a further clause is an offer)
+    accept: float = ACCEPT
+    user_prior: np.ndarray = field(default_factory=lambda: USER_PRIOR.copy())
 
     def __post_init__(self):
         self.etas = np.array([ETA_CAREFUL, ETA_CARELESS])
-        self.answer_log = np.tile(np.log(USER_PRIOR)[:, None], (1, len(self.model.constraints)))
-        self.none_answer_log = np.log(USER_PRIOR).copy()
+        self.answer_log = np.tile(np.log(self.user_prior)[:, None], (1, len(self.model.constraints)))
+        self.none_answer_log = np.log(self.user_prior).copy()
         self.excluded_mask = np.array([c.key in self.exclude for c in self.model.constraints])
         # a node that is part of a constraint already found gets a "yes" whatever else
         # the user wants: it tells nothing about the next one
@@ -689,7 +693,7 @@ class Search:
         p_no, h_no = entropy_after(eta, 1 - eta)
         # a "yes" to a leaf that would be accepted leaves nothing to ask
         leaf_ids = self.model.leaf_ids
-        accepted = p * (1 - eta) / np.maximum(p_yes[leaf_ids], 1e-300) >= ACCEPT
+        accepted = p * (1 - eta) / np.maximum(p_yes[leaf_ids], 1e-300) >= self.accept
         h_yes[leaf_ids[accepted]] = 0.0
         costs = 1.0 + p_yes * h_yes + p_no * h_no
         best, best_cost = None, math.inf
@@ -724,7 +728,7 @@ def run_search(state: DialogueState, search: Search, value_for
         limit = search.budget if p_none >= 0.2 else MAX_QUESTIONS
         if search.questions >= limit:
             break
-        if p_none >= ACCEPT:
+        if p_none >= search.accept:
             return None
         top = int(np.argmax(p))
         leaf = model.leaves[top]
@@ -772,13 +776,15 @@ def run_search(state: DialogueState, search: Search, value_for
         search.update(node, kind)
         if kind == "yes" and node.constraint is not None:
             p, _ = search.posterior()
-            if p[model.index[node.id]] >= ACCEPT or search.asks[node.id] >= MAX_ASKS:
+            if p[model.index[node.id]] >= search.accept or search.asks[node.id] >= MAX_ASKS:
                 return question.proposed
     return None
 
 
 class _PosteriorMethod(QueryMethod):
     multi = False
+    accept = ACCEPT
+    user_prior = USER_PRIOR
 
     def run(self, state: DialogueState, explanation: str):
         model = LeafModel.of(state.tree)
@@ -791,7 +797,8 @@ class _PosteriorMethod(QueryMethod):
 
         log_post = log_prior(model) + leaf_log_likelihood(model, state.domain, ev)
         ground, _ = grounding_log_likelihood(model, state, ev, value_for)
-        search = Search(state, model, ev, log_post + ground, exclude=set(state.excluded))
+        search = Search(state, model, ev, log_post + ground, exclude=set(state.excluded),
+                        accept=self.accept, user_prior=np.array(self.user_prior))
         found: list[Constraint] = []
         first = yield from run_search(state, search, value_for)
         if first is None:
@@ -820,7 +827,7 @@ class _PosteriorMethod(QueryMethod):
                 # a clause gets a few questions at most: it is an offer, not a new search
                 more = Search(state, model, clause_ev, clause_log, none_log=float(np.logaddexp.reduce(clause_log)),
                               exclude={c.key for c in found} | set(state.excluded), found=list(found),
-                              budget=CLAUSE_BUDGET)
+                              budget=CLAUSE_BUDGET, accept=self.accept, user_prior=np.array(self.user_prior))
                 extra = yield from run_search(state, more, clause_value)
                 if extra is not None:
                     found.append(extra)
@@ -855,3 +862,11 @@ class EIGMethod(_PosteriorMethod):
 @register_method("eig-multi", "eig, and one more constraint per further clause of the explanation")
 class EIGMultiMethod(_PosteriorMethod):
     multi = True
+
+
+@register_method("eig-robust", "eig for an unreliable user: a yes ends the dialogue only at posterior 0.97")
+class EIGRobustMethod(_PosteriorMethod):
+    """Same model; it asks for more confirmation before accepting (for noisy answers,
+    e.g. speech recognition), at the price of about one more question."""
+
+    accept = ACCEPT_ROBUST

@@ -196,3 +196,39 @@ def test_user_that_rejects_everything_ends(kitchen):
         n += 1
         assert n < 200
     assert dialogue.outcome.constraint is None
+
+
+def test_learned_words_are_remembered_per_user_and_domain(kitchen, tmp_path):
+    from parsec_tui.core import methods_plus
+
+    domain, tree, scorer = kitchen
+    text = "tip the mug into the tupperware"
+    assert "tupperware" in scorer.score(text).unknown
+    before = run(kitchen, text, ["above(cup, bowl)"])
+    methods_plus.LEARNING.enable("robin", tmp_path)
+    try:
+        run(kitchen, text, ["above(cup, bowl)"])  # teaches: tupperware -> bowl
+        saved = list(tmp_path.glob("robin--*.json"))
+        assert saved and "tupperware" in saved[0].read_text()
+        after = run(kitchen, text, ["above(cup, bowl)"])
+        assert after.yes_no_questions < before.yes_no_questions
+        methods_plus.LEARNING.enable("someone-else", tmp_path)
+        other = run(kitchen, text, ["above(cup, bowl)"])
+        assert other.yes_no_questions == before.yes_no_questions  # not shared across users
+    finally:
+        methods_plus.LEARNING.disable()
+
+
+def test_learning_is_off_by_default():
+    from parsec_tui.core import methods_plus
+
+    assert not methods_plus.LEARNING.enabled
+
+
+def test_robust_variant_survives_a_noisy_user(kitchen):
+    found = 0
+    for seed in range(20):
+        outcome = run(kitchen, "the gripper moves too fast", ["max_speed(gripper, speed)"],
+                      method="eig-robust", noise=0.1, seed=seed)
+        found += outcome.constraint is not None and outcome.constraint.key == "max_speed(gripper, speed)"
+    assert found >= 19
