@@ -80,15 +80,27 @@ def bench_scenario(name: str, repeats: int) -> dict:
                                   "dense_ok": all(r.success for r in runs)})
     row["by_constraints"] = []
     stack = list(intended)
+    stacks = []
     for k in range(3):
         if k:
             spec, values = EXTRA[name][k - 1]
-            stack.append(ActiveConstraint(_constraint(scenario, spec, values), "bound"))
-        runs = _runs(problem, stack, max(1, repeats // 2))
+            stack = stack + [ActiveConstraint(_constraint(scenario, spec, values), "bound")]
+        stacks.append(stack)
+    for k, stack in enumerate(stacks):
+        cold = _runs(problem, stack, max(1, repeats // 2))
+        # As in the repair loop: each added constraint re-plans from the plan that met the previous ones.
+        warm = []
+        for _ in range(max(1, repeats // 2)):
+            problem.last_good = None
+            for previous in stacks[:k]:
+                problem.plan(previous)
+            warm.append(problem.plan(stack))
         row["by_constraints"].append({"constraints": len(stack), "keys": [a.key for a in stack],
-                                      "solve_median_s": _median([r.solve_seconds for r in runs]),
-                                      "verify_median_s": _median([r.verify_seconds for r in runs]),
-                                      "ok": all(r.success for r in runs)})
+                                      "solve_median_s": _median([r.solve_seconds for r in cold]),
+                                      "verify_median_s": _median([r.verify_seconds for r in cold]),
+                                      "ok": all(r.success for r in cold),
+                                      "warm_solve_median_s": _median([r.solve_seconds for r in warm]),
+                                      "warm_ok": all(r.success for r in warm)})
     return row
 
 
@@ -111,10 +123,13 @@ def render(rows: list[dict]) -> str:
     for r in rows:
         lines.append(f"| {r['scenario']} | " + " | ".join(
             f"{ms(b['solve_median_s'])} ({'ok' if b['dense_ok'] else 'FAIL'})" for b in r["by_samples"]) + " |")
-    lines += ["", "Re-plan solve + verify ms by number of added constraints (all hold?):", "",
+    lines += ["", "Re-plan ms by number of added constraints: solve from the demonstration + verify "
+              "(all hold?) / solve warm-started from the plan that met the previous constraints, as the "
+              "repair loop does:", "",
               "| scenario | 1 | 2 | 3 | constraints |", "|---|---|---|---|---|"]
     for r in rows:
-        cells = [f"{ms(b['solve_median_s'])} + {ms(b['verify_median_s'])} ({'ok' if b['ok'] else 'FAIL'})"
+        cells = [f"{ms(b['solve_median_s'])} + {ms(b['verify_median_s'])} ({'ok' if b['ok'] else 'FAIL'}) / "
+                 f"{ms(b['warm_solve_median_s'])} ({'ok' if b['warm_ok'] else 'FAIL'})"
                  for b in r["by_constraints"]]
         lines.append(f"| {r['scenario']} | " + " | ".join(cells) + f" | {', '.join(r['by_constraints'][-1]['keys'])} |")
     return "\n".join(lines)

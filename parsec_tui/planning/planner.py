@@ -357,6 +357,8 @@ class PlanningProblem:
             names = list(result.GetInfeasibleConstraintNames(kto.prog()))
         except RuntimeError:
             pass
+        # Names look like "upright(cup, angle) at s=0.50[0]: 0.9 <= 0.8 <= 1"; keep the words only.
+        names = [n.split("[")[0].split(":")[0].strip() for n in names]
         blamed = [a for a in active if any(n.startswith(a.key) for n in names)]
         hard = sorted({n for n in names if n.startswith("the skill")})
         status = str(result.get_solution_result()).split(".")[-1]
@@ -392,8 +394,11 @@ class PlanningProblem:
         metrics["duration_s"] = float(duration)
         violations = []
         if self.skill.keep_clear:
-            clearance = min(self.world.signed_distance(self.mover, self.skill.clear_of, q) for q in qs)
-            if clearance < self.skill.clearance - 1e-6:
+            required = self.skill.clearance - 1e-6
+            near = [d for d in (self.world.nearest_within(self.mover, self.skill.clear_of, q, max(required, 0.0))
+                                for q in qs) if d is not None and d < required]
+            if near:
+                clearance = min(near)
                 violations.append(f"the robot comes within {clearance * 100:.1f} cm of the "
                                   f"{' or '.join(self.skill.keep_clear)} (it must keep "
                                   f"{self.skill.clearance * 100:.0f} cm clear)")

@@ -209,6 +209,14 @@ class PlanningWorld:
         return min(query.ComputeSignedDistancePairClosestPoints(ga, gb).distance
                    for ga in self.geometries(a) for gb in self.geometries(b))
 
+    def nearest_within(self, a: str, b: str, q: np.ndarray, limit: float) -> float | None:
+        """The smallest a-b distance if it is below ``limit``, else None (only near pairs are computed)."""
+        ctx = self.distance_context(a, b)
+        self.plant.SetPositions(ctx.plant_context, q)
+        query = self.scene_graph.get_query_output_port().Eval(ctx.scene_graph_context)
+        pairs = query.ComputeSignedDistancePairwiseClosestPoints(max_distance=limit)
+        return min(p.distance for p in pairs) if pairs else None
+
     def tabulate_distances(self, qs) -> None:
         """Measure every moving-vs-other geometry pair at each q in one query per q.
 

@@ -140,3 +140,19 @@ def test_the_skill_keeps_the_robot_clear_of_the_table(problem):
     finally:
         p.skill = saved
     assert clearance(without) < 0.0
+
+
+def test_dense_check_reports_a_dip_into_the_table(problem):
+    """Plan without the hard clearance (the arm dips into the table), then verify with it."""
+    p = problem("cleaning")
+    active = [ActiveConstraint(constraint("cleaning", "min_distance(arm, alex, distance)", distance=0.3))]
+    saved = p.skill
+    try:
+        p.skill = dataclasses.replace(saved, keep_clear=())
+        dipping = p.plan(active, seed_from_last=False)
+    finally:
+        p.skill = saved
+    assert dipping.success  # nothing told it about the table
+    checked = p.verify(dipping.trajectory, active)
+    assert not checked.success and checked.constraint_violations == 1
+    assert "of the table or laptop" in checked.violations[0] and "cm clear" in checked.violations[0]
