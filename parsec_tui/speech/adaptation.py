@@ -10,12 +10,14 @@ from __future__ import annotations
 
 import hashlib
 import io
-import re
+import json
+import os
 import tempfile
-from dataclasses import dataclass, field
+from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
-from .corpus import answer_sentences, generate_sentences
+from .corpus import answer_sentences, generate_sentences, shipped_sentences
+from .common_words import load_common_words
 from .grammar import grammar_words
 from .vocabulary import DomainWords, words_of
 
@@ -65,17 +67,73 @@ class Adaptation:
     sentences: int = 0
 
 
+CACHE_VERSION = "3"  # bump when corpus.py or this module changes what gets built
+
+
+def cache_root() -> Path:
+    try:
+        from platformdirs import user_cache_dir
+
+        return Path(user_cache_dir("parsec-tui")) / "speech"
+    except Exception:  # no writable home: a temp dir still works, just not across runs
+        return Path(tempfile.gettempdir()) / "parsec-tui-speech"
+
+
+def _input_key(words: DomainWords, params: dict) -> str:
+    """Hash of everything the build reads, so a cached build is reused only when identical."""
+    h = hashlib.sha1(CACHE_VERSION.encode())
+    h.update(json.dumps(asdict(words), sort_keys=True, default=sorted).encode())
+    h.update(json.dumps(params, sort_keys=True).encode())
+    h.update("\n".join(shipped_sentences()).encode())
+    for path in (cmudict_path(), Path(__file__).with_name("corpus.py"), Path(__file__).with_name("grammar.py")):
+        try:
+            st = path.stat()
+            h.update(f"{path.name}:{st.st_size}:{st.st_mtime_ns}".encode())
+        except OSError:
+            pass
+    return h.hexdigest()[:16]
+
+
 def build_adaptation(words: DomainWords, directory: Path | None = None, sentences: int = 4000,
-                     extra_sentences: list[str] | None = None, discount_mass: float = 0.5) -> Adaptation:
-    """Generate the corpus, write the ARPA trigram LM and the cut-down dictionary."""
+                     extra_sentences: list[str] | None = None, discount_mass: float = 0.5,
+                     shipped_weight: int = 10, common_words: int = 0, common_count: int = 1) -> Adaptation:
+    """Generate the corpus, write the ARPA trigram LM and the cut-down dictionary.
+
+    The LM's text: ``sentences`` generated explanations, plus the explanations people wrote
+    (scenarios/explanations, repeated ``shipped_weight`` times: real phrasing outweighs
+    templates), plus short answers. ``extra_sentences`` is for the benchmark's diagnostics.
+    ``common_words``: that many of the most frequent English words join as unigrams only
+    (count ``common_count``), a general backbone so words outside the domain can be heard
+    (measured: it costs more domain words than it gains; off by default).
+
+    With no ``directory`` the build is cached in the user cache dir under a hash of all its
+    inputs: a cold build takes ~0.3-0.7 s, a warm start reads three small files.
+    """
+    params = dict(sentences=sentences, extra=extra_sentences or [], discount_mass=discount_mass,
+                  shipped_weight=shipped_weight, common_words=common_words, common_count=common_count)
+    if directory is None:
+        directory = cache_root() / _input_key(words, params)
+    lm_path = directory / "domain.arpa"
+    dict_path = directory / "domain.dict"
+    meta_path = directory / "meta.json"
+    if lm_path.is_file() and dict_path.is_file() and meta_path.is_file():
+        try:
+            meta = json.loads(meta_path.read_text(encoding="utf-8"))
+            return Adaptation(directory, lm_path, dict_path, set(meta["vocabulary"]), meta["pronunciations"],
+                              set(meta["content_words"]), meta["missing"], meta["sentences"])
+        except (OSError, ValueError, KeyError):
+            pass  # a damaged cache entry is rebuilt below
     from pocketsphinx.lm import ArpaBoLM
 
     corpus = [normalise(s) for s in generate_sentences(words, count=sentences)]
+    corpus += [normalise(s) for s in shipped_sentences()] * shipped_weight
     corpus += [normalise(s) for s in answer_sentences()]
     corpus += [normalise(s) for s in (extra_sentences or [])]
     vocab = {w for s in corpus for w in s.split()}
     vocab |= {normalise(w) for w in words.all_words() if normalise(w)}
     vocab |= grammar_words()  # a grammar word missing from the dict fails decoder start
+    common = [w for w in load_common_words(common_words) if w not in vocab]
+    vocab |= set(common)
     vocab = {w for w in vocab if w}
     prons = read_pronunciations(vocab)
     missing = sorted(vocab - set(prons))
@@ -84,30 +142,28 @@ def build_adaptation(words: DomainWords, directory: Path | None = None, sentence
     corpus = [s for s in corpus if all(w in vocab for w in s.split())]
     # every dictionary word gets a unigram, so a domain word no template uses stays reachable
     corpus += sorted(vocab)
+    common = [w for w in common if w in vocab]
 
-    key = hashlib.sha1(("\n".join(corpus) + str(discount_mass)).encode()).hexdigest()[:12]
-    if directory is None:
-        directory = Path(tempfile.gettempdir()) / f"parsec-speech-{key}"
-    directory.mkdir(parents=True, exist_ok=True)
-    lm_path = directory / "domain.arpa"
-    dict_path = directory / "domain.dict"
-    if not lm_path.exists():
-        lm = ArpaBoLM(text="\n".join(corpus), add_start=True, discount_mass=discount_mass)
-        lm.compute()
-        buf = io.StringIO()
-        lm.write(buf)
-        tmp = lm_path.with_suffix(".tmp")
-        tmp.write_text(buf.getvalue(), encoding="utf-8")
-        tmp.replace(lm_path)  # atomic: a parallel start never reads half a file
+    lm = ArpaBoLM(text="\n".join(corpus), add_start=True, discount_mass=discount_mass)
+    for w in common:
+        lm.grams_1[w] = max(lm.grams_1.get(w, 0), common_count)
+    lm.compute()
+    buf = io.StringIO()
+    lm.write(buf)
     lines = []
     for w in sorted(prons):
         for i, p in enumerate(prons[w]):
             lines.append(f"{w} {p}" if i == 0 else f"{w}({i + 1}) {p}")
-    tmp = dict_path.with_suffix(f".{id(lines)}.tmp")
-    tmp.write_text("\n".join(lines) + "\n", encoding="utf-8")
-    tmp.replace(dict_path)
     content = {normalise(w) for w in words.content_words()} & vocab
+    meta = {"vocabulary": sorted(vocab), "pronunciations": prons, "content_words": sorted(content),
+            "missing": missing, "sentences": len(corpus)}
+    directory.mkdir(parents=True, exist_ok=True)
+    # each file written whole then renamed: a parallel start never reads half a file
+    for path, text in ((lm_path, buf.getvalue()), (dict_path, "\n".join(lines) + "\n"),
+                       (meta_path, json.dumps(meta))):
+        tmp = path.with_name(f"{path.name}.{os.getpid()}.tmp")
+        tmp.write_text(text, encoding="utf-8")
+        tmp.replace(path)
     return Adaptation(directory, lm_path, dict_path, vocab, prons, content, missing, len(corpus))
 
 
-_SAFE = re.compile(r"[^a-z' ]")

@@ -42,7 +42,7 @@ def read_wav(path: str | Path) -> np.ndarray:
                              "(apt-get install sox) or run: sox IN.wav -r 16000 -c 1 -b 16 OUT.wav")
     with tempfile.TemporaryDirectory() as tmp:
         out = Path(tmp) / "converted.wav"
-        proc = subprocess.run(["sox", str(path), "-r", str(SAMPLE_RATE), "-c", "1", "-b", "16", str(out)],
+        proc = subprocess.run(["sox", "-R", str(path), "-r", str(SAMPLE_RATE), "-c", "1", "-b", "16", str(out)],
                               capture_output=True, text=True)
         if proc.returncode != 0:
             raise AudioFileError(f"{path}: sox cannot read it ({proc.stderr.strip().splitlines()[-1:]})")
@@ -77,7 +77,8 @@ def synthesize(text: str, path: str | Path, voice: str = "en-us", speed: int = 1
             cmd += ["-p", str(pitch)]
         subprocess.run(cmd + [text], check=True, capture_output=True)
         # pad with silence: real push-to-talk audio starts and ends with some
-        subprocess.run(["sox", str(raw), "-r", str(SAMPLE_RATE), "-c", "1", "-b", "16", str(path),
+        # -R: sox's dither is random otherwise, and the same text would give different audio
+        subprocess.run(["sox", "-R", str(raw), "-r", str(SAMPLE_RATE), "-c", "1", "-b", "16", str(path),
                         "pad", "0.3", "0.4"], check=True, capture_output=True)
     return path
 

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import random
 from collections.abc import Iterator
+from pathlib import Path
 
 from .vocabulary import DomainWords
 
@@ -66,6 +67,41 @@ TEMPLATES = {
         "{r} should move more slowly", "that was too quick", "slow down when you carry {o}",
     ],
 }
+# More ways people phrase the same complaints: the subject first, modal verbs, progressive
+# and past tenses ("you are tilting", "it tipped"), "make sure", "do not let".
+TEMPLATES["upright"] += [
+    "{o} must stay upright", "{o} has to stay level", "make sure {o} stays upright", "you are tilting {o}",
+    "you are tipping {o}", "{o} is tilting", "{o} tipped over", "{o} is leaning", "stop tilting {o}",
+    "do not let {o} tip over", "the {liquid} is spilling", "you are spilling the {liquid}",
+    "{o} must not tilt", "hold {o} upright when you hand it to me", "keep {o} straight up",
+    "{o} should not lean", "you tilted {o} too far", "keep {o} from tipping", "{o} was tilted",
+    "{r} must stay vertical", "keep {r} straight", "you poured the {liquid} out of {o}",
+]
+TEMPLATES["above"] += [
+    "{o} must be above {o2}", "{o} has to be over {o2}", "make sure {o} is over {o2}",
+    "pour the {liquid} over {o2}", "you are pouring next to {o2}", "you poured onto {o2}",
+    "hold {o} above {o2} when you pour", "{o} should be on top of {o2}", "keep {o} over {o2} while pouring",
+]
+TEMPLATES["below"] += [
+    "{o} must stay below {o2}", "{o} has to be under {o2}", "keep {o} lower than {o2}",
+]
+TEMPLATES["min_distance"] += [
+    "{r} must stay away from {h}", "do not come so close to {h}", "you are too close to {h}",
+    "you came too near {h}", "stop hitting {o2}", "you are hitting {o2}", "do not hit {o2}",
+    "{r} hit {o2}", "{r} bumped {o2}", "{r} knocked {o2} over", "you knocked over {o2}",
+    "you bumped into {h}", "keep {o} away from {o2}", "{r} nearly hit {h}", "{r} almost touched {h}",
+    "stay at least {d} from {h}", "do not get closer than {d} to {h}", "keep your distance from {h}", "keep {r} clear of {o2}",
+    "{r} got too close to {h}", "you were within {d} of {h}", "move {r} further away from {h}",
+]
+TEMPLATES["max_distance"] += [
+    "{o} must stay close to {o2}", "keep {o} near {o2}", "{o} has to be next to {o2}",
+]
+TEMPLATES["max_speed"] += [
+    "you are moving too fast", "you moved {o} too fast", "{r} is too fast", "slow down when you carry {o}",
+    "move {r} slowly near {h}", "do not rush with {o}", "you were way too quick", "go slower near {h}",
+    "{r} must move slowly", "you moved much too quickly", "move {o} more carefully", "slow {r} down",
+    "be gentle with {o}", "do not move so fast near {h}", "you are rushing",
+]
 OPENERS = ["", "", "", "please ", "you should ", "next time ", "i want you to ", "you need to ",
            "no ", "careful ", "it would be better to ", "can you ", "try to ", "always "]
 CLOSERS = ["", "", "", " please", " next time", " when you move", " while you pour", " this time",
@@ -118,6 +154,23 @@ def generate_sentences(words: DomainWords, count: int = 3000, seed: int = 0) -> 
             up=rng.choice(ups), near=rng.choice(nears), liquid=rng.choice(LIQUIDS),
         )
         yield (rng.choice(OPENERS) + sentence + rng.choice(CLOSERS)).strip()
+
+
+CORPUS_DIR = Path(__file__).resolve().parents[2] / "scenarios" / "explanations"
+
+
+def shipped_sentences(folder: Path | None = None) -> list[str]:
+    """Explanations people wrote for the scenarios (scenarios/explanations/*.txt, "label|text" lines)."""
+    folder = folder or CORPUS_DIR
+    out: list[str] = []
+    if not folder.is_dir():
+        return out
+    for path in sorted(folder.glob("*.txt")):
+        for line in path.read_text(encoding="utf-8", errors="replace").splitlines():
+            line = line.strip()
+            if line and not line.startswith("#"):
+                out.append(line.split("|", 1)[-1])
+    return out
 
 
 def answer_sentences() -> list[str]:

@@ -109,6 +109,7 @@ class PocketSphinxEngine(Engine):
         if len(samples) < MIN_SAMPLES:  # nothing said (push-to-talk tapped): the decoder rejects it
             return Decoding("", [], time.perf_counter() - started)
         d = self.decoder
+        d.reinit_feat()  # noise floor estimate carries over too; reset it (0.1 ms)
         d.set_cmn(self._initial_cmn)
         d.start_utt()
         try:

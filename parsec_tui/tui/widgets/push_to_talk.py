@@ -1,0 +1,181 @@
+"""Push-to-talk: F2 (or the Talk button) records one utterance and puts what was heard in the
+answer box, where the person confirms it with Enter or edits it first.
+
+Terminals send no key-release events, so "push" is a toggle: F2 starts listening, the end
+of the utterance is detected by itself (silence after speech), and F2 again stops early.
+While a yes/no or value question is pending the recogniser listens for answers only (the
+answer grammar of ``parsec_tui.speech``); otherwise for a free explanation.
+
+Without PortAudio or a microphone the widget shows a short notice and typed input carries
+on. Tests give it a ``source_factory`` that plays a WAV file (``FakeAudioSource``).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import Any
+
+from textual import on, work
+from textual.containers import Horizontal
+from textual.message import Message
+from textual.widgets import Button, Input, Static
+
+IDLE, STARTING, LISTENING, DECODING, OFF = "idle", "starting", "listening", "decoding", "off"
+LABELS = {
+    IDLE: "F2 talk",
+    STARTING: "starting speech…",
+    LISTENING: "● listening… (F2 stops)",
+    DECODING: "recognising…",
+    OFF: "speech off",
+}
+
+
+def default_speech_factory(domain: Any):
+    """Vosk when a model is configured ($PARSEC_VOSK_MODEL or the config file), else PocketSphinx."""
+    from parsec_tui.speech import SpeechInput
+    from parsec_tui.speech.config import resolve_vosk_model
+
+    engine = "vosk" if resolve_vosk_model().path is not None else "pocketsphinx"
+    return SpeechInput(engine, domain=domain)
+
+
+class PushToTalk(Horizontal):
+    """Mounted in the answer bar's #speech-slot."""
+
+    DEFAULT_CSS = """
+    PushToTalk { width: auto; height: 3; align: center middle; }
+    PushToTalk Button { min-width: 10; margin: 0 1 0 0; }
+    PushToTalk #ptt-status { width: auto; max-width: 48; color: $text-muted; }
+    PushToTalk.-listening #ptt-status { color: $error; text-style: bold; }
+    """
+
+    @dataclass
+    class Heard(Message):
+        """An utterance was recognised (already placed in the answer box)."""
+
+        transcript: Any
+
+    @dataclass
+    class Notice(Message):
+        """Speech cannot be used (no microphone, bad model): shown, typed input carries on."""
+
+        text: str
+
+    def __init__(self, speech_factory: Callable[[Any], Any] | None = None,
+                 source_factory: Callable[[], Any] | None = None, **kwargs) -> None:
+        kwargs.setdefault("id", "push-to-talk")
+        super().__init__(**kwargs)
+        self.speech_factory = speech_factory or default_speech_factory
+        self.source_factory = source_factory
+        self.speech: Any = None
+        self._speech_domain: Any = None
+        self.state = IDLE
+        self.notice: str | None = None
+        self.last_transcript: Any = None
+
+    def compose(self):
+        yield Button("Talk", id="ptt-button")
+        yield Static(LABELS[IDLE], id="ptt-status")
+
+    def on_mount(self) -> None:
+        self.probe_microphone()
+
+    # ------------------------------------------------------------------ state
+    def _set_state(self, state: str, text: str | None = None) -> None:
+        self.state = state
+        self.set_class(state == LISTENING, "-listening")
+        label = text if text is not None else LABELS.get(state, state)
+        if state == IDLE and self.speech is not None and text is None:
+            label = f"F2 talk · {self.speech.engine_name}"
+        self.query_one("#ptt-status", Static).update(label)
+        self.query_one("#ptt-button", Button).label = "Stop" if state == LISTENING else "Talk"
+
+    @work(thread=True, exclusive=True, group="speech-probe", exit_on_error=False)
+    def probe_microphone(self) -> None:
+        if self.source_factory is not None:
+            return  # a test or script source: no device needed
+        from parsec_tui.speech import SpeechInput
+
+        notice = SpeechInput.microphone_notice()
+        if notice:
+            self.app.call_from_thread(self._show_notice, notice, False)
+
+    def _show_notice(self, text: str, say: bool = True) -> None:
+        self.notice = text
+        short = "no microphone — type instead" if "microphone" in text else text
+        self._set_state(IDLE, short)
+        self.query_one("#ptt-status", Static).tooltip = text
+        if say:
+            self.post_message(self.Notice(text))
+
+    # ------------------------------------------------------------------ actions
+    @on(Button.Pressed, "#ptt-button")
+    def _pressed(self, event: Button.Pressed) -> None:
+        event.stop()
+        self.toggle()
+
+    def toggle(self) -> None:
+        """Start listening, or stop the utterance being recorded."""
+        if self.state in (LISTENING, STARTING):
+            if self.speech is not None:
+                self.speech.stop()
+            return
+        if self.state == DECODING:
+            return
+        self._set_state(STARTING)
+        self.listen_worker(self._current_mode(), self._current_domain())
+
+    def _current_mode(self) -> str:
+        from parsec_tui.speech import mode_for
+
+        app = self.app
+        if getattr(app, "phase", None) == "asking":
+            return mode_for(getattr(app, "question", None))
+        return "free"
+
+    def _current_domain(self) -> Any:
+        scenario = getattr(self.app, "scenario", None)
+        return getattr(scenario, "domain", None)
+
+    @work(thread=True, exclusive=True, group="speech", exit_on_error=False, description="listen")
+    def listen_worker(self, mode: str, domain: Any) -> None:
+        from parsec_tui.speech import SpeechError
+
+        call = self.app.call_from_thread
+        try:
+            if self.speech is None or self._speech_domain is not domain:
+                self.speech = self.speech_factory(domain)
+                self._speech_domain = domain
+                self.speech.start()
+            source = self.source_factory() if self.source_factory is not None else None
+            transcript = self.speech.listen(mode, on_state=lambda s: call(self._set_state, s), source=source)
+        except SpeechError as exc:
+            call(self._show_notice, str(exc))
+            return
+        except Exception as exc:  # an engine fault must not take the app down
+            call(self._show_notice, f"speech failed ({exc.__class__.__name__}: {exc}); type instead")
+            return
+        call(self._heard, transcript)
+
+    def _heard(self, transcript: Any) -> None:
+        self.last_transcript = transcript
+        if not transcript.text:
+            self._set_state(IDLE, "didn't catch that — F2 to try again, or type")
+            return
+        box = self._answer_input()
+        if box is not None:
+            box.value = transcript.text  # shown for confirming (Enter) or editing: it is noisy
+            box.cursor_position = len(box.value)
+            box.focus()
+        self._set_state(IDLE, f"heard ({transcript.engine}) — Enter to use, or edit")
+        self.post_message(self.Heard(transcript))
+
+    def _answer_input(self) -> Input | None:
+        for node in self.ancestors:
+            if getattr(node, "id", None) == "answer-bar":
+                try:
+                    return node.query_one("#answer-input", Input)
+                except Exception:
+                    return None
+        return None

@@ -1,0 +1,119 @@
+"""Push-to-talk widget under Textual's Pilot, with a fake audio source playing a WAV file."""
+
+from __future__ import annotations
+
+import pytest
+from textual.app import App
+from textual.binding import Binding
+from textual.containers import Vertical
+from textual.widgets import Input
+
+from parsec_tui.speech import FakeAudioSource, MicrophoneUnavailable
+from parsec_tui.tui.widgets.push_to_talk import IDLE, PushToTalk
+
+
+class _Question:
+    kind, lifted_type, unit, proposed, node = "yes_no", None, None, None, None
+
+
+class TalkApp(App):
+    """The slice of the parsec app push-to-talk touches: an answer bar with its input."""
+
+    BINDINGS = [Binding("f2", "talk", "Talk", priority=True)]
+
+    def __init__(self, speech_factory=None, source_factory=None):
+        super().__init__()
+        self.speech_factory, self.source_factory = speech_factory, source_factory
+        self.phase, self.question, self.scenario = "explain", None, None
+        self.heard = []
+        self.notices = []
+
+    def compose(self):
+        with Vertical(id="answer-bar"):
+            yield Input(id="answer-input")
+            yield PushToTalk(speech_factory=self.speech_factory, source_factory=self.source_factory)
+
+    def action_talk(self):
+        self.query_one(PushToTalk).toggle()
+
+    def on_push_to_talk_heard(self, message):
+        self.heard.append(message.transcript)
+
+    def on_push_to_talk_notice(self, message):
+        self.notices.append(message.text)
+
+
+async def _wait_idle(pilot, widget, rounds=200):
+    for _ in range(rounds):
+        await pilot.pause(0.05)
+        if widget.state == IDLE and widget.last_transcript is not None or widget.notice:
+            return
+    raise AssertionError(f"push-to-talk did not finish: state={widget.state}")
+
+
+@pytest.fixture
+def shared_speech(speech):
+    return lambda domain: speech
+
+
+async def test_push_to_talk_puts_what_was_heard_in_the_answer_box(speak, shared_speech):
+    wav = speak("keep the gripper away from the laptop")
+    app = TalkApp(shared_speech, lambda: FakeAudioSource(wav, realtime=True))
+    async with app.run_test() as pilot:
+        widget = app.query_one(PushToTalk)
+        await pilot.press("f2")
+        await pilot.pause(0.2)
+        assert widget.state in ("listening", "decoding", "starting")  # the visible listening state
+        await _wait_idle(pilot, widget)
+        box = app.query_one("#answer-input", Input)
+        assert "laptop" in box.value  # shown to be confirmed or edited, not submitted
+        assert app.heard and app.heard[0].engine == "pocketsphinx"
+        assert app.focused is box
+
+
+async def test_push_to_talk_listens_for_answers_while_a_question_is_pending(speak, shared_speech):
+    app = TalkApp(shared_speech, lambda: FakeAudioSource(speak("nope")))
+    async with app.run_test() as pilot:
+        app.phase, app.question = "asking", _Question()
+        widget = app.query_one(PushToTalk)
+        await pilot.press("f2")
+        await _wait_idle(pilot, widget)
+        assert app.heard[0].mode == "yes_no"
+        assert app.query_one("#answer-input", Input).value in ("nope", "no")
+
+
+async def test_second_press_stops_listening(speak, shared_speech):
+    wav = speak("keep the cup upright and move more slowly near the child please")
+    app = TalkApp(shared_speech, lambda: FakeAudioSource(wav, realtime=True))
+    async with app.run_test() as pilot:
+        widget = app.query_one(PushToTalk)
+        await pilot.press("f2")
+        await pilot.pause(0.5)
+        await pilot.press("f2")  # released early
+        await _wait_idle(pilot, widget)
+        assert widget.last_transcript.audio_seconds < 3.0
+
+
+async def test_no_microphone_is_a_notice_and_typing_carries_on():
+    class NoMic:
+        engine_name = "pocketsphinx"
+
+        def start(self):
+            pass
+
+        def stop(self):
+            pass
+
+        def listen(self, mode, on_state=None, source=None):
+            raise MicrophoneUnavailable("no microphone found (no default input device); type your answer instead")
+
+    app = TalkApp(lambda domain: NoMic(), None)
+    async with app.run_test() as pilot:
+        widget = app.query_one(PushToTalk)
+        await pilot.press("f2")
+        await _wait_idle(pilot, widget)
+        assert app.notices and "microphone" in app.notices[0]
+        assert "type instead" in str(widget.query_one("#ptt-status").render())
+        await pilot.click("#answer-input")
+        await pilot.press("y", "e", "s")
+        assert app.query_one("#answer-input", Input).value == "yes"
