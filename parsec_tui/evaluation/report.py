@@ -179,10 +179,10 @@ def write_report(results: list[ScenarioResult], directory: str | Path, info: Run
     w("")
     w(f"![Fig. 4 style: by explanation, per quality bin]({fig4.name})\n")
     w("*By explanation* (cf. the paper's Fig. 4): each explanation's mean over trials, averaged per "
-      "quality bin; error bars are one standard deviation over the bin's explanations.\n")
+      "quality bin; error bars are one standard deviation over the bin's explanations. Log scale.\n")
     w(f"![Fig. 5 style: by skill]({fig5.name})\n")
     w("*By skill* (cf. the paper's Fig. 5): each trial's mean over all explanations, averaged over "
-      "trials; error bars are one standard deviation over trials.\n")
+      "trials; error bars are one standard deviation over trials. Log scale.\n")
 
     for r in results:
         w(f"## {r.title or r.scenario} (`{r.scenario}`)\n")

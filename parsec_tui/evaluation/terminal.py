@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import time
 from contextlib import contextmanager
 
 from rich import box
@@ -19,9 +20,20 @@ _SHORT = {"holds": "holds", "not significant": "n.s.", "does not hold": "no", "c
 
 @contextmanager
 def progress_bar(total: int, console: Console, enabled: bool = True):
-    """Yields ``advance(n)``; a no-op when the console is not a terminal."""
-    if not enabled or not console.is_terminal:
+    """Yields ``advance(n)``: a live bar on a terminal, a line per 10% in a log."""
+    if not enabled:
         yield lambda n: None
+        return
+    if not console.is_terminal:
+        started, done, step = time.perf_counter(), [0, 0], max(total // 10, 1)
+
+        def log(n: int) -> None:
+            done[0] += n
+            if done[0] // step > done[1] and done[0] < total:
+                done[1] = done[0] // step
+                console.print(f"eval: {done[0]}/{total} dialogues ({100 * done[0] / total:.0f}%), "
+                              f"{time.perf_counter() - started:.0f} s", highlight=False)
+        yield log
         return
     columns = (TextColumn("dialogues"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
                TextColumn("eta"), TimeRemainingColumn())
