@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import statistics
 import sys
 import time
@@ -41,7 +42,10 @@ def _runs(problem, active, repeats, **kw):
     out = []
     for _ in range(repeats):
         problem.last_good = None  # as in the repair loop after a failed baseline: start from the demonstration
-        out.append(problem.plan(active, seed_from_last=False, **kw))
+        cpu = time.process_time()
+        result = problem.plan(active, seed_from_last=False, **kw)
+        result.cpu_seconds = time.process_time() - cpu  # whole plan() call; wall times suffer on a loaded machine
+        out.append(result)
     return out
 
 
@@ -70,6 +74,8 @@ def bench_scenario(name: str, repeats: int) -> dict:
         replan_plus_verify_median_s=_median(totals),
         replan_plus_verify_worst_s=max(totals),
         repaired_ok=all(r.success for r in repaired),
+        replan_cpu_median_s=_median([r.cpu_seconds for r in repaired]),
+        replan_cpu_worst_s=max(r.cpu_seconds for r in repaired),
         cost_solve_median_s=_median([r.solve_seconds for r in as_cost]),
         cost_ok=sum(r.success for r in as_cost),
     )
@@ -107,8 +113,9 @@ def bench_scenario(name: str, repeats: int) -> dict:
 def render(rows: list[dict]) -> str:
     ms = lambda s: f"{s * 1000:.0f}"
     lines = ["| scenario | baseline solve ms | repaired solve ms (median / worst) | dense verify ms (samples) | "
-             "re-plan + verify ms (median / worst) | as cost: solve ms, ok | target met |",
-             "|---|---|---|---|---|---|---|"]
+             "re-plan + verify ms (median / worst) | whole plan() CPU ms (median / worst) | as cost: solve ms, ok | "
+             "target met |",
+             "|---|---|---|---|---|---|---|---|"]
     for r in rows:
         met = r["replan_plus_verify_median_s"] <= TARGET_MEDIAN and r["replan_plus_verify_worst_s"] < TARGET_WORST
         lines.append(
@@ -116,6 +123,7 @@ def render(rows: list[dict]) -> str:
             f"{ms(r['repaired_solve_median_s'])} / {ms(r['repaired_solve_worst_s'])} (ok: {r['repaired_ok']}) | "
             f"{ms(r['verify_median_s'])} ({r['verify_samples']}) | "
             f"{ms(r['replan_plus_verify_median_s'])} / {ms(r['replan_plus_verify_worst_s'])} | "
+            f"{ms(r['replan_cpu_median_s'])} / {ms(r['replan_cpu_worst_s'])} | "
             f"{ms(r['cost_solve_median_s'])}, {r['cost_ok']} ok | {'yes' if met else 'NO'} |")
     lines += ["", "Re-plan solve ms by sampled points of the bound (dense check passes?):", "",
               "| scenario | " + " | ".join(f"{n} pts" for n in SAMPLE_COUNTS) + " |",
@@ -149,6 +157,8 @@ def main(argv: list[str] | None = None) -> int:
         print(f"benchmarking {name}…", file=sys.stderr, flush=True)
         rows.append(bench_scenario(name, args.repeats))
     print(render(rows))
+    load = os.getloadavg()[0] if hasattr(os, "getloadavg") else float("nan")
+    print(f"\n(load average at the end: {load:.1f} on {os.cpu_count()} cores; wall times include waiting for a core)")
     if args.json:
         with open(args.json, "w", encoding="utf-8") as fh:
             json.dump(rows, fh, indent=2)
