@@ -20,4 +20,16 @@ def run_tui(scenario_path: str | Path = "handoff", method: str | None = "tree-nl
 
     app = ParsecApp(scenario_path, method=method, seed=seed)
     result = app.run()
-    return int(result or 0)
+    code = int(app.return_code or result or 0)  # 1 after an internal error
+    import os
+    import threading
+
+    from .app import WORKER_THREAD
+
+    if any(t.name == WORKER_THREAD and t.is_alive() for t in threading.enumerate()):
+        # A plan or WordNet is still loading in a daemon thread: leave now rather than
+        # finalise the interpreter under it (the transcript is already on disk).
+        sys.stdout.flush()
+        sys.stderr.flush()
+        os._exit(code)
+    return code

@@ -7,7 +7,10 @@ Algorithm 1's loop lives here only as "plan; if it fails, ask again".
 """
 from __future__ import annotations
 
+import asyncio
+import threading
 import time
+from concurrent.futures import Future, ThreadPoolExecutor
 from pathlib import Path
 from typing import Any, Callable, Iterable
 
@@ -51,6 +54,31 @@ COMMANDS = [
 ]
 
 
+WORKER_THREAD = "parsec-worker"
+
+
+class DaemonExecutor(ThreadPoolExecutor):
+    """Thread workers in daemon threads: quitting never waits for WordNet or a plan to finish
+    (the default executor joins its threads at exit, which kept the process up ~15 s)."""
+
+    def submit(self, fn, /, *args, **kwargs) -> Future:
+        future: Future = Future()
+
+        def run() -> None:
+            if not future.set_running_or_notify_cancel():
+                return
+            try:
+                future.set_result(fn(*args, **kwargs))
+            except BaseException as exc:  # handed to the awaiting worker, which reports it
+                future.set_exception(exc)
+
+        threading.Thread(target=run, name=WORKER_THREAD, daemon=True).start()
+        return future
+
+    def shutdown(self, wait: bool = True, *, cancel_futures: bool = False) -> None:
+        return None
+
+
 def live(handler):
     """Skip a worker's message that arrives while the app is shutting down (no screen left)."""
     import functools
@@ -75,7 +103,7 @@ def sentence(text: str) -> str:
 
 class ParsecApp(App[int]):
     TITLE = "parsec-tui"
-    CSS_PATH = ["app.tcss", "panes.tcss"]
+    CSS_PATH = [Path(__file__).parent / "app.tcss", Path(__file__).parent / "panes.tcss"]
     COMMAND_PALETTE_BINDING = "ctrl+p"
     # Plain keys that every terminal sends; priority so they work while typing.
     BINDINGS = [
@@ -123,7 +151,8 @@ class ParsecApp(App[int]):
         self.asked: Any = None  # the question being answered while the engine works
         self.phase = "loading"  # loading | explain | thinking | asking | planning | done | broken
         self.active: list[ActiveConstraint] = []
-        self.baseline: Any = None  # the failed plan's result (grounding for the dialogue)
+        self.baseline: Any = None  # the first run's result (the "before" of the metrics)
+        self.last_failed: Any = None  # the latest failed plan: evidence (grounding) for the next dialogue
         self.last_summary: PlanSummary | None = None
         self.pending_explanation: str | None = None
         self.told_failure = False  # has the conversation said how the skill failed?
@@ -152,6 +181,7 @@ class ParsecApp(App[int]):
         yield Footer()
 
     def on_mount(self) -> None:
+        asyncio.get_running_loop().set_default_executor(DaemonExecutor(max_workers=1))
         if self.is_headless:  # a blinking cursor makes snapshots flaky
             self.answer_bar.input.cursor_blink = False
         for pane in (self.conversation, self.tree_pane, self.constraints_pane, self.plan_pane):
@@ -312,6 +342,8 @@ class ParsecApp(App[int]):
         )
         if message.baseline:
             self.baseline = message.result
+            if not summary.success:
+                self.last_failed = message.result
             if summary.fault:
                 self.plan_pane.set_status("failed", f"the planner could not run: {summary.fault}")
                 self.say("error", f"The planner could not run: {summary.fault}")
@@ -328,6 +360,8 @@ class ParsecApp(App[int]):
             elif summary.headline and summary.headline.lower() not in self.conversation.turns[0].text.lower():
                 self.say("robot", f"I measured it: {summary.headline}.")
             return
+        if not summary.success and not summary.fault:
+            self.last_failed = message.result
         if summary.success:
             self.plan_pane.set_status("success", f"works now: {summary.headline}")
             self.say("robot", f"Done — the skill works now: {summary.headline}.")
@@ -377,7 +411,7 @@ class ParsecApp(App[int]):
         try:
             dialogue = backend.new_dialogue(
                 self.parsec_tree, self.scorer, explanation, self.method, self.seed,
-                grounding=backend.grounding(self.baseline), active=[a.constraint for a in self.active],
+                grounding=backend.grounding(self.last_failed), active=[a.constraint for a in self.active],
             )
             question = dialogue.question
         except Exception as exc:
@@ -488,6 +522,10 @@ class ParsecApp(App[int]):
             return self.scenario is not None
         return True
 
+    async def action_quit(self) -> None:
+        self.plan_cancel = True  # the planner stops at its next check instead of delaying exit
+        await super().action_quit()
+
     def action_help(self) -> None:
         longer = {action: help_text for action, _, help_text in COMMANDS}
         longer["quit"] = "Quit (the session is written to disk as it goes)"
@@ -495,7 +533,8 @@ class ParsecApp(App[int]):
         for binding in self.BINDINGS:
             if isinstance(binding, Binding):
                 keys.append((binding.key.split(",")[0], longer.get(binding.action, binding.description)))
-        self.push_screen(HelpScreen(keys))
+        where = str(self.transcript.path) if self.transcript.path else "not written (no data directory)"
+        self.push_screen(HelpScreen(keys, session=where))
 
     def _constraints_changed(self, note: str) -> None:
         self.constraints_pane.show(self.active)

@@ -29,9 +29,10 @@ WIDGET_KEYS = [
 class HelpScreen(ModalScreen[None]):
     BINDINGS = [Binding("escape,q,f1,question_mark", "dismiss", "Close help", id="help.close")]
 
-    def __init__(self, app_bindings: list[tuple[str, str]]) -> None:
+    def __init__(self, app_bindings: list[tuple[str, str]], session: str = "") -> None:
         super().__init__()
         self.app_bindings = app_bindings
+        self.session = session
 
     def compose(self):
         table = Table(show_header=False, box=None, padding=(0, 2, 0, 0))
@@ -43,6 +44,9 @@ class HelpScreen(ModalScreen[None]):
             box.border_title = "Help — esc closes"
             yield Static(Text(INTRO), id="help-intro")
             yield Static(table, id="help-keys")
+            if self.session:
+                yield Static(Text(f"This session is written as it goes to {self.session}", style="dim"),
+                             id="help-session")
 
     def action_dismiss(self) -> None:
         self.dismiss(None)
