@@ -42,6 +42,29 @@ def states_value(text: str, lifted_type: str) -> bool:
         (lifted_type == "angle" and "°" in text)
 
 
+class MovableGrounding:
+    """PlanGrounding plus ``movable(c)`` from the planner's own constraint model (the
+    optional hook methods_plus reads): a constraint fixed by the scene is no repair."""
+
+    def __init__(self, inner):
+        self.inner = inner
+
+    def violated(self, c):
+        return self.inner.violated(c)
+
+    def measured(self, c):
+        return self.inner.measured(c)
+
+    def preview(self, c):
+        return self.inner.preview(c)
+
+    def movable(self, c):
+        try:
+            return bool(self.inner.problem.model(c).moves())
+        except Exception:
+            return None
+
+
 def main(argv=None) -> int:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--tasks", default="handoff,pouring,cleaning")
@@ -50,10 +73,13 @@ def main(argv=None) -> int:
     p.add_argument("--trials", type=int, default=10)
     p.add_argument("--noise", type=float, default=0.0)
     p.add_argument("--grounding", action="store_true", help="plan the failed skill and pass its grounding")
+    p.add_argument("--movable", action="store_true",
+                   help="also tell the dialogue which constraints the robot's motion can change")
     p.add_argument("--show-failures", action="store_true")
     args = p.parse_args(argv)
     methods = args.methods.split(",")
-    print(f"corpus {args.corpus}  trials {args.trials}  noise {args.noise}  grounding {args.grounding}")
+    print(f"corpus {args.corpus}  trials {args.trials}  noise {args.noise}  grounding {args.grounding}"
+          f"{' +movable' if args.movable else ''}")
     print(f"{'task':9} {'method':10} {'all':>6} {'high':>6} {'low':>6} {'found':>7} {'fup':>5} {'values':>10}")
     for task in args.tasks.split(","):
         scenario = load_scenario(ROOT / "scenarios" / f"{task}.yaml")
@@ -64,6 +90,8 @@ def main(argv=None) -> int:
             from parsec_tui.planning import PlanningProblem
 
             grounding = PlanningProblem.from_scenario(scenario).plan([]).grounding
+            if args.movable and not hasattr(grounding, "movable"):
+                grounding = MovableGrounding(grounding)
         intended = scenario.intended[0]
         lifted = next(iter(intended.lifted_types(scenario.domain)), None)
         explanations = load_corpus(ROOT / args.corpus / f"{task}.txt")

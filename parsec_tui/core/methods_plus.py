@@ -112,6 +112,7 @@ class LeafModel:
     index: dict[int, int] = field(default_factory=dict)  # leaf node id -> hypothesis index
     single: dict[str, Node] = field(default_factory=dict)  # element -> its one-parameter node
     relevant_float: np.ndarray | None = None
+    same_as: np.ndarray | None = None  # node id -> the first node asking the same thing
     leaf_ids: np.ndarray | None = None  # node id of each hypothesis
 
     @classmethod
@@ -138,6 +139,11 @@ class LeafModel:
         model = cls(tree, leaves, constraints, relevant, askable)
         model.index = {n.id: j for j, n in enumerate(leaves)}
         model.relevant_float = relevant.astype(float)
+        # nodes whose answer is the same under every leaf ask the same thing
+        # ("Is the problem about an angle?" / "Is it about an angle?")
+        seen: dict[bytes, int] = {}
+        model.same_as = np.array([seen.setdefault(np.packbits(relevant[n.id]).tobytes(), n.id)
+                                  for n in tree.nodes])
         model.leaf_ids = np.array([n.id for n in leaves])
         # the node that asks about one value or type alone ("Is it about the bowl?")
         model.single = {n.params[0]: n for n in tree.nodes if n.kind in (COMBO, TYPE) and len(n.params) == 1}
@@ -605,7 +611,8 @@ class Search:
     ev: Evidence
     log_post: np.ndarray  # prior + explanation + grounding, shared by both components
     none_log: float | None = None
-    asks: dict[int, int] = field(default_factory=dict)
+    asks: dict[int, int] = field(default_factory=dict)  # canonical node id -> times asked
+    said: dict[int, str] = field(default_factory=dict)  # canonical node id -> last yes/no
     exclude: set[str] = field(default_factory=set)
     questions: int = 0
     last_asked: int | None = None
@@ -641,6 +648,17 @@ class Search:
     def posterior(self) -> tuple[np.ndarray, float]:
         p, p_none = self.joint()
         return p.sum(axis=0), float(p_none.sum())
+
+    def key(self, node: Node) -> int:
+        return int(self.model.same_as[node.id])
+
+    def may_ask(self, node: Node, p_relevant: float) -> bool:
+        """Never the same question (or one that asks the same thing) twice in a row, and
+        at most MAX_ASKS times: asking again is how a slip gets undone."""
+        key = self.key(node)
+        if key == self.last_asked or self.asks.get(key, 0) >= MAX_ASKS:
+            return False
+        return True
 
     def update(self, node: Node, said: str) -> None:
         if said not in ("yes", "no"):
@@ -699,8 +717,7 @@ class Search:
         best, best_cost = None, math.inf
         tiebreak = self.state.tiebreak
         for node in (self.model.leaves if self.leaves_only else self.model.askable):
-            # never the same question twice in a row; a few times in all, to undo a slip
-            if self.asks.get(node.id, 0) >= MAX_ASKS or node.id == self.last_asked or self.settled[node.id]:
+            if not self.may_ask(node, in_mass[node.id]) or self.settled[node.id]:
                 continue
             if in_mass[node.id] < 1e-9 or out_mass[node.id] < 1e-9:
                 continue  # the answer is known: asking tells nothing
@@ -732,16 +749,20 @@ def run_search(state: DialogueState, search: Search, value_for
             return None
         top = int(np.argmax(p))
         leaf = model.leaves[top]
-        propose = (p[top] >= PROPOSE and search.asks.get(leaf.id, 0) < MAX_ASKS
-                   and leaf.id != search.last_asked)
+        propose = p[top] >= PROPOSE and search.may_ask(leaf, float(p[top]))
         node = leaf if propose else search.best_question()
         if node is None:
-            if search.asks.get(leaf.id, 0) >= MAX_ASKS:
+            # nothing left to ask that could change the posterior: settle for the top
+            # leaf if the user agreed to it, else ask it (once more) if allowed
+            if search.said.get(search.key(leaf)) == "yes":
+                return value_for(leaf.constraint)
+            if search.key(leaf) == search.last_asked or search.asks.get(search.key(leaf), 0) >= MAX_ASKS:
                 return None
             node = leaf
-        search.asks[node.id] = search.asks.get(node.id, 0) + 1
+        key = search.key(node)
+        search.asks[key] = search.asks.get(key, 0) + 1
         search.questions += 1
-        search.last_asked = node.id
+        search.last_asked = key
         if node.constraint is not None:
             constraint, used = value_for(node.constraint, with_used=True)
             question = leaf_question(state, node, constraint, used)
@@ -774,9 +795,11 @@ def run_search(state: DialogueState, search: Search, value_for
             search.add_evidence(correction)
             continue
         search.update(node, kind)
+        if kind in ("yes", "no"):
+            search.said[key] = kind
         if kind == "yes" and node.constraint is not None:
             p, _ = search.posterior()
-            if p[model.index[node.id]] >= search.accept or search.asks[node.id] >= MAX_ASKS:
+            if p[model.index[node.id]] >= search.accept or search.asks[key] >= MAX_ASKS:
                 return question.proposed
     return None
 
