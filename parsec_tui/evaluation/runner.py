@@ -10,7 +10,9 @@ initializer.
 
 from __future__ import annotations
 
+import multiprocessing
 import os
+import signal
 import time
 from collections.abc import Callable, Sequence
 from concurrent.futures import FIRST_EXCEPTION, ProcessPoolExecutor, wait
@@ -63,6 +65,10 @@ def init_worker(scenario_paths: Sequence[str], load_wordnet: bool = True) -> Non
     from parsec_tui.core.tree import ParsecTree
     from parsec_tui.scenario import load_scenario
 
+    # Ctrl-C is the parent's to handle: it stops the pool and says so in one line,
+    # instead of every worker printing a KeyboardInterrupt traceback.
+    if multiprocessing.parent_process() is not None:
+        signal.signal(signal.SIGINT, signal.SIG_IGN)
     started = time.perf_counter()
     contexts = {}
     try:
@@ -178,11 +184,10 @@ def run_study(tasks: Sequence[Task], methods: Sequence[str], trials: int, seed: 
                 progress(per_unit)
     else:
         with ProcessPoolExecutor(max_workers=jobs, initializer=init_worker, initargs=(paths,)) as pool:
-            # Start every worker (and load WordNet) before the timed part begins.
-            setup_s = max(pool.map(_setup_probe, range(jobs)))
-            futures = [pool.submit(run_unit, i, task, k, methods, trials, seed) for i, task, k in units]
-            pending = set(futures)
             try:
+                # Start every worker (and load WordNet) before the timed part begins.
+                setup_s = max(pool.map(_setup_probe, range(jobs)))
+                pending = {pool.submit(run_unit, i, task, k, methods, trials, seed) for i, task, k in units}
                 while pending:
                     done, pending = wait(pending, timeout=0.2, return_when=FIRST_EXCEPTION)
                     for future in done:
@@ -190,8 +195,10 @@ def run_study(tasks: Sequence[Task], methods: Sequence[str], trials: int, seed: 
                         if progress:
                             progress(per_unit)
             except BaseException:
-                for future in pending:
-                    future.cancel()
+                # Do not wait for the running units (an interrupt should stop now).
+                for process in list((getattr(pool, "_processes", None) or {}).values()):
+                    process.terminate()
+                pool.shutdown(wait=False, cancel_futures=True)
                 raise
     per_method = {m: 1000 * sum(r.cpu_by_method[m] for r in results) / max(len(units) * trials, 1)
                   for m in methods}
