@@ -17,8 +17,11 @@ run: $(STAMP)
 test: $(STAMP)
 	TEXTUAL_ANIMATIONS=none $(VENV)/bin/python -m pytest -q
 
+# Benchmarks (numbers, not pass/fail): planning re-plan + verification, speech, eval speed.
 bench: $(STAMP)
-	$(VENV)/bin/python -m parsec_tui.bench
+	$(VENV)/bin/python -m parsec_tui.planning.bench
+	$(VENV)/bin/python -m parsec_tui.speech.bench
+	$(VENV)/bin/parsec-tui eval scenarios/handoff.yaml scenarios/pouring.yaml scenarios/cleaning.yaml --methods nlp,tree,tree-nlp --trials 100
 
 eval: $(STAMP)
 	$(VENV)/bin/parsec-tui eval scenarios/handoff.yaml scenarios/pouring.yaml scenarios/cleaning.yaml --trials 100 --report out/eval
