@@ -14,6 +14,7 @@ import math
 import warnings
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
+from functools import lru_cache
 from itertools import combinations
 
 import numpy as np
@@ -114,14 +115,22 @@ def tukey_hsd(groups: Mapping[str, Sequence[float]]) -> list[TukeyPair]:
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
         result = sps.tukey_hsd(*data.values())
-        ci = result.confidence_interval(confidence_level=0.95)
+    # The interval as scipy's confidence_interval() computes it (Tukey-Kramer), with the
+    # critical value cached: its numerical inversion costs ~0.3 s per call.
+    k, n_total = len(names), sum(len(v) for v in data.values())
+    mse = within / (n_total - k)
+    q_crit = _studentized_range_critical(k, n_total - k)
     for i, j in combinations(range(len(names)), 2):
         a, b = names[i], names[j]
-        pairs.append(
-            TukeyPair(a, b, means[a], means[b], float(result.pvalue[i, j]),
-                      (float(ci.low[i, j]), float(ci.high[i, j])))
-        )
+        half = q_crit * math.sqrt(mse / 2 * (1 / len(data[a]) + 1 / len(data[b])))
+        d = means[a] - means[b]
+        pairs.append(TukeyPair(a, b, means[a], means[b], float(result.pvalue[i, j]), (d - half, d + half)))
     return pairs
+
+
+@lru_cache(maxsize=None)
+def _studentized_range_critical(k: int, df: int, confidence: float = 0.95) -> float:
+    return float(sps.studentized_range.ppf(confidence, k, df))
 
 
 # --- hypotheses ---------------------------------------------------------------------

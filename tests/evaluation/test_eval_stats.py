@@ -99,3 +99,16 @@ def test_paired_tests():
     assert paired_test("a", [5, 5, 5], "b", [5, 5, 5], "wilcoxon").p == 1.0
     assert paired_test("a", [4, 5, 6], "b", [5, 6, 7], "paired t").p == 0.0
     assert paired_test("a", [4], "b", [5], "paired t").p is None
+
+
+def test_tukey_interval_matches_scipy_with_unequal_groups():
+    import numpy as np
+    from scipy import stats as sps
+
+    rng = np.random.default_rng(0)
+    groups = {m: rng.normal(mu, 3, size=n) for m, mu, n in (("a", 30, 22), ("b", 15, 20), ("c", 5, 21))}
+    reference = sps.tukey_hsd(*groups.values())
+    interval = reference.confidence_interval()
+    for pair, (i, j) in zip(tukey_hsd(groups), [(0, 1), (0, 2), (1, 2)]):
+        assert pair.p == pytest.approx(reference.pvalue[i, j])
+        assert pair.ci == pytest.approx((interval.low[i, j], interval.high[i, j]))
