@@ -82,6 +82,7 @@ ACCEPT = 0.85  # a "yes" to a proposal ends the dialogue once the leaf is this l
 ACCEPT_ROBUST = 0.97  # eig-robust: for users whose answers may be wrong
 MAX_ASKS = 4  # re-asking a node lets a contradicted (noisy) answer be corrected
 MAX_QUESTIONS = 80
+MIN_GAIN = 0.02  # bits: a question expected to tell less is not worth a person's time
 CLAUSE_BUDGET = 2  # questions at most for each further clause of eig-multi
 PRONOUN_WEIGHT, MODIFIER_WEIGHT = 0.8, 0.3
 BOUND_AGREEMENT = 3.0
@@ -620,6 +621,7 @@ class Search:
     budget: int = MAX_QUESTIONS
     leaves_only: bool = False  # ask proposals only (a further clause is an offer)
     accept: float = ACCEPT
+    reask_only_contradicted: bool = False
     user_prior: np.ndarray = field(default_factory=lambda: USER_PRIOR.copy())
 
     def __post_init__(self):
@@ -658,7 +660,11 @@ class Search:
         key = self.key(node)
         if key == self.last_asked or self.asks.get(key, 0) >= MAX_ASKS:
             return False
-        return True
+        said = self.said.get(key)
+        if said is None or not self.reask_only_contradicted:
+            return True
+        # again only when the posterior now disagrees with the last answer
+        return (said == "yes") != (p_relevant >= 0.5)
 
     def update(self, node: Node, said: str) -> None:
         if said not in ("yes", "no"):
@@ -714,7 +720,9 @@ class Search:
         accepted = p * (1 - eta) / np.maximum(p_yes[leaf_ids], 1e-300) >= self.accept
         h_yes[leaf_ids[accepted]] = 0.0
         costs = 1.0 + p_yes * h_yes + p_no * h_no
-        best, best_cost = None, math.inf
+        h_now = -(total_plogp)
+        # a question must be worth something: below MIN_GAIN bits it is not asked
+        best, best_cost = None, 1.0 + h_now - MIN_GAIN
         tiebreak = self.state.tiebreak
         for node in (self.model.leaves if self.leaves_only else self.model.askable):
             if not self.may_ask(node, in_mass[node.id]) or self.settled[node.id]:
@@ -807,6 +815,7 @@ def run_search(state: DialogueState, search: Search, value_for
 class _PosteriorMethod(QueryMethod):
     multi = False
     accept = ACCEPT
+    reask_only_contradicted = False
     user_prior = USER_PRIOR
 
     def run(self, state: DialogueState, explanation: str):
@@ -821,7 +830,8 @@ class _PosteriorMethod(QueryMethod):
         log_post = log_prior(model) + leaf_log_likelihood(model, state.domain, ev)
         ground, _ = grounding_log_likelihood(model, state, ev, value_for)
         search = Search(state, model, ev, log_post + ground, exclude=set(state.excluded),
-                        accept=self.accept, user_prior=np.array(self.user_prior))
+                        accept=self.accept, user_prior=np.array(self.user_prior),
+                        reask_only_contradicted=self.reask_only_contradicted)
         found: list[Constraint] = []
         first = yield from run_search(state, search, value_for)
         if first is None:
@@ -893,3 +903,4 @@ class EIGRobustMethod(_PosteriorMethod):
     e.g. speech recognition), at the price of about one more question."""
 
     accept = ACCEPT_ROBUST
+    reask_only_contradicted = False  # confirming again is the point

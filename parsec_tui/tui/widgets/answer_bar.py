@@ -73,13 +73,17 @@ class AnswerBar(Vertical):
     def input(self) -> Input:
         return self.query_one("#answer-input", Input)
 
-    def set_mode(self, mode: str, unit: str | None = None) -> None:
+    def set_mode(self, mode: str, unit: str | None = None, suggested: str | None = None) -> None:
         self.mode = mode
         if mode != "busy":  # while thinking the buttons stay put, so focus does not jump away
             self.set_class(mode == "yes_no", "-yes-no")
         box = self.input
-        box.placeholder = VALUE_EXAMPLES.get(unit or "", PLACEHOLDERS["value"]) if mode == "value" \
-            else PLACEHOLDERS.get(mode, "")
+        if mode == "value" and suggested:
+            box.placeholder = f"“yes” keeps {suggested}, or type another value"
+        elif mode == "value":
+            box.placeholder = VALUE_EXAMPLES.get(unit or "", PLACEHOLDERS["value"])
+        else:
+            box.placeholder = PLACEHOLDERS.get(mode, "")
         # Focus after the class change has been laid out (a hidden widget cannot take focus).
         if mode == "yes_no":
             self.call_after_refresh(self.query_one("#btn-yes", Button).focus)
