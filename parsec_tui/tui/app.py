@@ -196,7 +196,8 @@ class ParsecApp(App[int]):
         mode = {"explain": "explain", "done": "done"}.get(phase, "busy")
         if phase == "asking" and self.question is not None:
             mode = "value" if self.question.kind == "value" else "yes_no"
-        self.answer_bar.set_mode(mode, unit=getattr(self.question, "unit", None))
+        self.answer_bar.set_mode(mode, unit=getattr(self.question, "unit", None),
+                                 suggested=backend.suggested_text(self.question))
         self.refresh_bindings()
 
     # ------------------------------------------------------------------ scenario
@@ -463,17 +464,18 @@ class ParsecApp(App[int]):
             return
         self.tree_pane.tree_view.show_current(None)
         outcome = self.dialogue.outcome
-        constraint = getattr(outcome, "constraint", None)
+        found = list(getattr(outcome, "constraints", None) or [])  # some methods find several
         self.transcript.write("outcome", **backend.outcome_record(outcome, self.scenario.domain))
-        if constraint is None:
+        if not found:
             self.say("robot", "I could not find a rule that fits. Could you say what went wrong in other words?")
             self.set_phase("explain")
             return
-        item = backend.active_constraint(constraint, self.scenario.domain)
-        self.active.append(item)
+        items = [backend.active_constraint(c, self.scenario.domain) for c in found]
+        for item in items:
+            self.active.append(item)
+            self.transcript.write("constraint", constraint=backend.key(item.constraint), text=item.text, mode=item.mode)
         self.constraints_pane.show(self.active)
-        self.transcript.write("constraint", constraint=backend.key(constraint), text=item.text, mode=item.mode)
-        self.say("robot", f"Got it: I will {item.text}. Planning again…")
+        self.say("robot", f"Got it: I will {' and '.join(i.text for i in items)}. Planning again…")
         self.start_replan()
 
     @live

@@ -65,6 +65,16 @@ def answer_of(kind: str) -> Any:
     return {"yes": Answer.yes, "no": Answer.no, "unsure": Answer.unsure}[kind]()
 
 
+def suggested_text(question: Any) -> str | None:
+    """'30 cm' when a value question already has a value read from the explanation."""
+    value = getattr(question, "suggested", None)
+    if value is None or getattr(question, "kind", "") != "value":
+        return None
+    from parsec_tui.core.domain import format_quantity
+
+    return format_quantity(question.unit or "", value)
+
+
 def candidates(dialogue: Any, domain: Any, count: int = 4) -> list[str]:
     """The best-ranked open leaves, as the engine scores them."""
     state = getattr(dialogue, "state", None)
