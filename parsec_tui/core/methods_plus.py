@@ -74,7 +74,8 @@ from parsec_tui.core.tree import COMBO, LEAF, ROOT, TYPE, Node, ParsecTree
 THETA = 0.7  # a component of the intended constraint is mentioned
 PHI = 0.03  # any other element is mentioned spuriously
 ETA_CAREFUL, ETA_CARELESS = 0.02, 0.15  # how often a user's yes/no is wrong
-USER_PRIOR = np.array([0.8, 0.2])  # P(careful), P(careless) before any answer
+USER_PRIOR = np.array([0.95, 0.05])  # P(careful), P(careless) before any answer
+USER_PRIOR_ROBUST = np.array([0.8, 0.2])  # eig-robust expects more careless answers
 EPSILON_GROUNDING = 0.05  # the failed plan's verdict on the intended constraint is wrong
 PROPOSE = 0.5  # propose the top leaf once it is this likely
 BITS_TO_QUESTIONS = 1.5  # questions still needed per bit of posterior entropy (≥ 1 bit each)
@@ -903,4 +904,5 @@ class EIGRobustMethod(_PosteriorMethod):
     e.g. speech recognition), at the price of about one more question."""
 
     accept = ACCEPT_ROBUST
+    user_prior = USER_PRIOR_ROBUST
     reask_only_contradicted = False  # confirming again is the point
