@@ -9,6 +9,7 @@ The API the TUI, CLI and script runner use (see speech_input.py):
         .transcribe_wav(path, mode) / .transcribe_samples(samples, mode)
     Transcript(text, engine, audio_seconds, decode_seconds, mode, heard)
     transcribe_file(path, scenario=None, mode="free", engine="pocketsphinx", vosk_model=None)
+    script_turn_text(text, base_dir, scenario=None, mode="free") -> text, or what a named WAV says
     mode_for(question) -> "free" | "yes_no" | "value"
     FakeAudioSource(wav_or_samples, realtime=False)   MicrophoneSource()
     SpeechError (MicrophoneUnavailable, ModelDirError, EngineMissing, AudioFileError)
@@ -16,10 +17,11 @@ The API the TUI, CLI and script runner use (see speech_input.py):
 
 from .audio import FakeAudioSource, MicrophoneSource
 from .errors import AudioFileError, EngineMissing, MicrophoneUnavailable, ModelDirError, SpeechError
-from .speech_input import DECODING, DONE, ENGINES, LISTENING, SpeechInput, Transcript, mode_for, transcribe_file
+from .speech_input import (DECODING, DONE, ENGINES, LISTENING, SpeechInput, Transcript, mode_for, script_turn_text,
+                           transcribe_file)
 
 __all__ = [
     "AudioFileError", "DECODING", "DONE", "ENGINES", "EngineMissing", "FakeAudioSource", "LISTENING",
     "MicrophoneSource", "MicrophoneUnavailable", "ModelDirError", "SpeechError", "SpeechInput", "Transcript",
-    "mode_for", "transcribe_file",
+    "mode_for", "script_turn_text", "transcribe_file",
 ]

@@ -180,3 +180,20 @@ def transcribe_file(path: str | Path, scenario: Any = None, mode: str = "free",
     if speech is None:
         speech = _CACHE[key] = SpeechInput(engine, domain=scenario, vosk_model=vosk_model)
     return speech.transcribe_wav(path, mode)
+
+
+def script_turn_text(text: str, base_dir: str | Path = ".", scenario: Any = None, mode: str = "free",
+                     engine: str = "pocketsphinx", vosk_model: str | Path | None = None) -> str:
+    """A script turn's text: itself, or what is heard in the WAV file it names.
+
+    ``explain: recordings/spilled.wav`` or ``answer: yes.wav`` (paths relative to the script's
+    folder, ``base_dir``); ``mode`` is ``mode_for(question)`` for an answer. Raises SpeechError
+    (e.g. AudioFileError for a missing file) with a message fit for the user.
+    """
+    stripped = text.strip()
+    if not stripped.lower().endswith(".wav"):
+        return text
+    path = Path(stripped)
+    if not path.is_absolute():
+        path = Path(base_dir) / path
+    return transcribe_file(path, scenario=scenario, mode=mode, engine=engine, vosk_model=vosk_model).text

@@ -72,6 +72,16 @@ def test_transcribe_file_for_script_turns(speak):
     assert transcript.text == "no"
 
 
+def test_script_turns_may_name_a_wav_file(speak, tmp_path):
+    from parsec_tui.speech import script_turn_text
+
+    (tmp_path / "answer.wav").write_bytes(speak("yes").read_bytes())
+    assert script_turn_text("keep the cup upright", tmp_path) == "keep the cup upright"
+    assert script_turn_text("answer.wav", tmp_path, mode="yes_no") == "yes"
+    with pytest.raises(SpeechError, match="missing.wav"):
+        script_turn_text("missing.wav", tmp_path)
+
+
 def test_transcribe_command_prints_the_json_contract(speak, capsys):
     from parsec_tui.cli import main
 

@@ -113,7 +113,7 @@ async def test_no_microphone_is_a_notice_and_typing_carries_on():
         await pilot.press("f2")
         await _wait_idle(pilot, widget)
         assert app.notices and "microphone" in app.notices[0]
-        assert "type instead" in str(widget.query_one("#ptt-status").render())
+        assert "type instead" in str(widget.query_one("#speech-status").render())
         await pilot.click("#answer-input")
         await pilot.press("y", "e", "s")
         assert app.query_one("#answer-input", Input).value == "yes"

@@ -18,6 +18,8 @@ from textual.containers import Horizontal, Vertical
 from textual.message import Message
 from textual.widgets import Button, Input, Static
 
+from .push_to_talk import PushToTalk
+
 PLACEHOLDERS = {
     "explain": "say what went wrong, then Enter",
     "yes_no": "y / n / u — or i to type",
@@ -40,6 +42,7 @@ class AnswerBar(Vertical):
         Binding("u", "choose('unsure')", "Not sure", id="answer.unsure"),
         Binding("i", "type_answer", "Type", id="answer.type"),
         Binding("escape", "to_buttons", "Back to buttons", show=False, id="answer.buttons"),
+        Binding("f2", "talk", "Talk", priority=True, id="answer.talk"),  # push-to-talk (speech)
     ]
 
     @dataclass
@@ -63,7 +66,7 @@ class AnswerBar(Vertical):
             yield Input(placeholder=PLACEHOLDERS["busy"], id="answer-input")
             # Push-to-talk lands here (parsec_tui/speech mounts its widget into #speech-slot).
             with Horizontal(id="speech-slot"):
-                yield Static("speech: not available", id="speech-status")
+                yield PushToTalk()
         with Horizontal(id="choice-row"):
             yield Button("Yes (y)", id="btn-yes", variant="success", classes="choice")
             yield Button("No (n)", id="btn-no", variant="error", classes="choice")
@@ -96,6 +99,9 @@ class AnswerBar(Vertical):
         text = text.strip()
         if text and self.mode != "busy":
             self.post_message(self.Submitted(text))
+
+    def action_talk(self) -> None:
+        self.query_one(PushToTalk).toggle()
 
     def set_speech_status(self, text: str) -> None:
         self.query_one("#speech-status", Static).update(text)

@@ -6,8 +6,8 @@ of the utterance is detected by itself (silence after speech), and F2 again stop
 While a yes/no or value question is pending the recogniser listens for answers only (the
 answer grammar of ``parsec_tui.speech``); otherwise for a free explanation.
 
-Without PortAudio or a microphone the widget shows a short notice and typed input carries
-on. Tests give it a ``source_factory`` that plays a WAV file (``FakeAudioSource``).
+Without PortAudio or a microphone the first F2 shows a short notice and typed input carries
+on (nothing is probed at start-up, so the widget looks the same on every machine). Tests give it a ``source_factory`` that plays a WAV file (``FakeAudioSource``).
 """
 
 from __future__ import annotations
@@ -40,14 +40,27 @@ def default_speech_factory(domain: Any):
     return SpeechInput(engine, domain=domain)
 
 
+def _engine_hint() -> str:
+    """Which engine F2 uses and, with no Vosk model set, how to add one (the status tooltip)."""
+    try:
+        from parsec_tui.speech.config import how_to_add_vosk_model, resolve_vosk_model
+
+        setting = resolve_vosk_model()
+    except Exception as exc:  # a broken config file: say so, PocketSphinx still works
+        return f"Speech: PocketSphinx (built-in English). {exc}"
+    if setting.path is None:
+        return how_to_add_vosk_model()
+    return f"Speech: Vosk, model {setting.path} (from {setting.source})"
+
+
 class PushToTalk(Horizontal):
     """Mounted in the answer bar's #speech-slot."""
 
     DEFAULT_CSS = """
     PushToTalk { width: auto; height: 3; align: center middle; }
     PushToTalk Button { min-width: 10; margin: 0 1 0 0; }
-    PushToTalk #ptt-status { width: auto; max-width: 48; color: $text-muted; }
-    PushToTalk.-listening #ptt-status { color: $error; text-style: bold; }
+    PushToTalk #speech-status { width: auto; max-width: 48; color: $text-muted; }
+    PushToTalk.-listening #speech-status { color: $error; text-style: bold; }
     """
 
     @dataclass
@@ -76,10 +89,10 @@ class PushToTalk(Horizontal):
 
     def compose(self):
         yield Button("Talk", id="ptt-button")
-        yield Static(LABELS[IDLE], id="ptt-status")
-
-    def on_mount(self) -> None:
-        self.probe_microphone()
+        # id kept from the answer bar's placeholder, so its set_speech_status() still works
+        status = Static(LABELS[IDLE], id="speech-status")
+        status.tooltip = _engine_hint()
+        yield status
 
     # ------------------------------------------------------------------ state
     def _set_state(self, state: str, text: str | None = None) -> None:
@@ -88,24 +101,14 @@ class PushToTalk(Horizontal):
         label = text if text is not None else LABELS.get(state, state)
         if state == IDLE and self.speech is not None and text is None:
             label = f"F2 talk · {self.speech.engine_name}"
-        self.query_one("#ptt-status", Static).update(label)
+        self.query_one("#speech-status", Static).update(label)
         self.query_one("#ptt-button", Button).label = "Stop" if state == LISTENING else "Talk"
-
-    @work(thread=True, exclusive=True, group="speech-probe", exit_on_error=False)
-    def probe_microphone(self) -> None:
-        if self.source_factory is not None:
-            return  # a test or script source: no device needed
-        from parsec_tui.speech import SpeechInput
-
-        notice = SpeechInput.microphone_notice()
-        if notice:
-            self.app.call_from_thread(self._show_notice, notice, False)
 
     def _show_notice(self, text: str, say: bool = True) -> None:
         self.notice = text
         short = "no microphone — type instead" if "microphone" in text else text
         self._set_state(IDLE, short)
-        self.query_one("#ptt-status", Static).tooltip = text
+        self.query_one("#speech-status", Static).tooltip = text
         if say:
             self.post_message(self.Notice(text))
 
