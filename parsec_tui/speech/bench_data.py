@@ -1,8 +1,10 @@
 """Held-out benchmark utterances: never used to build the LM (corpus.py generates those).
 
-Written by hand as a person would explain a failed kitchen-table skill; deliberately
-phrased unlike the corpus templates. Each explanation lists the content words whose
-recognition matters (the metric's reference), and each answer its meaning.
+Written by hand as a person would explain a failed kitchen-table skill. Caveat: the same
+person later added phrasings to corpus.py after seeing these, so the benchmark's primary
+explanation set is tests/heldout/ (written by another helper); this one is reported second.
+Content words (the recall reference) are the words outside STOP_WORDS; answers carry
+their meaning.
 """
 
 from __future__ import annotations
