@@ -92,12 +92,13 @@ def live(handler):
     return wrapper
 
 
-def sentence(text: str) -> str:
-    """'the cup tilted 44°' -> 'The cup tilted 44°.'"""
+def sentence(text: str, capital: bool = True) -> str:
+    """'the cup tilted 44°' -> 'The cup tilted 44°.' (capital=False after a colon)."""
     text = text.strip()
     if not text:
         return ""
-    text = text[0].upper() + text[1:]
+    if capital:
+        text = text[0].upper() + text[1:]
     return text if text[-1] in ".!?" else text + "."
 
 
@@ -357,23 +358,24 @@ class ParsecApp(App[int]):
             self.plan_pane.set_status("failed", f"failed: {summary.headline}")
             if not self.told_failure:
                 self.told_failure = True
-                self.say("robot", f"It failed: {summary.headline}. What went wrong?")
+                self.say("robot", f"It failed: {sentence(summary.headline, capital=False)} What went wrong?")
             elif summary.headline and summary.headline.lower() not in self.conversation.turns[0].text.lower():
-                self.say("robot", f"I measured it: {summary.headline}.")
+                self.say("robot", f"I measured it: {sentence(summary.headline, capital=False)}")
             return
         if not summary.success and not summary.fault:
             self.last_failed = message.result
         if summary.success:
             self.plan_pane.set_status("success", f"works now: {summary.headline}")
-            self.say("robot", f"Done — the skill works now: {summary.headline}.")
+            self.say("robot", f"Done — the skill works now: {sentence(summary.headline, capital=False)}")
             self.set_phase("done")
         elif summary.fault:
             self.plan_pane.set_status("failed", f"planner problem: {summary.fault}")
-            self.say("error", f"The planner stopped: {summary.fault}. Press ctrl+z to undo the last constraint, or explain again.")
+            self.say("error", f"The planner stopped: {sentence(summary.fault)} Press ctrl+z to undo the last "
+                              "constraint, or say again what went wrong.")
             self.set_phase("explain")
         else:
             self.plan_pane.set_status("failed", f"still failing: {summary.headline}")
-            self.say("robot", f"It still fails: {summary.headline}. What else went wrong?")
+            self.say("robot", f"It still fails: {sentence(summary.headline, capital=False)} What else went wrong?")
             self.set_phase("explain")
 
     # ------------------------------------------------------------------ dialogue
@@ -503,7 +505,7 @@ class ParsecApp(App[int]):
             return
         if message.what in ("planner", "plan"):
             self.plan_pane.set_status("failed", f"planner problem: {message.text}")
-            self.say("error", f"The planner could not run: {message.text}")
+            self.say("error", f"The planner could not run: {sentence(message.text)}")
             if self.phase == "planning":
                 self.set_phase("explain")
             return
