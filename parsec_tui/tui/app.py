@@ -159,6 +159,9 @@ class ParsecApp(App[int]):
         self.told_failure = False  # has the conversation said how the skill failed?
         self.plan_cancel = False  # read by the planner's cooperative cancel
         self.plan_running = False  # a plan (the first run or a re-plan) is in a worker
+        self.replan_pending = False  # a constraint came before the planner was ready
+        self.planner_error: str | None = None  # the planner cannot start (no pydrake, bad scene)
+        self.scorer_error: str | None = None  # WordNet could not be loaded
         self.transcript = Transcript(path=None)
 
     # ------------------------------------------------------------------ layout
@@ -310,8 +313,15 @@ class ParsecApp(App[int]):
         self._run_plan(self.planner, active, baseline=False, started=time.monotonic())
 
     def start_replan(self) -> None:
-        if self.planner is None:
-            self.say("note", "The planner is still loading; I will plan as soon as it is ready.")
+        if self.planner_error:
+            self.say("error", f"I cannot plan: {sentence(self.planner_error, capital=False)} "
+                              "The constraint is kept; ctrl+s saves the session to replay later.")
+            self.set_phase("explain")
+            return
+        if self.planner is None or (self.plan_running and self.last_summary is None):
+            self.replan_pending = True  # the first run is still going: plan right after it
+            self.say("note", "The planner is still starting; I will plan as soon as it is ready.")
+            self.set_phase("planning")
             return
         self.set_phase("planning")
         self.plan_pane.set_status("planning", "planning… (esc cancels)")
@@ -342,6 +352,9 @@ class ParsecApp(App[int]):
             seconds=round(message.seconds, 3),
             constraints=[backend.key(a.constraint) for a in self.active],
         )
+        if message.baseline and self.replan_pending:
+            self.replan_pending = False
+            self.call_later(self.start_replan)
         if message.baseline:
             self.baseline = message.result
             if not summary.success:
@@ -401,6 +414,10 @@ class ParsecApp(App[int]):
         self.give_answer(backend.answer_of(message.kind), words[message.kind])
 
     def begin_dialogue(self, explanation: str) -> None:
+        if self.scorer is None and self.scorer_error:
+            self.say("error", f"I cannot read explanations: {sentence(self.scorer_error, capital=False)}")
+            self.set_phase("explain")
+            return
         if self.scorer is None:
             self.pending_explanation = explanation
             self.set_phase("thinking")
@@ -503,6 +520,9 @@ class ParsecApp(App[int]):
             self.say("error", f"{message.text} — press ctrl+o to pick another scenario.")
             self.set_phase("broken")
             return
+        if message.what == "planner":
+            self.planner_error = message.text
+            self.replan_pending = False
         if message.what in ("planner", "plan"):
             self.plan_pane.set_status("failed", f"planner problem: {message.text}")
             self.say("error", f"The planner could not run: {sentence(message.text)}")
@@ -512,6 +532,7 @@ class ParsecApp(App[int]):
         self.say("error", message.text)
         if message.what == "scorer":
             self.pending_explanation = None
+            self.scorer_error = message.text
         self.set_phase("explain")
 
     # ------------------------------------------------------------------ actions

@@ -165,6 +165,60 @@ async def test_a_planner_that_cannot_load_leaves_the_dialogue_usable():
         await type_text(app, pilot, "the cup tilted")
         await settle(app, pilot, until=lambda a: a.phase == "asking")
         assert app.question is not None
+        await answer_as_intended(app, pilot)
+        assert app.active and app.phase == "explain"  # the constraint is kept, nothing hangs
+        assert "I cannot plan" in [t.text for t in app.conversation.turns if t.who == "error"][-1]
+
+
+async def answer_as_intended(app, pilot) -> None:
+    from parsec_tui.core.simulated_user import SimulatedUser
+
+    from .conftest import say_value
+
+    user = SimulatedUser(app.scenario.domain, app.scenario.intended)
+    while app.phase == "asking":
+        answer = user.respond(app.question)
+        if app.question.kind == "value":
+            await type_text(app, pilot, say_value(app.question, answer.value))
+        else:
+            await pilot.press("y" if answer.kind == "yes" else "n")
+        await settle(app, pilot, until=lambda a: a.phase in ("asking", "explain", "done", "planning"))
+
+
+async def test_a_constraint_found_before_the_planner_is_ready_is_planned_when_it_is():
+    import threading
+
+    gate = threading.Event()
+    planners = []
+
+    def slow_planner(scenario):
+        gate.wait(30)  # `import pydrake` on a slow machine
+        planners.append(FakePlanner(scenario))
+        return planners[-1]
+
+    app = make_app("handoff", planner=slow_planner)
+    async with app.run_test(size=SIZE) as pilot:
+        await wait_until(pilot, lambda: app.phase == "explain" and app.scorer is not None)
+        await type_text(app, pilot, "keep the cup upright")
+        await wait_until(pilot, lambda: app.phase == "asking")
+        from parsec_tui.core.simulated_user import SimulatedUser
+
+        from .conftest import say_value
+
+        user = SimulatedUser(app.scenario.domain, app.scenario.intended)
+        while app.phase == "asking":
+            question = app.question
+            answer = user.respond(question)
+            if question.kind == "value":
+                app.answer_bar.input.value = say_value(question, answer.value)
+                await pilot.press("enter")
+            else:
+                await pilot.press("y" if answer.kind == "yes" else "n")
+            await wait_until(pilot, lambda: app.phase in ("asking", "planning") and app.question is not question)
+        assert app.phase == "planning" and app.replan_pending
+        gate.set()
+        await wait_until(pilot, lambda: app.phase == "done")
+        assert planners[0].calls == [[], ["upright(cup, angle)"]]
 
 
 async def test_a_long_plan_can_be_cancelled():
