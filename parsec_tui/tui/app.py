@@ -642,7 +642,9 @@ class ParsecApp(App[int]):
         """A bug must not print a traceback at the person: log it, say one line, exit."""
         import traceback
 
-        where = self.data_dir or Path.cwd()
+        import tempfile
+
+        where = self.data_dir or Path(tempfile.gettempdir()) / "parsec-tui"  # never litter the cwd
         log = where / "crash.log"
         try:
             where.mkdir(parents=True, exist_ok=True)
