@@ -115,6 +115,22 @@ class Outcome:
         return out
 
 
+_SCORE_CACHE: dict[tuple[int, int], tuple[ParsecTree, ElementScores, tuple[float, ...]]] = {}
+
+
+def _node_scores(tree: ParsecTree, scores: ElementScores) -> tuple[float, ...]:
+    """ScoreTree once per (tree, explanation scores): eval reuses them across trials."""
+    key = (id(tree), id(scores))
+    hit = _SCORE_CACHE.get(key)
+    if hit is not None and hit[0] is tree and hit[1] is scores:
+        return hit[2]
+    if len(_SCORE_CACHE) > 512:
+        _SCORE_CACHE.clear()
+    node_scores = tuple(score_tree(tree, scores.values))  # shared, so read-only
+    _SCORE_CACHE[key] = (tree, scores, node_scores)  # holding both keeps the ids valid
+    return node_scores
+
+
 class DialogueState:
     """What a query method can see and do: scores, answers so far, and ``ask``.
 
@@ -130,7 +146,7 @@ class DialogueState:
         self.domain = tree.domain
         self.scores = scores
         self.scorer = scorer
-        self.node_scores = score_tree(tree, scores.values)
+        self.node_scores = _node_scores(tree, scores)
         self.rng = random.Random(seed)
         # One random key per node = a shuffled child order, fixed for this dialogue
         # (the paper's shuffled trials). seed=None keeps the domain's own order.

@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import itertools
 from dataclasses import dataclass, field
+from functools import cached_property
 
 from parsec_tui.core.domain import Constraint, Domain
 
@@ -34,7 +35,7 @@ class Node:
     parents: list["Node"] = field(default_factory=list)
     level: int = 0
 
-    @property
+    @cached_property
     def param_set(self) -> frozenset[str]:
         return frozenset(self.params)
 
