@@ -241,11 +241,20 @@ def evidence_from(state: DialogueState, text: str, scores: ElementScores | None 
     # Every word, stop words included: relation words ("over", "above", "under") are on
     # the standard stop list, but they name the predicate.
     tokens = normalise(text)
+    quantities = find_quantities(text)
+    # words that are part of a quantity ("a foot", "two hands") name a size, not a thing
+    outside = text
+    for q in quantities:
+        outside = outside[:q.span[0]] + " " * (q.span[1] - q.span[0]) + outside[q.span[1]:]
+    outside_words = set(normalise(outside))
     values: dict[str, float] = {}
     positions: dict[str, int] = {}
     for element, v in _explained_away(state.domain, scores, state.scorer).items():
         word = scores.evidence.get(element)
         index = tokens.index(word) if word in tokens else None
+        if word is not None and word not in outside_words and element in state.domain.values \
+                and not state.domain.types[state.domain.values[element].type].lifted:
+            v = 0.0
         if word in PRONOUNS:
             following = tokens[index + 1] if index is not None and index + 1 < len(tokens) else None
             matched_next = following is not None and any(
@@ -262,7 +271,7 @@ def evidence_from(state: DialogueState, text: str, scores: ElementScores | None 
                 if word in tokens:
                     positions[element] = tokens.index(word)
     return Evidence(text, values, positions, _function_scores(state, tokens),
-                    find_quantities(text), tuple(scores.unknown))
+                    quantities, tuple(scores.unknown))
 
 
 def _explained_away(domain: Domain, scores: ElementScores, scorer=None) -> dict[str, float]:
