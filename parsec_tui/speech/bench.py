@@ -360,7 +360,7 @@ def main(argv: list[str] | None = None) -> int:
             configs = [
                 ("plain: generated-template trigram LM, decoder defaults", plain, {"shipped_weight": 0}),
                 ("+ people's explanations (scenarios/explanations) in the LM", plain, None),
-                ("+ topn 8 Gaussians (the default)", PocketSphinxSettings(), None),
+                ("+ topn 24 Gaussians per frame (the default)", PocketSphinxSettings(), None),
                 ("diagnostic ceiling: LM trained on these test sentences", PocketSphinxSettings(),
                  {"extra_sentences": [t for t, _, _ in items] * 20}),
             ]
