@@ -11,17 +11,20 @@ import argparse
 import importlib
 import sys
 
-# subcommand -> module providing add_parser() and run()
+# subcommand -> (module providing add_parser() and run(), one-line help). Modules are
+# imported only for the subcommand being run: `run` pulls in Drake (~0.5 s), which the
+# TUI's first screen must not wait for.
 SUBCOMMANDS = {
-    "ask": "parsec_tui.ask",
-    "run": "parsec_tui.planning.cli_run",
-    "eval": "parsec_tui.evaluation.cli_eval",
-    "transcribe": "parsec_tui.speech.cli_transcribe",
+    "ask": ("parsec_tui.ask", "find one constraint from an explanation (no planning)"),
+    "run": ("parsec_tui.planning.cli_run", "plan, repair and verify a scenario without the TUI"),
+    "eval": ("parsec_tui.evaluation.cli_eval", "the paper's study: methods x explanations x trials"),
+    "transcribe": ("parsec_tui.speech.cli_transcribe", "speech to text from a WAV file"),
 }
 DEFAULT_SCENARIO = "handoff"
 
 
-def build_parser() -> tuple[argparse.ArgumentParser, dict[str, object]]:
+def build_parser(load: set[str] | None = None) -> tuple[argparse.ArgumentParser, dict[str, object]]:
+    """The argument parser; subcommands in ``load`` (default: all) get their full arguments."""
     parser = argparse.ArgumentParser(
         prog="parsec-tui",
         description="Repair a robot skill by saying what went wrong. With no subcommand, "
@@ -32,13 +35,11 @@ def build_parser() -> tuple[argparse.ArgumentParser, dict[str, object]]:
     parser.add_argument("--method", default=None, help="query method for the TUI dialogue")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
     modules: dict[str, object] = {}
-    for name, module_name in SUBCOMMANDS.items():
-        try:
-            module = importlib.import_module(module_name)
-        except ModuleNotFoundError as exc:
-            if not exc.name or not module_name.startswith(exc.name):
-                raise
-            continue  # a subpackage not built yet
+    for name, (module_name, help_text) in SUBCOMMANDS.items():
+        if load is not None and name not in load:
+            sub.add_parser(name, help=help_text)
+            continue
+        module = importlib.import_module(module_name)
         module.add_parser(sub)
         modules[name] = module
     return parser, modules
@@ -48,7 +49,10 @@ def main(argv: list[str] | None = None) -> int:
     from parsec_tui.core.wordnet_data import WordNetMissing
     from parsec_tui.yamlio import FileError
 
-    parser, modules = build_parser()
+    argv = sys.argv[1:] if argv is None else list(argv)
+    command = next((a for a in argv if a in SUBCOMMANDS), None)
+    parser, modules = build_parser(None if command is None and {"-h", "--help"} & set(argv)
+                                   else {command} - {None})
     args = parser.parse_args(argv)
     try:
         if args.command is None:
