@@ -191,10 +191,16 @@ class DialogueState:
         """
         if node.id in self.answers:
             return self.answers[node.id]
+        twin = self.tree.twin.get(node.id)
+        if twin is not None and twin in self.answers:  # the same question, already answered
+            self.answers[node.id] = self.answers[twin]
+            return self.answers[node.id]
         question = Question(YES_NO, text or node.question(self.domain), node, proposed=node.constraint)
         answer = yield question
         self.record(question, answer)
         self.answers[node.id] = answer.kind
+        if twin is not None:
+            self.answers[twin] = answer.kind
         if answer.kind == "no":
             self.reject(node)
         return answer.kind

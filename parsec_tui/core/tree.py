@@ -87,6 +87,16 @@ class ParsecTree:
             for n in nodes
         ]
 
+        # A type with a single value (every lifted type) asks the same thing twice:
+        # "Is the problem about an angle?" / "Is it about an angle?". Pair them so that
+        # one answer serves both.
+        self.twin: dict[int, int] = {}
+        for node in nodes:
+            if node.kind == TYPE and len(domain.types[node.params[0]].values) == 1 and len(node.children) == 1:
+                (value_node,) = node.children
+                self.twin[node.id] = value_node.id
+                self.twin[value_node.id] = node.id
+
     def leaf(self, key: str) -> Node:
         return self.by_key[key]
 

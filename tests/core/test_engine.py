@@ -112,3 +112,19 @@ def test_excluded_constraints_are_never_proposed(tiny):
 def test_unknown_method_is_a_clear_error(tiny):
     with pytest.raises(ValueError, match="unknown method"):
         Dialogue(ParsecTree.build(tiny), None, "x", "magic", scores=SCORES)
+
+
+@pytest.mark.parametrize("method", ["tree", "tree-nlp"])
+@pytest.mark.parametrize("answer", [Answer.yes(), Answer.no()])
+def test_a_single_valued_type_and_its_value_are_one_question(tiny, method, answer):
+    # "Is the problem about a distance?" and "Is it about a distance?" ask the same thing.
+    tree = ParsecTree.build(tiny)
+    assert tree.twin  # humans (only Alex) and distance (lifted) have twins
+    for seed in range(5):
+        dialogue = Dialogue(tree, None, "x", method, seed=seed, scores=ElementScores("x", {}))
+        asked = set()
+        while dialogue.question is not None and dialogue.question.kind == "yes_no":
+            node = dialogue.question.node
+            assert tree.twin.get(node.id) not in asked
+            asked.add(node.id)
+            dialogue.answer(answer if node.kind != "leaf" else Answer.no())
