@@ -35,9 +35,9 @@ def add_parser(subparsers) -> None:
     p.add_argument("--json", action="store_true", help="print the result as JSON")
 
 
-def _prompt(question: Question) -> str:
+def _prompt(question: Question, out=None) -> str:
     hint = " [y/n]" if question.kind == "yes_no" else ""
-    print(f"robot: {question.text}{hint}", flush=True)
+    print(f"robot: {question.text}{hint}", file=out or sys.stdout, flush=True)
     line = sys.stdin.readline()
     if line == "":
         raise EOFError
@@ -51,6 +51,11 @@ def run(args: argparse.Namespace) -> int:
               "e.g. \"you spilled the cup\"", file=sys.stderr)
         return 2
     scenario = load_scenario(args.scenario)
+    if args.simulate and not scenario.intended:
+        print(f"parsec-tui: {scenario.path} names no intended fix for the simulated user to want; "
+              "add an 'intended' list or answer the questions yourself (leave out --simulate)",
+              file=sys.stderr)
+        return 2
     tree = ParsecTree.build(scenario.domain)
     scorer = FeedbackScorer(scenario.domain)
     t0 = time.perf_counter()
@@ -60,9 +65,8 @@ def run(args: argparse.Namespace) -> int:
         print("robot: I did not recognise any of those words, so I will ask step by step.")
     dialogue = Dialogue(tree, scorer, explanation, args.method, seed=args.seed, scores=scores)
     user = SimulatedUser(scenario.domain, scenario.intended) if args.simulate else None
-    if user is None and not scenario.intended and args.simulate:
-        print("parsec-tui: this scenario names no intended fix to simulate", file=sys.stderr)
-        return 2
+    # with --json, stdout carries only the JSON record: the conversation goes to stderr
+    talk = sys.stderr if args.json else sys.stdout
 
     question = dialogue.question
     while question is not None:
@@ -73,14 +77,14 @@ def run(args: argparse.Namespace) -> int:
             question = dialogue.answer(answer)
             continue
         try:
-            text = _prompt(question)
+            text = _prompt(question, talk)
         except EOFError:
             print("parsec-tui: input ended before the dialogue finished", file=sys.stderr)
             return 2
         try:
             question = dialogue.answer(text)
         except AnswerError as exc:
-            print(f"robot: {exc}")
+            print(f"robot: {exc}", file=talk)
 
     outcome = dialogue.outcome
     if args.json:

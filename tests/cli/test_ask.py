@@ -41,3 +41,24 @@ def test_bad_input_gets_a_message_not_a_traceback():
         assert result.returncode != 0
         assert "Traceback" not in result.stderr + result.stdout
         assert result.stderr.strip() or "robot:" in result.stdout
+
+
+def test_interactive_json_keeps_stdout_pure_json():
+    # the questions go to stderr so that stdout parses as the one JSON record
+    result = _ask("cleaning", "you came way too close to me", "--json", stdin="yes\nyes\n30 cm\n")
+    assert result.returncode == 0, result.stderr
+    record = json.loads(result.stdout)
+    assert record["constraint"] == "min_distance(arm, alex, distance)"
+    assert "robot:" in result.stderr and "robot:" not in result.stdout
+
+
+def test_simulate_without_intended_fix_is_bad_input(tmp_path):
+    from pathlib import Path
+
+    domain = Path(__file__).resolve().parents[2] / "scenarios" / "domains" / "kitchen.yaml"
+    scenario = tmp_path / "bare.yaml"
+    scenario.write_text(f"name: bare\ntitle: Bare\ndomain: {domain}\n", encoding="utf-8")
+    result = _ask(str(scenario), "keep the cup upright", "--simulate")
+    assert result.returncode == 2
+    assert "Traceback" not in result.stderr
+    assert "intended" in result.stderr
