@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from pathlib import Path
 from typing import Any
 
 from parsec_tui.yamlio import Doc, FileError
@@ -179,11 +180,19 @@ class _Reader:
                 raise self.err(prefix, f"unknown field '{key}'; expected one of: {', '.join(sorted(allowed))}")
 
 
+MODELS_DIR = Path(__file__).resolve().parents[2] / "models"
+_PACKAGE = "package://parsec_models/"
+
+
 def _model_url(r: _Reader, value: Any, where: str) -> str:
     text = r.text(value, where)
-    if "://" in text:
+    if "://" in text and not text.startswith(_PACKAGE):
         return text
-    return f"package://parsec_models/{text}"
+    name = text.removeprefix(_PACKAGE)
+    if not (MODELS_DIR / name).is_file():
+        known = ", ".join(sorted(p.name for p in MODELS_DIR.glob("*.*") if p.suffix in (".sdf", ".urdf")))
+        raise r.err(where, f"no model file '{name}' in models/ (there are: {known})")
+    return _PACKAGE + name
 
 
 def _placement(r: _Reader, name: str, value: Any, where: str, is_object: bool) -> Placement:

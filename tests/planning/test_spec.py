@@ -30,6 +30,11 @@ def edited(tmp_path, old, new):
     ("  action_segment: [0.8, 1.0]", "  action_segment: [0.9, 0.2]", "skill.action_segment", "start < end"),
     ("    sponge: {model: sponge.sdf, position: [0.55, -0.3, 0.75], radius: 0.06, height: 0.03}\n", "",
      "scene.objects", "'sponge' has no place in the scene"),
+    # a model file that does not exist is named before Drake fails on it with a RuntimeError
+    ("table:  {model: table.sdf,", "table:  {model: tabel.sdf,", "scene.objects.table.model",
+     "no model file 'tabel.sdf' in models/"),
+    ("  robot: sawyer.urdf", "  robot: package://parsec_models/sawyer2.urdf", "scene.robot",
+     "no model file 'sawyer2.urdf'"),
 ])
 def test_bad_fields_are_named_with_their_line(tmp_path, old, new, field, words):
     scenario, _ = edited(tmp_path, old, new)
