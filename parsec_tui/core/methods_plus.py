@@ -215,8 +215,7 @@ def _function_word_score(scorer, fn, word: str) -> float:
                 for s in scorer._word_synsets(form):
                     for t in targets:
                         v = max(v, scorer.synset_similarity(s, t))
-            if v < scorer.threshold:
-                v = 0.0
+            v = _mention(scorer, v if v >= scorer.threshold else 0.0)
     _FN_CACHE[key] = v
     return v
 
@@ -250,6 +249,7 @@ def evidence_from(state: DialogueState, text: str, scores: ElementScores | None 
     values: dict[str, float] = {}
     positions: dict[str, int] = {}
     for element, v in _explained_away(state.domain, scores, state.scorer).items():
+        v = _mention(state.scorer, v)
         word = scores.evidence.get(element)
         index = tokens.index(word) if word in tokens else None
         if word is not None and word not in outside_words and element in state.domain.values \
@@ -272,6 +272,16 @@ def evidence_from(state: DialogueState, text: str, scores: ElementScores | None 
                     positions[element] = tokens.index(word)
     return Evidence(text, values, positions, _function_scores(state, tokens),
                     quantities, tuple(scores.unknown))
+
+
+def _mention(scorer, v: float) -> float:
+    """A WordNet similarity as a mention probability: 1 for an exact word, falling to 0
+    at the scorer's threshold (below which it already counts nothing), so that a
+    similarity just above it ("safe" ~ bowl 0.82) is a faint mention, not a strong one."""
+    if v >= 1.0 or scorer is None or v <= 0.0:
+        return v
+    t = getattr(scorer, "threshold", 0.0)
+    return max(0.0, (v - t) / (1.0 - t)) if t < 1.0 else v
 
 
 def _explained_away(domain: Domain, scores: ElementScores, scorer=None) -> dict[str, float]:
