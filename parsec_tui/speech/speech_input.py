@@ -34,7 +34,7 @@ LISTENING, DECODING, DONE = "listening", "decoding", "done"
 
 @dataclass(frozen=True)
 class Transcript:
-    """What was heard. ``text`` is after domain correction; ``heard`` is the engine's raw output."""
+    """What was heard: ``text`` to show (a partial grammar path completed to a whole answer), ``heard`` raw."""
 
     text: str
     engine: str
