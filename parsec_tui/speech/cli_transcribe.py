@@ -20,7 +20,9 @@ def add_parser(subparsers) -> argparse.ArgumentParser:
     p.add_argument("--engine", choices=("pocketsphinx", "vosk"), default="pocketsphinx")
     p.add_argument("--vosk-model", metavar="DIR", default=None,
                    help="Vosk model directory (else $PARSEC_VOSK_MODEL or vosk_model in the config file)")
-    p.add_argument("--mode", choices=("free", "yes_no", "value"), default="free",
+    from .engines import MODES
+
+    p.add_argument("--mode", choices=MODES, default="free",
                    help="free explanation (default), or the answer grammar of a yes/no or value question")
     p.add_argument("--json", action="store_true", help='print {"text", "engine", "audio_seconds", "decode_seconds"}')
     return p
