@@ -15,7 +15,7 @@ def add_parser(subparsers) -> argparse.ArgumentParser:
         description="Recognise one utterance in a WAV file with PocketSphinx (built in) or Vosk, "
                     "adapted to the scenario's vocabulary.")
     p.add_argument("wav", metavar="FILE.wav", help="audio file (converted to 16 kHz mono with sox if needed)")
-    p.add_argument("--scenario", dest="speech_scenario", default=None,
+    p.add_argument("--scenario", dest="speech_scenario", metavar="S", default=None,
                    help="scenario file or name whose domain adapts the recogniser (default: kitchen domain)")
     p.add_argument("--engine", choices=("pocketsphinx", "vosk"), default="pocketsphinx")
     p.add_argument("--vosk-model", metavar="DIR", default=None,
