@@ -19,7 +19,7 @@ from collections.abc import Generator, Iterable
 from dataclasses import dataclass, field
 from typing import Any, Literal
 
-from parsec_tui.core.answers import AnswerError
+from parsec_tui.core.answers import AnswerError, polarity
 from parsec_tui.core.domain import Constraint, Domain
 from parsec_tui.core.feedback import ElementScores, FeedbackScorer
 from parsec_tui.core.grounding import Grounding
@@ -201,8 +201,8 @@ class DialogueState:
         self.answers[node.id] = answer.kind
         if twin is not None:
             self.answers[twin] = answer.kind
-        if answer.kind == "no":
-            self.reject(node)
+        if answer.kind == "no" or answer.kind == "correction" and polarity(answer.text) == "no":
+            self.reject(node)  # "no, the bowl" says no to this node too
         return answer.kind
 
     def reject(self, node: Node) -> None:
@@ -300,6 +300,14 @@ class Dialogue:
                 raise AnswerError(f"Please give a value, e.g. {_example(self.question.unit)}.")
             if answer.value <= 0:
                 raise AnswerError("The value has to be greater than zero.")
+        elif answer.kind == "correction" and not self._names_something(answer.text):
+            # "banana" (or "no, the spoon") names nothing the robot knows: it is no
+            # correction. With a "no" in it, it is a plain no; otherwise it is no answer.
+            if polarity(answer.text) != "no":
+                raise AnswerError(
+                    f"I didn't catch a yes or a no in \"{answer.text}\". Please answer yes, no or "
+                    "not sure, or say what you meant, like \"no, the bowl\".")
+            answer = Answer.no(answer.text)
         elif answer.kind == "value":
             # A leaf question that confirms a value read from the sentence (it carries
             # lifted_type) also takes another value: "no, 40 cm".
@@ -309,6 +317,15 @@ class Dialogue:
                 raise AnswerError("The value has to be greater than zero.")
         self._advance(answer)
         return self.question
+
+    def _names_something(self, text: str) -> bool:
+        """Does ``text`` name any element of the domain (exactly or through WordNet)?"""
+        scorer = self.state.scorer
+        if scorer is not None:
+            return any(v > 0 for v in scorer.score(text).values.values())
+        from parsec_tui.core.feedback import normalise
+
+        return bool(set(normalise(text)) & self.domain.vocabulary())
 
 
 def _example(unit: str | None) -> str:

@@ -62,3 +62,10 @@ def test_simulate_without_intended_fix_is_bad_input(tmp_path):
     assert result.returncode == 2
     assert "Traceback" not in result.stderr
     assert "intended" in result.stderr
+
+
+def test_an_answer_that_is_not_yes_or_no_is_asked_again():
+    result = _ask("cleaning", "you came way too close to me", stdin="banana\nyes\nyes\n30 cm\n")
+    assert result.returncode == 0, result.stderr
+    assert "didn't catch a yes or a no in \"banana\"" in result.stdout
+    assert result.stdout.count("Is it about Alex, the robot arm and a distance?") == 2

@@ -128,3 +128,21 @@ def test_a_single_valued_type_and_its_value_are_one_question(tiny, method, answe
             assert tree.twin.get(node.id) not in asked
             asked.add(node.id)
             dialogue.answer(answer if node.kind != "leaf" else Answer.no())
+
+
+def test_an_answer_naming_nothing_is_no_answer_and_a_corrected_no_prunes(tiny):
+    # "banana" names nothing in the domain and says neither yes nor no: asked again.
+    # "no, the plate" says no to the node as well as naming something else.
+    tree = ParsecTree.build(tiny)
+    dialogue = Dialogue(tree, None, "hand-made", "tree-nlp", seed=None, scores=SCORES)
+    first = dialogue.question
+    with pytest.raises(AnswerError, match="yes or a no"):
+        dialogue.answer("banana")
+    assert dialogue.question is first and dialogue.state.yes_no_questions == 0
+    no_with_words = Dialogue(tree, None, "hand-made", "tree-nlp", seed=None, scores=SCORES)
+    no_with_words.answer("nope, something else")  # nothing named: a plain no
+    assert no_with_words.state.turns[-1][1].kind == "no"
+    corrected = Dialogue(tree, None, "hand-made", "tree-nlp", seed=None, scores=SCORES)
+    corrected.answer("no, alex")
+    assert corrected.state.turns[-1][1].kind == "correction"
+    assert corrected.state.pruned[first.node.id]
