@@ -21,7 +21,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from parsec_tui.yamlio import FileError
+from parsec_tui.yamlio import FileError, read_text_file
 
 KEYWORDS = ("explain", "answer", "mode")
 MODES = ("bound", "cost")
@@ -94,13 +94,4 @@ def parse_script(text: str, path: str | Path = "<script>") -> Script:
 
 
 def load_script(path: str | Path) -> Script:
-    path = Path(path)
-    try:
-        text = path.read_text(encoding="utf-8")
-    except FileNotFoundError:
-        raise FileError(path, "file not found") from None
-    except UnicodeDecodeError as exc:
-        raise FileError(path, f"not UTF-8 text ({exc.reason} at byte {exc.start})") from None
-    except OSError as exc:
-        raise FileError(path, f"cannot be read ({exc.strerror})") from None
-    return parse_script(text, path)
+    return parse_script(read_text_file(path, "a script file"), Path(path))

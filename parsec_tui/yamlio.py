@@ -84,14 +84,31 @@ def parse_yaml(text: str, path: str | Path = "<string>") -> Doc:
     return Doc(Path(path), data, lines)
 
 
-def load_yaml(path: str | Path) -> Doc:
+def read_text_file(path: str | Path, what: str = "a text file") -> str:
+    """The UTF-8 text of a file a person wrote, or a FileError that says what is wrong.
+
+    ``what`` names the kind of file for the directory case ("an explanations file").
+    """
     path = Path(path)
     try:
-        text = path.read_text(encoding="utf-8")
+        return path.read_text(encoding="utf-8")
     except FileNotFoundError:
         raise FileError(path, "file not found") from None
+    except IsADirectoryError:
+        raise FileError(path, f"is a directory, not {what}") from None
     except UnicodeDecodeError as exc:
-        raise FileError(path, f"not UTF-8 text ({exc.reason} at byte {exc.start})") from None
+        raise FileError(path, f"not UTF-8 text ({exc.reason} at byte {exc.start})",
+                        _line_of_byte(path, exc.start)) from None
     except OSError as exc:
         raise FileError(path, f"cannot be read ({exc.strerror})") from None
-    return parse_yaml(text, path)
+
+
+def _line_of_byte(path: Path, offset: int) -> int | None:
+    try:
+        return path.read_bytes()[:offset].count(b"\n") + 1
+    except OSError:
+        return None
+
+
+def load_yaml(path: str | Path) -> Doc:
+    return parse_yaml(read_text_file(path, "a YAML file"), Path(path))

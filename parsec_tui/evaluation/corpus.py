@@ -12,7 +12,7 @@ import re
 from dataclasses import dataclass
 from pathlib import Path
 
-from parsec_tui.yamlio import FileError
+from parsec_tui.yamlio import FileError, read_text_file
 
 QUALITIES = ("high", "low")
 
@@ -51,22 +51,4 @@ def parse_corpus(text: str, path: str | Path = "<string>") -> list[Explanation]:
 
 
 def load_corpus(path: str | Path) -> list[Explanation]:
-    path = Path(path)
-    try:
-        text = path.read_text(encoding="utf-8")
-    except FileNotFoundError:
-        raise FileError(path, "file not found") from None
-    except IsADirectoryError:
-        raise FileError(path, "is a directory, not an explanations file") from None
-    except UnicodeDecodeError as exc:
-        raise FileError(path, f"not UTF-8 text ({exc.reason} at byte {exc.start})", _line_of_byte(path, exc.start)) from None
-    except OSError as exc:
-        raise FileError(path, f"cannot be read ({exc.strerror})") from None
-    return parse_corpus(text, path)
-
-
-def _line_of_byte(path: Path, offset: int) -> int | None:
-    try:
-        return path.read_bytes()[:offset].count(b"\n") + 1
-    except OSError:
-        return None
+    return parse_corpus(read_text_file(path, "an explanations file"), Path(path))

@@ -66,3 +66,15 @@ def test_domain_errors_point_at_the_function(tmp_path):
     path.write_text(text)
     with pytest.raises(FileError, match=r"functions\[\d+\]\.params.*'sped' is not a type"):
         load_domain(path)
+
+
+def test_unreadable_yaml_names_the_line_or_the_problem(tmp_path):
+    from parsec_tui.yamlio import FileError, load_yaml
+
+    latin1 = tmp_path / "latin1.yaml"
+    latin1.write_bytes(b"name: x\ntitle: caf\xe9\n")
+    with pytest.raises(FileError, match="not UTF-8") as err:
+        load_yaml(latin1)
+    assert err.value.line == 2
+    with pytest.raises(FileError, match="is a directory, not a YAML file"):
+        load_yaml(tmp_path)
