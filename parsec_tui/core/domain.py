@@ -263,10 +263,17 @@ def _check_keys(doc: Doc, where: str, mapping: dict, allowed: set[str]) -> None:
 
 
 def _template(doc: Doc, where: str, template: str, arity: int) -> str:
-    fields = {int(f) for _, f, _, _ in string.Formatter().parse(template) if f and f.isdigit()}
-    bad = [f for _, f, _, _ in string.Formatter().parse(template) if f and not f.isdigit()]
-    if bad or any(f >= arity for f in fields):
-        raise doc.error(where, f"template '{template}' may only use {{0}}..{{{arity - 1}}}")
+    usage = f"template '{template}' may only use {{0}}..{{{arity - 1}}}"
+    try:
+        parts = list(string.Formatter().parse(template))
+    except ValueError:  # "{0 upright", a lone "}"
+        raise doc.error(where, f"{usage}, each brace closed (write {{{{ and }}}} for a literal brace)") from None
+    fields = [f for _, f, _, _ in parts if f is not None]
+    if any(not f.isdigit() or int(f) >= arity for f in fields):
+        raise doc.error(where, usage)
+    if any(spec or conv for _, f, spec, conv in parts if f is not None):
+        # arguments are filled in as words ("the cup", "30 cm"): no number formats
+        raise doc.error(where, f"{usage}, without a format such as ':.2f' or '!r'")
     return template
 
 

@@ -78,3 +78,18 @@ def test_unreadable_yaml_names_the_line_or_the_problem(tmp_path):
     assert err.value.line == 2
     with pytest.raises(FileError, match="is a directory, not a YAML file"):
         load_yaml(tmp_path)
+
+
+@pytest.mark.parametrize("bad, words", [
+    ("Should I keep {0 upright?", "each brace closed"),  # str.format would raise ValueError
+    ("Should I keep {} upright?", "may only use {0}..{1}"),  # auto-numbered field
+    ("Should I keep {0:>10} upright?", "without a format"),  # a format spec on a label
+])
+def test_broken_templates_are_file_errors_not_crashes(tmp_path, bad, words):
+    text = (ROOT / "scenarios/domains/kitchen.yaml").read_text()
+    assert "question: Should I keep {0} upright?" in text
+    path = tmp_path / "d.yaml"
+    path.write_text(text.replace("question: Should I keep {0} upright?", f"question: {bad}", 1))
+    with pytest.raises(FileError, match=r"functions\[0\]\.question") as err:
+        load_domain(path)
+    assert words in str(err.value) and ", line " in str(err.value)
