@@ -33,6 +33,8 @@ _FILE_UNITS = {"m": ("m", 1.0), "cm": ("m", 0.01), "mm": ("m", 0.001), "deg": ("
                "°": ("deg", 1.0), "degree": ("deg", 1.0), "degrees": ("deg", 1.0),
                "m/s": ("m/s", 1.0), "cm/s": ("m/s", 0.01)}
 
+_EXAMPLE = {"m": "30 cm", "deg": "20 deg", "m/s": "10 cm/s"}
+
 SCENARIO_DIR = Path(__file__).resolve().parent.parent / "scenarios"
 
 
@@ -129,10 +131,14 @@ def load_scenario(path: str | Path) -> Scenario:
                 raise doc.error(f"{where}.values.{lifted_type}",
                                 f"{constraint.key} has no lifted parameter '{lifted_type}'")
             try:
-                constraint = constraint.with_value(
-                    lifted_type, parse_quantity_text(raw, domain.types[lifted_type].unit))
+                value = parse_quantity_text(raw, domain.types[lifted_type].unit)
             except ValueError as exc:
                 raise doc.error(f"{where}.values.{lifted_type}", str(exc)) from None
+            if not value > 0:  # the dialogue takes only positive values from a user
+                raise doc.error(f"{where}.values.{lifted_type}",
+                                f"'{raw}' must be greater than zero (e.g. {lifted_type}: "
+                                f"{_EXAMPLE.get(domain.types[lifted_type].unit, '1')})")
+            constraint = constraint.with_value(lifted_type, value)
         missing = [t for t in constraint.lifted_types(domain) if constraint.value(t) is None]
         if missing:
             raise doc.error(where, f"needs a value for {', '.join(missing)} (e.g. values: {{{missing[0]}: ...}})")

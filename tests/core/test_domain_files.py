@@ -93,3 +93,12 @@ def test_broken_templates_are_file_errors_not_crashes(tmp_path, bad, words):
     with pytest.raises(FileError, match=r"functions\[0\]\.question") as err:
         load_domain(path)
     assert words in str(err.value) and ", line " in str(err.value)
+
+
+@pytest.mark.parametrize("value", ["-20 deg", "0 deg", "0"])
+def test_intended_value_must_be_positive(tmp_path, value):
+    # a value the dialogue would refuse from a user made the simulated user crash it
+    path = _write(tmp_path, "name: x\ntitle: t\ndomain: domains/kitchen.yaml\nintended:\n"
+                            f"  - constraint: upright(cup, angle)\n    values: {{angle: {value}}}\n")
+    with pytest.raises(FileError, match=r"line 6.*intended\[0\]\.values\.angle.*greater than zero"):
+        load_scenario(path)
