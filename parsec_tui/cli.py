@@ -46,6 +46,7 @@ def build_parser(load: set[str] | None = None) -> tuple[argparse.ArgumentParser,
 
 
 def main(argv: list[str] | None = None) -> int:
+    from parsec_tui.core.answers import AnswerError
     from parsec_tui.core.wordnet_data import WordNetMissing
     from parsec_tui.yamlio import FileError
 
@@ -61,6 +62,9 @@ def main(argv: list[str] | None = None) -> int:
             return run_tui(args.scenario, method=args.method)
         return modules[args.command].run(args)
     except FileError as exc:
+        print(f"parsec-tui: {exc}", file=sys.stderr)
+        return 2
+    except AnswerError as exc:  # an answer no driver caught: still one line, bad input
         print(f"parsec-tui: {exc}", file=sys.stderr)
         return 2
     except WordNetMissing as exc:

@@ -69,3 +69,16 @@ def test_an_answer_that_is_not_yes_or_no_is_asked_again():
     assert result.returncode == 0, result.stderr
     assert "didn't catch a yes or a no in \"banana\"" in result.stdout
     assert result.stdout.count("Is it about Alex, the robot arm and a distance?") == 2
+
+
+def test_cli_turns_an_uncaught_answer_error_into_one_line(monkeypatch, capsys):
+    from parsec_tui import ask, cli
+    from parsec_tui.core.answers import AnswerError
+
+    def bad_run(args):
+        raise AnswerError("The value has to be greater than zero.")
+
+    monkeypatch.setattr(ask, "run", bad_run)
+    assert cli.main(["ask", "handoff", "x"]) == 2
+    err = capsys.readouterr().err
+    assert err.strip() == "parsec-tui: The value has to be greater than zero."
