@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import sys
 
 DEFAULT_METHOD = "tree-nlp"
@@ -39,6 +40,22 @@ def add_parser(subparsers) -> None:
     p.add_argument("--html", metavar="FILE", help="write a self-contained replay of the faulty and repaired plan")
 
 
+def _unwritable(path: str) -> str | None:
+    """Why a file cannot be written at ``path`` (its folder is created if need be), or None."""
+    from pathlib import Path
+
+    target = Path(path)
+    if target.is_dir():
+        return "it is a directory"
+    try:
+        target.parent.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        return exc.strerror or str(exc)
+    if not os.access(target.parent, os.W_OK) or target.exists() and not os.access(target, os.W_OK):
+        return "permission denied"
+    return None
+
+
 def _say(args, text: str) -> None:
     if not args.json:
         print(text, flush=True)
@@ -61,6 +78,11 @@ def run(args: argparse.Namespace) -> int:
         return 2
     scenario = load_scenario(args.scenario)
     script = load_script(args.script) if args.script else None  # bad lines fail before any planning
+    if args.html:
+        problem_text = _unwritable(args.html)
+        if problem_text:  # said now, not after a minute of planning
+            print(f"parsec-tui: cannot write the replay to {args.html}: {problem_text}", file=sys.stderr)
+            return 2
 
     _say(args, f"{scenario.title}: loading the robot and the scene…")
     from parsec_tui.planning.planner import PlanningProblem, describe_metrics
@@ -119,9 +141,13 @@ def run(args: argparse.Namespace) -> int:
             plans.append(("repaired", outcome.final))
         viewer.record(plans)
         if args.html:
-            path = viewer.write_html(args.html)
-            record["html"] = str(path)
-            _say(args, f"replay written to {path}")
+            try:
+                path = viewer.write_html(args.html)
+            except OSError as exc:
+                print(f"parsec-tui: cannot write the replay to {args.html}: {exc.strerror}", file=sys.stderr)
+            else:
+                record["html"] = str(path)
+                _say(args, f"replay written to {path}")
     if args.json:
         print(json.dumps(record, indent=2, ensure_ascii=False))
     else:

@@ -57,3 +57,15 @@ def test_bad_planning_section_names_field_and_line(tmp_path, capsys):
     assert main(["run", str(bad), "--simulate"]) == 2
     err = capsys.readouterr().err
     assert f"line {line}" in err and "skill.control_points" in err and "expected a number" in err
+
+
+def test_unwritable_html_path_is_said_before_planning(tmp_path, capsys):
+    # a directory, or a folder that cannot be made: one line and exit 2, no traceback
+    blocker = tmp_path / "file"
+    blocker.write_text("x")
+    for target in (tmp_path, blocker / "sub" / "replay.html"):
+        rc = main(["run", "pouring", "--simulate", "--html", str(target)])
+        captured = capsys.readouterr()
+        assert rc == 2
+        assert "cannot write the replay" in captured.err and "Traceback" not in captured.err
+        assert "loading the robot" not in captured.out  # nothing was planned
