@@ -12,7 +12,7 @@ from __future__ import annotations
 import random
 from collections.abc import Sequence
 
-from parsec_tui.core.domain import Constraint, Domain
+from parsec_tui.core.domain import Constraint, Domain, format_quantity
 from parsec_tui.core.engine import VALUE, Answer, Question
 from parsec_tui.core.tree import TYPE, Node
 
@@ -39,6 +39,11 @@ class SimulatedUser:
             return node.params[0] in c.function.params
         return node.param_set <= c.parameters
 
+    def _value(self, question: Question, value: float) -> Answer:
+        """A value said the way a person says it ("30 cm", not "0.3")."""
+        unit = question.unit or self.domain.types[question.lifted_type].unit or ""
+        return Answer.of_value(value, format_quantity(unit, value))
+
     def respond(self, question: Question) -> Answer:
         if question.kind == VALUE:
             for c in self.intended:
@@ -46,13 +51,13 @@ class SimulatedUser:
                     value = c.value(question.lifted_type)
                     if value is None:
                         raise ValueError(f"the intended {c.key} has no {question.lifted_type} value")
-                    return Answer.of_value(value)
+                    return self._value(question, value)
             if self.noise or self.unsure:
                 # A noisy user can confirm a wrong leaf; asked its value, they give one
                 # of the same kind rather than the run stopping.
                 same_kind = [c.value(question.lifted_type) for c in self.intended
                              if c.value(question.lifted_type) is not None]
-                return Answer.of_value(question.suggested or (same_kind[0] if same_kind else 1.0))
+                return self._value(question, question.suggested or (same_kind[0] if same_kind else 1.0))
             raise ValueError(f"asked a value for {question.proposed}, which is not intended")
         if self.unsure and self.rng.random() < self.unsure:
             return Answer.unsure()

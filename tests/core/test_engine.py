@@ -146,3 +146,10 @@ def test_an_answer_naming_nothing_is_no_answer_and_a_corrected_no_prunes(tiny):
     corrected.answer("no, alex")
     assert corrected.state.turns[-1][1].kind == "correction"
     assert corrected.state.pruned[first.node.id]
+
+
+def test_simulated_user_says_values_with_their_unit(tiny):
+    # transcripts and --json records show "40 cm", not the bare SI number "0.4"
+    outcome, _ = _run(tiny, "tree")
+    question, answer = outcome.turns[-1]
+    assert question.kind == VALUE and answer.value == 0.4 and answer.text == "40 cm"
