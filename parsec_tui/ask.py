@@ -13,11 +13,11 @@ import time
 
 from parsec_tui.core.engine import Answer, AnswerError, Dialogue, Question
 from parsec_tui.core.feedback import FeedbackScorer
+from parsec_tui.core.methods import DEFAULT_METHOD
 from parsec_tui.core.simulated_user import SimulatedUser
 from parsec_tui.core.tree import ParsecTree
 from parsec_tui.scenario import load_scenario
 
-DEFAULT_METHOD = "tree-nlp"
 
 
 def add_parser(subparsers) -> None:

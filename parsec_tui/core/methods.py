@@ -33,6 +33,10 @@ class QueryMethod:
 
 METHODS: dict[str, QueryMethod] = {}
 
+# What the product uses unless told otherwise: the method that needs the fewest questions
+# at a 100% found-rate in our eval (eig, issue 7). The paper's baselines stay selectable.
+DEFAULT_METHOD = "eig"
+
 
 def register_method(name: str, description: str = "") -> Callable[[type[QueryMethod]], type[QueryMethod]]:
     def decorate(cls: type[QueryMethod]) -> type[QueryMethod]:

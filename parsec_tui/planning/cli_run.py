@@ -16,7 +16,7 @@ import json
 import os
 import sys
 
-DEFAULT_METHOD = "tree-nlp"
+from parsec_tui.core.methods import DEFAULT_METHOD
 
 
 def add_parser(subparsers) -> None:

@@ -13,6 +13,7 @@ from typing import Any, Callable, Protocol
 
 from parsec_tui.core.answers import AnswerError, parse_answer
 from parsec_tui.core.engine import Answer, Dialogue, Question
+from parsec_tui.core.methods import DEFAULT_METHOD
 from parsec_tui.planning.constraints import ActiveConstraint
 from parsec_tui.planning.planner import PlanningProblem, PlanResult
 from parsec_tui.yamlio import FileError
@@ -112,7 +113,7 @@ class RepairOutcome:
         return bool(self.record["repaired"])
 
 
-def repair(problem: PlanningProblem, scenario, responder: Responder, *, method: str = "tree-nlp",
+def repair(problem: PlanningProblem, scenario, responder: Responder, *, method: str = DEFAULT_METHOD,
            max_iterations: int = 3, tree=None, scorer=None, seed: int | None = 0,
            on_event: EventCallback | None = None) -> RepairOutcome:
     """Run Algorithm 1; returns the record

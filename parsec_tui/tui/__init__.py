@@ -4,14 +4,14 @@ from __future__ import annotations
 from pathlib import Path
 
 
-def run_tui(scenario_path: str | Path = "handoff", method: str | None = "tree-nlp",
+def run_tui(scenario_path: str | Path = "handoff", method: str | None = None,
             seed: int = 0) -> int:
     """Open the TUI on a scenario (a path, or a name from scenarios/); returns the exit code."""
     import sys
 
-    from parsec_tui.core.methods import available_methods
+    from parsec_tui.core.methods import DEFAULT_METHOD, available_methods
 
-    method = method or "tree-nlp"
+    method = method or DEFAULT_METHOD
     if method not in available_methods():
         print(f"parsec-tui: unknown method '{method}' (choose from: {', '.join(available_methods())})",
               file=sys.stderr)

@@ -22,6 +22,8 @@ from textual.screen import Screen
 from textual.widgets import Footer, Header, Input
 from textual.worker import get_current_worker
 
+from parsec_tui.core.methods import DEFAULT_METHOD
+
 from . import backend
 from .messages import (
     BackgroundFailed,
@@ -121,7 +123,7 @@ class ParsecApp(App[int]):
     def __init__(
         self,
         scenario_path: str | Path,
-        method: str = "tree-nlp",
+        method: str = DEFAULT_METHOD,
         seed: int = 0,
         *,
         planner_factory: Callable[[Any], Any] | None = None,
