@@ -165,6 +165,15 @@ class Domain:
     functions: list[ConstraintFunction]
     path: Path | None = None
     _constraints: dict[str, Constraint] = field(default_factory=dict, repr=False)
+    source: Doc | None = field(default=None, repr=False, compare=False)  # the file, for errors
+    similar_fields: dict[str, str] = field(default_factory=dict, repr=False, compare=False)
+
+    def similar_error(self, element: str, message: str) -> FileError:
+        """A FileError at the ``similar`` list of ``element`` (file, line, field when known)."""
+        where = self.similar_fields.get(element, "")
+        if self.source is not None:
+            return self.source.error(where, message)
+        return FileError(self.path or "<domain>", message, None, where or None)
 
     def element(self, name: str) -> ParamType | ParamValue:
         """An element of D by name: a value first (lifted values share their type's name)."""
@@ -291,6 +300,7 @@ def domain_from_doc(doc: Doc, prefix: str = "") -> Domain:
         raise doc.error(at("types"), "expected a mapping of parameter types")
     types: dict[str, ParamType] = {}
     values: dict[str, ParamValue] = {}
+    similar_fields: dict[str, str] = {}
     for tname, t in types_data.items():
         where = at(f"types.{tname}")
         if not isinstance(t, dict):
@@ -301,6 +311,7 @@ def domain_from_doc(doc: Doc, prefix: str = "") -> Domain:
             raise doc.error(f"{where}.kind", f"'{kind}' is not 'discrete' or 'lifted'")
         exact = _words(doc, f"{where}.exact", t.get("exact")) | {tname.lower()}
         similar = _similar(doc, f"{where}.similar", t.get("similar"))
+        similar_fields[tname] = f"{where}.similar"
         noun = _text(doc, where, t, "noun", required=False) or tname
         if kind == "lifted":
             unit = t.get("unit")
@@ -321,6 +332,7 @@ def domain_from_doc(doc: Doc, prefix: str = "") -> Domain:
             if not isinstance(v, dict):
                 raise doc.error(vwhere, "expected a mapping with label, exact, similar")
             _check_keys(doc, vwhere, v, {"label", "exact", "similar"})
+            similar_fields[vname] = f"{vwhere}.similar"
             if vname in values or vname in types_data:
                 raise doc.error(vwhere, f"value name '{vname}' is used twice in the domain")
             values[vname] = ParamValue(
@@ -369,7 +381,8 @@ def domain_from_doc(doc: Doc, prefix: str = "") -> Domain:
             raise doc.error(where, f"{fn.variant} is declared twice")
         seen.add(fn.variant)
         functions.append(fn)
-    return Domain(str(data.get("name") or doc.path.stem), types, values, functions, doc.path)
+    return Domain(str(data.get("name") or doc.path.stem), types, values, functions, doc.path,
+                  source=doc, similar_fields=similar_fields)
 
 
 def load_domain(path: str | Path) -> Domain:

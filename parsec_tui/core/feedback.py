@@ -121,10 +121,17 @@ class FeedbackScorer:
             if re.search(r"\.[nvasr]\.\d\d$", name):
                 try:
                     found.append(self.wn.synset(name))
-                except Exception:
-                    continue  # validated by tests on the shipped domain; tolerate others
+                except Exception:  # NLTK raises WordNetError or ValueError
+                    raise self.domain.similar_error(
+                        element.name, f"'{name}' is not a WordNet 3.0 synset; check the sense number "
+                                      f"or give the plain word '{name.split('.')[0]}'") from None
             else:
-                found.extend(self.wn.synsets(name)[: self.max_senses])
+                senses = self.wn.synsets(name)
+                if not senses:
+                    raise self.domain.similar_error(
+                        element.name, f"'{name}' is not a word WordNet knows; check the spelling "
+                                      "or move it to 'exact'")
+                found.extend(senses[: self.max_senses])
         anchors = []
         for s in found:
             anchors.extend(self._anchors(s))

@@ -49,3 +49,24 @@ def test_unrelated_words_score_zero_under_the_threshold(scorer):
 def test_empty_and_nonsense_explanations_score_nothing(scorer):
     assert scorer.score("").values == {}
     assert scorer.score("qwzx blorf !!!").values == {}
+
+
+@pytest.mark.parametrize("old, new, words", [
+    ("similar: [cup.n.01, mug.n.04", "similar: [cup.n.99, mug.n.04", "'cup.n.99' is not a WordNet 3.0 synset"),
+    ("similar: [cup.n.01, mug.n.04", "similar: [cupp, mug.n.04", "'cupp' is not a word WordNet knows"),
+])
+def test_a_similar_word_wordnet_lacks_is_a_file_error_at_its_line(tmp_path, scorer, old, new, words):
+    # a typo in N used to be skipped silently, so the value just never scored
+    from parsec_tui.yamlio import FileError
+
+    text = (ROOT / "scenarios/domains/kitchen.yaml").read_text()
+    assert old in text
+    path = tmp_path / "kitchen.yaml"
+    path.write_text(text.replace(old, new, 1))
+    line = next(i for i, l in enumerate(path.read_text().splitlines(), 1) if new in l)
+    typo = FeedbackScorer(load_domain(path), wordnet=scorer.wn)
+    with pytest.raises(FileError) as err:
+        typo.score("the tumbler spilled")  # a word that needs WordNet, not an exact match
+    message = str(err.value)
+    assert words in message and f"line {line}" in message
+    assert "field 'types.objects.values.cup.similar'" in message
