@@ -45,7 +45,8 @@ def test_bad_input_gets_a_message_not_a_traceback():
 
 def test_interactive_json_keeps_stdout_pure_json():
     # the questions go to stderr so that stdout parses as the one JSON record
-    result = _ask("cleaning", "you came way too close to me", "--json", stdin="yes\nyes\n30 cm\n")
+    result = _ask("cleaning", "you came way too close to me", "--json", "--method", "tree-nlp",
+                  stdin="yes\nyes\n30 cm\n")
     assert result.returncode == 0, result.stderr
     record = json.loads(result.stdout)
     assert record["constraint"] == "min_distance(arm, alex, distance)"
@@ -65,7 +66,8 @@ def test_simulate_without_intended_fix_is_bad_input(tmp_path):
 
 
 def test_an_answer_that_is_not_yes_or_no_is_asked_again():
-    result = _ask("cleaning", "you came way too close to me", stdin="banana\nyes\nyes\n30 cm\n")
+    result = _ask("cleaning", "you came way too close to me", "--method", "tree-nlp",
+                  stdin="banana\nyes\nyes\n30 cm\n")
     assert result.returncode == 0, result.stderr
     assert "didn't catch a yes or a no in \"banana\"" in result.stdout
     assert result.stdout.count("Is it about Alex, the robot arm and a distance?") == 2
