@@ -63,8 +63,12 @@ def run(args: argparse.Namespace) -> int:
     score_seconds = time.perf_counter() - t0
     if not args.json and not scores.values:
         print("robot: I did not recognise any of those words, so I will ask step by step.")
-    dialogue = Dialogue(tree, scorer, explanation, args.method, seed=args.seed, scores=scores)
     user = SimulatedUser(scenario.domain, scenario.intended) if args.simulate else None
+    if user is None:
+        from parsec_tui.core.methods_plus import LEARNING
+
+        LEARNING.enable()  # a person answers: remember the new words they confirm
+    dialogue = Dialogue(tree, scorer, explanation, args.method, seed=args.seed, scores=scores)
     # with --json, stdout carries only the JSON record: the conversation goes to stderr
     talk = sys.stderr if args.json else sys.stdout
 

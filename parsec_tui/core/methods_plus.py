@@ -642,6 +642,7 @@ class Search:
     leaves_only: bool = False  # ask proposals only (a further clause is an offer)
     accept: float = ACCEPT
     reask_only_contradicted: bool = False
+    max_asks: int = MAX_ASKS
     user_prior: np.ndarray = field(default_factory=lambda: USER_PRIOR.copy())
 
     def __post_init__(self):
@@ -678,7 +679,7 @@ class Search:
         """Never the same question (or one that asks the same thing) twice in a row, and
         at most MAX_ASKS times: asking again is how a slip gets undone."""
         key = self.key(node)
-        if key == self.last_asked or self.asks.get(key, 0) >= MAX_ASKS:
+        if key == self.last_asked or self.asks.get(key, 0) >= self.max_asks:
             return False
         said = self.said.get(key)
         if said is None or not self.reask_only_contradicted:
@@ -784,7 +785,7 @@ def run_search(state: DialogueState, search: Search, value_for
             # leaf if the user agreed to it, else ask it (once more) if allowed
             if search.said.get(search.key(leaf)) == "yes":
                 return value_for(leaf.constraint)
-            if search.key(leaf) == search.last_asked or search.asks.get(search.key(leaf), 0) >= MAX_ASKS:
+            if search.key(leaf) == search.last_asked or search.asks.get(search.key(leaf), 0) >= search.max_asks:
                 return None
             node = leaf
         key = search.key(node)
@@ -822,12 +823,14 @@ def run_search(state: DialogueState, search: Search, value_for
                         search.update(single, "no")
             search.add_evidence(correction)
             continue
+        if kind == "unsure":
+            search.asks[key] -= 1  # not answered, so it may come back (not right away)
         search.update(node, kind)
         if kind in ("yes", "no"):
             search.said[key] = kind
         if kind == "yes" and node.constraint is not None:
             p, _ = search.posterior()
-            if p[model.index[node.id]] >= search.accept or search.asks[key] >= MAX_ASKS:
+            if p[model.index[node.id]] >= search.accept or search.asks[key] >= search.max_asks:
                 return question.proposed
     return None
 
@@ -835,7 +838,10 @@ def run_search(state: DialogueState, search: Search, value_for
 class _PosteriorMethod(QueryMethod):
     multi = False
     accept = ACCEPT
-    reask_only_contradicted = False
+    # A careful user is never asked the same thing twice (the engine's promise);
+    # eig-robust, for unreliable answers, re-asks contradicted ones up to MAX_ASKS times.
+    reask_only_contradicted = True
+    max_asks = 1
     user_prior = USER_PRIOR
 
     def run(self, state: DialogueState, explanation: str):
@@ -851,7 +857,7 @@ class _PosteriorMethod(QueryMethod):
         ground, _ = grounding_log_likelihood(model, state, ev, value_for)
         search = Search(state, model, ev, log_post + ground, exclude=set(state.excluded),
                         accept=self.accept, user_prior=np.array(self.user_prior),
-                        reask_only_contradicted=self.reask_only_contradicted)
+                        reask_only_contradicted=self.reask_only_contradicted, max_asks=self.max_asks)
         found: list[Constraint] = []
         first = yield from run_search(state, search, value_for)
         if first is None:
@@ -880,7 +886,8 @@ class _PosteriorMethod(QueryMethod):
                 # a clause gets a few questions at most: it is an offer, not a new search
                 more = Search(state, model, clause_ev, clause_log, none_log=float(np.logaddexp.reduce(clause_log)),
                               exclude={c.key for c in found} | set(state.excluded), found=list(found),
-                              budget=CLAUSE_BUDGET, accept=self.accept, user_prior=np.array(self.user_prior))
+                              budget=CLAUSE_BUDGET, accept=self.accept, user_prior=np.array(self.user_prior),
+                              max_asks=self.max_asks)
                 extra = yield from run_search(state, more, clause_value)
                 if extra is not None:
                     found.append(extra)
@@ -925,3 +932,4 @@ class EIGRobustMethod(_PosteriorMethod):
     accept = ACCEPT_ROBUST
     user_prior = USER_PRIOR_ROBUST
     reask_only_contradicted = False  # confirming again is the point
+    max_asks = MAX_ASKS

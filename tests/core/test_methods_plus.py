@@ -232,3 +232,32 @@ def test_robust_variant_survives_a_noisy_user(kitchen):
                       method="eig-robust", noise=0.1, seed=seed)
         found += outcome.constraint is not None and outcome.constraint.key == "max_speed(gripper, speed)"
     assert found >= 19
+
+
+@pytest.mark.parametrize("method", ["eig", "eig-multi"])
+@pytest.mark.parametrize("scenario_name, explanation", [
+    ("pouring", "you poured it next to the tupperware"),
+    ("pouring", "that went everywhere except where it should"),
+    ("handoff", "the mug wobbled around"),
+    ("cleaning", "that felt a bit much"),
+])
+def test_a_consistent_user_is_never_asked_the_same_question_twice(method, scenario_name, explanation):
+    from parsec_tui.core.engine import Dialogue
+    from parsec_tui.core.feedback import FeedbackScorer
+    from parsec_tui.core.simulated_user import SimulatedUser
+    from parsec_tui.core.tree import ParsecTree
+    from parsec_tui.scenario import load_scenario
+
+    scenario = load_scenario(scenario_name)
+    tree = ParsecTree.build(scenario.domain)
+    scorer = FeedbackScorer(scenario.domain)
+    for seed in range(3):
+        dialogue = Dialogue(tree, scorer, explanation, method, seed=seed)
+        user = SimulatedUser(scenario.domain, scenario.intended)
+        asked = []
+        while dialogue.question is not None:
+            if dialogue.question.kind == "yes_no":
+                asked.append(dialogue.question.text)
+            dialogue.answer(user.respond(dialogue.question))
+        assert len(asked) == len(set(asked)), asked
+        assert dialogue.outcome.constraint.key == scenario.intended[0].key
