@@ -162,6 +162,22 @@ class _Footprint:
         p = w.point(value, q)
         return p[:2], p[2] - 0.05, p[2] + 0.05, 0.04
 
+    def moves(self):
+        return self.world.moves(self.args[0]) or self.world.moves(self.args[1])
+
+    def _require_moving_part_and_fixed_object(self, relation: str) -> None:
+        """Bounds are planned only for a part the robot moves ``relation`` ("over", "under") a fixed object."""
+        if self.world.moves(self.args[1]) or not self.world.moves(self.args[0]):
+            raise EncodingError(f"I can only plan '{self.family}' for a part the robot moves {relation} a fixed "
+                                f"object; '{self.constraint.key}' is not of that kind")
+
+    def _position_box_terms(self, samples, lb, ub):
+        """Bounds keeping a's reference point inside [lb, ub] (world frame) at each sample."""
+        frame, point = self.world.reference(self.args[0])
+        w = self.world
+        return [Term(PositionConstraint(w.plant, w.plant.world_frame(), lb, ub, frame, point, w.plant_context), s, False)
+                for s in samples]
+
 
 class Above(_Footprint, ConstraintModel):
     """above(a, b) during the action: a's point is over b's footprint and higher than b's top.
@@ -186,22 +202,13 @@ class Above(_Footprint, ConstraintModel):
     def segment(self):
         return tuple(self.skill.action_segment)
 
-    def moves(self):
-        return self.world.moves(self.args[0]) or self.world.moves(self.args[1])
-
     def terms(self, samples):
-        a, b = self.args
-        if self.world.moves(b) or not self.world.moves(a):
-            raise EncodingError(f"I can only plan 'above' for a part the robot moves over a fixed object; "
-                                f"'{self.constraint.key}' is not of that kind")
-        fp = self.world.footprints[b]
+        self._require_moving_part_and_fixed_object("over")
+        fp = self.world.footprints[self.args[1]]
         half = max(fp.radius - MARGINS["position"], 0.005) / math.sqrt(2.0)  # square inside the disc
         lb = np.array([fp.centre[0] - half, fp.centre[1] - half, fp.top + MARGINS["position"]])
         ub = np.array([fp.centre[0] + half, fp.centre[1] + half, fp.top + 1.5])
-        frame, point = self.world.reference(a)
-        w = self.world
-        return [Term(PositionConstraint(w.plant, w.plant.world_frame(), lb, ub, frame, point, w.plant_context), s, False)
-                for s in samples]
+        return self._position_box_terms(samples, lb, ub)
 
 
 class Below(_Footprint, ConstraintModel):
@@ -216,20 +223,11 @@ class Below(_Footprint, ConstraintModel):
     def threshold(self):
         return 0.0
 
-    def moves(self):
-        return self.world.moves(self.args[0]) or self.world.moves(self.args[1])
-
     def terms(self, samples):
-        a, b = self.args
-        if self.world.moves(b) or not self.world.moves(a):
-            raise EncodingError(f"I can only plan 'below' for a part the robot moves under a fixed object; "
-                                f"'{self.constraint.key}' is not of that kind")
-        bottom = self.world.footprints[b].bottom - MARGINS["position"]
+        self._require_moving_part_and_fixed_object("under")
+        bottom = self.world.footprints[self.args[1]].bottom - MARGINS["position"]
         lb, ub = np.array([-10.0, -10.0, -10.0]), np.array([10.0, 10.0, bottom])
-        frame, point = self.world.reference(a)
-        w = self.world
-        return [Term(PositionConstraint(w.plant, w.plant.world_frame(), lb, ub, frame, point, w.plant_context), s, False)
-                for s in samples]
+        return self._position_box_terms(samples, lb, ub)
 
 
 class MinDistance(ConstraintModel):
