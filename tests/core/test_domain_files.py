@@ -68,16 +68,24 @@ def test_domain_errors_point_at_the_function(tmp_path):
         load_domain(path)
 
 
-def test_unreadable_yaml_names_the_line_or_the_problem(tmp_path):
-    from parsec_tui.yamlio import FileError, load_yaml
+@pytest.mark.parametrize("loader, what", [
+    ("parsec_tui.yamlio:load_yaml", "a YAML file"),
+    ("parsec_tui.script:load_script", "a script file"),
+    ("parsec_tui.evaluation.corpus:load_corpus", "an explanations file"),
+])
+def test_unreadable_person_files_name_the_line_or_the_problem(tmp_path, loader, what):
+    # scenario/domain YAML, scripts and corpora share yamlio.read_text_file
+    import importlib
 
-    latin1 = tmp_path / "latin1.yaml"
-    latin1.write_bytes(b"name: x\ntitle: caf\xe9\n")
+    module, name = loader.split(":")
+    load = getattr(importlib.import_module(module), name)
+    latin1 = tmp_path / "latin1.txt"
+    latin1.write_bytes(b"explain: ok\nanswer: caf\xe9\n")
     with pytest.raises(FileError, match="not UTF-8") as err:
-        load_yaml(latin1)
+        load(latin1)
     assert err.value.line == 2
-    with pytest.raises(FileError, match="is a directory, not a YAML file"):
-        load_yaml(tmp_path)
+    with pytest.raises(FileError, match=f"is a directory, not {what}"):
+        load(tmp_path)
 
 
 @pytest.mark.parametrize("bad, words", [

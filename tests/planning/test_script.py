@@ -55,13 +55,3 @@ def test_script_module_does_not_import_drake():
     code = "import sys, parsec_tui.script; sys.exit(1 if any(m.startswith('pydrake') for m in sys.modules) else 0)"
     assert subprocess.run([sys.executable, "-c", code]).returncode == 0
 
-
-def test_unreadable_scripts_name_the_line_or_the_problem(tmp_path):
-    # the same reader as scenario, domain and corpus files (yamlio.read_text_file)
-    latin1 = tmp_path / "latin1.txt"
-    latin1.write_bytes(b"explain: keep the cup upright\nanswer: caf\xe9\n")
-    with pytest.raises(FileError, match="not UTF-8") as err:
-        load_script(latin1)
-    assert err.value.line == 2
-    with pytest.raises(FileError, match="is a directory, not a script file"):
-        load_script(tmp_path)
