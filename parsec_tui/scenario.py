@@ -103,7 +103,11 @@ def load_scenario(path: str | Path) -> Scenario:
             raise doc.error("", f"missing field '{key}'")
     domain_field = data["domain"]
     if isinstance(domain_field, str):
-        domain = load_domain(path.parent / domain_field)
+        domain_path = path.parent / domain_field
+        if not domain_path.is_file():
+            raise doc.error("domain", f"no domain file at '{domain_field}' (looked for {domain_path}; "
+                                      "the path is relative to this scenario file)")
+        domain = load_domain(domain_path)
     elif isinstance(domain_field, dict):
         domain = domain_from_doc(doc, "domain")
     else:

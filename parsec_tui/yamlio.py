@@ -55,8 +55,7 @@ def _to_python(node: yaml.Node, path: str, lines: dict[str, int], loader: yaml.S
     if isinstance(node, yaml.MappingNode):
         out: dict[str, Any] = {}
         for key_node, value_node in node.value:
-            key = loader.construct_object(key_node, deep=True)
-            key = str(key)
+            key = str(_construct(key_node, path, loader))
             child = f"{path}.{key}" if path else key
             if key in out:
                 raise FileError(loader.name, f"duplicate key '{key}'", key_node.start_mark.line + 1, child)
@@ -66,7 +65,17 @@ def _to_python(node: yaml.Node, path: str, lines: dict[str, int], loader: yaml.S
         return out
     if isinstance(node, yaml.SequenceNode):
         return [_to_python(item, f"{path}[{i}]", lines, loader) for i, item in enumerate(node.value)]
-    return loader.construct_object(node, deep=True)
+    return _construct(node, path, loader)
+
+
+def _construct(node: yaml.Node, path: str, loader: yaml.SafeLoader) -> Any:
+    try:
+        return loader.construct_object(node, deep=True)
+    except yaml.MarkedYAMLError as exc:  # a tag such as !!python/object, which safe loading refuses
+        tag = str(node.tag).replace("tag:yaml.org,2002:", "!!")
+        raise FileError(loader.name, f"the YAML tag '{tag}' is not allowed ({exc.problem}); "
+                                     "write plain text, numbers, lists or mappings",
+                        node.start_mark.line + 1, path or None) from None
 
 
 def parse_yaml(text: str, path: str | Path = "<string>") -> Doc:

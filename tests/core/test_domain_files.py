@@ -110,3 +110,12 @@ def test_intended_value_must_be_positive(tmp_path, value):
                             f"  - constraint: upright(cup, angle)\n    values: {{angle: {value}}}\n")
     with pytest.raises(FileError, match=r"line 6.*intended\[0\]\.values\.angle.*greater than zero"):
         load_scenario(path)
+
+
+def test_yaml_tags_and_a_missing_domain_file_name_their_line(tmp_path):
+    # a tag safe loading refuses was a yaml ConstructorError traceback
+    with pytest.raises(FileError, match=r"line 2, field 'title': the YAML tag '!!python/object:os.system'"):
+        load_scenario(_write(tmp_path, "name: x\ntitle: !!python/object:os.system t\n"))
+    # a domain path that does not resolve points at the scenario's own 'domain' line
+    with pytest.raises(FileError, match=r"s.yaml, line 3, field 'domain': no domain file at 'domains/kitchn.yaml'"):
+        load_scenario(_write(tmp_path, "name: x\ntitle: t\ndomain: domains/kitchn.yaml\n"))
