@@ -135,6 +135,15 @@ def run(args: argparse.Namespace) -> int:
     outcome = repair(problem, scenario, responder, method=args.method, max_iterations=args.max_iterations,
                      seed=args.seed, on_event=on_event)
     record = outcome.record
+    if script is not None:
+        unused = responder.unused_lines()
+        if unused or script.trailing_undo:
+            what = f"lines {', '.join(map(str, unused))}" if unused else ""
+            if script.trailing_undo:
+                what += (" and " if what else "") + f"the final {script.trailing_undo} 'undo'"
+            # stderr, so that --json output stays one record
+            print(f"parsec-tui: note: {script.path}: {what} not used (the session ended before them)",
+                  file=sys.stderr)
     if viewer is not None:
         plans = [("faulty", outcome.baseline)]
         if outcome.final is not outcome.baseline:

@@ -70,12 +70,16 @@ class ScriptResponder:
         self.script = script
         self.override = explanation  # --explanation replaces the first explain: line
         self._answers: list = []
+        self._started = 0  # iterations whose explanation was taken
+        self._left: list[int] = []  # answer lines a finished dialogue did not need
 
     def explanation(self, iteration: int, last: PlanResult) -> str | None:
         if iteration >= len(self.script.iterations):
             return None
         item = self.script.iterations[iteration]
+        self._left += [a.line for a in self._answers]
         self._answers = list(item.answers)
+        self._started = max(self._started, iteration + 1)
         if iteration == 0 and self.override:
             return self.override
         return item.explanation.text
@@ -93,6 +97,14 @@ class ScriptResponder:
         """The dialogue refused the last answer: blame its script line."""
         return FileError(self.script.path, f"'{self._line.text}' does not answer \"{question.text}\": {exc}",
                          self._line.line)
+
+    def unused_lines(self) -> list[int]:
+        """Script lines the session never used: answers after a dialogue had ended, and the
+        explain:/answer: lines of iterations it never reached (repaired earlier, or out of turns)."""
+        lines = self._left + [a.line for a in self._answers]
+        for item in self.script.iterations[self._started:]:
+            lines += [item.explanation.line] + [a.line for a in item.answers]
+        return sorted(lines)
 
     def mode(self, iteration: int) -> str:
         return self.script.iterations[iteration].mode

@@ -69,3 +69,14 @@ def test_unwritable_html_path_is_said_before_planning(tmp_path, capsys):
         assert rc == 2
         assert "cannot write the replay" in captured.err and "Traceback" not in captured.err
         assert "loading the robot" not in captured.out  # nothing was planned
+
+
+def test_script_lines_the_session_never_used_are_noted_on_stderr(tmp_path, capsys):
+    # the dialogue ends after line 4; lines 5-6 and a second iteration would be silently ignored
+    script = tmp_path / "s.txt"
+    script.write_text("explain: you came way too close to me\nanswer: yes\nanswer: yes\nanswer: 30 cm\n"
+                      "answer: yes\nanswer: no\nexplain: and keep the cup upright\nanswer: yes\nundo\n")
+    rc = main(["run", "cleaning", "--script", str(script), "--method", "tree-nlp", "--json"])
+    captured = capsys.readouterr()
+    assert rc == 0 and json.loads(captured.out)["repaired"] is True
+    assert "lines 5, 6, 7, 8 and the final 1 'undo' not used" in captured.err
