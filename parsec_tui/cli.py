@@ -23,6 +23,27 @@ SUBCOMMANDS = {
 DEFAULT_SCENARIO = "handoff"
 
 
+def output_problem(path: str, directory: bool = False) -> str | None:
+    """Why an output file (or, with ``directory``, folder) cannot be written at ``path``, or None.
+
+    Missing parent folders are created, so a subcommand can say so before its long work.
+    """
+    import os
+    from pathlib import Path
+
+    target = Path(path)
+    if target.exists() and target.is_dir() != directory:
+        return "it is a directory" if target.is_dir() else "it is a file, not a folder"
+    folder = target if directory else target.parent
+    try:
+        folder.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        return exc.strerror or str(exc)
+    if not os.access(folder, os.W_OK) or not directory and target.exists() and not os.access(target, os.W_OK):
+        return "permission denied"
+    return None
+
+
 def build_parser(load: set[str] | None = None) -> tuple[argparse.ArgumentParser, dict[str, object]]:
     """The argument parser; subcommands in ``load`` (default: all) get their full arguments."""
     parser = argparse.ArgumentParser(

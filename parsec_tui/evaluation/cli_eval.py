@@ -108,6 +108,12 @@ def run(args: argparse.Namespace) -> int:
         if isinstance(exc, FileError):
             raise  # the CLI prints file errors with file and line
         return _error(str(exc))
+    from parsec_tui.cli import output_problem
+
+    for path, directory in ((args.json, False), (args.report, True)):
+        problem = path and output_problem(path, directory)
+        if problem:  # said now, not after the whole study has run
+            return _error(f"cannot write {path}: {problem}")
     ensure_wordnet()  # fail here with the install hint, not inside a worker
     jobs = args.jobs or default_jobs()
     jobs = min(jobs, sum(len(t.explanations) for t in tasks))

@@ -13,7 +13,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import os
 import sys
 
 from parsec_tui.core.methods import DEFAULT_METHOD
@@ -40,22 +39,6 @@ def add_parser(subparsers) -> None:
     p.add_argument("--html", metavar="FILE", help="write a self-contained replay of the faulty and repaired plan")
 
 
-def _unwritable(path: str) -> str | None:
-    """Why a file cannot be written at ``path`` (its folder is created if need be), or None."""
-    from pathlib import Path
-
-    target = Path(path)
-    if target.is_dir():
-        return "it is a directory"
-    try:
-        target.parent.mkdir(parents=True, exist_ok=True)
-    except OSError as exc:
-        return exc.strerror or str(exc)
-    if not os.access(target.parent, os.W_OK) or target.exists() and not os.access(target, os.W_OK):
-        return "permission denied"
-    return None
-
-
 def _say(args, text: str) -> None:
     if not args.json:
         print(text, flush=True)
@@ -79,7 +62,9 @@ def run(args: argparse.Namespace) -> int:
     scenario = load_scenario(args.scenario)
     script = load_script(args.script) if args.script else None  # bad lines fail before any planning
     if args.html:
-        problem_text = _unwritable(args.html)
+        from parsec_tui.cli import output_problem
+
+        problem_text = output_problem(args.html)
         if problem_text:  # said now, not after a minute of planning
             print(f"parsec-tui: cannot write the replay to {args.html}: {problem_text}", file=sys.stderr)
             return 2

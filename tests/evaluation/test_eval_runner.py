@@ -113,3 +113,14 @@ def test_a_registered_method_plugs_in_by_name(leaf_order_method, corpus):
     table = result.methods[leaf_order_method]
     assert table.found.all()
     assert len(set(table.questions.ravel())) == 1  # deterministic order: same count everywhere
+
+
+def test_unwritable_outputs_are_said_before_the_study_runs(tmp_path, capsys):
+    a_file = tmp_path / "taken"
+    a_file.write_text("x")
+    for extra, message in ((["--json", str(tmp_path)], "it is a directory"),
+                           (["--report", str(a_file)], "it is a file, not a folder")):
+        assert main(["eval", "handoff", "--methods", "nlp", "--trials", "1", *extra]) == 2
+        captured = capsys.readouterr()
+        assert "cannot write" in captured.err and message in captured.err
+        assert "dialogues in" not in captured.out  # no dialogue ran
