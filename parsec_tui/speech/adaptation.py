@@ -18,7 +18,7 @@ from pathlib import Path
 
 from .corpus import answer_sentences, generate_sentences, shipped_sentences
 from .common_words import load_common_words
-from .grammar import grammar_words
+from .grammar import grammar_words, pronunciation_variants
 from .vocabulary import DomainWords, words_of
 
 # One spelling per word, so homophones do not split the LM's counts.
@@ -67,7 +67,7 @@ class Adaptation:
     sentences: int = 0
 
 
-CACHE_VERSION = "3"  # bump when corpus.py or this module changes what gets built
+CACHE_VERSION = "4"  # bump when corpus.py or this module changes what gets built
 
 
 def cache_root() -> Path:
@@ -138,6 +138,8 @@ def build_adaptation(words: DomainWords, directory: Path | None = None, sentence
     prons = read_pronunciations(vocab)
     missing = sorted(vocab - set(prons))
     vocab = set(prons)
+    for w in grammar_words() & vocab:
+        prons[w] = pronunciation_variants(w, prons[w])
     # drop sentences with undictionaried words: the LM must not predict words the dict lacks
     corpus = [s for s in corpus if all(w in vocab for w in s.split())]
     # every dictionary word gets a unigram, so a domain word no template uses stays reachable

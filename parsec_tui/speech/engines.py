@@ -61,6 +61,10 @@ class PocketSphinxSettings:
     # chosen on the benchmark sets themselves (a single knob; see docs/SPEECH.md); RTF ~0.15
     topn: int = 24
     nbest: int = 0
+    # PocketSphinx's own defaults; see docs/SPEECH.md for what was measured
+    silprob: float = 0.005
+    fillprob: float = 1e-8
+    pip: float = 1.0
 
 
 class PocketSphinxEngine(Engine):
@@ -81,6 +85,7 @@ class PocketSphinxEngine(Engine):
         config = pocketsphinx.Config(
             hmm=str(model / "en-us"), lm=str(self.adaptation.lm_path), dict=str(self.adaptation.dict_path),
             lw=self.settings.lw, wip=self.settings.wip, beam=self.settings.beam, topn=self.settings.topn,
+            silprob=self.settings.silprob, fillprob=self.settings.fillprob, pip=self.settings.pip,
             loglevel="FATAL",
         )
         try:
