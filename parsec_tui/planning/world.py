@@ -19,6 +19,7 @@ from pydrake.multibody.plant import AddMultibodyPlantSceneGraph, MultibodyPlant
 from pydrake.systems.framework import DiagramBuilder
 
 from parsec_tui.planning.spec import ROBOT_PART_FRAMES, ROBOT_PARTS, SceneSpec
+from parsec_tui.yamlio import FileError
 
 MODELS_DIR = Path(__file__).resolve().parents[2] / "models"
 
@@ -46,6 +47,16 @@ class DistanceContext:
     pairs: int
 
 
+def _add_model(parser: Parser, url: str):
+    """Load one model file; a file Drake cannot read is a FileError naming it, not a RuntimeError."""
+    try:
+        return parser.AddModels(url=url)[0]
+    except RuntimeError as exc:
+        text = (str(exc).strip().splitlines() or [""])[0].removeprefix("error: ")
+        raise FileError(url, f"Drake could not load this model ({text}); fix the file or name another "
+                             "model in the scenario") from None
+
+
 class PlanningWorld:
     def __init__(self, scene: SceneSpec, builder: DiagramBuilder | None = None):
         """Build the world; with ``builder`` the caller adds more systems (a visualiser) and builds."""
@@ -57,18 +68,18 @@ class PlanningWorld:
         self.scene_graph: SceneGraph = scene_graph
         parser = Parser(plant)
         parser.package_map().AddPackageXml(str(MODELS_DIR / "package.xml"))
-        self.robot = parser.AddModels(url=scene.robot_model)[0]
+        self.robot = _add_model(parser, scene.robot_model)
         plant.WeldFrames(plant.world_frame(), plant.GetFrameByName("pedestal", self.robot))
         self.instances: dict[str, object] = {}
         for placement in list(scene.objects.values()) + list(scene.humans.values()):
-            instance = parser.AddModels(url=placement.model)[0]
+            instance = _add_model(parser, placement.model)
             plant.RenameModelInstance(instance, placement.name)
             body = plant.get_body(plant.GetBodyIndices(instance)[0])
             pose = RigidTransform(RollPitchYaw(0, 0, math.radians(placement.yaw_deg)), list(placement.position))
             plant.WeldFrames(plant.world_frame(), body.body_frame(), pose)
             self.instances[placement.name] = instance
         if scene.held is not None:
-            instance = parser.AddModels(url=scene.held_model)[0]
+            instance = _add_model(parser, scene.held_model)
             plant.RenameModelInstance(instance, scene.held)
             body = plant.get_body(plant.GetBodyIndices(instance)[0])
             plant.WeldFrames(plant.GetFrameByName("held_cup", self.robot), body.body_frame())

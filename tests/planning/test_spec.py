@@ -57,3 +57,13 @@ def test_the_three_scenarios_load():
         scenario = load_scenario(name)
         spec = load_planning_spec(scenario.doc, scenario.domain)
         assert spec.scene.held == "cup" and spec.intent.checks
+
+
+def test_a_model_file_drake_cannot_parse_is_a_file_error(tmp_path):
+    # was a pydrake RuntimeError traceback from Parser.AddModels
+    bad = tmp_path / "broken.sdf"
+    bad.write_text("<sdf version='1.7'><model name='x'><link name='a'>")
+    scenario, _ = edited(tmp_path, "table:  {model: table.sdf,", f"table:  {{model: 'file://{bad}',")
+    with pytest.raises(FileError) as err:
+        PlanningProblem.from_scenario(scenario)
+    assert str(err.value).startswith(f"file://{bad}: Drake could not load this model")
