@@ -296,6 +296,9 @@ class Dialogue:
         if self.question.kind == VALUE:
             if answer.kind == "yes" and self.question.suggested is not None:
                 answer = Answer.of_value(self.question.suggested, answer.text)
+            if answer.kind == "unsure":  # the answer parser offers "not sure"; say what helps
+                raise AnswerError(f"I need a value to plan with; a rough guess is fine, "
+                                  f"e.g. {_example(self.question.unit)}.")
             if answer.kind != "value" or answer.value is None:
                 raise AnswerError(f"Please give a value, e.g. {_example(self.question.unit)}.")
             if answer.value <= 0:

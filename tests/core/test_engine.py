@@ -89,6 +89,8 @@ def test_value_questions_reject_yes_no_and_non_positive(tiny):
         dialogue.answer(Answer.no())
     with pytest.raises(AnswerError):
         dialogue.answer(Answer.of_value(-1))
+    with pytest.raises(AnswerError, match="a rough guess is fine"):  # not "Please give a value"
+        dialogue.answer("not sure")
     assert dialogue.question.kind == VALUE  # nothing lost: the question is still pending
     assert dialogue.answer(Answer.of_value(0.25)) is None
     assert dialogue.outcome.constraint.value("distance") == 0.25
