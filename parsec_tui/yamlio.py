@@ -100,7 +100,7 @@ def read_text_file(path: str | Path, what: str = "a text file") -> str:
     """
     path = Path(path)
     try:
-        return path.read_text(encoding="utf-8")
+        return path.read_text(encoding="utf-8-sig")  # a BOM (some editors write one) is not text
     except FileNotFoundError:
         raise FileError(path, "file not found") from None
     except IsADirectoryError:

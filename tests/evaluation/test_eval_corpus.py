@@ -50,3 +50,12 @@ def test_project_corpus_has_enough_labelled_explanations(task):
     explanations = load_corpus(EXPLANATIONS / f"{task}.txt")
     assert len(explanations) >= 18
     assert {e.quality for e in explanations} == {"high", "low"}
+
+
+def test_a_byte_order_mark_does_not_hide_the_first_label(tmp_path):
+    # editors on Windows start UTF-8 files with a BOM; the first 'high|' must still be a label
+    path = tmp_path / "bom.txt"
+    path.write_bytes("\ufeffhigh|keep the cup upright\nlow|that was bad\n".encode("utf-8"))
+    first, second = load_corpus(path)
+    assert (first.text, first.quality) == ("keep the cup upright", "high")
+    assert second.quality == "low"
