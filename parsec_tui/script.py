@@ -12,7 +12,9 @@ A script is plain text, one turn per line (the TUI's "save session" writes the s
     give up                                                <- stop repairing
 
 Answers are read by the core answer parser, so anything the dialogue accepts works
-("y", "nope", "not sure", "30 cm", "a foot"). An ``explain:`` line whose iteration runs
+("y", "nope", "not sure", "30 cm", "a foot"). An ``explain:`` or ``answer:`` turn may name
+a WAV file instead (``answer: recordings/yes.wav``, relative to the script's folder): it is
+transcribed offline (parsec_tui.speech; an answer in the pending question's grammar). An ``explain:`` line whose iteration runs
 out of ``answer:`` lines ends that dialogue as "no constraint found". No Drake here.
 """
 

@@ -75,7 +75,7 @@ def run(args: argparse.Namespace) -> int:
 
     problem = PlanningProblem.from_scenario(scenario)
     if script is not None:
-        responder = ScriptResponder(script, args.explanation)
+        responder = ScriptResponder(script, args.explanation, scenario)
     else:
         responder = SimulatedResponder(scenario, args.explanation, mode=args.mode, seed=args.seed)
 

@@ -66,9 +66,10 @@ class SimulatedResponder:
 class ScriptResponder:
     """Replays ``explain:`` / ``answer:`` lines of a script; bad answers name their line."""
 
-    def __init__(self, script, explanation: str | None = None):
+    def __init__(self, script, explanation: str | None = None, scenario: Any = None):
         self.script = script
         self.override = explanation  # --explanation replaces the first explain: line
+        self.scenario = scenario  # its vocabulary adapts recognition of turns that name a WAV file
         self._answers: list = []
         self._started = 0  # iterations whose explanation was taken
         self._left: list[int] = []  # answer lines a finished dialogue did not need
@@ -82,14 +83,34 @@ class ScriptResponder:
         self._started = max(self._started, iteration + 1)
         if iteration == 0 and self.override:
             return self.override
-        return item.explanation.text
+        return self._heard(item.explanation, "free")
+
+    def _heard(self, line, mode: str) -> str:
+        """The line's text, or what is heard in the WAV file it names (relative to the script)."""
+        if not line.text.strip().lower().endswith(".wav"):
+            return line.text
+        from pathlib import Path
+
+        from parsec_tui.speech import SpeechError, script_turn_text
+
+        try:
+            return script_turn_text(line.text, Path(str(self.script.path)).parent, self.scenario, mode)
+        except SpeechError as exc:
+            raise FileError(self.script.path, str(exc), line.line) from None
 
     def answer(self, question: Question) -> Answer | None:
         if not self._answers:
             return None
         self._line = self._answers.pop(0)
+        text = self._line.text
+        if text.strip().lower().endswith(".wav"):
+            from parsec_tui.speech import mode_for
+
+            heard = self._heard(self._line, mode_for(question))  # the question's answer grammar
+            self._line = type(self._line)(self._line.line, f"{text.strip()} (heard '{heard}')")
+            text = heard
         try:
-            return parse_answer(self._line.text, question)
+            return parse_answer(text, question)
         except AnswerError as exc:
             raise self.answer_error(question, exc) from None
 
