@@ -27,13 +27,13 @@ from pathlib import Path
 
 from .adaptation import build_adaptation, normalise
 from .audio import read_wav, synthesis_available, synthesize
-from .bench_data import ANSWERS, EXPLANATIONS, STOP_WORDS, VOICES
+from .bench_data import ANSWERS, EXPLANATIONS, HELD_ANSWERS, HELD_VOICES, STOP_WORDS, VOICES
 from .engines import PocketSphinxEngine, PocketSphinxSettings
 from .vocabulary import load_domain_words
 
 ROOT = Path(__file__).resolve().parents[2]
-UNIT_TYPE = {"centimetres": "distance", "foot": "distance", "metres": "distance", "degrees": "angle",
-             "centimetres per second": "speed"}
+UNIT_TYPE = {"centimetres": "distance", "foot": "distance", "feet": "distance", "inches": "distance",
+             "metres": "distance", "degrees": "angle", "centimetres per second": "speed"}
 
 
 def machine() -> str:
@@ -118,6 +118,16 @@ def synthesize_set(folder: Path, name: str, texts: list[str]) -> list:
     return out
 
 
+def synthesize_answers(folder: Path, answers: list, voices: list, name: str = "answer") -> list:
+    out = []
+    for vi, (voice, speed) in enumerate(voices):
+        for ai, (text, kind, meaning) in enumerate(answers):
+            path = folder / f"{name}{vi}_{ai}.wav"
+            synthesize(text, path, voice, speed)
+            out.append((text, kind, meaning, f"{voice}@{speed}", read_wav(path)))
+    return out
+
+
 def synthesize_all(folder: Path, quick: bool) -> tuple[dict, list]:
     heldout = [text for _, text in load_heldout()]
     explanations = {
@@ -154,7 +164,7 @@ def meaning_of(text: str, question: _Question):
 
 
 def expected_meaning(kind: str, meaning, question: _Question):
-    if kind == "yes_no":
+    if kind == "yes_no" or isinstance(meaning, str):  # a value question answered "not sure"
         return (meaning,)
     value, unit = meaning
     spoken = f"{value} {unit}"
@@ -179,7 +189,7 @@ def bench_explanations(explanations, words, configs, out: dict, key: str) -> Non
     out[key] = rows
 
 
-def bench_answers(answers, words, out: dict) -> None:
+def bench_answers(answers, words, out: dict, key: str = "answers") -> None:
     from .speech_input import mode_for
 
     engine = PocketSphinxEngine(words)
@@ -187,7 +197,8 @@ def bench_answers(answers, words, out: dict) -> None:
     wrong = []
     audio = decode = 0.0
     for text, kind, meaning, voice, samples in answers:
-        question = _Question("yes_no") if kind == "yes_no" else _Question("value", UNIT_TYPE[meaning[1]])
+        question = (_Question("yes_no") if kind == "yes_no" else
+                    _Question("value", "distance" if isinstance(meaning, str) else UNIT_TYPE[meaning[1]]))
         result = engine.decode(samples, mode_for(question))
         audio += len(samples) / 16000
         decode += result.decode_seconds
@@ -199,10 +210,10 @@ def bench_answers(answers, words, out: dict) -> None:
             wrong.append(f"{voice}: '{text}' -> '{result.text}'")
     n = len(answers)
     yes_no = [a for a in answers if a[1] == "yes_no"]
-    out["answers"] = {"n": n, "meaning_right": round(right / n, 3), "exact": round(exact / n, 3),
+    out[key] = {"n": n, "meaning_right": round(right / n, 3), "exact": round(exact / n, 3),
                       "rtf": round(decode / audio, 3), "wrong": wrong,
                       "yes_no_n": len(yes_no)}
-    print(f"  answers right in meaning {right}/{n} ({right / n:.1%}), exact text {exact}/{n}, "
+    print(f"  {key} right in meaning {right}/{n} ({right / n:.1%}), exact text {exact}/{n}, "
           f"RTF {decode / audio:.3f}")
     for w in wrong:
         print(f"    wrong: {w}")
@@ -340,6 +351,8 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--vosk-model", metavar="DIR", help="also time Vosk with this model")
     parser.add_argument("--no-e2e", action="store_true", help="skip the end-to-end dialogue comparison")
     parser.add_argument("--json", metavar="FILE", help="write all numbers to FILE")
+    parser.add_argument("--answers-only", action="store_true",
+                        help="only the yes/no/value answers: the tuned set and the held-out set (~1 min)")
     args = parser.parse_args(argv)
     reason = synthesis_available()
     if reason:
@@ -350,6 +363,13 @@ def main(argv: list[str] | None = None) -> int:
     out: dict = {"machine": machine()}
     with tempfile.TemporaryDirectory() as tmp:
         folder = Path(tmp)
+        if args.answers_only:
+            bench_answers(synthesize_answers(folder, ANSWERS, VOICES[:2] if args.quick else VOICES), words, out)
+            held = synthesize_answers(folder, HELD_ANSWERS, HELD_VOICES, "held")
+            bench_answers(held, words, out, "answers_heldout")
+            if args.json:
+                Path(args.json).write_text(json.dumps(out, indent=2, ensure_ascii=False))
+            return 0
         explanations, answers = synthesize_all(folder, args.quick)
         print(f"voices {', '.join(f'{v}@{s}' for v, s in VOICES)}, one per utterance in turn")
         plain = PocketSphinxSettings(topn=4)
@@ -366,6 +386,7 @@ def main(argv: list[str] | None = None) -> int:
             ]
             bench_explanations(items, words, configs, out, key)
         bench_answers(answers, words, out)
+        bench_answers(synthesize_answers(folder, HELD_ANSWERS, HELD_VOICES, "held"), words, out, "answers_heldout")
         bench_start(words, out)
         if args.vosk_model:
             bench_vosk(args.vosk_model, explanations["heldout"][:6], out)

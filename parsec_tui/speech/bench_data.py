@@ -66,6 +66,19 @@ ANSWERS = [
     ("five centimetres per second", "value", (5, "centimetres per second")),
 ]
 
+# Held out: other phrasings and voices, never used to choose a grammar or setting
+HELD_ANSWERS = [
+    ("yep", "yes_no", "yes"), ("no thanks", "yes_no", "no"), ("i don't know", "yes_no", "unsure"),
+    ("correct", "yes_no", "yes"),
+    ("twelve centimetres", "value", (12, "centimetres")), ("two feet", "value", (2, "feet")),
+    ("sixty degrees", "value", (60, "degrees")), ("three inches", "value", (3, "inches")),
+    ("about twenty degrees", "value", (20, "degrees")),
+    ("ten centimetres per second", "value", (10, "centimetres per second")),
+    ("eighty centimetres", "value", (80, "centimetres")), ("forty five degrees", "value", (45, "degrees")),
+    ("one metre", "value", (1, "metres")), ("not sure", "value", "unsure"),
+]
+HELD_VOICES = [("en-gb-scotland", 145), ("en-us-nyc", 155), ("en-us+f2", 140), ("en-gb-x-gbclan", 175)]
+
 # (espeak-ng voice, words per minute): several voices and speeds
 VOICES = [("en-us", 150), ("en-gb", 135), ("en-us+f3", 170), ("en-gb-x-rp", 160),
           ("en-us+m3", 130), ("en-029", 150)]
