@@ -122,9 +122,10 @@ def run(args: argparse.Namespace) -> int:
     record = outcome.record
     if script is not None:
         unused = responder.unused_lines()
-        if unused or script.trailing_undo:
+        undo_unused = script.trailing_undo and not record.get("undone_at_end")
+        if unused or undo_unused:
             what = f"lines {', '.join(map(str, unused))}" if unused else ""
-            if script.trailing_undo:
+            if undo_unused:
                 what += (" and " if what else "") + f"the final {script.trailing_undo} 'undo'"
             # stderr, so that --json output stays one record
             print(f"parsec-tui: note: {script.path}: {what} not used (the session ended before them)",

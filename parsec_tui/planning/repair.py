@@ -133,6 +133,11 @@ class ScriptResponder:
     def undo(self, iteration: int) -> int:
         return self.script.iterations[iteration].undo_before
 
+    def trailing_undo(self) -> int:
+        """``undo`` lines after the last explanation: constraints taken back at the end
+        (only when the session got that far)."""
+        return self.script.trailing_undo if self._started >= len(self.script.iterations) else 0
+
 
 @dataclass
 class RepairOutcome:
@@ -210,25 +215,36 @@ def repair(problem: PlanningProblem, scenario, responder: Responder, *, method: 
             continue
         entry["questions"] = outcome.to_json(scenario.domain)["questions"]
         constraint = outcome.constraint
-        item = ActiveConstraint(constraint, responder.mode(iteration))
-        active.append(item)
-        entry.update(constraint=constraint.key, rendered=constraint.render(scenario.domain), mode=item.mode,
+        mode = responder.mode(iteration)
+        for found in outcome.constraints:  # eig-multi may find several in one turn
+            active.append(ActiveConstraint(found, mode))
+            emit("constraint", {"constraint": found, "mode": mode})
+        entry.update(constraint=constraint.key, rendered=constraint.render(scenario.domain), mode=mode,
                      values=dict(constraint.lifted))
-        emit("constraint", {"constraint": constraint, "mode": item.mode})
+        if len(outcome.constraints) > 1:
+            entry["constraints"] = [c.key for c in outcome.constraints]
         plan = problem.plan(active)
         last = plan
         entry["plan"] = plan.to_json()
         record["iterations"].append(entry)
         emit("plan", {"plan": plan, "entry": entry})
         if not plan.solver_success or plan.constraint_violations:
-            # This constraint cannot be met with the others: drop it, keep the last good plan.
-            active.pop()
+            # These constraints cannot be met with the others: drop them, keep the last good plan.
+            del active[len(active) - len(outcome.constraints):]
             entry["dropped"] = True
             continue
         final = plan
         if plan.success:
             record["repaired"] = True
             break
+    trailing = min(getattr(responder, "trailing_undo", lambda: 0)(), len(active))
+    if trailing:
+        # The session ended by taking constraints back: the result is the plan without them.
+        for _ in range(trailing):
+            emit("undo", {"constraint": active.pop().key})
+        final = problem.plan(active)
+        record["undone_at_end"] = trailing
+        record["repaired"] = bool(final.success)
     record["constraints"] = [{"constraint": a.key, "mode": a.mode, "values": dict(a.constraint.lifted)}
                              for a in active]
     record["final"] = final.to_json()

@@ -81,3 +81,24 @@ def test_running_out_of_script_gives_up_without_repair(problem, scorer_for):
     assert outcome.record["iterations"][0]["constraint"] is None
     assert outcome.record.get("gave_up") is True
     assert outcome.final is outcome.baseline
+
+
+def test_a_final_undo_takes_the_constraint_back(problem, scorer_for):
+    """A session that repaired the skill and then undid the fix replays as not repaired."""
+    scenario = load_scenario("handoff")
+    said = []
+
+    def record(kind, data):
+        if kind == "question":
+            a = data["answer"]
+            said.append(f"answer: {a.value:g} degrees" if a.kind == "value" else f"answer: {a.kind}")
+
+    explanation = EXPLANATIONS["handoff"][0]
+    repair(problem("handoff"), scenario, SimulatedResponder(scenario, explanation),
+           scorer=scorer_for(scenario), on_event=record)
+    script = parse_script("\n".join([f"explain: {explanation}", *said, "undo"]), "s.txt")
+    outcome = repair(problem("handoff"), scenario, ScriptResponder(script), scorer=scorer_for(scenario))
+    assert outcome.record["iterations"][0]["plan"]["success"] is True
+    assert outcome.record["undone_at_end"] == 1
+    assert outcome.record["repaired"] is False and outcome.active == []
+    assert outcome.record["constraints"] == []
