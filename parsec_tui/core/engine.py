@@ -15,7 +15,7 @@ Answers, so the engine holds no driver-specific logic.
 from __future__ import annotations
 
 import random
-from collections.abc import Generator, Iterable
+from collections.abc import Callable, Generator, Iterable
 from dataclasses import dataclass, field
 from typing import Any, Literal
 
@@ -162,6 +162,9 @@ class DialogueState:
             if key in tree.by_key:
                 self.pruned[tree.by_key[key].id] = True
         self.turns: list[tuple[Question, Answer]] = []
+        # A method with its own belief over the leaves (e.g. a posterior) sets this, so a
+        # display can show what the method itself ranks first: () -> [(leaf, belief)].
+        self.leaf_ranking: Callable[[], list[tuple[Node, float]]] | None = None
         self.yes_no_questions = 0
         self.followups = 0
 

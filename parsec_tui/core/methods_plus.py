@@ -858,6 +858,7 @@ class _PosteriorMethod(QueryMethod):
         search = Search(state, model, ev, log_post + ground, exclude=set(state.excluded),
                         accept=self.accept, user_prior=np.array(self.user_prior),
                         reask_only_contradicted=self.reask_only_contradicted, max_asks=self.max_asks)
+        state.leaf_ranking = _ranking(search)
         found: list[Constraint] = []
         first = yield from run_search(state, search, value_for)
         if first is None:
@@ -888,6 +889,7 @@ class _PosteriorMethod(QueryMethod):
                               exclude={c.key for c in found} | set(state.excluded), found=list(found),
                               budget=CLAUSE_BUDGET, accept=self.accept, user_prior=np.array(self.user_prior),
                               max_asks=self.max_asks)
+                state.leaf_ranking = _ranking(more)
                 extra = yield from run_search(state, more, clause_value)
                 if extra is not None:
                     found.append(extra)
@@ -899,6 +901,14 @@ class _PosteriorMethod(QueryMethod):
         if LEARNING.enabled and ev.unknown:
             LEARNING.teach(state.domain, ev.unknown, _taught_elements(state.domain, ev, resolved))
         return resolved
+
+
+def _ranking(search: Search):
+    """The search's posterior over leaves, best first (what the TUI shows as candidates)."""
+    def ranked() -> list[tuple[Node, float]]:
+        p, _ = search.posterior()
+        return [(search.model.leaves[i], float(p[i])) for i in np.argsort(-p, kind="stable")]
+    return ranked
 
 
 def further_clauses(explanation: str) -> list[str]:

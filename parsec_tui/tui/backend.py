@@ -80,6 +80,10 @@ def candidates(dialogue: Any, domain: Any, count: int = 4) -> list[str]:
     state = getattr(dialogue, "state", None)
     if state is None:
         return []
+    ranking = getattr(state, "leaf_ranking", None)
+    if ranking is not None:  # the method's own belief (a posterior probability)
+        best = [(n, p) for n, p in ranking() if state.is_open(n)][:count]
+        return [f"{n.constraint.key}  ({p:.0%})" for n, p in best if n.constraint is not None]
     leaves = [n for n in state.tree.leaves if state.is_open(n)]
     best = state.by_score(leaves)[:count]
     return [f"{n.constraint.key}  ({state.node_scores[n.id]:.2f})" for n in best if n.constraint is not None]
