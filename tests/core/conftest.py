@@ -1,5 +1,7 @@
 import pytest
 
+from parsec_tui.core.tree import LEAF, ROOT, TYPE
+
 from parsec_tui.core.domain import domain_from_doc
 from parsec_tui.yamlio import parse_yaml
 
@@ -43,3 +45,17 @@ def make_domain(text: str = TINY_DOMAIN):
 @pytest.fixture
 def tiny():
     return make_domain()
+
+
+def assert_parents_are_subsets(tree, domain):
+    """Algorithm 3's invariant: every parent is a subset of each of its children."""
+    for node in tree.nodes:
+        for child in node.children:
+            if node.kind == ROOT:
+                continue
+            if node.kind == TYPE:
+                assert domain.values[child.params[0]].type == node.params[0]
+            elif child.kind == LEAF:
+                assert child.param_set == node.param_set
+            else:
+                assert node.param_set < child.param_set

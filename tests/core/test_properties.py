@@ -7,7 +7,8 @@ from parsec_tui.core.domain import domain_from_doc
 from parsec_tui.core.engine import Dialogue
 from parsec_tui.core.feedback import ElementScores
 from parsec_tui.core.simulated_user import SimulatedUser
-from parsec_tui.core.tree import LEAF, ROOT, TYPE, ParsecTree
+from parsec_tui.core.tree import ParsecTree
+from tests.core.conftest import assert_parents_are_subsets
 from parsec_tui.yamlio import Doc
 
 TYPES = {"objects": "discrete", "humans": "discrete", "distance": "lifted", "angle": "lifted"}
@@ -62,16 +63,7 @@ def test_every_leaf_is_reachable_and_parents_are_subsets(domain):
     tree = ParsecTree.build(domain)
     reachable = _reachable(tree)
     assert all(leaf.id in reachable for leaf in tree.leaves)
-    for node in tree.nodes:
-        for child in node.children:
-            if node.kind == ROOT:
-                continue
-            if node.kind == TYPE:
-                assert domain.values[child.params[0]].type == node.params[0]
-            elif child.kind == LEAF:
-                assert child.param_set == node.param_set
-            else:
-                assert node.param_set < child.param_set
+    assert_parents_are_subsets(tree, domain)
 
 
 @given(domains(), st.data())

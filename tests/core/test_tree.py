@@ -1,6 +1,7 @@
 """Algorithm 3 on a domain small enough to check by hand."""
 
-from parsec_tui.core.tree import COMBO, LEAF, ROOT, TYPE, ParsecTree
+from parsec_tui.core.tree import COMBO, ROOT, TYPE, ParsecTree
+from tests.core.conftest import assert_parents_are_subsets
 
 
 def _by_params(tree):
@@ -34,17 +35,7 @@ def test_tiny_tree_nodes_and_edges(tiny):
 
 
 def test_every_parent_is_a_subset_of_its_children(tiny):
-    tree = ParsecTree.build(tiny)
-    for node in tree.nodes:
-        for child in node.children:
-            if node.kind == ROOT:
-                continue
-            if node.kind == TYPE:
-                assert tiny.values[child.params[0]].type == node.params[0]
-            elif child.kind == LEAF:
-                assert child.param_set == node.param_set
-            else:
-                assert node.param_set < child.param_set
+    assert_parents_are_subsets(ParsecTree.build(tiny), tiny)
 
 
 def test_symmetric_functions_get_one_leaf_per_pair():
