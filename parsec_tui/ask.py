@@ -59,6 +59,9 @@ def run(args: argparse.Namespace) -> int:
     tree = ParsecTree.build(scenario.domain)
     scorer = FeedbackScorer(scenario.domain)
     t0 = time.perf_counter()
+    scorer.wn  # load WordNet first, so score_seconds is the scoring alone
+    wordnet_seconds = time.perf_counter() - t0
+    t0 = time.perf_counter()
     scores = scorer.score(explanation)
     score_seconds = time.perf_counter() - t0
     if not args.json and not scores.values:
@@ -95,6 +98,7 @@ def run(args: argparse.Namespace) -> int:
         record = outcome.to_json(scenario.domain)
         record["scenario"] = scenario.name
         record["explanation"] = explanation
+        record["wordnet_load_seconds"] = round(wordnet_seconds, 3)
         record["score_seconds"] = round(score_seconds, 4)
         if user is not None:
             record["intended"] = [c.key for c in scenario.intended]
