@@ -3,6 +3,8 @@
 A script is plain text, one turn per line (the TUI's "save session" writes the same format):
 
     # a comment; blank lines are ignored
+    method: eig                                            <- optional, before the first explain:
+                                                              (the query method the answers were given to)
     explain: You spilled the tea, keep the cup upright     <- starts a repair iteration
     answer: yes                                            <- answers the next question
     answer: no
@@ -25,7 +27,7 @@ from pathlib import Path
 
 from parsec_tui.yamlio import FileError, read_text_file
 
-KEYWORDS = ("explain", "answer", "mode")
+KEYWORDS = ("explain", "answer", "mode", "method")
 MODES = ("bound", "cost")
 
 
@@ -51,12 +53,14 @@ class Script:
     iterations: list[ScriptIteration]
     gives_up: bool = False
     trailing_undo: int = 0
+    method: str | None = None  # the query method the session's answers were given to
 
 
 def parse_script(text: str, path: str | Path = "<script>") -> Script:
     iterations: list[ScriptIteration] = []
     pending_undo = 0
     gives_up = False
+    method = None
     for number, raw in enumerate(text.splitlines(), start=1):
         line = raw.strip()
         if not line or line.startswith("#"):
@@ -74,10 +78,15 @@ def parse_script(text: str, path: str | Path = "<script>") -> Script:
         keyword = keyword.strip().lower()
         rest = rest.strip()
         if not sep or keyword not in KEYWORDS:
-            raise FileError(path, f"expected 'explain: ...', 'answer: ...', 'mode: bound|cost', 'undo' or "
+            raise FileError(path, f"expected 'explain: ...', 'answer: ...', 'mode: bound|cost', 'method: ...', 'undo' or "
                                   f"'give up', got '{line[:40]}'", number)
         if not rest:
             raise FileError(path, f"'{keyword}:' needs some text after it", number)
+        if keyword == "method":
+            if iterations:
+                raise FileError(path, "'method:' must come before the first 'explain:' line", number)
+            method = rest
+            continue
         if keyword == "explain":
             iterations.append(ScriptIteration(ScriptLine(number, rest), undo_before=pending_undo))
             pending_undo = 0
@@ -92,7 +101,7 @@ def parse_script(text: str, path: str | Path = "<script>") -> Script:
             iterations[-1].mode = rest.lower()
     if not iterations:
         raise FileError(path, "the script has no 'explain:' line, so there is nothing to repair with")
-    return Script(Path(path), iterations, gives_up, pending_undo)
+    return Script(Path(path), iterations, gives_up, pending_undo, method)
 
 
 def load_script(path: str | Path) -> Script:

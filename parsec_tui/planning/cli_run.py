@@ -29,7 +29,8 @@ def add_parser(subparsers) -> None:
                      help="replay explain:/answer: lines from FILE (format: parsec_tui/script.py)")
     p.add_argument("--explanation", metavar="TEXT",
                    help="what went wrong (default: the script's first explain: line, or the scenario's example)")
-    p.add_argument("--method", default=DEFAULT_METHOD, help=f"query method (default {DEFAULT_METHOD})")
+    p.add_argument("--method", default=None,
+                   help=f"query method (default: the script's method: line, else {DEFAULT_METHOD})")
     p.add_argument("--mode", choices=("bound", "cost"), default="bound",
                    help="how --simulate adds constraints (default bound; scripts say mode: per iteration)")
     p.add_argument("--max-iterations", type=int, default=3, help="explanations to try before giving up (3)")
@@ -49,10 +50,6 @@ def run(args: argparse.Namespace) -> int:
     from parsec_tui.scenario import load_scenario
     from parsec_tui.script import load_script
 
-    if args.method not in available_methods():
-        print(f"parsec-tui: unknown method '{args.method}' (known: {', '.join(available_methods())})",
-              file=sys.stderr)
-        return 2
     if args.explanation is not None and not args.explanation.strip():
         print("parsec-tui: the explanation is empty; say in a few words what went wrong", file=sys.stderr)
         return 2
@@ -61,6 +58,13 @@ def run(args: argparse.Namespace) -> int:
         return 2
     scenario = load_scenario(args.scenario)
     script = load_script(args.script) if args.script else None  # bad lines fail before any planning
+    # a script replays best under the method its answers were given to
+    args.method = args.method or (script.method if script else None) or DEFAULT_METHOD
+    if args.method not in available_methods():
+        where = f" (from {args.script})" if script is not None and script.method == args.method else ""
+        print(f"parsec-tui: unknown method '{args.method}'{where} (known: {', '.join(available_methods())})",
+              file=sys.stderr)
+        return 2
     if args.html:
         from parsec_tui.cli import output_problem
 

@@ -84,6 +84,8 @@ def script_lines(records: Iterable[dict[str, Any]]) -> list[str]:
         event = record["event"]
         if event == "scenario":
             lines.append(f"# scenario: {record.get('name', '')} ({record.get('path', '')})")
+            if record.get("method") and not any(x.startswith("explain:") for x in lines):
+                lines.append(f"method: {record['method']}")
         elif event == "explanation":
             lines.append(f"explain: {_one_line(record['text'])}")
         elif event == "answer":

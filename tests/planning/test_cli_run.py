@@ -80,3 +80,11 @@ def test_script_lines_the_session_never_used_are_noted_on_stderr(tmp_path, capsy
     captured = capsys.readouterr()
     assert rc == 0 and json.loads(captured.out)["repaired"] is True
     assert "lines 5, 6, 7, 8 and the final 1 'undo' not used" in captured.err
+
+
+def test_a_scripts_method_line_is_used_and_checked(tmp_path, capsys):
+    script = tmp_path / "s.txt"
+    script.write_text("method: bogus\nexplain: the cup spilled\nanswer: yes\n")
+    assert main(["run", "handoff", "--script", str(script)]) == 2
+    err = capsys.readouterr().err
+    assert "unknown method 'bogus'" in err and str(script) in err and "Traceback" not in err

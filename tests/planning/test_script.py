@@ -55,3 +55,12 @@ def test_script_module_does_not_import_drake():
     code = "import sys, parsec_tui.script; sys.exit(1 if any(m.startswith('pydrake') for m in sys.modules) else 0)"
     assert subprocess.run([sys.executable, "-c", code]).returncode == 0
 
+
+
+def test_a_script_names_the_method_its_answers_were_given_to():
+    from parsec_tui.script import parse_script
+
+    script = parse_script("method: tree\nexplain: the cup spilled\nanswer: yes\n", "s.txt")
+    assert script.method == "tree"
+    with pytest.raises(FileError, match="line 2.*before the first 'explain:'"):
+        parse_script("explain: the cup spilled\nmethod: tree\n", "s.txt")
