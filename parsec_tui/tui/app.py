@@ -477,6 +477,9 @@ class ParsecApp(App[int]):
             self.tree_pane.tree_view.mark(asked.node, turns.get(asked.node.id, "unsure"))
         self.dialogue, self.question = message.dialogue, message.question
         self.tree_pane.show_candidates(backend.candidates(self.dialogue, self.scenario.domain))
+        scores = getattr(getattr(self.dialogue, "state", None), "scores", None)
+        if message.answered is None and scores is not None and not scores.values:
+            self.say("note", "I did not recognise any of those words, so I will ask step by step.")
         if self.question is not None:
             self.tree_pane.tree_view.show_current(self.question.node)
             self.say("robot", self.question.text)

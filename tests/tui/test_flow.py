@@ -350,3 +350,16 @@ def test_an_unknown_method_is_one_line_and_exit_code_2(capsys):
 
     assert run_tui("handoff", method="bogus") == 2
     assert "unknown method 'bogus'" in capsys.readouterr().err
+
+
+async def test_an_explanation_with_no_known_word_is_said_and_asked_step_by_step(data_dir):
+    from .conftest import asking_or_idle
+
+    app = make_app("handoff", data_dir=data_dir)
+    async with app.run_test(size=SIZE) as pilot:
+        await settle(app, pilot, until=lambda a: a.phase == "explain" and a.planner is not None)
+        await type_text(app, pilot, "blorf zzkt")
+        await settle(app, pilot, until=asking_or_idle)
+        texts = [t.text for t in app.conversation.turns]
+        assert any("did not recognise any of those words" in t for t in texts)
+        assert app.phase == "asking"  # and the dialogue goes on
