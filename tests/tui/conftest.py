@@ -81,6 +81,13 @@ async def type_text(app, pilot, text: str) -> None:
     await pilot.press("enter")
 
 
+async def explain_until_asked(app, pilot, explanation: str) -> None:
+    """Wait for the explanation prompt, explain, and wait for the first question."""
+    await settle(app, pilot, until=lambda a: a.phase == "explain")
+    await type_text(app, pilot, explanation)
+    await settle(app, pilot, until=lambda a: a.phase == "asking")
+
+
 async def drive(app, pilot, explanation: str, user=None, max_turns: int = 80) -> None:
     """Explain, then answer each question as ``user`` (a core SimulatedUser) would, by keys."""
     from parsec_tui.core.simulated_user import SimulatedUser

@@ -6,7 +6,7 @@ import time
 
 import pytest
 
-from .conftest import SCENARIOS, SIZE, drive, make_app, settle, type_text, wait_until
+from .conftest import SCENARIOS, SIZE, drive, explain_until_asked, make_app, settle, type_text, wait_until
 from .fakes import FakePlanner
 
 EXPLANATIONS = {
@@ -68,9 +68,7 @@ async def test_first_screen_says_how_the_skill_failed_without_waiting():
 async def test_typed_words_answer_yes_no_questions():
     app = make_app("handoff")
     async with app.run_test(size=SIZE) as pilot:
-        await settle(app, pilot, until=lambda a: a.phase == "explain")
-        await type_text(app, pilot, "the cup tilted too much")
-        await settle(app, pilot, until=lambda a: a.phase == "asking")
+        await explain_until_asked(app, pilot, "the cup tilted too much")
         first = app.question
         await type_text(app, pilot, "nope")
         await settle(app, pilot, until=lambda a: a.phase == "asking")
@@ -81,9 +79,7 @@ async def test_typed_words_answer_yes_no_questions():
 async def test_a_bad_answer_gets_a_friendly_line_and_the_question_stays():
     app = make_app("handoff")
     async with app.run_test(size=SIZE) as pilot:
-        await settle(app, pilot, until=lambda a: a.phase == "explain")
-        await type_text(app, pilot, "keep the cup upright")
-        await settle(app, pilot, until=lambda a: a.phase == "asking")
+        await explain_until_asked(app, pilot, "keep the cup upright")
         while app.question.kind != "value":
             key = "y" if app.question.node.constraint is None or app.question.node.constraint.key == "upright(cup, angle)" else "n"
             await pilot.press(key)
@@ -326,9 +322,7 @@ async def test_the_saved_script_is_what_run_script_reads(data_dir):
 async def test_buttons_answer_and_not_sure_is_accepted():
     app = make_app("handoff")
     async with app.run_test(size=SIZE) as pilot:
-        await settle(app, pilot, until=lambda a: a.phase == "explain")
-        await type_text(app, pilot, "the cup tilted too much")
-        await settle(app, pilot, until=lambda a: a.phase == "asking")
+        await explain_until_asked(app, pilot, "the cup tilted too much")
         first = app.question
         await pilot.click("#btn-unsure")
         await settle(app, pilot, until=lambda a: a.phase == "asking")
