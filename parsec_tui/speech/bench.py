@@ -27,7 +27,8 @@ from pathlib import Path
 
 from .adaptation import build_adaptation, normalise
 from .audio import read_wav, synthesis_available, synthesize
-from .bench_data import ANSWERS, EXPLANATIONS, HELD_ANSWERS, HELD_VOICES, STOP_WORDS, VOICES
+from .bench_data import (ANSWERS, EXPLANATIONS, HELD2_ANSWERS, HELD2_VOICES, HELD_ANSWERS, HELD_VOICES,
+                         STOP_WORDS, VOICES)
 from .engines import PocketSphinxEngine, PocketSphinxSettings
 from .vocabulary import load_domain_words
 
@@ -352,7 +353,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--no-e2e", action="store_true", help="skip the end-to-end dialogue comparison")
     parser.add_argument("--json", metavar="FILE", help="write all numbers to FILE")
     parser.add_argument("--answers-only", action="store_true",
-                        help="only the yes/no/value answers: the tuned set and the held-out set (~1 min)")
+                        help="only the yes/no/value answers: the tuned set and the two held-out sets (~1 min)")
     args = parser.parse_args(argv)
     reason = synthesis_available()
     if reason:
@@ -367,6 +368,8 @@ def main(argv: list[str] | None = None) -> int:
             bench_answers(synthesize_answers(folder, ANSWERS, VOICES[:2] if args.quick else VOICES), words, out)
             held = synthesize_answers(folder, HELD_ANSWERS, HELD_VOICES, "held")
             bench_answers(held, words, out, "answers_heldout")
+            held2 = synthesize_answers(folder, HELD2_ANSWERS, HELD2_VOICES, "heldtwo")
+            bench_answers(held2, words, out, "answers_heldout2")
             if args.json:
                 Path(args.json).write_text(json.dumps(out, indent=2, ensure_ascii=False))
             return 0
@@ -387,6 +390,8 @@ def main(argv: list[str] | None = None) -> int:
             bench_explanations(items, words, configs, out, key)
         bench_answers(answers, words, out)
         bench_answers(synthesize_answers(folder, HELD_ANSWERS, HELD_VOICES, "held"), words, out, "answers_heldout")
+        bench_answers(synthesize_answers(folder, HELD2_ANSWERS, HELD2_VOICES, "heldtwo"), words, out,
+                      "answers_heldout2")
         bench_start(words, out)
         if args.vosk_model:
             bench_vosk(args.vosk_model, explanations["heldout"][:6], out)

@@ -89,3 +89,18 @@ it's my me i you your yours he she his her him we us our they them their this th
 there here so too very way much far please must should would could can will let has have had
 when while with without without on in at by for from as than then because just right off up
 down into onto over under get got going gone come came put keep stop make move hold""".split())
+
+# A second held-out set, written before the answer changes of the n-best/confirmation work
+# (docs/SPEECH.md): new phrasings and voices, so a mechanism chosen on the two sets above
+# can be checked on answers it never saw.
+HELD2_ANSWERS = [
+    ("absolutely", "yes_no", "yes"), ("nah", "yes_no", "no"), ("i think so", "yes_no", "yes"),
+    ("no idea", "yes_no", "unsure"), ("that's right", "yes_no", "yes"), ("definitely not", "yes_no", "no"),
+    ("eight centimetres", "value", (8, "centimetres")), ("thirty five degrees", "value", (35, "degrees")),
+    ("one foot", "value", (1, "foot")), ("four inches", "value", (4, "inches")),
+    ("fifty centimetres", "value", (50, "centimetres")),
+    ("twenty centimetres per second", "value", (20, "centimetres per second")),
+    ("seventy degrees", "value", (70, "degrees")), ("two metres", "value", (2, "metres")),
+    ("about fifteen centimetres", "value", (15, "centimetres")), ("no idea", "value", "unsure"),
+]
+HELD2_VOICES = [("en-gb-x-gbcwmd", 150), ("en-us+m5", 165), ("en-gb+f4", 145), ("en-us+klatt2", 140)]
