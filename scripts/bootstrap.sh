@@ -39,6 +39,16 @@ fi
 .venv/bin/python -m pip install -q --upgrade pip
 .venv/bin/python -m pip install -q -e '.[dev]'
 
+# Optional English speech model: Moonshine tiny-en ships inside the moonshine-voice 0.1.0 wheel
+# (~56 MB, MIT; later versions download the model at run time, which cannot work offline).
+# Set-up carries on without it: speech then falls back to PocketSphinx's built-in model.
+if ! .venv/bin/python -c 'from parsec_tui.speech.engines import moonshine_model_dir as m; import sys; sys.exit(m() is None)' 2>/dev/null; then
+    if ! .venv/bin/python -m pip install -q 'moonshine-voice==0.1.0'; then
+        echo "bootstrap: could not install moonshine-voice==0.1.0 (optional English speech model);" \
+             "speech will use PocketSphinx" >&2
+    fi
+fi
+
 # WordNet for NLTK, in the venv's own nltk_data (on NLTK's default search path).
 .venv/bin/python -m parsec_tui.core.wordnet_data --install
 echo "bootstrap: ready"

@@ -12,12 +12,13 @@ from .errors import SpeechError
 def add_parser(subparsers) -> argparse.ArgumentParser:
     p = subparsers.add_parser(
         "transcribe", help="recognise speech in a WAV file (offline)",
-        description="Recognise one utterance in a WAV file with PocketSphinx (built in) or Vosk, "
+        description="Recognise one utterance in a WAV file with Moonshine (English, set-up installs it), PocketSphinx (built in) or Vosk, "
                     "adapted to the scenario's vocabulary.")
     p.add_argument("wav", metavar="FILE.wav", help="audio file (converted to 16 kHz mono with sox if needed)")
     p.add_argument("--scenario", dest="speech_scenario", metavar="S", default=None,
                    help="scenario file or name whose domain adapts the recogniser (default: kitchen domain)")
-    p.add_argument("--engine", choices=("pocketsphinx", "vosk"), default="pocketsphinx")
+    p.add_argument("--engine", choices=("pocketsphinx", "vosk", "moonshine"), default=None,
+                   help="default: vosk when a model is set, else moonshine when installed, else pocketsphinx")
     p.add_argument("--vosk-model", metavar="DIR", default=None,
                    help="Vosk model directory (else $PARSEC_VOSK_MODEL or vosk_model in the config file)")
     from .engines import MODES
@@ -37,10 +38,10 @@ def _domain_for(scenario_arg):
 
 
 def run(args) -> int:
-    from .speech_input import SpeechInput
+    from .speech_input import SpeechInput, default_engine
 
     try:
-        speech = SpeechInput(args.engine, domain=_domain_for(getattr(args, "speech_scenario", None)),
+        speech = SpeechInput(args.engine or default_engine(), domain=_domain_for(getattr(args, "speech_scenario", None)),
                              vosk_model=args.vosk_model)
         speech.start()  # a bad model directory is reported before the audio file
         transcript = speech.transcribe_wav(args.wav, args.mode)

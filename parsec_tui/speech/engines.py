@@ -30,6 +30,9 @@ class Decoding:
     text: str
     nbest: list[str]
     decode_seconds: float
+    # False when the recogniser has reason to doubt an answer (two recognisers disagree, or the
+    # one that gave it heard something that is no answer): the caller should confirm it
+    confident: bool = True
 
 
 class Engine:
@@ -216,3 +219,75 @@ def check_vosk_model_dir(model_dir: Path) -> None:
     if not ((model_dir / "am" / "final.mdl").is_file() or (model_dir / "final.mdl").is_file()):
         raise ModelDirError(f"{model_dir} is not a Vosk model directory (no am/final.mdl inside); "
                             "point --vosk-model at the unpacked model folder")
+
+
+MOONSHINE_PACKAGE = "moonshine-voice==0.1.0"
+
+
+def moonshine_model_dir() -> Path | None:
+    """The English model the moonshine-voice 0.1.0 wheel ships (tiny-en), or None when absent."""
+    try:
+        from moonshine_voice.utils import get_model_path
+    except (ImportError, OSError):  # not installed, or its shared library does not load here
+        return None
+    path = Path(get_model_path("tiny-en"))
+    return path if (path / "encoder_model.ort").is_file() else None
+
+
+class MoonshineEngine(Engine):
+    """Moonshine tiny-en (English encoder-decoder, MIT) for free speech; answers fused with PocketSphinx.
+
+    The model ships in the moonshine-voice 0.1.0 wheel (later versions download it at run
+    time, which cannot work offline). Moonshine has no grammar, so an answer is decoded twice:
+    by Moonshine, freely, and by PocketSphinx in the question's answer grammar
+    (``answers.fuse_answer``). Moonshine's reading is taken when it is a well-formed answer of
+    the question's kind, else the grammar's; the result is ``confident`` only when both
+    recognisers mean the same thing.
+    """
+
+    name = "moonshine"
+
+    def __init__(self, words: DomainWords | None = None, model_dir: str | Path | None = None,
+                 grammar_engine: Engine | None = None):
+        started = time.perf_counter()
+        try:
+            from moonshine_voice import ModelArch, Transcriber
+        except (ImportError, OSError):
+            raise EngineMissing(f"Moonshine is not installed (pip install {MOONSHINE_PACKAGE})") from None
+        model_dir = Path(model_dir).expanduser() if model_dir else moonshine_model_dir()
+        if model_dir is None or not (model_dir / "encoder_model.ort").is_file():
+            raise ModelDirError(f"no Moonshine English model found in {model_dir or 'moonshine-voice'} "
+                                f"(pip install {MOONSHINE_PACKAGE}: later versions download it at run time)")
+        try:
+            self.transcriber = Transcriber(str(model_dir), ModelArch.TINY)
+        except Exception as exc:  # MoonshineError, OSError from the shared library
+            raise ModelDirError(f"{model_dir}: Moonshine could not load this model ({exc})") from None
+        self.model_dir = model_dir
+        self.grammar_engine = grammar_engine
+        if self.grammar_engine is None and words is not None:
+            self.grammar_engine = PocketSphinxEngine(words)
+        self.start_seconds = time.perf_counter() - started
+
+    def describe(self) -> str:
+        return "moonshine (tiny-en English; answers checked against PocketSphinx's grammar)"
+
+    def transcribe(self, data: np.ndarray) -> str:
+        floats = (data.astype(np.float32) / 32768.0).tolist()
+        result = self.transcriber.transcribe_without_streaming(floats, 16000)
+        return normalise(" ".join(line.text for line in result.lines if line.text))
+
+    def decode(self, samples: np.ndarray, mode: str = "free") -> Decoding:
+        started = time.perf_counter()
+        _check_mode(mode)
+        data = np.asarray(samples, dtype=np.int16)
+        if len(data) < MIN_SAMPLES:
+            return Decoding("", [], time.perf_counter() - started)
+        heard = self.transcribe(data)
+        if mode == "free" or self.grammar_engine is None:
+            return Decoding(heard, [], time.perf_counter() - started)
+        from .answers import fuse_answer
+
+        grammar = self.grammar_engine.decode(data, mode).text
+        text, confident = fuse_answer(heard, grammar, mode)
+        return Decoding(text, [t for t in (heard, grammar) if t and t != text], time.perf_counter() - started,
+                        confident)

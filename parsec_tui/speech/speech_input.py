@@ -22,11 +22,19 @@ import numpy as np
 
 from .audio import SAMPLE_RATE, AudioSource, MicrophoneSource, collect, microphone_status, read_wav
 from .config import config_path, how_to_add_vosk_model, resolve_vosk_model
-from .engines import MODES, Engine, PocketSphinxEngine, VoskEngine
+from .engines import MODES, Engine, MoonshineEngine, PocketSphinxEngine, VoskEngine, moonshine_model_dir
 from .errors import SpeechError
 from .vocabulary import DomainWords, load_domain_words
 
-ENGINES = ("pocketsphinx", "vosk")
+ENGINES = ("pocketsphinx", "vosk", "moonshine")
+
+
+def default_engine() -> str:
+    """The engine to use when none is named: Vosk when a model is set (flag/env/config), else
+    Moonshine when its English model is installed (set-up installs it), else PocketSphinx."""
+    if resolve_vosk_model().path is not None:
+        return "vosk"
+    return "moonshine" if moonshine_model_dir() is not None else "pocketsphinx"
 
 # listening states passed to on_state, in order
 LISTENING, DECODING, DONE = "listening", "decoding", "done"
@@ -42,6 +50,8 @@ class Transcript:
     decode_seconds: float
     mode: str = "free"
     heard: str = ""
+    # False when an answer should be confirmed before use (see answers.fuse_answer)
+    confident: bool = True
 
     def as_json(self) -> dict[str, Any]:
         """The ``transcribe --json`` object."""
@@ -90,6 +100,8 @@ class SpeechInput:
             if self._engine is None:
                 if self.engine_name == "pocketsphinx":
                     engine: Engine = PocketSphinxEngine(self.words)
+                elif self.engine_name == "moonshine":
+                    engine = MoonshineEngine(self.words)
                 else:
                     engine = VoskEngine(self.vosk_setting.path, self.words)
                 self._engine = engine
@@ -107,6 +119,8 @@ class SpeechInput:
         """Engine label for the UI, e.g. 'pocketsphinx (built-in English)'."""
         if self.engine_name == "pocketsphinx":
             return "pocketsphinx (built-in English)"
+        if self.engine_name == "moonshine":
+            return "moonshine (tiny-en English)"
         return f"vosk ({self.vosk_setting.path})"
 
     def status_hint(self) -> str:
@@ -114,6 +128,10 @@ class SpeechInput:
         if self.engine_name == "vosk":
             return f"Speech: Vosk, model {self.vosk_setting.path} (from {self.vosk_setting.source})"
         setting = resolve_vosk_model()
+        if self.engine_name == "moonshine":
+            return ("Speech: Moonshine tiny-en (English; answers checked against PocketSphinx's grammar)"
+                    + ("" if setting.path is None else f"; a Vosk model is set ({setting.path}): "
+                       "start with --engine vosk to use it"))
         if setting.path is None:
             return how_to_add_vosk_model()
         return (f"Speech: PocketSphinx (built-in English); a Vosk model is set ({setting.path}): "
@@ -127,7 +145,8 @@ class SpeechInput:
         result = engine.decode(samples, mode)
         text = result.text
         return Transcript(text=text, engine=self.engine_name, audio_seconds=round(len(samples) / SAMPLE_RATE, 3),
-                          decode_seconds=round(result.decode_seconds, 3), mode=mode, heard=result.text)
+                          decode_seconds=round(result.decode_seconds, 3), mode=mode, heard=result.text,
+                          confident=result.confident)
 
     def transcribe_wav(self, path: str | Path, mode: str = "free") -> Transcript:
         return self.transcribe_samples(read_wav(path), mode)

@@ -86,7 +86,7 @@ def test_transcribe_command_prints_the_json_contract(speak, capsys):
     from parsec_tui.cli import main
 
     assert main(["transcribe", str(speak("keep the gripper away from the laptop")), "--scenario", "handoff",
-                 "--json"]) == 0
+                 "--engine", "pocketsphinx", "--json"]) == 0
     data = json.loads(capsys.readouterr().out)
     assert set(data) == {"text", "engine", "audio_seconds", "decode_seconds"}
     assert data["engine"] == "pocketsphinx" and "laptop" in data["text"]
