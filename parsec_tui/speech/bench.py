@@ -190,11 +190,40 @@ def bench_explanations(explanations, words, configs, out: dict, key: str) -> Non
     out[key] = rows
 
 
-def bench_answers(answers, words, out: dict, key: str = "answers") -> None:
+def moonshine_engine(words):
+    """The Moonshine engine, or None (printed) when its model is not installed."""
+    from .engines import MoonshineEngine
+    from .errors import SpeechError
+
+    try:
+        return MoonshineEngine(words)
+    except SpeechError as exc:
+        print(f"  moonshine: {exc}")
+        return None
+
+
+def bench_moonshine_explanations(explanations, words, out: dict, key: str) -> None:
+    engine = moonshine_engine(words)
+    if engine is None:
+        return
+    domain_words = build_adaptation(words).content_words
+    score = Score()
+    for text, voice, samples in explanations:
+        result = engine.decode(samples, "free")
+        score.add(text, result.text, domain_words, voice, len(samples) / 16000, result.decode_seconds)
+    row = out.setdefault(key, {})["moonshine tiny-en, free decoding"] = score.row()
+    print(f"  {'moonshine tiny-en, free decoding':58s} recall {row['content_recall']:.3f}  domain "
+          f"{row['domain_recall']:.3f}  precision {row['content_precision']:.3f}  WER {row['wer']:.3f}"
+          f"  RTF {row['rtf']:.3f}  per voice {row['per_voice']}", flush=True)
+
+
+def bench_answers(answers, words, out: dict, key: str = "answers", engine=None) -> None:
     from .speech_input import mode_for
 
-    engine = PocketSphinxEngine(words)
+    engine = engine or PocketSphinxEngine(words)
+    key = key if engine.name == "pocketsphinx" else f"{key}_{engine.name}"
     right = exact = 0
+    sure = sure_wrong = 0
     wrong = []
     audio = decode = 0.0
     for text, kind, meaning, voice, samples in answers:
@@ -207,15 +236,19 @@ def bench_answers(answers, words, out: dict, key: str = "answers") -> None:
         ok = got == expected_meaning(kind, meaning, question)
         right += ok
         exact += result.text == text
+        sure += result.confident
+        sure_wrong += result.confident and not ok
         if not ok:
-            wrong.append(f"{voice}: '{text}' -> '{result.text}'")
+            wrong.append(f"{voice}: '{text}' -> '{result.text}'" + ("" if result.confident else " (would confirm)"))
     n = len(answers)
     yes_no = [a for a in answers if a[1] == "yes_no"]
     out[key] = {"n": n, "meaning_right": round(right / n, 3), "exact": round(exact / n, 3),
                       "rtf": round(decode / audio, 3), "wrong": wrong,
-                      "yes_no_n": len(yes_no)}
+                      "yes_no_n": len(yes_no), "confident": sure, "confident_wrong": sure_wrong}
     print(f"  {key} right in meaning {right}/{n} ({right / n:.1%}), exact text {exact}/{n}, "
-          f"RTF {decode / audio:.3f}")
+          f"RTF {decode / audio:.3f}; marked confident {sure}/{n}, of them wrong {sure_wrong}"
+          + ("" if engine.name == "pocketsphinx" else
+             f"; with a confirmation of the other {n - sure}, wrong meanings reaching the dialogue: {sure_wrong}"))
     for w in wrong:
         print(f"    wrong: {w}")
 
@@ -233,6 +266,17 @@ def bench_start(words, out: dict) -> None:
         started = time.perf_counter()
         PocketSphinxEngine(words, build_adaptation(words))
         warm.append(time.perf_counter() - started)
+    from .engines import MoonshineEngine, moonshine_model_dir
+
+    if moonshine_model_dir() is not None:
+        ms = []
+        for _ in range(3):
+            with tempfile.TemporaryDirectory() as tmp:
+                started = time.perf_counter()
+                MoonshineEngine(grammar_engine=PocketSphinxEngine(words, build_adaptation(words, directory=Path(tmp))))
+                ms.append(time.perf_counter() - started)
+        out["start_seconds_moonshine"] = round(max(ms), 3)
+        print(f"  moonshine start (model + PocketSphinx answer grammars, cold), worst of 3: {max(ms):.3f} s")
     out["start_seconds_cold"] = round(max(times), 3)
     out["start_seconds_warm"] = round(max(warm), 3)
     print(f"  engine start, worst of 3: cold (builds LM + dictionary) {max(times):.3f} s, "
@@ -365,11 +409,14 @@ def main(argv: list[str] | None = None) -> int:
     with tempfile.TemporaryDirectory() as tmp:
         folder = Path(tmp)
         if args.answers_only:
-            bench_answers(synthesize_answers(folder, ANSWERS, VOICES[:2] if args.quick else VOICES), words, out)
-            held = synthesize_answers(folder, HELD_ANSWERS, HELD_VOICES, "held")
-            bench_answers(held, words, out, "answers_heldout")
-            held2 = synthesize_answers(folder, HELD2_ANSWERS, HELD2_VOICES, "heldtwo")
-            bench_answers(held2, words, out, "answers_heldout2")
+            sets = [("answers", synthesize_answers(folder, ANSWERS, VOICES[:2] if args.quick else VOICES)),
+                    ("answers_heldout", synthesize_answers(folder, HELD_ANSWERS, HELD_VOICES, "held")),
+                    ("answers_heldout2", synthesize_answers(folder, HELD2_ANSWERS, HELD2_VOICES, "heldtwo"))]
+            ms = moonshine_engine(words)
+            for key, items in sets:
+                bench_answers(items, words, out, key)
+                if ms is not None:
+                    bench_answers(items, words, out, key, ms)
             if args.json:
                 Path(args.json).write_text(json.dumps(out, indent=2, ensure_ascii=False))
             return 0
@@ -388,10 +435,14 @@ def main(argv: list[str] | None = None) -> int:
                  {"extra_sentences": [t for t, _, _ in items] * 20}),
             ]
             bench_explanations(items, words, configs, out, key)
-        bench_answers(answers, words, out)
-        bench_answers(synthesize_answers(folder, HELD_ANSWERS, HELD_VOICES, "held"), words, out, "answers_heldout")
-        bench_answers(synthesize_answers(folder, HELD2_ANSWERS, HELD2_VOICES, "heldtwo"), words, out,
-                      "answers_heldout2")
+            bench_moonshine_explanations(items, words, out, key)
+        ms = moonshine_engine(words)
+        for key, items in (("answers", answers),
+                           ("answers_heldout", synthesize_answers(folder, HELD_ANSWERS, HELD_VOICES, "held")),
+                           ("answers_heldout2", synthesize_answers(folder, HELD2_ANSWERS, HELD2_VOICES, "heldtwo"))):
+            bench_answers(items, words, out, key)
+            if ms is not None:
+                bench_answers(items, words, out, key, ms)
         bench_start(words, out)
         if args.vosk_model:
             bench_vosk(args.vosk_model, explanations["heldout"][:6], out)
