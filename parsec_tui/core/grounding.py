@@ -25,3 +25,7 @@ class Grounding(Protocol):
 
     def preview(self, constraint: Constraint) -> str | None:
         """A sentence on what adding ``constraint`` would change, or None."""
+
+    def movable(self, constraint: Constraint) -> bool | None:
+        """Can the robot's motion change whether ``constraint`` holds at all? False for a
+        relation the scene fixes (two objects that are never moved); None if unknown."""

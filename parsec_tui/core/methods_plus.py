@@ -77,6 +77,7 @@ ETA_CAREFUL, ETA_CARELESS = 0.02, 0.15  # how often a user's yes/no is wrong
 USER_PRIOR = np.array([0.95, 0.05])  # P(careful), P(careless) before any answer
 USER_PRIOR_ROBUST = np.array([0.8, 0.2])  # eig-robust expects more careless answers
 EPSILON_GROUNDING = 0.05  # the failed plan's verdict on the intended constraint is wrong
+EPSILON_FEASIBLE = 0.05  # the intended constraint is one the planner cannot satisfy
 PROPOSE = 0.5  # propose the top leaf once it is this likely
 BITS_TO_QUESTIONS = 1.5  # questions still needed per bit of posterior entropy (≥ 1 bit each)
 ACCEPT = 0.85  # a "yes" to a proposal ends the dialogue once the leaf is this likely
@@ -373,9 +374,8 @@ def _order_factor(figure: int | None, ground: int | None, relation: int) -> floa
 THRESHOLD_RANGE = {"distance": (0.05, 1.0), "angle": (5.0, 60.0), "speed": (0.02, 0.5)}
 
 
-def _violation_probability(state: DialogueState, constraint: Constraint) -> float | None:
+def violation_probability(grounding, domain, constraint: Constraint) -> float | None:
     """P(the failed plan violates ``constraint``), marginalising an unknown limit."""
-    grounding = state.grounding
     movable = getattr(grounding, "movable", None)  # optional: can the motion change it at all?
     if callable(movable):
         try:
@@ -389,7 +389,7 @@ def _violation_probability(state: DialogueState, constraint: Constraint) -> floa
         return None
     if verdict is not None:
         return 1.0 if verdict else 0.0
-    lifted = constraint.lifted_types(state.domain)
+    lifted = constraint.lifted_types(domain)
     bound = FAMILY_BOUND.get(constraint.function.name)
     if len(lifted) != 1 or bound is None or lifted[0] not in THRESHOLD_RANGE:
         return None
@@ -405,6 +405,17 @@ def _violation_probability(state: DialogueState, constraint: Constraint) -> floa
     return 1.0 - below if bound == "min" else below
 
 
+def _feasible(grounding, constraint: Constraint) -> bool | None:
+    """Optional ``grounding.feasible(c)``: could the robot still do its skill with c?"""
+    feasible = getattr(grounding, "feasible", None)
+    if not callable(feasible):
+        return None
+    try:
+        return feasible(constraint)
+    except Exception:  # no evidence, not an error
+        return None
+
+
 def grounding_log_likelihood(model: LeafModel, state: DialogueState, ev: Evidence,
                              value_for) -> tuple[np.ndarray, dict[str, float | None]]:
     """log P(G | l): if l is the fix, the failed plan violates it (up to ε); evidence on
@@ -415,7 +426,7 @@ def grounding_log_likelihood(model: LeafModel, state: DialogueState, ev: Evidenc
     if state.grounding is None:
         return out, verdicts
     for c in model.constraints:
-        verdicts[c.key] = _violation_probability(state, value_for(c))
+        verdicts[c.key] = violation_probability(state.grounding, state.domain, value_for(c))
     judged = [v for v in verdicts.values() if v is not None]
     if not judged:
         return out, verdicts
@@ -427,6 +438,17 @@ def grounding_log_likelihood(model: LeafModel, state: DialogueState, ev: Evidenc
         fix = (1 - EPSILON_GROUNDING) * p + EPSILON_GROUNDING * (1 - p)  # P(G_l | l is the fix)
         other = q * p + (1 - q) * (1 - p)  # P(G_l | some other leaf is)
         out[j] = math.log(fix / other)
+    # Re-planned with each candidate (PlanGrounding.feasible): the fix is one the robot can
+    # satisfy while doing its skill, up to ε (a person may ask for the impossible; the
+    # planner then says so). Same form as above, with r = the share of feasible leaves.
+    feasible = {c.key: _feasible(state.grounding, c) for c in model.constraints}
+    screened = [f for f in feasible.values() if f is not None]
+    if screened:
+        r = min(max(sum(screened) / len(screened), 1e-3), 1 - 1e-3)
+        for j, c in enumerate(model.constraints):
+            f = feasible[c.key]
+            if f is not None:
+                out[j] += math.log((1 - EPSILON_FEASIBLE) / r) if f else math.log(EPSILON_FEASIBLE / (1 - r))
     return out, verdicts
 
 

@@ -6,6 +6,7 @@ no planning; results are cached per constraint because methods ask about many le
 
 from __future__ import annotations
 
+import copy
 from typing import Any
 
 from parsec_tui.planning.constraints import EncodingError
@@ -24,6 +25,7 @@ class PlanGrounding:
         span = times[-1] - times[0]
         self.s = (times - times[0]) / span if span > 0 else times * 0.0
         self._measured: dict[str, tuple[float, bool | None] | None] = {}
+        self.screened: dict = {}  # key -> screen.Screened, once the feasibility screen has run
         problem.world.tabulate_distances(self.qs)
 
     def _evaluate(self, constraint) -> tuple[float, bool | None] | None:
@@ -60,12 +62,41 @@ class PlanGrounding:
         out = self._evaluate(constraint)
         return None if out is None else out[0]
 
+    def movable(self, constraint: Any) -> bool | None:
+        """Can the robot's motion change whether ``constraint`` holds? A relation fixed by
+        the scene (the bowl's place beside the plate) is no repair, whatever it measures."""
+        try:
+            return bool(self.problem.model(constraint).moves())
+        except (EncodingError, KeyError, ValueError):
+            return None
+
+    def feasible(self, constraint: Any) -> bool | None:
+        """Could the robot still do its skill with ``constraint`` added (from the
+        feasibility screen, ``planning.screen``)? None when it was not screened."""
+        found = self.screened.get(constraint.key)
+        return None if found is None else found.feasible
+
+    def use_screen(self, table: dict) -> "PlanGrounding":
+        """This evidence plus the feasibility screen, as a new object (the screen only
+        holds for the plan it was made from: the run with no constraint added)."""
+        other = copy.copy(self)
+        other.screened = dict(table)
+        return other
+
     def preview(self, constraint: Any) -> str | None:
         out = self._evaluate(constraint)
         if out is None:
             return None
         model = self.problem.model(constraint)
         worst, violated = out
+        screened = self.screened.get(constraint.key)
+        if screened is not None and not screened.feasible:
+            return ("I could not find a motion that does this and still does the task, even with a mild "
+                    "limit, so adding it would likely make planning fail.")
+        planned = f"{constraint.key}{constraint.lifted}" if constraint.lifted else constraint.key
+        if screened is not None and screened.planned == planned and screened.measured_after is not None:
+            return (f"I re-planned with it: the {model.quantity} becomes {model.format(screened.measured_after)} "
+                    f"(it was {model.format(worst)}).")
         where = "during the action" if model.segment() != (0.0, 1.0) else "on the failed run"
         words = {"max": "reaches", "min": "gets down to"}[model.worst]
         sentence = f"{where.capitalize()}, the {model.quantity} {words} {model.format(worst)}"

@@ -1,0 +1,253 @@
+"""Feasibility screen: re-plan the skill with each candidate constraint, before any question.
+
+A constraint the robot cannot satisfy while still doing its skill (keep the cup upright
+while pouring, keep the gripper over a vase out of reach) is no repair the person can
+want, whatever the words say; one it can satisfy is shown with its consequence ("the
+offset becomes 8 cm; it was 49 cm"). The dialogue reads both through
+``PlanGrounding.feasible`` / ``PlanGrounding.replanned``.
+
+Only candidates the failed plan may violate are screened (one it already satisfies is
+no fix either, and the grounding says so without planning). A candidate whose limit is
+still unknown is planned with the mildest limit a person might ask for that the failed
+plan breaks: if even that is impossible, every stricter one is too.
+
+Screening a scenario plans ~100-170 candidates (20-60 s on one core), so the result is
+cached on disk under a hash of everything that decides it (scenario, domain and model
+files, this module's version, drake's version) and computed in a separate process
+(``python -m parsec_tui.planning.screen SCENARIO``) so that it never blocks a UI.
+"""
+
+from __future__ import annotations
+
+import argparse
+import hashlib
+import json
+import math
+import os
+import sys
+import time
+from dataclasses import asdict, dataclass
+from pathlib import Path
+from typing import Any
+
+SCREEN_VERSION = 1  # bump when what a screen computes changes
+MILD = 0.1  # the mildest limit asked for: 10% better than the failed plan measured
+
+
+@dataclass
+class Screened:
+    key: str  # the candidate's key (without a value)
+    feasible: bool
+    planned: str  # the constraint actually planned (with the limit used, if any)
+    measured_before: float | None
+    measured_after: float | None
+    seconds: float
+
+
+def mild_limit(constraint, domain, measured: float | None, worst: str) -> Any:
+    """``constraint`` with the mildest plausible limit the failed plan breaks, or None
+    when it has no single lifted value or nothing was measured."""
+    from parsec_tui.core.methods_plus import THRESHOLD_RANGE
+
+    lifted = constraint.lifted_types(domain)
+    if constraint.is_resolved(domain):
+        return constraint
+    if len(lifted) != 1 or measured is None or not math.isfinite(measured) or lifted[0] not in THRESHOLD_RANGE:
+        return None
+    low, high = THRESHOLD_RANGE[lifted[0]]
+    if worst == "max":  # an upper limit (tilt, speed, distance at most)
+        value = min(max(measured * (1 - MILD), low), high)
+    else:  # a lower limit (distance at least)
+        value = min(max(measured * (1 + MILD), low), high)
+    return constraint.with_value(lifted[0], value)
+
+
+def candidates(tree, grounding, domain) -> list:
+    """Leaves the failed plan may violate (screening the others would tell nothing)."""
+    from parsec_tui.core.methods_plus import violation_probability
+
+    out = []
+    for leaf in tree.leaves:
+        p = violation_probability(grounding, domain, leaf.constraint)
+        if p is None or p > 0.0:
+            out.append(leaf.constraint)
+    return out
+
+
+def screen(problem, baseline, tree, domain, progress=None, only: set[str] | None = None) -> dict[str, Screened]:
+    """Plan each candidate alone from scratch (never from another candidate's plan);
+    ``only``: the keys to screen (a share of the work for one process)."""
+    grounding = baseline.grounding
+    todo = [c for c in candidates(tree, grounding, domain) if only is None or c.key in only]
+    out: dict[str, Screened] = {}
+    for i, c in enumerate(todo):
+        started = time.perf_counter()
+        try:
+            model = problem.model(c)
+            before = grounding.measured(c)
+            planned = mild_limit(c, domain, before, model.worst)
+        except Exception:  # noqa: BLE001 - a candidate the planner cannot encode is no evidence
+            planned, before = None, None
+        if planned is None:
+            continue
+        result = problem.plan([planned], seed_from_last=False)
+        after = None
+        if result.trajectory is not None and result.solver_success:
+            try:
+                after = type(grounding)(problem, result).measured(planned)
+            except Exception:  # noqa: BLE001
+                after = None
+        feasible = bool(result.solver_success and not result.constraint_violations)
+        out[c.key] = Screened(c.key, feasible, f"{planned.key}{planned.lifted}" if planned.lifted else planned.key,
+                              before, after, time.perf_counter() - started)
+        if progress:
+            progress(i + 1, len(todo))
+    problem.last_good = baseline if baseline.success else None  # screening must not move the skill
+    return out
+
+
+# --------------------------------------------------------------------------- cache
+
+
+def _files_for(scenario) -> list[Path]:
+    root = Path(__file__).resolve().parents[2]
+    files = [Path(scenario.path)]
+    domain_field = scenario.doc.data.get("domain") if hasattr(scenario.doc, "data") else None
+    if isinstance(domain_field, str):  # else the domain is inline, inside the scenario file
+        files.append(Path(scenario.path).parent / domain_field)
+    models = root / "models"
+    if models.is_dir():
+        files += sorted(p for p in models.rglob("*") if p.is_file())
+    return files
+
+
+def cache_key(scenario) -> str:
+    import pydrake
+
+    h = hashlib.sha256(f"screen v{SCREEN_VERSION} drake {getattr(pydrake, '__version__', '?')}".encode())
+    for path in _files_for(scenario):
+        h.update(str(path.name).encode())
+        try:
+            h.update(path.read_bytes())
+        except OSError:
+            pass
+    # the planner's own code decides feasibility too (a change to this module's way of
+    # screening bumps SCREEN_VERSION instead, so that rewording a message keeps the cache)
+    for module in ("planner.py", "constraints.py", "world.py", "spec.py"):
+        p = Path(__file__).with_name(module)
+        if p.exists():
+            h.update(p.read_bytes())
+    return h.hexdigest()[:20]
+
+
+def cache_dir() -> Path:
+    override = os.environ.get("PARSEC_CACHE_DIR")
+    if override:
+        return Path(override) / "screen"
+    from platformdirs import user_cache_dir
+
+    return Path(user_cache_dir("parsec-tui")) / "screen"
+
+
+def cache_path(scenario) -> Path:
+    return cache_dir() / f"{scenario.name}-{cache_key(scenario)}.json"
+
+
+def load_cached(scenario) -> dict[str, Screened] | None:
+    path = cache_path(scenario)
+    try:
+        data = json.loads(path.read_text())
+        return {k: Screened(**v) for k, v in data["screened"].items()}
+    except (OSError, ValueError, KeyError, TypeError):
+        return None
+
+
+def save(scenario, table: dict[str, Screened]) -> Path:
+    path = cache_path(scenario)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_suffix(".tmp")
+    tmp.write_text(json.dumps({"version": SCREEN_VERSION, "scenario": str(scenario.path),
+                               "screened": {k: asdict(v) for k, v in table.items()}}, indent=1))
+    tmp.replace(path)  # atomic: a reader never sees half a file
+    for stale in path.parent.glob(f"{scenario.name}-*.json"):  # screens of older files or code
+        if stale != path:
+            stale.unlink(missing_ok=True)
+    return path
+
+
+def _screen_share(path: str, keys: list[str]) -> dict[str, Screened]:
+    """Worker process: its own plant and failed plan, then its share of the candidates."""
+    from parsec_tui.core.tree import ParsecTree
+    from parsec_tui.planning.planner import PlanningProblem
+    from parsec_tui.scenario import load_scenario
+
+    scenario = load_scenario(path)
+    problem = PlanningProblem.from_scenario(scenario)
+    baseline = problem.plan([])
+    if baseline.trajectory is None:
+        return {}
+    return screen(problem, baseline, ParsecTree.build(scenario.domain), scenario.domain, only=set(keys))
+
+
+def screened_for(scenario, problem=None, baseline=None, progress=None, jobs: int = 1) -> dict[str, Screened]:
+    """The scenario's screen from the cache, or computed now (on ``jobs`` processes) and cached."""
+    table = load_cached(scenario)
+    if table is not None:
+        return table
+    from parsec_tui.core.tree import ParsecTree
+    from parsec_tui.planning.planner import PlanningProblem
+
+    problem = problem or PlanningProblem.from_scenario(scenario)
+    baseline = baseline or problem.plan([])
+    if baseline.trajectory is None:
+        return {}
+    tree = ParsecTree.build(scenario.domain)
+    if jobs > 1:
+        from concurrent.futures import ProcessPoolExecutor
+
+        keys = [c.key for c in candidates(tree, baseline.grounding, scenario.domain)]
+        shares = [keys[i::jobs] for i in range(jobs)]
+        table = {}
+        with ProcessPoolExecutor(max_workers=jobs) as pool:
+            for part in pool.map(_screen_share, [str(scenario.path)] * jobs, shares):
+                table.update(part)
+        table = {k: table[k] for k in keys if k in table}  # candidate order, whatever the split
+    else:
+        table = screen(problem, baseline, tree, scenario.domain, progress)
+    save(scenario, table)
+    return table
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(prog="python -m parsec_tui.planning.screen",
+                                     description="Re-plan every candidate constraint of a scenario once "
+                                                 "and cache which ones the robot can satisfy.")
+    parser.add_argument("scenarios", nargs="+")
+    parser.add_argument("--quiet", action="store_true")
+    parser.add_argument("--jobs", type=int, default=1, help="processes to share the candidates (default 1)")
+    args = parser.parse_args(argv)
+    from parsec_tui.scenario import load_scenario
+    from parsec_tui.yamlio import FileError
+
+    for name in args.scenarios:
+        try:
+            scenario = load_scenario(name)
+        except FileError as exc:
+            print(f"parsec-tui screen: {exc}", file=sys.stderr)
+            return 2
+        started = time.perf_counter()
+
+        def progress(done, total):
+            if not args.quiet and (done % 10 == 0 or done == total):
+                print(f"\r{scenario.name}: {done}/{total}", end="", file=sys.stderr, flush=True)
+
+        table = screened_for(scenario, progress=None if args.jobs > 1 else progress, jobs=max(args.jobs, 1))
+        if not args.quiet:
+            feasible = sum(s.feasible for s in table.values())
+            print(f"\r{scenario.name}: {len(table)} candidates re-planned, {feasible} feasible, "
+                  f"{time.perf_counter() - started:.1f} s -> {cache_path(scenario)}", file=sys.stderr)
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,0 +1,87 @@
+"""The feasibility screen: each candidate re-planned alone; its verdicts feed the dialogue."""
+
+from __future__ import annotations
+
+import pytest
+
+from parsec_tui.core.engine import Dialogue
+from parsec_tui.core.feedback import FeedbackScorer
+from parsec_tui.core.simulated_user import SimulatedUser
+from parsec_tui.core.tree import ParsecTree
+from parsec_tui.planning import screen
+from parsec_tui.scenario import load_scenario
+
+# Pouring: the bowl is within the pour's goal region, the vase is not, and the pour itself
+# tips the cup over, so "keep the cup upright" cannot hold while pouring.
+KEYS = {"above(cup, bowl)", "above(cup, vase)", "upright(cup, angle)", "min_distance(arm, alex, distance)"}
+
+
+@pytest.fixture(scope="module")
+def pouring_screen():
+    from parsec_tui.planning import PlanningProblem
+
+    scenario = load_scenario("pouring")
+    problem = PlanningProblem.from_scenario(scenario)
+    baseline = problem.plan([])
+    table = screen.screen(problem, baseline, ParsecTree.build(scenario.domain), scenario.domain, only=KEYS)
+    return scenario, problem, baseline, table
+
+
+def test_screen_replans_each_candidate_and_says_what_cannot_be_done(pouring_screen):
+    scenario, problem, baseline, table = pouring_screen
+    assert set(table) == KEYS
+    assert table["above(cup, bowl)"].feasible
+    assert table["above(cup, bowl)"].measured_after < 0.1 < table["above(cup, bowl)"].measured_before
+    assert not table["above(cup, vase)"].feasible
+    assert not table["upright(cup, angle)"].feasible
+    # An unknown limit is screened with a mild one the failed plan breaks: 10% further away.
+    distance = table["min_distance(arm, alex, distance)"]
+    assert distance.feasible and "distance" in distance.planned
+    assert problem.last_good is None or problem.last_good is baseline  # screening left the skill alone
+
+
+def test_the_dialogue_reads_the_screen_and_shows_the_replanned_consequence(pouring_screen):
+    scenario, problem, baseline, table = pouring_screen
+    plain = baseline.grounding
+    screened = plain.use_screen(table)
+    assert plain.feasible(scenario.domain.constraint("above(cup, vase)")) is None  # a copy, not a change
+    vase = scenario.domain.constraint("above(cup, vase)")
+    bowl = scenario.domain.constraint("above(cup, bowl)")
+    assert screened.feasible(vase) is False and screened.feasible(bowl) is True
+    assert "becomes 8 cm (it was 49 cm)" in screened.preview(bowl)
+    assert "could not find a motion" in screened.preview(vase)
+
+
+def test_screen_evidence_shortens_a_vague_dialogue(pouring_screen):
+    scenario, problem, baseline, table = pouring_screen
+    tree, scorer = ParsecTree.build(scenario.domain), FeedbackScorer(scenario.domain)
+
+    def questions(grounding):
+        counts = []
+        for seed in range(3):
+            d = Dialogue(tree, scorer, "wrong spot, try again", "eig", seed=seed, grounding=grounding)
+            user = SimulatedUser(scenario.domain, scenario.intended, seed=seed)
+            q = d.question
+            while q is not None:
+                q = d.answer(user.respond(q))
+            assert d.outcome.constraint.key == "above(cup, bowl)"
+            counts.append(d.outcome.yes_no_questions)
+        return sum(counts)
+
+    # Only four candidates are screened here; the vase and upright ones drop out.
+    assert questions(baseline.grounding.use_screen(table)) <= questions(baseline.grounding)
+
+
+def test_cache_round_trip_and_stale_files_go(pouring_screen, tmp_path, monkeypatch):
+    scenario, problem, baseline, table = pouring_screen
+    monkeypatch.setenv("PARSEC_CACHE_DIR", str(tmp_path))
+    assert screen.load_cached(scenario) is None
+    stale = tmp_path / "screen" / f"{scenario.name}-0000.json"
+    stale.parent.mkdir(parents=True)
+    stale.write_text("{}")
+    path = screen.save(scenario, table)
+    assert path.exists() and not stale.exists()
+    again = screen.load_cached(scenario)
+    assert again == table
+    path.write_text("not json")  # a broken cache is no cache, not a crash
+    assert screen.load_cached(scenario) is None
