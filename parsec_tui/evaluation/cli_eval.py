@@ -1,4 +1,7 @@
-"""``parsec-tui eval``: the paper's Sec. IV study with simulated users (no Drake).
+"""``parsec-tui eval``: the paper's Sec. IV study with simulated users.
+
+By default every dialogue gets the evidence of the scenario's failed plan (planned once
+per worker with Drake), as the TUI does; ``--grounding none`` is the paper's setting.
 
     parsec-tui eval scenarios/handoff.yaml scenarios/pouring.yaml scenarios/cleaning.yaml \\
         --trials 100 --report out/eval
@@ -35,6 +38,11 @@ def add_parser(subparsers) -> None:
                    help=f"shuffled trials per explanation and method (default {DEFAULT_TRIALS})")
     p.add_argument("--seed", type=int, default=DEFAULT_SEED,
                    help=f"trial t uses seed SEED+t (default {DEFAULT_SEED})")
+    p.add_argument("--grounding", choices=("plan", "none"), default="plan",
+                   help="plan: give every dialogue the failed plan's evidence, as the TUI does "
+                        "(default; the paper's methods ignore it); none: explanation and answers only")
+    p.add_argument("--noise", type=float, default=0.0, metavar="P",
+                   help="the simulated user answers wrongly with probability P (default 0)")
     p.add_argument("--jobs", type=int, default=None,
                    help="worker processes (default: the number of CPUs)")
     p.add_argument("--json", metavar="FILE", help="write the results as JSON")
@@ -96,6 +104,9 @@ def run(args: argparse.Namespace) -> int:
         return _error("--trials must be at least 1")
     if args.jobs is not None and args.jobs < 1:
         return _error("--jobs must be at least 1")
+    if not 0.0 <= args.noise < 0.5:
+        return _error("--noise must be a probability below 0.5 (a user who is wrong more often "
+                      "than right is better read backwards)")
     if args.explanations and len(args.scenarios) != 1:
         return _error("--explanations runs one corpus against one scenario; give exactly one SCENARIO")
     try:
@@ -123,11 +134,19 @@ def run(args: argparse.Namespace) -> int:
         console = Console(stderr=False, width=120)  # a file or pipe: no need to squeeze tables
     err_console = Console(stderr=True)
     total = sum(len(t.explanations) for t in tasks) * len(methods) * args.trials
+    if args.grounding == "plan" and not args.quiet:
+        from parsec_tui.evaluation.runner import unscreened
+
+        missing = unscreened([t.scenario_path for t in tasks])
+        if missing:
+            err_console.print(f"Re-planning every candidate constraint of {len(missing)} scenario(s) once, "
+                              "to know which ones the robot can satisfy (20-60 s each, then cached).")
     try:
         from parsec_tui.evaluation.terminal import progress_bar
 
         with progress_bar(total, err_console, enabled=not args.quiet) as advance:
-            results, timing = run_study(tasks, methods, args.trials, args.seed, jobs, advance)
+            results, timing = run_study(tasks, methods, args.trials, args.seed, jobs, advance,
+                                        grounding=args.grounding == "plan", noise=args.noise)
     except TrialError as exc:
         return _error(f"a dialogue misbehaved (a bug in the query method): {exc}")
 
@@ -150,7 +169,7 @@ def run(args: argparse.Namespace) -> int:
             command = "parsec-tui " + " ".join(shlex.quote(a) for a in sys.argv[1:]) if sys.argv[1:2] == ["eval"] \
                 else _reconstruct(args, methods)
             info = RunInfo(command, args.trials, args.seed, jobs, timing.describe(jobs),
-                           {t.name: t.corpus_path for t in tasks})
+                           {t.name: t.corpus_path for t in tasks}, args.grounding == "plan", args.noise)
             written.append(str(write_report(results, args.report, info)))
             if not args.json:  # the report's raw numbers live beside it
                 write_json(results, Path(args.report) / "eval.json")
@@ -164,7 +183,9 @@ def run(args: argparse.Namespace) -> int:
 
 def _reconstruct(args: argparse.Namespace, methods: list[str]) -> str:
     parts = ["parsec-tui", "eval", *args.scenarios, "--methods", ",".join(methods),
-             "--trials", str(args.trials), "--seed", str(args.seed)]
+             "--trials", str(args.trials), "--seed", str(args.seed), "--grounding", args.grounding]
+    if args.noise:
+        parts += ["--noise", str(args.noise)]
     if args.explanations:
         parts += ["--explanations", args.explanations]
     return " ".join(shlex.quote(p) for p in parts)

@@ -20,6 +20,8 @@ class RunInfo:
     jobs: int
     timing: str  # RunTiming.describe()
     corpora: dict[str, str]  # scenario name -> explanations file
+    grounding: bool = False  # dialogues got the failed plan's evidence
+    noise: float = 0.0  # the simulated user's chance of a wrong answer
 
 
 def _cell(x: float | None, digits: int = 1) -> str:
@@ -116,7 +118,10 @@ def write_report(results: list[ScenarioResult], directory: str | Path, info: Run
     w(
         f"{info.trials} trials per explanation (trial t uses seed {info.seed}+t, so the child order "
         f"is shuffled differently in each trial), methods {', '.join(methods)}, simulated user "
-        f"answering for the scenario's intended constraint. Metric: yes/no questions asked until the "
+        f"answering for the scenario's intended constraint"
+        f"{f' (wrong with probability {info.noise:g})' if info.noise else ' (always truthfully)'}, "
+        f"{'with' if info.grounding else 'without'} the failed plan's evidence (grounding; the paper's "
+        f"methods ignore it). Metric: yes/no questions asked until the "
         f"dialogue ends (follow-up value questions counted separately). Statistics: one-way ANOVA and "
         f"Tukey HSD, α = {ALPHA}. The same seed is used for every method and explanation within a "
         f"trial, so the tree method, which ignores the explanation, gives every explanation the "

@@ -59,8 +59,33 @@ class TrialError(RuntimeError):
 _WORKER: dict = {}
 
 
-def init_worker(scenario_paths: Sequence[str], load_wordnet: bool = True) -> None:
-    """Per process: load the scenarios, build each domain's tree and scorer once."""
+def failed_plan_grounding(scenario):
+    """The product's evidence for a dialogue: the scenario's skill planned once with no
+    added constraint (the run that failed), as ``PlanGrounding``; None when the scenario
+    has no skill or the planner gives no trajectory. Imports Drake, so only on request."""
+    from parsec_tui.planning import PlanningProblem
+    from parsec_tui.planning.screen import screened_for
+
+    problem = PlanningProblem.from_scenario(scenario)
+    result = problem.plan([])
+    grounding = result.grounding
+    if grounding is not None:
+        grounding = grounding.use_screen(screened_for(scenario, problem, result))
+    return grounding
+
+
+def unscreened(scenario_paths: Sequence[str]) -> list[str]:
+    """Scenarios whose feasibility screen is not cached yet (the first grounded run plans
+    every candidate once: 20-60 s per scenario)."""
+    from parsec_tui.planning.screen import load_cached
+    from parsec_tui.scenario import load_scenario
+
+    return [p for p in scenario_paths if load_cached(load_scenario(p)) is None]
+
+
+def init_worker(scenario_paths: Sequence[str], load_wordnet: bool = True, grounding: bool = False) -> None:
+    """Per process: load the scenarios, build each domain's tree and scorer once, and,
+    with ``grounding``, plan each failed skill once (its evidence is cached per leaf)."""
     from parsec_tui.core.feedback import FeedbackScorer
     from parsec_tui.core.tree import ParsecTree
     from parsec_tui.scenario import load_scenario
@@ -77,7 +102,8 @@ def init_worker(scenario_paths: Sequence[str], load_wordnet: bool = True) -> Non
             scorer = FeedbackScorer(scenario.domain)
             if load_wordnet:
                 scorer.wn  # noqa: B018 - load now, not inside the first timed unit
-            contexts[path] = (scenario, ParsecTree.build(scenario.domain), scorer)
+            evidence = failed_plan_grounding(scenario) if grounding else None
+            contexts[path] = (scenario, ParsecTree.build(scenario.domain), scorer, evidence)
     except Exception as exc:  # noqa: BLE001
         # An initializer that raises breaks the pool with a worker traceback; keep the
         # error and hand it to the parent from the first task instead.
@@ -93,12 +119,12 @@ def _worker_context(path: str):
 
 
 def run_unit(task_index: int, task: Task, explanation_index: int, methods: Sequence[str],
-             trials: int, seed: int) -> UnitResult:
+             trials: int, seed: int, noise: float = 0.0) -> UnitResult:
     from parsec_tui.core.engine import Dialogue
     from parsec_tui.core.simulated_user import SimulatedUser
 
     started, cpu_started = time.perf_counter(), time.process_time()
-    scenario, tree, scorer = _worker_context(task.scenario_path)
+    scenario, tree, scorer, grounding = _worker_context(task.scenario_path)
     explanation = task.explanations[explanation_index].text
     scores = scorer.score(explanation)  # once per explanation, for all methods and trials
     targets = set(task.target)
@@ -111,8 +137,9 @@ def run_unit(task_index: int, task: Task, explanation_index: int, methods: Seque
         method_started = time.process_time()
         q_row, f_row, found_row = [], [], []
         for trial in range(trials):
-            user = SimulatedUser(scenario.domain, scenario.intended, seed=seed + trial)
-            dialogue = Dialogue(tree, scorer, explanation, method, seed=seed + trial, scores=scores)
+            user = SimulatedUser(scenario.domain, scenario.intended, noise=noise, seed=seed + trial)
+            dialogue = Dialogue(tree, scorer, explanation, method, seed=seed + trial, scores=scores,
+                                grounding=grounding)
             question, asked = dialogue.question, 0
             while question is not None:
                 asked += 1
@@ -155,7 +182,7 @@ class RunTiming:
     def describe(self, jobs: int) -> str:
         per = 1000 * self.cpu_s / max(self.dialogues, 1)
         return (f"{self.dialogues} dialogues in {self.trials_s:.1f} s wall on {jobs} process(es), after "
-                f"{self.setup_s:.1f} s setup (WordNet, trees); {self.cpu_s:.1f} CPU-s in the trials "
+                f"{self.setup_s:.1f} s setup (WordNet, trees, the failed plans when grounded); {self.cpu_s:.1f} CPU-s in the trials "
                 f"({per:.2f} ms per dialogue, so {self.cpu_s / jobs:.1f} s on {jobs} idle core(s)); "
                 "CPU ms per dialogue: " + ", ".join(f"{m} {v:.2f}" for m, v in self.ms_per_dialogue.items()))
 
@@ -168,26 +195,36 @@ def _setup_probe(_: int) -> float:
 
 
 def run_study(tasks: Sequence[Task], methods: Sequence[str], trials: int, seed: int, jobs: int,
-              progress: Callable[[int], None] | None = None) -> tuple[list[ScenarioResult], RunTiming]:
-    """Run everything; ``progress(n)`` is called with the dialogues just finished."""
+              progress: Callable[[int], None] | None = None,
+              grounding: bool = False, noise: float = 0.0) -> tuple[list[ScenarioResult], RunTiming]:
+    """Run everything; ``progress(n)`` is called with the dialogues just finished. With
+    ``grounding`` every dialogue gets the failed plan's evidence, as in the TUI (the
+    paper's methods ignore it). ``noise``: the simulated user's chance of a wrong answer."""
     paths = list(dict.fromkeys(t.scenario_path for t in tasks))
     units = [(i, t, k) for i, t in enumerate(tasks) for k in range(len(t.explanations))]
     per_unit = len(methods) * trials
     started = time.perf_counter()
     results: list[UnitResult] = []
+    if grounding:  # each scenario screened once, on every core, before the workers load it
+        from parsec_tui.planning.screen import screened_for
+        from parsec_tui.scenario import load_scenario
+
+        for path in unscreened(paths):
+            screened_for(load_scenario(path), jobs=jobs)
     if jobs <= 1:
-        init_worker(paths)
+        init_worker(paths, grounding=grounding)
         setup_s = _setup_probe(0) if "error" in _WORKER else worker_setup_seconds()
         for i, task, k in units:
-            results.append(run_unit(i, task, k, methods, trials, seed))
+            results.append(run_unit(i, task, k, methods, trials, seed, noise))
             if progress:
                 progress(per_unit)
     else:
-        with ProcessPoolExecutor(max_workers=jobs, initializer=init_worker, initargs=(paths,)) as pool:
+        with ProcessPoolExecutor(max_workers=jobs, initializer=init_worker,
+                                 initargs=(paths, True, grounding)) as pool:
             try:
                 # Start every worker (and load WordNet) before the timed part begins.
                 setup_s = max(pool.map(_setup_probe, range(jobs)))
-                pending = {pool.submit(run_unit, i, task, k, methods, trials, seed) for i, task, k in units}
+                pending = {pool.submit(run_unit, i, task, k, methods, trials, seed, noise) for i, task, k in units}
                 while pending:
                     done, pending = wait(pending, timeout=0.2, return_when=FIRST_EXCEPTION)
                     for future in done:

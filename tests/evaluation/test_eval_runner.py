@@ -47,7 +47,7 @@ def test_study_tables_and_determinism(corpus):
 
 def test_eval_command_writes_json_and_report(corpus, tmp_path, capsys):
     out = tmp_path / "out"
-    code = main(["eval", "handoff", "--explanations", str(corpus), "--trials", "3", "--jobs", "1",
+    code = main(["eval", "handoff", "--explanations", str(corpus), "--trials", "3", "--jobs", "1", "--grounding", "none",
                  "--methods", "tree-nlp,nlp", "--json", str(out / "e.json"), "--report", str(out)])
     assert code == 0
     record = json.loads((out / "e.json").read_text())["scenarios"][0]
@@ -63,7 +63,7 @@ def test_eval_command_writes_json_and_report(corpus, tmp_path, capsys):
 
 
 def test_report_alone_also_writes_its_json(corpus, tmp_path):
-    assert main(["eval", "handoff", "--explanations", str(corpus), "--trials", "2", "--jobs", "1",
+    assert main(["eval", "handoff", "--explanations", str(corpus), "--trials", "2", "--jobs", "1", "--grounding", "none",
                  "--methods", "tree", "--quiet", "--report", str(tmp_path)]) == 0
     assert json.loads((tmp_path / "eval.json").read_text())["scenarios"][0]["trials"] == 2
 
@@ -124,3 +124,28 @@ def test_unwritable_outputs_are_said_before_the_study_runs(tmp_path, capsys):
         captured = capsys.readouterr()
         assert "cannot write" in captured.err and message in captured.err
         assert "dialogues in" not in captured.out  # no dialogue ran
+
+
+def test_grounded_noisy_eval_gives_the_failed_plan_to_every_dialogue(corpus, tmp_path, monkeypatch):
+    """--grounding plan (the default) plans the failed skill once; the screen is stubbed
+    out here (it re-plans ~160 candidates) by a cached empty one."""
+    from parsec_tui.planning import screen
+
+    monkeypatch.setattr(screen, "load_cached", lambda scenario: {})
+    out = tmp_path / "out"
+    common = ["eval", "handoff", "--explanations", str(corpus), "--trials", "3", "--jobs", "1",
+              "--methods", "tree-nlp,eig", "--quiet"]
+    assert main([*common, "--grounding", "none", "--json", str(tmp_path / "plain.json")]) == 0
+    assert main([*common, "--noise", "0.1", "--report", str(out)]) == 0
+    plain = json.loads((tmp_path / "plain.json").read_text())["scenarios"][0]["methods"]
+    grounded = json.loads((out / "eval.json").read_text())["scenarios"][0]["methods"]
+    # The failed plan tips the cup 62°: evidence that "that was bad" is about the cup.
+    vague = lambda m: m["eig"]["per_explanation"][1]["mean_questions"]  # noqa: E731
+    assert vague(grounded) < vague(plain)
+    report = (out / "report.md").read_text()
+    assert "wrong with probability 0.1" in report and "with the failed plan's evidence" in report
+
+
+def test_noise_must_be_a_probability_below_a_half(capsys):
+    assert main(["eval", "handoff", "--noise", "0.7"]) == 2
+    assert "--noise must be a probability below 0.5" in capsys.readouterr().err
