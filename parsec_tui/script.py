@@ -5,6 +5,8 @@ A script is plain text, one turn per line (the TUI's "save session" writes the s
     # a comment; blank lines are ignored
     method: eig                                            <- optional, before the first explain:
                                                               (the query method the answers were given to)
+    screen: on                                             <- optional, before the first explain: did the
+                                                              first dialogue use the feasibility screen
     explain: You spilled the tea, keep the cup upright     <- starts a repair iteration
     answer: yes                                            <- answers the next question
     answer: no
@@ -27,7 +29,7 @@ from pathlib import Path
 
 from parsec_tui.yamlio import FileError, read_text_file
 
-KEYWORDS = ("explain", "answer", "mode", "method")
+KEYWORDS = ("explain", "answer", "mode", "method", "screen")
 MODES = ("bound", "cost")
 
 
@@ -54,6 +56,7 @@ class Script:
     gives_up: bool = False
     trailing_undo: int = 0
     method: str | None = None  # the query method the session's answers were given to
+    screen: bool | None = None  # whether the first dialogue used the feasibility screen
 
 
 def parse_script(text: str, path: str | Path = "<script>") -> Script:
@@ -61,6 +64,7 @@ def parse_script(text: str, path: str | Path = "<script>") -> Script:
     pending_undo = 0
     gives_up = False
     method = None
+    screen = None
     for number, raw in enumerate(text.splitlines(), start=1):
         line = raw.strip()
         if not line or line.startswith("#"):
@@ -78,7 +82,7 @@ def parse_script(text: str, path: str | Path = "<script>") -> Script:
         keyword = keyword.strip().lower()
         rest = rest.strip()
         if not sep or keyword not in KEYWORDS:
-            raise FileError(path, f"expected 'explain: ...', 'answer: ...', 'mode: bound|cost', 'method: ...', 'undo' or "
+            raise FileError(path, f"expected 'explain: ...', 'answer: ...', 'mode: bound|cost', 'method: ...', 'screen: on|off', 'undo' or "
                                   f"'give up', got '{line[:40]}'", number)
         if not rest:
             raise FileError(path, f"'{keyword}:' needs some text after it", number)
@@ -86,6 +90,13 @@ def parse_script(text: str, path: str | Path = "<script>") -> Script:
             if iterations:
                 raise FileError(path, "'method:' must come before the first 'explain:' line", number)
             method = rest
+            continue
+        if keyword == "screen":
+            if iterations:
+                raise FileError(path, "'screen:' must come before the first 'explain:' line", number)
+            if rest.lower() not in ("on", "off"):
+                raise FileError(path, f"screen must be 'on' or 'off', not '{rest}'", number)
+            screen = rest.lower() == "on"
             continue
         if keyword == "explain":
             iterations.append(ScriptIteration(ScriptLine(number, rest), undo_before=pending_undo))
@@ -101,7 +112,7 @@ def parse_script(text: str, path: str | Path = "<script>") -> Script:
             iterations[-1].mode = rest.lower()
     if not iterations:
         raise FileError(path, "the script has no 'explain:' line, so there is nothing to repair with")
-    return Script(Path(path), iterations, gives_up, pending_undo, method)
+    return Script(Path(path), iterations, gives_up, pending_undo, method, screen)
 
 
 def load_script(path: str | Path) -> Script:

@@ -33,6 +33,9 @@ def add_parser(subparsers) -> None:
                    help=f"query method (default: the script's method: line, else {DEFAULT_METHOD})")
     p.add_argument("--mode", choices=("bound", "cost"), default="bound",
                    help="how --simulate adds constraints (default bound; scripts say mode: per iteration)")
+    p.add_argument("--screen", choices=("auto", "on", "off"), default="auto",
+                   help="the feasibility screen for the first dialogue (every candidate re-planned once): "
+                        "auto = use it when cached, on = compute it if needed (20-60 s, then cached), off")
     p.add_argument("--max-iterations", type=int, default=3, help="explanations to try before giving up (3)")
     p.add_argument("--seed", type=int, default=0, help="seed for the dialogue's tie-breaking shuffle")
     p.add_argument("--json", action="store_true", help="print the repair record as JSON")
@@ -121,8 +124,11 @@ def run(args: argparse.Namespace) -> int:
             if viewer is not None and args.meshcat:
                 viewer.record([("plan", plan)])
 
+    screen = {"auto": None, "on": True, "off": False}[args.screen]
+    if args.screen == "auto" and script is not None and script.screen is not None:
+        screen = script.screen  # replay as the session was: with the screen (computed if needed) or not
     outcome = repair(problem, scenario, responder, method=args.method, max_iterations=args.max_iterations,
-                     seed=args.seed, on_event=on_event)
+                     seed=args.seed, on_event=on_event, screen=screen)
     record = outcome.record
     if script is not None:
         unused = responder.unused_lines()

@@ -153,7 +153,7 @@ class RepairOutcome:
 
 def repair(problem: PlanningProblem, scenario, responder: Responder, *, method: str = DEFAULT_METHOD,
            max_iterations: int = 3, tree=None, scorer=None, seed: int | None = 0,
-           on_event: EventCallback | None = None) -> RepairOutcome:
+           on_event: EventCallback | None = None, screen: bool | None = None) -> RepairOutcome:
     """Run Algorithm 1; returns the record
 
     ``{"scenario", "method", "baseline": {"success", "metrics", ...}, "iterations": [{"explanation",
@@ -179,6 +179,15 @@ def repair(problem: PlanningProblem, scenario, responder: Responder, *, method: 
     tree = tree or ParsecTree.build(scenario.domain)
     scorer = scorer or FeedbackScorer(scenario.domain)
     grounding = baseline.grounding
+    # The feasibility screen (planning.screen) for the first dialogue: from the cache, or
+    # computed now with screen=True; screen=False never uses it.
+    first_grounding = grounding
+    if screen is not False and grounding is not None:
+        from parsec_tui.planning.screen import load_cached, screened_for
+
+        table = screened_for(scenario, problem, baseline) if screen else load_cached(scenario)
+        if table:
+            first_grounding = grounding.use_screen(table)
     active: list[ActiveConstraint] = []
     final = baseline
     last = baseline
@@ -191,7 +200,7 @@ def repair(problem: PlanningProblem, scenario, responder: Responder, *, method: 
             dropped = active.pop()
             emit("undo", {"constraint": dropped.key})
         dialogue = Dialogue(tree, scorer, explanation, method, seed=seed, exclude=[a.key for a in active],
-                            grounding=grounding)
+                            grounding=first_grounding if not active else grounding)
         emit("explanation", {"text": explanation, "iteration": iteration})
         question = dialogue.question
         while question is not None:

@@ -431,9 +431,12 @@ class ParsecApp(App[int]):
     @work(thread=True, exclusive=True, group="dialogue", exit_on_error=False, description="score the explanation")
     def dialogue_start_worker(self, explanation: str) -> None:
         try:
+            evidence = backend.grounding(self.last_failed, self.scenario)
+            if not self.active and evidence is not None:  # a replay must screen (or not) alike
+                self.call_from_thread(self.transcript.write, "screen", used=bool(getattr(evidence, "screened", None)))
             dialogue = backend.new_dialogue(
                 self.parsec_tree, self.scorer, explanation, self.method, self.seed,
-                grounding=backend.grounding(self.last_failed), active=[a.constraint for a in self.active],
+                grounding=evidence, active=[a.constraint for a in self.active],
             )
             question = dialogue.question
         except Exception as exc:
@@ -554,6 +557,7 @@ class ParsecApp(App[int]):
 
     async def action_quit(self) -> None:
         self.plan_cancel = True  # the planner stops at its next check instead of delaying exit
+        backend.stop_screens()
         await super().action_quit()
 
     def action_help(self) -> None:

@@ -123,7 +123,39 @@ def real_planner(scenario: Any) -> Any:
         from parsec_tui.planning.planner import PlanningProblem
     except ImportError as exc:
         raise PlannerUnavailable(f"the planner cannot start: {exc}") from None
-    return PlanningProblem.from_scenario(scenario)
+    problem = PlanningProblem.from_scenario(scenario)
+    start_screen(scenario)
+    return problem
+
+
+_SCREENS: list[Any] = []  # feasibility screens running in other processes
+
+
+def start_screen(scenario: Any) -> None:
+    """Re-plan every candidate constraint once in a separate process (the screen is cached
+    on disk; the first time takes 20-60 s while the person watches and types), so the
+    dialogue can tell what the robot can and cannot do. PARSEC_NO_SCREEN=1 turns it off."""
+    import os
+    import subprocess
+    import sys
+
+    from parsec_tui.planning.screen import load_cached
+
+    if os.environ.get("PARSEC_NO_SCREEN") or load_cached(scenario) is not None:
+        return
+    try:
+        _SCREENS.append(subprocess.Popen(
+            [sys.executable, "-m", "parsec_tui.planning.screen", str(scenario.path), "--quiet"],
+            stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL))
+    except OSError:
+        pass  # no screen: the dialogue works without it, with more questions
+
+
+def stop_screens() -> None:
+    for process in _SCREENS:
+        if process.poll() is None:
+            process.terminate()
+    _SCREENS.clear()
 
 
 def plan(planner: Any, active: list[ActiveConstraint], *, progress: Callable[..., None],
@@ -133,11 +165,20 @@ def plan(planner: Any, active: list[ActiveConstraint], *, progress: Callable[...
     return planner.plan(constraints, modes=modes, progress=progress, cancelled=cancelled)
 
 
-def grounding(result: Any) -> Any:
-    """The failed plan as evidence for the dialogue, when the planner offers it."""
+def grounding(result: Any, scenario: Any = None) -> Any:
+    """The failed plan as evidence for the dialogue, when the planner offers it; on the
+    first run (no constraint added yet) with the feasibility screen, once it is cached."""
     if result is None:
         return None
-    return getattr(result, "grounding", None)
+    evidence = getattr(result, "grounding", None)
+    if evidence is not None and scenario is not None and not getattr(result, "constraints", None) \
+            and hasattr(evidence, "use_screen"):
+        from parsec_tui.planning.screen import load_cached
+
+        table = load_cached(scenario)
+        if table:
+            evidence = evidence.use_screen(table)
+    return evidence
 
 
 # ---------------------------------------------------------------- script export

@@ -88,6 +88,10 @@ def script_lines(records: Iterable[dict[str, Any]]) -> list[str]:
                 lines.append(f"method: {record['method']}")
         elif event == "explanation":
             lines.append(f"explain: {_one_line(record['text'])}")
+        elif event == "screen":
+            explains = [i for i, x in enumerate(lines) if x.startswith("explain:")]
+            if len(explains) == 1 and not any(x.startswith("screen:") for x in lines):
+                lines.insert(explains[0], f"screen: {'on' if record.get('used') else 'off'}")
         elif event == "answer":
             lines.append(f"answer: {_one_line(record['text'])}")
         elif event == "constraint":

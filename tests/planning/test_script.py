@@ -34,6 +34,8 @@ give up
     ("explain: x\nmode: maybe\n", 2, "bound' or 'cost"),
     ("explain:\n", 1, "needs some text"),
     ("explain: x\ngive up\nanswer: yes\n", 3, "nothing may follow"),
+    ("screen: maybe\nexplain: x\n", 1, "'on' or 'off'"),
+    ("explain: x\nscreen: on\n", 2, "before the first 'explain:'"),
 ])
 def test_bad_lines_name_their_line(text, line, words):
     with pytest.raises(FileError) as err:
@@ -64,3 +66,18 @@ def test_a_script_names_the_method_its_answers_were_given_to():
     assert script.method == "tree"
     with pytest.raises(FileError, match="line 2.*before the first 'explain:'"):
         parse_script("explain: the cup spilled\nmethod: tree\n", "s.txt")
+
+
+def test_a_script_says_whether_the_first_dialogue_used_the_screen():
+    from parsec_tui.tui.transcript import script_lines
+
+    assert parse_script("screen: off\nexplain: x\n").screen is False
+    assert parse_script("explain: x\n").screen is None
+    records = [{"event": "scenario", "name": "handoff", "path": "h.yaml", "method": "eig"},
+               {"event": "explanation", "text": "you spilled it"}, {"event": "screen", "used": True},
+               {"event": "answer", "text": "yes"}, {"event": "explanation", "text": "and slower"},
+               {"event": "screen", "used": False}]
+    lines = script_lines(records)
+    assert lines.index("screen: on") == lines.index("explain: you spilled it") - 1
+    assert "screen: off" not in lines  # only the first dialogue can use the screen
+    assert parse_script("\n".join(lines)).screen is True
