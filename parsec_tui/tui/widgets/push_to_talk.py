@@ -32,12 +32,13 @@ LABELS = {
 
 
 def default_speech_factory(domain: Any):
-    """Vosk when a model is configured ($PARSEC_VOSK_MODEL or the config file), else PocketSphinx."""
+    """The engine ``parsec-tui transcribe`` uses too: Vosk when a model is configured
+    ($PARSEC_VOSK_MODEL or the config file), else Moonshine's English model when set-up
+    installed it, else PocketSphinx."""
     from parsec_tui.speech import SpeechInput
-    from parsec_tui.speech.config import resolve_vosk_model
+    from parsec_tui.speech.speech_input import default_engine
 
-    engine = "vosk" if resolve_vosk_model().path is not None else "pocketsphinx"
-    return SpeechInput(engine, domain=domain)
+    return SpeechInput(default_engine(), domain=domain)
 
 
 def _engine_hint() -> str:
@@ -49,6 +50,11 @@ def _engine_hint() -> str:
     except Exception as exc:  # a broken config file: say so, PocketSphinx still works
         return f"Speech: PocketSphinx (built-in English). {exc}"
     if setting.path is None:
+        from parsec_tui.speech.engines import moonshine_model_dir
+
+        if moonshine_model_dir() is not None:
+            return ("Speech: Moonshine tiny-en (built-in English; answers checked against PocketSphinx's "
+                    "answer grammar). " + how_to_add_vosk_model().split(". ", 1)[1])
         return how_to_add_vosk_model()
     return f"Speech: Vosk, model {setting.path} (from {setting.source})"
 
