@@ -21,7 +21,7 @@ test: $(STAMP)
 bench: $(STAMP)
 	$(VENV)/bin/python -m parsec_tui.planning.bench
 	$(VENV)/bin/python -m parsec_tui.speech.bench
-	$(VENV)/bin/parsec-tui eval scenarios/handoff.yaml scenarios/pouring.yaml scenarios/cleaning.yaml --methods nlp,tree,tree-nlp --trials 100
+	$(VENV)/bin/parsec-tui eval scenarios/handoff.yaml scenarios/pouring.yaml scenarios/cleaning.yaml --methods nlp,tree,tree-nlp --grounding none --trials 100
 
 eval: $(STAMP)
 	$(VENV)/bin/parsec-tui eval scenarios/handoff.yaml scenarios/pouring.yaml scenarios/cleaning.yaml --trials 100 --report out/eval

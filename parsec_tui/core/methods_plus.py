@@ -36,6 +36,10 @@ Hypotheses are the leaves l (fully parameterised constraints). The posterior is
   grounding error ε. Evidence about the other leaves does not depend on which one is
   intended, so only l's own predicate matters: a violated leaf gets (1-ε)/q, a satisfied
   one ε/(1-q), where q is the fraction of evaluated leaves the failed plan violates.
+  Likewise the feasibility screen (``planning.screen``: each candidate re-planned
+  alone): a leaf the robot cannot satisfy while doing its skill gets ε_f/(1-r), one it
+  can (1-ε_f)/r. This evidence chooses among the instances of each kind of fix rather
+  than shrinking the kind (``sensible_instance_prior``).
 * Answers A. The user answers truthfully with probability 1-η (yes iff the node is part
   of l, as the simulated user and Algorithm 2 define relevance); "not sure" has the same
   likelihood under every leaf, so it changes nothing; a correction is a "no" to the node
@@ -319,14 +323,29 @@ def _explained_away(domain: Domain, scores: ElementScores, scorer=None) -> dict[
     return values
 
 
-def log_prior(model: LeafModel) -> np.ndarray:
-    """Uniform over constraint variants, then over each variant's argument choices: the
-    user first means a kind of constraint (as the tree groups them), so a variant with
-    90 argument pairs does not outweigh one with 10."""
-    counts: dict[str, int] = {}
-    for c in model.constraints:
-        counts[c.function.variant] = counts.get(c.function.variant, 0) + 1
-    return np.array([-math.log(counts[c.function.variant]) for c in model.constraints])
+def sensible_instance_prior(model: LeafModel, ground: np.ndarray) -> np.ndarray:
+    """log P(l | G) when the person picks a kind of fix, then a *sensible* instance of it.
+
+    Uniform over constraint variants (the user first means a kind of constraint, as the
+    tree groups them, so a variant with 90 argument pairs does not outweigh one with 10),
+    then over the variant's instances as weighted by ``ground`` = log P(G | l), the
+    failed-plan evidence (uniform without it). That evidence (violated, feasible) says which argument choices of a
+    variant make sense in this scene; it should pick among them, not shrink the
+    variant: "keep the cup over the X" has 40 argument choices of which the robot can
+    do a handful, and those few inherit the variant's whole prior share instead of 7/40
+    of it. A variant keeps its share in proportion to how plausible its best instance is
+    (exp of its best evidence relative to the best anywhere), so a kind of fix with no
+    sensible instance still loses.
+    """
+    out = np.empty(len(model.constraints))
+    groups: dict[str, list[int]] = {}
+    for j, c in enumerate(model.constraints):
+        groups.setdefault(c.function.variant, []).append(j)
+    best = float(ground.max()) if len(ground) else 0.0
+    for idx in groups.values():
+        g = ground[idx]
+        out[idx] = -math.log(len(groups)) + g - np.logaddexp.reduce(g) + (g.max() - best)
+    return out
 
 
 def leaf_log_likelihood(model: LeafModel, domain: Domain, ev: Evidence) -> np.ndarray:
@@ -726,17 +745,16 @@ class Search:
     def add_evidence(self, ev: Evidence, weight: float = 1.0) -> None:
         self.log_post += weight * leaf_log_likelihood(self.model, self.state.domain, ev)
 
-    def best_question(self) -> Node | None:
-        """The node that minimises the expected number of questions still to ask.
+    def _one_step(self, p_joint: np.ndarray, p_none_joint: np.ndarray):
+        """Expected questions for every node if asked now: 1 + Σ_answer P(answer)·H(after).
 
         Remaining questions after an answer are estimated by the entropy (bits) of the
         posterior over leaves, and are zero after a "yes" that would accept a proposal,
         so this is expected information gain that also values finishing: a leaf question
-        wins once its "yes" is likely enough to end the dialogue. (For choosing only, the
-        two reliability components are merged into their mass-weighted error rate; the
-        entropies then follow in closed form from two matrix-vector products.)
+        wins once its "yes" is likely enough to end the dialogue. (The two reliability
+        components are merged into their mass-weighted error rate; the entropies then
+        follow in closed form from two matrix-vector products.)
         """
-        p_joint, p_none_joint = self.joint()
         p = p_joint.sum(axis=0)
         p_none = float(p_none_joint.sum())
         mass = p_joint.sum(axis=1) + p_none_joint
@@ -763,19 +781,34 @@ class Search:
         accepted = p * (1 - eta) / np.maximum(p_yes[leaf_ids], 1e-300) >= self.accept
         h_yes[leaf_ids[accepted]] = 0.0
         costs = 1.0 + p_yes * h_yes + p_no * h_no
-        h_now = -(total_plogp)
-        # a question must be worth something: below MIN_GAIN bits it is not asked
-        best, best_cost = None, 1.0 + h_now - MIN_GAIN
-        tiebreak = self.state.tiebreak
+        return costs, in_mass, out_mass, -total_plogp
+
+    def _askable(self, in_mass: np.ndarray, out_mass: np.ndarray) -> list[Node]:
+        out = []
         for node in (self.model.leaves if self.leaves_only else self.model.askable):
-            if not self.may_ask(node, in_mass[node.id]) or self.settled[node.id]:
+            if self.settled[node.id]:
+                continue
+            if not self.may_ask(node, in_mass[node.id]):
                 continue
             if in_mass[node.id] < 1e-9 or out_mass[node.id] < 1e-9:
                 continue  # the answer is known: asking tells nothing
-            c = costs[node.id] + 1e-9 * tiebreak[node.id]
-            if c < best_cost:
-                best, best_cost = node, c
-        return best
+            out.append(node)
+        return out
+
+    def best_question(self) -> Node | None:
+        """The node that minimises the expected number of questions still to ask (see
+        ``_one_step``); None when no question is worth MIN_GAIN bits."""
+        p_joint, p_none_joint = self.joint()
+        costs, in_mass, out_mass, h_now = self._one_step(p_joint, p_none_joint)
+        tiebreak = self.state.tiebreak
+        nodes = self._askable(in_mass, out_mass)
+        if not nodes:
+            return None
+        ranked = sorted(nodes, key=lambda n: costs[n.id] + 1e-9 * tiebreak[n.id])
+        # a question must be worth something: below MIN_GAIN bits it is not asked
+        if costs[ranked[0].id] >= 1.0 + h_now - MIN_GAIN:
+            return None
+        return ranked[0]
 
 
 def _ask(state: DialogueState, question: Question) -> Generator[Question, Answer, Answer]:
@@ -875,9 +908,10 @@ class _PosteriorMethod(QueryMethod):
             filled, used = value_from_sentence(state, ev, constraint)
             return (filled, used) if with_used else filled
 
-        log_post = log_prior(model) + leaf_log_likelihood(model, state.domain, ev)
         ground, _ = grounding_log_likelihood(model, state, ev, value_for)
-        search = Search(state, model, ev, log_post + ground, exclude=set(state.excluded),
+        prior = sensible_instance_prior(model, ground)
+        log_post = prior + leaf_log_likelihood(model, state.domain, ev)
+        search = Search(state, model, ev, log_post, exclude=set(state.excluded),
                         accept=self.accept, user_prior=np.array(self.user_prior),
                         reask_only_contradicted=self.reask_only_contradicted, max_asks=self.max_asks)
         state.leaf_ranking = _ranking(search)
@@ -899,7 +933,7 @@ class _PosteriorMethod(QueryMethod):
             for clause_ev, clause_log in clauses:
                 if not _names_a_predicate(clause_ev):
                     continue
-                clause_log = clause_log + ground + log_prior(model)
+                clause_log = clause_log + prior
 
                 def clause_value(constraint: Constraint, with_used: bool = False, _ev=clause_ev):
                     filled, used = value_from_sentence(state, _ev, constraint)

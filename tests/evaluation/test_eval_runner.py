@@ -136,12 +136,13 @@ def test_grounded_noisy_eval_gives_the_failed_plan_to_every_dialogue(corpus, tmp
     common = ["eval", "handoff", "--explanations", str(corpus), "--trials", "3", "--jobs", "1",
               "--methods", "tree-nlp,eig", "--quiet"]
     assert main([*common, "--grounding", "none", "--json", str(tmp_path / "plain.json")]) == 0
-    assert main([*common, "--noise", "0.1", "--report", str(out)]) == 0
+    assert main([*common, "--json", str(tmp_path / "grounded.json")]) == 0
     plain = json.loads((tmp_path / "plain.json").read_text())["scenarios"][0]["methods"]
-    grounded = json.loads((out / "eval.json").read_text())["scenarios"][0]["methods"]
+    grounded = json.loads((tmp_path / "grounded.json").read_text())["scenarios"][0]["methods"]
     # The failed plan tips the cup 62°: evidence that "that was bad" is about the cup.
     vague = lambda m: m["eig"]["per_explanation"][1]["mean_questions"]  # noqa: E731
     assert vague(grounded) < vague(plain)
+    assert main([*common, "--noise", "0.1", "--report", str(out)]) == 0
     report = (out / "report.md").read_text()
     assert "wrong with probability 0.1" in report and "with the failed plan's evidence" in report
 
