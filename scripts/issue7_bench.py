@@ -1,13 +1,13 @@
-"""Issue-7 side-by-side numbers that ``parsec-tui eval`` does not (yet) produce:
-the failed plan's grounding, a noisy simulated user, and value-reading accuracy.
+"""Issue-7 numbers that ``parsec-tui eval`` does not produce: value-reading accuracy
+(and, for quick looks, failures per explanation).
 
-    .venv/bin/python scripts/issue7_bench.py                      # project corpus
-    .venv/bin/python scripts/issue7_bench.py --corpus tests/heldout --noise 0.1
+    .venv/bin/python scripts/issue7_bench.py --grounding           # project corpus
+    .venv/bin/python scripts/issue7_bench.py --corpus tests/heldout --grounding --noise 0.1
 
 For every task, explanation, method and trial it drives the core ``Dialogue`` with the
-core ``SimulatedUser`` (as eval does). ``--grounding`` plans the scenario's failed skill
-once with Drake and hands its ``PlanGrounding`` to every dialogue (the paper's methods
-ignore it). A value is "read correctly" when the explanation states a quantity of the
+core ``SimulatedUser`` (as eval does). ``--grounding`` gives every dialogue what eval and
+the TUI give it: the failed plan's ``PlanGrounding`` with the feasibility screen
+(``evaluation.runner.failed_plan_grounding``; the paper's methods ignore it). A value is "read correctly" when the explanation states a quantity of the
 intended constraint's type (found by a plain regex on digits/number words + unit words,
 independent of our parser), the found constraint carries the intended value (within 5%,
 so "a foot" counts for 30 cm), and no follow-up was asked.
@@ -42,29 +42,6 @@ def states_value(text: str, lifted_type: str) -> bool:
         (lifted_type == "angle" and "°" in text)
 
 
-class MovableGrounding:
-    """PlanGrounding plus ``movable(c)`` from the planner's own constraint model (the
-    optional hook methods_plus reads): a constraint fixed by the scene is no repair."""
-
-    def __init__(self, inner):
-        self.inner = inner
-
-    def violated(self, c):
-        return self.inner.violated(c)
-
-    def measured(self, c):
-        return self.inner.measured(c)
-
-    def preview(self, c):
-        return self.inner.preview(c)
-
-    def movable(self, c):
-        try:
-            return bool(self.inner.problem.model(c).moves())
-        except Exception:
-            return None
-
-
 def main(argv=None) -> int:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--tasks", default="handoff,pouring,cleaning")
@@ -73,13 +50,10 @@ def main(argv=None) -> int:
     p.add_argument("--trials", type=int, default=10)
     p.add_argument("--noise", type=float, default=0.0)
     p.add_argument("--grounding", action="store_true", help="plan the failed skill and pass its grounding")
-    p.add_argument("--movable", action="store_true",
-                   help="also tell the dialogue which constraints the robot's motion can change")
     p.add_argument("--show-failures", action="store_true")
     args = p.parse_args(argv)
     methods = args.methods.split(",")
-    print(f"corpus {args.corpus}  trials {args.trials}  noise {args.noise}  grounding {args.grounding}"
-          f"{' +movable' if args.movable else ''}")
+    print(f"corpus {args.corpus}  trials {args.trials}  noise {args.noise}  grounding {args.grounding}")
     print(f"{'task':9} {'method':10} {'all':>6} {'high':>6} {'low':>6} {'found':>7} {'fup':>5} {'values':>10}")
     for task in args.tasks.split(","):
         scenario = load_scenario(ROOT / "scenarios" / f"{task}.yaml")
@@ -87,11 +61,9 @@ def main(argv=None) -> int:
         scorer = FeedbackScorer(scenario.domain)
         grounding = None
         if args.grounding:
-            from parsec_tui.planning import PlanningProblem
+            from parsec_tui.evaluation.runner import failed_plan_grounding
 
-            grounding = PlanningProblem.from_scenario(scenario).plan([]).grounding
-            if args.movable and not hasattr(grounding, "movable"):
-                grounding = MovableGrounding(grounding)
+            grounding = failed_plan_grounding(scenario)
         intended = scenario.intended[0]
         lifted = next(iter(intended.lifted_types(scenario.domain)), None)
         explanations = load_corpus(ROOT / args.corpus / f"{task}.txt")

@@ -46,6 +46,7 @@ class ParamValue:
     label: str
     exact: frozenset[str]
     similar: tuple[str, ...]
+    part_of: str | None = None  # a value of the same type this one is a part of (alex_head -> alex)
 
 
 @dataclass(frozen=True)
@@ -286,6 +287,19 @@ def _template(doc: Doc, where: str, template: str, arity: int) -> str:
     return template
 
 
+def _part_of(doc: Doc, where: str, value: Any, name: str, siblings: dict) -> str | None:
+    """``part_of``: another value of the same type, itself a whole (one level of parts)."""
+    if value is None:
+        return None
+    if not isinstance(value, str) or value not in siblings or value == name:
+        others = ", ".join(k for k in siblings if k != name)
+        raise doc.error(where, f"part_of must name another value of the same type ({others})")
+    whole = siblings[value] or {}
+    if isinstance(whole, dict) and whole.get("part_of"):
+        raise doc.error(where, f"'{value}' is itself a part of '{whole['part_of']}'; name the whole")
+    return value
+
+
 def domain_from_doc(doc: Doc, prefix: str = "") -> Domain:
     """Build a Domain from parsed YAML; ``prefix`` is the field path of the domain in ``doc``."""
     data = doc.data
@@ -331,7 +345,7 @@ def domain_from_doc(doc: Doc, prefix: str = "") -> Domain:
             v = v or {}
             if not isinstance(v, dict):
                 raise doc.error(vwhere, "expected a mapping with label, exact, similar")
-            _check_keys(doc, vwhere, v, {"label", "exact", "similar"})
+            _check_keys(doc, vwhere, v, {"label", "exact", "similar", "part_of"})
             similar_fields[vname] = f"{vwhere}.similar"
             if vname in values or vname in types_data:
                 raise doc.error(vwhere, f"value name '{vname}' is used twice in the domain")
@@ -340,6 +354,7 @@ def domain_from_doc(doc: Doc, prefix: str = "") -> Domain:
                 _text(doc, vwhere, v, "label", required=False) or vname.replace("_", " "),
                 _words(doc, f"{vwhere}.exact", v.get("exact")) | {vname.lower()},
                 _similar(doc, f"{vwhere}.similar", v.get("similar")),
+                _part_of(doc, f"{vwhere}.part_of", v.get("part_of"), vname, vals),
             )
         types[tname] = ParamType(tname, kind, noun, exact, similar, tuple(vals), None, None)
 

@@ -342,10 +342,33 @@ def sensible_instance_prior(model: LeafModel, ground: np.ndarray) -> np.ndarray:
     for j, c in enumerate(model.constraints):
         groups.setdefault(c.function.variant, []).append(j)
     best = float(ground.max()) if len(ground) else 0.0
+    parts = _argument_log_weights(model)
     for idx in groups.values():
         g = ground[idx]
-        out[idx] = -math.log(len(groups)) + g - np.logaddexp.reduce(g) + (g.max() - best)
+        w = g + parts[idx]
+        out[idx] = -math.log(len(groups)) + w - np.logaddexp.reduce(w) + (g.max() - best)
     return out
+
+
+def _argument_log_weights(model: LeafModel) -> np.ndarray:
+    """An argument is first a whole (Alex, the robot arm), then that whole itself or one
+    of its parts (``part_of`` in the domain): half for the whole, the other half shared
+    by its parts. So a part is meant less often than its whole unless it is named, and
+    a whole with parts weighs as much in all as a value without any."""
+    domain = model.tree.domain
+    parts_of: dict[str, int] = {}
+    for value in domain.values.values():
+        if getattr(value, "part_of", None):
+            parts_of[value.part_of] = parts_of.get(value.part_of, 0) + 1
+
+    def weight(name: str) -> float:
+        value = domain.values.get(name)
+        whole = getattr(value, "part_of", None)
+        if whole:
+            return -math.log(2 * parts_of[whole])
+        return -math.log(2) if name in parts_of else 0.0
+
+    return np.array([sum(weight(a) for a in c.args) for c in model.constraints])
 
 
 def leaf_log_likelihood(model: LeafModel, domain: Domain, ev: Evidence) -> np.ndarray:

@@ -9,7 +9,9 @@
 #   exact:     E, words that match with score 1 (compared after lemmatising)
 #   similar:   N, WordNet synset names (cup.n.01) or plain lemmas; a word of the
 #              explanation scores its best WordNet similarity to these
-#   values:    discrete only; <value name>: {label, exact, similar}
+#   values:    discrete only; <value name>: {label, exact, similar, part_of}
+#              part_of: another value of the type this one is a part of (Alex's
+#              head of Alex); a part is meant less often than its whole unless named
 #   phrase:    lifted only; how a question says an unknown value ("some distance")
 #
 # functions[]: one entry per constraint *variant* (name + parameter types).
@@ -84,10 +86,12 @@ types:
         similar: [person.n.01, user.n.01, operator.n.02]
       alex_head:
         label: Alex's head
+        part_of: alex
         exact: [head, face, eyes, eye, nose]
         similar: [head.n.01, face.n.01, eye.n.01]
       alex_hands:
         label: Alex's hands
+        part_of: alex
         exact: [hand, hands, arm, arms, finger, fingers, wrist]
         similar: [hand.n.01, arm.n.01, finger.n.01]
       sam:
@@ -111,10 +115,12 @@ types:
         similar: [robot.n.01, arm.n.01, machine.n.01]
       gripper:
         label: the robot's gripper
+        part_of: arm
         exact: [gripper, hand, claw, fingers, grip, grasp]
         similar: [hand.n.01, claw.n.01, clamp.n.01, grip.n.01]
       elbow:
         label: the robot's elbow
+        part_of: arm
         exact: [elbow, joint, link]
         similar: [elbow.n.01, joint.n.01]
 

@@ -119,3 +119,18 @@ def test_yaml_tags_and_a_missing_domain_file_name_their_line(tmp_path):
     # a domain path that does not resolve points at the scenario's own 'domain' line
     with pytest.raises(FileError, match=r"s.yaml, line 3, field 'domain': no domain file at 'domains/kitchn.yaml'"):
         load_scenario(_write(tmp_path, "name: x\ntitle: t\ndomain: domains/kitchn.yaml\n"))
+
+
+@pytest.mark.parametrize("replacement, words", [
+    ("part_of: alex_hands", "'alex_hands' is itself a part of 'alex'"),
+    ("part_of: cup", "part_of must name another value of the same type"),
+])
+def test_part_of_names_a_whole_of_the_same_type(tmp_path, replacement, words):
+    text = (ROOT / "scenarios/domains/kitchen.yaml").read_text()
+    head = text.index("label: Alex's head")
+    text = text[:head] + text[head:].replace("part_of: alex", replacement, 1)
+    path = tmp_path / "d.yaml"
+    path.write_text(text)
+    with pytest.raises(FileError, match=r"alex_head\.part_of") as err:
+        load_domain(path)
+    assert words in str(err.value)

@@ -261,3 +261,19 @@ def test_a_consistent_user_is_never_asked_the_same_question_twice(method, scenar
             dialogue.answer(user.respond(dialogue.question))
         assert len(asked) == len(set(asked)), asked
         assert dialogue.outcome.constraint.key == scenario.intended[0].key
+
+
+def test_a_whole_is_meant_before_its_parts_unless_a_part_is_named(kitchen):
+    # nobody and no robot part is named: the person and the arm as wholes come first
+    whole = FakeGrounding({"min_distance(arm, alex, distance)", "min_distance(arm, alex_head, distance)",
+                           "min_distance(gripper, alex, distance)", "min_distance(gripper, alex_head, distance)"})
+    domain, tree, scorer = kitchen
+    dialogue = Dialogue(tree, scorer, "keep more distance from folks", "eig", grounding=whole)
+    p = {n.constraint.key: v for n, v in dialogue.state.leaf_ranking()}
+    assert p["min_distance(arm, alex, distance)"] > 1.5 * p["min_distance(arm, alex_head, distance)"]
+    assert p["min_distance(arm, alex, distance)"] > 1.5 * p["min_distance(gripper, alex, distance)"]
+    # a named part wins over its whole
+    outcome = run(kitchen, "your gripper nearly touched my nose", ["min_distance(gripper, alex_head, distance)"],
+                  grounding=whole)
+    assert outcome.constraint.key == "min_distance(gripper, alex_head, distance)"
+    assert outcome.yes_no_questions <= 2
