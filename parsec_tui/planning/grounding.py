@@ -26,6 +26,8 @@ class PlanGrounding:
         self.s = (times - times[0]) / span if span > 0 else times * 0.0
         self._measured: dict[str, tuple[float, bool | None] | None] = {}
         self.screened: dict = {}  # key -> screen.Screened, once the feasibility screen has run
+        self.live = False  # preview re-plans a proposal the screen did not cover (TUI, run)
+        self._replanned: dict[str, float | None] = {}
         problem.world.tabulate_distances(self.qs)
 
     def _evaluate(self, constraint) -> tuple[float, bool | None] | None:
@@ -76,12 +78,33 @@ class PlanGrounding:
         found = self.screened.get(constraint.key)
         return None if found is None else found.feasible
 
-    def use_screen(self, table: dict) -> "PlanGrounding":
+    def use_screen(self, table: dict, live: bool = False) -> "PlanGrounding":
         """This evidence plus the feasibility screen, as a new object (the screen only
-        holds for the plan it was made from: the run with no constraint added)."""
+        holds for the plan it was made from: the run with no constraint added). ``live``:
+        a proposal with a value the screen did not plan is re-planned for its preview
+        (~0.1-0.3 s per question; off in eval, where nobody reads the question)."""
         other = copy.copy(self)
         other.screened = dict(table)
+        other.live = live
+        other._replanned = {}
         return other
+
+    def _replan(self, constraint: Any) -> float | None:
+        """The constraint's quantity after planning with it alone (None if infeasible);
+        the problem's remembered plan is left as it was."""
+        key = f"{constraint.key}{constraint.lifted}"
+        if key not in self._replanned:
+            with self.problem.lock:
+                saved = self.problem.last_good
+                try:
+                    result = self.problem.plan([constraint], seed_from_last=False)
+                finally:
+                    self.problem.last_good = saved
+            after = None
+            if result.solver_success and not result.constraint_violations and result.trajectory is not None:
+                after = PlanGrounding(self.problem, result).measured(constraint)
+            self._replanned[key] = after
+        return self._replanned[key]
 
     def preview(self, constraint: Any) -> str | None:
         out = self._evaluate(constraint)
@@ -94,8 +117,16 @@ class PlanGrounding:
             return ("I could not find a motion that does this and still does the task, even with a mild "
                     "limit, so adding it would likely make planning fail.")
         planned = f"{constraint.key}{constraint.lifted}" if constraint.lifted else constraint.key
-        if screened is not None and screened.planned == planned and screened.measured_after is not None:
-            return (f"I re-planned with it: the {model.quantity} becomes {model.format(screened.measured_after)} "
+        after = None
+        if screened is not None and screened.planned == planned:
+            after = screened.measured_after
+        elif screened is not None and self.live and violated:
+            after = self._replan(constraint)
+            if after is None:
+                return ("I could not find a motion that does this and still does the task, so adding it "
+                        "would likely make planning fail.")
+        if after is not None:
+            return (f"I re-planned with it: the {model.quantity} becomes {model.format(after)} "
                     f"(it was {model.format(worst)}).")
         where = "during the action" if model.segment() != (0.0, 1.0) else "on the failed run"
         words = {"max": "reaches", "min": "gets down to"}[model.worst]

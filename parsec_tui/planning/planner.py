@@ -10,6 +10,7 @@ result densely and checks every active constraint's predicate and the scenario's
 from __future__ import annotations
 
 import math
+import threading
 import time
 from dataclasses import dataclass, field
 from typing import Any, Callable
@@ -116,6 +117,9 @@ class PlanningProblem:
         self.mover = "+".join(["arm"] + ([spec.scene.held] if spec.scene.held else []))  # what the motion moves
         self.last_good: PlanResult | None = None
         self._models: dict[str, ConstraintModel] = {}
+        # one plan at a time: the TUI re-plans in one worker while a question's preview
+        # may re-plan in another, and Drake's contexts are not shared safely
+        self.lock = threading.RLock()
 
     @classmethod
     def from_scenario(cls, scenario) -> "PlanningProblem":
@@ -233,10 +237,16 @@ class PlanningProblem:
 
     # --- planning -----------------------------------------------------------------------
 
-    def plan(self, active: list | None = None, *, modes: dict[str, str] | None = None,
-             samples: int | None = None, progress: ProgressCallback | None = None,
-             cancel: Callable[[], bool] | None = None, cancelled: Callable[[], bool] | None = None,
-             seed_from_last: bool = True) -> PlanResult:
+    def plan(self, active: list | None = None, **options) -> PlanResult:
+        """Plan with ``active`` constraints, verify densely; never raises for planning problems
+        (see ``_plan`` for the options). One plan at a time per problem."""
+        with self.lock:
+            return self._plan(active, **options)
+
+    def _plan(self, active: list | None = None, *, modes: dict[str, str] | None = None,
+              samples: int | None = None, progress: ProgressCallback | None = None,
+              cancel: Callable[[], bool] | None = None, cancelled: Callable[[], bool] | None = None,
+              seed_from_last: bool = True) -> PlanResult:
         """Plan with ``active`` constraints, verify densely; never raises for planning problems.
 
         ``active`` holds ActiveConstraint items, or core Constraints whose mode comes from

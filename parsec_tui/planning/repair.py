@@ -187,7 +187,7 @@ def repair(problem: PlanningProblem, scenario, responder: Responder, *, method: 
 
         table = screened_for(scenario, problem, baseline) if screen else load_cached(scenario)
         if table:
-            first_grounding = grounding.use_screen(table)
+            first_grounding = grounding.use_screen(table, live=True)
     active: list[ActiveConstraint] = []
     final = baseline
     last = baseline

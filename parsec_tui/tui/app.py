@@ -288,6 +288,9 @@ class ParsecApp(App[int]):
     def on_planner_ready(self, message: PlannerReady) -> None:
         self.planner = message.planner
         self.refresh_bindings()
+        if backend.screen_running():
+            self.say("note", "While you type, I am trying out each change I could make, to learn which "
+                             "ones I can do (about half a minute, once per scenario).")
 
     def _run_plan(self, planner: Any, active: list[ActiveConstraint], baseline: bool, started: float) -> None:
         """Runs in a worker thread."""

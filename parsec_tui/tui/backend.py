@@ -151,6 +151,10 @@ def start_screen(scenario: Any) -> None:
         pass  # no screen: the dialogue works without it, with more questions
 
 
+def screen_running() -> bool:
+    return any(process.poll() is None for process in _SCREENS)
+
+
 def stop_screens() -> None:
     for process in _SCREENS:
         if process.poll() is None:
@@ -177,7 +181,7 @@ def grounding(result: Any, scenario: Any = None) -> Any:
 
         table = load_cached(scenario)
         if table:
-            evidence = evidence.use_screen(table)
+            evidence = evidence.use_screen(table, live=True)
     return evidence
 
 
