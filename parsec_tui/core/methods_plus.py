@@ -83,7 +83,6 @@ USER_PRIOR_ROBUST = np.array([0.8, 0.2])  # eig-robust expects more careless ans
 EPSILON_GROUNDING = 0.05  # the failed plan's verdict on the intended constraint is wrong
 EPSILON_FEASIBLE = 0.05  # the intended constraint is one the planner cannot satisfy
 PROPOSE = 0.5  # propose the top leaf once it is this likely
-BITS_TO_QUESTIONS = 1.5  # questions still needed per bit of posterior entropy (≥ 1 bit each)
 ACCEPT = 0.85  # a "yes" to a proposal ends the dialogue once the leaf is this likely
 ACCEPT_ROBUST = 0.97  # eig-robust: for users whose answers may be wrong
 MAX_ASKS = 4  # re-asking a node lets a contradicted (noisy) answer be corrected
