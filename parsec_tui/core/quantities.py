@@ -54,6 +54,10 @@ _ADVERB_TYPE = {"slowly": ("speed", -1), "quickly": ("speed", 1), "fast": ("spee
                 "away": ("distance", 1), "far": ("distance", 1), "tilted": ("angle", 1),
                 "tilt": ("angle", 1)}
 _NEGATORS = {"no", "not", "never", "n't", "nothing"}
+# Comparatives that are also prepositions: before a noun phrase they place, not compare.
+_PREPOSITIONS = {"above", "below", "over", "under", "beyond"}
+_DETERMINERS = {"the", "a", "an", "my", "your", "his", "her", "its", "our", "their", "this",
+                "that", "these", "those", "it", "me", "him", "them", "us", "you", "each", "every"}
 # How much a comparative without a number changes the measured value.
 _SMALL_STEP, _PLAIN_STEP, _LARGE_STEP = 1.25, 1.5, 2.0
 _SMALL_WORDS = ("a bit", "a little", "a little bit", "slightly", "a tad", "somewhat", "a touch")
@@ -140,14 +144,135 @@ def _quantulum_parse(text: str):
 
 # Phrasings quantulum misreads ("half a metre" -> "0.5 per metre"), rewritten to digits
 # first. Each rewrite keeps a map to original character positions so spans stay honest.
+# A template is a regex replacement string or a function of the match.
+_NUMERATORS = {"a": 1, "an": 1, "one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6,
+               "seven": 7, "eight": 8, "nine": 9}
+_DENOMINATORS = {"half": 2, "halve": 2, "third": 3, "quarter": 4, "fourth": 4, "fifth": 5,
+                 "sixth": 6, "eighth": 8, "tenth": 10}
+_FRACTION = re.compile(
+    r"(?<!and )\b(an?|one|two|three|four|five|six|seven|eight|nine|\d+)[ -]"
+    r"(half|halves|thirds?|quarters?|fourths?|fifths?|sixths?|eighths?|tenths?)"
+    r"(?: of)?(?: (?:an?|one|the))? ([a-z]+)\b", re.I)
+
+
+def _fraction(match: re.Match) -> str:
+    """'three quarters of a metre' -> '0.75 metre', 'a quarter turn' -> '0.25 turn'."""
+    raw, denominator = match.group(1).lower(), match.group(2).lower()
+    numerator = _NUMERATORS.get(raw) or float(raw)
+    denominator = _DENOMINATORS[denominator[:-1] if denominator.endswith("s") and
+                                denominator[:-1] in _DENOMINATORS else denominator]
+    return f"{numerator / denominator:.6g} {match.group(3)}"
+
+
+# A number (digits or a word) that a unit word may follow.
+_NUMBER_WORD = (r"\d+(?:\.\d+)?|an?|one|two|three|four|five|six|seven|eight|nine|ten|eleven|"
+                r"twelve|thirteen|fourteen|fifteen|sixteen|seventeen|eighteen|nineteen|twenty|"
+                r"thirty|forty|fifty|sixty|seventy|eighty|ninety|hundred|half|quarters?|couple")
+_AFTER_NUMBER = re.compile(rf"\b(?:{_NUMBER_WORD})(?:[ -]| of )([a-z]{{5,}})\b", re.I)
+
+
+def _spelling(match: re.Match) -> str:
+    """A misspelt unit right after a number ('15 centimters') in its registered spelling."""
+    word = match.group(1)
+    fixed = _closest_unit_word(word.lower())
+    if fixed is None:
+        return match.group(0)
+    start = match.start(1) - match.start(0)
+    return match.group(0)[:start] + fixed
+
+
 _REWRITES = [
+    (_AFTER_NUMBER, _spelling),
     (re.compile(r"\b(?:an?|one) ([a-z]+) and a half\b", re.I), r"1.5 \1"),
     (re.compile(r"\b(\d+) ([a-z]+) and a half\b", re.I), r"\1.5 \2"),
     (re.compile(r"\bhalf (?:an?|one) ([a-z]+)\b", re.I), r"0.5 \1"),
     (re.compile(r"(?<!and )\b(?:an?|one) half (?:an? |of an? )?([a-z]+)\b", re.I), r"0.5 \1"),
-    (re.compile(r"\b(?:a|one|per) (second|sec|minute|min|hour)\b", re.I), r"per \1"),
+    (_FRACTION, _fraction),
+    # "a couple of inches": two (a "few" is vague and stays unread)
+    (re.compile(r"\ba couple (?:of )?([a-z]+)\b", re.I), r"2 \1"),
+    (re.compile(r"\b(?:an?|one|per) (second|sec|minute|min|hour)\b", re.I), r"per \1"),
     (re.compile(r"\bpersecond\b"), "per second"),
 ]
+
+
+# The lifted types' physical quantities, as quantulum names their entities (time for the
+# "per second" of a speed): the unit words a misspelling is corrected to.
+_SPELLING_ENTITIES = ("length", "angle", "time", "speed")
+
+
+@lru_cache(maxsize=1)
+def _unit_words() -> dict[str, str]:
+    """Single-word unit names (singular and plural) of the lifted types' dimensions, from
+    quantulum's unit list: word -> the unit it names."""
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        from quantulum3 import load
+
+        units = load.units("en_US")
+    words: dict[str, str] = {}
+    for unit in units.names.values():
+        if unit.entity.name not in _SPELLING_ENTITIES:
+            continue
+        for surface in unit.surfaces:
+            surface = surface.lower()
+            if " " in surface or "-" in surface or not surface.isalpha() or len(surface) < 4:
+                continue
+            words.setdefault(surface, unit.name)
+            words.setdefault(surface + ("es" if surface.endswith(("ch", "sh", "s")) else "s"), unit.name)
+    if "foot" in words:
+        words.setdefault("feet", words["foot"])
+    return words
+
+
+def _edit_distance(a: str, b: str, limit: int) -> int:
+    """Optimal-string-alignment distance (a transposition counts one), capped at limit+1."""
+    if abs(len(a) - len(b)) > limit:
+        return limit + 1
+    previous2, previous = None, list(range(len(b) + 1))
+    for i, ca in enumerate(a, 1):
+        current = [i] + [0] * len(b)
+        for j, cb in enumerate(b, 1):
+            current[j] = min(previous[j] + 1, current[j - 1] + 1, previous[j - 1] + (ca != cb))
+            if previous2 is not None and i > 1 and j > 1 and ca == b[j - 2] and a[i - 2] == cb:
+                current[j] = min(current[j], previous2[j - 2] + 1)
+        previous2, previous = previous, current
+    return min(previous[-1], limit + 1)
+
+
+def _english_base(word: str) -> str | None:
+    """The WordNet base form of ``word`` ("tiles" -> "tile", "inchs" -> "inch"), or None
+    when it is no English word or WordNet is unavailable."""
+    try:
+        from parsec_tui.core.wordnet_data import load_wordnet
+
+        return load_wordnet().morphy(word)
+    except Exception:
+        return None
+
+
+def _closest_unit_word(word: str) -> str | None:
+    """The unit word ``word`` is a typo of: the same first letter, 1 edit away (2 from 9
+    letters on), one unit only, and ``word`` itself no English word ("3 tiles" is no
+    "3 miles"). None when it is spelt right or is no near miss."""
+    vocabulary = _unit_words()
+    if word in vocabulary:
+        return None
+    limit = 2 if len(word) >= 9 else 1
+    best, best_distance = [], limit + 1
+    for candidate in vocabulary:
+        if candidate[0] != word[0]:
+            continue
+        d = _edit_distance(word, candidate, limit)
+        if d < best_distance:
+            best, best_distance = [candidate], d
+        elif d == best_distance:
+            best.append(candidate)
+    if best_distance > limit or len({vocabulary[b] for b in best}) != 1:
+        return None
+    base = _english_base(word)
+    if base is not None and base not in vocabulary:
+        return None  # an English word of its own
+    return min(best)
 
 
 def _rewrite(text: str) -> tuple[str, list[int]]:
@@ -158,7 +283,7 @@ def _rewrite(text: str) -> tuple[str, list[int]]:
         for match in pattern.finditer(text):
             pieces.append(text[last:match.start()])
             new_origin.extend(origin[last:match.start()])
-            replacement = match.expand(template)
+            replacement = template(match) if callable(template) else match.expand(template)
             pieces.append(replacement)
             # The replacement's characters map onto the matched span, proportionally.
             span_len = match.end() - match.start()
@@ -284,6 +409,8 @@ def _comparative_after(words: list[str]) -> tuple[int, str | None] | None:
     if not words:
         return None
     first = words[0]
+    if first in _PREPOSITIONS and len(words) > 1 and words[1] in _DETERMINERS:
+        return None  # "3 inches above the bowl" says where, not "3 inches more"
     if first in _COMPARATIVE_DIRECTION and not (len(words) > 1 and words[1] == "than"):
         kind = _COMPARATIVE_TYPE.get(first)
         if kind is None and len(words) > 1 and words[1] in _ADVERB_TYPE:
@@ -372,6 +499,7 @@ def find_quantities(text: str, default_unit: str | None = None) -> list[Quantity
         return []
     rewritten, origin = _rewrite(text)
     results: list[Quantity] = []
+    unit_sizes: list[float | None] = []  # SI size of one unit as said, per result
     for q in _quantulum_parse(rewritten):
         start, end = q.span
         ostart, oend = origin[start], origin[min(end, len(origin) - 1)]
@@ -379,12 +507,21 @@ def find_quantities(text: str, default_unit: str | None = None) -> list[Quantity
             oend = len(text)
         surface = text[ostart:oend]
         entity = getattr(getattr(q.unit, "entity", None), "name", "")
-        if entity == "dimensionless" or q.unit.name in ("dimensionless", "count"):
+        if q.unit.name in ("dimensionless", "count", "unk"):
             classified = _bare_number(q.value, default_unit)
+        elif entity == "dimensionless":
+            # quantulum files "turn" (an angle to pint) under dimensionless, next to
+            # "dozen" or "percent": pint's dimension decides, else it is a bare number
+            expression = _unit_expression(q)
+            classified = (_classify(q.value, expression, "") if expression else None) or \
+                _bare_number(q.value, default_unit)
         else:
             classified = None
             dims = getattr(q.unit, "original_dimensions", None) or []
-            for keep in range(len(dims), 0, -1):
+            # A word quantulum could not name ("unk": the "ma" of "max") is no unit, and
+            # nothing after it is part of this one (pint would read "ma" as milli-annum).
+            known = next((i for i, d in enumerate(dims) if d.get("base") == "unk"), len(dims))
+            for keep in range(known, 0, -1):
                 expression = _unit_expression(q, keep)
                 classified = _classify(q.value, expression, "" if keep < len(dims) else entity) if expression else None
                 if classified is not None:
@@ -416,6 +553,8 @@ def find_quantities(text: str, default_unit: str | None = None) -> list[Quantity
             span=(ostart, oend), text=surface, bound=bound, relative=relative,
             spoken_unit=spoken,
         ))
+        unit_sizes.append(si / q.value if q.value else None)
+    results = _join_compounds(text, results, unit_sizes)
     for pattern, metres in _APPROXIMATE_LENGTHS.items():
         for match in re.finditer(pattern, text, re.I):
             bound = _bound_before(_words_before(text, match.start())) or _bound_after(_words_after(text, match.end()))
@@ -427,6 +566,33 @@ def find_quantities(text: str, default_unit: str | None = None) -> list[Quantity
     results = _merge_comparatives(results, _relative_quantities(text, taken))
     results.sort(key=lambda r: r.span)
     return results
+
+
+_COMPOUND_GAP = re.compile(r"\s*(?:and\s+)?")  # not a comma: "1 m, 20 cm" may be a list
+
+
+def _join_compounds(text: str, results: list[Quantity], unit_sizes: list[float | None]
+                    ) -> list[Quantity]:
+    """'2 feet 6 inches', '1 m and 20 cm': a quantity right after one of the same type,
+    in a smaller unit and less than one of the bigger unit, adds to it."""
+    joined: list[Quantity] = []
+    sizes: list[float | None] = []
+    for q, size in zip(results, unit_sizes):
+        if joined:
+            first, first_size = joined[-1], sizes[-1]
+            gap = text[first.span[1]:q.span[0]]
+            if (first.lifted_type == q.lifted_type and first.relative is None and q.relative is None
+                    and first.value is not None and q.value is not None and first_size
+                    and size and size < first_size and q.value < first_size
+                    and _COMPOUND_GAP.fullmatch(gap)):
+                start, end = first.span[0], q.span[1]
+                joined[-1] = replace(first, value=first.value + q.value, span=(start, end),
+                                     text=text[start:end], bound=first.bound or q.bound,
+                                     spoken_unit=f"{first.spoken_unit} {q.spoken_unit}".strip())
+                continue
+        joined.append(q)
+        sizes.append(size)
+    return joined
 
 
 def _merge_comparatives(numbers: list[Quantity], comparatives: list[Quantity]) -> list[Quantity]:

@@ -124,3 +124,127 @@ def test_format_si():
     assert format_si("distance", 0.3) == "30 cm"
     assert format_si("angle", 10.0) == "10°"
     assert format_si("speed", 0.05) == "5 cm/s"
+
+
+# --- mechanisms added for the value benchmark (scripts/values_bench.py); the sentences
+# here are deliberately not those of tests/values/heldout_values.tsv.
+
+@pytest.mark.parametrize("text, kind, si", [
+    ("a third of a metre", "distance", 1 / 3),
+    ("two thirds of a foot", "distance", 0.2032),
+    ("a quarter of an inch", "distance", 0.00635),
+    ("three-quarters of a meter", "distance", 0.75),
+    ("a tenth of a metre per second", "speed", 0.1),
+    ("a couple of feet", "distance", 0.6096),
+    ("a couple centimetres per second", "speed", 0.02),
+])
+def test_fractions_and_a_couple(text, kind, si):
+    q = parse_quantity(text, kind)
+    assert q is not None, text
+    assert q.value == pytest.approx(si, rel=1e-3)
+    assert q.relative is None
+
+
+def test_fraction_of_something_that_is_no_unit_stays_unread():
+    assert find_quantities("a quarter of the way there") == []
+    assert find_quantities("two thirds of the cup") == []
+
+
+@pytest.mark.parametrize("text, si", [
+    ("no more than a quarter turn", 90.0),
+    ("half a turn at most", 180.0),
+    ("turn it 0.1 turns", 36.0),
+])
+def test_turns_are_angles(text, si):
+    q = parse_quantity(text, "angle")
+    assert q is not None and q.value == pytest.approx(si)
+
+
+@pytest.mark.parametrize("text, kind, si", [
+    ("keep 20 centimetrs away", "distance", 0.20),
+    ("5 milimetres", "distance", 0.005),
+    ("tilt ten degreees at most", "angle", 10.0),
+    ("3 inchs from the edge", "distance", 0.0762),
+    ("four centimeteres per secnd", "speed", 0.04),
+])
+def test_misspelt_units_after_a_number(text, kind, si):
+    q = parse_quantity(text, kind)
+    assert q is not None, text
+    assert q.value == pytest.approx(si, rel=1e-3)
+
+
+def test_misspelt_unit_span_points_into_the_original_text():
+    text = "keep 20 centimetrs away"
+    q = parse_quantity(text, "distance")
+    assert text[q.span[0]:q.span[1]] == "20 centimetrs"
+
+
+@pytest.mark.parametrize("text", ["stay 3 tiles away", "2 mites", "move 4 miners"])
+def test_real_words_near_a_unit_are_not_corrected(text):
+    assert [q for q in find_quantities(text) if q.lifted_type == "distance"] == []
+
+
+@pytest.mark.parametrize("text, si", [
+    ("3 km an hour", 3000 / 3600),
+    ("1 mile an hour at most", 0.44704),
+])
+def test_an_hour(text, si):
+    q = parse_quantity(text, "speed")
+    assert q is not None and q.value == pytest.approx(si, rel=1e-3)
+
+
+def test_a_word_glued_on_as_an_unknown_unit_is_dropped():
+    # quantulum (depending on the hash seed) reads "max" as the unit "ma" glued onto
+    # m/s, which pint takes for milli-annum: a distance of kilometres.
+    import subprocess
+    import sys
+
+    code = ("from parsec_tui.core.quantities import find_quantities as f\n"
+            "print([(q.lifted_type, round(q.value, 4)) for q in f('8 cm per second max')])")
+    for seed in ("0", "1", "4"):
+        out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                             env={**__import__("os").environ, "PYTHONHASHSEED": seed})
+        assert out.stdout.strip() == "[('speed', 0.08)]", (seed, out.stdout, out.stderr)
+
+
+@pytest.mark.parametrize("text, si", [
+    ("hold it 5 cm over the cup", 0.05),
+    ("keep it 2 inches below my chin", 0.0508),
+    ("wipe 10 cm beyond the plate", 0.10),
+])
+def test_a_preposition_after_a_quantity_places_it(text, si):
+    q = parse_quantity(text, "distance")
+    assert q.relative is None and q.value == pytest.approx(si, rel=1e-3)
+
+
+def test_a_comparative_after_a_quantity_is_still_a_change():
+    q = parse_quantity("5 cm higher", "distance")
+    assert q.relative is not None and q.resolve(0.1) == pytest.approx(0.15)
+
+
+@pytest.mark.parametrize("text, si, said", [
+    ("3 feet 2 inches", 0.9652, "3 feet 2 inches"),
+    ("stay 1 metre and 10 centimetres back", 1.10, "1 metre and 10 centimetres"),
+    ("five feet eleven inches", 1.8034, "five feet eleven inches"),
+])
+def test_compound_quantities_add_up(text, si, said):
+    found = find_quantities(text)
+    assert len(found) == 1, found
+    assert found[0].value == pytest.approx(si, rel=1e-3)
+    assert text[found[0].span[0]:found[0].span[1]] == said
+
+
+def test_compound_keeps_the_bound():
+    q = parse_quantity("at least 1 foot 4 inches", "distance")
+    assert q.bound == "min" and q.value == pytest.approx(0.4064, rel=1e-3)
+
+
+@pytest.mark.parametrize("text, values", [
+    ("30 cm and 10 cm", [0.3, 0.1]),        # the same unit twice: two quantities
+    ("20 cm and 1 m", [0.2, 1.0]),          # a larger unit second: no compound
+    ("1 m, 20 cm", [1.0, 0.2]),             # a comma may list alternatives
+    ("move 1 m then 20 cm", [1.0, 0.2]),
+    ("2 feet and 15 inches", [0.6096, 0.381]),  # more than a foot of inches: no compound
+])
+def test_not_a_compound(text, values):
+    assert [q.value for q in find_quantities(text)] == pytest.approx(values, rel=1e-3)
