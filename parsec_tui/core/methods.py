@@ -34,8 +34,11 @@ class QueryMethod:
 METHODS: dict[str, QueryMethod] = {}
 
 # What the product uses unless told otherwise: the method that needs the fewest questions
-# at a 100% found-rate in our eval (eig, issue 7). The paper's baselines stay selectable.
-DEFAULT_METHOD = "eig"
+# at a 100% found-rate in our eval (issue 7). eig-multi asks exactly what eig asks when a
+# sentence wants one constraint (the same counts on all 98 corpus and held-out
+# explanations) and also finds a second one ("... and stay away from my head").
+# The paper's baselines stay selectable.
+DEFAULT_METHOD = "eig-multi"
 
 
 def register_method(name: str, description: str = "") -> Callable[[type[QueryMethod]], type[QueryMethod]]:
