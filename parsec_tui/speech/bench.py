@@ -336,58 +336,75 @@ def load_heldout() -> list[tuple[str, str]]:
 
 
 def bench_end_to_end(folder: Path, quick: bool, out: dict) -> None:
-    """Yes/no questions from the spoken vs the typed explanation (same Dialogue, same user)."""
+    """Yes/no questions from the spoken vs the typed explanation (same Dialogue, same user),
+    for the paper's tree-nlp and for the product's default method with the failed plan's
+    evidence, and for each engine that can run (PocketSphinx with the domain LM; Moonshine
+    when set-up installed it)."""
     try:
         from parsec_tui.core.engine import Dialogue
         from parsec_tui.core.feedback import FeedbackScorer
+        from parsec_tui.core.methods import DEFAULT_METHOD
         from parsec_tui.core.simulated_user import SimulatedUser
         from parsec_tui.core.tree import ParsecTree
         from parsec_tui.scenario import load_scenario
     except ImportError as exc:
         print(f"  end to end: core not available ({exc})")
         return
+    from .engines import MoonshineEngine, moonshine_model_dir
+
     items = load_heldout()
     if quick:
         items = items[::4]
-    scenarios, trees, scorers, engines = {}, {}, {}, {}
+    scenarios, trees, scorers, grounding, engines = {}, {}, {}, {}, {}
+    for name, _ in items:
+        if name in scenarios:
+            continue
+        scenarios[name] = load_scenario(name)
+        trees[name] = ParsecTree.build(scenarios[name].domain)
+        scorers[name] = FeedbackScorer(scenarios[name].domain)
+        try:
+            from parsec_tui.evaluation.runner import failed_plan_grounding
+
+            grounding[name] = failed_plan_grounding(scenarios[name])
+        except Exception as exc:  # noqa: BLE001 - no Drake: the default method runs without it
+            print(f"  end to end: no failed-plan evidence for {name} ({exc})")
+            grounding[name] = None
+        words = load_domain_words(scenarios[name].domain)
+        engines[name] = {"pocketsphinx": PocketSphinxEngine(words)}
+        if moonshine_model_dir() is not None:
+            engines[name]["moonshine"] = MoonshineEngine(words)
+    methods = list(dict.fromkeys(["tree-nlp", DEFAULT_METHOD]))
     rows = []
     for i, (name, text) in enumerate(items):
-        if name not in scenarios:
-            scenarios[name] = load_scenario(name)
-            trees[name] = ParsecTree.build(scenarios[name].domain)
-            scorers[name] = FeedbackScorer(scenarios[name].domain)
-            engines[name] = PocketSphinxEngine(load_domain_words(scenarios[name].domain))
         scenario = scenarios[name]
         voice, speed = VOICES[i % len(VOICES)]
         path = folder / f"e2e{i:02d}.wav"
         synthesize(text, path, voice, speed)
-        heard = engines[name].decode(read_wav(path), "free").text
-        counts = []
-        for explanation in (text, heard):
-            dialogue = Dialogue(trees[name], scorers[name], explanation, method="tree-nlp", seed=0)
-            user = SimulatedUser(scenario.domain, scenario.intended, seed=0)
-            q = dialogue.question
-            while q is not None:
-                q = dialogue.answer(user.respond(q))
-            outcome = dialogue.outcome
-            found = {c.key for c in outcome.constraints} >= {c.key for c in scenario.intended}
-            counts.append((outcome.yes_no_questions, found))
-        rows.append({"scenario": name, "typed": text, "heard": heard, "voice": f"{voice}@{speed}",
-                     "typed_questions": counts[0][0], "spoken_questions": counts[1][0],
-                     "typed_found": counts[0][1], "spoken_found": counts[1][1]})
+        samples = read_wav(path)
+        heard = {engine: e.decode(samples, "free").text for engine, e in engines[name].items()}
+        row = {"scenario": name, "typed": text, "heard": heard, "voice": f"{voice}@{speed}", "questions": {}}
+        for method in methods:
+            for source, explanation in (("typed", text), *heard.items()):
+                dialogue = Dialogue(trees[name], scorers[name], explanation, method=method, seed=0,
+                                    grounding=grounding[name] if method != "tree-nlp" else None)
+                user = SimulatedUser(scenario.domain, scenario.intended, seed=0)
+                q = dialogue.question
+                while q is not None:
+                    q = dialogue.answer(user.respond(q))
+                outcome = dialogue.outcome
+                found = {c.key for c in outcome.constraints} >= {c.key for c in scenario.intended}
+                row["questions"][f"{method}/{source}"] = (outcome.yes_no_questions, found)
+        rows.append(row)
     n = len(rows)
-    typed = sum(r["typed_questions"] for r in rows) / n
-    spoken = sum(r["spoken_questions"] for r in rows) / n
-    worse = sum(r["spoken_questions"] > r["typed_questions"] for r in rows)
-    same = sum(r["spoken_questions"] == r["typed_questions"] for r in rows)
-    out["end_to_end"] = {"n": n, "typed_mean_yes_no": round(typed, 2), "spoken_mean_yes_no": round(spoken, 2),
-                         "spoken_more": worse, "same": same,
-                         "typed_found": sum(r["typed_found"] for r in rows),
-                         "spoken_found": sum(r["spoken_found"] for r in rows), "rows": rows}
-    print(f"  end to end ({n} held-out explanations, tree-nlp, truthful simulated user): yes/no questions "
-          f"typed {typed:.2f} vs spoken {spoken:.2f} on average; spoken needed more in {worse}, "
-          f"the same in {same}; intended fix found typed {out['end_to_end']['typed_found']}/{n}, "
-          f"spoken {out['end_to_end']['spoken_found']}/{n}")
+    summary = {}
+    for key in rows[0]["questions"]:
+        summary[key] = {"mean_yes_no": round(sum(r["questions"][key][0] for r in rows) / n, 2),
+                        "found": sum(r["questions"][key][1] for r in rows)}
+    out["end_to_end"] = {"n": n, "summary": summary, "rows": rows}
+    print(f"  end to end ({n} held-out explanations, truthful simulated user; mean yes/no questions, "
+          f"intended fix found):")
+    for key, v in summary.items():
+        print(f"    {key:28} {v['mean_yes_no']:6.2f}  found {v['found']}/{n}")
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -398,6 +415,8 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--json", metavar="FILE", help="write all numbers to FILE")
     parser.add_argument("--answers-only", action="store_true",
                         help="only the yes/no/value answers: the tuned set and the two held-out sets (~1 min)")
+    parser.add_argument("--e2e-only", action="store_true",
+                        help="only the end-to-end comparison: questions from typed vs spoken explanations")
     args = parser.parse_args(argv)
     reason = synthesis_available()
     if reason:
@@ -408,6 +427,11 @@ def main(argv: list[str] | None = None) -> int:
     out: dict = {"machine": machine()}
     with tempfile.TemporaryDirectory() as tmp:
         folder = Path(tmp)
+        if args.e2e_only:
+            bench_end_to_end(folder, args.quick, out)
+            if args.json:
+                Path(args.json).write_text(json.dumps(out, indent=2, ensure_ascii=False))
+            return 0
         if args.answers_only:
             sets = [("answers", synthesize_answers(folder, ANSWERS, VOICES[:2] if args.quick else VOICES)),
                     ("answers_heldout", synthesize_answers(folder, HELD_ANSWERS, HELD_VOICES, "held")),
