@@ -24,6 +24,15 @@ class RunInfo:
     noise: float = 0.0  # the simulated user's chance of a wrong answer
 
 
+def _shown_path(path: str) -> str:
+    """A corpus path relative to the working directory when it is inside it (a report is
+    read on other machines; /home/someone/... says nothing there)."""
+    try:
+        return str(Path(path).resolve().relative_to(Path.cwd().resolve()))
+    except (ValueError, OSError):
+        return path
+
+
 def _cell(x: float | None, digits: int = 1) -> str:
     return "–" if x is None else f"{x:.{digits}f}"
 
@@ -127,7 +136,7 @@ def write_report(results: list[ScenarioResult], directory: str | Path, info: Run
         f"trial, so the tree method, which ignores the explanation, gives every explanation the "
         f"same numbers. Speed: {info.timing}.\n"
     )
-    w("Explanations: " + ", ".join(f"{r.scenario}: `{info.corpora.get(r.scenario, '?')}` "
+    w("Explanations: " + ", ".join(f"{r.scenario}: `{_shown_path(info.corpora.get(r.scenario, '?'))}` "
                                     f"({len(r.explanations)}: {len(r.rows('high'))} high, "
                                     f"{len(r.rows('low'))} low)" for r in results) + "\n")
 
