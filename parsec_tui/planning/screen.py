@@ -20,6 +20,7 @@ files, this module's version, drake's version) and computed in a separate proces
 from __future__ import annotations
 
 import argparse
+import contextlib
 import hashlib
 import json
 import math
@@ -162,16 +163,23 @@ def load_cached(scenario) -> dict[str, Screened] | None:
         return None
 
 
-def save(scenario, table: dict[str, Screened]) -> Path:
+def save(scenario, table: dict[str, Screened]) -> Path | None:
+    """Write the screen to the cache; None when the cache cannot be written (the screen
+    is then used from memory this time and computed again next time)."""
     path = cache_path(scenario)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_suffix(".tmp")
-    tmp.write_text(json.dumps({"version": SCREEN_VERSION, "scenario": str(scenario.path),
-                               "screened": {k: asdict(v) for k, v in table.items()}}, indent=1))
-    tmp.replace(path)  # atomic: a reader never sees half a file
-    for stale in path.parent.glob(f"{scenario.name}-*.json"):  # screens of older files or code
-        if stale != path:
-            stale.unlink(missing_ok=True)
+    tmp = path.with_name(f"{path.stem}.{os.getpid()}.tmp")  # one per process: two writers never mix
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        tmp.write_text(json.dumps({"version": SCREEN_VERSION, "scenario": str(scenario.path),
+                                   "screened": {k: asdict(v) for k, v in table.items()}}, indent=1))
+        tmp.replace(path)  # atomic: a reader never sees half a file
+        for stale in path.parent.glob(f"{scenario.name}-*.json"):  # screens of older files or code
+            if stale != path:
+                stale.unlink(missing_ok=True)
+    except OSError:
+        with contextlib.suppress(OSError):
+            tmp.unlink(missing_ok=True)
+        return None
     return path
 
 
@@ -244,8 +252,10 @@ def main(argv: list[str] | None = None) -> int:
         table = screened_for(scenario, progress=None if args.jobs > 1 else progress, jobs=max(args.jobs, 1))
         if not args.quiet:
             feasible = sum(s.feasible for s in table.values())
+            where = cache_path(scenario) if load_cached(scenario) is not None else \
+                f"not cached: cannot write {cache_dir()} (set PARSEC_CACHE_DIR to a writable folder)"
             print(f"\r{scenario.name}: {len(table)} candidates re-planned, {feasible} feasible, "
-                  f"{time.perf_counter() - started:.1f} s -> {cache_path(scenario)}", file=sys.stderr)
+                  f"{time.perf_counter() - started:.1f} s -> {where}", file=sys.stderr)
     return 0
 
 

@@ -85,3 +85,10 @@ def test_cache_round_trip_and_stale_files_go(pouring_screen, tmp_path, monkeypat
     assert again == table
     path.write_text("not json")  # a broken cache is no cache, not a crash
     assert screen.load_cached(scenario) is None
+
+
+def test_an_unwritable_cache_is_no_cache_not_a_crash(pouring_screen, monkeypatch):
+    scenario, problem, baseline, table = pouring_screen
+    monkeypatch.setenv("PARSEC_CACHE_DIR", "/proc/no-such-place")
+    assert screen.save(scenario, table) is None
+    assert screen.load_cached(scenario) is None
