@@ -29,3 +29,7 @@ class Grounding(Protocol):
     def movable(self, constraint: Constraint) -> bool | None:
         """Can the robot's motion change whether ``constraint`` holds at all? False for a
         relation the scene fixes (two objects that are never moved); None if unknown."""
+
+    def feasible(self, constraint: Constraint) -> bool | None:
+        """Could the robot satisfy ``constraint`` and still do its skill (the planner's
+        feasibility screen)? None when unknown. Optional, like ``movable``."""

@@ -323,7 +323,9 @@ def _explained_away(domain: Domain, scores: ElementScores, scorer=None) -> dict[
 
 
 def sensible_instance_prior(model: LeafModel, ground: np.ndarray) -> np.ndarray:
-    """log P(l | G) when the person picks a kind of fix, then a *sensible* instance of it.
+    """log P(l | G), up to a constant, when the person picks a kind of fix, then a
+    *sensible* instance of it. (A modelling choice, not a derivation: the kind's weight
+    is set by its best instance, not by all of them.)
 
     Uniform over constraint variants (the user first means a kind of constraint, as the
     tree groups them, so a variant with 90 argument pairs does not outweigh one with 10),
@@ -482,7 +484,7 @@ def grounding_log_likelihood(model: LeafModel, state: DialogueState, ev: Evidenc
     # Re-planned with each candidate (PlanGrounding.feasible): the fix is one the robot can
     # satisfy while doing its skill, up to ε (a person may ask for the impossible; the
     # planner then says so). Same form as above, with r = the share of feasible leaves.
-    feasible = {c.key: _feasible(state.grounding, c) for c in model.constraints}
+    feasible = {c.key: _feasible(state.grounding, value_for(c)) for c in model.constraints}
     screened = [f for f in feasible.values() if f is not None]
     if screened:
         r = min(max(sum(screened) / len(screened), 1e-3), 1 - 1e-3)
@@ -826,11 +828,9 @@ class Search:
         nodes = self._askable(in_mass, out_mass)
         if not nodes:
             return None
-        ranked = sorted(nodes, key=lambda n: costs[n.id] + 1e-9 * tiebreak[n.id])
+        best = min(nodes, key=lambda n: costs[n.id] + 1e-9 * tiebreak[n.id])
         # a question must be worth something: below MIN_GAIN bits it is not asked
-        if costs[ranked[0].id] >= 1.0 + h_now - MIN_GAIN:
-            return None
-        return ranked[0]
+        return None if costs[best.id] >= 1.0 + h_now - MIN_GAIN else best
 
 
 def _ask(state: DialogueState, question: Question) -> Generator[Question, Answer, Answer]:

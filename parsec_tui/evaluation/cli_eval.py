@@ -135,7 +135,13 @@ def run(args: argparse.Namespace) -> int:
     err_console = Console(stderr=True)
     total = sum(len(t.explanations) for t in tasks) * len(methods) * args.trials
     if args.grounding == "plan" and not args.quiet:
-        from parsec_tui.evaluation.runner import unscreened
+        from parsec_tui.evaluation.runner import has_planning, unscreened
+        from parsec_tui.scenario import load_scenario
+
+        for task in tasks:
+            if not has_planning(load_scenario(task.scenario_path)):
+                err_console.print(f"{task.name}: no scene/skill to plan, so its dialogues get no failed-plan "
+                                  "evidence (as with --grounding none).")
 
         missing = unscreened([t.scenario_path for t in tasks])
         if missing:

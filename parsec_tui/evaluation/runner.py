@@ -59,10 +59,18 @@ class TrialError(RuntimeError):
 _WORKER: dict = {}
 
 
+def has_planning(scenario) -> bool:
+    """Does the scenario describe a robot skill to plan (its ``scene`` and ``skill``)?"""
+    data = getattr(scenario.doc, "data", None)
+    return isinstance(data, dict) and "scene" in data and "skill" in data
+
+
 def failed_plan_grounding(scenario):
     """The product's evidence for a dialogue: the scenario's skill planned once with no
     added constraint (the run that failed), as ``PlanGrounding``; None when the scenario
     has no skill or the planner gives no trajectory. Imports Drake, so only on request."""
+    if not has_planning(scenario):
+        return None
     from parsec_tui.planning import PlanningProblem
     from parsec_tui.planning.screen import screened_for
 
@@ -80,7 +88,8 @@ def unscreened(scenario_paths: Sequence[str]) -> list[str]:
     from parsec_tui.planning.screen import load_cached
     from parsec_tui.scenario import load_scenario
 
-    return [p for p in scenario_paths if load_cached(load_scenario(p)) is None]
+    scenarios = [(p, load_scenario(p)) for p in scenario_paths]
+    return [p for p, scenario in scenarios if has_planning(scenario) and load_cached(scenario) is None]
 
 
 def init_worker(scenario_paths: Sequence[str], load_wordnet: bool = True, grounding: bool = False) -> None:

@@ -104,6 +104,9 @@ def run(args: argparse.Namespace) -> int:
                 print(f"  - {v}")
             if plan.trajectory is None and plan.fault:
                 print(f"  {plan.fault}")
+        elif kind == "screening":
+            print("re-planning every candidate constraint once, to learn which ones the robot can do "
+                  "(20-60 s the first time for this scenario, then cached)…")
         elif kind == "explanation":
             print(f"\nuser:  {data['text']}")
         elif kind == "question":

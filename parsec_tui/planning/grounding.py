@@ -15,6 +15,11 @@ from parsec_tui.planning.planner import PlanningProblem, PlanResult
 GROUNDING_SAMPLES = 60  # enough to find the worst state of a smooth 10-point spline; cheap to repeat
 
 
+def planned_key(constraint: Any) -> str:
+    """The constraint with its values, as one string ("min_distance(arm, alex, distance)(('distance', 0.3),)")."""
+    return f"{constraint.key}{constraint.lifted}" if constraint.lifted else constraint.key
+
+
 class PlanGrounding:
     def __init__(self, problem: PlanningProblem, failed: PlanResult, samples: int = GROUNDING_SAMPLES):
         if failed.trajectory is None:
@@ -28,12 +33,19 @@ class PlanGrounding:
         self.screened: dict = {}  # key -> screen.Screened, once the feasibility screen has run
         self.live = False  # preview re-plans a proposal the screen did not cover (TUI, run)
         self._replanned: dict[str, float | None] = {}
-        problem.world.tabulate_distances(self.qs)
+        with problem.lock:  # the world's contexts are shared with the planner
+            problem.world.tabulate_distances(self.qs)
 
     def _evaluate(self, constraint) -> tuple[float, bool | None] | None:
-        key = f"{constraint.key}{constraint.lifted}"
+        key = planned_key(constraint)
         if key in self._measured:
             return self._measured[key]
+        with self.problem.lock:
+            out = self._measure(constraint)
+        self._measured[key] = out
+        return out
+
+    def _measure(self, constraint) -> tuple[float, bool | None] | None:
         try:
             model = self.problem.model(constraint)
             seg = model.segment()
@@ -50,11 +62,9 @@ class PlanGrounding:
                     worst = value
                 if has_value and not model.holds_at(q, v):
                     ok = False
-            out = None if worst is None else (float(worst), (not ok) if has_value else None)
+            return None if worst is None else (float(worst), (not ok) if has_value else None)
         except (EncodingError, KeyError, ValueError):
-            out = None
-        self._measured[key] = out
-        return out
+            return None
 
     def violated(self, constraint: Any) -> bool | None:
         out = self._evaluate(constraint)
@@ -74,9 +84,15 @@ class PlanGrounding:
 
     def feasible(self, constraint: Any) -> bool | None:
         """Could the robot still do its skill with ``constraint`` added (from the
-        feasibility screen, ``planning.screen``)? None when it was not screened."""
+        feasibility screen, ``planning.screen``)? None when it was not screened, or when
+        its value is one the screen's verdict does not cover (stricter than a feasible
+        limit, milder than an infeasible one)."""
         found = self.screened.get(constraint.key)
-        return None if found is None else found.feasible
+        if found is None:
+            return None
+        lifted = constraint.lifted_types(self.problem.domain) if self.problem.domain is not None else []
+        value = constraint.value(lifted[0]) if len(lifted) == 1 else None
+        return found.holds_for(value)
 
     def use_screen(self, table: dict, live: bool = False) -> "PlanGrounding":
         """This evidence plus the feasibility screen, as a new object (the screen only
@@ -92,7 +108,7 @@ class PlanGrounding:
     def _replan(self, constraint: Any) -> float | None:
         """The constraint's quantity after planning with it alone (None if infeasible);
         the problem's remembered plan is left as it was."""
-        key = f"{constraint.key}{constraint.lifted}"
+        key = planned_key(constraint)
         if key not in self._replanned:
             with self.problem.lock:
                 saved = self.problem.last_good
@@ -100,9 +116,9 @@ class PlanGrounding:
                     result = self.problem.plan([constraint], seed_from_last=False)
                 finally:
                     self.problem.last_good = saved
-            after = None
-            if result.solver_success and not result.constraint_violations and result.trajectory is not None:
-                after = PlanGrounding(self.problem, result).measured(constraint)
+                after = None
+                if result.solver_success and not result.constraint_violations and result.trajectory is not None:
+                    after = PlanGrounding(self.problem, result).measured(constraint)
             self._replanned[key] = after
         return self._replanned[key]
 
@@ -113,12 +129,11 @@ class PlanGrounding:
         model = self.problem.model(constraint)
         worst, violated = out
         screened = self.screened.get(constraint.key)
-        if screened is not None and not screened.feasible:
-            return ("I could not find a motion that does this and still does the task, even with a mild "
-                    "limit, so adding it would likely make planning fail.")
-        planned = f"{constraint.key}{constraint.lifted}" if constraint.lifted else constraint.key
+        if violated is not False and self.feasible(constraint) is False:
+            return ("I could not find a motion that does this and still does the task (not even with the "
+                    "loosest limit I would expect), so adding it would likely make planning fail.")
         after = None
-        if screened is not None and screened.planned == planned:
+        if screened is not None and screened.planned == planned_key(constraint):
             after = screened.measured_after
         elif screened is not None and self.live and violated:
             after = self._replan(constraint)

@@ -185,7 +185,10 @@ def repair(problem: PlanningProblem, scenario, responder: Responder, *, method: 
     if screen is not False and grounding is not None:
         from parsec_tui.planning.screen import load_cached, screened_for
 
-        table = screened_for(scenario, problem, baseline) if screen else load_cached(scenario)
+        table = load_cached(scenario)
+        if table is None and screen:
+            emit("screening", {})  # the first time for these files: 20-60 s
+            table = screened_for(scenario, problem, baseline)
         if table:
             first_grounding = grounding.use_screen(table, live=True)
     active: list[ActiveConstraint] = []

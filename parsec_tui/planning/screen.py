@@ -25,14 +25,18 @@ import hashlib
 import json
 import math
 import os
+import re
 import sys
 import time
 from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Any
 
-SCREEN_VERSION = 1  # bump when what a screen computes changes
+from parsec_tui.planning.grounding import planned_key
+
+SCREEN_VERSION = 2  # bump when what a screen computes changes
 MILD = 0.1  # the mildest limit asked for: 10% better than the failed plan measured
+STALE_AFTER_S = 7 * 24 * 3600  # an older screen of the same scenario is deleted after a week
 
 
 @dataclass
@@ -43,11 +47,27 @@ class Screened:
     measured_before: float | None
     measured_after: float | None
     seconds: float
+    limit: float | None = None  # the value planned with (None: the constraint has none)
+    worst: str = "max"  # "max": the limit is an upper bound (tilt, speed); "min": a lower one
+
+    def holds_for(self, value: float | None) -> bool | None:
+        """Is a constraint with limit ``value`` feasible, as far as this screen tells? A
+        stricter limit than one found infeasible is infeasible too, a milder one than one
+        found feasible is feasible; the other cases were not planned (None)."""
+        if value is None or self.limit is None or math.isclose(value, self.limit, rel_tol=1e-6):
+            return self.feasible
+        milder = value > self.limit if self.worst == "max" else value < self.limit
+        if self.feasible:
+            return True if milder else None
+        return None if milder else False
 
 
 def mild_limit(constraint, domain, measured: float | None, worst: str) -> Any:
     """``constraint`` with the mildest plausible limit the failed plan breaks, or None
-    when it has no single lifted value or nothing was measured."""
+    when it has no single lifted value or nothing was measured: 10% better than measured,
+    kept inside the range of limits a person plausibly asks for (THRESHOLD_RANGE, the
+    dialogue's prior), so "top speed 1.09 m/s" is screened at 0.5 m/s, the loosest
+    speed limit the dialogue expects anyone to ask for."""
     from parsec_tui.core.methods_plus import THRESHOLD_RANGE
 
     lifted = constraint.lifted_types(domain)
@@ -80,6 +100,13 @@ def screen(problem, baseline, tree, domain, progress=None, only: set[str] | None
     ``only``: the keys to screen (a share of the work for one process)."""
     grounding = baseline.grounding
     todo = [c for c in candidates(tree, grounding, domain) if only is None or c.key in only]
+    try:
+        return _screen(problem, grounding, todo, domain, progress)
+    finally:
+        problem.last_good = baseline if baseline.success else None  # screening must not move the skill
+
+
+def _screen(problem, grounding, todo, domain, progress) -> dict[str, Screened]:
     out: dict[str, Screened] = {}
     for i, c in enumerate(todo):
         started = time.perf_counter()
@@ -99,11 +126,11 @@ def screen(problem, baseline, tree, domain, progress=None, only: set[str] | None
             except Exception:  # noqa: BLE001
                 after = None
         feasible = bool(result.solver_success and not result.constraint_violations)
-        out[c.key] = Screened(c.key, feasible, f"{planned.key}{planned.lifted}" if planned.lifted else planned.key,
-                              before, after, time.perf_counter() - started)
+        lifted = planned.lifted_types(domain)
+        out[c.key] = Screened(c.key, feasible, planned_key(planned), before, after, time.perf_counter() - started,
+                              planned.value(lifted[0]) if lifted else None, model.worst)
         if progress:
             progress(i + 1, len(todo))
-    problem.last_good = baseline if baseline.success else None  # screening must not move the skill
     return out
 
 
@@ -132,10 +159,17 @@ def cache_key(scenario) -> str:
             h.update(path.read_bytes())
         except OSError:
             pass
-    # the planner's own code decides feasibility too (a change to this module's way of
-    # screening bumps SCREEN_VERSION instead, so that rewording a message keeps the cache)
-    for module in ("planner.py", "constraints.py", "world.py", "spec.py"):
-        p = Path(__file__).with_name(module)
+    # the code that decides the candidates, their mild limits and feasibility too (a change
+    # to this module's way of screening bumps SCREEN_VERSION instead)
+    import inspect
+
+    from parsec_tui.core import methods_plus
+
+    h.update(repr((MILD, methods_plus.THRESHOLD_RANGE, methods_plus.FAMILY_BOUND)).encode())
+    h.update(inspect.getsource(methods_plus.violation_probability).encode())
+    here = Path(__file__).parent
+    for p in [here / m for m in ("planner.py", "constraints.py", "world.py", "spec.py", "grounding.py")] + \
+            [here.parent / "core" / m for m in ("domain.py", "tree.py")]:
         if p.exists():
             h.update(p.read_bytes())
     return h.hexdigest()[:20]
@@ -173,8 +207,11 @@ def save(scenario, table: dict[str, Screened]) -> Path | None:
         tmp.write_text(json.dumps({"version": SCREEN_VERSION, "scenario": str(scenario.path),
                                    "screened": {k: asdict(v) for k, v in table.items()}}, indent=1))
         tmp.replace(path)  # atomic: a reader never sees half a file
-        for stale in path.parent.glob(f"{scenario.name}-*.json"):  # screens of older files or code
-            if stale != path:
+        # screens of this scenario's older files or code, once they are a week old (another
+        # checkout sharing the cache may still use a recent one)
+        mine = re.compile(rf"^{re.escape(scenario.name)}-[0-9a-f]{{20}}\.json$")
+        for stale in path.parent.iterdir():
+            if stale != path and mine.match(stale.name) and time.time() - stale.stat().st_mtime > STALE_AFTER_S:
                 stale.unlink(missing_ok=True)
     except OSError:
         with contextlib.suppress(OSError):

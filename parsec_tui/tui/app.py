@@ -156,6 +156,7 @@ class ParsecApp(App[int]):
         self.active: list[ActiveConstraint] = []
         self.baseline: Any = None  # the first run's result (the "before" of the metrics)
         self.last_failed: Any = None  # the latest failed plan: evidence (grounding) for the next dialogue
+        self.session_screen: bool | None = None  # did the session's first dialogue use the screen
         self.last_summary: PlanSummary | None = None
         self.pending_explanation: str | None = None
         self.told_failure = False  # has the conversation said how the skill failed?
@@ -236,6 +237,7 @@ class ParsecApp(App[int]):
         name = getattr(self.scenario, "name", self.scenario_path.stem)
         self.sub_title = getattr(self.scenario, "title", "") or name
         self.transcript = Transcript.start(self.data_dir, name)
+        self.session_screen = None  # a new transcript: its first dialogue decides again
         self.transcript.write("scenario", name=name, path=str(self.scenario_path), method=self.method, seed=self.seed)
         if self.transcript.error:
             self.notify(self.transcript.error, title="Transcript", severity="warning")
@@ -434,9 +436,12 @@ class ParsecApp(App[int]):
     @work(thread=True, exclusive=True, group="dialogue", exit_on_error=False, description="score the explanation")
     def dialogue_start_worker(self, explanation: str) -> None:
         try:
-            evidence = backend.grounding(self.last_failed, self.scenario)
-            if not self.active and evidence is not None:  # a replay must screen (or not) alike
-                self.call_from_thread(self.transcript.write, "screen", used=bool(getattr(evidence, "screened", None)))
+            # The first dialogue decides whether this session uses the feasibility screen
+            # (a replay of the saved script screens, or not, the same way throughout).
+            evidence = backend.grounding(self.last_failed, self.scenario if self.session_screen is not False else None)
+            if not self.active and evidence is not None and self.session_screen is None:
+                self.session_screen = bool(getattr(evidence, "screened", None))
+                self.call_from_thread(self.transcript.write, "screen", used=self.session_screen)
             dialogue = backend.new_dialogue(
                 self.parsec_tree, self.scorer, explanation, self.method, self.seed,
                 grounding=evidence, active=[a.constraint for a in self.active],

@@ -142,11 +142,29 @@ def test_grounded_noisy_eval_gives_the_failed_plan_to_every_dialogue(corpus, tmp
     # The failed plan tips the cup 62°: evidence that "that was bad" is about the cup.
     vague = lambda m: m["eig"]["per_explanation"][1]["mean_questions"]  # noqa: E731
     assert vague(grounded) < vague(plain)
-    assert main([*common, "--noise", "0.1", "--report", str(out)]) == 0
+    assert main([*common, "--noise", "0.3", "--report", str(out)]) == 0
+    noisy = json.loads((out / "eval.json").read_text())["scenarios"][0]["methods"]
+    counts = lambda m: [e["mean_questions"] for e in m["tree-nlp"]["per_explanation"]]  # noqa: E731
+    assert counts(noisy) != counts(grounded)  # the wrong answers reached the simulated user
     report = (out / "report.md").read_text()
-    assert "wrong with probability 0.1" in report and "with the failed plan's evidence" in report
+    assert "wrong with probability 0.3" in report and "with the failed plan's evidence" in report
 
 
 def test_noise_must_be_a_probability_below_a_half(capsys):
     assert main(["eval", "handoff", "--noise", "0.7"]) == 2
     assert "--noise must be a probability below 0.5" in capsys.readouterr().err
+
+
+def test_a_scenario_with_nothing_to_plan_is_evaluated_without_grounding(tmp_path, capsys):
+    from pathlib import Path
+
+    domain = Path(__file__).resolve().parents[2] / "scenarios/domains/kitchen.yaml"
+    scenario = tmp_path / "words_only.yaml"
+    scenario.write_text(f"name: words_only\ntitle: t\ndomain: {domain}\n"
+                        "intended:\n  - {constraint: \"upright(cup, angle)\", values: {angle: 20 deg}}\n")
+    corpus = tmp_path / "c.txt"
+    corpus.write_text("high|keep the mug level\n")
+    assert main(["eval", str(scenario), "--explanations", str(corpus), "--trials", "2", "--jobs", "1",
+                 "--methods", "eig", "--json", str(tmp_path / "e.json")]) == 0
+    assert "no scene/skill to plan" in capsys.readouterr().err
+    assert json.loads((tmp_path / "e.json").read_text())["scenarios"][0]["methods"]["eig"]["found_rate"] == 1.0

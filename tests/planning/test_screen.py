@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+import os
+import time
+
 import pytest
 
 from parsec_tui.core.engine import Dialogue
@@ -70,17 +73,32 @@ def test_screen_evidence_shortens_a_vague_dialogue(pouring_screen):
 
     # Only four candidates are screened here; the vase and upright ones drop out.
     assert questions(baseline.grounding.use_screen(table)) <= questions(baseline.grounding)
+    d = Dialogue(tree, scorer, "wrong spot, try again", "eig", seed=0, grounding=baseline.grounding.use_screen(table))
+    screened = {n.constraint.key: p for n, p in d.state.leaf_ranking()}
+    d = Dialogue(tree, scorer, "wrong spot, try again", "eig", seed=0, grounding=baseline.grounding)
+    plain = {n.constraint.key: p for n, p in d.state.leaf_ranking()}
+    for key in ("above(cup, vase)", "upright(cup, angle)"):
+        assert screened[key] < 0.3 * plain[key]
+    assert screened["above(cup, bowl)"] > plain["above(cup, bowl)"]
 
 
 def test_cache_round_trip_and_stale_files_go(pouring_screen, tmp_path, monkeypatch):
     scenario, problem, baseline, table = pouring_screen
     monkeypatch.setenv("PARSEC_CACHE_DIR", str(tmp_path))
     assert screen.load_cached(scenario) is None
-    stale = tmp_path / "screen" / f"{scenario.name}-0000.json"
-    stale.parent.mkdir(parents=True)
-    stale.write_text("{}")
+    folder = tmp_path / "screen"
+    folder.mkdir(parents=True)
+    stale, recent, other = (folder / f"{scenario.name}-{'0' * 20}.json", folder / f"{scenario.name}-{'1' * 20}.json",
+                            folder / f"{scenario.name}-v2-{'0' * 20}.json")
+    for f in (stale, recent, other):
+        f.write_text("{}")
+    week_ago = time.time() - 8 * 24 * 3600
+    os.utime(stale, (week_ago, week_ago))
+    os.utime(other, (week_ago, week_ago))
     path = screen.save(scenario, table)
-    assert path.exists() and not stale.exists()
+    # an old screen of this scenario goes; a recent one (another checkout's) and another
+    # scenario's whose name starts the same stay
+    assert path.exists() and not stale.exists() and recent.exists() and other.exists()
     again = screen.load_cached(scenario)
     assert again == table
     path.write_text("not json")  # a broken cache is no cache, not a crash
@@ -92,3 +110,13 @@ def test_an_unwritable_cache_is_no_cache_not_a_crash(pouring_screen, monkeypatch
     monkeypatch.setenv("PARSEC_CACHE_DIR", "/proc/no-such-place")
     assert screen.save(scenario, table) is None
     assert screen.load_cached(scenario) is None
+
+
+def test_a_screen_verdict_covers_only_the_limits_it_implies():
+    infeasible = screen.Screened("upright(cup, angle)", False, "", 90.0, None, 0.1, limit=60.0, worst="max")
+    assert infeasible.holds_for(None) is False and infeasible.holds_for(60.0) is False
+    assert infeasible.holds_for(20.0) is False  # stricter than impossible: impossible
+    assert infeasible.holds_for(80.0) is None  # milder: not planned
+    feasible = screen.Screened("min_distance(arm, alex, distance)", True, "", 0.11, 0.13, 0.1, limit=0.12, worst="min")
+    assert feasible.holds_for(0.05) is True  # a milder lower bound than a feasible one
+    assert feasible.holds_for(0.30) is None  # stricter: not planned
