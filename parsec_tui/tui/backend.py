@@ -146,9 +146,14 @@ def start_screen(scenario: Any) -> None:
     try:
         _SCREENS.append(subprocess.Popen(
             [sys.executable, "-m", "parsec_tui.planning.screen", str(scenario.path), "--quiet"],
-            stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL))
+            stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+            preexec_fn=lambda: os.nice(10)))  # the app's own plans and keys come first
     except OSError:
-        pass  # no screen: the dialogue works without it, with more questions
+        return  # no screen: the dialogue works without it, with more questions
+    if len(_SCREENS) == 1:
+        import atexit
+
+        atexit.register(stop_screens)  # whatever way the app ends
 
 
 def screen_running() -> bool:
