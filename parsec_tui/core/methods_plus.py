@@ -330,11 +330,11 @@ def sensible_instance_prior(model: LeafModel, ground: np.ndarray) -> np.ndarray:
     Uniform over constraint variants (the user first means a kind of constraint, as the
     tree groups them, so a variant with 90 argument pairs does not outweigh one with 10),
     then over the variant's instances as weighted by ``ground`` = log P(G | l), the
-    failed-plan evidence (uniform without it). That evidence (violated, feasible) says which argument choices of a
-    variant make sense in this scene; it should pick among them, not shrink the
-    variant: "keep the cup over the X" has 40 argument choices of which the robot can
-    do a handful, and those few inherit the variant's whole prior share instead of 7/40
-    of it. A variant keeps its share in proportion to how plausible its best instance is
+    failed-plan evidence (uniform without it). That evidence (violated, feasible) says
+    which argument choices of a variant make sense in this scene; it should pick among
+    them, not shrink the variant: "keep the cup over the X" has 40 argument choices of
+    which the robot can do a handful, and those few inherit the variant's whole prior
+    share instead of 7/40 of it. A variant keeps its share in proportion to how plausible its best instance is
     (exp of its best evidence relative to the best anywhere), so a kind of fix with no
     sensible instance still loses.
     """
