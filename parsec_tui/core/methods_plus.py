@@ -468,8 +468,9 @@ def grounding_log_likelihood(model: LeafModel, state: DialogueState, ev: Evidenc
     verdicts: dict[str, float | None] = {}
     if state.grounding is None:
         return out, verdicts
-    for c in model.constraints:
-        verdicts[c.key] = violation_probability(state.grounding, state.domain, value_for(c))
+    valued = [value_for(c) for c in model.constraints]  # with the sentence's values, once per leaf
+    for c, v in zip(model.constraints, valued):
+        verdicts[c.key] = violation_probability(state.grounding, state.domain, v)
     judged = [v for v in verdicts.values() if v is not None]
     if not judged:
         return out, verdicts
@@ -484,7 +485,7 @@ def grounding_log_likelihood(model: LeafModel, state: DialogueState, ev: Evidenc
     # Re-planned with each candidate (PlanGrounding.feasible): the fix is one the robot can
     # satisfy while doing its skill, up to ε (a person may ask for the impossible; the
     # planner then says so). Same form as above, with r = the share of feasible leaves.
-    feasible = {c.key: _feasible(state.grounding, value_for(c)) for c in model.constraints}
+    feasible = {c.key: _feasible(state.grounding, v) for c, v in zip(model.constraints, valued)}
     screened = [f for f in feasible.values() if f is not None]
     if screened:
         r = min(max(sum(screened) / len(screened), 1e-3), 1 - 1e-3)

@@ -72,14 +72,10 @@ def failed_plan_grounding(scenario):
     if not has_planning(scenario):
         return None
     from parsec_tui.planning import PlanningProblem
-    from parsec_tui.planning.screen import screened_for
+    from parsec_tui.planning.screen import attach
 
     problem = PlanningProblem.from_scenario(scenario)
-    result = problem.plan([])
-    grounding = result.grounding
-    if grounding is not None:
-        grounding = grounding.use_screen(screened_for(scenario, problem, result))
-    return grounding
+    return attach(problem.plan([]), scenario, problem, compute=True)
 
 
 def unscreened(scenario_paths: Sequence[str]) -> list[str]:

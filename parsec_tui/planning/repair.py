@@ -183,14 +183,10 @@ def repair(problem: PlanningProblem, scenario, responder: Responder, *, method: 
     # computed now with screen=True; screen=False never uses it.
     first_grounding = grounding
     if screen is not False and grounding is not None:
-        from parsec_tui.planning.screen import load_cached, screened_for
+        from parsec_tui.planning.screen import attach
 
-        table = load_cached(scenario)
-        if table is None and screen:
-            emit("screening", {})  # the first time for these files: 20-60 s
-            table = screened_for(scenario, problem, baseline)
-        if table:
-            first_grounding = grounding.use_screen(table, live=True)
+        first_grounding = attach(baseline, scenario, problem, compute=bool(screen), live=True,
+                                 on_compute=lambda: emit("screening", {}))  # the first time: 20-60 s
     active: list[ActiveConstraint] = []
     final = baseline
     last = baseline

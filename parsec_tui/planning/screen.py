@@ -263,6 +263,23 @@ def screened_for(scenario, problem=None, baseline=None, progress=None, jobs: int
     return table
 
 
+def attach(baseline, scenario, problem=None, *, compute: bool = False, live: bool = False,
+           on_compute=None):
+    """The failed plan's grounding with the scenario's screen, when there is one: from the
+    cache, or (``compute``) computed now, after calling ``on_compute()``. Without a screen
+    (or a trajectory) the plain grounding, or None. The screen only holds for ``baseline``,
+    the run with no constraint added."""
+    grounding = baseline.grounding if baseline is not None else None
+    if grounding is None:
+        return None
+    table = load_cached(scenario)
+    if table is None and compute:
+        if on_compute:
+            on_compute()
+        table = screened_for(scenario, problem or baseline.problem, baseline)
+    return grounding.use_screen(table, live=live) if table else grounding
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="python -m parsec_tui.planning.screen",
                                      description="Re-plan every candidate constraint of a scenario once "

@@ -182,11 +182,9 @@ def grounding(result: Any, scenario: Any = None) -> Any:
     evidence = getattr(result, "grounding", None)
     if evidence is not None and scenario is not None and not getattr(result, "constraints", None) \
             and hasattr(evidence, "use_screen"):
-        from parsec_tui.planning.screen import load_cached
+        from parsec_tui.planning.screen import attach
 
-        table = load_cached(scenario)
-        if table:
-            evidence = evidence.use_screen(table, live=True)
+        evidence = attach(result, scenario, live=True)
     return evidence
 
 
