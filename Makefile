@@ -15,7 +15,7 @@ run: $(STAMP)
 	$(VENV)/bin/parsec-tui
 
 test: $(STAMP)
-	TEXTUAL_ANIMATIONS=none $(VENV)/bin/python -m pytest -q
+	TEXTUAL_ANIMATIONS=none $(VENV)/bin/python -m pytest -q -n auto
 
 # Benchmarks (numbers, not pass/fail): planning re-plan + verification, speech, eval speed.
 bench: $(STAMP)

@@ -10,6 +10,7 @@ result densely and checks every active constraint's predicate and the scenario's
 from __future__ import annotations
 
 import math
+import os
 import threading
 import time
 from dataclasses import dataclass, field
@@ -92,6 +93,23 @@ class Cancelled(Exception):
     pass
 
 
+TIMEOUT_ENV = "PARSEC_PLAN_TIMEOUT_S"
+
+
+def timeout_override() -> float | None:
+    """``$PARSEC_PLAN_TIMEOUT_S``: one planning budget for every scenario (slow machines, tests)."""
+    text = os.environ.get(TIMEOUT_ENV, "").strip()
+    if not text:
+        return None
+    try:
+        value = float(text)
+    except ValueError:
+        value = math.nan
+    if not (math.isfinite(value) and value > 0):
+        raise PlanningFault(f"${TIMEOUT_ENV} must be a number of seconds above 0, not {text!r}")
+    return value
+
+
 class PlanningProblem:
     """One scenario's planning problem: world, skill, intent; re-planned with new constraints."""
 
@@ -115,6 +133,11 @@ class PlanningProblem:
             previous = self._ik(waypoint, previous, doc, f"skill.demonstration.waypoints[{i}]")
             self.demo_q.append((waypoint.s, previous))
         self.mover = "+".join(["arm"] + ([spec.scene.held] if spec.scene.held else []))  # what the motion moves
+        # The planning budget is counted in CPU seconds of the planning thread, not wall time:
+        # it stops a runaway solve, and a busy machine must not turn a good solve into a
+        # time-out. Tests swap ``clock`` for a fake one to exercise the time-out path.
+        self.timeout_s = timeout_override() or self.skill.timeout_s
+        self.clock: Callable[[], float] = time.thread_time
         self.last_good: PlanResult | None = None
         self._models: dict[str, ConstraintModel] = {}
         # one plan at a time: the TUI re-plans in one worker while a question's preview
@@ -273,20 +296,21 @@ class PlanningProblem:
             # Feasibility is what verification needs; optimality to 1e-3 (not 1e-6) is 2-5x faster
             # and changes the cost by a fraction of a percent.
             options.SetOption(self.solver.id(), "Major optimality tolerance", 1e-3)
-            start = time.perf_counter()
-            stop_reason = self._add_watchdog(kto, start + self.skill.timeout_s, is_cancelled)
+            start, cpu_start = time.perf_counter(), self.clock()
+            stop_reason = self._add_watchdog(kto, cpu_start + self.timeout_s, is_cancelled, self.clock)
             try:
                 result = self.solver.Solve(kto.prog(), None, options)
             except RuntimeError:
                 if stop_reason == ["cancelled"]:
                     raise Cancelled() from None
                 if stop_reason == ["timeout"]:
-                    return self._failed(keys, f"The planner gave up after {self.skill.timeout_s:g} s "
+                    return self._failed(keys, f"The planner gave up after {self.timeout_s:g} s "
                                               f"(skill.timeout_s). Try fewer constraints, a looser value, or "
                                               f"making one a bound instead of a cost. The last good plan is kept.",
                                         time.perf_counter() - start)
                 raise
             solve_seconds = time.perf_counter() - start
+            solve_cpu = self.clock() - cpu_start
             if is_cancelled():
                 raise Cancelled()
             report(0.8, "verifying")
@@ -298,9 +322,9 @@ class PlanningProblem:
             plan.solver_status = str(result.get_solution_result()).split(".")[-1]
             plan.success = plan.solver_success and plan.success
             plan.problem = self
-            if solve_seconds > self.skill.timeout_s:
+            if solve_cpu > self.timeout_s:
                 plan.success = False
-                plan.fault = (f"The planner took {solve_seconds:.1f} s, more than the {self.skill.timeout_s:g} s "
+                plan.fault = (f"The planner took {solve_cpu:.1f} s, more than the {self.timeout_s:g} s "
                               f"allowed. Try fewer constraints, a looser value, or making one a cost.")
             elif not plan.solver_success:
                 plan.fault = self._solver_fault(result, kto, active)
@@ -325,7 +349,8 @@ class PlanningProblem:
                                       f"or making it a cost. The last good plan is kept.", 0.0)
 
     @staticmethod
-    def _add_watchdog(kto, deadline: float, is_cancelled: Callable[[], bool]) -> list[str]:
+    def _add_watchdog(kto, deadline: float, is_cancelled: Callable[[], bool],
+                      clock: Callable[[], float]) -> list[str]:
         """A zero cost that aborts SNOPT on cancel or time-out (its own time limit is not honoured).
 
         SNOPT calls it at every evaluation; raising makes Drake end Solve() with a RuntimeError.
@@ -336,7 +361,7 @@ class PlanningProblem:
             if is_cancelled():
                 reason.append("cancelled")
                 raise Cancelled()
-            if time.perf_counter() > deadline:
+            if clock() > deadline:
                 reason.append("timeout")
                 raise TimeoutError()
             return 0.0 * x[0]

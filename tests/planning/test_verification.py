@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import dataclasses
 
+import pytest
+
 from parsec_tui.planning import ActiveConstraint
 from tests.planning.conftest import constraint
 
@@ -54,21 +56,49 @@ def test_a_too_strict_value_is_reported_with_what_to_try(problem):
     assert not result.success and "too strict" in result.fault
 
 
+class SteppingClock:
+    """A fake CPU clock: every reading is one second later, so a time-out is reached after a
+    known number of solver evaluations, however fast or loaded the machine is."""
+
+    def __init__(self):
+        self.now = 0.0
+        self.readings = 0
+
+    def __call__(self) -> float:
+        self.readings += 1
+        self.now += 1.0
+        return self.now
+
+
 def test_timeout_stops_the_solver_and_keeps_the_last_good_plan(problem):
     p = problem("cleaning")
     good = p.plan([], seed_from_last=False)
     p.last_good = good
-    saved = p.skill
+    saved_timeout, saved_clock = p.timeout_s, p.clock
+    clock = SteppingClock()
     c = constraint("cleaning", "min_distance(arm, alex, distance)", distance=0.3)
     try:
-        p.skill = dataclasses.replace(saved, timeout_s=0.02)
-        result = p.plan([ActiveConstraint(c, "cost")])  # takes > 0.3 s when left alone
+        p.timeout_s, p.clock = 5.0, clock
+        result = p.plan([ActiveConstraint(c, "cost")])  # SNOPT evaluates its costs far more than 6 times
     finally:
-        p.skill = saved
+        p.timeout_s, p.clock = saved_timeout, saved_clock
     assert not result.success
-    assert "gave up after 0.02 s" in result.fault and "Try" in result.fault
-    assert result.solve_seconds < 0.2  # the watchdog stopped SNOPT, not the end of the solve
+    assert "gave up after 5 s" in result.fault and "Try" in result.fault
+    # the watchdog stopped SNOPT at its first evaluation past the deadline, not the end of the solve
+    assert clock.readings <= 8
     assert p.last_good is good
+
+
+def test_a_budget_override_applies_to_every_scenario(monkeypatch):
+    from parsec_tui.planning.planner import PlanningFault, timeout_override
+
+    monkeypatch.setenv("PARSEC_PLAN_TIMEOUT_S", "90")
+    assert timeout_override() == 90.0
+    monkeypatch.setenv("PARSEC_PLAN_TIMEOUT_S", "soon")
+    with pytest.raises(PlanningFault, match="PARSEC_PLAN_TIMEOUT_S"):
+        timeout_override()
+    monkeypatch.delenv("PARSEC_PLAN_TIMEOUT_S")
+    assert timeout_override() is None
 
 
 def test_cancel_before_solving_returns_a_cancelled_result(problem):

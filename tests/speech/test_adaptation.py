@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-import time
-
 from parsec_tui.speech.adaptation import build_adaptation, normalise
 from parsec_tui.speech.bench_data import EXPLANATIONS
 from parsec_tui.speech.corpus import generate_sentences
@@ -39,11 +37,9 @@ def test_corpus_is_generated_and_never_contains_benchmark_sentences():
     assert not corpus & {normalise(s) for s in EXPLANATIONS}
 
 
-def test_adaptation_builds_fast_and_covers_the_domain(tmp_path):
-    started = time.perf_counter()
+def test_adaptation_covers_the_domain(tmp_path):
+    # how fast it builds is the speech benchmark's business, not a test's
     adaptation = build_adaptation(load_domain_words(), directory=tmp_path)
-    elapsed = time.perf_counter() - started
-    assert elapsed < 5  # measured ~0.2 s; bench.py reports the real number
     assert adaptation.lm_path.read_text().startswith("\\data\\") or "\\data\\" in adaptation.lm_path.read_text()[:200]
     assert {"cup", "bowl", "alex", "gripper", "upright", "centimetres"} <= adaptation.vocabulary
     # only words nobody can pronounce from the dictionary may be missing, and they are reported

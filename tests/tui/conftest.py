@@ -46,8 +46,10 @@ async def settle(app, pilot, until=None, rounds: int = 60) -> None:
     raise AssertionError(f"app did not settle: phase={app.phase!r}")
 
 
-async def wait_until(pilot, condition, timeout: float = 20.0) -> None:
-    """Poll without waiting for workers (for a worker that is meant to keep running)."""
+async def wait_until(pilot, condition, timeout: float = 300.0) -> None:
+    """Poll without waiting for workers (for a worker that is meant to keep running).
+
+    ``timeout`` only turns a hang into a failure; it is no speed check (CI machines are busy)."""
     import time
 
     end = time.monotonic() + timeout

@@ -2,7 +2,6 @@
 from __future__ import annotations
 
 import json
-import time
 
 import pytest
 
@@ -43,25 +42,26 @@ async def test_first_screen_says_how_the_skill_failed_without_waiting():
     gate = threading.Event()
 
     def slow_planner(scenario):
-        gate.wait(10)  # stands in for `import pydrake` + building the plant
+        gate.wait(300)  # stands in for `import pydrake` + building the plant
         return FakePlanner(scenario)
 
     def slow_scorer(scenario):
-        gate.wait(10)  # stands in for loading WordNet
+        gate.wait(300)  # stands in for loading WordNet
         from .conftest import cached_scorer
 
         return cached_scorer(scenario)
 
-    started = time.monotonic()
     app = make_app("handoff", planner=slow_planner)
     app.scorer_factory = slow_scorer
-    async with app.run_test(size=SIZE) as pilot:
-        await wait_until(pilot, lambda: bool(app.conversation.turns), timeout=5)
-        elapsed = time.monotonic() - started
-        assert app.planner is None and app.scorer is None
-        assert "the cup tilted 44°" in app.conversation.turns[0].text.lower()
-        assert app.answer_bar.mode == "explain"
-        assert elapsed < 4.0  # < 2 s on an idle machine; slack for a busy CI box
+    try:
+        async with app.run_test(size=SIZE) as pilot:
+            # the gate stays shut: whatever is shown was shown without the planner or WordNet
+            await wait_until(pilot, lambda: bool(app.conversation.turns))
+            assert app.planner is None and app.scorer is None
+            assert "the cup tilted 44°" in app.conversation.turns[0].text.lower()
+            assert app.answer_bar.mode == "explain"
+            gate.set()
+    finally:
         gate.set()
 
 
