@@ -8,11 +8,53 @@ message ("scenarios/handoff.yaml, line 12, field 'skill.goal': expected 7 number
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
 import yaml
+
+# Scenario, domain and script files are small; anything bigger is a mistake (or an attack),
+# and reading it must not cost minutes or gigabytes.
+MAX_FILE_BYTES = 1_000_000
+MAX_VALUES = 100_000  # values after expanding YAML aliases (a "billion laughs" file has ~10^9)
+
+
+class _CoreLoader(yaml.SafeLoader):
+    """Safe loading with YAML 1.2's core scalars: only true/false are booleans, so a word
+    list such as ``exact: [on, top, no]`` keeps its words (YAML 1.1 turned them into
+    True/False), and 1e3 is a number (YAML 1.1 read it as text)."""
+
+
+_CoreLoader.yaml_implicit_resolvers = {
+    first: [(tag, regexp) for tag, regexp in resolvers
+            if tag not in ("tag:yaml.org,2002:bool", "tag:yaml.org,2002:int", "tag:yaml.org,2002:float")]
+    for first, resolvers in yaml.SafeLoader.yaml_implicit_resolvers.items()
+}
+_CoreLoader.add_implicit_resolver("tag:yaml.org,2002:bool", re.compile(r"^(?:true|True|TRUE|false|False|FALSE)$"),
+                                  list("tTfF"))
+_CoreLoader.add_implicit_resolver("tag:yaml.org,2002:int", re.compile(r"^(?:[-+]?[0-9]+|0o[0-7]+|0x[0-9a-fA-F]+)$"),
+                                  list("-+0123456789"))
+_CoreLoader.add_implicit_resolver(
+    "tag:yaml.org,2002:float",
+    re.compile(r"^(?:[-+]?(?:\.[0-9]+|[0-9]+(?:\.[0-9]*)?)(?:[eE][-+]?[0-9]+)?|[-+]?\.(?:inf|Inf|INF)|\.(?:nan|NaN|NAN))$"),
+    list("-+.0123456789"))
+
+
+def _core_bool(loader: yaml.SafeLoader, node: yaml.ScalarNode) -> bool:
+    return loader.construct_scalar(node).lower() == "true"
+
+
+def _core_int(loader: yaml.SafeLoader, node: yaml.ScalarNode) -> int:
+    text = loader.construct_scalar(node)
+    if text.startswith("0o"):
+        return int(text[2:], 8)
+    return int(text, 0) if text.startswith("0x") else int(text, 10)
+
+
+_CoreLoader.add_constructor("tag:yaml.org,2002:bool", _core_bool)
+_CoreLoader.add_constructor("tag:yaml.org,2002:int", _core_int)
 
 
 class FileError(ValueError):
@@ -51,6 +93,9 @@ class Doc:
 
 
 def _to_python(node: yaml.Node, path: str, lines: dict[str, int], loader: yaml.SafeLoader) -> Any:
+    if len(lines) > MAX_VALUES:  # every value visited gets a line entry, so this counts them
+        raise FileError(loader.name, f"holds more than {MAX_VALUES:,} values once its anchors and aliases "
+                                     "are expanded; write the values out plainly")
     lines[path] = node.start_mark.line + 1
     if isinstance(node, yaml.MappingNode):
         out: dict[str, Any] = {}
@@ -79,7 +124,7 @@ def _construct(node: yaml.Node, path: str, loader: yaml.SafeLoader) -> Any:
 
 
 def parse_yaml(text: str, path: str | Path = "<string>") -> Doc:
-    loader = yaml.SafeLoader(text)
+    loader = _CoreLoader(text)
     loader.name = str(path)
     try:
         node = loader.get_single_node()
@@ -100,6 +145,10 @@ def read_text_file(path: str | Path, what: str = "a text file") -> str:
     """
     path = Path(path)
     try:
+        size = path.stat().st_size
+        if size > MAX_FILE_BYTES and path.is_file():
+            raise FileError(path, f"is {size / 1e6:.1f} MB, too big for {what} "
+                                  f"(at most {MAX_FILE_BYTES / 1e6:g} MB)")
         return path.read_text(encoding="utf-8-sig")  # a BOM (some editors write one) is not text
     except FileNotFoundError:
         raise FileError(path, "file not found") from None

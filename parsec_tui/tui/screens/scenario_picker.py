@@ -20,14 +20,16 @@ def scenario_files(current: Path) -> list[Path]:
 
 
 def scenario_title(path: Path) -> str:
-    """The file's ``title:`` (plain YAML read; a broken file just shows no title)."""
-    try:
-        import yaml
+    """The file's ``title:``; a broken file just shows no title (opening it says what is wrong).
 
-        data = yaml.safe_load(path.read_text(encoding="utf-8"))
-        return str(data.get("title", "")) if isinstance(data, dict) else ""
-    except Exception:
+    Read with the project's bounded loader: a hostile file in the folder cannot hang the picker."""
+    from parsec_tui.yamlio import FileError, load_yaml
+
+    try:
+        data = load_yaml(path).data
+    except FileError:
         return ""
+    return str(data.get("title", "")) if isinstance(data, dict) else ""
 
 
 class ScenarioPicker(ModalScreen[Path | None]):
