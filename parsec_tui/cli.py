@@ -23,10 +23,11 @@ SUBCOMMANDS = {
 DEFAULT_SCENARIO = "handoff"
 
 
-def output_problem(path: str, directory: bool = False) -> str | None:
+def output_problem(path: str, directory: bool = False, force: bool = False) -> str | None:
     """Why an output file (or, with ``directory``, folder) cannot be written at ``path``, or None.
 
-    Missing parent folders are created, so a subcommand can say so before its long work.
+    Missing parent folders are created, so a subcommand can say so before its long work. An
+    existing file is never replaced silently (``force`` allows it); a report folder is reused.
     """
     import os
     from pathlib import Path
@@ -34,6 +35,8 @@ def output_problem(path: str, directory: bool = False) -> str | None:
     target = Path(path)
     if target.exists() and target.is_dir() != directory:
         return "it is a directory" if target.is_dir() else "it is a file, not a folder"
+    if not directory and target.exists() and not force:
+        return "a file of that name already exists (add --force to replace it)"
     folder = target if directory else target.parent
     try:
         folder.mkdir(parents=True, exist_ok=True)

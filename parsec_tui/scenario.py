@@ -22,7 +22,7 @@ from dataclasses import dataclass, field
 from functools import lru_cache
 from pathlib import Path
 
-from parsec_tui.core.domain import Constraint, Domain, domain_from_doc, load_domain
+from parsec_tui.core.domain import PREDICATE_FAMILIES, Constraint, Domain, domain_from_doc, load_domain
 from parsec_tui.yamlio import Doc, FileError, load_yaml
 
 COMMON_FIELDS = {"name", "title", "description", "domain", "intended", "example_explanation",
@@ -101,15 +101,17 @@ def load_scenario(path: str | Path) -> Scenario:
     for key in ("name", "title", "domain"):
         if key not in data:
             raise doc.error("", f"missing field '{key}'")
+        if data[key] is None or (isinstance(data[key], str) and not data[key].strip()):
+            raise doc.error(key, f"'{key}' is empty; it is required")
     domain_field = data["domain"]
     if isinstance(domain_field, str):
         domain_path = path.parent / domain_field
         if not domain_path.is_file():
             raise doc.error("domain", f"no domain file at '{domain_field}' (looked for {domain_path}; "
                                       "the path is relative to this scenario file)")
-        domain = load_domain(domain_path)
+        domain = load_domain(domain_path, families=PREDICATE_FAMILIES)
     elif isinstance(domain_field, dict):
-        domain = domain_from_doc(doc, "domain")
+        domain = domain_from_doc(doc, "domain", families=PREDICATE_FAMILIES)
     else:
         raise doc.error("domain", "expected a path to a domain file or an inline domain mapping")
 
@@ -142,6 +144,9 @@ def load_scenario(path: str | Path) -> Scenario:
                 raise doc.error(f"{where}.values.{lifted_type}",
                                 f"'{raw}' must be greater than zero (e.g. {lifted_type}: "
                                 f"{_EXAMPLE.get(domain.types[lifted_type].unit, '1')})")
+            why = domain.types[lifted_type].implausible(value)
+            if why:
+                raise doc.error(f"{where}.values.{lifted_type}", f"'{raw}' cannot be meant: {why}")
             constraint = constraint.with_value(lifted_type, value)
         missing = [t for t in constraint.lifted_types(domain) if constraint.value(t) is None]
         if missing:

@@ -92,11 +92,18 @@ class Doc:
         return FileError(self.path, message, self.line(field), field or None)
 
 
+_PLAIN_TAGS = {"tag:yaml.org,2002:map", "tag:yaml.org,2002:seq"}
+
+
 def _to_python(node: yaml.Node, path: str, lines: dict[str, int], loader: yaml.SafeLoader) -> Any:
     if len(lines) > MAX_VALUES:  # every value visited gets a line entry, so this counts them
         raise FileError(loader.name, f"holds more than {MAX_VALUES:,} values once its anchors and aliases "
                                      "are expanded; write the values out plainly")
     lines[path] = node.start_mark.line + 1
+    if isinstance(node, (yaml.MappingNode, yaml.SequenceNode)) and node.tag not in _PLAIN_TAGS:
+        tag = str(node.tag).replace("tag:yaml.org,2002:", "!!")
+        raise FileError(loader.name, f"the YAML tag '{tag}' is not allowed; write plain text, numbers, "
+                                     "lists or mappings", node.start_mark.line + 1, path or None)
     if isinstance(node, yaml.MappingNode):
         out: dict[str, Any] = {}
         for key_node, value_node in node.value:

@@ -49,3 +49,8 @@ def test_numbers_are_read_as_yaml_1_2_does(text, expected):
 def test_infinity_and_nan_are_still_numbers_for_the_validators_to_refuse():
     data = parse_yaml("a: .inf\nb: -.inf\nc: .nan\n").data
     assert data["a"] == float("inf") and data["b"] == float("-inf") and data["c"] != data["c"]
+
+
+def test_a_tag_on_a_list_or_mapping_is_refused_with_its_line():
+    with pytest.raises(FileError, match=r"line 2, field 'intended': the YAML tag '!!python/object/new:os.system'"):
+        parse_yaml("name: x\nintended: !!python/object/new:os.system\n  - echo hi\n")

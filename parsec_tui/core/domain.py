@@ -21,6 +21,15 @@ from parsec_tui.yamlio import Doc, FileError, load_yaml
 # SI units a lifted type is stored in, and how a value of that unit is shown.
 LIFTED_UNITS = {"m", "deg", "m/s"}
 
+# The largest value of each unit that still means something for a table-top robot (a
+# domain's lifted type may set its own ``max``): a tilt beyond 180° bounds nothing, and a
+# distance beyond the room or a speed beyond the arm's top speed is a slip, not a limit.
+PLAUSIBLE_MAX = {"m": 5.0, "deg": 180.0, "m/s": 3.0}
+
+# The predicate families the planner can encode (planning/constraints.py implements each;
+# a test keeps the two lists equal). A domain function must name one of them.
+PREDICATE_FAMILIES = ("upright", "above", "below", "min_distance", "max_distance", "max_speed")
+
 
 def format_quantity(unit: str, value: float) -> str:
     """A lifted value as people say it: 0.3 m -> "30 cm", 20 deg -> "20°"."""
@@ -61,10 +70,23 @@ class ParamType:
     values: tuple[str, ...]  # value names; a lifted type has exactly one, itself
     unit: str | None = None
     phrase: str | None = None
+    max_value: float | None = None  # lifted only: the largest plausible value, in ``unit``
 
     @property
     def lifted(self) -> bool:
         return self.kind == "lifted"
+
+    def implausible(self, value: float) -> str | None:
+        """Why ``value`` (SI, in ``unit``) cannot be meant, in words; None when it can."""
+        if not self.lifted:
+            return None
+        if not value > 0 or value != value:
+            return "it has to be greater than zero"
+        top = self.max_value if self.max_value is not None else PLAUSIBLE_MAX.get(self.unit or "")
+        if top is not None and value > top:
+            return (f"{format_quantity(self.unit or '', value)} is more than any {self.name} "
+                    f"that means something here (at most {format_quantity(self.unit or '', top)})")
+        return None
 
 
 @dataclass(frozen=True)
@@ -265,6 +287,12 @@ def _text(doc: Doc, where: str, mapping: dict, key: str, required: bool = True) 
     return value
 
 
+def _flag(doc: Doc, where: str, value: Any) -> bool:
+    if not isinstance(value, bool):  # bool("false") is True: only a real true/false will do
+        raise doc.error(where, f"expected true or false, got {value!r}")
+    return value
+
+
 def _check_keys(doc: Doc, where: str, mapping: dict, allowed: set[str]) -> None:
     for key in mapping:
         if key not in allowed:
@@ -300,8 +328,11 @@ def _part_of(doc: Doc, where: str, value: Any, name: str, siblings: dict) -> str
     return value
 
 
-def domain_from_doc(doc: Doc, prefix: str = "") -> Domain:
-    """Build a Domain from parsed YAML; ``prefix`` is the field path of the domain in ``doc``."""
+def domain_from_doc(doc: Doc, prefix: str = "", families: tuple[str, ...] | None = None) -> Domain:
+    """Build a Domain from parsed YAML; ``prefix`` is the field path of the domain in ``doc``.
+
+    ``families``: the predicate families a function may name (a scenario passes the
+    planner's, PREDICATE_FAMILIES); None accepts any name (the algorithm itself does not care)."""
     data = doc.data
     for part in filter(None, prefix.split(".")):
         data = data[part]
@@ -319,7 +350,7 @@ def domain_from_doc(doc: Doc, prefix: str = "") -> Domain:
         where = at(f"types.{tname}")
         if not isinstance(t, dict):
             raise doc.error(where, "expected a mapping")
-        _check_keys(doc, where, t, {"kind", "noun", "unit", "phrase", "exact", "similar", "values"})
+        _check_keys(doc, where, t, {"kind", "noun", "unit", "phrase", "exact", "similar", "values", "max"})
         kind = t.get("kind", "discrete")
         if kind not in ("discrete", "lifted"):
             raise doc.error(f"{where}.kind", f"'{kind}' is not 'discrete' or 'lifted'")
@@ -333,10 +364,17 @@ def domain_from_doc(doc: Doc, prefix: str = "") -> Domain:
                 raise doc.error(f"{where}.unit", f"lifted types need a unit, one of {sorted(LIFTED_UNITS)}")
             if "values" in t:
                 raise doc.error(f"{where}.values", "a lifted type has no listed values")
+            top = t.get("max")
+            if top is not None and (isinstance(top, bool) or not isinstance(top, (int, float))
+                                    or not 0 < top < float("inf")):
+                raise doc.error(f"{where}.max", f"expected a positive number in {unit}, got {top!r}")
             types[tname] = ParamType(tname, kind, noun, exact, similar, (tname,), unit,
-                                     _text(doc, where, t, "phrase", required=False))
+                                     _text(doc, where, t, "phrase", required=False),
+                                     float(top) if top is not None else None)
             values[tname] = ParamValue(tname, tname, noun, exact, similar)
             continue
+        if "max" in t:
+            raise doc.error(f"{where}.max", "only a lifted type has a largest value")
         vals = t.get("values")
         if not isinstance(vals, dict) or not vals:
             raise doc.error(f"{where}.values", "a discrete type needs a mapping of values")
@@ -370,9 +408,12 @@ def domain_from_doc(doc: Doc, prefix: str = "") -> Domain:
         _check_keys(doc, where, f, {"name", "params", "symmetric", "question", "followup", "render",
                                     "exact", "similar"})
         name = _text(doc, where, f, "name")
+        if families is not None and name not in families:
+            raise doc.error(f"{where}.name", f"the planner has no predicate '{name}'; the families it can "
+                                             f"plan with are {', '.join(families)}")
         params = f.get("params")
-        if not isinstance(params, list) or not all(isinstance(p, str) for p in params):
-            raise doc.error(f"{where}.params", "expected a list of parameter types")
+        if not isinstance(params, list) or not all(isinstance(p, str) for p in params) or not params:
+            raise doc.error(f"{where}.params", "expected a list of one or more parameter types")
         for p in params:
             if p not in types:
                 raise doc.error(f"{where}.params", f"'{p}' is not a type of this domain "
@@ -388,7 +429,7 @@ def domain_from_doc(doc: Doc, prefix: str = "") -> Domain:
             question=_template(doc, f"{where}.question", _text(doc, where, f, "question"), arity),
             render_template=_template(doc, f"{where}.render", _text(doc, where, f, "render"), arity),
             followup=_template(doc, f"{where}.followup", followup, arity) if followup else None,
-            symmetric=bool(f.get("symmetric", False)),
+            symmetric=_flag(doc, f"{where}.symmetric", f.get("symmetric", False)),
             exact=_words(doc, f"{where}.exact", f.get("exact")),
             similar=_similar(doc, f"{where}.similar", f.get("similar")),
         )
@@ -400,8 +441,8 @@ def domain_from_doc(doc: Doc, prefix: str = "") -> Domain:
                   source=doc, similar_fields=similar_fields)
 
 
-def load_domain(path: str | Path) -> Domain:
-    return domain_from_doc(load_yaml(path))
+def load_domain(path: str | Path, families: tuple[str, ...] | None = None) -> Domain:
+    return domain_from_doc(load_yaml(path), families=families)
 
 
 __all__ = [

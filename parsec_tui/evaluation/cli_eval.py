@@ -46,6 +46,7 @@ def add_parser(subparsers) -> None:
     p.add_argument("--jobs", type=int, default=None,
                    help="worker processes (default: the number of CPUs)")
     p.add_argument("--json", metavar="FILE", help="write the results as JSON")
+    p.add_argument("--force", action="store_true", help="replace the --json file if it exists")
     p.add_argument("--report", metavar="DIR", help="write report.md and the PNG plots into DIR")
     p.add_argument("--quiet", action="store_true", help="no progress bar or tables")
 
@@ -122,7 +123,7 @@ def run(args: argparse.Namespace) -> int:
     from parsec_tui.cli import output_problem
 
     for path, directory in ((args.json, False), (args.report, True)):
-        problem = path and output_problem(path, directory)
+        problem = path and output_problem(path, directory, force=args.force)
         if problem:  # said now, not after the whole study has run
             return _error(f"cannot write {path}: {problem}")
     ensure_wordnet()  # fail here with the install hint, not inside a worker

@@ -41,6 +41,7 @@ def add_parser(subparsers) -> None:
     p.add_argument("--json", action="store_true", help="print the repair record as JSON")
     p.add_argument("--meshcat", action="store_true", help="show the plans in Meshcat on localhost")
     p.add_argument("--html", metavar="FILE", help="write a self-contained replay of the faulty and repaired plan")
+    p.add_argument("--force", action="store_true", help="replace the --html file if it exists")
 
 
 def _say(args, text: str) -> None:
@@ -71,7 +72,7 @@ def run(args: argparse.Namespace) -> int:
     if args.html:
         from parsec_tui.cli import output_problem
 
-        problem_text = output_problem(args.html)
+        problem_text = output_problem(args.html, force=args.force)
         if problem_text:  # said now, not after a minute of planning
             print(f"parsec-tui: cannot write the replay to {args.html}: {problem_text}", file=sys.stderr)
             return 2

@@ -94,6 +94,7 @@ class Cancelled(Exception):
 
 
 TIMEOUT_ENV = "PARSEC_PLAN_TIMEOUT_S"
+OVERLAP_M = 0.01  # scene objects may interpenetrate this much (resting contact, rounding)
 
 
 def timeout_override() -> float | None:
@@ -125,6 +126,7 @@ class PlanningProblem:
         self.v_lower = plant.GetVelocityLowerLimits()
         self.v_upper = plant.GetVelocityUpperLimits()
         self.cup_frame, _ = self.world.reference(spec.scene.held)
+        self._check_nothing_overlaps(doc)
         self.solver = SnoptSolver()
         self.q_start = self._ik(self.skill.start, np.radians(self.skill.seed_deg), doc, "skill.start")
         self.demo_q: list[tuple[float, np.ndarray]] = []
@@ -150,6 +152,28 @@ class PlanningProblem:
         return cls(spec, scenario.domain, scenario.doc)
 
     # --- set-up -------------------------------------------------------------------------
+
+    def _check_nothing_overlaps(self, doc) -> None:
+        """Scene objects may touch (a bowl on the table) but not sit inside each other (a bowl
+        at z 0.3 under the table top): no motion could then keep clear of them."""
+        names = list(self.spec.scene.objects)
+        q = np.zeros(self.world.nq)
+        for i, a in enumerate(names):
+            for b in names[i + 1:]:
+                try:
+                    depth = self.world.signed_distance(a, b, q)
+                except RuntimeError:  # a shape pair Drake cannot measure: nothing to say about it
+                    continue
+                if depth < -OVERLAP_M:
+                    # blame the one standing on the other (the higher base): that is the one misplaced
+                    objects = self.spec.scene.objects
+                    if objects[b].position[2] > objects[a].position[2]:
+                        a, b = b, a
+                    message = (f"'{a}' and '{b}' overlap by {-depth * 100:.0f} cm; place '{a}' on or beside "
+                               f"'{b}', not inside it")
+                    if doc is not None:
+                        raise doc.error(f"scene.objects.{a}.position", message)
+                    raise PlanningFault(message)
 
     def _ik(self, pose: CupPose, seed: np.ndarray, doc, where: str) -> np.ndarray:
         """Joint angles that put the held cup at ``pose``; a clear file error if unreachable."""
@@ -300,13 +324,17 @@ class PlanningProblem:
             stop_reason = self._add_watchdog(kto, cpu_start + self.timeout_s, is_cancelled, self.clock)
             try:
                 result = self.solver.Solve(kto.prog(), None, options)
-            except RuntimeError:
+            except RuntimeError as exc:
+                if stop_reason == ["interrupted"] or _interrupted(exc):
+                    raise KeyboardInterrupt from None  # Ctrl-C inside SNOPT: stop, not a planner fault
                 if stop_reason == ["cancelled"]:
                     raise Cancelled() from None
                 if stop_reason == ["timeout"]:
+                    costs = any(a.mode == "cost" for a in active)
+                    advice = "making a cost a bound" if costs else "removing one"
                     return self._failed(keys, f"The planner gave up after {self.timeout_s:g} s "
-                                              f"(skill.timeout_s). Try fewer constraints, a looser value, or "
-                                              f"making one a bound instead of a cost. The last good plan is kept.",
+                                              f"(skill.timeout_s). Try a looser value, or {advice}. "
+                                              f"The last good plan is kept.",
                                         time.perf_counter() - start)
                 raise
             solve_seconds = time.perf_counter() - start
@@ -344,6 +372,8 @@ class PlanningProblem:
         except EncodingError as exc:
             return self._failed(keys, f"{exc}.", 0.0)
         except RuntimeError as exc:  # Drake refused the problem; say so instead of a traceback
+            if _interrupted(exc):
+                raise KeyboardInterrupt from None
             first = str(exc).strip().splitlines()[0][:200] if str(exc).strip() else exc.__class__.__name__
             return self._failed(keys, f"The planner failed ({first}). Try removing the last constraint "
                                       f"or making it a cost. The last good plan is kept.", 0.0)
@@ -358,12 +388,16 @@ class PlanningProblem:
         reason: list[str] = []
 
         def watchdog(x):
-            if is_cancelled():
-                reason.append("cancelled")
-                raise Cancelled()
-            if clock() > deadline:
-                reason.append("timeout")
-                raise TimeoutError()
+            try:
+                if is_cancelled():
+                    reason.append("cancelled")
+                    raise Cancelled()
+                if clock() > deadline:
+                    reason.append("timeout")
+                    raise TimeoutError()
+            except KeyboardInterrupt:
+                reason.append("interrupted")
+                raise
             return 0.0 * x[0]
 
         kto.get_mutable_prog().AddCost(watchdog, [kto.duration()])
@@ -502,6 +536,12 @@ class PlanningProblem:
             mask = (s_of >= seg[0] - 1e-9) & (s_of <= seg[1] + 1e-9)
             metrics["pour_offset_m"] = float(series["offset_from_target_m"][mask].max())
         return metrics
+
+
+def _interrupted(exc: RuntimeError) -> bool:
+    """Drake turns a Python exception raised inside a solver callback into a RuntimeError
+    carrying its traceback text; Ctrl-C there must stay an interrupt."""
+    return "KeyboardInterrupt" in str(exc)
 
 
 def describe_metrics(metrics: dict[str, float]) -> str:

@@ -159,14 +159,23 @@ class _Reader:
     def number(self, value: Any, where: str, lo: float = -math.inf, hi: float = math.inf) -> float:
         if isinstance(value, bool) or not isinstance(value, (int, float)):
             raise self.err(where, f"expected a number, got {value!r}")
+        if not math.isfinite(value):  # .inf / .nan: no limit, position or weight means that
+            raise self.err(where, f"expected a finite number, got {value}")
         if not lo <= value <= hi:
-            raise self.err(where, f"{value} is outside the allowed range [{lo:g}, {hi:g}]")
+            raise self.err(where, f"{value:g} is outside the allowed range [{lo:g}, {hi:g}]")
         return float(value)
 
-    def numbers(self, value: Any, where: str, n: int) -> tuple[float, ...]:
+    def integer(self, value: Any, where: str, lo: int, hi: int) -> int:
+        number = self.number(value, where, lo, hi)
+        if number != int(number):
+            raise self.err(where, f"expected a whole number, got {value!r}")
+        return int(number)
+
+    def numbers(self, value: Any, where: str, n: int, lo: float = -math.inf, hi: float = math.inf
+                ) -> tuple[float, ...]:
         if not isinstance(value, list) or len(value) != n:
             raise self.err(where, f"expected a list of {n} numbers like [0.5, 0.0, 1.0]")
-        return tuple(self.number(v, f"{where}[{i}]") for i, v in enumerate(value))
+        return tuple(self.number(v, f"{where}[{i}]", lo, hi) for i, v in enumerate(value))
 
     def text(self, value: Any, where: str) -> str:
         if not isinstance(value, str) or not value.strip():
@@ -179,6 +188,10 @@ class _Reader:
                 prefix = f"{where}.{key}" if where else key
                 raise self.err(prefix, f"unknown field '{key}'; expected one of: {', '.join(sorted(allowed))}")
 
+
+# Every position lies within this many metres of the robot's base: a table-top scene fits
+# easily, and a typo such as 1e300 is refused here instead of failing inside Drake.
+ROOM_M = 10.0
 
 MODELS_DIR = Path(__file__).resolve().parents[2] / "models"
 _PACKAGE = "package://parsec_models/"
@@ -202,7 +215,7 @@ def _placement(r: _Reader, name: str, value: Any, where: str, is_object: bool) -
     return Placement(
         name=name,
         model=_model_url(r, r.get(m, "model", where), f"{where}.model"),
-        position=r.numbers(r.get(m, "position", where), f"{where}.position", 3),
+        position=r.numbers(r.get(m, "position", where), f"{where}.position", 3, -ROOM_M, ROOM_M),
         yaw_deg=r.number(m.get("yaw_deg", 0.0), f"{where}.yaw_deg", -360, 360),
         radius=r.number(r.get(m, "radius", where), f"{where}.radius", 0.0, 5.0) if is_object else 0.0,
         height=r.number(r.get(m, "height", where), f"{where}.height", 0.0, 5.0) if is_object else 0.0,
@@ -213,7 +226,7 @@ def _cup_pose(r: _Reader, value: Any, where: str, with_s: bool) -> CupPose:
     m = r.mapping(value, where)
     r.unknown(m, {"cup", "tilt_deg"} | ({"s"} if with_s else set()), where)
     return CupPose(
-        position=r.numbers(r.get(m, "cup", where), f"{where}.cup", 3),
+        position=r.numbers(r.get(m, "cup", where), f"{where}.cup", 3, -ROOM_M, ROOM_M),
         tilt_deg=r.number(m.get("tilt_deg", 0.0), f"{where}.tilt_deg", 0.0, 180.0),
         s=r.number(r.get(m, "s", where), f"{where}.s", 0.0, 1.0) if with_s else 0.0,
     )
@@ -328,15 +341,15 @@ def _load_skill(r: _Reader, value: Any, scene: SceneSpec) -> SkillSpec:
         demonstration_weight=r.number(demo_m.get("weight", 10.0), "skill.demonstration.weight", 0.0, 1e6),
         action_segment=segment,
         target=target,
-        seed_deg=r.numbers(m.get("seed_deg", [0, -45, 0, 90, 0, 45, 0]), "skill.seed_deg", 7),
+        seed_deg=r.numbers(m.get("seed_deg", [0, -45, 0, 90, 0, 45, 0]), "skill.seed_deg", 7, -360, 360),
         goal_tilt_deg=goal.tilt_deg if "tilt_deg" in goal_m else None,
         duration_min=d_min,
         duration_max=d_max,
         duration_cost=r.number(duration.get("cost", 1.0), "skill.duration.cost", 0.0, 1e6),
         path_energy_cost=r.number(m.get("path_energy_cost", 1.0), "skill.path_energy_cost", 0.0, 1e6),
-        control_points=int(r.number(m.get("control_points", 10), "skill.control_points", 5, 40)),
-        constraint_samples=int(r.number(m.get("constraint_samples", 10), "skill.constraint_samples", 2, 100)),
-        verify_samples=int(r.number(m.get("verify_samples", 120), "skill.verify_samples", 100, 2000)),
+        control_points=r.integer(m.get("control_points", 10), "skill.control_points", 5, 40),
+        constraint_samples=r.integer(m.get("constraint_samples", 10), "skill.constraint_samples", 2, 100),
+        verify_samples=r.integer(m.get("verify_samples", 120), "skill.verify_samples", 100, 2000),
         timeout_s=r.number(m.get("timeout_s", 5.0), "skill.timeout_s", 0.1, 600),
         keep_clear=tuple(keep_clear),
         clearance=r.number(clear_m.get("clearance", 0.01), "skill.keep_clear.clearance", 0.0, 1.0),

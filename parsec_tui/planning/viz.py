@@ -1,4 +1,4 @@
-"""Meshcat visualisation: live plans on localhost, and a self-contained HTML replay.
+"""Meshcat visualisation: live plans on localhost (loopback only), and a self-contained HTML replay.
 
 The replay records the faulty and the repaired trajectory one after the other
 (Meshcat's animation recording), then writes ``Meshcat.StaticHtml()`` to a file.
@@ -13,11 +13,15 @@ import numpy as np
 
 class PlanViewer:
     def __init__(self, problem):
-        from pydrake.geometry import MeshcatVisualizer, MeshcatVisualizerParams, Role, StartMeshcat
+        from pydrake.geometry import Meshcat, MeshcatParams, MeshcatVisualizer, MeshcatVisualizerParams, Role
         from pydrake.systems.framework import DiagramBuilder
 
         self.problem = problem
-        self.meshcat = StartMeshcat()
+        # Meshcat always serves (even when only the HTML replay is wanted): on loopback only,
+        # never on every interface of the machine.
+        params = MeshcatParams()
+        params.host = "localhost"
+        self.meshcat = Meshcat(params)
         # A second diagram over the same scene, with a visualiser; the planning world stays untouched.
         from parsec_tui.planning.world import PlanningWorld
 

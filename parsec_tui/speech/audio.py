@@ -104,14 +104,20 @@ class FakeAudioSource(AudioSource):
 
     name = "fake"
 
-    def __init__(self, source: str | Path | np.ndarray, realtime: bool = False, block: int = BLOCK * 4):
+    def __init__(self, source: str | Path | np.ndarray, realtime: bool = False, block: int = BLOCK * 4,
+                 hold_after: int | None = None):
         self.samples = read_wav(source) if not isinstance(source, np.ndarray) else source.astype(np.int16)
         self.realtime = realtime
         self.block = block
+        # hold_after=N: give N blocks, then wait for stop() like a person who has not finished
+        # speaking yet (a test then stops it at a known point, independent of timing)
+        self.hold_after = hold_after
         self._stopped = threading.Event()
 
     def blocks(self) -> Iterator[np.ndarray]:
-        for start in range(0, len(self.samples), self.block):
+        for i, start in enumerate(range(0, len(self.samples), self.block)):
+            if self.hold_after is not None and i == self.hold_after:
+                self._stopped.wait()
             if self._stopped.is_set():
                 return
             if self.realtime:

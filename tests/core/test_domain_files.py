@@ -134,3 +134,66 @@ def test_part_of_names_a_whole_of_the_same_type(tmp_path, replacement, words):
     with pytest.raises(FileError, match=r"alex_head\.part_of") as err:
         load_domain(path)
     assert words in str(err.value)
+
+
+@pytest.mark.parametrize("value, words", [
+    ("1e308 deg", "more than any angle that means something here (at most 180°)"),
+    (".inf", "more than any angle"),
+    ("400 degrees", "at most 180°"),
+])
+def test_an_intended_value_no_scene_can_mean_is_refused(tmp_path, value, words):
+    path = _write(tmp_path, "name: x\ntitle: t\ndomain: domains/kitchen.yaml\nintended:\n"
+                            f"  - constraint: upright(cup, angle)\n    values: {{angle: {value}}}\n")
+    with pytest.raises(FileError, match=r"line 6.*intended\[0\]\.values\.angle.*cannot be meant") as err:
+        load_scenario(path)
+    assert words in str(err.value)
+
+
+@pytest.mark.parametrize("title", ["", "''", "null"])
+def test_a_required_field_cannot_be_empty(tmp_path, title):
+    path = _write(tmp_path, f"name: x\ntitle: {title}\ndomain: domains/kitchen.yaml\n")
+    with pytest.raises(FileError, match=r"line 2, field 'title': 'title' is empty"):
+        load_scenario(path)
+
+
+def _domain_edit(tmp_path, old, new):
+    text = (ROOT / "scenarios/domains/kitchen.yaml").read_text()
+    assert old in text
+    (tmp_path / "domains").mkdir(exist_ok=True)
+    (tmp_path / "domains/kitchen.yaml").write_text(text.replace(old, new, 1))
+    path = tmp_path / "s.yaml"
+    path.write_text("name: x\ntitle: t\ndomain: domains/kitchen.yaml\n")
+    return path
+
+
+@pytest.mark.parametrize("old, new, field, words", [
+    # bool("false") is True: a quoted false used to make the function symmetric
+    ("  - name: min_distance\n    params: [objects, objects, distance]\n    symmetric: true",
+     "  - name: min_distance\n    params: [objects, objects, distance]\n    symmetric: \"false\"",
+     "functions[8].symmetric", "expected true or false, got 'false'"),
+    # a family the planner has no encoding for was only found after a whole dialogue
+    ("  - name: upright\n    params: [objects, angle]", "  - name: levitate\n    params: [objects, angle]",
+     "functions[0].name", "the planner has no predicate 'levitate'; the families it can plan with are upright,"),
+    ("  - name: upright\n    params: [objects, angle]", "  - name: upright\n    params: []",
+     "functions[0].params", "one or more parameter types"),
+    ("    unit: deg\n", "    unit: deg\n    max: -5\n", "types.angle.max", "expected a positive number in deg"),
+])
+def test_domain_functions_and_types_are_checked_at_load(tmp_path, old, new, field, words):
+    with pytest.raises(FileError) as err:
+        load_scenario(_domain_edit(tmp_path, old, new))
+    assert f"field '{field}'" in str(err.value) and words in str(err.value) and ", line " in str(err.value)
+
+
+def test_a_domain_may_set_the_largest_plausible_value_of_a_quantity(tmp_path):
+    path = _domain_edit(tmp_path, "    unit: m\n", "    unit: m\n    max: 50\n")
+    distance = load_scenario(path).domain.types["distance"]
+    assert distance.implausible(20.0) is None  # a 20 m distance is fine in a 50 m domain
+    assert "at most 50.00 m" in distance.implausible(60.0)
+    assert load_scenario("handoff").domain.types["distance"].implausible(20.0)
+
+
+def test_the_planner_encodes_exactly_the_families_a_domain_may_name():
+    from parsec_tui.core.domain import PREDICATE_FAMILIES
+    from parsec_tui.planning.constraints import FAMILIES
+
+    assert set(FAMILIES) == set(PREDICATE_FAMILIES)

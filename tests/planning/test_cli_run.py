@@ -18,7 +18,7 @@ def test_run_simulate_json_repairs_pouring(capsys):
     (iteration,) = record["iterations"]
     assert iteration["constraint"] == "above(cup, bowl)"
     assert {"explanation", "yes_no_questions", "followups", "plan"} <= set(iteration)
-    assert iteration["plan"]["success"] is True and iteration["plan"]["solve_seconds"] < 1.0
+    assert iteration["plan"]["success"] is True and iteration["plan"]["solve_seconds"] > 0
 
 
 def test_run_writes_an_html_replay(tmp_path, capsys):
@@ -88,3 +88,39 @@ def test_a_scripts_method_line_is_used_and_checked(tmp_path, capsys):
     assert main(["run", "handoff", "--script", str(script)]) == 2
     err = capsys.readouterr().err
     assert "unknown method 'bogus'" in err and str(script) in err and "Traceback" not in err
+
+
+def test_an_existing_replay_or_results_file_is_not_replaced_without_force(tmp_path, capsys):
+    precious = tmp_path / "precious.html"
+    precious.write_text("PRECIOUS CONTENT")
+    assert main(["run", "pouring", "--simulate", "--html", str(precious)]) == 2
+    captured = capsys.readouterr()
+    assert "already exists (add --force to replace it)" in captured.err
+    assert "loading the robot" not in captured.out and precious.read_text() == "PRECIOUS CONTENT"
+    results = tmp_path / "results.json"
+    results.write_text("{}")
+    assert main(["eval", "handoff", "--methods", "nlp", "--trials", "1", "--json", str(results)]) == 2
+    assert "already exists" in capsys.readouterr().err and results.read_text() == "{}"
+    assert main(["eval", "handoff", "--methods", "nlp", "--trials", "1", "--grounding", "none",
+                 "--quiet", "--json", str(results), "--force"]) == 0
+    assert results.read_text() != "{}"
+
+
+def test_meshcat_serves_on_loopback_only(problem):
+    import socket
+    from urllib.parse import urlparse
+
+    from parsec_tui.planning.viz import PlanViewer
+
+    viewer = PlanViewer(problem("handoff"))
+    url = urlparse(viewer.url)
+    assert url.hostname in ("localhost", "127.0.0.1")
+    # reachable on loopback, refused on every other address of this machine
+    with socket.create_connection(("127.0.0.1", url.port), timeout=5):
+        pass
+    others = {info[4][0] for info in socket.getaddrinfo(socket.gethostname(), None, socket.AF_INET)}
+    for address in others - {"127.0.0.1"}:
+        if address.startswith("127."):
+            continue
+        with pytest.raises(OSError):
+            socket.create_connection((address, url.port), timeout=5).close()

@@ -35,6 +35,15 @@ def edited(tmp_path, old, new):
      "no model file 'tabel.sdf' in models/"),
     ("  robot: sawyer.urdf", "  robot: package://parsec_models/sawyer2.urdf", "scene.robot",
      "no model file 'sawyer2.urdf'"),
+    # Values that no robot scene means: refused where they are written (reliability review)
+    ("    - {metric: max_cup_tilt_deg, at_most: 25}", "    - {metric: max_cup_tilt_deg, at_most: .inf}",
+     "intent.require[0].at_most", "finite number"),
+    ("  control_points: 10 ", "  control_points: 10.5 ", "skill.control_points", "whole number"),
+    ("alex:  {model: seated_person.sdf,   position: [1.62, 0.0, 0.0]",
+     "alex:  {model: seated_person.sdf,   position: [1.0e+300, 0.0, 0.0]", "scene.humans.alex.position[0]",
+     "outside the allowed range"),
+    ("  seed_deg: [0, -40, 0, 80, 0, 50, 0]", "  seed_deg: [1.0e+308, -40, 0, 80, 0, 50, 0]", "skill.seed_deg[0]",
+     "outside the allowed range"),
 ])
 def test_bad_fields_are_named_with_their_line(tmp_path, old, new, field, words):
     scenario, _ = edited(tmp_path, old, new)
@@ -42,6 +51,15 @@ def test_bad_fields_are_named_with_their_line(tmp_path, old, new, field, words):
         load_planning_spec(scenario.doc, scenario.domain)
     message = str(err.value)
     assert f"field '{field}'" in message and words in message and ", line " in message
+
+
+def test_objects_placed_inside_each_other_are_refused_at_their_line(tmp_path):
+    scenario, line = edited(tmp_path, "bowl:   {model: bowl.sdf,   position: [0.75, -0.45, 0.75]",
+                            "bowl:   {model: bowl.sdf,   position: [0.75, -0.45, 0.72]")
+    with pytest.raises(FileError) as err:
+        PlanningProblem.from_scenario(scenario)
+    assert f"line {line}" in str(err.value) and "field 'scene.objects.bowl.position'" in str(err.value)
+    assert "'bowl' and 'table' overlap" in str(err.value)
 
 
 def test_unreachable_waypoint_is_reported_at_its_line(tmp_path):

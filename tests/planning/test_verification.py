@@ -186,3 +186,34 @@ def test_dense_check_reports_a_dip_into_the_table(problem):
     checked = p.verify(dipping.trajectory, active)
     assert not checked.success and checked.constraint_violations == 1
     assert "of the table or laptop" in checked.violations[0] and "cm clear" in checked.violations[0]
+
+
+def test_ctrl_c_inside_the_solver_is_an_interrupt_not_a_planner_fault(problem):
+    # SIGINT arrives while SNOPT runs Python callbacks; Drake wraps it in a RuntimeError that
+    # used to be reported as "The planner failed (… Traceback …)" while the run went on
+    p = problem("cleaning")
+    calls = []
+
+    def interrupt_after_a_few_checks():
+        calls.append(1)
+        if len(calls) > 3:
+            raise KeyboardInterrupt
+        return False
+
+    c = constraint("cleaning", "min_distance(arm, alex, distance)", distance=0.3)
+    with pytest.raises(KeyboardInterrupt):
+        p.plan([ActiveConstraint(c, "cost")], cancel=interrupt_after_a_few_checks)
+    assert len(calls) > 3  # it was raised inside the solve, not before it
+
+
+def test_time_out_advice_fits_the_constraints_modes(problem):
+    p = problem("cleaning")
+    c = constraint("cleaning", "min_distance(arm, alex, distance)", distance=0.3)
+    saved_timeout, saved_clock = p.timeout_s, p.clock
+    try:
+        for mode, advice in (("bound", "removing one"), ("cost", "making a cost a bound")):
+            p.timeout_s, p.clock = 5.0, SteppingClock()
+            result = p.plan([ActiveConstraint(c, mode)])
+            assert "gave up after 5 s" in result.fault and advice in result.fault
+    finally:
+        p.timeout_s, p.clock = saved_timeout, saved_clock

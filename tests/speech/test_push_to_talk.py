@@ -43,7 +43,8 @@ class TalkApp(App):
         self.notices.append(message.text)
 
 
-async def _wait_idle(pilot, widget, rounds=200):
+async def _wait_idle(pilot, widget, rounds=6000):
+    # a hang detector (about 300 s), not a speed check: a loaded machine decodes slowly
     for _ in range(rounds):
         await pilot.pause(0.05)
         if widget.state == IDLE and widget.last_transcript is not None or widget.notice:
@@ -84,14 +85,24 @@ async def test_push_to_talk_listens_for_answers_while_a_question_is_pending(spea
 
 async def test_second_press_stops_listening(speak, shared_speech):
     wav = speak("keep the cup upright and move more slowly near the child please")
-    app = TalkApp(shared_speech, lambda: FakeAudioSource(wav, realtime=True))
+    sources = []
+
+    def source():
+        sources.append(FakeAudioSource(wav, hold_after=3))  # the speaker is still talking after 3 blocks
+        return sources[-1]
+
+    app = TalkApp(shared_speech, source)
     async with app.run_test() as pilot:
         widget = app.query_one(PushToTalk)
         await pilot.press("f2")
-        await pilot.pause(0.5)
+        for _ in range(3000):  # a hang detector, not a speed check
+            if widget.state == "listening":
+                break
+            await pilot.pause(0.1)
         await pilot.press("f2")  # released early
         await _wait_idle(pilot, widget)
-        assert widget.last_transcript.audio_seconds < 3.0
+        full = len(sources[0].samples) / 16000
+        assert widget.last_transcript.audio_seconds <= 3 * sources[0].block / 16000 < full
 
 
 async def test_no_microphone_is_a_notice_and_typing_carries_on():
