@@ -128,6 +128,8 @@ class ParsecTree:
             prev_level.append(node)
 
         max_args = max((len(fn.params) for fn in domain.functions), default=0)
+        order = _order(domain)
+        type_node = {n.params[0]: n for n in prev_level}
         for i in range(1, max_args + 1):  # lines 14-27
             combos: dict[frozenset[str], Node] = {}
             leaves_by_combo: dict[frozenset[str], list[Constraint]] = {}
@@ -139,18 +141,25 @@ class ParsecTree:
                         if len(combo) < i:  # a value cannot fill two slots
                             continue
                         if combo not in combos:
-                            combos[combo] = add(COMBO, tuple(sorted(combo, key=_order(domain))), i + 1)
+                            combos[combo] = add(COMBO, tuple(sorted(combo, key=order)), i + 1)
                         if i == len(fn.params):
-                            if fn.symmetric and list(assignment) != sorted(assignment, key=_order(domain)):
+                            if fn.symmetric and list(assignment) != sorted(assignment, key=order):
                                 continue
                             leaves_by_combo.setdefault(combo, []).append(Constraint(fn, tuple(assignment)))
-            prev_sets = [(p, p.param_set) for p in prev_level]
+            # Line 21's parents of a combination are its subsets one element smaller (or, at the
+            # first level, its value's type): looked up directly rather than by testing every
+            # node of the previous level, so building stays near-linear in the number of nodes
+            # (a 200-object kitchen took minutes). Parents keep the previous level's order.
+            position = {id(p): k for k, p in enumerate(prev_level)}
+            previous = {p.param_set: p for p in prev_level if p.kind == COMBO}
             for combo, node in combos.items():
-                for p_node, p_set in prev_sets:
-                    is_type_parent = p_node.kind == TYPE and i == 1 and next(iter(combo)) in \
-                        domain.types[p_node.params[0]].values
-                    if is_type_parent or (p_node.kind == COMBO and p_set < combo):
-                        link(p_node, node)
+                if i == 1:
+                    (value,) = combo
+                    parents = [type_node[domain.values[value].type]]
+                else:
+                    parents = [previous[combo - {v}] for v in combo if combo - {v} in previous]
+                for parent in sorted(parents, key=lambda p: position[id(p)]):
+                    link(parent, node)
                 for constraint in leaves_by_combo.get(combo, []):
                     link(node, add(LEAF, constraint.args, i + 2, constraint))
             prev_level = list(combos.values())

@@ -90,3 +90,24 @@ def test_simulated_user_always_reaches_the_intended_leaf(domain, data):
     assert dialogue.outcome.constraint == intended
     assert len(asked) == len(set(asked)), "a question was asked twice"
     assert dialogue.outcome.yes_no_questions <= len(tree.nodes)
+
+
+@given(domains())
+def test_every_combination_hangs_under_exactly_the_previous_level_nodes_line_21_names(domain):
+    """Algorithm 3, line 21, checked the slow way: a combination's parents are every node of
+    the level above whose parameters are a proper subset of it (at the first level, the type
+    of its value); the tree finds them by lookup, and must find exactly these, in level order."""
+    tree = ParsecTree.build(domain)
+    levels: dict[int, list] = {}
+    for node in tree.nodes:
+        levels.setdefault(node.level, []).append(node)
+    for node in tree.nodes:
+        if node.kind != "combo":
+            continue
+        above = levels[node.level - 1]
+        if node.level == 2:
+            (value,) = node.params
+            expected = [p for p in above if p.kind == "type" and value in domain.types[p.params[0]].values]
+        else:
+            expected = [p for p in above if p.kind == "combo" and p.param_set < node.param_set]
+        assert [p.id for p in node.parents] == [p.id for p in expected]
