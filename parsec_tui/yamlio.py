@@ -92,6 +92,7 @@ class Doc:
         return FileError(self.path, message, self.line(field), field or None)
 
 
+_CONTROL = re.compile(r"[\x00-\x08\x0b\x0c\x0e-\x1f\x7f]")  # C0 controls and DEL, but tab/newline/CR
 _PLAIN_TAGS = {"tag:yaml.org,2002:map", "tag:yaml.org,2002:seq"}
 
 
@@ -156,7 +157,7 @@ def read_text_file(path: str | Path, what: str = "a text file") -> str:
         if size > MAX_FILE_BYTES and path.is_file():
             raise FileError(path, f"is {size / 1e6:.1f} MB, too big for {what} "
                                   f"(at most {MAX_FILE_BYTES / 1e6:g} MB)")
-        return path.read_text(encoding="utf-8-sig")  # a BOM (some editors write one) is not text
+        text = path.read_text(encoding="utf-8-sig")  # a BOM (some editors write one) is not text
     except FileNotFoundError:
         raise FileError(path, "file not found") from None
     except IsADirectoryError:
@@ -166,6 +167,12 @@ def read_text_file(path: str | Path, what: str = "a text file") -> str:
                         _line_of_byte(path, exc.start)) from None
     except OSError as exc:
         raise FileError(path, f"cannot be read ({exc.strerror})") from None
+    control = _CONTROL.search(text)
+    if control:  # an escape sequence echoed back could clear or recolour the user's terminal
+        line = text.count("\n", 0, control.start()) + 1
+        raise FileError(path, f"holds a control character ({control.group()!r}); a text file a person "
+                              "writes has none", line)
+    return text
 
 
 def _line_of_byte(path: Path, offset: int) -> int | None:

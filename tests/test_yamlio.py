@@ -54,3 +54,14 @@ def test_infinity_and_nan_are_still_numbers_for_the_validators_to_refuse():
 def test_a_tag_on_a_list_or_mapping_is_refused_with_its_line():
     with pytest.raises(FileError, match=r"line 2, field 'intended': the YAML tag '!!python/object/new:os.system'"):
         parse_yaml("name: x\nintended: !!python/object/new:os.system\n  - echo hi\n")
+
+
+def test_a_control_character_in_a_file_is_refused_with_its_line(tmp_path):
+    from parsec_tui.yamlio import read_text_file
+
+    path = tmp_path / "script.txt"
+    path.write_text("explain: it spilled\nexplain: \x1b[2J\x1b[1;31mboom\n")
+    with pytest.raises(FileError, match=r"script.txt, line 2: holds a control character \('\\x1b'\)"):
+        read_text_file(path)
+    path.write_text("explain: tabs\tand\r\nCRLF are fine\n")
+    assert "tabs" in read_text_file(path)

@@ -26,6 +26,7 @@ class Explanation:
 
 def parse_corpus(text: str, path: str | Path = "<string>") -> list[Explanation]:
     explanations: list[Explanation] = []
+    first_seen: dict[str, int] = {}
     for number, raw in enumerate(text.splitlines(), start=1):
         line = raw.strip()
         if not line or line.startswith("#"):
@@ -44,6 +45,11 @@ def parse_corpus(text: str, path: str | Path = "<string>") -> list[Explanation]:
             quality, line = label, rest.strip()
         if not line:
             raise FileError(path, f"'{quality}|' is followed by no explanation", number)
+        same = " ".join(line.lower().split())
+        if same in first_seen:  # a repeat would count one person twice in the statistics
+            raise FileError(path, f"repeats the explanation of line {first_seen[same]}; "
+                                  "list each explanation once", number)
+        first_seen[same] = number
         explanations.append(Explanation(line, quality, number))
     if not explanations:
         raise FileError(path, "no explanations in the file (one per line; '#' lines are comments)")

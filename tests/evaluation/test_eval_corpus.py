@@ -59,3 +59,9 @@ def test_a_byte_order_mark_does_not_hide_the_first_label(tmp_path):
     first, second = load_corpus(path)
     assert (first.text, first.quality) == ("keep the cup upright", "high")
     assert second.quality == "low"
+
+
+def test_a_repeated_explanation_is_refused_with_both_lines():
+    # repeats used to inflate the ANOVA's degrees of freedom silently
+    with pytest.raises(FileError, match=r"c.txt, line 3: repeats the explanation of line 1"):
+        parse_corpus("high|Keep the cup upright.\nlow|be careful\nhigh|keep the  cup upright.\n", "c.txt")
