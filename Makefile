@@ -19,8 +19,8 @@ test: $(STAMP)
 
 # Benchmarks (numbers, not pass/fail): planning re-plan + verification, speech, eval speed.
 bench: $(STAMP)
-	$(VENV)/bin/python -m parsec_tui.planning.bench
-	$(VENV)/bin/python -m parsec_tui.speech.bench
+	$(VENV)/bin/python -m bench.planning_bench
+	$(VENV)/bin/python -m bench.speech_bench
 	$(VENV)/bin/parsec-tui eval scenarios/handoff.yaml scenarios/pouring.yaml scenarios/cleaning.yaml --methods nlp,tree,tree-nlp --grounding none --trials 100
 
 eval: $(STAMP)

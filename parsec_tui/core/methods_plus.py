@@ -73,7 +73,7 @@ from parsec_tui.core.answers import correction_text, rejected_text
 from parsec_tui.core.quantities import Quantity, find_quantities
 from parsec_tui.core.tree import COMBO, LEAF, ROOT, TYPE, Node, ParsecTree
 
-# Model constants (chosen a priori and checked on the held-out set in tests/heldout/,
+# Model constants (chosen a priori and checked on the held-out set in data/heldout/,
 # never fitted to the eval corpus).
 THETA = 0.7  # a component of the intended constraint is mentioned
 PHI = 0.03  # any other element is mentioned spuriously

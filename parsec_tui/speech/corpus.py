@@ -3,7 +3,7 @@
 The sentences are the ways a person tells a robot what went wrong ("you tipped the cup",
 "keep the arm away from my hands", "stay at least thirty centimetres from Alex"). They are
 generated from templates over the domain's objects, people, robot parts and constraint words,
-never from the benchmark's test sentences (parsec_tui/speech/bench.py keeps those apart).
+never from the benchmark's test sentences (bench/speech_bench.py keeps those apart).
 """
 
 from __future__ import annotations

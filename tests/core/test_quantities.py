@@ -126,8 +126,8 @@ def test_format_si():
     assert format_si("speed", 0.05) == "5 cm/s"
 
 
-# --- mechanisms added for the value benchmark (scripts/values_bench.py); the sentences
-# here are deliberately not those of tests/values/heldout_values.tsv.
+# --- mechanisms added for the value benchmark (bench/values_bench.py); the sentences
+# here are deliberately not those of data/values/heldout_values.tsv.
 
 @pytest.mark.parametrize("text, kind, si", [
     ("a third of a metre", "distance", 1 / 3),

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from parsec_tui.speech.adaptation import build_adaptation, normalise
-from parsec_tui.speech.bench_data import EXPLANATIONS
+from bench.speech_data import EXPLANATIONS
 from parsec_tui.speech.corpus import generate_sentences
 from parsec_tui.speech.grammar import answer_jsgf, grammar_words, vosk_grammar
 from parsec_tui.speech.vocabulary import load_domain_words

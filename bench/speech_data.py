@@ -2,7 +2,7 @@
 
 Written by hand as a person would explain a failed kitchen-table skill. Caveat: the same
 person later added phrasings to corpus.py after seeing these, so the benchmark's primary
-explanation set is tests/heldout/ (written by another helper); this one is reported second.
+explanation set is data/heldout/ (written by another helper); this one is reported second.
 Content words (the recall reference) are the words outside STOP_WORDS; answers carry
 their meaning.
 """

@@ -1,6 +1,6 @@
-"""Speech benchmark: ``python -m parsec_tui.speech.bench [--quick] [--vosk-model DIR] [--json FILE]``.
+"""Speech benchmark: ``python -m bench.speech_bench [--quick] [--vosk-model DIR] [--json FILE]``.
 
-Synthesizes the held-out utterances of bench_data.py with espeak-ng (several voices and
+Synthesizes the held-out utterances of speech_data.py with espeak-ng (several voices and
 speeds, converted with sox), none of which is in the LM's training sentences, and reports:
 
 - explanations: content-word recall (every reference word outside a stop list), domain-word
@@ -10,7 +10,7 @@ speeds, converted with sox), none of which is in the LM's training sentences, an
   exactly, in the grammar mode the TUI uses for the question;
 - engine start (domain adaptation + decoder, cold: no cached LM);
 - end to end: yes/no questions PARSEC asks (core Dialogue + SimulatedUser) from the spoken vs
-  the typed explanation, on the held-out explanations in tests/heldout/.
+  the typed explanation, on the held-out explanations in data/heldout/.
 """
 
 from __future__ import annotations
@@ -25,14 +25,14 @@ import time
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from .adaptation import build_adaptation, normalise
-from .audio import read_wav, synthesis_available, synthesize
-from .bench_data import (ANSWERS, EXPLANATIONS, HELD2_ANSWERS, HELD2_VOICES, HELD_ANSWERS, HELD_VOICES,
-                         STOP_WORDS, VOICES)
-from .engines import PocketSphinxEngine, PocketSphinxSettings
-from .vocabulary import load_domain_words
+from bench.speech_data import (ANSWERS, EXPLANATIONS, HELD2_ANSWERS, HELD2_VOICES, HELD_ANSWERS, HELD_VOICES,
+                               STOP_WORDS, VOICES)
+from parsec_tui.speech.adaptation import build_adaptation, normalise
+from parsec_tui.speech.audio import read_wav, synthesis_available, synthesize
+from parsec_tui.speech.engines import PocketSphinxEngine, PocketSphinxSettings
+from parsec_tui.speech.vocabulary import load_domain_words
 
-ROOT = Path(__file__).resolve().parents[2]
+ROOT = Path(__file__).resolve().parents[1]
 UNIT_TYPE = {"centimetres": "distance", "foot": "distance", "feet": "distance", "inches": "distance",
              "metres": "distance", "degrees": "angle", "centimetres per second": "speed"}
 
@@ -192,8 +192,8 @@ def bench_explanations(explanations, words, configs, out: dict, key: str) -> Non
 
 def moonshine_engine(words):
     """The Moonshine engine, or None (printed) when its model is not installed."""
-    from .engines import MoonshineEngine
-    from .errors import SpeechError
+    from parsec_tui.speech.engines import MoonshineEngine
+    from parsec_tui.speech.errors import SpeechError
 
     try:
         return MoonshineEngine(words)
@@ -218,7 +218,7 @@ def bench_moonshine_explanations(explanations, words, out: dict, key: str) -> No
 
 
 def bench_answers(answers, words, out: dict, key: str = "answers", engine=None) -> None:
-    from .speech_input import mode_for
+    from parsec_tui.speech.speech_input import mode_for
 
     engine = engine or PocketSphinxEngine(words)
     key = key if engine.name == "pocketsphinx" else f"{key}_{engine.name}"
@@ -266,7 +266,7 @@ def bench_start(words, out: dict) -> None:
         started = time.perf_counter()
         PocketSphinxEngine(words, build_adaptation(words))
         warm.append(time.perf_counter() - started)
-    from .engines import MoonshineEngine, moonshine_model_dir
+    from parsec_tui.speech.engines import MoonshineEngine, moonshine_model_dir
 
     if moonshine_model_dir() is not None:
         ms = []
@@ -284,8 +284,8 @@ def bench_start(words, out: dict) -> None:
 
 
 def bench_vosk(model_dir: str, explanations, out: dict) -> None:
-    from .engines import VoskEngine
-    from .errors import SpeechError
+    from parsec_tui.speech.engines import VoskEngine
+    from parsec_tui.speech.errors import SpeechError
 
     try:
         engine = VoskEngine(model_dir)
@@ -309,7 +309,7 @@ def spoken_form(text: str) -> str:
     """How a person says a written explanation: "30 cm" -> "thirty centimetres", "20°" -> "twenty degrees"."""
     import re
 
-    from .vocabulary import ONES, TENS
+    from parsec_tui.speech.vocabulary import ONES, TENS
 
     def number(m: re.Match) -> str:
         n = int(m.group(0))
@@ -326,9 +326,9 @@ def spoken_form(text: str) -> str:
 
 
 def load_heldout() -> list[tuple[str, str]]:
-    """tests/heldout/*.txt: explanations written by another helper, never seen by corpus.py."""
+    """data/heldout/*.txt: explanations written by another helper, never seen by corpus.py."""
     out = []
-    for path in sorted((ROOT / "tests" / "heldout").glob("*.txt")):
+    for path in sorted((ROOT / "data" / "heldout").glob("*.txt")):
         for line in path.read_text(encoding="utf-8").splitlines():
             if line.strip() and not line.startswith("#"):
                 out.append((path.stem, spoken_form(line.split("|", 1)[-1].strip())))
@@ -350,7 +350,7 @@ def bench_end_to_end(folder: Path, quick: bool, out: dict) -> None:
     except ImportError as exc:
         print(f"  end to end: core not available ({exc})")
         return
-    from .engines import MoonshineEngine, moonshine_model_dir
+    from parsec_tui.speech.engines import MoonshineEngine, moonshine_model_dir
 
     items = load_heldout()
     if quick:
@@ -408,7 +408,7 @@ def bench_end_to_end(folder: Path, quick: bool, out: dict) -> None:
 
 
 def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(prog="python -m parsec_tui.speech.bench", description=__doc__.split("\n")[0])
+    parser = argparse.ArgumentParser(prog="python -m bench.speech_bench", description=__doc__.split("\n")[0])
     parser.add_argument("--quick", action="store_true", help="12 explanations, 2 answer voices, a quarter of e2e")
     parser.add_argument("--vosk-model", metavar="DIR", help="also time Vosk with this model")
     parser.add_argument("--no-e2e", action="store_true", help="skip the end-to-end dialogue comparison")
@@ -448,8 +448,8 @@ def main(argv: list[str] | None = None) -> int:
         print(f"voices {', '.join(f'{v}@{s}' for v, s in VOICES)}, one per utterance in turn")
         plain = PocketSphinxSettings(topn=4)
         for key, items, title in (
-                ("heldout", explanations["heldout"], "tests/heldout (another helper's sentences)"),
-                ("bench_data", explanations["bench_data"], "bench_data.py (mine; templates written after it)")):
+                ("heldout", explanations["heldout"], "data/heldout (another helper's sentences)"),
+                ("bench_data", explanations["bench_data"], "speech_data.py (mine; templates written after it)")):
             print(f"explanations, {title}: {len(items)} utterances")
             configs = [
                 ("plain: generated-template trigram LM, decoder defaults", plain, {"shipped_weight": 0}),

@@ -1,4 +1,4 @@
-"""Planner benchmark: ``python -m parsec_tui.planning.bench [--repeats N] [--json FILE]``.
+"""Planner benchmark: ``python -m bench.planning_bench [--repeats N] [--json FILE]``.
 
 For each scenario: median (and worst) solve time of the trained skill (baseline) and of
 the repaired plan (the scenario's intended constraint as a bound, and as a cost), the
@@ -144,7 +144,7 @@ def render(rows: list[dict]) -> str:
 
 
 def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(prog="python -m parsec_tui.planning.bench", description=__doc__.splitlines()[0])
+    parser = argparse.ArgumentParser(prog="python -m bench.planning_bench", description=__doc__.splitlines()[0])
     parser.add_argument("--repeats", type=int, default=7, help="runs per measurement (default 7)")
     parser.add_argument("--scenario", action="append", choices=SCENARIOS, help="only these scenarios")
     parser.add_argument("--json", metavar="FILE", help="also write the raw numbers as JSON")

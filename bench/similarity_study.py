@@ -1,6 +1,6 @@
 """Which WordNet similarity should feedback scoring use? A sweep over the corpus.
 
-    python -m parsec_tui.evaluation.similarity_study [--trials 10]
+    python -m bench.similarity_study [--trials 10]
 
 For each measure (exact words only, Wu-Palmer, path), threshold and number of senses,
 runs nlp and tree-nlp with the simulated user on every corpus explanation and prints
@@ -43,7 +43,7 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--trials", type=int, default=10)
     parser.add_argument("--corpus-dir", default=str(SCENARIO_DIR / "explanations"),
-                        help="folder with handoff.txt, pouring.txt, cleaning.txt (e.g. tests/heldout)")
+                        help="folder with handoff.txt, pouring.txt, cleaning.txt (e.g. data/heldout)")
     args = parser.parse_args(argv)
     scenarios = {t: load_scenario(SCENARIO_DIR / f"{t}.yaml") for t in TASKS}
     domain = scenarios["handoff"].domain

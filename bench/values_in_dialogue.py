@@ -1,8 +1,8 @@
-"""Issue-7 numbers that ``parsec-tui eval`` does not produce: value-reading accuracy
-(and, for quick looks, failures per explanation).
+"""Values read from explanations that land in the dialogue (what ``parsec-tui eval`` does not
+measure: value-reading accuracy, and, for quick looks, failures per explanation).
 
-    .venv/bin/python scripts/issue7_bench.py --grounding           # project corpus
-    .venv/bin/python scripts/issue7_bench.py --corpus tests/heldout --grounding --noise 0.1
+    .venv/bin/python -m bench.values_in_dialogue --grounding           # project corpus
+    .venv/bin/python -m bench.values_in_dialogue --corpus data/heldout --grounding --noise 0.1
 
 For every task, explanation, method and trial it drives the core ``Dialogue`` with the
 core ``SimulatedUser`` (as eval does). ``--grounding`` gives every dialogue what eval and
@@ -18,19 +18,17 @@ from __future__ import annotations
 import argparse
 import re
 import statistics
-import sys
 import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT))
 
-from parsec_tui.core.engine import Dialogue  # noqa: E402
-from parsec_tui.core.feedback import FeedbackScorer  # noqa: E402
-from parsec_tui.core.simulated_user import SimulatedUser  # noqa: E402
-from parsec_tui.core.tree import ParsecTree  # noqa: E402
-from parsec_tui.evaluation.corpus import load_corpus  # noqa: E402
-from parsec_tui.scenario import load_scenario  # noqa: E402
+from parsec_tui.core.engine import Dialogue
+from parsec_tui.core.feedback import FeedbackScorer
+from parsec_tui.core.simulated_user import SimulatedUser
+from parsec_tui.core.tree import ParsecTree
+from parsec_tui.evaluation.corpus import load_corpus
+from parsec_tui.scenario import load_scenario
 
 NUMBER = r"(\d+(\.\d+)?|one|two|three|four|five|six|seven|eight|nine|ten|eleven|twelve|fifteen|twenty|thirty|forty|fifty|half|a|an)"
 UNIT = {"distance": r"(cm|centimet\w*|mm|millimet\w*|m|met(er|re)s?|inch\w*|in|foot|feet|ft|yards?)",

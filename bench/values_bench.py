@@ -1,7 +1,7 @@
 """Value-reading accuracy of ``find_quantities`` on a held-out set of sentences.
 
-    .venv/bin/python scripts/values_bench.py                      # reader only
-    .venv/bin/python scripts/values_bench.py --dialogue           # and the eig dialogue
+    .venv/bin/python -m bench.values_bench                      # reader only
+    .venv/bin/python -m bench.values_bench --dialogue           # and the eig dialogue
 
 Each row of the TSV (type, value_si, vague, sentence) is read with ``find_quantities``:
 
@@ -28,16 +28,14 @@ failed plan's measurement).
 from __future__ import annotations
 
 import argparse
-import sys
 from dataclasses import dataclass
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT))
 
-from parsec_tui.core.quantities import find_quantities  # noqa: E402
+from parsec_tui.core.quantities import find_quantities
 
-DEFAULT = ROOT / "tests" / "values" / "heldout_values.tsv"
+DEFAULT = ROOT / "data" / "values" / "heldout_values.tsv"
 
 
 @dataclass
