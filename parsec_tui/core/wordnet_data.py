@@ -13,6 +13,7 @@ WordNet 3.0 format, documented in the ``lexnames(5WN)`` man page, so they live h
 from __future__ import annotations
 
 import argparse
+import os
 import shutil
 import sys
 import time
@@ -109,6 +110,14 @@ def ensure_wordnet() -> None:
 _WORDNET = None
 
 
+def _own_files_after_fork() -> None:
+    """A forked child shares its parent's open files *and their read positions*: NLTK reads a
+    synset by seek + readline, so two processes reading one data file at once (eval's workers)
+    read each other's lines and get None for a synset. The child opens its own."""
+    if _WORDNET is not None:
+        _WORDNET._data_file_map = {}
+
+
 def load_wordnet():
     """The NLTK WordNet reader, loaded once per process (it takes a few seconds)."""
     global _WORDNET
@@ -118,6 +127,7 @@ def load_wordnet():
 
         wordnet.ensure_loaded()
         _WORDNET = wordnet
+        os.register_at_fork(after_in_child=_own_files_after_fork)
     return _WORDNET
 
 
