@@ -181,7 +181,70 @@ def _spelling(match: re.Match) -> str:
     return match.group(0)[:start] + fixed
 
 
+# Spoken numbers quantulum misreads ("one point five metres" -> 5 m): a run of number words
+# with a "point", or of two or more number words, becomes digits (text2num reads the whole
+# part; the digits after "point" are said one by one). A single number word is left to
+# quantulum, which reads it ("thirty centimetres").
+_DIGIT_WORDS = {"zero": "0", "nought": "0", "naught": "0", "oh": "0", "o": "0", "one": "1", "two": "2",
+                "three": "3", "four": "4", "five": "5", "six": "6", "seven": "7", "eight": "8", "nine": "9"}
+_WHOLE_WORD = (r"(?:zero|nought|naught|one|two|three|four|five|six|seven|eight|nine|ten|eleven|twelve|"
+               r"thirteen|fourteen|fifteen|sixteen|seventeen|eighteen|nineteen|twenty|thirty|forty|"
+               r"fifty|sixty|seventy|eighty|ninety|hundred|thousand)")
+_DIGIT_WORD = r"(?:zero|nought|naught|oh|o|one|two|three|four|five|six|seven|eight|nine)"
+_SPOKEN_NUMBER = re.compile(
+    rf"\b(?:(?:an? (?=hundred|thousand))?{_WHOLE_WORD}(?:(?:[ -]|,? and ){_WHOLE_WORD})*)?"
+    rf"(?:(?<=[a-z]) (?=point))?(?:point(?: {_DIGIT_WORD})+)?\b", re.I)
+
+
+def _spoken_number(match: re.Match) -> str:
+    """'one point five' -> '1.5', 'point two' -> '0.2', 'a hundred and twenty' -> '120'."""
+    text = match.group(0)
+    lowered = text.lower()
+    whole, point, digits = lowered.partition("point")
+    whole = whole.strip()
+    words = re.split(r"[ -]+|,", whole) if whole else []
+    if not point and len([w for w in words if w not in ("and", "a", "an", "")]) < 2:
+        return text  # one number word: quantulum reads it
+    if whole:
+        from text_to_num import text2num
+
+        spoken = re.sub(r"^an? ", "one ", re.sub(r"[ -]+|,", " ", whole)).replace(" and ", " ")
+        spoken = " ".join(_DIGIT_WORDS.get(w, w) if w in ("nought", "naught") else w for w in spoken.split())
+        spoken = spoken.replace("nought", "zero").replace("naught", "zero")
+        try:
+            number = str(text2num(spoken.replace("0", "zero"), "en"))
+        except ValueError:  # not one number ("five twenty"): leave it to quantulum
+            return text
+    else:
+        number = "0"
+    if point:
+        number += "." + "".join(_DIGIT_WORDS[w] for w in digits.split())
+    return number
+
+
+# "1,5 m": a decimal comma (never three digits after it, which is a thousands separator)
+_DECIMAL_COMMA = re.compile(r"(?<![\d,.])(\d+),(\d{1,2})(?![\d,])")
+
+
+def _and_a_half(match: re.Match) -> str:
+    """'two and a half feet' -> '2.5 feet' (also 'one and a half', '2 and a half')."""
+    raw = match.group(1).lower()
+    if raw.isdigit():
+        number = float(raw)
+    else:
+        from text_to_num import text2num
+
+        try:
+            number = float(text2num(raw, "en"))
+        except ValueError:
+            return match.group(0)
+    return f"{number + 0.5:g} {match.group(2)}"
+
+
 _REWRITES = [
+    (_DECIMAL_COMMA, r"\1.\2"),
+    (_SPOKEN_NUMBER, _spoken_number),
+    (re.compile(rf"\b(\d+|{_WHOLE_WORD}) and an? half ([a-z]+)\b", re.I), _and_a_half),
     (_AFTER_NUMBER, _spelling),
     (re.compile(r"\b(?:an?|one) ([a-z]+) and a half\b", re.I), r"1.5 \1"),
     (re.compile(r"\b(\d+) ([a-z]+) and a half\b", re.I), r"\1.5 \2"),

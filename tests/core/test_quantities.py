@@ -248,3 +248,44 @@ def test_compound_keeps_the_bound():
 ])
 def test_not_a_compound(text, values):
     assert [q.value for q in find_quantities(text)] == pytest.approx(values, rel=1e-3)
+
+
+@pytest.mark.parametrize("text, kind, si", [
+    # decimals and fractions as people say them (the examples, then other phrasings)
+    ("one point five metres", "distance", 1.5),
+    ("zero point three metres", "distance", 0.3),
+    ("two and a half feet", "distance", 0.762),
+    ("a metre and a half", "distance", 1.5),
+    ("keep it three point two five inches away", "distance", 0.08255),
+    ("nought point four metres", "distance", 0.4),
+    ("point five metres", "distance", 0.5),
+    ("stay one hundred and fifty centimetres back", "distance", 1.5),
+    ("four and a half degrees at most", "angle", 4.5),
+    ("twelve point five degrees", "angle", 12.5),
+    ("zero point two metres per second", "speed", 0.2),
+    ("seventy five millimetres", "distance", 0.075),
+])
+def test_spoken_numbers(text, kind, si):
+    q = parse_quantity(text, kind)
+    assert q is not None, text
+    assert q.value == pytest.approx(si, rel=1e-3)
+
+
+@pytest.mark.parametrize("text, si", [
+    ("1,5 m", 1.5),  # a decimal comma is a decimal point, never "5 m"
+    ("2,25 m", 2.25),
+    ("1,500 mm", 1.5),  # three digits after the comma: a thousands separator
+])
+def test_decimal_comma(text, si):
+    assert parse_quantity(text, "distance").value == pytest.approx(si, rel=1e-3)
+
+
+def test_spoken_number_keeps_the_span_on_the_spoken_words():
+    text = "keep one point five metres from Alex"
+    q = parse_quantity(text, "distance")
+    assert text[q.span[0]:q.span[1]].startswith("one point five")
+
+
+def test_a_lone_number_word_is_not_a_quantity():
+    assert find_quantities("take the one on the left") == []
+    assert find_quantities("two of them and a half of that") == []
