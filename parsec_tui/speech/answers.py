@@ -78,3 +78,63 @@ def fuse_answer(free: str, grammar: str, mode: str) -> tuple[str, bool]:
     if grammar:
         return grammar, False
     return free, False
+
+
+# English number words that sound alike in pairs: "thirteen"/"thirty" ... "nineteen"/"ninety".
+_TEEN_TY = {"thirteen": "thirty", "fourteen": "forty", "fifteen": "fifty", "sixteen": "sixty",
+            "seventeen": "seventy", "eighteen": "eighty", "nineteen": "ninety"}
+_TEEN_TY.update({v: k for k, v in list(_TEEN_TY.items())})
+
+# When a reading is doubted, how many readings the confirmation offers (the first is the heard one)
+MAX_CHOICES = 3
+FUSION_POLICIES = ("all_agree", "one_agrees", "whisper_only")
+FUSION_POLICY = "all_agree"
+
+
+def sound_alike(text: str) -> str | None:
+    """The reading with a -teen/-ty number swapped ("fifteen degrees" -> "fifty degrees"), or None."""
+    words = text.split()
+    for i, w in enumerate(words):
+        if w in _TEEN_TY and not (i + 1 < len(words) and words[i + 1] in
+                                  ("one", "two", "three", "four", "five", "six", "seven", "eight", "nine")):
+            return " ".join(words[:i] + [_TEEN_TY[w]] + words[i + 1:])
+    return None
+
+
+def fuse_readings(primary: str, primary_sure: bool, others: list[str], mode: str,
+                  policy: str | None = None) -> tuple[str, bool, list[str]]:
+    """(text to use, confident, alternatives) from a free recogniser's reading of an answer
+    (``primary``, Whisper: ``primary_sure`` when its own scores raise no doubt) and the other
+    recognisers' readings (PocketSphinx's grammar, Moonshine).
+
+    The primary reading is used when it is a well-formed answer of the question's kind, else
+    the first other reading that is. It is confident when the primary was used, was sure, and
+    (``policy``) every / at least one other reading means the same. Alternatives: the other
+    readings with a different meaning, then the -teen/-ty twin of the used one, at most
+    ``MAX_CHOICES - 1``, for a confirmation turn.
+    """
+    policy = policy or FUSION_POLICY
+    readings = [r for r in [primary] + list(others) if r]
+    chosen = next((r for r in readings if well_formed(r, mode)), None)
+    if chosen is None:
+        chosen = next((r for r in others if r and meaning(r, mode) is not None), primary)
+    said = meaning(chosen, mode)
+    other_meanings = [meaning(r, mode) for r in others if r]
+    agree = [m == said for m in other_meanings if m is not None]
+    confident = chosen == primary and primary_sure and said is not None and (
+        all(agree) if policy == "all_agree" else any(agree) if policy == "one_agrees" else True)
+    alternatives: list[str] = []
+    seen = {said}
+    candidates = [r for r in readings if r != chosen]
+    twin = sound_alike(chosen)
+    if twin:
+        candidates.append(twin)
+    for r in candidates:
+        m = meaning(r, mode)
+        if m is None or m in seen:
+            continue
+        seen.add(m)
+        alternatives.append(r)
+        if len(alternatives) >= MAX_CHOICES - 1:
+            break
+    return chosen, confident, alternatives

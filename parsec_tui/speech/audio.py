@@ -19,34 +19,64 @@ from pathlib import Path
 
 import numpy as np
 
-from .errors import AudioFileError, MicrophoneUnavailable
+from .errors import AudioFileError, AudioTooLong, MicrophoneUnavailable
 
 SAMPLE_RATE = 16000
 BLOCK = 480  # 30 ms at 16 kHz: the Endpointer's frame
+# One turn is one explanation or one answer: a bound on decoding time and memory (a 10-minute
+# file took 78-299 s and 770 MB before). Longer audio is refused with a clear message.
+MAX_AUDIO_SECONDS = 60.0
 
 
-def read_wav(path: str | Path) -> np.ndarray:
-    """Samples of a WAV file as int16 at 16 kHz mono (converted with sox if needed)."""
+def _too_long(path: Path, seconds: float) -> AudioTooLong:
+    return AudioTooLong(f"{path}: {seconds:.0f} s of audio; one turn takes at most {MAX_AUDIO_SECONDS:.0f} s "
+                        f"(cut it, e.g. sox IN.wav OUT.wav trim 0 {MAX_AUDIO_SECONDS:.0f})")
+
+
+def _sox_duration(path: Path) -> float | None:
+    """The length in seconds sox reads from the file's header, or None when it cannot tell."""
+    try:
+        proc = subprocess.run(["soxi", "-D", str(path)], capture_output=True, text=True, timeout=30)
+        return float(proc.stdout.strip()) if proc.returncode == 0 else None
+    except (OSError, ValueError, subprocess.TimeoutExpired):
+        return None
+
+
+def read_wav(path: str | Path, max_seconds: float | None = MAX_AUDIO_SECONDS) -> np.ndarray:
+    """Samples of a WAV file as int16 at 16 kHz mono (converted with sox if needed).
+
+    Audio longer than ``max_seconds`` is refused (``AudioTooLong``) before it is read.
+    """
     path = Path(path)
     if not path.is_file():
         raise AudioFileError(f"{path}: no such audio file")
     try:
         with wave.open(str(path), "rb") as w:
+            seconds = w.getnframes() / max(1, w.getframerate())
+            if max_seconds is not None and seconds > max_seconds:
+                raise _too_long(path, seconds)
             if w.getframerate() == SAMPLE_RATE and w.getnchannels() == 1 and w.getsampwidth() == 2:
                 return np.frombuffer(w.readframes(w.getnframes()), dtype=np.int16).copy()
     except (wave.Error, EOFError) as exc:
         if shutil.which("sox") is None:
             raise AudioFileError(f"{path}: not a PCM WAV file ({exc})") from None
+        seconds = _sox_duration(path)
+        if max_seconds is not None and seconds is not None and seconds > max_seconds:
+            raise _too_long(path, seconds) from None
     if shutil.which("sox") is None:
         raise AudioFileError(f"{path}: needs 16 kHz mono 16-bit audio; install sox to convert it "
                              "(apt-get install sox) or run: sox IN.wav -r 16000 -c 1 -b 16 OUT.wav")
     with tempfile.TemporaryDirectory() as tmp:
         out = Path(tmp) / "converted.wav"
-        proc = subprocess.run(["sox", "-R", str(path), "-r", str(SAMPLE_RATE), "-c", "1", "-b", "16", str(out)],
+        # trim: a header that under-states the length never makes sox convert hours of audio
+        trim = ["trim", "0", f"{max_seconds + 1:.0f}"] if max_seconds is not None else []
+        proc = subprocess.run(["sox", "-R", str(path), "-r", str(SAMPLE_RATE), "-c", "1", "-b", "16", str(out)] + trim,
                               capture_output=True, text=True)
         if proc.returncode != 0:
             raise AudioFileError(f"{path}: sox cannot read it ({proc.stderr.strip().splitlines()[-1:]})")
         with wave.open(str(out), "rb") as w:
+            if max_seconds is not None and w.getnframes() / SAMPLE_RATE > max_seconds:
+                raise _too_long(path, w.getnframes() / SAMPLE_RATE)  # a header that said less
             return np.frombuffer(w.readframes(w.getnframes()), dtype=np.int16).copy()
 
 

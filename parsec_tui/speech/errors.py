@@ -21,3 +21,7 @@ class MicrophoneUnavailable(SpeechError):
 
 class AudioFileError(SpeechError):
     """A WAV file cannot be read or converted to 16 kHz mono 16-bit."""
+
+
+class AudioTooLong(AudioFileError):
+    """More audio than one turn may take (a bound on decoding time and memory)."""

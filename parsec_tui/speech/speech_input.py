@@ -20,21 +20,53 @@ from typing import Any
 
 import numpy as np
 
-from .audio import SAMPLE_RATE, AudioSource, MicrophoneSource, collect, microphone_status, read_wav
+from .audio import MAX_AUDIO_SECONDS, SAMPLE_RATE, AudioSource, MicrophoneSource, collect, microphone_status, read_wav
 from .config import config_path, how_to_add_vosk_model, resolve_vosk_model
-from .engines import MODES, Engine, MoonshineEngine, PocketSphinxEngine, VoskEngine, moonshine_model_dir
-from .errors import SpeechError
+from .engines import (MODES, Engine, MoonshineEngine, PocketSphinxEngine, VoskEngine, WhisperEngine,
+                      moonshine_model_dir, whisper_model_dir)
+from .errors import AudioTooLong, SpeechError
 from .vocabulary import DomainWords, load_domain_words
 
-ENGINES = ("pocketsphinx", "vosk", "moonshine")
+ENGINES = ("whisper", "moonshine", "pocketsphinx", "vosk")
+LABELS = {"whisper": "whisper (tiny.en English)", "moonshine": "moonshine (tiny-en English)",
+          "pocketsphinx": "pocketsphinx (built-in English)"}
 
 
-def default_engine() -> str:
+def default_engine(vosk_model: str | Path | None = None) -> str:
     """The engine to use when none is named: Vosk when a model is set (flag/env/config), else
-    Moonshine when its English model is installed (set-up installs it), else PocketSphinx."""
-    if resolve_vosk_model().path is not None:
+    Whisper tiny.en when set-up installed it, else Moonshine, else PocketSphinx (always there)."""
+    if resolve_vosk_model(vosk_model).path is not None:
         return "vosk"
+    if whisper_model_dir() is not None:
+        return "whisper"
     return "moonshine" if moonshine_model_dir() is not None else "pocketsphinx"
+
+
+def run_interruptible(fn: Callable[[], Any]) -> Any:
+    """``fn()``, but Ctrl-C stops the wait within ~0.1 s even while a C decoder holds the thread.
+
+    A signal is handled only between Python bytecodes of the main thread, so a 30 s window in
+    CTranslate2 or PocketSphinx would delay Ctrl-C until it returns; the decode runs in a daemon
+    thread and the main thread waits in short steps. Off the main thread (the TUI's workers),
+    ``fn`` just runs.
+    """
+    if threading.current_thread() is not threading.main_thread():
+        return fn()
+    box: dict[str, Any] = {}
+
+    def run() -> None:
+        try:
+            box["value"] = fn()
+        except BaseException as exc:  # handed to the waiting thread
+            box["error"] = exc
+
+    worker = threading.Thread(target=run, name="speech-decode", daemon=True)
+    worker.start()
+    while worker.is_alive():
+        worker.join(0.1)  # KeyboardInterrupt is raised here; the daemon thread dies with the process
+    if "error" in box:
+        raise box["error"]
+    return box.get("value")
 
 # listening states passed to on_state, in order
 LISTENING, DECODING, DONE = "listening", "decoding", "done"
@@ -50,13 +82,18 @@ class Transcript:
     decode_seconds: float
     mode: str = "free"
     heard: str = ""
-    # False when an answer should be confirmed before use (see answers.fuse_answer)
+    # False when an answer should be confirmed before use (see answers.fuse_readings)
     confident: bool = True
+    # other readings with another meaning, offered as choices when the answer is confirmed
+    alternatives: tuple[str, ...] = ()
 
     def as_json(self) -> dict[str, Any]:
-        """The ``transcribe --json`` object."""
+        """The ``transcribe --json`` object (answers also say whether they need confirming)."""
         d = asdict(self)
-        return {k: d[k] for k in ("text", "engine", "audio_seconds", "decode_seconds")}
+        keys = ["text", "engine", "audio_seconds", "decode_seconds"]
+        if self.mode != "free":
+            keys += ["mode", "confident", "alternatives"]
+        return {k: list(d[k]) if k == "alternatives" else d[k] for k in keys}
 
 
 def mode_for(question: Any) -> str:
@@ -74,7 +111,7 @@ class SpeechInput:
     def __init__(self, engine: str = "pocketsphinx", domain: Any = None,
                  vosk_model: str | Path | None = None):
         if engine not in ENGINES:
-            raise SpeechError(f"unknown speech engine '{engine}' (choose {' or '.join(ENGINES)})")
+            raise SpeechError(f"unknown speech engine '{engine}' (choose {', '.join(ENGINES)})")
         self.engine_name = engine
         self.domain = domain
         self.vosk_setting = resolve_vosk_model(vosk_model) if engine == "vosk" else None
@@ -100,6 +137,8 @@ class SpeechInput:
             if self._engine is None:
                 if self.engine_name == "pocketsphinx":
                     engine: Engine = PocketSphinxEngine(self.words)
+                elif self.engine_name == "whisper":
+                    engine = WhisperEngine(self.words)
                 elif self.engine_name == "moonshine":
                     engine = MoonshineEngine(self.words)
                 else:
@@ -117,10 +156,8 @@ class SpeechInput:
 
     def describe(self) -> str:
         """Engine label for the UI, e.g. 'pocketsphinx (built-in English)'."""
-        if self.engine_name == "pocketsphinx":
-            return "pocketsphinx (built-in English)"
-        if self.engine_name == "moonshine":
-            return "moonshine (tiny-en English)"
+        if self.engine_name in LABELS:
+            return LABELS[self.engine_name]
         return f"vosk ({self.vosk_setting.path})"
 
     def status_hint(self) -> str:
@@ -128,6 +165,11 @@ class SpeechInput:
         if self.engine_name == "vosk":
             return f"Speech: Vosk, model {self.vosk_setting.path} (from {self.vosk_setting.source})"
         setting = resolve_vosk_model()
+        if self.engine_name == "whisper":
+            return ("Speech: Whisper tiny.en (English, offline; prompted with this scene's words and the "
+                    "question; doubtful answers are asked back)"
+                    + ("" if setting.path is None else f"; a Vosk model is set ({setting.path}): "
+                       "start with --engine vosk to use it"))
         if self.engine_name == "moonshine":
             return ("Speech: Moonshine tiny-en (English; answers checked against PocketSphinx's grammar)"
                     + ("" if setting.path is None else f"; a Vosk model is set ({setting.path}): "
@@ -138,21 +180,25 @@ class SpeechInput:
                 "start with --engine vosk to use it")
 
     # --- recognition ------------------------------------------------------------------------
-    def transcribe_samples(self, samples: np.ndarray, mode: str = "free") -> Transcript:
+    def transcribe_samples(self, samples: np.ndarray, mode: str = "free", question: str | None = None) -> Transcript:
+        """Recognise one utterance; ``question`` is the pending question's text (Whisper's prompt)."""
         if mode not in MODES:
             raise SpeechError(f"unknown listening mode '{mode}' (expected one of {', '.join(MODES)})")
+        seconds = len(samples) / SAMPLE_RATE
+        if seconds > MAX_AUDIO_SECONDS:
+            raise AudioTooLong(f"{seconds:.0f} s of audio: one turn takes at most {MAX_AUDIO_SECONDS:.0f} s; "
+                               "say it in shorter parts")
         engine = self.start()
-        result = engine.decode(samples, mode)
-        text = result.text
-        return Transcript(text=text, engine=self.engine_name, audio_seconds=round(len(samples) / SAMPLE_RATE, 3),
+        result = run_interruptible(lambda: engine.decode(samples, mode, question))
+        return Transcript(text=result.text, engine=self.engine_name, audio_seconds=round(seconds, 3),
                           decode_seconds=round(result.decode_seconds, 3), mode=mode, heard=result.text,
-                          confident=result.confident)
+                          confident=result.confident, alternatives=tuple(result.nbest if mode != "free" else ()))
 
-    def transcribe_wav(self, path: str | Path, mode: str = "free") -> Transcript:
-        return self.transcribe_samples(read_wav(path), mode)
+    def transcribe_wav(self, path: str | Path, mode: str = "free", question: str | None = None) -> Transcript:
+        return self.transcribe_samples(read_wav(path), mode, question)
 
     def listen(self, mode: str = "free", on_state: Callable[[str], None] | None = None,
-               source: AudioSource | None = None) -> Transcript:
+               source: AudioSource | None = None, question: str | None = None) -> Transcript:
         """Record one utterance (microphone unless ``source`` is given) and recognise it.
 
         Blocks: call it from a worker thread. ``on_state`` gets "listening", "decoding",
@@ -168,7 +214,7 @@ class SpeechInput:
         finally:
             self._source = None
         notify(DECODING)
-        transcript = self.transcribe_samples(samples, mode)
+        transcript = self.transcribe_samples(samples, mode, question)
         notify(DONE)
         return transcript
 

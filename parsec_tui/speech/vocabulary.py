@@ -56,6 +56,8 @@ class DomainWords:
     # every word of labels, questions and renders
     phrasing: set[str] = field(default_factory=set)
     extra: set[str] = field(default_factory=set)  # from Domain.vocabulary() when the core has it
+    # labels written with a capital ("Alex", "Sam"): names, spelt so in a recogniser's prompt
+    proper_names: set[str] = field(default_factory=set)
 
     def content_words(self) -> set[str]:
         """The words that carry the meaning of an explanation (for recall and snapping)."""
@@ -97,6 +99,9 @@ def domain_words_from_data(data: dict[str, Any]) -> DomainWords:
         for vname, v in (t.get("values") or {}).items():
             v = v or {}
             label = [w for w in words_of(str(v.get("label", ""))) if w not in ("the", "s")]
+            raw_label = str(v.get("label", "")).strip()
+            if raw_label[:1].isupper() and label:
+                dw.proper_names.add(label[0].split("'")[0])
             names = _spoken(label[:1] + [vname.split("_")[0]] + list(v.get("exact") or []))
             dw.phrasing.update(words_of(str(v.get("label", ""))))
             if group is not None:

@@ -41,15 +41,16 @@ def test_transcribe_command_with_moonshine(moonshine_speech, speak, capsys):
     assert data["engine"] == "moonshine" and "close" in data["text"]
 
 
-def test_default_engine_prefers_a_set_vosk_model_then_moonshine(monkeypatch, tmp_path):
-    from parsec_tui.speech.engines import moonshine_model_dir
+def test_default_engine_prefers_a_set_vosk_model_then_whisper_then_moonshine(monkeypatch, tmp_path):
+    from parsec_tui.speech.engines import moonshine_model_dir, whisper_model_dir
     from parsec_tui.speech.speech_input import default_engine
 
     monkeypatch.setenv("PARSEC_VOSK_MODEL", str(tmp_path))
     assert default_engine() == "vosk"
     monkeypatch.setenv("PARSEC_VOSK_MODEL", "")
     monkeypatch.setenv("XDG_CONFIG_HOME", str(tmp_path))  # no config file
-    assert default_engine() == ("moonshine" if moonshine_model_dir() else "pocketsphinx")
+    expected = "whisper" if whisper_model_dir() else "moonshine" if moonshine_model_dir() else "pocketsphinx"
+    assert default_engine() == expected
 
 
 def test_a_bad_moonshine_model_dir_is_a_clear_error(tmp_path):

@@ -62,9 +62,12 @@ def test_unknown_mode_is_a_clear_error(speech, speak):
 
 
 def test_transcript_json_has_the_contract_fields(speech, speak):
-    data = speech.transcribe_wav(speak("yes"), "yes_no").as_json()
+    data = speech.transcribe_wav(speak("you spilled it"), "free").as_json()
     assert set(data) == {"text", "engine", "audio_seconds", "decode_seconds"}
     assert data["audio_seconds"] > 0.3 and data["decode_seconds"] >= 0
+    answer = speech.transcribe_wav(speak("yes"), "yes_no").as_json()  # answers also say how sure
+    assert set(answer) == {"text", "engine", "audio_seconds", "decode_seconds", "mode", "confident", "alternatives"}
+    assert answer["confident"] is False  # a grammar alone always hears one of its phrases
 
 
 def test_partial_grammar_paths_are_completed_to_an_answer(speech):

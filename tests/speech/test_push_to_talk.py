@@ -9,11 +9,18 @@ from textual.containers import Vertical
 from textual.widgets import Input
 
 from parsec_tui.speech import FakeAudioSource, MicrophoneUnavailable
-from parsec_tui.tui.widgets.push_to_talk import IDLE, PushToTalk
+from parsec_tui.tui.widgets.push_to_talk import CONFIRMING, IDLE, PushToTalk
 
 
 class _Question:
     kind, lifted_type, unit, proposed, node = "yes_no", None, None, None, None
+
+
+class _Bar(Vertical):
+    """The answer bar's one method push-to-talk calls: a used answer."""
+
+    def submit_spoken(self, text):
+        self.app.submitted.append(text)
 
 
 class TalkApp(App):
@@ -27,9 +34,10 @@ class TalkApp(App):
         self.phase, self.question, self.scenario = "explain", None, None
         self.heard = []
         self.notices = []
+        self.submitted = []
 
     def compose(self):
-        with Vertical(id="answer-bar"):
+        with _Bar(id="answer-bar"):
             yield Input(id="answer-input")
             yield PushToTalk(speech_factory=self.speech_factory, source_factory=self.source_factory)
 
@@ -78,9 +86,15 @@ async def test_push_to_talk_listens_for_answers_while_a_question_is_pending(spea
         app.phase, app.question = "asking", _Question()
         widget = app.query_one(PushToTalk)
         await pilot.press("f2")
-        await _wait_idle(pilot, widget)
-        assert app.heard[0].mode == "yes_no"
-        assert app.query_one("#answer-input", Input).value in ("nope", "no")
+        for _ in range(400):  # a grammar reading alone is never sure: it is asked back
+            await pilot.pause(0.05)
+            if widget.state == CONFIRMING:
+                break
+        assert widget.last_transcript.mode == "yes_no"
+        assert widget.choices[0] in ("nope", "no") and app.submitted == []
+        await pilot.press("enter")  # the heard reading is focused first
+        await pilot.pause()
+        assert app.submitted == [widget.last_transcript.text]
 
 
 async def test_second_press_stops_listening(speak, shared_speech):

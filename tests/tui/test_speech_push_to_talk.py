@@ -29,7 +29,7 @@ def speech():
 
 async def test_push_to_talk_explains_and_answers(spoken, speech):
     from parsec_tui.speech import FakeAudioSource
-    from parsec_tui.tui.widgets.push_to_talk import IDLE, PushToTalk
+    from parsec_tui.tui.widgets.push_to_talk import CONFIRMING, IDLE, PushToTalk
 
     app = make_app("handoff")
     async with app.run_test(size=SIZE) as pilot:
@@ -53,9 +53,12 @@ async def test_push_to_talk_explains_and_answers(spoken, speech):
         wav["now"] = spoken["yes"]
         ptt.last_transcript = None
         await pilot.press("f2")  # answers are heard against the yes/no grammar
-        await wait_until(pilot, lambda: ptt.state == IDLE and ptt.last_transcript is not None)
-        assert ptt.last_transcript.mode == "yes_no" and box.value == "yes"
+        # PocketSphinx's grammar alone is never sure: the reading is asked back before use
+        await wait_until(pilot, lambda: ptt.state == CONFIRMING)
+        assert ptt.last_transcript.mode == "yes_no" and ptt.choices[0] == "yes"
+        assert app.conversation.turns[-1].who == "robot" and "yes" in app.conversation.turns[-1].text
         asked = app.question
-        await pilot.press("enter")
+        assert app.question is asked and app.phase == "asking"
+        await pilot.press("enter")  # the heard reading
         await settle(app, pilot, until=lambda a: a.question is not asked)
         assert any(t.text == "yes" for t in app.conversation.turns)

@@ -78,6 +78,8 @@ class AnswerBar(Vertical):
 
     def set_mode(self, mode: str, unit: str | None = None, suggested: str | None = None) -> None:
         self.mode = mode
+        if mode != "busy":  # a new question or phase: a doubtful reading of the last one is moot
+            self.query_one(PushToTalk).clear_confirmation()
         if mode != "busy":  # while thinking the buttons stay put, so focus does not jump away
             self.set_class(mode == "yes_no", "-yes-no")
         box = self.input
@@ -135,4 +137,5 @@ class AnswerBar(Vertical):
         if not text or self.mode == "busy":
             return
         event.input.value = ""
+        self.query_one(PushToTalk).clear_confirmation()  # typed instead of choosing
         self.post_message(self.Submitted(text))

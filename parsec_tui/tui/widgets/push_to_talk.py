@@ -1,5 +1,11 @@
-"""Push-to-talk: F2 (or the Talk button) records one utterance and puts what was heard in the
-answer box, where the person confirms it with Enter or edits it first.
+"""Push-to-talk: F2 (or the Talk button) records one utterance.
+
+An explanation goes into the answer box, where the person sends it with Enter or edits it
+first. An answer to a pending question is used at once when the recognisers are sure of it
+(``Transcript.confident``); when they doubt it, the robot asks back in one short turn ("I
+heard “thirty centimetres” — right?") with the readings as choices (Enter takes the heard
+one, the other buttons an alternative, "No" asks to say or type it again). A doubtful reading
+never reaches the dialogue without the person choosing it.
 
 Terminals send no key-release events, so "push" is a toggle: F2 starts listening, the end
 of the utterance is detected by itself (silence after speech), and F2 again stops early.
@@ -21,20 +27,21 @@ from textual.containers import Horizontal
 from textual.message import Message
 from textual.widgets import Button, Input, Static
 
-IDLE, STARTING, LISTENING, DECODING, OFF = "idle", "starting", "listening", "decoding", "off"
+IDLE, STARTING, LISTENING, DECODING, OFF, CONFIRMING = "idle", "starting", "listening", "decoding", "off", "confirming"
 LABELS = {
     IDLE: "F2 talk",
     STARTING: "starting speech…",
     LISTENING: "● listening… (F2 stops)",
     DECODING: "recognising…",
     OFF: "speech off",
+    CONFIRMING: "right?",
 }
 
 
 def default_speech_factory(domain: Any):
     """The engine ``parsec-tui transcribe`` uses too: Vosk when a model is configured
-    ($PARSEC_VOSK_MODEL or the config file), else Moonshine's English model when set-up
-    installed it, else PocketSphinx."""
+    ($PARSEC_VOSK_MODEL or the config file), else Whisper tiny.en, else Moonshine (English
+    models set-up installs), else PocketSphinx."""
     from parsec_tui.speech import SpeechInput
     from parsec_tui.speech.speech_input import default_engine
 
@@ -50,8 +57,11 @@ def _engine_hint() -> str:
     except Exception as exc:  # a broken config file: say so, PocketSphinx still works
         return f"Speech: PocketSphinx (built-in English). {exc}"
     if setting.path is None:
-        from parsec_tui.speech.engines import moonshine_model_dir
+        from parsec_tui.speech.engines import moonshine_model_dir, whisper_model_dir
 
+        if whisper_model_dir() is not None:
+            return ("Speech: Whisper tiny.en (English, offline; prompted with the scene's words and the question; "
+                    "doubtful answers are asked back). " + how_to_add_vosk_model().split(". ", 1)[1])
         if moonshine_model_dir() is not None:
             return ("Speech: Moonshine tiny-en (built-in English; answers checked against PocketSphinx's "
                     "answer grammar). " + how_to_add_vosk_model().split(". ", 1)[1])
@@ -67,6 +77,10 @@ class PushToTalk(Horizontal):
     PushToTalk Button { min-width: 10; margin: 0 1 0 0; }
     PushToTalk #speech-status { width: auto; max-width: 48; color: $text-muted; }
     PushToTalk.-listening #speech-status { color: $error; text-style: bold; }
+    PushToTalk #ptt-confirm { width: auto; height: 3; display: none; }
+    PushToTalk.-confirming #ptt-confirm { display: block; }
+    PushToTalk.-confirming #ptt-button { display: none; }
+    PushToTalk #ptt-confirm Button { min-width: 6; margin: 0 1 0 0; }
     """
 
     @dataclass
@@ -74,6 +88,13 @@ class PushToTalk(Horizontal):
         """An utterance was recognised (already placed in the answer box)."""
 
         transcript: Any
+
+    @dataclass
+    class Confirming(Message):
+        """A doubtful answer is being asked back: ``choices[0]`` is what was heard."""
+
+        transcript: Any
+        choices: tuple[str, ...]
 
     @dataclass
     class Notice(Message):
@@ -92,9 +113,12 @@ class PushToTalk(Horizontal):
         self.state = IDLE
         self.notice: str | None = None
         self.last_transcript: Any = None
+        self.choices: tuple[str, ...] = ()  # readings offered while confirming
+        self.confirmations = 0  # doubtful answers asked back this session
 
     def compose(self):
         yield Button("Talk", id="ptt-button")
+        yield Horizontal(id="ptt-confirm")
         # id kept from the answer bar's placeholder, so its set_speech_status() still works
         status = Static(LABELS[IDLE], id="speech-status")
         status.tooltip = _engine_hint()
@@ -104,6 +128,7 @@ class PushToTalk(Horizontal):
     def _set_state(self, state: str, text: str | None = None) -> None:
         self.state = state
         self.set_class(state == LISTENING, "-listening")
+        self.set_class(state == CONFIRMING, "-confirming")
         label = text if text is not None else LABELS.get(state, state)
         if state == IDLE and self.speech is not None and text is None:
             label = f"F2 talk · {self.speech.engine_name}"
@@ -124,8 +149,19 @@ class PushToTalk(Horizontal):
         event.stop()
         self.toggle()
 
+    @on(Button.Pressed, "#ptt-confirm Button")
+    def _chosen(self, event: Button.Pressed) -> None:
+        event.stop()
+        name = event.button.name or ""
+        if name.startswith("choice-"):
+            self.choose(int(name.split("-", 1)[1]))
+        else:
+            self.choose(None)
+
     def toggle(self) -> None:
         """Start listening, or stop the utterance being recorded."""
+        if self.state == CONFIRMING:
+            self.clear_confirmation()  # say it again instead
         if self.state in (LISTENING, STARTING):
             if self.speech is not None:
                 self.speech.stop()
@@ -133,7 +169,7 @@ class PushToTalk(Horizontal):
         if self.state == DECODING:
             return
         self._set_state(STARTING)
-        self.listen_worker(self._current_mode(), self._current_domain())
+        self.listen_worker(self._current_mode(), self._current_domain(), self._current_question())
 
     def _current_mode(self) -> str:
         from parsec_tui.speech import mode_for
@@ -143,12 +179,19 @@ class PushToTalk(Horizontal):
             return mode_for(getattr(app, "question", None))
         return "free"
 
+    def _current_question(self) -> str | None:
+        """The pending question's text: Whisper is prompted with it."""
+        app = self.app
+        if getattr(app, "phase", None) == "asking":
+            return getattr(getattr(app, "question", None), "text", None)
+        return None
+
     def _current_domain(self) -> Any:
         scenario = getattr(self.app, "scenario", None)
         return getattr(scenario, "domain", None)
 
     @work(thread=True, exclusive=True, group="speech", exit_on_error=False, description="listen")
-    def listen_worker(self, mode: str, domain: Any) -> None:
+    def listen_worker(self, mode: str, domain: Any, question: str | None = None) -> None:
         from parsec_tui.speech import SpeechError
 
         call = self.app.call_from_thread
@@ -158,7 +201,8 @@ class PushToTalk(Horizontal):
                 self._speech_domain = domain
                 self.speech.start()
             source = self.source_factory() if self.source_factory is not None else None
-            transcript = self.speech.listen(mode, on_state=lambda s: call(self._set_state, s), source=source)
+            transcript = self.speech.listen(mode, on_state=lambda s: call(self._set_state, s), source=source,
+                                            question=question)
         except SpeechError as exc:
             call(self._show_notice, str(exc))
             return
@@ -172,13 +216,76 @@ class PushToTalk(Horizontal):
         if not transcript.text:
             self._set_state(IDLE, "didn't catch that — F2 to try again, or type")
             return
+        bar = self._answer_bar()
+        asking = getattr(self.app, "phase", None) == "asking" and getattr(transcript, "mode", "free") != "free"
+        submit = getattr(bar, "submit_spoken", None)
+        if asking and getattr(transcript, "confident", False) and submit is not None:
+            self._set_state(IDLE, f"heard ({transcript.engine})")
+            self.post_message(self.Heard(transcript))
+            submit(transcript.text)  # sure of it: used like a typed answer
+            return
+        if asking:
+            self.ask_back(transcript)
+            return
         box = self._answer_input()
         if box is not None:
-            box.value = transcript.text  # shown for confirming (Enter) or editing: it is noisy
+            box.value = transcript.text  # an explanation: shown for sending (Enter) or editing
             box.cursor_position = len(box.value)
             box.focus()
         self._set_state(IDLE, f"heard ({transcript.engine}) — Enter to use, or edit")
         self.post_message(self.Heard(transcript))
+
+    # ------------------------------------------------------------------ confirmation
+    def ask_back(self, transcript: Any) -> None:
+        """One short turn: "I heard “X” — right?", with X and the alternatives as choices."""
+        choices = tuple(dict.fromkeys([transcript.text, *getattr(transcript, "alternatives", ())]))[:3]
+        self.choices = choices
+        self.confirmations += 1
+        say = getattr(self.app, "say", None)
+        if callable(say):
+            others = "".join(f" or “{c}”" for c in choices[1:])
+            say("robot", f"I heard “{choices[0]}”{others} — which is right? (Enter: the first; "
+                         "No: say or type it again)")
+        panel = self.query_one("#ptt-confirm", Horizontal)
+        panel.remove_children()
+        buttons = [Button(f"{c}", name=f"choice-{i}", variant="success" if i == 0 else "default")
+                   for i, c in enumerate(choices)]
+        buttons.append(Button("No", name="none", variant="error"))
+        panel.mount_all(buttons)
+        self._set_state(CONFIRMING)
+        self.post_message(self.Confirming(transcript, choices))
+        self.call_after_refresh(buttons[0].focus)
+
+    def choose(self, index: int | None) -> None:
+        """The person picked ``choices[index]`` (None: none of them)."""
+        if self.state != CONFIRMING:
+            return
+        choices = self.choices
+        self.clear_confirmation()
+        bar = self._answer_bar()
+        if index is None or not (0 <= index < len(choices)):
+            self._set_state(IDLE, "say it again (F2) or type it")
+            box = self._answer_input()
+            if box is not None:
+                box.focus()
+            return
+        submit = getattr(bar, "submit_spoken", None)
+        if submit is not None:
+            submit(choices[index])
+
+    def clear_confirmation(self) -> None:
+        """Drop the choices (an answer was typed, the question changed, or F2 again)."""
+        if self.state != CONFIRMING:
+            return
+        self.choices = ()
+        self.query_one("#ptt-confirm", Horizontal).remove_children()
+        self._set_state(IDLE)
+
+    def _answer_bar(self) -> Any:
+        for node in self.ancestors:
+            if getattr(node, "id", None) == "answer-bar":
+                return node
+        return None
 
     def _answer_input(self) -> Input | None:
         for node in self.ancestors:

@@ -1,0 +1,147 @@
+"""Push-to-talk answers: a sure reading is used at once, a doubtful one is asked back in one
+turn with the readings as choices (fake planner, real WordNet scorer, a scripted recogniser
+fed by a fake audio source so the listening path runs as with a microphone)."""
+from __future__ import annotations
+
+import numpy as np
+
+from parsec_tui.speech import FakeAudioSource, Transcript
+from parsec_tui.speech.audio import collect
+
+from .conftest import SIZE, make_app, settle, type_text, wait_until
+
+
+class ScriptedSpeech:
+    """A SpeechInput stand-in: plays the fake source, then returns ``reply(mode, question)``."""
+
+    engine_name = "scripted"
+
+    def __init__(self, reply):
+        self.reply = reply
+        self.questions: list[str | None] = []
+
+    def start(self):
+        return self
+
+    def stop(self):
+        pass
+
+    def listen(self, mode, on_state=None, source=None, question=None):
+        notify = on_state or (lambda s: None)
+        notify("listening")
+        collect(source)
+        notify("decoding")
+        self.questions.append(question)
+        text, confident, alternatives = self.reply(mode, question)
+        notify("done")
+        return Transcript(text=text, engine="scripted", audio_seconds=0.5, decode_seconds=0.1, mode=mode,
+                          heard=text, confident=confident, alternatives=tuple(alternatives))
+
+
+def _button(ptt, name):
+    return next(b for b in ptt.query("#ptt-confirm Button") if b.name == name)
+
+
+def _upright_first(question):
+    node = question.node
+    return node.constraint is None or node.constraint.key == "upright(cup, angle)"
+
+
+async def _to_value_question(app, pilot, ptt):
+    """Answer every yes/no question by speech, sure of each: they go straight to the dialogue."""
+    while app.question.kind != "value":
+        asked = app.question
+        await pilot.press("f2")
+        await settle(app, pilot, until=lambda a: a.question is not asked and a.phase in ("asking", "done"))
+    return app.question
+
+
+async def test_a_sure_answer_is_used_and_a_doubtful_one_is_asked_back():
+    app = make_app("handoff")
+    async with app.run_test(size=SIZE) as pilot:
+        await settle(app, pilot, until=lambda a: a.phase == "explain" and a.planner is not None)
+        from parsec_tui.tui.widgets.push_to_talk import CONFIRMING, PushToTalk
+
+        def reply(mode, question):
+            if mode == "yes_no":
+                return ("yes" if _upright_first(app.question) else "no"), True, []
+            return "twenty degrees", False, ["twelve degrees", "seventy degrees"]
+
+        speech = ScriptedSpeech(reply)
+        ptt = app.query_one(PushToTalk)
+        ptt.speech_factory = lambda domain: speech
+        ptt.source_factory = lambda: FakeAudioSource(np.zeros(8000, dtype=np.int16))
+        await type_text(app, pilot, "keep the cup upright")
+        await settle(app, pilot, until=lambda a: a.phase == "asking")
+        value_question = await _to_value_question(app, pilot, ptt)
+        assert ptt.confirmations == 0  # sure answers were not asked back
+        assert all(q for q in speech.questions)  # the recogniser was told each question
+
+        await pilot.press("f2")
+        await wait_until(pilot, lambda: ptt.state == CONFIRMING)
+        assert app.question is value_question and app.phase == "asking"  # nothing used yet
+        assert ptt.choices == ("twenty degrees", "twelve degrees", "seventy degrees")
+        said = app.conversation.turns[-1]
+        assert said.who == "robot" and "twenty degrees" in said.text and "right" in said.text
+        assert speech.questions[-1] == value_question.text
+        await pilot.press("enter")  # the heard reading (focused first)
+        await settle(app, pilot, until=lambda a: a.phase in ("done", "explain"))
+        assert app.active[0].value == "20°"
+        assert ptt.confirmations == 1 and ptt.state != CONFIRMING
+
+
+async def test_an_alternative_can_be_chosen_and_no_asks_again():
+    app = make_app("handoff")
+    async with app.run_test(size=SIZE) as pilot:
+        await settle(app, pilot, until=lambda a: a.phase == "explain" and a.planner is not None)
+        from parsec_tui.tui.widgets.push_to_talk import CONFIRMING, IDLE, PushToTalk
+
+        def reply(mode, question):
+            if mode == "yes_no":
+                return ("yes" if _upright_first(app.question) else "no"), True, []
+            return "thirteen degrees", False, ["thirty degrees"]
+
+        ptt = app.query_one(PushToTalk)
+        ptt.speech_factory = lambda domain: ScriptedSpeech(reply)
+        ptt.source_factory = lambda: FakeAudioSource(np.zeros(8000, dtype=np.int16))
+        await type_text(app, pilot, "keep the cup upright")
+        await settle(app, pilot, until=lambda a: a.phase == "asking")
+        value_question = await _to_value_question(app, pilot, ptt)
+
+        await pilot.press("f2")
+        await wait_until(pilot, lambda: ptt.state == CONFIRMING)
+        _button(ptt, "none").press()
+        await wait_until(pilot, lambda: ptt.state == IDLE)
+        await pilot.pause()
+        assert app.question is value_question and app.phase == "asking"  # "No": nothing was used
+
+        await pilot.press("f2")
+        await wait_until(pilot, lambda: ptt.state == CONFIRMING)
+        _button(ptt, "choice-1").press()
+        await settle(app, pilot, until=lambda a: a.phase in ("done", "explain"))
+        assert app.active[0].value == "30°"
+        assert ptt.confirmations == 2
+
+
+async def test_typing_while_asked_back_drops_the_choices():
+    app = make_app("handoff")
+    async with app.run_test(size=SIZE) as pilot:
+        await settle(app, pilot, until=lambda a: a.phase == "explain" and a.planner is not None)
+        from parsec_tui.tui.widgets.push_to_talk import CONFIRMING, PushToTalk
+
+        def reply(mode, question):
+            if mode == "yes_no":
+                return ("yes" if _upright_first(app.question) else "no"), True, []
+            return "fifteen degrees", False, ["fifty degrees"]
+
+        ptt = app.query_one(PushToTalk)
+        ptt.speech_factory = lambda domain: ScriptedSpeech(reply)
+        ptt.source_factory = lambda: FakeAudioSource(np.zeros(8000, dtype=np.int16))
+        await type_text(app, pilot, "keep the cup upright")
+        await settle(app, pilot, until=lambda a: a.phase == "asking")
+        await _to_value_question(app, pilot, ptt)
+        await pilot.press("f2")
+        await wait_until(pilot, lambda: ptt.state == CONFIRMING)
+        await type_text(app, pilot, "25 degrees")
+        await settle(app, pilot, until=lambda a: a.phase in ("done", "explain"))
+        assert app.active[0].value == "25°" and ptt.state != CONFIRMING and ptt.choices == ()
