@@ -63,9 +63,20 @@ def meaning(text: str, mode: str) -> tuple | None:
 
 
 def well_formed(text: str, mode: str) -> bool:
-    """A reading that means an answer of the mode's kind and says nothing else."""
-    if meaning(text, mode) is None:
+    """A reading that means an answer of the mode's kind and says nothing else: every word is
+    one answers are made of, or part of the quantity the core reads in it ("one point five
+    metres", "a metre and a half", "three quarters of a metre")."""
+    said = meaning(text, mode)
+    if said is None:
         return False
+    if said[0] == "value":
+        from parsec_tui.core.quantities import DISPLAY_UNITS, find_quantities
+
+        lifted = lifted_of(mode)
+        for q in find_quantities(text, default_unit=DISPLAY_UNITS.get(lifted[0]) if len(lifted) == 1 else None):
+            if q.lifted_type in lifted:
+                text = text[:q.span[0]] + " " + text[q.span[1]:]  # the quantity's own words are fine
+                break
     vocabulary = answer_vocabulary()
     words = text.replace("'s", " is").split()
     return all(w in vocabulary or w.replace(".", "", 1).isdigit() for w in words)
@@ -88,7 +99,13 @@ _TEEN_TY.update({v: k for k, v in list(_TEEN_TY.items())})
 # When a reading is doubted, how many readings the confirmation offers (the first is the heard one)
 MAX_CHOICES = 3
 FUSION_POLICIES = ("all_agree", "one_agrees", "whisper_only")
-FUSION_POLICY = "all_agree"
+# chosen on the older answer sets (bench/speech_engines.py tuning answers): "one_agrees" with
+# Moonshine as a second free reading asked back 16 % with no confident-but-wrong answer, where
+# "all_agree" asked back 34-37 % and "whisper_only" let 1-3 wrong answers through as sure
+# ... and with yes/no answers PocketSphinx's small grammar is accurate (34/36) while a
+# flipped yes/no misleads the dialogue most, so there every reading must agree: measured
+# on 167 tuning answers, asked back 23 %, confident-but-wrong 0 (one_agrees everywhere: 20 %, 1)
+FUSION_POLICY = {"yes_no": "all_agree", "value": "one_agrees"}
 
 
 def sound_alike(text: str) -> str | None:
@@ -113,7 +130,7 @@ def fuse_readings(primary: str, primary_sure: bool, others: list[str], mode: str
     readings with a different meaning, then the -teen/-ty twin of the used one, at most
     ``MAX_CHOICES - 1``, for a confirmation turn.
     """
-    policy = policy or FUSION_POLICY
+    policy = policy or FUSION_POLICY["yes_no" if mode == "yes_no" else "value"]
     readings = [r for r in [primary] + list(others) if r]
     chosen = next((r for r in readings if well_formed(r, mode)), None)
     if chosen is None:
@@ -122,7 +139,9 @@ def fuse_readings(primary: str, primary_sure: bool, others: list[str], mode: str
     other_meanings = [meaning(r, mode) for r in others if r]
     agree = [m == said for m in other_meanings if m is not None]
     confident = chosen == primary and primary_sure and said is not None and (
-        all(agree) if policy == "all_agree" else any(agree) if policy == "one_agrees" else True)
+        # sure needs corroboration: another recogniser that means the same (and, "all_agree",
+        # none that means something else)
+        (any(agree) and all(agree)) if policy == "all_agree" else any(agree) if policy == "one_agrees" else True)
     alternatives: list[str] = []
     seen = {said}
     candidates = [r for r in readings if r != chosen]

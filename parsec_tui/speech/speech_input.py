@@ -138,7 +138,10 @@ class SpeechInput:
                 if self.engine_name == "pocketsphinx":
                     engine: Engine = PocketSphinxEngine(self.words)
                 elif self.engine_name == "whisper":
-                    engine = WhisperEngine(self.words)
+                    # Moonshine, when installed, is a second free reading of each answer
+                    ps = PocketSphinxEngine(self.words)
+                    second = MoonshineEngine(grammar_engine=ps) if moonshine_model_dir() is not None else None
+                    engine = WhisperEngine(self.words, grammar_engine=ps, second_engine=second)
                 elif self.engine_name == "moonshine":
                     engine = MoonshineEngine(self.words)
                 else:
