@@ -21,6 +21,7 @@ test: $(STAMP)
 bench: $(STAMP)
 	$(VENV)/bin/python -m bench.planning_bench
 	$(VENV)/bin/python -m bench.speech_bench
+	$(VENV)/bin/python -m bench.speech_engines
 	$(VENV)/bin/parsec-tui eval scenarios/handoff.yaml scenarios/pouring.yaml scenarios/cleaning.yaml --methods nlp,tree,tree-nlp --grounding none --trials 100
 
 eval: $(STAMP)
