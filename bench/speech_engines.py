@@ -39,18 +39,13 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-try:  # the benchmark data moves out of the package (bench/speech_data.py)
-    from bench.speech_data import (ANSWERS, EXPLANATIONS, HELD2_ANSWERS, HELD2_VOICES, HELD_ANSWERS,  # noqa: E402
-                                   HELD_VOICES, STOP_WORDS, VOICES)
-except ImportError:
-    from parsec_tui.speech.bench_data import (ANSWERS, EXPLANATIONS, HELD2_ANSWERS, HELD2_VOICES,  # noqa: E402
-                                              HELD_ANSWERS, HELD_VOICES, STOP_WORDS, VOICES)
-
+from bench.speech_data import (ANSWERS, EXPLANATIONS, HELD2_ANSWERS, HELD2_VOICES, HELD_ANSWERS,  # noqa: E402
+                               HELD_VOICES, STOP_WORDS, VOICES)
 from parsec_tui.speech.adaptation import build_adaptation, normalise  # noqa: E402
 from parsec_tui.speech.audio import read_wav, synthesis_available, synthesize  # noqa: E402
 from parsec_tui.speech.vocabulary import load_domain_words  # noqa: E402
 
-HELDOUT_DIRS = [ROOT / "data" / "heldout", ROOT / "tests" / "heldout"]
+HELDOUT_DIRS = [ROOT / "data" / "heldout"]
 SPEECH_DATA = ROOT / "data" / "speech"
 # held-out answers: each in these voices (three of VOICES' accents at other speeds)
 HELDOUT_ANSWER_VOICES = [("en-us", 160), ("en-gb", 145), ("en-us+f3", 150)]
