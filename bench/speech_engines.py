@@ -450,6 +450,8 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--engines", default="", help="comma-separated subset (default: every installed one)")
     parser.add_argument("--no-e2e", action="store_true", help="skip the end-to-end dialogues")
     parser.add_argument("--answers-only", action="store_true", help="only the answer sets")
+    parser.add_argument("--three-voices", action="store_true",
+                        help="explanations in every other voice (en-us, en-us+f3, en-us+m3): half the time")
     parser.add_argument("--json", metavar="FILE", help="write every number (and every miss) to FILE")
     args = parser.parse_args(argv)
     reason = synthesis_available()
@@ -468,7 +470,7 @@ def main(argv: list[str] | None = None) -> int:
     engines = build_engines(words, [e for e in args.engines.split(",") if e])
     out: dict = {"machine": cpu, "voices": VOICES, "questions": questions}
     step = 3 if args.quick else 1
-    voices = VOICES[::2] if args.quick else VOICES
+    voices = VOICES[::2] if args.quick or args.three_voices else VOICES
     with tempfile.TemporaryDirectory() as tmp:
         folder = Path(tmp)
         heldout_items = None
