@@ -1,4 +1,4 @@
-"""``parsec-tui``: the TUI by default, plus ask / run / eval / transcribe subcommands.
+"""``parsec-tui``: the TUI by default, plus ask / run / eval / transcribe / words subcommands.
 
 Each subcommand lives beside the code it drives and exposes ``add_parser(subparsers)``
 and ``run(args) -> int``; this module only wires them and turns expected failures
@@ -19,6 +19,7 @@ SUBCOMMANDS = {
     "run": ("parsec_tui.planning.cli_run", "plan, repair and verify a scenario without the TUI"),
     "eval": ("parsec_tui.evaluation.cli_eval", "the paper's study: methods x explanations x trials"),
     "transcribe": ("parsec_tui.speech.cli_transcribe", "speech to text from a WAV file"),
+    "words": ("parsec_tui.commands.words", "propose a domain's words from WordNet, for review"),
 }
 DEFAULT_SCENARIO = "handoff"
 

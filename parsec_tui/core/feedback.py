@@ -47,13 +47,31 @@ _CONTRACTIONS = [
     (r"'d\b", " would"), (r"'m\b", " am"), (r"'s\b", ""), (r"s'(?=\s|$)", "s"),
 ]
 
+# Negative contractions typed without the apostrophe. Some are English words of their own
+# ("cant" is a tilt in WordNet, "wont" a habit), but typed feedback means the negation:
+# "cant you keep it straight" must not score the angle twice, nor "dont" score anything.
+_BARE_NEGATIONS = {
+    "dont": "do not", "doesnt": "does not", "didnt": "did not", "cant": "can not",
+    "couldnt": "could not", "wont": "will not", "wouldnt": "would not", "shouldnt": "should not",
+    "isnt": "is not", "arent": "are not", "wasnt": "was not", "werent": "were not",
+    "hasnt": "has not", "havent": "have not", "hadnt": "had not", "mustnt": "must not",
+    "neednt": "need not",
+}
+_BARE_NEGATION = re.compile(r"\b(" + "|".join(_BARE_NEGATIONS) + r")\b")
+
 
 def normalise(text: str) -> list[str]:
     """Lower-case word tokens with contractions expanded and punctuation removed."""
     text = text.lower().replace("’", "'").replace("‘", "'")
     for pattern, repl in _CONTRACTIONS:
         text = re.sub(pattern, repl, text)
+    text = _BARE_NEGATION.sub(lambda m: _BARE_NEGATIONS[m.group(1)], text)
     return re.findall(r"[a-z]+", text)
+
+
+# Determiners a phrase match may step over, in the explanation or in the phrase: "held at
+# *an* arm's length" says "at arm's length", "*the* wrong side up" says "wrong side up".
+PHRASE_GAPS = frozenset("a an the my your his her its our their this that".split())
 
 
 @dataclass(frozen=True)
@@ -62,29 +80,67 @@ class ElementScores:
 
     explanation: str
     values: dict[str, float]  # element name -> v (types by type name, values by value name)
-    evidence: dict[str, str] = field(default_factory=dict)  # element -> the word that scored it
-    tokens: tuple[str, ...] = ()
+    evidence: dict[str, str] = field(default_factory=dict)  # element -> the word or phrase that scored it
+    tokens: tuple[str, ...] = ()  # content words outside matched phrases
     unknown: tuple[str, ...] = ()  # content words no element recognised
+    phrases: tuple[str, ...] = ()  # domain phrases found in the explanation
 
     def __getitem__(self, name: str) -> float:
         return self.values.get(name, 0.0)
+
+
+# How a word's similarities become element scores (README, "Feedback scoring"):
+#   all   every element scores its best similarity to any word (the paper's formula read
+#         literally: "cup" gives the plate 0.95 and the bowl 0.93);
+#   best  a word supports only the element(s) it names best, over all of D (ties kept):
+#         "cup" scores the cup, not every vessel; "person" scores both the type and Alex
+#         (both 1.0); a value's v comes only from the words that chose it;
+#   kind  like best, but types and values choose separately ("cup" also scores objects).
+ASSIGNMENTS = ("all", "best", "kind")
+_TIE = 1e-9
 
 
 class FeedbackScorer:
     """Scores explanations against one domain. WordNet loads once per process."""
 
     def __init__(self, domain: Domain, *, measure: str = "wup", threshold: float = 0.8,
-                 max_senses: int = 3, wordnet=None):
+                 max_senses: int = 3, assign: str = "all", phrases: bool = True,
+                 sense_order: str = "wordnet", things_as_nouns: bool = False, wordnet=None):
         if measure not in ("wup", "path", "exact"):
             raise ValueError(f"unknown similarity measure '{measure}' (wup, path, exact)")
+        if assign not in ASSIGNMENTS:
+            raise ValueError(f"unknown assignment '{assign}' ({', '.join(ASSIGNMENTS)})")
         self.domain = domain
         self.measure = measure
         self.threshold = threshold
         self.max_senses = max_senses
+        self.assign = assign
+        self.use_phrases = phrases
+        if sense_order not in ("frequency", "wordnet"):
+            raise ValueError(f"unknown sense order '{sense_order}' (frequency, wordnet)")
+        self.sense_order = sense_order
+        self.things_as_nouns = things_as_nouns
         self._wn = wordnet
-        self._keep = frozenset().union(*(el.exact for el in domain.elements()))
+        # E entries of one word match words; entries of several ("keep clear of") are
+        # phrases, matched first. Both are read through the same normalisation as text.
+        self._exact: dict[str, frozenset[str]] = {}
+        self._phrases: dict[tuple[str, ...], list[str]] = {}
+        for el in domain.elements():
+            single = set()
+            for entry in el.exact:
+                # WordNet writes a possessive slot as "one's" ("keep one's distance"): in
+                # the text it is "my", "your", ... or nothing, which the match steps over
+                words = tuple(normalise(re.sub(r"\bone's\s", "", entry)))
+                if len(words) == 1:
+                    single.add(words[0])
+                elif words:
+                    self._phrases.setdefault(words, []).append(el.name)
+            self._exact[el.name] = frozenset(single)
+        self._keep = frozenset().union(*self._exact.values())
+        self._lifted = frozenset(t.name for t in domain.types.values() if t.lifted)
         self._targets: dict[str, list] | None = None
         self._cache: dict[str, ElementScores] = {}
+        self._forms_cache: dict[str, frozenset[str]] = {}
 
     # ------------------------------------------------------------ WordNet plumbing
     @property
@@ -95,13 +151,25 @@ class FeedbackScorer:
             self._wn = load_wordnet()
         return self._wn
 
-    def _lemmas(self, word: str) -> set[str]:
+    def _lemmas(self, word: str, pos: str = "nvar") -> set[str]:
+        """``word`` and its WordNet base forms in the parts of speech ``pos``."""
         if self.measure == "exact" and self._wn is None:
             return {word, word[:-1]} if word.endswith("s") else {word}
         forms = {word}
-        for pos in ("n", "v", "a", "r"):
-            forms.update(self.wn._morphy(word, pos))
+        for p in pos:
+            forms.update(self.wn._morphy(word, p))
         return forms
+
+    def _senses(self, word: str) -> list:
+        """The word's senses, most frequent first. WordNet lists all noun senses before any
+        verb sense, so its order would read "hold" and "tilt" as nouns; SemCor's counts
+        (ties in WordNet's order) put "hold the cup" with holding."""
+        senses = self.wn.synsets(word)
+        if self.sense_order == "wordnet":
+            return senses
+        def uses(s) -> int:
+            return sum(lemma.count() for lemma in s.lemmas() if lemma.name().lower() == word)
+        return sorted(senses, key=lambda s: -uses(s))
 
     def _anchors(self, synset) -> tuple:
         """The noun/verb synsets a synset is compared through (adjectives bridge to nouns)."""
@@ -131,7 +199,7 @@ class FeedbackScorer:
                     raise self.domain.similar_error(
                         element.name, f"'{name}' is not a word WordNet knows; check the spelling "
                                       "or move it to 'exact'")
-                found.extend(senses[: self.max_senses])
+                found.extend(self._senses(name)[: self.max_senses])
         anchors = []
         for s in found:
             anchors.extend(self._anchors(s))
@@ -140,7 +208,7 @@ class FeedbackScorer:
     @lru_cache(maxsize=None)
     def _word_synsets(self, word: str) -> tuple:
         anchors = []
-        for s in self.wn.synsets(word)[: self.max_senses]:
+        for s in self._senses(word)[: self.max_senses]:
             anchors.extend(self._anchors(s))
         return tuple(dict.fromkeys(anchors))
 
@@ -203,32 +271,114 @@ class FeedbackScorer:
     def content_words(self, text: str) -> list[str]:
         return [w for w in normalise(text) if w not in STOP_WORDS or w in self._keep]
 
+    def _forms(self, word: str) -> frozenset[str]:
+        forms = self._forms_cache.get(word)
+        if forms is None:
+            forms = self._forms_cache[word] = frozenset(self._lemmas(word))
+        return forms
+
+    def _same_word(self, a: str, b: str) -> bool:
+        return a == b or bool(self._forms(a) & self._forms(b))
+
+    def find_phrases(self, tokens: list[str]) -> list[tuple[int, int, tuple[str, ...]]]:
+        """The domain phrases in ``tokens``, longest first, left to right, not overlapping:
+        (start, end, phrase). Words match through their lemmas ("kept clear of")."""
+        found = []
+        i = 0
+        while i < len(tokens):
+            best = None
+            for phrase in self._phrases:
+                end = self._match_phrase(tokens, i, phrase)
+                if end is not None and end > i and (best is None or end > best[1]):
+                    best = (i, end, phrase)
+            if best is None:
+                i += 1
+                continue
+            found.append(best)
+            i = best[1]
+        return found
+
+    def _match_phrase(self, tokens: list[str], start: int, phrase: tuple[str, ...]) -> int | None:
+        """Where ``phrase`` ends when it starts at ``tokens[start]``, or None."""
+        k = start
+        for j, part in enumerate(phrase):
+            while j > 0 and k < len(tokens) and tokens[k] in PHRASE_GAPS \
+                    and not self._same_word(part, tokens[k]):
+                k += 1
+            if k < len(tokens) and self._same_word(part, tokens[k]):
+                k += 1
+            elif part not in PHRASE_GAPS:
+                return None
+        return k
+
+    def word_scores(self, word: str) -> dict[str, float]:
+        """v of every element for one word (exact 1, else thresholded similarity), before
+        the assignment rule."""
+        forms = self._lemmas(word)
+        # A thing is named by a noun: "cups" is the cup, but "facing" (the verb "face") is
+        # not Alex's face. Quantities are said in every part of speech ("tilted", "nearer").
+        noun_forms = self._lemmas(word, "n") if self.things_as_nouns else forms
+        out = {}
+        for el in self.domain.elements():
+            if el.name not in self._lifted:
+                forms_el = noun_forms
+            else:
+                forms_el = forms
+            if forms_el & self._exact[el.name]:
+                v = 1.0
+            elif self.measure == "exact":
+                continue
+            else:
+                v = max((self.word_similarity(f, el.name) for f in forms_el), default=0.0)
+                if v < self.threshold:
+                    continue
+            out[el.name] = v
+        return out
+
+    def _chosen(self, sims: dict[str, float]) -> dict[str, float]:
+        """The elements a word supports under the assignment rule."""
+        if self.assign == "all" or not sims:
+            return sims
+        if self.assign == "best":
+            pools = [sims]
+        else:  # kind: discrete types choose apart from values (lifted types are values)
+            types = {e: v for e, v in sims.items() if e in self.domain.types and e not in self._lifted}
+            pools = [types, {e: v for e, v in sims.items() if e not in types}]
+        out = {}
+        for pool in pools:
+            if pool:
+                top = max(pool.values())
+                out.update({e: v for e, v in pool.items() if v >= top - _TIE})
+        return out
+
     def score(self, explanation: str) -> ElementScores:
         """v for every element of D (cached per explanation)."""
         cached = self._cache.get(explanation)
         if cached is not None:
             return cached
-        words = self.content_words(explanation)
+        tokens = normalise(explanation)
+        units: list[tuple[str, dict[str, float]]] = []  # (word or phrase, element -> v)
+        covered: set[int] = set()
+        phrases = self.find_phrases(tokens) if self.use_phrases and self._phrases else []
+        for start, end, phrase in phrases:
+            covered.update(range(start, end))
+            units.append((" ".join(phrase), {e: 1.0 for e in self._phrases[phrase]}))
+        words = [w for i, w in enumerate(tokens)
+                 if i not in covered and (w not in STOP_WORDS or w in self._keep)]
+        for word in words:
+            units.append((word, self.word_scores(word)))
         values: dict[str, float] = {}
         evidence: dict[str, str] = {}
         recognised: set[str] = set()
-        for word in words:
-            forms = self._lemmas(word)
-            for el in self.domain.elements():
-                if forms & el.exact:
-                    v = 1.0
-                elif self.measure == "exact":
-                    v = 0.0
-                else:
-                    v = max((self.word_similarity(f, el.name) for f in forms), default=0.0)
-                    if v < self.threshold:
-                        v = 0.0
-                if v > 0:
-                    recognised.add(word)
-                if v > values.get(el.name, 0.0):
-                    values[el.name] = v
-                    evidence[el.name] = word
+        for unit, sims in units:
+            if sims:
+                recognised.add(unit)
+            for name, v in self._chosen(sims).items():
+                if v > values.get(name, 0.0):
+                    values[name] = v
+                    evidence[name] = unit
         unknown = tuple(w for w in words if w not in recognised and w not in STOP_WORDS)
-        result = ElementScores(explanation, values, evidence, tuple(words), unknown)
+        result = ElementScores(explanation, values, evidence, tuple(words), unknown,
+                               tuple(" ".join(p) for _, _, p in phrases))
         self._cache[explanation] = result
         return result

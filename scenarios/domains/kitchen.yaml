@@ -6,9 +6,13 @@
 #   kind:      discrete (a finite set of values) or lifted (a continuous quantity)
 #   noun:      how a question names the type ("one of the objects")
 #   unit:      lifted only; the SI unit values are stored in (m, deg, m/s)
-#   exact:     E, words that match with score 1 (compared after lemmatising)
+#   exact:     E, words that match with score 1 (compared after lemmatising); an entry
+#              of several words is a phrase ("keep clear"), matched before single
+#              words; "one's" in a phrase stands for any possessive ("keep your ...")
 #   similar:   N, WordNet synset names (cup.n.01) or plain lemmas; a word of the
 #              explanation scores its best WordNet similarity to these
+#   (`parsec-tui words propose` proposes E from N for review: docs/DOMAIN_WORDS.md;
+#   a word commented out in an exact list was reviewed and rejected, for the reason given)
 #   values:    discrete only; <value name>: {label, exact, similar, part_of}
 #              part_of: another value of the type this one is a part of (Alex's
 #              head of Alex); a part is meant less often than its whole unless named

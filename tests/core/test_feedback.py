@@ -70,3 +70,94 @@ def test_a_similar_word_wordnet_lacks_is_a_file_error_at_its_line(tmp_path, scor
     message = str(err.value)
     assert words in message and f"line {line}" in message
     assert "field 'types.objects.values.cup.similar'" in message
+
+
+# ---------------------------------------------------------------- phrases and negation
+
+PHRASES = """\
+name: phrases
+types:
+  objects:
+    noun: one of the objects
+    values:
+      cup: {label: the cup, exact: [cup]}
+  humans:
+    noun: a person
+    values:
+      alex: {label: Alex, exact: [me, arm]}
+  distance:
+    kind: lifted
+    unit: m
+    exact: [distance, close, keep clear, "at arm's length", "keep one's distance"]
+  angle:
+    kind: lifted
+    unit: deg
+    exact: [tilt, wrong side up]
+functions:
+  - name: upright
+    params: [objects, angle]
+    question: Should I keep {0} upright?
+    followup: How far may {0} tilt?
+    render: keep {0} upright
+"""
+
+
+@pytest.fixture(scope="module")
+def phrase_scorer(scorer):
+    from parsec_tui.core.domain import domain_from_doc
+    from parsec_tui.yamlio import parse_yaml
+
+    return FeedbackScorer(domain_from_doc(parse_yaml(PHRASES, "phrases.yaml")), wordnet=scorer.wn)
+
+
+@pytest.mark.parametrize("text, element", [
+    ("keep clear of me", "distance"),
+    ("you kept clear of the cup", "distance"),  # through the lemmas
+    ("hold it at an arm's length", "distance"),  # a determiner inside is stepped over
+    ("keep your distance", "distance"),  # WordNet's "one's" is any possessive
+    ("the cup was the wrong side up", "angle"),
+    ("the cup was wrong side up", "angle"),  # the phrase's own article may be left out
+])
+def test_a_phrase_scores_its_element(phrase_scorer, text, element):
+    s = phrase_scorer.score(text)
+    assert s[element] == 1.0
+    assert " " in s.evidence[element]  # the phrase, not one of its words
+
+
+def test_the_words_of_a_phrase_are_not_scored_again(phrase_scorer):
+    # "arm" names Alex in this domain, but "at arm's length" is a distance
+    s = phrase_scorer.score("hold the cup at arm's length")
+    assert s["distance"] == 1.0 and s["alex"] == 0.0
+    assert s.phrases == ("at arm length",)
+    assert phrase_scorer.score("my arm")["alex"] == 1.0
+
+
+def test_a_phrase_needs_its_words_in_order(phrase_scorer):
+    assert phrase_scorer.score("clear the table and keep it")["distance"] == 0.0
+
+
+@pytest.mark.parametrize("negated, plain", [
+    ("don't tilt the cup", "tilt the cup"),
+    ("dont tilt the cup", "tilt the cup"),
+    ("do not keep clear of me", "keep clear of me"),
+    ("you cant get so close", "you get so close"),  # "cant" is also a WordNet tilt
+    ("it wasnt upright", "it upright"),
+])
+def test_negation_does_not_change_what_is_meant(scorer, phrase_scorer, negated, plain):
+    for s in (scorer, phrase_scorer):
+        assert s.score(negated).values == s.score(plain).values
+
+
+def test_negations_in_the_corpus_never_change_the_scores(scorer):
+    import re
+
+    from parsec_tui.evaluation.corpus import load_corpus
+
+    negator = re.compile(r"\b(do not|don't|dont|not|never|no)\b\s*", re.I)
+    checked = 0
+    for task in ("handoff", "pouring", "cleaning"):
+        for e in load_corpus(ROOT / f"scenarios/explanations/{task}.txt"):
+            if negator.search(e.text):
+                checked += 1
+                assert scorer.score(e.text).values == scorer.score(negator.sub("", e.text)).values, e.text
+    assert checked >= 10
