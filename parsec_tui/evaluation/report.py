@@ -95,6 +95,18 @@ def _recognised_cell(r: ScenarioResult, index: int, top: int = 4) -> str:
     return ", ".join(cells) + (f" (+{len(rec) - top})" if len(rec) > top else "")
 
 
+def _ranking_cell(r: ScenarioResult, index: int) -> str:
+    """The best-scored nodes and how many outrank the intended leaf: why tree-nlp and nlp
+    ask what they ask."""
+    rank = r.rankings[index] if index < len(r.rankings) else {}
+    if not rank:
+        return "–"
+    top = ", ".join(f"{label} {score:.2f}" for label, score in rank.get("top", []))
+    if "target" not in rank:
+        return top
+    return f"{top}; intended {rank['score']:.2f}: {rank['above']} above, {rank['level']} level"
+
+
 def _misleading(r: ScenarioResult) -> str:
     """Plain facts about the corpus against the methods that read it."""
     lines = []
@@ -212,9 +224,12 @@ def write_report(results: list[ScenarioResult], directory: str | Path, info: Run
                 _tukey_table(w, r, averaging, "all", only=set(extra))
         w(_misleading(r))
         w("### Per explanation (mean yes/no questions over trials; found rate if below 100%)\n")
-        w("*recognised*: the dictionary elements the explanation scored (v, III-C), best first.\n")
-        w("| # | quality | explanation | recognised | " + " | ".join(r.methods) + " |")
-        w("|---|---|---|---|" + "---|" * len(r.methods))
+        w("*recognised*: the dictionary elements the explanation scored (v, III-C), best first. "
+          "*best nodes*: the tree nodes with the highest III-D score, and how many nodes score "
+          "above and level with the intended leaf (tree-nlp and nlp ask those first; level "
+          "nodes come in shuffled order).\n")
+        w("| # | quality | explanation | recognised | best nodes | " + " | ".join(r.methods) + " |")
+        w("|---|---|---|---|---|" + "---|" * len(r.methods))
         for i, e in enumerate(r.explanations):
             cells = []
             for m, table in r.methods.items():
@@ -222,7 +237,7 @@ def write_report(results: list[ScenarioResult], directory: str | Path, info: Run
                 found = table.found[i].mean()
                 cells.append(cell if found == 1.0 else f"{cell} ({found:.0%} found)")
             w(f"| {i + 1} | {e.quality or '–'} | {_escape(e.text)} | {_recognised_cell(r, i)} | "
-              + " | ".join(cells) + " |")
+              f"{_escape(_ranking_cell(r, i))} | " + " | ".join(cells) + " |")
         w("")
     path = directory / "report.md"
     path.write_text("\n".join(out) + "\n", encoding="utf-8")

@@ -63,6 +63,7 @@ class ScenarioResult:
     seed: int
     methods: dict[str, MethodTable] = field(default_factory=dict)
     scores: list[dict[str, float]] = field(default_factory=list)  # per explanation: element -> v
+    rankings: list[dict] = field(default_factory=list)  # per explanation: runner.node_ranking
 
     def recognised(self, index: int) -> dict[str, float]:
         """The explanation's non-zero element scores, best first (empty: nothing recognised)."""
@@ -179,6 +180,7 @@ def scenario_record(result: ScenarioResult) -> dict[str, Any]:
                 "found_rate": _num(float(table.found[i].mean())),
                 "mean_followups": _num(float(table.followups[i].mean())),
                 "scores": result.recognised(i),
+                "ranking": result.rankings[i] if i < len(result.rankings) else {},
             }
             for i, e in enumerate(result.explanations)
         ]

@@ -45,6 +45,7 @@ class UnitResult:
     followups: dict[str, list[int]]
     found: dict[str, list[bool]]
     scores: dict[str, float]  # the explanation's non-zero element scores v (III-C)
+    ranking: dict  # the best-scored tree nodes (III-D) and where the intended leaf ranks
     seconds: float  # wall time inside the unit
     cpu_seconds: float  # CPU time inside the unit (the machine may be shared)
     cpu_by_method: dict[str, float]  # CPU time of each method's dialogues
@@ -160,7 +161,26 @@ def run_unit(task_index: int, task: Task, explanation_index: int, methods: Seque
         cpu_by_method[method] = time.process_time() - method_started
     recognised = {name: round(v, 3) for name, v in scores.values.items() if v > 0}
     return UnitResult(task_index, explanation_index, questions, followups, found, recognised,
+                      node_ranking(tree, scores.values, task.target),
                       time.perf_counter() - started, time.process_time() - cpu_started, cpu_by_method)
+
+
+def node_ranking(tree, values, targets: Sequence[str], top: int = 3) -> dict:
+    """The ``top`` nodes by their III-D score, and for the first intended leaf how many
+    nodes score above it and level with it: what tree-nlp and nlp walk before it."""
+    from parsec_tui.core.scoring import score_tree
+
+    scores = score_tree(tree, values)
+    nodes = [n for n in tree.nodes if n.kind != "root"]
+    best = sorted(nodes, key=lambda n: (-scores[n.id], n.id))[:top]
+    out: dict = {"top": [[n.label(tree.domain), round(scores[n.id], 3)] for n in best]}
+    target = next((k for k in targets if k in tree.by_key), None)
+    if target is not None:
+        mine = scores[tree.leaf(target).id]
+        out.update(target=target, score=round(mine, 3),
+                   above=sum(scores[n.id] > mine for n in nodes),
+                   level=sum(scores[n.id] == mine for n in nodes) - 1)
+    return out
 
 
 def worker_setup_seconds() -> float:
@@ -265,9 +285,11 @@ def assemble(tasks: Sequence[Task], methods: Sequence[str], trials: int, seed: i
                 arrays[m][2][unit.explanation] = unit.found[m]
         result = ScenarioResult(task.name, task.title, list(task.target), list(task.explanations), trials, seed)
         result.scores = [{} for _ in range(n)]
+        result.rankings = [{} for _ in range(n)]
         for unit in units:
             if unit.task == i:
                 result.scores[unit.explanation] = unit.scores
+                result.rankings[unit.explanation] = unit.ranking
         for m in methods:
             result.methods[m] = MethodTable(m, *arrays[m])
         out.append(result)

@@ -115,3 +115,31 @@ def test_report_writes_markdown_and_plots(tmp_path):
     assert "holds in 9 of 9 task/bin cells" in text
     assert "F(2, 15) = " in text and "F(2, 21) = " in text
     assert "explanation 0 \\| with a bar" in text  # table cells escape the bar
+
+
+def test_report_shows_why_a_count_is_high(tmp_path):
+    # per explanation: the best-scored tree nodes and how many nodes outrank the intended leaf
+    from parsec_tui.core.domain import load_domain
+    from parsec_tui.core.feedback import FeedbackScorer
+    from parsec_tui.core.tree import ParsecTree
+    from parsec_tui.evaluation.runner import node_ranking
+    from pathlib import Path
+
+    domain = load_domain(Path(__file__).resolve().parents[2] / "scenarios/domains/kitchen.yaml")
+    tree = ParsecTree.build(domain)
+    values = {"cup": 1.0, "angle": 1.0, "plate": 0.95}
+    ranking = node_ranking(tree, values, ["upright(cup, angle)"])
+    assert ranking["top"][0] == ["cup + angle", 2.5]
+    assert ranking["score"] == 2.5 and ranking["above"] == 0 and ranking["level"] >= 1
+    assert node_ranking(tree, {}, ["upright(cup, angle)"])["above"] > 0  # ε nodes first
+
+    result = synthetic_result("handoff", n_explanations=2)
+    result.rankings = [ranking, {}]
+    path = write_report([result], tmp_path / "r", RunInfo("eval", 8, 100, 2, "1 s", {}))
+    text = path.read_text(encoding="utf-8")
+    assert "| best nodes |" in text
+    assert "cup + angle 2.50" in text and "intended 2.50: 0 above" in text
+    doc = tmp_path / "e.json"
+    write_json([result], doc)
+    row = json.loads(doc.read_text())["scenarios"][0]["methods"]["tree-nlp"]["per_explanation"][0]
+    assert row["ranking"]["target"] == "upright(cup, angle)"
