@@ -48,6 +48,17 @@ def output_problem(path: str, directory: bool = False, force: bool = False) -> s
     return None
 
 
+def version() -> str:
+    """The installed distribution's version (a checkout run without installing has none)."""
+    from importlib.metadata import PackageNotFoundError
+    from importlib.metadata import version as dist_version
+
+    try:
+        return dist_version("parsec-tui")
+    except PackageNotFoundError:
+        return "unknown (not installed)"
+
+
 def build_parser(load: set[str] | None = None) -> tuple[argparse.ArgumentParser, dict[str, object]]:
     """The argument parser; subcommands in ``load`` (default: all) get their full arguments."""
     parser = argparse.ArgumentParser(
@@ -55,6 +66,7 @@ def build_parser(load: set[str] | None = None) -> tuple[argparse.ArgumentParser,
         description="Repair a robot skill by saying what went wrong. With no subcommand, "
                     "opens the terminal app on the default scenario (handoff).",
     )
+    parser.add_argument("--version", action="version", version=f"parsec-tui {version()}")
     parser.add_argument("--scenario", default=DEFAULT_SCENARIO,
                         help="scenario file or name for the TUI (default: handoff)")
     parser.add_argument("--method", default=None, help="query method for the TUI dialogue")

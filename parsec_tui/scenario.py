@@ -23,6 +23,7 @@ from functools import lru_cache
 from pathlib import Path
 
 from parsec_tui.core.domain import PREDICATE_FAMILIES, Constraint, Domain, domain_from_doc, load_domain
+from parsec_tui.resources import scenarios_dir
 from parsec_tui.yamlio import Doc, FileError, load_yaml
 
 COMMON_FIELDS = {"name", "title", "description", "domain", "intended", "example_explanation",
@@ -35,7 +36,7 @@ _FILE_UNITS = {"m": ("m", 1.0), "cm": ("m", 0.01), "mm": ("m", 0.001), "deg": ("
 
 _EXAMPLE = {"m": "30 cm", "deg": "20 deg", "m/s": "10 cm/s"}
 
-SCENARIO_DIR = Path(__file__).resolve().parent.parent / "scenarios"
+SCENARIO_DIR = scenarios_dir()
 
 
 @dataclass

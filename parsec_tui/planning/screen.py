@@ -33,6 +33,7 @@ from pathlib import Path
 from typing import Any
 
 from parsec_tui.planning.grounding import planned_key
+from parsec_tui.resources import models_dir
 
 SCREEN_VERSION = 2  # bump when what a screen computes changes
 MILD = 0.1  # the mildest limit asked for: 10% better than the failed plan measured
@@ -138,12 +139,11 @@ def _screen(problem, grounding, todo, domain, progress) -> dict[str, Screened]:
 
 
 def _files_for(scenario) -> list[Path]:
-    root = Path(__file__).resolve().parents[2]
     files = [Path(scenario.path)]
     domain_field = scenario.doc.data.get("domain") if hasattr(scenario.doc, "data") else None
     if isinstance(domain_field, str):  # else the domain is inline, inside the scenario file
         files.append(Path(scenario.path).parent / domain_field)
-    models = root / "models"
+    models = models_dir()
     if models.is_dir():
         files += sorted(p for p in models.rglob("*") if p.is_file())
     return files

@@ -9,9 +9,9 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from pathlib import Path
 from typing import Any
 
+from parsec_tui.resources import models_dir
 from parsec_tui.yamlio import Doc, FileError
 
 # Metrics a person understands; an intent check names one of them.
@@ -193,7 +193,7 @@ class _Reader:
 # easily, and a typo such as 1e300 is refused here instead of failing inside Drake.
 ROOM_M = 10.0
 
-MODELS_DIR = Path(__file__).resolve().parents[2] / "models"
+MODELS_DIR = models_dir()
 _PACKAGE = "package://parsec_models/"
 
 

@@ -9,7 +9,6 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from pathlib import Path
 
 import numpy as np
 from pydrake.geometry import CollisionFilterDeclaration, GeometrySet, Role, SceneGraph
@@ -19,9 +18,10 @@ from pydrake.multibody.plant import AddMultibodyPlantSceneGraph, MultibodyPlant
 from pydrake.systems.framework import DiagramBuilder
 
 from parsec_tui.planning.spec import ROBOT_PART_FRAMES, ROBOT_PARTS, SceneSpec
+from parsec_tui.resources import models_dir
 from parsec_tui.yamlio import FileError
 
-MODELS_DIR = Path(__file__).resolve().parents[2] / "models"
+MODELS_DIR = models_dir()
 
 
 @dataclass(frozen=True)

@@ -12,6 +12,8 @@ import random
 from collections.abc import Iterator
 from pathlib import Path
 
+from parsec_tui.resources import scenarios_dir
+
 from .vocabulary import DomainWords
 
 # Spoken quantities by lifted type: what people say for a value.
@@ -156,7 +158,7 @@ def generate_sentences(words: DomainWords, count: int = 3000, seed: int = 0) -> 
         yield (rng.choice(OPENERS) + sentence + rng.choice(CLOSERS)).strip()
 
 
-CORPUS_DIR = Path(__file__).resolve().parents[2] / "scenarios" / "explanations"
+CORPUS_DIR = scenarios_dir() / "explanations"
 
 
 def shipped_sentences(folder: Path | None = None) -> list[str]:

@@ -12,7 +12,9 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-DEFAULT_DOMAIN = Path(__file__).resolve().parents[2] / "scenarios" / "domains" / "kitchen.yaml"
+from parsec_tui.resources import scenarios_dir
+
+DEFAULT_DOMAIN = scenarios_dir() / "domains" / "kitchen.yaml"
 
 ONES = ["zero", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten",
         "eleven", "twelve", "thirteen", "fourteen", "fifteen", "sixteen", "seventeen", "eighteen",

@@ -1,0 +1,37 @@
+"""Where the data that ships with parsec-tui lives: the scenarios and the Drake models.
+
+The repository keeps them in its top-level ``scenarios/`` and ``models/`` folders. A wheel
+carries copies inside the package (``parsec_tui/_data/``, the ``force-include`` table in
+``pyproject.toml``), found here with ``importlib.resources``; a checkout or an editable
+install imports the package from the checkout, which has no such copy, and reads the
+top-level folders (hatchling's editable install also leaves a copy in site-packages, beside
+the import path, which nothing reads). Every path to shipped data is built here, so no other
+code knows which case it is in.
+"""
+
+from __future__ import annotations
+
+from functools import cache
+from importlib.resources import files
+from pathlib import Path
+
+
+@cache
+def data_root() -> Path:
+    """The folder holding ``scenarios/`` and ``models/``."""
+    # An installed wheel is unpacked on disk, so the package's files are real paths (Drake's
+    # parser and the YAML loader need those, not a Traversable).
+    packaged = Path(str(files("parsec_tui") / "_data"))
+    if (packaged / "scenarios").is_dir():
+        return packaged
+    return Path(__file__).resolve().parent.parent  # the checkout's root
+
+
+def scenarios_dir() -> Path:
+    """Scenario files, ``domains/`` and ``explanations/``."""
+    return data_root() / "scenarios"
+
+
+def models_dir() -> Path:
+    """Model files and the ``package.xml`` that makes ``package://parsec_models/...`` resolve."""
+    return data_root() / "models"
