@@ -6,8 +6,10 @@ installed under ``/usr/share/wordnet``). NLTK's reader needs two things Debian l
 real files rather than symlinks, and a ``lexnames`` file (its contents are fixed by the
 WordNet 3.0 format, documented in the ``lexnames(5WN)`` man page, so they live here).
 
-``python -m parsec_tui.core.wordnet_data --install`` copies the corpus into
-``<venv>/nltk_data/corpora/wordnet``, which is on NLTK's default search path.
+In a checkout, set-up (``python -m parsec_tui.core.wordnet_data --install``) copies the
+corpus into ``<venv>/nltk_data/corpora/wordnet``, which is on NLTK's default search path.
+Anywhere else (a wheel installed with pipx, uv or pip) the first use builds it in the user
+data dir (``~/.local/share/parsec-tui/nltk_data``), which needs no write access to the install.
 """
 
 from __future__ import annotations
@@ -16,6 +18,7 @@ import argparse
 import os
 import shutil
 import sys
+import tempfile
 import time
 from pathlib import Path
 
@@ -39,11 +42,10 @@ REQUIRED_FILES = [
     f"{kind}.{pos}" for kind in ("data", "index") for pos in ("noun", "verb", "adj", "adv")
 ] + [f"{pos}.exc" for pos in ("noun", "verb", "adj", "adv")]
 
+APT_PACKAGES = "wordnet-base wordnet-sense-index"
 INSTALL_HINT = (
-    "WordNet 3.0 for NLTK was not found.\n"
-    "Install it with:  make setup   (runs scripts/bootstrap.sh)\n"
-    "or by hand:       apt-get install wordnet-base wordnet-sense-index && "
-    ".venv/bin/python -m parsec_tui.core.wordnet_data --install"
+    f"WordNet 3.0 was not found: install Debian's copy with 'sudo apt-get install {APT_PACKAGES}' "
+    "(parsec-tui builds NLTK's from it on first use; in a checkout 'make setup' does both)"
 )
 
 
@@ -62,19 +64,39 @@ def default_install_root() -> Path:
     return Path(sys.prefix) / "nltk_data"
 
 
+def user_install_root() -> Path:
+    """``<user data dir>/nltk_data``: where the first use builds WordNet outside a checkout."""
+    from platformdirs import user_data_dir
+
+    return Path(user_data_dir("parsec-tui")) / "nltk_data"
+
+
 def build_corpus(source: Path = DEBIAN_WORDNET_DIR, root: Path | None = None) -> Path:
     """Copy Debian's WordNet into ``root/corpora/wordnet`` in the layout NLTK reads."""
     root = root or default_install_root()
     missing = [f for f in REQUIRED_FILES if not (source / f).is_file()]
     if missing:
-        raise WordNetMissing(f"{source} lacks {', '.join(missing)}.\n{INSTALL_HINT}")
+        raise WordNetMissing(f"{source} lacks {', '.join(missing)}; {INSTALL_HINT}")
     target = root / "corpora" / "wordnet"
-    target.mkdir(parents=True, exist_ok=True)
-    for path in source.iterdir():
-        if path.is_file():
-            # copyfile follows symlinks and writes a real file: NLTK refuses symlinks.
-            shutil.copyfile(path.resolve(), target / path.name)
-    (target / "lexnames").write_text(lexnames_text())
+    target.parent.mkdir(parents=True, exist_ok=True)
+    # Built beside the target and renamed into place, so a process that starts reading (eval's
+    # workers, a second TUI) never sees a half-copied corpus.
+    staging = Path(tempfile.mkdtemp(prefix=".wordnet-", dir=target.parent))
+    try:
+        for path in source.iterdir():
+            if path.is_file():
+                # copyfile follows symlinks and writes a real file: NLTK refuses symlinks.
+                shutil.copyfile(path.resolve(), staging / path.name)
+        (staging / "lexnames").write_text(lexnames_text())
+        if target.is_dir():  # a rebuild (--force) replaces the old copy
+            shutil.rmtree(target)
+        try:
+            os.rename(staging, target)
+        except OSError:  # another process has just put its copy there: use that one
+            if not target.is_dir():
+                raise
+    finally:
+        shutil.rmtree(staging, ignore_errors=True)
     return target
 
 
@@ -92,17 +114,22 @@ def _nltk_has_wordnet() -> bool:
             return False
 
 
-def ensure_wordnet() -> None:
-    """Make WordNet findable by NLTK, building it from Debian's copy when needed."""
+def _search(root: Path) -> None:
+    import nltk
+
+    if str(root) not in nltk.data.path:
+        nltk.data.path.append(str(root))
+
+
+def ensure_wordnet(root: Path | None = None) -> None:
+    """Make WordNet findable by NLTK, building it from Debian's copy into ``root`` (default:
+    the user data dir) when NLTK finds none."""
+    root = root or user_install_root()
+    _search(root)
     if _nltk_has_wordnet():
         return
     if all((DEBIAN_WORDNET_DIR / f).is_file() for f in REQUIRED_FILES):
-        build_corpus()
-        import nltk
-
-        root = str(default_install_root())
-        if root not in nltk.data.path:
-            nltk.data.path.insert(0, root)
+        build_corpus(DEBIAN_WORDNET_DIR, root)
         return
     raise WordNetMissing(INSTALL_HINT)
 
@@ -140,7 +167,7 @@ def main(argv: list[str] | None = None) -> int:
         if args.force:
             print(f"WordNet copied to {build_corpus()}")
         elif args.install:
-            ensure_wordnet()
+            ensure_wordnet(default_install_root())
         t0 = time.perf_counter()
         wn = load_wordnet()
         print(f"WordNet {wn.get_version()} loaded in {time.perf_counter() - t0:.2f} s")
