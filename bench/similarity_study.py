@@ -14,7 +14,7 @@ import argparse
 import statistics
 from pathlib import Path
 
-from parsec_tui.core.engine import Dialogue
+from parsec_tui.core.dialogue import Dialogue
 from parsec_tui.core.feedback import FeedbackScorer
 from parsec_tui.core.simulated_user import SimulatedUser
 from parsec_tui.core.tree import ParsecTree

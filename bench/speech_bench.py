@@ -341,7 +341,7 @@ def bench_end_to_end(folder: Path, quick: bool, out: dict) -> None:
     evidence, and for each engine that can run (PocketSphinx with the domain LM; Moonshine
     when set-up installed it)."""
     try:
-        from parsec_tui.core.engine import Dialogue
+        from parsec_tui.core.dialogue import Dialogue
         from parsec_tui.core.feedback import FeedbackScorer
         from parsec_tui.core.methods import DEFAULT_METHOD
         from parsec_tui.core.simulated_user import SimulatedUser

@@ -102,7 +102,8 @@ def judge(row: Row) -> tuple[str, list]:
 
 
 def run_dialogues(rows: list[Row], method: str) -> None:
-    from parsec_tui.core.engine import VALUE, Dialogue
+    from parsec_tui.core.dialogue import Dialogue
+    from parsec_tui.core.turns import VALUE
     from parsec_tui.core.feedback import FeedbackScorer
     from parsec_tui.core.simulated_user import SimulatedUser
     from parsec_tui.core.tree import ParsecTree

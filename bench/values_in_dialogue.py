@@ -23,7 +23,7 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 
-from parsec_tui.core.engine import Dialogue
+from parsec_tui.core.dialogue import Dialogue
 from parsec_tui.core.feedback import FeedbackScorer
 from parsec_tui.core.simulated_user import SimulatedUser
 from parsec_tui.core.tree import ParsecTree

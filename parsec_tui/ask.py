@@ -11,13 +11,15 @@ import json
 import sys
 import time
 
-from parsec_tui.core.engine import Answer, AnswerError, Dialogue, Question
+from parsec_tui.core.dialogue import Dialogue
 from parsec_tui.core.feedback import FeedbackScorer
 from parsec_tui.core.methods import DEFAULT_METHOD
 from parsec_tui.core.simulated_user import SimulatedUser
 from parsec_tui.core.tree import ParsecTree
+from parsec_tui.core.turns import Answer, Question
+from parsec_tui.errors import AnswerError
 from parsec_tui.scenario import load_scenario
-
+from parsec_tui.session.lexicon import UserLexicon
 
 
 def add_parser(subparsers) -> None:
@@ -67,11 +69,9 @@ def run(args: argparse.Namespace) -> int:
     if not args.json and not scores.values:
         print("robot: I did not recognise any of those words, so I will ask step by step.")
     user = SimulatedUser(scenario.domain, scenario.intended) if args.simulate else None
-    if user is None:
-        from parsec_tui.core.methods_plus import LEARNING
-
-        LEARNING.enable()  # a person answers: remember the new words they confirm
-    dialogue = Dialogue(tree, scorer, explanation, args.method, seed=args.seed, scores=scores)
+    # a person answers: remember the new words they confirm (a simulated user teaches nothing)
+    lexicon = UserLexicon() if user is None else None
+    dialogue = Dialogue(tree, scorer, explanation, args.method, seed=args.seed, scores=scores, lexicon=lexicon)
     # with --json, stdout carries only the JSON record: the conversation goes to stderr
     talk = sys.stderr if args.json else sys.stdout
 

@@ -17,25 +17,17 @@ The planning sections (``scene``, ``skill``, ``intent``) are validated by
 
 from __future__ import annotations
 
-import re
 from dataclasses import dataclass, field
-from functools import lru_cache
 from pathlib import Path
 
 from parsec_tui.core.domain import PREDICATE_FAMILIES, Constraint, Domain, domain_from_doc, load_domain
+from parsec_tui.core.units import FILE_EXAMPLES, file_value
 from parsec_tui.resources import scenarios_dir
 from parsec_tui.yamlio import Doc, FileError, load_yaml
 
 COMMON_FIELDS = {"name", "title", "description", "domain", "intended", "example_explanation",
                  "failure_summary"}
 PLANNING_FIELDS = {"scene", "skill", "intent", "planner"}
-SI_UNIT = {"m": "m", "deg": "degree", "m/s": "m/s"}
-_FILE_UNITS = {"m": ("m", 1.0), "cm": ("m", 0.01), "mm": ("m", 0.001), "deg": ("deg", 1.0),
-               "°": ("deg", 1.0), "degree": ("deg", 1.0), "degrees": ("deg", 1.0),
-               "m/s": ("m/s", 1.0), "cm/s": ("m/s", 0.01)}
-
-_EXAMPLE = {"m": "30 cm", "deg": "20 deg", "m/s": "10 cm/s"}
-
 SCENARIO_DIR = scenarios_dir()
 
 
@@ -50,31 +42,6 @@ class Scenario:
     path: Path
     doc: Doc = field(repr=False)
     failure_summary: str = ""
-
-
-def parse_quantity_text(text: str | float | int, unit: str) -> float:
-    """A value from a file ("20 deg", "30 cm", 0.3) in the SI unit ``unit``."""
-    if isinstance(text, (int, float)) and not isinstance(text, bool):
-        return float(text)
-    # The units scenario files are usually written in, without importing pint (~1 s).
-    m = re.fullmatch(r"\s*([-+]?\d+(?:\.\d*)?|\.\d+)\s*(m|cm|mm|deg|°|degrees?|m/s|cm/s)\s*", str(text))
-    if m and _FILE_UNITS[m.group(2)][0] == unit:
-        return float(m.group(1)) * _FILE_UNITS[m.group(2)][1]
-    registry = _registry()
-    try:
-        quantity = registry.Quantity(str(text).replace("°", " degree"))
-        if quantity.dimensionless and not isinstance(quantity.magnitude, str):
-            return float(quantity.magnitude)
-        return float(quantity.to(SI_UNIT[unit]).magnitude)
-    except Exception as exc:  # pint raises several unrelated error types
-        raise ValueError(f"'{text}' is not a quantity in {unit} ({exc.__class__.__name__})") from None
-
-
-@lru_cache(maxsize=1)
-def _registry():
-    from pint import UnitRegistry
-
-    return UnitRegistry()
 
 
 def resolve_path(path: str | Path) -> Path:
@@ -138,13 +105,13 @@ def load_scenario(path: str | Path) -> Scenario:
                 raise doc.error(f"{where}.values.{lifted_type}",
                                 f"{constraint.key} has no lifted parameter '{lifted_type}'")
             try:
-                value = parse_quantity_text(raw, domain.types[lifted_type].unit)
+                value = file_value(raw, domain.types[lifted_type].unit)
             except ValueError as exc:
                 raise doc.error(f"{where}.values.{lifted_type}", str(exc)) from None
             if not value > 0:  # the dialogue takes only positive values from a user
                 raise doc.error(f"{where}.values.{lifted_type}",
                                 f"'{raw}' must be greater than zero (e.g. {lifted_type}: "
-                                f"{_EXAMPLE.get(domain.types[lifted_type].unit, '1')})")
+                                f"{FILE_EXAMPLES.get(domain.types[lifted_type].unit, '1')})")
             why = domain.types[lifted_type].implausible(value)
             if why:
                 raise doc.error(f"{where}.values.{lifted_type}", f"'{raw}' cannot be meant: {why}")

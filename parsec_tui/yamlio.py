@@ -15,6 +15,8 @@ from typing import Any
 
 import yaml
 
+from parsec_tui.errors import FileError
+
 # Scenario, domain and script files are small; anything bigger is a mistake (or an attack),
 # and reading it must not cost minutes or gigabytes.
 MAX_FILE_BYTES = 1_000_000
@@ -55,21 +57,6 @@ def _core_int(loader: yaml.SafeLoader, node: yaml.ScalarNode) -> int:
 
 _CoreLoader.add_constructor("tag:yaml.org,2002:bool", _core_bool)
 _CoreLoader.add_constructor("tag:yaml.org,2002:int", _core_int)
-
-
-class FileError(ValueError):
-    """A human-readable problem in a scenario, domain, script or corpus file."""
-
-    def __init__(self, path: str | Path, message: str, line: int | None = None, field: str | None = None):
-        self.path = str(path)
-        self.line = line
-        self.field = field
-        where = self.path
-        if line is not None:
-            where += f", line {line}"
-        if field:
-            where += f", field '{field}'"
-        super().__init__(f"{where}: {message}")
 
 
 @dataclass

@@ -28,13 +28,11 @@ it comes back as ``kind="value"``.
 from __future__ import annotations
 
 import re
-from typing import Any
-
-from parsec_tui.core.quantities import DISPLAY_UNITS, Quantity, find_quantities, format_si, parse_quantity
-
-
-class AnswerError(ValueError):
-    """The answer could not be read; ``str(error)`` is fit to show to the user."""
+from parsec_tui.core.quantities import Quantity, find_quantities, parse_quantity
+from parsec_tui.core.text import FUNCTION_WORDS, NEGATORS, expand_contractions
+from parsec_tui.core.turns import Answer, Question
+from parsec_tui.core.units import DISPLAY_UNITS, spoken_example
+from parsec_tui.errors import AnswerError
 
 
 AFFIRM = {
@@ -60,37 +58,19 @@ INTENSIFIERS = {"really", "particularly", "especially", "actually", "much", "at_
 # Negated, these say "partly": not quite, not exactly, not entirely.
 COMPLETENESS = {"quite", "exactly", "entirely", "completely", "fully", "totally", "all", "always"}
 BELIEF = {"think", "believe", "guess", "suppose", "reckon", "expect", "hope"}
-NEGATORS = {"not", "never", "no", "n't", "without", "hardly"}
 # Multi-word hedges whose words are each harmless: "sort of", "kind of", "in part".
 HEDGE_PHRASES = ("sort of", "kind of", "in part", "to some extent",
                  "more or less", "up to you", "you decide", "you choose", "hard to say",
                  "who knows", "doesn't matter", "does not matter", "not sure")
-# Function words and discourse fillers: neither polarity nor content.
-FUNCTION_WORDS = set("""
-a an the this that these those it its it's is are was were be been being am i me my mine
-you your yours we our us he she they them his her their of to in on at by for with from
-as and or but so then than too very just also please well oh ah um uh er like actually
-meant mean said say saying should would could can will shall may might must do does did
-have has had having there here what which who whom when where why how one ones thing
-some any all more most much many really quite i'm you're that's what's let's thanks
-thank wait sorry hey ok okay instead rather about again still now yet go ahead
-least most than within under over below above minimum maximum max min tops make keep
-""".split())
-
-_CONTRACTIONS = [
-    (re.compile(r"\b(do|does|did|is|are|was|were|have|has|had|would|should|could|must|need)n'?t\b"), r"\1 not"),
-    (re.compile(r"\bcan'?t\b"), "can not"), (re.compile(r"\bcannot\b"), "can not"),
-    (re.compile(r"\bwon'?t\b"), "will not"), (re.compile(r"\bain'?t\b"), "is not"),
-    (re.compile(r"\bdunno\b"), "do not know"), (re.compile(r"\bidk\b"), "i do not know"),
-    (re.compile(r"\bat all\b"), "at_all"),  # "not at all": one negative-polarity intensifier
-]
+# Not a contraction: "not at all" is one negative-polarity intensifier.
+_PHRASES = [(re.compile(r"\bat all\b"), "at_all")]
 _TOKEN = re.compile(r"[a-z_]+(?:[-'][a-z]+)*|[0-9]+(?:\.[0-9]+)?|[,;.!?]")
 _CLAUSE_BREAK = {",", ";", ".", "!", "?", "but", "rather", "instead"}
 
 
 def _normalise(text: str) -> str:
-    text = text.lower().replace("\u2019", "'").strip()
-    for pattern, replacement in _CONTRACTIONS:
+    text = expand_contractions(text)
+    for pattern, replacement in _PHRASES:
         text = pattern.sub(replacement, text)
     return text
 
@@ -246,25 +226,8 @@ def rejected_text(text: str) -> str:
 # --------------------------------------------------------------------------- Answer
 
 
-def _answer_class():
-    # Lazy: the engine imports this module, so importing it at the top would be circular.
-    try:
-        from parsec_tui.core.engine import Answer
-    except ImportError:  # the engine is not there yet: same fields, per ARCHITECTURE.md
-        return _ProvisionalAnswer
-    return Answer
-
-
-class _ProvisionalAnswer:
-    def __init__(self, kind: str, value: float | None = None, text: str = ""):
-        self.kind, self.value, self.text = kind, value, text
-
-    def __repr__(self) -> str:
-        return f"Answer(kind={self.kind!r}, value={self.value!r}, text={self.text!r})"
-
-
-def _make(kind: str, text: str, value: float | None = None) -> Any:
-    return _answer_class()(kind=kind, value=value, text=text)
+def _make(kind: str, text: str, value: float | None = None) -> Answer:
+    return Answer(kind=kind, value=value, text=text)
 
 
 def _question_attr(question, name, default=None):
@@ -282,29 +245,14 @@ def _proposed_value(question) -> float | None:
         return None
 
 
-def _measured_value(question) -> float | None:
-    return _question_attr(question, "measured")
-
-
 def _quantity_value(quantity: Quantity, question) -> float | None:
     """SI value of an answer's quantity; relative ones resolve against the question's value."""
     if quantity.relative is None:
         return quantity.value
-    base = _proposed_value(question)
-    if base is None:
-        base = _measured_value(question)
-    return quantity.relative.resolve(base)
+    return quantity.relative.resolve(_proposed_value(question))
 
 
-def _examples(lifted_type: str) -> str:
-    return {
-        "distance": "'30 cm', 'one foot' or 'half a metre'",
-        "angle": "'10 degrees' or '15°'",
-        "speed": "'5 cm/s' or 'ten centimetres per second'",
-    }.get(lifted_type, "a number with its unit")
-
-
-def parse_answer(text: str, question=None):
+def parse_answer(text: str, question: Question | None = None) -> Answer:
     """Read ``text`` as the answer to ``question`` (an engine Question, or None for yes/no).
 
     Returns an engine ``Answer``; raises :class:`AnswerError` with a message for the user
@@ -332,9 +280,9 @@ def parse_answer(text: str, question=None):
         if other:
             raise AnswerError(
                 f"That sounds like {other[0].lifted_type}, but I asked for {_noun(lifted)}: "
-                f"say it like {_examples(lifted)}, or 'not sure'.")
+                f"say it like {spoken_example(lifted)}, or 'not sure'.")
         raise AnswerError(
-            f"I need {_noun(lifted)}: say it like {_examples(lifted)}, or 'not sure'.")
+            f"I need {_noun(lifted)}: say it like {spoken_example(lifted)}, or 'not sure'.")
 
     # yes/no question. A value for the constraint's own lifted parameter confirms it.
     said = polarity(raw)
@@ -371,4 +319,4 @@ def _noun(lifted_type: str | None) -> str:
 
 
 __all__ = ["AnswerError", "parse_answer", "polarity", "content_words", "correction_text",
-           "rejected_text", "format_si"]
+           "rejected_text"]

@@ -16,34 +16,12 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from parsec_tui.core.units import LIFTED_UNITS, PLAUSIBLE_MAX, format_quantity
 from parsec_tui.yamlio import Doc, FileError, load_yaml
-
-# SI units a lifted type is stored in, and how a value of that unit is shown.
-LIFTED_UNITS = {"m", "deg", "m/s"}
-
-# The largest value of each unit that still means something for a table-top robot (a
-# domain's lifted type may set its own ``max``): a tilt beyond 180° bounds nothing, and a
-# distance beyond the room or a speed beyond the arm's top speed is a slip, not a limit.
-PLAUSIBLE_MAX = {"m": 5.0, "deg": 180.0, "m/s": 3.0}
 
 # The predicate families the planner can encode (planning/constraints.py implements each;
 # a test keeps the two lists equal). A domain function must name one of them.
 PREDICATE_FAMILIES = ("upright", "above", "below", "min_distance", "max_distance", "max_speed")
-
-
-def format_quantity(unit: str, value: float) -> str:
-    """A lifted value as people say it: 0.3 m -> "30 cm", 20 deg -> "20°"."""
-    if unit == "m":
-        if abs(value) < 1.0:
-            return f"{value * 100:.0f} cm"
-        return f"{value:.2f} m"
-    if unit == "deg":
-        return f"{value:.0f}°"
-    if unit == "m/s":
-        if abs(value) < 1.0:
-            return f"{value * 100:.0f} cm/s"
-        return f"{value:.2f} m/s"
-    return f"{value:g} {unit}"
 
 
 @dataclass(frozen=True)
@@ -447,5 +425,5 @@ def load_domain(path: str | Path, families: tuple[str, ...] | None = None) -> Do
 
 __all__ = [
     "Constraint", "ConstraintFunction", "Domain", "FileError", "ParamType", "ParamValue",
-    "domain_from_doc", "format_quantity", "load_domain",
+    "domain_from_doc", "load_domain",
 ]

@@ -24,50 +24,9 @@ import re
 from dataclasses import dataclass, field
 from functools import lru_cache
 
-from parsec_tui.core.domain import Domain, ParamType, ParamValue
-
-# A standard English stop-word list (the one NLTK ships as corpora/stopwords/english).
-STOP_WORDS = frozenset("""
-i me my myself we our ours ourselves you you're you've you'll you'd your yours yourself
-yourselves he him his himself she she's her hers herself it it's its itself they them their
-theirs themselves what which who whom this that that'll these those am is are was were be
-been being have has had having do does did doing a an the and but if or because as until
-while of at by for with about against between into through during before after above below
-to from up down in out on off over under again further then once here there when where why
-how all any both each few more most other some such no nor not only own same so than too
-very s t can will just don don't should should've now d ll m o re ve y ain aren aren't
-couldn couldn't didn didn't doesn doesn't hadn hadn't hasn hasn't haven haven't isn isn't ma
-mightn mightn't mustn mustn't needn needn't shan shan't shouldn shouldn't wasn wasn't weren
-weren't won won't wouldn wouldn't
-""".split())
-
-_CONTRACTIONS = [
-    (r"\bcan't\b", "can not"), (r"\bwon't\b", "will not"), (r"\bshan't\b", "shall not"),
-    (r"n't\b", " not"), (r"'re\b", " are"), (r"'ve\b", " have"), (r"'ll\b", " will"),
-    (r"'d\b", " would"), (r"'m\b", " am"), (r"'s\b", ""), (r"s'(?=\s|$)", "s"),
-]
-
-# Negative contractions typed without the apostrophe. Some are English words of their own
-# ("cant" is a tilt in WordNet, "wont" a habit), but typed feedback means the negation:
-# "cant you keep it straight" must not score the angle twice, nor "dont" score anything.
-_BARE_NEGATIONS = {
-    "dont": "do not", "doesnt": "does not", "didnt": "did not", "cant": "can not",
-    "couldnt": "could not", "wont": "will not", "wouldnt": "would not", "shouldnt": "should not",
-    "isnt": "is not", "arent": "are not", "wasnt": "was not", "werent": "were not",
-    "hasnt": "has not", "havent": "have not", "hadnt": "had not", "mustnt": "must not",
-    "neednt": "need not",
-}
-_BARE_NEGATION = re.compile(r"\b(" + "|".join(_BARE_NEGATIONS) + r")\b")
-
-
-def normalise(text: str) -> list[str]:
-    """Lower-case word tokens with contractions expanded and punctuation removed."""
-    text = text.lower().replace("’", "'").replace("‘", "'")
-    for pattern, repl in _CONTRACTIONS:
-        text = re.sub(pattern, repl, text)
-    text = _BARE_NEGATION.sub(lambda m: _BARE_NEGATIONS[m.group(1)], text)
-    return re.findall(r"[a-z]+", text)
-
+from parsec_tui.core.domain import ConstraintFunction, Domain, ParamType, ParamValue
+from parsec_tui.core import text
+from parsec_tui.core.text import STOP_WORDS
 
 # Determiners a phrase match may step over, in the explanation or in the phrase: "held at
 # *an* arm's length" says "at arm's length", "*the* wrong side up" says "wrong side up".
@@ -130,7 +89,7 @@ class FeedbackScorer:
             for entry in el.exact:
                 # WordNet writes a possessive slot as "one's" ("keep one's distance"): in
                 # the text it is "my", "your", ... or nothing, which the match steps over
-                words = tuple(normalise(re.sub(r"\bone's\s", "", entry)))
+                words = tuple(text.words(re.sub(r"\bone's\s", "", entry)))
                 if len(words) == 1:
                     single.add(words[0])
                 elif words:
@@ -140,6 +99,8 @@ class FeedbackScorer:
         self._lifted = frozenset(t.name for t in domain.types.values() if t.lifted)
         self._targets: dict[str, list] | None = None
         self._cache: dict[str, ElementScores] = {}
+        self._function_targets: dict[str, list] = {}
+        self._function_cache: dict[tuple[str, str], float] = {}
         self._forms_cache: dict[str, frozenset[str]] = {}
 
     # ------------------------------------------------------------ WordNet plumbing
@@ -151,7 +112,7 @@ class FeedbackScorer:
             self._wn = load_wordnet()
         return self._wn
 
-    def _lemmas(self, word: str, pos: str = "nvar") -> set[str]:
+    def lemmas(self, word: str, pos: str = "nvar") -> set[str]:
         """``word`` and its WordNet base forms in the parts of speech ``pos``."""
         if self.measure == "exact" and self._wn is None:
             return {word, word[:-1]} if word.endswith("s") else {word}
@@ -183,7 +144,8 @@ class FeedbackScorer:
                 out.add(rel.synset())
         return tuple(out)
 
-    def _target_synsets(self, element: ParamType | ParamValue) -> list:
+    def target_synsets(self, element: ParamType | ParamValue | ConstraintFunction) -> list:
+        """The synsets an element's ``similar`` words stand for (what a word is compared with)."""
         found = []
         for name in element.similar:
             if re.search(r"\.[nvasr]\.\d\d$", name):
@@ -206,7 +168,8 @@ class FeedbackScorer:
         return list(dict.fromkeys(anchors))
 
     @lru_cache(maxsize=None)
-    def _word_synsets(self, word: str) -> tuple:
+    def word_synsets(self, word: str) -> tuple:
+        """The synsets ``word`` is compared through (its most frequent senses)."""
         anchors = []
         for s in self._senses(word)[: self.max_senses]:
             anchors.extend(self._anchors(s))
@@ -257,24 +220,51 @@ class FeedbackScorer:
     def word_similarity(self, word: str, element_name: str) -> float:
         """sim(w, N): the best similarity of ``word`` to the element's N synsets."""
         if self._targets is None:
-            self._targets = {el.name: self._target_synsets(el) for el in self.domain.elements()}
+            self._targets = {el.name: self.target_synsets(el) for el in self.domain.elements()}
         targets = self._targets.get(element_name, [])
         best = 0.0
-        for s in self._word_synsets(word):
+        for s in self.word_synsets(word):
             for t in targets:
                 best = max(best, self.synset_similarity(s, t))
                 if best >= 1.0:
                     return 1.0
         return best
 
+    def function_similarity(self, function: ConstraintFunction, word: str) -> float:
+        """v of ``word`` for a constraint function's own exact/similar words (the domain's
+        ``functions[].exact/similar``): 1 for an exact word, else the best similarity to
+        its synsets when it reaches ``threshold``, else 0. Cached per function and word."""
+        key = (function.variant, word)
+        cached = self._function_cache.get(key)
+        if cached is not None:
+            return cached
+        forms = self.lemmas(word)
+        if forms & function.exact:
+            v = 1.0
+        elif self.measure == "exact" or not function.similar:
+            v = 0.0
+        else:
+            targets = self._function_targets.get(function.variant)
+            if targets is None:
+                targets = self._function_targets[function.variant] = self.target_synsets(function)
+            v = 0.0
+            for form in forms:
+                for s in self.word_synsets(form):
+                    for t in targets:
+                        v = max(v, self.synset_similarity(s, t))
+            if v < self.threshold:
+                v = 0.0
+        self._function_cache[key] = v
+        return v
+
     # ------------------------------------------------------------ scoring
-    def content_words(self, text: str) -> list[str]:
-        return [w for w in normalise(text) if w not in STOP_WORDS or w in self._keep]
+    def content_words(self, sentence: str) -> list[str]:
+        return [w for w in text.words(sentence) if w not in STOP_WORDS or w in self._keep]
 
     def _forms(self, word: str) -> frozenset[str]:
         forms = self._forms_cache.get(word)
         if forms is None:
-            forms = self._forms_cache[word] = frozenset(self._lemmas(word))
+            forms = self._forms_cache[word] = frozenset(self.lemmas(word))
         return forms
 
     def _same_word(self, a: str, b: str) -> bool:
@@ -314,10 +304,10 @@ class FeedbackScorer:
     def word_scores(self, word: str) -> dict[str, float]:
         """v of every element for one word (exact 1, else thresholded similarity), before
         the assignment rule."""
-        forms = self._lemmas(word)
+        forms = self.lemmas(word)
         # A thing is named by a noun: "cups" is the cup, but "facing" (the verb "face") is
         # not Alex's face. Quantities are said in every part of speech ("tilted", "nearer").
-        noun_forms = self._lemmas(word, "n") if self.things_as_nouns else forms
+        noun_forms = self.lemmas(word, "n") if self.things_as_nouns else forms
         out = {}
         for el in self.domain.elements():
             if el.name not in self._lifted:
@@ -356,7 +346,7 @@ class FeedbackScorer:
         cached = self._cache.get(explanation)
         if cached is not None:
             return cached
-        tokens = normalise(explanation)
+        tokens = text.words(explanation)
         units: list[tuple[str, dict[str, float]]] = []  # (word or phrase, element -> v)
         covered: set[int] = set()
         phrases = self.find_phrases(tokens) if self.use_phrases and self._phrases else []

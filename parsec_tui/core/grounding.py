@@ -4,13 +4,21 @@ The planner (``parsec_tui.planning``) implements this protocol on the trajectory
 failed; query methods that go beyond the paper use it to demote candidates the failed
 plan already satisfies and to show what a constraint would change. The core only
 depends on this protocol, never on Drake.
+
+What the planner and the questioner must agree on lives here too, beside the protocol:
+which way each predicate family bounds its value (``FAMILY_BOUND``), the range of limits
+a person plausibly asks for (``THRESHOLD_RANGE``), and ``violation_probability``, the
+failed plan's verdict on a candidate whose limit may still be unknown. The feasibility
+check (``planning.feasibility``) uses them to choose what to re-plan; the Bayesian
+questioner uses them as evidence.
 """
 
 from __future__ import annotations
 
+import math
 from typing import Protocol, runtime_checkable
 
-from parsec_tui.core.domain import Constraint
+from parsec_tui.core.domain import Constraint, Domain
 
 
 @runtime_checkable
@@ -33,3 +41,54 @@ class Grounding(Protocol):
     def feasible(self, constraint: Constraint) -> bool | None:
         """Could the robot satisfy ``constraint`` and still do its skill (the planner's
         feasibility screen)? None when unknown. Optional, like ``movable``."""
+
+
+# Which way each predicate family bounds its lifted value (the planner's predicates).
+FAMILY_BOUND = {"min_distance": "min", "max_distance": "max", "max_speed": "max", "upright": "max"}
+
+# Plausible limits a person might ask for, a priori (log-uniform between the two): a
+# leaf whose value is still unknown is violated by the failed plan with the probability
+# that such a limit would be broken by what the plan measured.
+THRESHOLD_RANGE = {"distance": (0.05, 1.0), "angle": (5.0, 60.0), "speed": (0.02, 0.5)}
+
+
+def violation_probability(grounding: Grounding, domain: Domain, constraint: Constraint) -> float | None:
+    """P(the failed plan violates ``constraint``), marginalising an unknown limit."""
+    movable = getattr(grounding, "movable", None)  # optional: can the motion change it at all?
+    if callable(movable):
+        try:
+            if movable(constraint) is False:
+                return 0.0  # fixed by the scene: adding it cannot be the repair
+        except Exception:
+            pass
+    try:
+        verdict = grounding.violated(constraint)
+    except Exception:  # a planner fault must not end the dialogue; it is no evidence
+        return None
+    if verdict is not None:
+        return 1.0 if verdict else 0.0
+    lifted = constraint.lifted_types(domain)
+    bound = FAMILY_BOUND.get(constraint.function.name)
+    if len(lifted) != 1 or bound is None or lifted[0] not in THRESHOLD_RANGE:
+        return None
+    try:
+        measured = grounding.measured(constraint)
+    except Exception:
+        return None
+    if measured is None or not math.isfinite(measured):
+        return None
+    low, high = THRESHOLD_RANGE[lifted[0]]
+    where = (math.log(max(measured, 1e-9)) - math.log(low)) / (math.log(high) - math.log(low))
+    below = min(max(where, 0.0), 1.0)  # P(limit < measured)
+    return 1.0 - below if bound == "min" else below
+
+
+def optional_feasible(grounding: Grounding, constraint: Constraint) -> bool | None:
+    """Optional ``grounding.feasible(c)``: could the robot still do its skill with c?"""
+    feasible = getattr(grounding, "feasible", None)
+    if not callable(feasible):
+        return None
+    try:
+        return feasible(constraint)
+    except Exception:  # no evidence, not an error
+        return None

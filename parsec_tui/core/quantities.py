@@ -28,11 +28,9 @@ import warnings
 from dataclasses import dataclass, field, replace
 from functools import lru_cache
 
-# The SI units values are stored in, and the unit a person is shown (and a bare number
-# in a value answer is read in).
-SI_UNITS = {"distance": "m", "angle": "deg", "speed": "m/s"}
-DISPLAY_UNITS = {"distance": "cm", "angle": "deg", "speed": "cm/s"}
-LIFTED_TYPES = tuple(SI_UNITS)
+from parsec_tui.core.text import DETERMINERS, NEGATORS, OBJECT_PRONOUNS
+from parsec_tui.core.units import LIFTED_TYPES, SI_UNITS, pint_registry
+
 
 # Colloquial lengths with no unit in any registry; approximate on purpose.
 _APPROXIMATE_LENGTHS = {r"an? arm'?s'? length": 0.6}
@@ -53,11 +51,10 @@ _COMPARATIVE_TYPE = {
 _ADVERB_TYPE = {"slowly": ("speed", -1), "quickly": ("speed", 1), "fast": ("speed", 1),
                 "away": ("distance", 1), "far": ("distance", 1), "tilted": ("angle", 1),
                 "tilt": ("angle", 1)}
-_NEGATORS = {"no", "not", "never", "n't", "nothing"}
 # Comparatives that are also prepositions: before a noun phrase they place, not compare.
 _PREPOSITIONS = {"above", "below", "over", "under", "beyond"}
-_DETERMINERS = {"the", "a", "an", "my", "your", "his", "her", "its", "our", "their", "this",
-                "that", "these", "those", "it", "me", "him", "them", "us", "you", "each", "every"}
+# What starts a noun phrase (or is one) after such a preposition: "over the bowl", "above it".
+_NOUN_PHRASE_STARTS = DETERMINERS | OBJECT_PRONOUNS
 # How much a comparative without a number changes the measured value.
 _SMALL_STEP, _PLAIN_STEP, _LARGE_STEP = 1.25, 1.5, 2.0
 _SMALL_WORDS = ("a bit", "a little", "a little bit", "slightly", "a tad", "somewhat", "a touch")
@@ -110,13 +107,6 @@ class Quantity:
 
 
 # --------------------------------------------------------------------------- libraries
-
-
-@lru_cache(maxsize=1)
-def _pint():
-    import pint
-
-    return pint.UnitRegistry()
 
 
 @lru_cache(maxsize=1)
@@ -371,7 +361,7 @@ def _unit_expression(quantity, keep: int | None = None) -> str | None:
     """
     dims = (getattr(quantity.unit, "original_dimensions", None) or [])[:keep]
     parts = []
-    ureg = _pint()
+    ureg = pint_registry()
     for dim in dims:
         candidates = [dim.get("surface"), dim.get("base")]
         if dim.get("base") == "second of arc":
@@ -398,7 +388,7 @@ def _unit_expression(quantity, keep: int | None = None) -> str | None:
 
 def _classify(value: float, expression: str, entity: str) -> tuple[str, float] | None:
     """(lifted type, SI value) of value·expression, or None when it is none of ours."""
-    ureg = _pint()
+    ureg = pint_registry()
     try:
         unit = ureg.parse_expression(expression)
         q = value * unit
@@ -449,7 +439,7 @@ def _bound_before(words: list[str]) -> str | None:
     if len(words) >= 2 and words[-1] == "than" and words[-2] in _COMPARATIVE_DIRECTION:
         direction = _COMPARATIVE_DIRECTION[words[-2]]
         # "no closer than", "don't get nearer than": a negation shortly before flips it
-        if any(w in _NEGATORS | {"any"} for w in words[-5:-2]):
+        if any(w in NEGATORS | {"any"} for w in words[-5:-2]):
             direction = -direction
         return "min" if direction > 0 else "max"
     if _ends_with(words, _MAX_BEFORE):
@@ -472,7 +462,7 @@ def _comparative_after(words: list[str]) -> tuple[int, str | None] | None:
     if not words:
         return None
     first = words[0]
-    if first in _PREPOSITIONS and len(words) > 1 and words[1] in _DETERMINERS:
+    if first in _PREPOSITIONS and len(words) > 1 and words[1] in _NOUN_PHRASE_STARTS:
         return None  # "3 inches above the bowl" says where, not "3 inches more"
     if first in _COMPARATIVE_DIRECTION and not (len(words) > 1 and words[1] == "than"):
         kind = _COMPARATIVE_TYPE.get(first)
@@ -536,7 +526,7 @@ def _relative_quantities(text: str, taken: list[tuple[int, int]]) -> list[Quanti
         if after and after[0] == "than" and len(after) > 1 and re.match(r"\d", after[1]):
             continue  # "farther than 30 cm" is a bound on a number, read elsewhere
         before = _words_before(text, start, 4)
-        if before and before[-1] in _NEGATORS:
+        if before and before[-1] in NEGATORS:
             continue  # "not faster" is no request for a change
         if factor is None:
             step = _step_from(before)
@@ -697,15 +687,3 @@ def parse_quantity(text: str, lifted_type: str, default_unit: str | None = None)
             return quantity
     return None
 
-
-def format_si(lifted_type: str, value: float) -> str:
-    """A short human rendering of an SI value: 0.3 m -> '30 cm', 10 deg -> '10°', 0.05 -> '5 cm/s'."""
-    if lifted_type == "distance":
-        if abs(value) >= 1.0:
-            return f"{value:.2f}".rstrip("0").rstrip(".") + " m"
-        return f"{value * 100:.1f}".rstrip("0").rstrip(".") + " cm"
-    if lifted_type == "angle":
-        return f"{value:.1f}".rstrip("0").rstrip(".") + "°"
-    if lifted_type == "speed":
-        return f"{value * 100:.1f}".rstrip("0").rstrip(".") + " cm/s"
-    return f"{value:g}"

@@ -12,8 +12,9 @@ from __future__ import annotations
 import random
 from collections.abc import Sequence
 
-from parsec_tui.core.domain import Constraint, Domain, format_quantity
-from parsec_tui.core.engine import VALUE, Answer, Question
+from parsec_tui.core.domain import Constraint, Domain
+from parsec_tui.core.units import format_quantity
+from parsec_tui.core.turns import VALUE, Answer, Question
 from parsec_tui.core.tree import TYPE, Node
 
 

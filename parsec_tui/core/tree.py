@@ -96,6 +96,21 @@ class ParsecTree:
                 (value_node,) = node.children
                 self.twin[node.id] = value_node.id
                 self.twin[value_node.id] = node.id
+        # What is derived from the tree once and reused across dialogues (node scores per
+        # explanation, a query method's hypothesis model): owned by the tree, so it lives
+        # and dies with it. Values are shared, so they are read-only.
+        self._derived: dict[object, object] = {}
+
+    def derived(self, key: object, build):
+        """``build()`` once per hashable ``key`` for this tree, then the same object."""
+        try:
+            return self._derived[key]
+        except KeyError:
+            pass
+        if len(self._derived) > 1024:  # eval scores thousands of explanations: stay bounded
+            self._derived = {k: v for k, v in self._derived.items() if not isinstance(k, tuple)}
+        value = self._derived[key] = build()
+        return value
 
     def leaf(self, key: str) -> Node:
         return self.by_key[key]

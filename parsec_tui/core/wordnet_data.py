@@ -22,6 +22,8 @@ import tempfile
 import time
 from pathlib import Path
 
+from parsec_tui.errors import WordNetMissing
+
 DEBIAN_WORDNET_DIR = Path("/usr/share/wordnet")
 
 # The 45 lexicographer files of WordNet 3.0 (lexnames(5WN)), with the syntactic
@@ -47,10 +49,6 @@ INSTALL_HINT = (
     f"WordNet 3.0 was not found: install Debian's copy with 'sudo apt-get install {APT_PACKAGES}' "
     "(parsec-tui builds NLTK's from it on first use; in a checkout 'make setup' does both)"
 )
-
-
-class WordNetMissing(RuntimeError):
-    """WordNet is neither on NLTK's path nor buildable from Debian's copy."""
 
 
 def lexnames_text() -> str:

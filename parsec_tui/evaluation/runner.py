@@ -126,7 +126,7 @@ def _worker_context(path: str):
 
 def run_unit(task_index: int, task: Task, explanation_index: int, methods: Sequence[str],
              trials: int, seed: int, noise: float = 0.0) -> UnitResult:
-    from parsec_tui.core.engine import Dialogue
+    from parsec_tui.core.dialogue import Dialogue
     from parsec_tui.core.simulated_user import SimulatedUser
 
     started, cpu_started = time.perf_counter(), time.process_time()

@@ -25,6 +25,7 @@ from pydrake.multibody.inverse_kinematics import (
 from pydrake.autodiffutils import AutoDiffXd, ExtractGradient, ExtractValue, InitializeAutoDiff
 from pydrake.solvers import MathematicalProgram
 
+from parsec_tui.errors import EncodingError
 from parsec_tui.planning.world import PlanningWorld
 
 MODES = ("bound", "cost")
@@ -34,10 +35,6 @@ MARGINS = {"angle": 4.0, "distance": 0.02, "position": 0.01, "speed_fraction": 0
 # Cost-face weights: penalty per squared unit of the bound's violation.
 COST_WEIGHTS = {"upright": 20000.0, "above": 5000.0, "below": 5000.0, "min_distance": 500.0,
                 "max_distance": 5000.0, "max_speed": 500.0}
-
-
-class EncodingError(ValueError):
-    """A constraint that cannot be turned into an optimisation term (message for the user)."""
 
 
 @dataclass(frozen=True)

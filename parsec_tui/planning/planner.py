@@ -27,6 +27,7 @@ from pydrake.planning import KinematicTrajectoryOptimization
 from pydrake.solvers import SnoptSolver, SolverOptions
 from pydrake.trajectories import BsplineTrajectory
 
+from parsec_tui.errors import PlanningFault
 from parsec_tui.planning.constraints import (
     COST_WEIGHTS,
     MARGINS,
@@ -41,10 +42,6 @@ from parsec_tui.planning.spec import METRICS, CupPose, PlanningSpec, load_planni
 from parsec_tui.planning.world import PlanningWorld
 
 ProgressCallback = Callable[[float, str], None]  # (fraction done 0..1, stage in words)
-
-
-class PlanningFault(Exception):
-    """A problem the user can act on (message in plain words)."""
 
 
 @dataclass

@@ -12,7 +12,8 @@ from dataclasses import dataclass, field
 from typing import Any, Callable, Protocol
 
 from parsec_tui.core.answers import AnswerError, parse_answer
-from parsec_tui.core.engine import Answer, Dialogue, Question
+from parsec_tui.core.dialogue import Dialogue
+from parsec_tui.core.turns import Answer, Question
 from parsec_tui.core.methods import DEFAULT_METHOD
 from parsec_tui.planning.constraints import ActiveConstraint
 from parsec_tui.planning.planner import PlanningProblem, PlanResult

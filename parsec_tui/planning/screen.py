@@ -32,6 +32,7 @@ from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Any
 
+from parsec_tui.core.grounding import FAMILY_BOUND, THRESHOLD_RANGE, violation_probability
 from parsec_tui.planning.grounding import planned_key
 from parsec_tui.resources import models_dir
 
@@ -69,8 +70,6 @@ def mild_limit(constraint, domain, measured: float | None, worst: str) -> Any:
     kept inside the range of limits a person plausibly asks for (THRESHOLD_RANGE, the
     dialogue's prior), so "top speed 1.09 m/s" is screened at 0.5 m/s, the loosest
     speed limit the dialogue expects anyone to ask for."""
-    from parsec_tui.core.methods_plus import THRESHOLD_RANGE
-
     lifted = constraint.lifted_types(domain)
     if constraint.is_resolved(domain):
         return constraint
@@ -86,8 +85,6 @@ def mild_limit(constraint, domain, measured: float | None, worst: str) -> Any:
 
 def candidates(tree, grounding, domain) -> list:
     """Leaves the failed plan may violate (screening the others would tell nothing)."""
-    from parsec_tui.core.methods_plus import violation_probability
-
     out = []
     for leaf in tree.leaves:
         p = violation_probability(grounding, domain, leaf.constraint)
@@ -163,10 +160,10 @@ def cache_key(scenario) -> str:
     # to this module's way of screening bumps SCREEN_VERSION instead)
     import inspect
 
-    from parsec_tui.core import methods_plus
+    from parsec_tui.core import grounding as core_grounding
 
-    h.update(repr((MILD, methods_plus.THRESHOLD_RANGE, methods_plus.FAMILY_BOUND)).encode())
-    h.update(inspect.getsource(methods_plus.violation_probability).encode())
+    h.update(repr((MILD, THRESHOLD_RANGE, FAMILY_BOUND)).encode())
+    h.update(inspect.getsource(core_grounding.violation_probability).encode())
     here = Path(__file__).parent
     for p in [here / m for m in ("planner.py", "constraints.py", "world.py", "spec.py", "grounding.py")] + \
             [here.parent / "core" / m for m in ("domain.py", "tree.py")]:

@@ -2,9 +2,9 @@
 
 from __future__ import annotations
 
+from parsec_tui.errors import SpeechError
 
-class SpeechError(Exception):
-    """Speech input cannot be used as asked; ``str(exc)`` says why and what to do."""
+__all__ = ["SpeechError", "EngineMissing", "ModelDirError", "MicrophoneUnavailable", "AudioFileError"]
 
 
 class EngineMissing(SpeechError):

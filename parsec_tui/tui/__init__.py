@@ -16,12 +16,12 @@ def run_tui(scenario_path: str | Path = "handoff", method: str | None = None,
         print(f"parsec-tui: unknown method '{method}' (choose from: {', '.join(available_methods())})",
               file=sys.stderr)
         return 2
-    from parsec_tui.core.methods_plus import LEARNING
+    from parsec_tui.session.lexicon import UserLexicon
 
     from .app import ParsecApp
 
-    LEARNING.enable()  # remember this user's confirmed new words ("the tupperware" -> bowl)
-    app = ParsecApp(scenario_path, method=method, seed=seed)
+    # remember this user's confirmed new words ("the tupperware" -> bowl)
+    app = ParsecApp(scenario_path, method=method, seed=seed, lexicon=UserLexicon())
     result = app.run()
     code = int(app.return_code or result or 0)  # 1 after an internal error
     import os

@@ -129,14 +129,18 @@ class ParsecApp(App[int]):
         planner_factory: Callable[[Any], Any] | None = None,
         scorer_factory: Callable[[Any], Any] | None = None,
         data_dir: Path | None | bool = True,
+        lexicon: Any = None,
     ) -> None:
         """``planner_factory(scenario)`` and ``scorer_factory(scenario)`` default to the real
         Drake planner and WordNet scorer; tests inject others. ``data_dir=None`` writes no
-        transcript; ``True`` uses the user's data directory."""
+        transcript; ``True`` uses the user's data directory. ``lexicon``: the person's taught
+        words (``session.lexicon.UserLexicon``), read and taught by every dialogue; None
+        learns nothing."""
         super().__init__()
         self.scenario_path = Path(scenario_path)
         self.method = method
         self.seed = seed
+        self.lexicon = lexicon
         self.planner_factory = planner_factory or backend.real_planner
         self.scorer_factory = scorer_factory or backend.real_scorer
         self.data_dir = default_data_dir() if data_dir is True else (data_dir or None)
@@ -444,7 +448,7 @@ class ParsecApp(App[int]):
                 self.call_from_thread(self.transcript.write, "screen", used=self.session_screen)
             dialogue = backend.new_dialogue(
                 self.parsec_tree, self.scorer, explanation, self.method, self.seed,
-                grounding=evidence, active=[a.constraint for a in self.active],
+                grounding=evidence, active=[a.constraint for a in self.active], lexicon=self.lexicon,
             )
             question = dialogue.question
         except Exception as exc:

@@ -46,11 +46,11 @@ def warm_up_answers() -> None:
 
 # ---------------------------------------------------------------- dialogue
 def new_dialogue(tree: Any, scorer: Any, explanation: str, method: str, seed: int | None,
-                 grounding: Any = None, active: list[Any] = ()) -> Any:
-    from parsec_tui.core.engine import Dialogue
+                 grounding: Any = None, active: list[Any] = (), lexicon: Any = None) -> Any:
+    from parsec_tui.core.dialogue import Dialogue
 
     return Dialogue(tree, scorer, explanation, method, seed=seed,
-                    exclude=[c.key for c in active], grounding=grounding)
+                    exclude=[c.key for c in active], grounding=grounding, lexicon=lexicon)
 
 
 def parse_answer(text: str, question: Any) -> Any:
@@ -60,7 +60,7 @@ def parse_answer(text: str, question: Any) -> Any:
 
 
 def answer_of(kind: str) -> Any:
-    from parsec_tui.core.engine import Answer
+    from parsec_tui.core.turns import Answer
 
     return {"yes": Answer.yes, "no": Answer.no, "unsure": Answer.unsure}[kind]()
 
@@ -70,7 +70,7 @@ def suggested_text(question: Any) -> str | None:
     value = getattr(question, "suggested", None)
     if value is None or getattr(question, "kind", "") != "value":
         return None
-    from parsec_tui.core.domain import format_quantity
+    from parsec_tui.core.units import format_quantity
 
     return format_quantity(question.unit or "", value)
 
@@ -106,7 +106,7 @@ def active_constraint(constraint: Any, domain: Any) -> ActiveConstraint:
     for lifted_type in constraint.lifted_types(domain):
         v = constraint.value(lifted_type)
         if v is not None:
-            from parsec_tui.core.domain import format_quantity
+            from parsec_tui.core.units import format_quantity
 
             values.append(format_quantity(domain.types[lifted_type].unit or "", v))
     return ActiveConstraint(constraint, constraint.render(domain), ", ".join(values))

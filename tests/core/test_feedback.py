@@ -5,7 +5,8 @@ from pathlib import Path
 import pytest
 
 from parsec_tui.core.domain import load_domain
-from parsec_tui.core.feedback import FeedbackScorer, normalise
+from parsec_tui.core.feedback import FeedbackScorer
+from parsec_tui.core.text import words
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -15,9 +16,11 @@ def scorer():
     return FeedbackScorer(load_domain(ROOT / "scenarios/domains/kitchen.yaml"))
 
 
-def test_normalise_expands_contractions_and_drops_punctuation():
-    assert normalise("Don't tip the CUP's handle!") == ["do", "not", "tip", "the", "cup", "handle"]
-    assert normalise("You're too close, it's bad") == ["you", "are", "too", "close", "it", "bad"]
+def test_words_expand_contractions_and_drop_punctuation():
+    assert words("Don't tip the CUP's handle!") == ["do", "not", "tip", "the", "cup", "handle"]
+    assert words("You're too close, it's bad") == ["you", "are", "too", "close", "it", "bad"]
+    # one table for every reader: the answer reader's negations too
+    assert words("dont tip it, it cannot spill") == ["do", "not", "tip", "it", "it", "can", "not", "spill"]
 
 
 def test_exact_words_score_one_through_their_lemmas(scorer):

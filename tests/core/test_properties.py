@@ -4,7 +4,7 @@ from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 
 from parsec_tui.core.domain import domain_from_doc
-from parsec_tui.core.engine import Dialogue
+from parsec_tui.core.dialogue import Dialogue
 from parsec_tui.core.feedback import ElementScores
 from parsec_tui.core.simulated_user import SimulatedUser
 from parsec_tui.core.tree import ParsecTree

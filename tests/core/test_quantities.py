@@ -2,7 +2,8 @@
 
 import pytest
 
-from parsec_tui.core.quantities import find_quantities, format_si, parse_quantity
+from parsec_tui.core.quantities import find_quantities, parse_quantity
+from parsec_tui.core.units import file_value, format_quantity
 
 
 @pytest.mark.parametrize("text, kind, si", [
@@ -120,10 +121,19 @@ def test_unknown_type_is_a_programming_error():
         parse_quantity("30 cm", "weight")
 
 
-def test_format_si():
-    assert format_si("distance", 0.3) == "30 cm"
-    assert format_si("angle", 10.0) == "10°"
-    assert format_si("speed", 0.05) == "5 cm/s"
+def test_one_formatter_shows_si_values_as_people_say_them():
+    assert format_quantity("m", 0.3) == "30 cm"
+    assert format_quantity("m", 1.5) == "1.50 m"
+    assert format_quantity("deg", 10.0) == "10°"
+    assert format_quantity("m/s", 0.05) == "5 cm/s"
+
+
+def test_file_values_are_read_in_the_si_unit_asked_for():
+    assert file_value("30 cm", "m") == pytest.approx(0.3)
+    assert file_value("20 deg", "deg") == 20.0
+    assert file_value("1 foot", "m") == pytest.approx(0.3048)  # through pint
+    with pytest.raises(ValueError):
+        file_value("hot", "m")
 
 
 # --- mechanisms added for the value benchmark (bench/values_bench.py); the sentences

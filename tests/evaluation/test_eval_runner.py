@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from parsec_tui.cli import main
-from parsec_tui.core.engine import DialogueState
+from parsec_tui.core.state import DialogueState
 from parsec_tui.core.methods import METHODS, QueryMethod, register_method
 from parsec_tui.evaluation.cli_eval import build_tasks
 from parsec_tui.evaluation.runner import run_study

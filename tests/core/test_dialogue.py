@@ -6,7 +6,11 @@ node order for ties, so every sequence below follows from Alg. 1-3 and III-D by 
 
 import pytest
 
-from parsec_tui.core.engine import VALUE, Answer, AnswerError, Dialogue
+from parsec_tui.errors import AnswerError
+
+from parsec_tui.core.dialogue import Dialogue
+
+from parsec_tui.core.turns import VALUE, Answer
 from parsec_tui.core.feedback import ElementScores
 from parsec_tui.core.simulated_user import SimulatedUser
 from parsec_tui.core.tree import ParsecTree

@@ -8,7 +8,8 @@ from pathlib import Path
 import pytest
 
 from parsec_tui.core.domain import load_domain
-from parsec_tui.core.engine import Answer, Dialogue
+from parsec_tui.core.dialogue import Dialogue
+from parsec_tui.core.turns import Answer
 from parsec_tui.core.feedback import FeedbackScorer
 from parsec_tui.core.methods import available_methods
 from parsec_tui.core.simulated_user import SimulatedUser
@@ -24,7 +25,7 @@ def kitchen():
     return domain, ParsecTree.build(domain), FeedbackScorer(domain)
 
 
-def run(kitchen, text, intended, method="eig", noise=0.0, seed=0, grounding=None):
+def run(kitchen, text, intended, method="eig", noise=0.0, seed=0, grounding=None, lexicon=None):
     domain, tree, scorer = kitchen
     wanted = []
     for key in intended:
@@ -33,7 +34,7 @@ def run(kitchen, text, intended, method="eig", noise=0.0, seed=0, grounding=None
             c = c.with_value(lifted, DEFAULT_VALUES[lifted])
         wanted.append(c)
     user = SimulatedUser(domain, wanted, noise=noise, seed=seed)
-    dialogue = Dialogue(tree, scorer, text, method, seed=seed, grounding=grounding)
+    dialogue = Dialogue(tree, scorer, text, method, seed=seed, grounding=grounding, lexicon=lexicon)
     q = dialogue.question
     while q is not None:
         q = dialogue.answer(user.respond(q))
@@ -199,30 +200,28 @@ def test_user_that_rejects_everything_ends(kitchen):
 
 
 def test_learned_words_are_remembered_per_user_and_domain(kitchen, tmp_path):
-    from parsec_tui.core import methods_plus
+    from parsec_tui.session.lexicon import UserLexicon
 
     domain, tree, scorer = kitchen
     text = "tip the mug into the tupperware"
     assert "tupperware" in scorer.score(text).unknown
     before = run(kitchen, text, ["above(cup, bowl)"])
-    methods_plus.LEARNING.enable("robin", tmp_path)
-    try:
-        run(kitchen, text, ["above(cup, bowl)"])  # teaches: tupperware -> bowl
-        saved = list(tmp_path.glob("robin--*.json"))
-        assert saved and "tupperware" in saved[0].read_text()
-        after = run(kitchen, text, ["above(cup, bowl)"])
-        assert after.yes_no_questions < before.yes_no_questions
-        methods_plus.LEARNING.enable("someone-else", tmp_path)
-        other = run(kitchen, text, ["above(cup, bowl)"])
-        assert other.yes_no_questions == before.yes_no_questions  # not shared across users
-    finally:
-        methods_plus.LEARNING.disable()
+    robin = UserLexicon("robin", tmp_path)
+    run(kitchen, text, ["above(cup, bowl)"], lexicon=robin)  # teaches: tupperware -> bowl
+    saved = list(tmp_path.glob("robin--*.json"))
+    assert saved and "tupperware" in saved[0].read_text()
+    after = run(kitchen, text, ["above(cup, bowl)"], lexicon=robin)
+    assert after.yes_no_questions < before.yes_no_questions
+    other = run(kitchen, text, ["above(cup, bowl)"], lexicon=UserLexicon("someone-else", tmp_path))
+    assert other.yes_no_questions == before.yes_no_questions  # not shared across users
 
 
-def test_learning_is_off_by_default():
-    from parsec_tui.core import methods_plus
+def test_a_dialogue_without_a_lexicon_learns_nothing(kitchen, tmp_path, monkeypatch):
+    from parsec_tui.session import lexicon
 
-    assert not methods_plus.LEARNING.enabled
+    monkeypatch.setattr(lexicon, "default_lexicon_dir", lambda: tmp_path)
+    run(kitchen, "tip the mug into the tupperware", ["above(cup, bowl)"])
+    assert not list(tmp_path.iterdir())
 
 
 def test_robust_variant_survives_a_noisy_user(kitchen):
@@ -242,7 +241,7 @@ def test_robust_variant_survives_a_noisy_user(kitchen):
     ("cleaning", "that felt a bit much"),
 ])
 def test_a_consistent_user_is_never_asked_the_same_question_twice(method, scenario_name, explanation):
-    from parsec_tui.core.engine import Dialogue
+    from parsec_tui.core.dialogue import Dialogue
     from parsec_tui.core.feedback import FeedbackScorer
     from parsec_tui.core.simulated_user import SimulatedUser
     from parsec_tui.core.tree import ParsecTree

@@ -1,0 +1,199 @@
+"""The Bayesian questioner: a posterior over leaves, questions by
+expected information gain, values read from the sentence, several constraints at once.
+
+Registered methods
+------------------
+* ``eig``        posterior over leaves + expected-information-gain questions + proposal
+                 stop rule; values from the sentence are confirmed inside the leaf question;
+                 failure-grounded when a Grounding is given; corrections and "not sure".
+* ``eig-robust`` ``eig`` that accepts a proposal only at posterior ≥ 0.97 (noisy users).
+* ``eig-multi``  ``eig``, then each further clause of the explanation ("... and stay away
+                 from my head") is searched for its own constraint, with a "nothing more"
+                 hypothesis that ends the search after one "no".
+
+The model (documented here because the numbers depend on it)
+------------------------------------------------------------
+Hypotheses are the leaves l (fully parameterised constraints). The posterior is
+
+    P(l | E, G, A) ∝ P(E | l) · P(G | l) · Π_t P(a_t | q_t, l)
+
+* Explanation E (semantic likelihood). A leaf's *components* are its predicate (the
+  function, merged with its lifted type: "upright"/"tilt" both speak for the predicate)
+  and each discrete argument. Each component of the intended constraint is mentioned
+  with probability θ; any other element is mentioned spuriously with probability φ.
+  The feedback scorer's v ∈ [0, 1] is read as the probability that the explanation
+  mentions the element, so a component contributes the ratio
+        r(v) = (θ·v + (1-θ)(1-v)) / (φ·v + (1-φ)(1-v)),
+  which rewards mentioned components (r(1) = θ/φ) and mildly penalises unmentioned ones
+  (r(0) = (1-θ)/(1-φ) < 1: an Occam factor against many-parameter leaves). Pronouns
+  are weaker mentions than nouns (v halved), a possessive before a matched noun
+  ("my coffee") is a modifier (v quartered). A quantity in the sentence is a mention
+  of its lifted type, and its bound ("at least" vs "within") agrees or disagrees with
+  the predicate's bound (min_distance is a minimum, max_* and upright a maximum). For
+  two same-typed arguments of an asymmetric relation, English puts the figure before
+  the relation word and the ground after it ("the cup over the bowl"), which orders them.
+* Grounding G (failure evidence). If l is the fix, the failed plan violates it, up to a
+  grounding error ε. Evidence about the other leaves does not depend on which one is
+  intended, so only l's own predicate matters: a violated leaf gets (1-ε)/q, a satisfied
+  one ε/(1-q), where q is the fraction of evaluated leaves the failed plan violates.
+  Likewise the feasibility screen (``planning.feasibility``: each candidate
+  re-planned alone): a leaf the robot cannot satisfy while doing its skill gets ε_f/(1-r), one it
+  can (1-ε_f)/r. This evidence chooses among the instances of each kind of fix rather
+  than shrinking the kind (``sensible_instance_prior``).
+* Answers A. The user answers truthfully with probability 1-η (yes iff the node is part
+  of l, as the simulated user and Algorithm 2 define relevance); "not sure" has the same
+  likelihood under every leaf, so it changes nothing; a correction is a "no" to the node
+  plus a new explanation weighed like E.
+
+Question choice: the node (type, combination or leaf) with the largest expected
+information gain H(P(yes)) - H(η) over the posterior. Stop rule: when the top leaf has
+posterior ≥ PROPOSE, ask it (the proposal is a leaf question and counts as a yes/no
+question); a "yes" that lifts it to ≥ ACCEPT ends the dialogue. Because no answer prunes
+anything, a noisy "no" can be undone: a contradicted branch regains mass and is re-asked
+(each node at most MAX_ASKS times).
+"""
+
+from __future__ import annotations
+
+from __future__ import annotations
+
+import re
+from collections.abc import Sequence
+
+import numpy as np
+
+from parsec_tui.core.domain import Constraint, Domain
+from parsec_tui.core.methods.base import QueryMethod, Run
+from parsec_tui.core.methods.eig.evidence import Evidence, evidence_from
+from parsec_tui.core.methods.eig.model import LeafModel, grounding_log_likelihood, leaf_log_likelihood, \
+    sensible_instance_prior
+from parsec_tui.core.methods.eig.search import ACCEPT, MAX_ASKS, USER_PRIOR, Search, ranking, run_search
+from parsec_tui.core.methods.eig.values import value_from_sentence
+from parsec_tui.core.state import DialogueState
+
+USER_PRIOR_ROBUST = np.array([0.8, 0.2])  # eig-robust expects more careless answers
+ACCEPT_ROBUST = 0.97  # eig-robust: for users whose answers may be wrong
+CLAUSE_BUDGET = 2  # questions at most for each further clause of eig-multi
+
+
+class _PosteriorMethod(QueryMethod):
+    multi = False
+    accept = ACCEPT
+    # A careful user is never asked the same thing twice (the engine's promise);
+    # eig-robust, for unreliable answers, re-asks contradicted ones up to MAX_ASKS times.
+    reask_only_contradicted = True
+    max_asks = 1
+    user_prior = USER_PRIOR
+
+    def run(self, state: DialogueState, explanation: str) -> Run:
+        model = LeafModel.of(state.tree)
+        learned = state.lexicon.learned(state.domain) if state.lexicon is not None else {}
+        ev = evidence_from(state, explanation, state.scores, learned)
+
+        def values_for(constraint: Constraint):
+            return value_from_sentence(state, ev, constraint)
+
+        ground, _ = grounding_log_likelihood(model, state, ev, values_for)
+        prior = sensible_instance_prior(model, ground)
+        log_post = prior + leaf_log_likelihood(model, state.domain, ev)
+        search = Search(state, model, ev, log_post, exclude=set(state.excluded),
+                        accept=self.accept, user_prior=np.array(self.user_prior),
+                        reask_only_contradicted=self.reask_only_contradicted, max_asks=self.max_asks)
+        state.leaf_ranking = ranking(search)
+        found: list[Constraint] = []
+        first = yield from run_search(state, search, values_for)
+        if first is None:
+            return None
+        found.append(first)
+        if self.multi:
+            clauses = []
+            for clause in further_clauses(explanation):
+                clause_ev = evidence_from(state, clause, None, learned)
+                clauses.append((clause_ev, leaf_log_likelihood(model, state.domain, clause_ev)))
+            if clauses:
+                # the clause that best explains the constraint just found is done
+                j_first = next(j for j, c in enumerate(model.constraints) if c.key == first.key)
+                explained = max(range(len(clauses)), key=lambda k: clauses[k][1][j_first] - clauses[k][1].max())
+                clauses = [c for k, c in enumerate(clauses) if k != explained]
+            for clause_ev, clause_log in clauses:
+                if not _names_a_predicate(clause_ev):
+                    continue
+                clause_log = clause_log + prior
+
+                def clause_values(constraint: Constraint, _ev=clause_ev):
+                    return value_from_sentence(state, _ev, constraint)
+
+                # "nothing more" starts as likely as all the clause's leaves together, and
+                # a clause gets a few questions at most: it is an offer, not a new search
+                more = Search(state, model, clause_ev, clause_log, none_log=float(np.logaddexp.reduce(clause_log)),
+                              exclude={c.key for c in found} | set(state.excluded), found=list(found),
+                              budget=CLAUSE_BUDGET, accept=self.accept, user_prior=np.array(self.user_prior),
+                              max_asks=self.max_asks)
+                state.leaf_ranking = ranking(more)
+                extra = yield from run_search(state, more, clause_values)
+                if extra is not None:
+                    found.append(extra)
+        resolved = []
+        for constraint in found:
+            if not constraint.is_resolved(state.domain):
+                constraint = yield from state.resolve(constraint)
+            resolved.append(constraint)
+        if state.lexicon is not None and ev.unknown:
+            state.lexicon.teach(state.domain, ev.unknown, _taught_elements(state.domain, ev, resolved))
+        return resolved
+
+
+
+def further_clauses(explanation: str) -> list[str]:
+    """The coordinated clauses after the first ("keep it upright and stay away from me")."""
+    parts = re.split(r"\s*(?:;|\band also\b|\bas well as\b|\balso\b|\bplus\b|,?\s*\band\b)\s*",
+                     explanation, flags=re.I)
+    parts = [p.strip(" ,.!") for p in parts if p and len(p.split()) >= 2]
+    return parts if len(parts) >= 2 else []
+
+
+def _names_a_predicate(ev: Evidence) -> bool:
+    """A clause asks for its own constraint only if it names a relation or a quantity."""
+    return any(v >= 0.99 for v, _ in ev.function_scores) or bool(ev.quantities)
+
+
+
+def _taught_elements(domain: Domain, ev: Evidence, confirmed: Sequence[Constraint]) -> list[str]:
+    """The confirmed constraint's arguments the explanation did not name: what unknown
+    words most likely meant ("put it in the Tupperware" -> bowl, and the held cup)."""
+    out = []
+    for c in confirmed:
+        for arg, tname in zip(c.args, c.function.params):
+            if domain.types[tname].lifted:
+                continue
+            if ev.values.get(arg, 0.0) < 0.5:
+                out.append(arg)
+    return list(dict.fromkeys(out))
+
+
+
+class EIGMethod(_PosteriorMethod):
+    name = "eig"
+    description = "posterior over leaves (explanation + failed plan), information-gain questions, values confirmed in the question"
+    multi = False
+
+
+class EIGMultiMethod(_PosteriorMethod):
+    name = "eig-multi"
+    description = "eig, and one more constraint per further clause of the explanation"
+    multi = True
+
+
+class EIGRobustMethod(_PosteriorMethod):
+    name = "eig-robust"
+    description = "eig for an unreliable user: a yes ends the dialogue only at posterior 0.97"
+    """Same model; it asks for more confirmation before accepting (for noisy answers,
+    e.g. speech recognition), at the price of about one more question."""
+
+    accept = ACCEPT_ROBUST
+    user_prior = USER_PRIOR_ROBUST
+    reask_only_contradicted = False  # confirming again is the point
+    max_asks = MAX_ASKS
+
+
+METHODS = (EIGMethod, EIGMultiMethod, EIGRobustMethod)

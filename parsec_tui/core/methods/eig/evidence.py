@@ -1,0 +1,142 @@
+"""What one text says about the domain (explanation, clause or correction): element
+mentions with pronoun and possessive discounts, the predicate's own words, and the
+quantities in it."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+from parsec_tui.core.domain import Domain
+from parsec_tui.core.feedback import ElementScores, FeedbackScorer
+from parsec_tui.core.quantities import Quantity, find_quantities
+from parsec_tui.core.state import DialogueState
+from parsec_tui.core.text import PERSONAL_PRONOUNS, POSSESSIVES, words
+
+PRONOUN_WEIGHT, MODIFIER_WEIGHT = 0.8, 0.3  # a pronoun is a weaker mention; "my coffee" a modifier
+
+
+@dataclass
+class Evidence:
+    """What one text says about the domain: element mentions, predicate mentions, quantities."""
+
+    text: str
+    values: dict[str, float]  # element -> mention probability (after pronoun discounts)
+    positions: dict[str, int]  # element -> token index of its evidence word
+    function_scores: list[tuple[float, int | None]]  # per domain function variant
+    quantities: list[Quantity]
+    unknown: tuple[str, ...] = ()
+
+
+def _function_scores(state: DialogueState, tokens: Sequence[str]) -> list[tuple[float, int | None]]:
+    """v for each function variant from its own exact/similar words (the domain's
+    ``functions[].exact/similar``, meant for methods beyond the paper)."""
+    scorer = state.scorer
+    out = []
+    for fn in state.domain.functions:
+        best, where = 0.0, None
+        for i, word in enumerate(tokens):
+            v = _function_word_score(scorer, fn, word)
+            if v > best:
+                best, where = v, i
+        out.append((best, where))
+    return out
+
+
+_FN_CACHE: dict[tuple[int, str, str], float] = {}
+
+
+def _function_word_score(scorer: FeedbackScorer | None, fn, word: str) -> float:
+    if scorer is None:
+        forms = {word, word[:-1]} if word.endswith("s") else {word}
+        return 1.0 if forms & fn.exact else 0.0
+    return _mention(scorer, scorer.function_similarity(fn, word))
+
+
+def evidence_from(state: DialogueState, text: str, scores: ElementScores | None = None,
+                  learned: dict[str, dict[str, float]] | None = None) -> Evidence:
+    """The evidence in ``text``; ``learned``: words the person taught (word -> element weights)."""
+    if scores is None:
+        if state.scorer is None:
+            scores = ElementScores(text, {})
+        else:
+            scores = state.scorer.score(text)
+    # Every word, stop words included: relation words ("over", "above", "under") are on
+    # the standard stop list, but they name the predicate.
+    tokens = words(text)
+    quantities = find_quantities(text)
+    # words that are part of a quantity ("a foot", "two hands") name a size, not a thing
+    outside = text
+    for q in quantities:
+        outside = outside[:q.span[0]] + " " * (q.span[1] - q.span[0]) + outside[q.span[1]:]
+    outside_words = set(words(outside))
+    values: dict[str, float] = {}
+    positions: dict[str, int] = {}
+    for element, v in _explained_away(state.domain, scores, state.scorer).items():
+        v = _mention(state.scorer, v)
+        word = scores.evidence.get(element)
+        index = tokens.index(word) if word in tokens else None
+        if word is not None and word not in outside_words and element in state.domain.values \
+                and not state.domain.types[state.domain.values[element].type].lifted:
+            v = 0.0
+        if word in PERSONAL_PRONOUNS:
+            following = tokens[index + 1] if index is not None and index + 1 < len(tokens) else None
+            matched_next = following is not None and any(
+                w == following for e, w in scores.evidence.items() if e != element)
+            v *= MODIFIER_WEIGHT if (word in POSSESSIVES and matched_next) else PRONOUN_WEIGHT
+        values[element] = v
+        if index is not None:
+            positions[element] = index
+    # Words this user taught in earlier sessions.
+    for word in scores.unknown:
+        for element, weight in (learned or {}).get(word, {}).items():
+            if weight > values.get(element, 0.0):
+                values[element] = weight
+                if word in tokens:
+                    positions[element] = tokens.index(word)
+    return Evidence(text, values, positions, _function_scores(state, tokens),
+                    quantities, tuple(scores.unknown))
+
+
+def _mention(scorer, v: float) -> float:
+    """A WordNet similarity as a mention probability: 1 for an exact word, falling to 0
+    at the scorer's threshold (below which it already counts nothing), so that a
+    similarity just above it ("safe" ~ bowl 0.82) is a faint mention, not a strong one."""
+    if v >= 1.0 or scorer is None or v <= 0.0:
+        return v
+    t = getattr(scorer, "threshold", 0.0)
+    return max(0.0, (v - t) / (1.0 - t)) if t < 1.0 else v
+
+
+def _explained_away(domain: Domain, scores: ElementScores, scorer=None) -> dict[str, float]:
+    """One word names one thing: when a word matches a value exactly, its WordNet
+    similarity to sibling values ("cup" ~ bowl 0.93) is no mention of them."""
+    by_word: dict[str, list[str]] = {}
+    for element, word in scores.evidence.items():
+        if element in domain.values and not domain.types[domain.values[element].type].lifted:
+            by_word.setdefault(word, []).append(element)
+    values = dict(scores.values)
+    if scorer is not None:
+        # A word that exactly names several values ("arm": the robot arm, Alex's arms)
+        # goes to the one the rest of the sentence also names ("robot arm").
+        support: dict[str, int] = {}
+        exact_by_token = []
+        for token in scores.tokens:
+            forms = scorer.lemmas(token)
+            hits = [name for name, value in domain.values.items()
+                    if not domain.types[value.type].lifted and forms & value.exact]
+            exact_by_token.append(hits)
+            for name in hits:
+                support[name] = support.get(name, 0) + 1
+        for hits in exact_by_token:
+            if len(hits) > 1:
+                most = max(support[h] for h in hits)
+                for h in hits:
+                    if support[h] < most and values.get(h, 0.0) >= 1.0:
+                        values[h] = support[h] / most
+    for word, elements in by_word.items():
+        best = max(values[e] for e in elements)
+        for e in elements:
+            if values[e] < best:
+                values[e] *= 1.0 - best
+    return values

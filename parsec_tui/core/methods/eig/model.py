@@ -1,0 +1,214 @@
+"""The hypothesis model: the leaves as hypotheses, and the likelihoods of the explanation
+(P(E | l)) and of the failed plan (P(G | l)), with the prior over instances of a kind of fix.
+The constants are chosen a priori (see the package docstring) and checked on the held-out
+set in data/heldout/, never fitted to the eval corpus."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from parsec_tui.core.domain import Constraint, Domain
+from parsec_tui.core.grounding import FAMILY_BOUND, optional_feasible, violation_probability
+from parsec_tui.core.methods.eig.evidence import Evidence
+from parsec_tui.core.state import DialogueState
+from parsec_tui.core.tree import COMBO, ROOT, TYPE, Node, ParsecTree
+
+THETA = 0.7  # a component of the intended constraint is mentioned
+PHI = 0.03  # any other element is mentioned spuriously
+EPSILON_GROUNDING = 0.05  # the failed plan's verdict on the intended constraint is wrong
+EPSILON_FEASIBLE = 0.05  # the intended constraint is one the planner cannot satisfy
+BOUND_AGREEMENT = 3.0
+ORDER_AGREEMENT = 3.0
+
+
+@dataclass
+class LeafModel:
+    """Per tree: the leaves as hypotheses and which nodes a "yes" is true for."""
+
+    tree: ParsecTree
+    leaves: list[Node]
+    constraints: list[Constraint]
+    relevant: np.ndarray  # [node, leaf] bool: a truthful user says yes to node if l intended
+    askable: list[Node]
+    index: dict[int, int] = field(default_factory=dict)  # leaf node id -> hypothesis index
+    single: dict[str, Node] = field(default_factory=dict)  # element -> its one-parameter node
+    relevant_float: np.ndarray | None = None
+    same_as: np.ndarray | None = None  # node id -> the first node asking the same thing
+    leaf_ids: np.ndarray | None = None  # node id of each hypothesis
+
+    @classmethod
+    def of(cls, tree: ParsecTree) -> "LeafModel":
+        """The tree's model, built once per tree (the tree keeps it)."""
+        return tree.derived("eig.LeafModel", lambda: cls._build(tree))
+
+    @classmethod
+    def _build(cls, tree: ParsecTree) -> "LeafModel":
+        leaves = [n for n in tree.leaves if n.constraint is not None]
+        constraints = [n.constraint for n in leaves]
+        relevant = np.zeros((len(tree.nodes), len(leaves)), dtype=bool)
+        leaf_types = [set(c.function.params) for c in constraints]
+        leaf_params = [c.parameters for c in constraints]
+        for node in tree.nodes:
+            if node.kind == ROOT:
+                continue
+            for j, c in enumerate(constraints):
+                if node.constraint is not None:
+                    relevant[node.id, j] = node.constraint.key == c.key
+                elif node.kind == TYPE:
+                    relevant[node.id, j] = node.params[0] in leaf_types[j]
+                else:
+                    relevant[node.id, j] = node.param_set <= leaf_params[j]
+        askable = [n for n in tree.nodes if n.kind != ROOT]
+        model = cls(tree, leaves, constraints, relevant, askable)
+        model.index = {n.id: j for j, n in enumerate(leaves)}
+        model.relevant_float = relevant.astype(float)
+        # nodes whose answer is the same under every leaf ask the same thing
+        # ("Is the problem about an angle?" / "Is it about an angle?")
+        seen: dict[bytes, int] = {}
+        model.same_as = np.array([seen.setdefault(np.packbits(relevant[n.id]).tobytes(), n.id)
+                                  for n in tree.nodes])
+        model.leaf_ids = np.array([n.id for n in leaves])
+        # the node that asks about one value or type alone ("Is it about the bowl?")
+        model.single = {n.params[0]: n for n in tree.nodes if n.kind in (COMBO, TYPE) and len(n.params) == 1}
+        return model
+
+
+
+def _ratio(v: float) -> float:
+    v = min(max(v, 0.0), 1.0)
+    return (THETA * v + (1 - THETA) * (1 - v)) / (PHI * v + (1 - PHI) * (1 - v))
+
+
+
+def sensible_instance_prior(model: LeafModel, ground: np.ndarray) -> np.ndarray:
+    """log P(l | G), up to a constant, when the person picks a kind of fix, then a
+    *sensible* instance of it. (A modelling choice, not a derivation: the kind's weight
+    is set by its best instance, not by all of them.)
+
+    Uniform over constraint variants (the user first means a kind of constraint, as the
+    tree groups them, so a variant with 90 argument pairs does not outweigh one with 10),
+    then over the variant's instances as weighted by ``ground`` = log P(G | l), the
+    failed-plan evidence (uniform without it). That evidence (violated, feasible) says
+    which argument choices of a variant make sense in this scene; it should pick among
+    them, not shrink the variant: "keep the cup over the X" has 40 argument choices of
+    which the robot can do a handful, and those few inherit the variant's whole prior
+    share instead of 7/40 of it. A variant keeps its share in proportion to how plausible its best instance is
+    (exp of its best evidence relative to the best anywhere), so a kind of fix with no
+    sensible instance still loses.
+    """
+    out = np.empty(len(model.constraints))
+    groups: dict[str, list[int]] = {}
+    for j, c in enumerate(model.constraints):
+        groups.setdefault(c.function.variant, []).append(j)
+    best = float(ground.max()) if len(ground) else 0.0
+    parts = _argument_log_weights(model)
+    for idx in groups.values():
+        g = ground[idx]
+        w = g + parts[idx]
+        out[idx] = -math.log(len(groups)) + w - np.logaddexp.reduce(w) + (g.max() - best)
+    return out
+
+
+def _argument_log_weights(model: LeafModel) -> np.ndarray:
+    """An argument is first a whole (Alex, the robot arm), then that whole itself or one
+    of its parts (``part_of`` in the domain): half for the whole, the other half shared
+    by its parts. So a part is meant less often than its whole unless it is named, and
+    a whole with parts weighs as much in all as a value without any."""
+    domain = model.tree.domain
+    parts_of: dict[str, int] = {}
+    for value in domain.values.values():
+        if getattr(value, "part_of", None):
+            parts_of[value.part_of] = parts_of.get(value.part_of, 0) + 1
+
+    def weight(name: str) -> float:
+        value = domain.values.get(name)
+        whole = getattr(value, "part_of", None)
+        if whole:
+            return -math.log(2 * parts_of[whole])
+        return -math.log(2) if name in parts_of else 0.0
+
+    return np.array([sum(weight(a) for a in c.args) for c in model.constraints])
+
+
+def leaf_log_likelihood(model: LeafModel, domain: Domain, ev: Evidence) -> np.ndarray:
+    """log P(E | l) for every leaf, up to a constant."""
+    fn_index = {fn.variant: i for i, fn in enumerate(domain.functions)}
+    quantity_types = {q.lifted_type for q in ev.quantities}
+    out = np.zeros(len(model.constraints))
+    for j, c in enumerate(model.constraints):
+        fn = c.function
+        v_fn, fn_pos = ev.function_scores[fn_index[fn.variant]]
+        lifted = [t for t in fn.params if domain.types[t].lifted]
+        v_pred = max([v_fn] + [ev.values.get(t, 0.0) for t in lifted]
+                     + [1.0 for t in lifted if t in quantity_types])
+        log = math.log(_ratio(v_pred))
+        discrete = [(a, t) for a, t in zip(c.args, fn.params) if not domain.types[t].lifted]
+        for arg, tname in discrete:
+            v_arg = max(ev.values.get(arg, 0.0), 0.5 * ev.values.get(tname, 0.0))
+            log += math.log(_ratio(v_arg))
+        # the bound the sentence put on a quantity agrees with the predicate's bound?
+        family_bound = FAMILY_BOUND.get(fn.name)
+        for q in ev.quantities:
+            if q.lifted_type in lifted and q.bound and family_bound:
+                log += math.log(BOUND_AGREEMENT if q.bound == family_bound else 1 / BOUND_AGREEMENT)
+        # figure before the relation word, ground after it
+        if (len(discrete) == 2 and not fn.symmetric and discrete[0][1] == discrete[1][1]
+                and fn_pos is not None):
+            log += math.log(_order_factor(ev.positions.get(discrete[0][0]),
+                                          ev.positions.get(discrete[1][0]), fn_pos))
+        out[j] = log
+    return out
+
+
+def _order_factor(figure: int | None, ground: int | None, relation: int) -> float:
+    score = 0
+    if figure is not None:
+        score += 1 if figure < relation else -1
+    if ground is not None:
+        score += 1 if ground > relation else -1
+    return ORDER_AGREEMENT ** (score / 2)
+
+
+# Plausible limits a person might ask for, a priori (log-uniform between the two): a
+# leaf whose value is still unknown is violated by the failed plan with the probability
+
+
+def grounding_log_likelihood(model: LeafModel, state: DialogueState, ev: Evidence,
+                             values_for) -> tuple[np.ndarray, dict[str, float | None]]:
+    """log P(G | l): if l is the fix, the failed plan violates it (up to ε); evidence on
+    the other leaves is the same whichever is intended, so only l's own verdict counts,
+    relative to how often the plan violates a leaf at all (q)."""
+    out = np.zeros(len(model.constraints))
+    verdicts: dict[str, float | None] = {}
+    if state.grounding is None:
+        return out, verdicts
+    valued = [values_for(c)[0] for c in model.constraints]  # with the sentence's values, once per leaf
+    for c, v in zip(model.constraints, valued):
+        verdicts[c.key] = violation_probability(state.grounding, state.domain, v)
+    judged = [v for v in verdicts.values() if v is not None]
+    if not judged:
+        return out, verdicts
+    q = min(max(sum(judged) / len(judged), 1e-3), 1 - 1e-3)
+    for j, c in enumerate(model.constraints):
+        p = verdicts[c.key]
+        if p is None:
+            continue
+        fix = (1 - EPSILON_GROUNDING) * p + EPSILON_GROUNDING * (1 - p)  # P(G_l | l is the fix)
+        other = q * p + (1 - q) * (1 - p)  # P(G_l | some other leaf is)
+        out[j] = math.log(fix / other)
+    # Re-planned with each candidate (PlanGrounding.feasible): the fix is one the robot can
+    # satisfy while doing its skill, up to ε (a person may ask for the impossible; the
+    # planner then says so). Same form as above, with r = the share of feasible leaves.
+    feasible = {c.key: optional_feasible(state.grounding, v) for c, v in zip(model.constraints, valued)}
+    screened = [f for f in feasible.values() if f is not None]
+    if screened:
+        r = min(max(sum(screened) / len(screened), 1e-3), 1 - 1e-3)
+        for j, c in enumerate(model.constraints):
+            f = feasible[c.key]
+            if f is not None:
+                out[j] += math.log((1 - EPSILON_FEASIBLE) / r) if f else math.log(EPSILON_FEASIBLE / (1 - r))
+    return out, verdicts
+

@@ -1,0 +1,150 @@
+"""What a query method sees and may do during one dialogue: the scores, the answers
+so far, and ``ask`` / ``resolve``, which keep the engine's promises."""
+
+from __future__ import annotations
+
+import random
+from collections.abc import Callable, Generator, Iterable, Sequence
+from typing import Protocol
+
+from parsec_tui.core.answers import polarity
+from parsec_tui.core.domain import Constraint, Domain
+from parsec_tui.core.feedback import ElementScores, FeedbackScorer
+from parsec_tui.core.grounding import Grounding
+from parsec_tui.core.scoring import score_tree
+from parsec_tui.core.tree import TYPE, Node, ParsecTree
+from parsec_tui.core.turns import VALUE, YES_NO, Answer, Question
+
+
+def node_scores(tree: ParsecTree, scores: ElementScores) -> tuple[float, ...]:
+    """ScoreTree once per tree and explanation scores (eval reuses them across trials);
+    the tree keeps them, keyed by the scores' values (all that decides them)."""
+    key = ("node_scores", tuple(sorted(scores.values.items())))
+    return tree.derived(key, lambda: tuple(score_tree(tree, scores.values)))
+
+
+class Lexicon(Protocol):
+    """Words a person taught in earlier sessions ("the tupperware" -> bowl). The session
+    layer owns one (``parsec_tui.session.lexicon``) and passes it in; a dialogue without
+    one (eval, tests) neither reads nor writes any."""
+
+    def learned(self, domain: Domain) -> dict[str, dict[str, float]]:
+        """word -> {element: weight in [0, 1]}."""
+
+    def teach(self, domain: Domain, words: Sequence[str], elements: Sequence[str]) -> None:
+        """Remember that ``words`` meant ``elements`` (the dialogue confirmed them)."""
+
+
+class DialogueState:
+    """What a query method can see and do: scores, answers so far, and ``ask``.
+
+    It enforces the engine's promises: no node is asked twice, and a "no" to a
+    parameter set rules out every node that contains it (a consistent user cannot
+    want a constraint over a set they rejected).
+    """
+
+    def __init__(self, tree: ParsecTree, scores: ElementScores, seed: int | None,
+                 exclude: Iterable[str] = (), grounding: Grounding | None = None,
+                 scorer: FeedbackScorer | None = None, lexicon: Lexicon | None = None):
+        self.tree = tree
+        self.domain = tree.domain
+        self.scores = scores
+        self.scorer = scorer
+        self.node_scores = node_scores(tree, scores)
+        self.rng = random.Random(seed)
+        # One random key per node = a shuffled child order, fixed for this dialogue
+        # (the paper's shuffled trials). seed=None keeps the domain's own order.
+        if seed is None:
+            self.tiebreak = [float(n.id) for n in tree.nodes]
+        else:
+            self.tiebreak = [self.rng.random() for _ in tree.nodes]
+        self.grounding = grounding
+        self.lexicon = lexicon
+        self.answers: dict[int, str] = {}  # node id -> answer kind
+        self.pruned = [False] * len(tree.nodes)
+        self.excluded = set(exclude)
+        for key in self.excluded:
+            if key in tree.by_key:
+                self.pruned[tree.by_key[key].id] = True
+        self.turns: list[tuple[Question, Answer]] = []
+        # A method with its own belief over the leaves (e.g. a posterior) sets this, so a
+        # display can show what the method itself ranks first: () -> [(leaf, belief)].
+        self.leaf_ranking: Callable[[], list[tuple[Node, float]]] | None = None
+        self.yes_no_questions = 0
+        self.followups = 0
+
+    # ---------------------------------------------------------------- ordering
+    def by_score(self, nodes: Iterable[Node]) -> list[Node]:
+        """Highest score first; ties in this dialogue's shuffled order."""
+        return sorted(nodes, key=lambda n: (-self.node_scores[n.id], self.tiebreak[n.id]))
+
+    def shuffled(self, nodes: Iterable[Node]) -> list[Node]:
+        return sorted(nodes, key=lambda n: self.tiebreak[n.id])
+
+    # ---------------------------------------------------------------- asking
+    def is_open(self, node: Node) -> bool:
+        return not self.pruned[node.id]
+
+    def record(self, question: Question, answer: Answer) -> None:
+        self.turns.append((question, answer))
+        if question.kind == YES_NO:
+            self.yes_no_questions += 1
+        else:
+            self.followups += 1
+
+    def pose(self, question: Question) -> Generator[Question, Answer, Answer]:
+        """Ask ``question`` as it is and record the answer (``ask`` words it from the node)."""
+        answer = yield question
+        self.record(question, answer)
+        self.answers[question.node.id] = answer.kind
+        return answer
+
+    def ask(self, node: Node, text: str | None = None) -> Generator[Question, Answer, str]:
+        """Ask whether ``node`` is relevant; returns the answer kind.
+
+        A node already answered is not asked again: its earlier answer is returned.
+        """
+        if node.id in self.answers:
+            return self.answers[node.id]
+        twin = self.tree.twin.get(node.id)
+        if twin is not None and twin in self.answers:  # the same question, already answered
+            self.answers[node.id] = self.answers[twin]
+            return self.answers[node.id]
+        question = Question(YES_NO, text or node.question(self.domain), node, proposed=node.constraint)
+        answer = yield from self.pose(question)
+        if twin is not None:
+            self.answers[twin] = answer.kind
+        if answer.kind == "no" or answer.kind == "correction" and polarity(answer.text) == "no":
+            self.reject(node)  # "no, the bowl" says no to this node too
+        return answer.kind
+
+    def reject(self, node: Node) -> None:
+        """Rule out ``node`` and every node containing its parameters."""
+        if node.is_leaf:
+            self.pruned[node.id] = True
+            return
+        if node.kind == TYPE:
+            tname = node.params[0]
+            for other in self.tree.nodes:
+                if tname in self.tree.node_types[other.id]:
+                    self.pruned[other.id] = True
+            return
+        params = node.param_set
+        for other in self.tree.nodes:
+            if other.kind != TYPE and params <= other.param_set:
+                self.pruned[other.id] = True
+
+    def resolve(self, constraint: Constraint, suggested: dict[str, float] | None = None
+                ) -> Generator[Question, Answer, Constraint]:
+        """Ask a follow-up for every lifted parameter that has no value yet."""
+        for lifted_type in constraint.lifted_types(self.domain):
+            if constraint.value(lifted_type) is not None:
+                continue
+            node = self.tree.leaf(constraint.key)
+            question = Question(VALUE, constraint.followup(self.domain), node, proposed=constraint,
+                                lifted_type=lifted_type, unit=self.domain.types[lifted_type].unit,
+                                suggested=(suggested or {}).get(lifted_type))
+            answer = yield question
+            self.record(question, answer)
+            constraint = constraint.with_value(lifted_type, answer.value)
+        return constraint

@@ -1,0 +1,83 @@
+"""English text, in one place: the one contractions table, the word tokeniser, and the
+closed-class word lists (stop words, negators, pronouns, possessives, determiners,
+function words).
+
+These are grammar, not vocabulary tuned to a corpus: a closed class does not grow with
+the domain. Each list says who reads it.
+"""
+
+from __future__ import annotations
+
+import re
+
+# The one contractions table (applied in order, on lower-cased text): negations first
+# (with or without the apostrophe people skip when they type fast: "dont"), then the
+# other clitics. A possessive "'s" is dropped ("alex's arm" -> "alex arm").
+CONTRACTIONS: list[tuple[re.Pattern[str], str]] = [
+    (re.compile(r"\b(do|does|did|is|are|was|were|have|has|had|would|should|could|must|need)n'?t\b"),
+     r"\1 not"),
+    (re.compile(r"\bcan'?t\b"), "can not"), (re.compile(r"\bcannot\b"), "can not"),
+    (re.compile(r"\bwon'?t\b"), "will not"), (re.compile(r"\bshan't\b"), "shall not"),
+    (re.compile(r"\bain'?t\b"), "is not"),
+    (re.compile(r"n't\b"), " not"),
+    (re.compile(r"\bdunno\b"), "do not know"), (re.compile(r"\bidk\b"), "i do not know"),
+    (re.compile(r"'re\b"), " are"), (re.compile(r"'ve\b"), " have"), (re.compile(r"'ll\b"), " will"),
+    (re.compile(r"'d\b"), " would"), (re.compile(r"'m\b"), " am"),
+    (re.compile(r"'s\b"), ""), (re.compile(r"s'(?=\s|$)"), "s"),
+]
+
+
+def expand_contractions(text: str) -> str:
+    """Lower case, typographic apostrophes made plain, contractions expanded."""
+    text = text.lower().replace("\u2019", "'").replace("\u2018", "'").strip()
+    for pattern, replacement in CONTRACTIONS:
+        text = pattern.sub(replacement, text)
+    return text
+
+
+def words(text: str) -> list[str]:
+    """Lower-case word tokens, contractions expanded, punctuation and digits removed."""
+    return re.findall(r"[a-z]+", expand_contractions(text))
+
+
+# A standard English stop-word list (the one NLTK ships as corpora/stopwords/english),
+# copied because NLTK's downloader cannot be reached and Debian does not ship it.
+# Read by feedback scoring (III-C), which keeps a stop word that the domain lists.
+STOP_WORDS = frozenset("""
+i me my myself we our ours ourselves you you're you've you'll you'd your yours yourself
+yourselves he him his himself she she's her hers herself it it's its itself they them their
+theirs themselves what which who whom this that that'll these those am is are was were be
+been being have has had having do does did doing a an the and but if or because as until
+while of at by for with about against between into through during before after above below
+to from up down in out on off over under again further then once here there when where why
+how all any both each few more most other some such no nor not only own same so than too
+very s t can will just don don't should should've now d ll m o re ve y ain aren aren't
+couldn couldn't didn didn't doesn doesn't hadn hadn't hasn hasn't haven haven't isn isn't ma
+mightn mightn't mustn mustn't needn needn't shan shan't shouldn shouldn't wasn wasn't weren
+weren't won won't wouldn wouldn't
+""".split())
+
+# Words that negate what follows: the answer reader's polarity scope ("not wrong") and
+# the quantity reader's flipped bounds ("no closer than").
+NEGATORS = frozenset({"not", "never", "no", "n't", "without", "hardly", "nothing"})
+
+PERSONAL_PRONOUNS = frozenset({
+    "i", "me", "my", "mine", "myself", "you", "your", "yours", "yourself", "he", "him", "his",
+    "she", "her", "hers", "it", "its", "itself", "we", "us", "our", "they", "them", "their",
+    "someone", "somebody"})
+POSSESSIVES = frozenset({"my", "your", "his", "her", "its", "our", "their"})
+OBJECT_PRONOUNS = frozenset({"it", "me", "him", "them", "us", "you"})
+DETERMINERS = frozenset({"the", "a", "an", "this", "that", "these", "those", "each", "every"}) | POSSESSIVES
+
+# Function words and discourse fillers: neither polarity nor content in an answer
+# (the answer reader's "what is left names something" test).
+FUNCTION_WORDS = frozenset("""
+a an the this that these those it its is are was were be been being am i me my mine
+you your yours we our us he she they them his her their of to in on at by for with from
+as and or but so then than too very just also please well oh ah um uh er like actually
+meant mean said say saying should would could can will shall may might must do does did
+have has had having there here what which who whom when where why how one ones thing
+some any all more most much many really quite let thanks
+thank wait sorry hey ok okay instead rather about again still now yet go ahead
+least most than within under over below above minimum maximum max min tops make keep
+""".split())

@@ -1,0 +1,100 @@
+"""The turns of a dialogue: a Question the robot asks, the Answer it gets, and the
+Outcome when the dialogue ends. Plain values: every driver (TUI, ``ask``, scripts,
+the simulated user, eval) and every query method passes these around.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any, Literal
+
+from parsec_tui.core.domain import Constraint, Domain
+from parsec_tui.core.tree import Node
+
+YES_NO, VALUE = "yes_no", "value"
+AnswerKind = Literal["yes", "no", "value", "unsure", "correction"]
+
+
+@dataclass(frozen=True)
+class Question:
+    kind: str  # YES_NO | VALUE
+    text: str
+    node: Node
+    proposed: Constraint | None = None  # the constraint a yes would add (leaf questions)
+    lifted_type: str | None = None  # VALUE questions: which quantity
+    unit: str | None = None  # VALUE questions: SI unit the value is given in
+    suggested: float | None = None  # a value already read from the explanation, to confirm
+
+    def to_json(self) -> dict[str, Any]:
+        out: dict[str, Any] = {"kind": self.kind, "text": self.text, "node": self.node.id}
+        if self.proposed is not None:
+            out["proposed"] = self.proposed.key
+        if self.lifted_type:
+            out["lifted_type"] = self.lifted_type
+            out["unit"] = self.unit
+        return out
+
+
+@dataclass(frozen=True)
+class Answer:
+    kind: AnswerKind
+    value: float | None = None  # SI units (m, deg, m/s)
+    text: str = ""
+
+    @classmethod
+    def yes(cls, text: str = "yes") -> "Answer":
+        return cls("yes", text=text)
+
+    @classmethod
+    def no(cls, text: str = "no") -> "Answer":
+        return cls("no", text=text)
+
+    @classmethod
+    def unsure(cls, text: str = "not sure") -> "Answer":
+        return cls("unsure", text=text)
+
+    @classmethod
+    def of_value(cls, value: float, text: str = "") -> "Answer":
+        return cls("value", value=float(value), text=text or f"{value:g}")
+
+    @classmethod
+    def correction(cls, text: str) -> "Answer":
+        return cls("correction", text=text)
+
+    def __str__(self) -> str:
+        return self.text or self.kind
+
+
+@dataclass
+class Outcome:
+    """How a dialogue ended: the constraint(s) found, or nothing, and what it cost."""
+
+    constraints: list[Constraint]
+    yes_no_questions: int
+    followups: int
+    turns: list[tuple[Question, Answer]]
+    method: str
+    explanation: str
+
+    @property
+    def found(self) -> bool:
+        return bool(self.constraints)
+
+    @property
+    def constraint(self) -> Constraint | None:
+        return self.constraints[0] if self.constraints else None
+
+    def to_json(self, domain: Domain | None = None) -> dict[str, Any]:
+        out: dict[str, Any] = {
+            "constraint": self.constraint.key if self.constraint else None,
+            "questions": [{"text": q.text, "kind": q.kind, "answer": a.text or a.kind} for q, a in self.turns],
+            "yes_no_questions": self.yes_no_questions,
+            "followups": self.followups,
+            "found": self.found,
+            "method": self.method,
+        }
+        if self.constraints:
+            out["constraints"] = [c.to_json() for c in self.constraints]
+            if domain is not None:
+                out["rendered"] = [c.render(domain) for c in self.constraints]
+        return out
