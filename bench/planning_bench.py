@@ -41,7 +41,7 @@ def _constraint(scenario, spec, values):
 def _runs(problem, active, repeats, **kw):
     out = []
     for _ in range(repeats):
-        problem.last_good = None  # as in the repair loop after a failed baseline: start from the demonstration
+        problem.forget_last_good()  # as in the repair loop after a failed baseline: start from the demonstration
         cpu = time.process_time()
         result = problem.plan(active, seed_from_last=False, **kw)
         result.cpu_seconds = time.process_time() - cpu  # whole plan() call; wall times suffer on a loaded machine
@@ -97,7 +97,7 @@ def bench_scenario(name: str, repeats: int) -> dict:
         # As in the repair loop: each added constraint re-plans from the plan that met the previous ones.
         warm = []
         for _ in range(max(1, repeats // 2)):
-            problem.last_good = None
+            problem.forget_last_good()
             for previous in stacks[:k]:
                 problem.plan(previous)
             warm.append(problem.plan(stack))

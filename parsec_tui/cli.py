@@ -1,8 +1,7 @@
-"""``parsec-tui``: the TUI by default, plus ask / run / eval / transcribe / words subcommands.
+"""``parsec-tui``: the TUI by default, plus the subcommands in ``parsec_tui.commands``.
 
-Each subcommand lives beside the code it drives and exposes ``add_parser(subparsers)``
-and ``run(args) -> int``; this module only wires them and turns expected failures
-(bad files, missing data) into one clear line instead of a stack trace.
+This module only wires argparse and turns expected failures into one clear line: every
+error a person can act on is a ``ParsecError`` and is caught here, once.
 """
 
 from __future__ import annotations
@@ -11,41 +10,21 @@ import argparse
 import importlib
 import sys
 
+from parsec_tui.errors import ParsecError
+
 # subcommand -> (module providing add_parser() and run(), one-line help). Modules are
 # imported only for the subcommand being run: `run` pulls in Drake (~0.5 s), which the
 # TUI's first screen must not wait for.
 SUBCOMMANDS = {
-    "ask": ("parsec_tui.ask", "find one constraint from an explanation (no planning)"),
-    "run": ("parsec_tui.planning.cli_run", "plan, repair and verify a scenario without the TUI"),
-    "eval": ("parsec_tui.evaluation.cli_eval", "the paper's study: methods x explanations x trials"),
-    "transcribe": ("parsec_tui.speech.cli_transcribe", "speech to text from a WAV file"),
+    "ask": ("parsec_tui.commands.ask", "find one constraint from an explanation (no planning)"),
+    "run": ("parsec_tui.commands.run", "plan, repair and verify a scenario without the TUI"),
+    "eval": ("parsec_tui.commands.eval", "the paper's study: methods x explanations x trials"),
+    "transcribe": ("parsec_tui.commands.transcribe", "speech to text from a WAV file"),
+    "feasibility": ("parsec_tui.commands.feasibility", "fill the feasibility-check cache of scenarios"),
     "words": ("parsec_tui.commands.words", "propose a domain's words from WordNet, for review"),
 }
 DEFAULT_SCENARIO = "handoff"
-
-
-def output_problem(path: str, directory: bool = False, force: bool = False) -> str | None:
-    """Why an output file (or, with ``directory``, folder) cannot be written at ``path``, or None.
-
-    Missing parent folders are created, so a subcommand can say so before its long work. An
-    existing file is never replaced silently (``force`` allows it); a report folder is reused.
-    """
-    import os
-    from pathlib import Path
-
-    target = Path(path)
-    if target.exists() and target.is_dir() != directory:
-        return "it is a directory" if target.is_dir() else "it is a file, not a folder"
-    if not directory and target.exists() and not force:
-        return "a file of that name already exists (add --force to replace it)"
-    folder = target if directory else target.parent
-    try:
-        folder.mkdir(parents=True, exist_ok=True)
-    except OSError as exc:
-        return exc.strerror or str(exc)
-    if not os.access(folder, os.W_OK) or not directory and target.exists() and not os.access(target, os.W_OK):
-        return "permission denied"
-    return None
+PREFIX = "parsec-tui:"
 
 
 def version() -> str:
@@ -70,6 +49,9 @@ def build_parser(load: set[str] | None = None) -> tuple[argparse.ArgumentParser,
     parser.add_argument("--scenario", default=DEFAULT_SCENARIO,
                         help="scenario file or name for the TUI (default: handoff)")
     parser.add_argument("--method", default=None, help="query method for the TUI dialogue")
+    parser.add_argument("--log-level", default=None, metavar="LEVEL",
+                        help="debug, info, warning or error (default: $PARSEC_LOG, else info); the log is "
+                             "parsec-tui.log in the user log dir, never the terminal")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
     modules: dict[str, object] = {}
     for name, (module_name, help_text) in SUBCOMMANDS.items():
@@ -83,9 +65,7 @@ def build_parser(load: set[str] | None = None) -> tuple[argparse.ArgumentParser,
 
 
 def main(argv: list[str] | None = None) -> int:
-    from parsec_tui.core.answers import AnswerError
-    from parsec_tui.core.wordnet_data import WordNetMissing
-    from parsec_tui.yamlio import FileError
+    from parsec_tui import logs
 
     argv = sys.argv[1:] if argv is None else list(argv)
     command = next((a for a in argv if a in SUBCOMMANDS), None)
@@ -93,22 +73,24 @@ def main(argv: list[str] | None = None) -> int:
                                    else {command} - {None})
     args = parser.parse_args(argv)
     try:
+        logs.setup(args.log_level)
+    except ValueError as exc:  # an unknown level, from --log-level or $PARSEC_LOG
+        print(f"{PREFIX} {exc}", file=sys.stderr)
+        return 2
+    log = logs.logging.getLogger("parsec_tui.cli")
+    log.info("parsec-tui %s: %s", version(), " ".join(argv) or "(the TUI)")
+    try:
         if args.command is None:
             from parsec_tui.tui import run_tui
 
             return run_tui(args.scenario, method=args.method)
         return modules[args.command].run(args)
-    except FileError as exc:
-        print(f"parsec-tui: {exc}", file=sys.stderr)
-        return 2
-    except AnswerError as exc:  # an answer no driver caught: still one line, bad input
-        print(f"parsec-tui: {exc}", file=sys.stderr)
-        return 2
-    except WordNetMissing as exc:
-        print(f"parsec-tui: {exc}", file=sys.stderr)
-        return 3
+    except ParsecError as exc:  # bad files, answers, missing WordNet, planner faults: one line
+        log.info("%s: %s", type(exc).__name__, exc.user_message)
+        print(f"{PREFIX} {exc.user_message}", file=sys.stderr)
+        return exc.exit_code
     except KeyboardInterrupt:
-        print("parsec-tui: interrupted", file=sys.stderr)
+        print(f"{PREFIX} interrupted", file=sys.stderr)
         return 130
 
 

@@ -152,6 +152,27 @@ class Constraint:
                 "values": dict(self.lifted)}
 
 
+# How the planner uses a constraint: "bound" (must hold) or "cost" (preferred, traded off).
+MODES = ("bound", "cost")
+
+
+@dataclass(frozen=True)
+class ActiveConstraint:
+    """A constraint added to the skill, and how the planner should use it. The one type
+    for it everywhere: the repair session, the planner, scripts and the TUI."""
+
+    constraint: Constraint
+    mode: str = "bound"
+
+    def __post_init__(self):
+        if self.mode not in MODES:
+            raise ValueError(f"mode must be one of {MODES}, not {self.mode!r}")
+
+    @property
+    def key(self) -> str:
+        return self.constraint.key
+
+
 def _capitalise(text: str) -> str:
     return text[:1].upper() + text[1:]
 
@@ -424,6 +445,6 @@ def load_domain(path: str | Path, families: tuple[str, ...] | None = None) -> Do
 
 
 __all__ = [
-    "Constraint", "ConstraintFunction", "Domain", "FileError", "ParamType", "ParamValue",
+    "MODES", "ActiveConstraint", "Constraint", "ConstraintFunction", "Domain", "FileError", "ParamType", "ParamValue",
     "domain_from_doc", "load_domain",
 ]

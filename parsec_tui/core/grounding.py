@@ -52,6 +52,10 @@ FAMILY_BOUND = {"min_distance": "min", "max_distance": "max", "max_speed": "max"
 THRESHOLD_RANGE = {"distance": (0.05, 1.0), "angle": (5.0, 60.0), "speed": (0.02, 0.5)}
 
 
+# Bump when what violation_probability computes changes (the feasibility cache is keyed on it).
+VIOLATION_MODEL_VERSION = 1
+
+
 def violation_probability(grounding: Grounding, domain: Domain, constraint: Constraint) -> float | None:
     """P(the failed plan violates ``constraint``), marginalising an unknown limit."""
     movable = getattr(grounding, "movable", None)  # optional: can the motion change it at all?

@@ -66,23 +66,27 @@ def has_planning(scenario) -> bool:
     return isinstance(data, dict) and "scene" in data and "skill" in data
 
 
-def failed_plan_grounding(scenario):
-    """The product's evidence for a dialogue: the scenario's skill planned once with no
-    added constraint (the run that failed), as ``PlanGrounding``; None when the scenario
-    has no skill or the planner gives no trajectory. Imports Drake, so only on request."""
+def failed_plan_grounding(scenario, tree=None, scorer=None):
+    """The product's evidence for a first dialogue, as a repair session gives it: the
+    scenario's skill planned once with no added constraint (the run that failed) and the
+    feasibility check; None when the scenario has no skill or the planner gives no
+    trajectory. Imports Drake, so only on request."""
     if not has_planning(scenario):
         return None
-    from parsec_tui.planning import PlanningProblem
-    from parsec_tui.planning.screen import attach
+    from parsec_tui.planning.scenario_planner import ScenarioPlanner
+    from parsec_tui.session.repair import RepairSession
 
-    problem = PlanningProblem.from_scenario(scenario)
-    return attach(problem.plan([]), scenario, problem, compute=True)
+    # live_previews off: nobody reads the questions' previews here, so none is re-planned
+    session = RepairSession(ScenarioPlanner.from_scenario(scenario), scenario, feasibility=True,
+                            live_previews=False, tree=tree, scorer=scorer)
+    session.start()
+    return session.evidence()
 
 
-def unscreened(scenario_paths: Sequence[str]) -> list[str]:
-    """Scenarios whose feasibility screen is not cached yet (the first grounded run plans
+def without_feasibility(scenario_paths: Sequence[str]) -> list[str]:
+    """Scenarios whose feasibility check is not cached yet (the first grounded run plans
     every candidate once: 20-60 s per scenario)."""
-    from parsec_tui.planning.screen import load_cached
+    from parsec_tui.planning.feasibility_cache import load_cached
     from parsec_tui.scenario import load_scenario
 
     scenarios = [(p, load_scenario(p)) for p in scenario_paths]
@@ -108,8 +112,9 @@ def init_worker(scenario_paths: Sequence[str], load_wordnet: bool = True, ground
             scorer = FeedbackScorer(scenario.domain)
             if load_wordnet:
                 scorer.wn  # noqa: B018 - load now, not inside the first timed unit
-            evidence = failed_plan_grounding(scenario) if grounding else None
-            contexts[path] = (scenario, ParsecTree.build(scenario.domain), scorer, evidence)
+            tree = ParsecTree.build(scenario.domain)
+            evidence = failed_plan_grounding(scenario, tree, scorer) if grounding else None
+            contexts[path] = (scenario, tree, scorer, evidence)
     except Exception as exc:  # noqa: BLE001
         # An initializer that raises breaks the pool with a worker traceback; keep the
         # error and hand it to the parent from the first task instead.
@@ -230,12 +235,12 @@ def run_study(tasks: Sequence[Task], methods: Sequence[str], trials: int, seed: 
     per_unit = len(methods) * trials
     started = time.perf_counter()
     results: list[UnitResult] = []
-    if grounding:  # each scenario screened once, on every core, before the workers load it
-        from parsec_tui.planning.screen import screened_for
+    if grounding:  # each scenario's feasibility checked once, on every core, before the workers load it
+        from parsec_tui.planning.feasibility import feasibility_for
         from parsec_tui.scenario import load_scenario
 
-        for path in unscreened(paths):
-            screened_for(load_scenario(path), jobs=jobs)
+        for path in without_feasibility(paths):
+            feasibility_for(load_scenario(path), jobs=jobs)
     if jobs <= 1:
         init_worker(paths, grounding=grounding)
         setup_s = _setup_probe(0) if "error" in _WORKER else worker_setup_seconds()

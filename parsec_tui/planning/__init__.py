@@ -1,21 +1,20 @@
-"""The robot side: Drake Sawyer world, constrained re-planning, dense verification, repair loop.
+"""The robot side: Drake Sawyer world, constrained re-planning, dense verification, the
+feasibility check.
 
 Public API (documented in docs/ARCHITECTURE.md, "Planning API"):
 
     problem = PlanningProblem.from_scenario(scenario)      # builds the plant once (~0.5 s)
     result = problem.plan([ActiveConstraint(c, "bound")])  # -> PlanResult, never raises for planning faults
-    result.grounding                                       # PlanGrounding on that plan (for the dialogue)
-    outcome = repair(problem, scenario, SimulatedResponder(scenario))   # Algorithm 1
+    evidence = grounding_of(problem, result)               # PlanGrounding on that plan (for the dialogue)
+    planner = ScenarioPlanner(problem, scenario)           # what a session.RepairSession plans with
 """
 
-from parsec_tui.planning.constraints import ActiveConstraint, EncodingError
-from parsec_tui.planning.grounding import PlanGrounding
-from parsec_tui.planning.planner import PlanningFault, PlanningProblem, PlanResult, describe_metrics
-from parsec_tui.planning.repair import RepairOutcome, ScriptResponder, SimulatedResponder, repair
+from parsec_tui.core.domain import ActiveConstraint
+from parsec_tui.errors import EncodingError, PlanningFault
+from parsec_tui.planning.grounding import PlanGrounding, grounding_of
+from parsec_tui.planning.planner import PlanningProblem, PlanResult, describe_metrics
+from parsec_tui.planning.scenario_planner import ScenarioPlanner
 from parsec_tui.planning.spec import METRICS, load_planning_spec
 
-make_planner = PlanningProblem.from_scenario  # the name the TUI backend looks for
-
 __all__ = ["ActiveConstraint", "EncodingError", "METRICS", "PlanGrounding", "PlanResult", "PlanningFault",
-           "PlanningProblem", "RepairOutcome", "ScriptResponder", "SimulatedResponder", "describe_metrics",
-           "load_planning_spec", "make_planner", "repair"]
+           "PlanningProblem", "ScenarioPlanner", "describe_metrics", "grounding_of", "load_planning_spec"]

@@ -28,29 +28,12 @@ from pydrake.solvers import MathematicalProgram
 from parsec_tui.errors import EncodingError
 from parsec_tui.planning.world import PlanningWorld
 
-MODES = ("bound", "cost")
 
 # How much tighter a bound is than the user's value, so the path also holds between samples.
 MARGINS = {"angle": 4.0, "distance": 0.02, "position": 0.01, "speed_fraction": 0.1}
 # Cost-face weights: penalty per squared unit of the bound's violation.
 COST_WEIGHTS = {"upright": 20000.0, "above": 5000.0, "below": 5000.0, "min_distance": 500.0,
                 "max_distance": 5000.0, "max_speed": 500.0}
-
-
-@dataclass(frozen=True)
-class ActiveConstraint:
-    """A core Constraint plus how the planner should use it ("bound" or "cost")."""
-
-    constraint: Any  # parsec_tui.core.domain.Constraint
-    mode: str = "bound"
-
-    def __post_init__(self):
-        if self.mode not in MODES:
-            raise ValueError(f"mode must be one of {MODES}, not {self.mode!r}")
-
-    @property
-    def key(self) -> str:
-        return self.constraint.key
 
 
 @dataclass(frozen=True)

@@ -2,13 +2,17 @@
 
 Every query is answered from samples of the failed (baseline) trajectory, so it costs
 no planning; results are cached per constraint because methods ask about many leaves.
+``grounding_of(problem, plan)`` makes one; a plan holds no reference back to its problem.
 """
 
 from __future__ import annotations
 
-import copy
+from dataclasses import dataclass, field
 from typing import Any
 
+import numpy as np
+
+from parsec_tui.core.domain import ActiveConstraint
 from parsec_tui.planning.constraints import EncodingError
 from parsec_tui.planning.planner import PlanningProblem, PlanResult
 
@@ -20,21 +24,46 @@ def planned_key(constraint: Any) -> str:
     return f"{constraint.key}{constraint.lifted}" if constraint.lifted else constraint.key
 
 
+def grounding_of(problem: PlanningProblem, plan: PlanResult) -> "PlanGrounding | None":
+    """The evidence ``plan`` gives a dialogue, or None when it has no trajectory."""
+    if plan is None or plan.trajectory is None:
+        return None
+    return PlanGrounding(problem, plan)
+
+
+@dataclass
+class FailedPlanSamples:
+    """The failed plan sampled once, and what was measured on it (shared by the groundings
+    made from it, with and without the feasibility check)."""
+
+    s: np.ndarray  # normalised times in [0, 1]
+    qs: np.ndarray
+    vs: np.ndarray
+    measured: dict[str, tuple[float, bool | None] | None] = field(default_factory=dict)
+
+
 class PlanGrounding:
-    def __init__(self, problem: PlanningProblem, failed: PlanResult, samples: int = GROUNDING_SAMPLES):
+    def __init__(self, problem: PlanningProblem, failed: PlanResult, samples: int = GROUNDING_SAMPLES, *,
+                 feasibility: dict | None = None, live: bool = False, sampled: FailedPlanSamples | None = None):
+        """``feasibility``: key -> ``feasibility.Verdict`` (the check, for the plan with no
+        constraint added); ``live``: a proposal with a value the check did not plan is
+        re-planned for its preview (~0.1-0.3 s per question; off in eval, where nobody
+        reads the question)."""
         if failed.trajectory is None:
             raise ValueError("grounding needs a solved (if failed) trajectory")
         self.problem = problem
         self.failed = failed
-        times, self.qs, self.vs = problem.sample(failed.trajectory, samples)
-        span = times[-1] - times[0]
-        self.s = (times - times[0]) / span if span > 0 else times * 0.0
-        self._measured: dict[str, tuple[float, bool | None] | None] = {}
-        self.screened: dict = {}  # key -> screen.Screened, once the feasibility screen has run
-        self.live = False  # preview re-plans a proposal the screen did not cover (TUI, run)
+        self.feasibility: dict = dict(feasibility or {})
+        self.live = live
         self._replanned: dict[str, float | None] = {}
-        with problem.lock:  # the world's contexts are shared with the planner
-            problem.world.tabulate_distances(self.qs)
+        if sampled is None:
+            times, qs, vs = problem.sample(failed.trajectory, samples)
+            span = times[-1] - times[0]
+            sampled = FailedPlanSamples((times - times[0]) / span if span > 0 else times * 0.0, qs, vs)
+            with problem.lock:  # the world's contexts are shared with the planner
+                problem.world.tabulate_distances(qs)
+        self.sampled = sampled
+        self._measured = sampled.measured
 
     def _evaluate(self, constraint) -> tuple[float, bool | None] | None:
         key = planned_key(constraint)
@@ -51,9 +80,9 @@ class PlanGrounding:
             seg = model.segment()
             worst, ok = None, True
             has_value = model.threshold() is not None
-            states = zip(self.s, self.qs, self.vs)
+            states = zip(self.sampled.s, self.sampled.qs, self.sampled.vs)
             if not model.moves():  # fixed by the scene: one state says it all
-                states = [(seg[0], self.qs[0], self.vs[0])]
+                states = [(seg[0], self.sampled.qs[0], self.sampled.vs[0])]
             for s, q, v in states:
                 if not seg[0] - 1e-9 <= s <= seg[1] + 1e-9:
                     continue
@@ -84,41 +113,30 @@ class PlanGrounding:
 
     def feasible(self, constraint: Any) -> bool | None:
         """Could the robot still do its skill with ``constraint`` added (from the
-        feasibility screen, ``planning.screen``)? None when it was not screened, or when
-        its value is one the screen's verdict does not cover (stricter than a feasible
-        limit, milder than an infeasible one)."""
-        found = self.screened.get(constraint.key)
+        feasibility check, ``planning.feasibility``)? None when it was not checked, or
+        when its value is one the check's verdict does not cover (stricter than a
+        feasible limit, milder than an infeasible one)."""
+        found = self.feasibility.get(constraint.key)
         if found is None:
             return None
         lifted = constraint.lifted_types(self.problem.domain) if self.problem.domain is not None else []
         value = constraint.value(lifted[0]) if len(lifted) == 1 else None
         return found.holds_for(value)
 
-    def use_screen(self, table: dict, live: bool = False) -> "PlanGrounding":
-        """This evidence plus the feasibility screen, as a new object (the screen only
-        holds for the plan it was made from: the run with no constraint added). ``live``:
-        a proposal with a value the screen did not plan is re-planned for its preview
-        (~0.1-0.3 s per question; off in eval, where nobody reads the question)."""
-        other = copy.copy(self)
-        other.screened = dict(table)
-        other.live = live
-        other._replanned = {}
-        return other
+    def with_feasibility(self, table: dict, live: bool = False) -> "PlanGrounding":
+        """This evidence plus the feasibility check (which only holds for the plan it was
+        made from: the run with no constraint added); the samples and measurements are shared."""
+        return PlanGrounding(self.problem, self.failed, feasibility=table, live=live, sampled=self.sampled)
 
     def _replan(self, constraint: Any) -> float | None:
         """The constraint's quantity after planning with it alone (None if infeasible);
-        the problem's remembered plan is left as it was."""
+        the problem's last good plan stays what it was."""
         key = planned_key(constraint)
         if key not in self._replanned:
-            with self.problem.lock:
-                saved = self.problem.last_good
-                try:
-                    result = self.problem.plan([constraint], seed_from_last=False)
-                finally:
-                    self.problem.last_good = saved
-                after = None
-                if result.solver_success and not result.constraint_violations and result.trajectory is not None:
-                    after = PlanGrounding(self.problem, result).measured(constraint)
+            result = self.problem.plan([ActiveConstraint(constraint)], seed_from_last=False, remember=False)
+            after = None
+            if result.solver_success and not result.constraint_violations and result.trajectory is not None:
+                after = PlanGrounding(self.problem, result).measured(constraint)
             self._replanned[key] = after
         return self._replanned[key]
 
@@ -128,7 +146,7 @@ class PlanGrounding:
             return None
         model = self.problem.model(constraint)
         worst, violated = out
-        screened = self.screened.get(constraint.key)
+        screened = self.feasibility.get(constraint.key)
         if violated is not False and self.feasible(constraint) is False:
             return ("I could not find a motion that does this and still does the task (not even with the "
                     "loosest limit I would expect), so adding it would likely make planning fail.")

@@ -13,6 +13,7 @@ import math
 import os
 import threading
 import time
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from typing import Any, Callable
 
@@ -28,10 +29,10 @@ from pydrake.solvers import SnoptSolver, SolverOptions
 from pydrake.trajectories import BsplineTrajectory
 
 from parsec_tui.errors import PlanningFault
+from parsec_tui.core.domain import ActiveConstraint
 from parsec_tui.planning.constraints import (
     COST_WEIGHTS,
     MARGINS,
-    ActiveConstraint,
     ConstraintModel,
     EncodingError,
     add_penalty,
@@ -42,6 +43,9 @@ from parsec_tui.planning.spec import METRICS, CupPose, PlanningSpec, load_planni
 from parsec_tui.planning.world import PlanningWorld
 
 ProgressCallback = Callable[[float, str], None]  # (fraction done 0..1, stage in words)
+
+# Bump when a change moves what plan() computes (the feasibility cache is keyed on it).
+PLANNER_VERSION = 1
 
 
 @dataclass
@@ -59,18 +63,6 @@ class PlanResult:
     trajectory: Any = None  # BsplineTrajectory (None when nothing was solved)
     solver_status: str = ""
     constraint_violations: int = 0  # how many of ``violations`` are active constraints (they come first)
-    problem: Any = field(default=None, repr=False)
-
-    @property
-    def grounding(self):
-        """Evidence from this plan for the dialogue (a PlanGrounding), or None without a trajectory."""
-        if self.trajectory is None or self.problem is None:
-            return None
-        if getattr(self, "_grounding", None) is None:
-            from parsec_tui.planning.grounding import PlanGrounding
-
-            self._grounding = PlanGrounding(self.problem, self)
-        return self._grounding
 
     def to_json(self) -> dict[str, Any]:
         return {
@@ -137,7 +129,7 @@ class PlanningProblem:
         # time-out. Tests swap ``clock`` for a fake one to exercise the time-out path.
         self.timeout_s = timeout_override() or self.skill.timeout_s
         self.clock: Callable[[], float] = time.thread_time
-        self.last_good: PlanResult | None = None
+        self._last_good: PlanResult | None = None
         self._models: dict[str, ConstraintModel] = {}
         # one plan at a time: the TUI re-plans in one worker while a question's preview
         # may re-plan in another, and Drake's contexts are not shared safely
@@ -147,6 +139,15 @@ class PlanningProblem:
     def from_scenario(cls, scenario) -> "PlanningProblem":
         spec = load_planning_spec(scenario.doc, scenario.domain)
         return cls(spec, scenario.domain, scenario.doc)
+
+    @property
+    def last_good(self) -> PlanResult | None:
+        """The last plan that succeeded: re-plans start from it (only ``plan`` sets it)."""
+        return self._last_good
+
+    def forget_last_good(self) -> None:
+        """Plan the next time from the demonstration again (a new session on the same problem)."""
+        self._last_good = None
 
     # --- set-up -------------------------------------------------------------------------
 
@@ -281,27 +282,25 @@ class PlanningProblem:
 
     # --- planning -----------------------------------------------------------------------
 
-    def plan(self, active: list | None = None, **options) -> PlanResult:
-        """Plan with ``active`` constraints, verify densely; never raises for planning problems
-        (see ``_plan`` for the options). One plan at a time per problem."""
-        with self.lock:
-            return self._plan(active, **options)
-
-    def _plan(self, active: list | None = None, *, modes: dict[str, str] | None = None,
-              samples: int | None = None, progress: ProgressCallback | None = None,
-              cancel: Callable[[], bool] | None = None, cancelled: Callable[[], bool] | None = None,
-              seed_from_last: bool = True) -> PlanResult:
+    def plan(self, active: Sequence[ActiveConstraint] = (), *, samples: int | None = None,
+             progress: ProgressCallback | None = None, cancelled: Callable[[], bool] | None = None,
+             seed_from_last: bool = True, remember: bool = True) -> PlanResult:
         """Plan with ``active`` constraints, verify densely; never raises for planning problems.
 
-        ``active`` holds ActiveConstraint items, or core Constraints whose mode comes from
-        ``modes`` (key -> "bound" | "cost", default bound). ``cancel()`` (or ``cancelled()``)
-        is polled between stages and at every SNOPT evaluation; skill.timeout_s likewise.
+        ``cancelled()`` is polled between stages and at every SNOPT evaluation, and so is
+        skill.timeout_s. ``seed_from_last``: start from the last good plan (else from the
+        demonstration); ``remember``: a successful plan becomes the last good one (the
+        feasibility check and previews plan without moving the skill). One plan at a
+        time per problem.
         """
-        active = [a if isinstance(a, ActiveConstraint) else ActiveConstraint(a, (modes or {}).get(a.key, "bound"))
-                  for a in (active or [])]
+        with self.lock:
+            return self._plan(list(active), samples, progress, cancelled, seed_from_last, remember)
+
+    def _plan(self, active: list[ActiveConstraint], samples: int | None, progress: ProgressCallback | None,
+              cancelled: Callable[[], bool] | None, seed_from_last: bool, remember: bool) -> PlanResult:
         keys = [f"{a.key} [{a.mode}]" for a in active]
         report = progress or (lambda fraction, stage: None)
-        is_cancelled = cancel or cancelled or (lambda: False)
+        is_cancelled = cancelled or (lambda: False)
         try:
             static_faults = self._static_faults(active)
             if static_faults:
@@ -346,7 +345,6 @@ class PlanningProblem:
             plan.constraints = keys
             plan.solver_status = str(result.get_solution_result()).split(".")[-1]
             plan.success = plan.solver_success and plan.success
-            plan.problem = self
             if solve_cpu > self.timeout_s:
                 plan.success = False
                 plan.fault = (f"The planner took {solve_cpu:.1f} s, more than the {self.timeout_s:g} s "
@@ -361,8 +359,8 @@ class PlanningProblem:
                 plan.fault = (f"The plan does not do what is needed ({self.intent.summary}): "
                               + "; ".join(plan.violations) + ".")
             report(1.0, "done")
-            if plan.success:
-                self.last_good = plan
+            if plan.success and remember:
+                self._last_good = plan
             return plan
         except Cancelled:
             return self._failed(keys, "Planning was cancelled; the last good plan is kept.", 0.0)
@@ -401,7 +399,7 @@ class PlanningProblem:
         return reason
 
     def _failed(self, keys, fault: str, solve_seconds: float) -> PlanResult:
-        return PlanResult(False, False, False, solve_seconds, 0.0, {}, [], keys, fault=fault, problem=self)
+        return PlanResult(False, False, False, solve_seconds, 0.0, {}, [], keys, fault=fault)
 
     def _static_faults(self, active: list[ActiveConstraint]) -> list[str]:
         """Constraints on things the robot does not move: they hold or not whatever the plan."""
@@ -553,4 +551,4 @@ def describe_metrics(metrics: dict[str, float]) -> str:
     return ", ".join(parts)
 
 
-__all__ = ["PlanningProblem", "PlanResult", "PlanningFault", "describe_metrics", "METRICS"]
+__all__ = ["PLANNER_VERSION", "PlanningProblem", "PlanResult", "PlanningFault", "describe_metrics", "METRICS"]

@@ -9,13 +9,10 @@ def run_tui(scenario_path: str | Path = "handoff", method: str | None = None,
     """Open the TUI on a scenario (a path, or a name from scenarios/); returns the exit code."""
     import sys
 
-    from parsec_tui.core.methods import DEFAULT_METHOD, available_methods
+    from parsec_tui.core.methods import DEFAULT_METHOD, get_method
 
     method = method or DEFAULT_METHOD
-    if method not in available_methods():
-        print(f"parsec-tui: unknown method '{method}' (choose from: {', '.join(available_methods())})",
-              file=sys.stderr)
-        return 2
+    get_method(method)  # an unknown one raises UnknownMethod, which the CLI says in the one wording
     from parsec_tui.session.lexicon import UserLexicon
 
     from .app import ParsecApp

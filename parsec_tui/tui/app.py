@@ -22,7 +22,11 @@ from textual.screen import Screen
 from textual.widgets import Footer, Header, Input
 from textual.worker import get_current_worker
 
+from parsec_tui.core.domain import ActiveConstraint
 from parsec_tui.core.methods import DEFAULT_METHOD
+from parsec_tui.errors import describe
+from parsec_tui.session.log import SessionLog, default_data_dir
+from parsec_tui.session.script import write_script
 
 from . import backend
 from .messages import (
@@ -37,9 +41,8 @@ from .messages import (
 from .plan_view import PlanSummary, summarize
 from .screens.help import HelpScreen
 from .screens.scenario_picker import ScenarioPicker
-from .transcript import Transcript, default_data_dir, script_lines
 from .widgets.answer_bar import AnswerBar
-from .widgets.constraints import ActiveConstraint, ConstraintsPane, ConstraintTable
+from .widgets.constraints import ConstraintsPane, ConstraintTable
 from .widgets.conversation import ConversationPane
 from .widgets.parsec_tree import ParsecTreePane
 from .widgets.plan import PlanPane
@@ -160,7 +163,7 @@ class ParsecApp(App[int]):
         self.active: list[ActiveConstraint] = []
         self.baseline: Any = None  # the first run's result (the "before" of the metrics)
         self.last_failed: Any = None  # the latest failed plan: evidence (grounding) for the next dialogue
-        self.session_screen: bool | None = None  # did the session's first dialogue use the screen
+        self.session_feasibility: bool | None = None  # did the session's first dialogue use the feasibility check
         self.last_summary: PlanSummary | None = None
         self.pending_explanation: str | None = None
         self.told_failure = False  # has the conversation said how the skill failed?
@@ -169,7 +172,7 @@ class ParsecApp(App[int]):
         self.replan_pending = False  # a constraint came before the planner was ready
         self.planner_error: str | None = None  # the planner cannot start (no pydrake, bad scene)
         self.scorer_error: str | None = None  # WordNet could not be loaded
-        self.transcript = Transcript(path=None)
+        self.transcript = SessionLog(path=None)
 
     # ------------------------------------------------------------------ layout
     def compose(self):
@@ -202,6 +205,10 @@ class ParsecApp(App[int]):
     def say(self, who: str, text: str) -> None:
         self.conversation.add(who, text)
 
+    def words(self, item: ActiveConstraint) -> str:
+        """An active constraint in plain words (with its value)."""
+        return item.constraint.render(self.scenario.domain)
+
     def set_phase(self, phase: str) -> None:
         self.phase = phase
         mode = {"explain": "explain", "done": "done"}.get(phase, "busy")
@@ -230,7 +237,7 @@ class ParsecApp(App[int]):
         try:
             scenario, tree = backend.load(path)
         except Exception as exc:  # FileError and friends: one line for the person
-            self.post_message(BackgroundFailed("scenario", backend.friendly(exc)))
+            self.post_message(BackgroundFailed("scenario", describe(exc)))
             return
         self.post_message(ScenarioLoaded(scenario, tree))
 
@@ -240,13 +247,13 @@ class ParsecApp(App[int]):
         self.scenario_path = Path(getattr(self.scenario, "path", self.scenario_path))  # "handoff" -> its file
         name = getattr(self.scenario, "name", self.scenario_path.stem)
         self.sub_title = getattr(self.scenario, "title", "") or name
-        self.transcript = Transcript.start(self.data_dir, name)
-        self.session_screen = None  # a new transcript: its first dialogue decides again
+        self.transcript = SessionLog.start(self.data_dir, name)
+        self.session_feasibility = None  # a new session log: its first dialogue decides again
         self.transcript.write("scenario", name=name, path=str(self.scenario_path), method=self.method, seed=self.seed)
         if self.transcript.error:
-            self.notify(self.transcript.error, title="Transcript", severity="warning")
+            self.notify(self.transcript.error, title="Session log", severity="warning")
         domain = self.scenario.domain
-        self.tree_pane.tree_view.load(self.parsec_tree.root, lambda node: backend.describe_node(node, domain))
+        self.tree_pane.tree_view.load(self.parsec_tree.root, lambda node: node.label(domain))
         description = (getattr(self.scenario, "description", "") or "").strip()
         failure = (getattr(self.scenario, "failure_summary", "") or "").strip()
         self.told_failure = bool(failure)
@@ -266,7 +273,7 @@ class ParsecApp(App[int]):
         try:
             scorer = self._scorers.get(key) or self.scorer_factory(scenario)
         except Exception as exc:
-            self.post_message(BackgroundFailed("scorer", backend.friendly(exc)))
+            self.post_message(BackgroundFailed("scorer", describe(exc)))
             return
         self._scorers[key] = scorer
         self.post_message(ScorerReady(scorer))
@@ -285,7 +292,7 @@ class ParsecApp(App[int]):
         try:
             planner = self.planner_factory(scenario)
         except Exception as exc:
-            self.post_message(BackgroundFailed("planner", backend.friendly(exc)))
+            self.post_message(BackgroundFailed("planner", describe(exc)))
             return
         self.post_message(PlannerReady(planner))
         self._run_plan(planner, [], baseline=True, started=started)
@@ -294,7 +301,7 @@ class ParsecApp(App[int]):
     def on_planner_ready(self, message: PlannerReady) -> None:
         self.planner = message.planner
         self.refresh_bindings()
-        if backend.screen_running():
+        if backend.feasibility_running():
             self.say("note", "While you type, I am trying out each change I could make, to learn which "
                              "ones I can do (about half a minute, once per scenario).")
 
@@ -312,7 +319,7 @@ class ParsecApp(App[int]):
         try:
             result = backend.plan(planner, active, progress=progress, cancelled=cancelled)
         except Exception as exc:
-            self.post_message(BackgroundFailed("plan", backend.friendly(exc)))
+            self.post_message(BackgroundFailed("plan", describe(exc)))
             return
         if cancelled():
             self.post_message(BackgroundFailed("cancelled", "planning cancelled"))
@@ -440,19 +447,20 @@ class ParsecApp(App[int]):
     @work(thread=True, exclusive=True, group="dialogue", exit_on_error=False, description="score the explanation")
     def dialogue_start_worker(self, explanation: str) -> None:
         try:
-            # The first dialogue decides whether this session uses the feasibility screen
-            # (a replay of the saved script screens, or not, the same way throughout).
-            evidence = backend.grounding(self.last_failed, self.scenario if self.session_screen is not False else None)
-            if not self.active and evidence is not None and self.session_screen is None:
-                self.session_screen = bool(getattr(evidence, "screened", None))
-                self.call_from_thread(self.transcript.write, "screen", used=self.session_screen)
+            # The first dialogue decides whether this session uses the feasibility check
+            # (a replay of the saved script uses it, or not, the same way throughout).
+            evidence = backend.grounding(self.planner, self.last_failed,
+                                         self.scenario if self.session_feasibility is not False else None)
+            if not self.active and evidence is not None and self.session_feasibility is None:
+                self.session_feasibility = bool(getattr(evidence, "feasibility", None))
+                self.call_from_thread(self.transcript.write, "feasibility", used=self.session_feasibility)
             dialogue = backend.new_dialogue(
                 self.parsec_tree, self.scorer, explanation, self.method, self.seed,
                 grounding=evidence, active=[a.constraint for a in self.active], lexicon=self.lexicon,
             )
             question = dialogue.question
         except Exception as exc:
-            self.post_message(BackgroundFailed("dialogue", backend.friendly(exc)))
+            self.post_message(BackgroundFailed("dialogue", describe(exc)))
             return
         self.post_message(DialogueStep(dialogue, question))
 
@@ -463,10 +471,10 @@ class ParsecApp(App[int]):
                 answer = backend.parse_answer(said, dialogue.question)
             question = dialogue.answer(answer)
         except ValueError as exc:  # AnswerError: nothing changed, the same question stands
-            self.post_message(BackgroundFailed("answer", backend.friendly(exc)))
+            self.post_message(BackgroundFailed("answer", describe(exc)))
             return
         except Exception as exc:
-            self.post_message(BackgroundFailed("dialogue", backend.friendly(exc)))
+            self.post_message(BackgroundFailed("dialogue", describe(exc)))
             return
         self.post_message(DialogueStep(dialogue, question, answered=(said, answer)))
 
@@ -512,9 +520,10 @@ class ParsecApp(App[int]):
         items = [backend.active_constraint(c, self.scenario.domain) for c in found]
         for item in items:
             self.active.append(item)
-            self.transcript.write("constraint", constraint=backend.key(item.constraint), text=item.text, mode=item.mode)
-        self.constraints_pane.show(self.active)
-        self.say("robot", f"Got it: I will {' and '.join(i.text for i in items)}. Planning again…")
+            self.transcript.write("constraint", constraint=backend.key(item.constraint), text=self.words(item),
+                                  mode=item.mode)
+        self.constraints_pane.show(self.active, self.scenario.domain)
+        self.say("robot", f"Got it: I will {' and '.join(self.words(i) for i in items)}. Planning again…")
         self.start_replan()
 
     @live
@@ -569,7 +578,7 @@ class ParsecApp(App[int]):
 
     async def action_quit(self) -> None:
         self.plan_cancel = True  # the planner stops at its next check instead of delaying exit
-        backend.stop_screens()
+        backend.stop_feasibility_checks()
         await super().action_quit()
 
     def action_help(self) -> None:
@@ -583,7 +592,7 @@ class ParsecApp(App[int]):
         self.push_screen(HelpScreen(keys, session=where))
 
     def _constraints_changed(self, note: str) -> None:
-        self.constraints_pane.show(self.active)
+        self.constraints_pane.show(self.active, self.scenario.domain)
         self.say("note", note)
         if self.phase == "asking":
             return  # the dialogue goes on; the next confirmed constraint re-plans with these
@@ -596,7 +605,7 @@ class ParsecApp(App[int]):
         self.plan_cancel = True
         item = self.active.pop()
         self.transcript.write("undo", constraint=backend.key(item.constraint))
-        self._constraints_changed(f"Removed: {item.text}.")
+        self._constraints_changed(f"Removed: {self.words(item)}.")
 
     @on(ConstraintTable.RemoveRequested)
     def remove_constraint(self, message: ConstraintTable.RemoveRequested) -> None:
@@ -604,17 +613,17 @@ class ParsecApp(App[int]):
             self.plan_cancel = True
             item = self.active.pop(message.index)
             self.transcript.write("remove_constraint", constraint=backend.key(item.constraint))
-            self._constraints_changed(f"Removed: {item.text}.")
+            self._constraints_changed(f"Removed: {self.words(item)}.")
 
     @on(ConstraintTable.ModeToggled)
     def toggle_mode(self, message: ConstraintTable.ModeToggled) -> None:
         if 0 <= message.index < len(self.active):
             self.plan_cancel = True
-            item = self.active[message.index]
-            item.mode = "cost" if item.mode == "bound" else "bound"
+            old = self.active[message.index]
+            item = self.active[message.index] = ActiveConstraint(old.constraint, "cost" if old.mode == "bound" else "bound")
             self.transcript.write("mode", constraint=backend.key(item.constraint), mode=item.mode)
             what = "must hold" if item.mode == "bound" else "is preferred (a cost)"
-            self._constraints_changed(f"Now “{item.text}” {what}.")
+            self._constraints_changed(f"Now “{self.words(item)}” {what}.")
 
     def action_replan(self) -> None:
         if self.phase == "asking":
@@ -651,7 +660,7 @@ class ParsecApp(App[int]):
         text = folder / f"{stem}.txt"
         try:
             folder.mkdir(parents=True, exist_ok=True)
-            script.write_text(backend.to_script(self.transcript.records, self.scenario_path), encoding="utf-8")
+            script.write_text(write_script(self.transcript.records, self.scenario_path), encoding="utf-8")
             text.write_text(self.conversation.plain_text() + "\n", encoding="utf-8")
         except OSError as exc:
             self.notify(f"Could not save: {exc.strerror or exc}", severity="error")

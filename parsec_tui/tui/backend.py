@@ -4,10 +4,14 @@ must not wait for WordNet or pydrake). Everything here is a thin call into
 """
 from __future__ import annotations
 
+import logging
 from pathlib import Path
 from typing import Any, Callable
 
-from .widgets.constraints import ActiveConstraint
+from parsec_tui.core.domain import ActiveConstraint
+from parsec_tui.errors import PlannerUnavailable
+
+log = logging.getLogger(__name__)
 
 
 # ---------------------------------------------------------------- scenario + tree
@@ -17,14 +21,6 @@ def load(path: str | Path) -> tuple[Any, Any]:
 
     scenario = load_scenario(path)
     return scenario, ParsecTree.build(scenario.domain)
-
-
-def describe_node(node: Any, domain: Any) -> str:
-    """Tree label: plain words for leaves, the parameter set for inner nodes."""
-    constraint = getattr(node, "constraint", None)
-    if constraint is not None:
-        return constraint.key
-    return node.label(domain)
 
 
 # ---------------------------------------------------------------- scorer
@@ -90,11 +86,7 @@ def candidates(dialogue: Any, domain: Any, count: int = 4) -> list[str]:
 
 
 def outcome_record(outcome: Any, domain: Any) -> dict[str, Any]:
-    try:
-        return dict(outcome.to_json(domain))
-    except Exception:  # an older/newer Outcome: keep what is sure to be there
-        constraint = getattr(outcome, "constraint", None)
-        return {"constraint": key(constraint) if constraint is not None else None}
+    return dict(outcome.to_json(domain))
 
 
 def key(constraint: Any) -> str:
@@ -102,108 +94,72 @@ def key(constraint: Any) -> str:
 
 
 def active_constraint(constraint: Any, domain: Any) -> ActiveConstraint:
-    values = []
-    for lifted_type in constraint.lifted_types(domain):
-        v = constraint.value(lifted_type)
-        if v is not None:
-            from parsec_tui.core.units import format_quantity
-
-            values.append(format_quantity(domain.types[lifted_type].unit or "", v))
-    return ActiveConstraint(constraint, constraint.render(domain), ", ".join(values))
+    return ActiveConstraint(constraint)
 
 
 # ---------------------------------------------------------------- planner
-class PlannerUnavailable(RuntimeError):
-    pass
-
-
 def real_planner(scenario: Any) -> Any:
-    """The Drake planning problem for the scenario (pydrake is imported here, in a worker)."""
+    """The scenario's Drake planner (pydrake is imported here, in a worker)."""
     try:
-        from parsec_tui.planning.planner import PlanningProblem
+        from parsec_tui.planning.scenario_planner import ScenarioPlanner
     except ImportError as exc:
         raise PlannerUnavailable(f"the planner cannot start: {exc}") from None
-    problem = PlanningProblem.from_scenario(scenario)
-    start_screen(scenario)
-    return problem
+    planner = ScenarioPlanner.from_scenario(scenario)
+    start_feasibility_check(scenario)
+    return planner
 
 
-_SCREENS: list[Any] = []  # feasibility screens running in other processes
+_CHECKS: list[Any] = []  # feasibility checks running in other processes
+NO_FEASIBILITY_ENV = ("PARSEC_NO_FEASIBILITY", "PARSEC_NO_SCREEN")  # the second: its older name
 
 
-def start_screen(scenario: Any) -> None:
-    """Re-plan every candidate constraint once in a separate process (the screen is cached
+def start_feasibility_check(scenario: Any) -> None:
+    """Re-plan every candidate constraint once in a separate process (the check is cached
     on disk; the first time takes 20-60 s while the person watches and types), so the
-    dialogue can tell what the robot can and cannot do. PARSEC_NO_SCREEN=1 turns it off."""
+    dialogue can tell what the robot can and cannot do. PARSEC_NO_FEASIBILITY=1 turns it off."""
     import os
     import subprocess
     import sys
 
-    from parsec_tui.planning.screen import load_cached
+    from parsec_tui.planning.feasibility_cache import load_cached
 
-    if os.environ.get("PARSEC_NO_SCREEN") or load_cached(scenario) is not None:
+    if any(os.environ.get(name) for name in NO_FEASIBILITY_ENV) or load_cached(scenario) is not None:
         return
     try:
-        _SCREENS.append(subprocess.Popen(
-            [sys.executable, "-m", "parsec_tui.planning.screen", str(scenario.path), "--quiet"],
+        _CHECKS.append(subprocess.Popen(
+            [sys.executable, "-m", "parsec_tui.cli", "feasibility", str(scenario.path), "--quiet"],
             stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
             preexec_fn=lambda: os.nice(10)))  # the app's own plans and keys come first
-    except OSError:
-        return  # no screen: the dialogue works without it, with more questions
-    if len(_SCREENS) == 1:
+    except OSError as exc:  # no check: the dialogue works without it, with more questions
+        log.warning("cannot start the feasibility check: %s", exc)
+        return
+    if len(_CHECKS) == 1:
         import atexit
 
-        atexit.register(stop_screens)  # whatever way the app ends
+        atexit.register(stop_feasibility_checks)  # whatever way the app ends
 
 
-def screen_running() -> bool:
-    return any(process.poll() is None for process in _SCREENS)
+def feasibility_running() -> bool:
+    return any(process.poll() is None for process in _CHECKS)
 
 
-def stop_screens() -> None:
-    for process in _SCREENS:
+def stop_feasibility_checks() -> None:
+    for process in _CHECKS:
         if process.poll() is None:
             process.terminate()
-    _SCREENS.clear()
+    _CHECKS.clear()
 
 
 def plan(planner: Any, active: list[ActiveConstraint], *, progress: Callable[..., None],
          cancelled: Callable[[], bool]) -> Any:
-    constraints = [a.constraint for a in active]
-    modes = {a.constraint.key: a.mode for a in active}
-    return planner.plan(constraints, modes=modes, progress=progress, cancelled=cancelled)
+    return planner.plan(list(active), progress=progress, cancelled=cancelled)
 
 
-def grounding(result: Any, scenario: Any = None) -> Any:
+def grounding(planner: Any, result: Any, scenario: Any = None) -> Any:
     """The failed plan as evidence for the dialogue, when the planner offers it; on the
-    first run (no constraint added yet) with the feasibility screen, once it is cached."""
-    if result is None:
+    first run (no constraint added yet) with the feasibility check, once it is cached."""
+    if result is None or planner is None or not hasattr(planner, "grounding"):
         return None
-    evidence = getattr(result, "grounding", None)
-    if evidence is not None and scenario is not None and not getattr(result, "constraints", None) \
-            and hasattr(evidence, "use_screen"):
-        from parsec_tui.planning.screen import attach
-
-        evidence = attach(result, scenario, live=True)
-    return evidence
-
-
-# ---------------------------------------------------------------- script export
-def to_script(records: list[dict[str, Any]], scenario_path: Path) -> str:
-    from .transcript import script_lines
-
-    header = [f"# parsec-tui session on {scenario_path}",
-              f"# replay: parsec-tui run {scenario_path} --script THIS_FILE"]
-    return "\n".join([*header, *script_lines(records)]) + "\n"
-
-
-# ---------------------------------------------------------------- errors
-def friendly(exc: BaseException) -> str:
-    """One line for the person; never a traceback."""
-    text = str(exc).strip() or exc.__class__.__name__
-    name = exc.__class__.__name__
-    if name in ("FileError", "AnswerError", "WordNetMissing", "PlannerUnavailable", "PlanningFault", "EncodingError"):
-        return text
-    if isinstance(exc, MemoryError):
-        return "out of memory"
-    return f"{text} ({name})"
+    if scenario is not None and not getattr(result, "constraints", None):
+        return planner.with_feasibility(result, compute=False)
+    return planner.grounding(result)

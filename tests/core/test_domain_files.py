@@ -70,7 +70,7 @@ def test_domain_errors_point_at_the_function(tmp_path):
 
 @pytest.mark.parametrize("loader, what", [
     ("parsec_tui.yamlio:load_yaml", "a YAML file"),
-    ("parsec_tui.script:load_script", "a script file"),
+    ("parsec_tui.session.script:load_script", "a script file"),
     ("parsec_tui.evaluation.corpus:load_corpus", "an explanations file"),
 ])
 def test_unreadable_person_files_name_the_line_or_the_problem(tmp_path, loader, what):

@@ -8,7 +8,7 @@ import pytest
 from parsec_tui.cli import main
 from parsec_tui.core.state import DialogueState
 from parsec_tui.core.methods import METHODS, QueryMethod, register_method
-from parsec_tui.evaluation.cli_eval import build_tasks
+from parsec_tui.commands.eval import build_tasks
 from parsec_tui.evaluation.runner import run_study
 
 CORPUS = "high|Keep the cup upright so it does not spill.\nlow|that was bad\n\n# a comment\nlow|be careful\n"
@@ -71,7 +71,7 @@ def test_report_alone_also_writes_its_json(corpus, tmp_path):
 @pytest.mark.parametrize(
     "argv, message",
     [
-        (["eval", "handoff", "--methods", "nlp,psychic"], "unknown method psychic (available: "),
+        (["eval", "handoff", "--methods", "nlp,psychic"], "unknown method 'psychic' (choose from: "),
         (["eval", "handoff", "pouring", "--explanations", "x.txt"], "exactly one SCENARIO"),
         (["eval", "handoff", "--trials", "0"], "--trials must be at least 1"),
         (["eval", "handoff", "--jobs", "0"], "--jobs must be at least 1"),
@@ -127,11 +127,12 @@ def test_unwritable_outputs_are_said_before_the_study_runs(tmp_path, capsys):
 
 
 def test_grounded_noisy_eval_gives_the_failed_plan_to_every_dialogue(corpus, tmp_path, monkeypatch):
-    """--grounding plan (the default) plans the failed skill once; the screen is stubbed
-    out here (it re-plans ~160 candidates) by a cached empty one."""
-    from parsec_tui.planning import screen
+    """--grounding plan (the default) plans the failed skill once; the feasibility check
+    is stubbed out here (it re-plans ~160 candidates) by a cached empty one."""
+    from parsec_tui.planning import feasibility, feasibility_cache
 
-    monkeypatch.setattr(screen, "load_cached", lambda scenario: {})
+    for module in (feasibility, feasibility_cache):
+        monkeypatch.setattr(module, "load_cached", lambda scenario: {})
     out = tmp_path / "out"
     common = ["eval", "handoff", "--explanations", str(corpus), "--trials", "3", "--jobs", "1",
               "--methods", "tree-nlp,eig", "--quiet"]

@@ -89,7 +89,7 @@ def test_below_bound_is_reported_infeasible_in_plain_words(problem):
     """The held cup cannot go under the vase's base (on the table) from a start above it."""
     p = problem("pouring")
     good = p.plan([], seed_from_last=False)
-    p.last_good = good
+    p._last_good = good  # a plan to keep (the baseline fails, so plan() would not keep it)
     result = p.plan([ActiveConstraint(constraint("pouring", "below(cup, vase)"), "bound")])
     assert not result.success and not result.solver_success
     assert "keep the cup below the vase" in result.fault

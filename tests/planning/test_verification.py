@@ -6,7 +6,7 @@ import dataclasses
 
 import pytest
 
-from parsec_tui.planning import ActiveConstraint
+from parsec_tui.planning import ActiveConstraint, grounding_of
 from tests.planning.conftest import constraint
 
 
@@ -73,7 +73,7 @@ class SteppingClock:
 def test_timeout_stops_the_solver_and_keeps_the_last_good_plan(problem):
     p = problem("cleaning")
     good = p.plan([], seed_from_last=False)
-    p.last_good = good
+    p._last_good = good  # a plan to keep (the baseline fails, so plan() would not keep it)
     saved_timeout, saved_clock = p.timeout_s, p.clock
     clock = SteppingClock()
     c = constraint("cleaning", "min_distance(arm, alex, distance)", distance=0.3)
@@ -104,7 +104,7 @@ def test_a_budget_override_applies_to_every_scenario(monkeypatch):
 def test_cancel_before_solving_returns_a_cancelled_result(problem):
     p = problem("handoff")
     stages = []
-    result = p.plan([], progress=lambda fraction, stage: stages.append(stage), cancel=lambda: True)
+    result = p.plan([], progress=lambda fraction, stage: stages.append(stage), cancelled=lambda: True)
     assert not result.success and "cancelled" in result.fault
     assert stages == ["building the problem"]
 
@@ -119,7 +119,7 @@ def test_cancel_while_solving_stops_snopt(problem):
 
     stages = []
     c = constraint("cleaning", "min_distance(arm, alex, distance)", distance=0.3)
-    result = p.plan([ActiveConstraint(c, "cost")], progress=lambda f, stage: stages.append(stage), cancel=cancel)
+    result = p.plan([ActiveConstraint(c, "cost")], progress=lambda f, stage: stages.append(stage), cancelled=cancel)
     assert "cancelled" in result.fault and stages[-1] == "solving"
     assert result.solve_seconds == 0.0 and result.trajectory is None
 
@@ -135,14 +135,14 @@ def test_progress_reports_every_stage(problem):
 def test_plain_constraints_with_modes_are_accepted(problem):
     p = problem("handoff")
     c = constraint("handoff", "upright(cup, angle)", angle=20.0)
-    result = p.plan([c], modes={c.key: "cost"}, seed_from_last=False)
+    result = p.plan([ActiveConstraint(c, "cost")], seed_from_last=False)
     assert result.constraints == ["upright(cup, angle) [cost]"]
 
 
 def test_grounding_on_the_failed_plan(problem):
     p = problem("handoff")
     baseline = p.plan([], seed_from_last=False)
-    g = baseline.grounding
+    g = grounding_of(p, baseline)
     upright = constraint("handoff", "upright(cup, angle)", angle=20.0)
     assert g.violated(upright) is True
     assert g.measured(upright) > 50

@@ -18,7 +18,8 @@ EXPLANATION = "Pour it into the bowl, not on the table."
 
 def _typed_answers(scenario) -> list[str]:
     """What the simulated user answers after the typed explanation, as spoken answers."""
-    from parsec_tui.planning import PlanningProblem, SimulatedResponder, repair
+    from parsec_tui.planning import ScenarioPlanner
+    from parsec_tui.session.repair import RepairSession, SimulatedResponder, drive
 
     said: list[str] = []
 
@@ -28,8 +29,8 @@ def _typed_answers(scenario) -> list[str]:
             said.append(f"{round(a.value * 100)} centimetres" if a.kind == "value" else
                         {"yes": "yes", "no": "no", "unsure": "not sure"}[a.kind])
 
-    outcome = repair(PlanningProblem.from_scenario(scenario), scenario, SimulatedResponder(scenario, EXPLANATION),
-                     on_event=record)
+    session = RepairSession(ScenarioPlanner.from_scenario(scenario), scenario)
+    outcome = drive(session, SimulatedResponder(scenario, EXPLANATION), on_event=record)
     assert outcome.repaired
     return said
 

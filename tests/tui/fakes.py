@@ -36,7 +36,8 @@ class FakePlanner:
         self.fail_always = fail_always
         self.calls: list[list[str]] = []
 
-    def plan(self, constraints, modes=None, progress=None, cancelled=lambda: False):
+    def plan(self, active, progress=None, cancelled=lambda: False):
+        constraints = [a.constraint for a in active]
         self.calls.append([c.key for c in constraints])
         steps = 10
         for i in range(steps):

@@ -95,7 +95,7 @@ async def test_a_bad_answer_gets_a_friendly_line_and_the_question_stays():
         await type_text(app, pilot, "20°")
         await settle(app, pilot, until=lambda a: a.phase in ("done", "explain"))
         assert app.phase == "done"
-        assert app.active[0].value == "20°"
+        assert app.active[0].constraint.value("angle") == 20.0
 
 
 async def test_undo_removes_the_constraint_and_plans_again():
@@ -298,7 +298,7 @@ async def test_every_action_is_in_the_command_palette():
 
 
 async def test_the_saved_script_is_what_run_script_reads(data_dir):
-    from parsec_tui.script import parse_script
+    from parsec_tui.session.script import parse_script
 
     app = make_app("handoff", data_dir=data_dir)
     async with app.run_test(size=SIZE) as pilot:
@@ -340,10 +340,11 @@ async def test_buttons_answer_and_not_sure_is_accepted():
 
 
 def test_an_unknown_method_is_one_line_and_exit_code_2(capsys):
-    from parsec_tui.tui import run_tui
+    from parsec_tui.cli import main
 
-    assert run_tui("handoff", method="bogus") == 2
-    assert "unknown method 'bogus'" in capsys.readouterr().err
+    assert main(["--method", "bogus"]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith("parsec-tui: unknown method 'bogus' (choose from: ") and "Traceback" not in err
 
 
 async def test_an_explanation_with_no_known_word_is_said_and_asked_step_by_step(data_dir):

@@ -2,19 +2,27 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 from textual.binding import Binding
 from textual.containers import Vertical
 from textual.message import Message
 from textual.widgets import DataTable, Static
 
+from parsec_tui.core.units import format_quantity
 
-@dataclass
-class ActiveConstraint:
-    constraint: object  # core Constraint (frozen)
-    text: str  # constraint.render(): plain words with the value filled in
-    value: str  # "30 cm", or "" when the constraint has no lifted value
-    mode: str = "bound"  # "bound" (must hold) | "cost" (preferred, traded off)
+if TYPE_CHECKING:
+    from parsec_tui.core.domain import ActiveConstraint, Domain
+
+
+def value_words(item: "ActiveConstraint", domain: "Domain") -> str:
+    """"30 cm", or "" when the constraint has no lifted value."""
+    values = []
+    for lifted_type in item.constraint.lifted_types(domain):
+        v = item.constraint.value(lifted_type)
+        if v is not None:
+            values.append(format_quantity(domain.types[lifted_type].unit or "", v))
+    return ", ".join(values)
 
 
 class ConstraintTable(DataTable):
@@ -57,12 +65,12 @@ class ConstraintsPane(Vertical):
         yield Static("none yet — the robot adds one when you confirm it", id="constraints-empty")
         yield ConstraintTable(id="constraints-table")
 
-    def show(self, active: list[ActiveConstraint]) -> None:
+    def show(self, active: "list[ActiveConstraint]", domain: "Domain | None" = None) -> None:
         table = self.query_one(ConstraintTable)
         row = table.cursor_row
         table.clear()
-        for i, item in enumerate(active, 1):
-            table.add_row(item.text, item.value or "—", item.mode)
+        for item in active:
+            table.add_row(item.constraint.render(domain), value_words(item, domain) or "—", item.mode)
         self.query_one("#constraints-empty").display = not active
         table.display = bool(active)
         if active:

@@ -1,4 +1,4 @@
-"""The feasibility screen: each candidate re-planned alone; its verdicts feed the dialogue."""
+"""The feasibility check: each candidate re-planned alone; its verdicts feed the dialogue."""
 
 from __future__ import annotations
 
@@ -11,7 +11,7 @@ from parsec_tui.core.dialogue import Dialogue
 from parsec_tui.core.feedback import FeedbackScorer
 from parsec_tui.core.simulated_user import SimulatedUser
 from parsec_tui.core.tree import ParsecTree
-from parsec_tui.planning import screen
+from parsec_tui.planning import feasibility, feasibility_cache, grounding_of
 from parsec_tui.scenario import load_scenario
 
 # Pouring: the bowl is within the pour's goal region, the vase is not, and the pour itself
@@ -20,33 +20,33 @@ KEYS = {"above(cup, bowl)", "above(cup, vase)", "upright(cup, angle)", "min_dist
 
 
 @pytest.fixture(scope="module")
-def pouring_screen():
+def pouring_check():
     from parsec_tui.planning import PlanningProblem
 
     scenario = load_scenario("pouring")
     problem = PlanningProblem.from_scenario(scenario)
     baseline = problem.plan([])
-    table = screen.screen(problem, baseline, ParsecTree.build(scenario.domain), scenario.domain, only=KEYS)
+    table = feasibility.check(problem, baseline, ParsecTree.build(scenario.domain), scenario.domain, only=KEYS)
     return scenario, problem, baseline, table
 
 
-def test_screen_replans_each_candidate_and_says_what_cannot_be_done(pouring_screen):
-    scenario, problem, baseline, table = pouring_screen
+def test_the_check_replans_each_candidate_and_says_what_cannot_be_done(pouring_check):
+    scenario, problem, baseline, table = pouring_check
     assert set(table) == KEYS
     assert table["above(cup, bowl)"].feasible
     assert table["above(cup, bowl)"].measured_after < 0.1 < table["above(cup, bowl)"].measured_before
     assert not table["above(cup, vase)"].feasible
     assert not table["upright(cup, angle)"].feasible
-    # An unknown limit is screened with a mild one the failed plan breaks: 10% further away.
+    # An unknown limit is checked with a mild one the failed plan breaks: 10% further away.
     distance = table["min_distance(arm, alex, distance)"]
     assert distance.feasible and "distance" in distance.planned
-    assert problem.last_good is None or problem.last_good is baseline  # screening left the skill alone
+    assert problem.last_good is None or problem.last_good is baseline  # checking left the skill alone
 
 
-def test_the_dialogue_reads_the_screen_and_shows_the_replanned_consequence(pouring_screen):
-    scenario, problem, baseline, table = pouring_screen
-    plain = baseline.grounding
-    screened = plain.use_screen(table)
+def test_the_dialogue_reads_the_check_and_shows_the_replanned_consequence(pouring_check):
+    scenario, problem, baseline, table = pouring_check
+    plain = grounding_of(problem, baseline)
+    screened = plain.with_feasibility(table)
     assert plain.feasible(scenario.domain.constraint("above(cup, vase)")) is None  # a copy, not a change
     vase = scenario.domain.constraint("above(cup, vase)")
     bowl = scenario.domain.constraint("above(cup, bowl)")
@@ -55,8 +55,8 @@ def test_the_dialogue_reads_the_screen_and_shows_the_replanned_consequence(pouri
     assert "could not find a motion" in screened.preview(vase)
 
 
-def test_screen_evidence_shortens_a_vague_dialogue(pouring_screen):
-    scenario, problem, baseline, table = pouring_screen
+def test_feasibility_evidence_shortens_a_vague_dialogue(pouring_check):
+    scenario, problem, baseline, table = pouring_check
     tree, scorer = ParsecTree.build(scenario.domain), FeedbackScorer(scenario.domain)
 
     def questions(grounding):
@@ -71,22 +71,23 @@ def test_screen_evidence_shortens_a_vague_dialogue(pouring_screen):
             counts.append(d.outcome.yes_no_questions)
         return sum(counts)
 
-    # Only four candidates are screened here; the vase and upright ones drop out.
-    assert questions(baseline.grounding.use_screen(table)) <= questions(baseline.grounding)
-    d = Dialogue(tree, scorer, "wrong spot, try again", "eig", seed=0, grounding=baseline.grounding.use_screen(table))
+    # Only four candidates are checked here; the vase and upright ones drop out.
+    plain_grounding = grounding_of(problem, baseline)
+    assert questions(plain_grounding.with_feasibility(table)) <= questions(plain_grounding)
+    d = Dialogue(tree, scorer, "wrong spot, try again", "eig", seed=0, grounding=plain_grounding.with_feasibility(table))
     screened = {n.constraint.key: p for n, p in d.state.leaf_ranking()}
-    d = Dialogue(tree, scorer, "wrong spot, try again", "eig", seed=0, grounding=baseline.grounding)
+    d = Dialogue(tree, scorer, "wrong spot, try again", "eig", seed=0, grounding=plain_grounding)
     plain = {n.constraint.key: p for n, p in d.state.leaf_ranking()}
     for key in ("above(cup, vase)", "upright(cup, angle)"):
         assert screened[key] < 0.3 * plain[key]
     assert screened["above(cup, bowl)"] > plain["above(cup, bowl)"]
 
 
-def test_cache_round_trip_and_stale_files_go(pouring_screen, tmp_path, monkeypatch):
-    scenario, problem, baseline, table = pouring_screen
+def test_cache_round_trip_and_stale_files_go(pouring_check, tmp_path, monkeypatch):
+    scenario, problem, baseline, table = pouring_check
     monkeypatch.setenv("PARSEC_CACHE_DIR", str(tmp_path))
-    assert screen.load_cached(scenario) is None
-    folder = tmp_path / "screen"
+    assert feasibility_cache.load_cached(scenario) is None
+    folder = tmp_path / "feasibility"
     folder.mkdir(parents=True)
     stale, recent, other = (folder / f"{scenario.name}-{'0' * 20}.json", folder / f"{scenario.name}-{'1' * 20}.json",
                             folder / f"{scenario.name}-v2-{'0' * 20}.json")
@@ -95,28 +96,28 @@ def test_cache_round_trip_and_stale_files_go(pouring_screen, tmp_path, monkeypat
     week_ago = time.time() - 8 * 24 * 3600
     os.utime(stale, (week_ago, week_ago))
     os.utime(other, (week_ago, week_ago))
-    path = screen.save(scenario, table)
-    # an old screen of this scenario goes; a recent one (another checkout's) and another
+    path = feasibility_cache.save(scenario, table)
+    # an old check of this scenario goes; a recent one (another checkout's) and another
     # scenario's whose name starts the same stay
     assert path.exists() and not stale.exists() and recent.exists() and other.exists()
-    again = screen.load_cached(scenario)
+    again = feasibility_cache.load_cached(scenario)
     assert again == table
     path.write_text("not json")  # a broken cache is no cache, not a crash
-    assert screen.load_cached(scenario) is None
+    assert feasibility_cache.load_cached(scenario) is None
 
 
-def test_an_unwritable_cache_is_no_cache_not_a_crash(pouring_screen, monkeypatch):
-    scenario, problem, baseline, table = pouring_screen
+def test_an_unwritable_cache_is_no_cache_not_a_crash(pouring_check, monkeypatch):
+    scenario, problem, baseline, table = pouring_check
     monkeypatch.setenv("PARSEC_CACHE_DIR", "/proc/no-such-place")
-    assert screen.save(scenario, table) is None
-    assert screen.load_cached(scenario) is None
+    assert feasibility_cache.save(scenario, table) is None
+    assert feasibility_cache.load_cached(scenario) is None
 
 
-def test_a_screen_verdict_covers_only_the_limits_it_implies():
-    infeasible = screen.Screened("upright(cup, angle)", False, "", 90.0, None, 0.1, limit=60.0, worst="max")
+def test_a_verdict_covers_only_the_limits_it_implies():
+    infeasible = feasibility.Verdict("upright(cup, angle)", False, "", 90.0, None, 0.1, limit=60.0, worst="max")
     assert infeasible.holds_for(None) is False and infeasible.holds_for(60.0) is False
     assert infeasible.holds_for(20.0) is False  # stricter than impossible: impossible
     assert infeasible.holds_for(80.0) is None  # milder: not planned
-    feasible = screen.Screened("min_distance(arm, alex, distance)", True, "", 0.11, 0.13, 0.1, limit=0.12, worst="min")
+    feasible = feasibility.Verdict("min_distance(arm, alex, distance)", True, "", 0.11, 0.13, 0.1, limit=0.12, worst="min")
     assert feasible.holds_for(0.05) is True  # a milder lower bound than a feasible one
     assert feasible.holds_for(0.30) is None  # stricter: not planned

@@ -1,42 +1,44 @@
-"""``parsec-tui run``: repair a scenario's skill end to end (Algorithm 1) without the TUI.
+"""Repair a scenario's skill end to end (Algorithm 1) without the TUI: plan, explain, ask, re-plan, verify.
 
     parsec-tui run SCENARIO (--simulate | --script FILE) [--explanation TEXT] [--method M]
-                   [--mode bound|cost] [--json] [--meshcat] [--html FILE]
+                   [--mode bound|cost] [--feasibility auto|on|off] [--json] [--meshcat] [--html FILE]
 
 Plans the trained skill, shows how it fails, takes the explanation, runs the dialogue
 (answered by the simulated user or by the script), adds the constraint, re-plans,
-verifies, and loops until the skill works or the person gives up. Exit code 0 when
-repaired, 1 when not, 2 for bad input.
+verifies, and loops until the skill works or the person gives up (one
+``session.RepairSession``, as every driver). Exit code 0 when repaired, 1 when not,
+2 for bad input.
 """
 
 from __future__ import annotations
 
 import argparse
 import json
-import sys
 
+from parsec_tui.commands.common import description, fail, method_problem, note, output_problem
 from parsec_tui.core.methods import DEFAULT_METHOD
 
 
 def add_parser(subparsers) -> None:
     p = subparsers.add_parser("run", help="plan, explain, ask, re-plan and verify a scenario (no TUI)",
-                              description=__doc__.splitlines()[0])
+                              description=description(__doc__))
     p.add_argument("scenario", help="scenario file, or a name from scenarios/ (handoff, pouring, cleaning)")
     who = p.add_mutually_exclusive_group(required=True)
     who.add_argument("--simulate", action="store_true",
                      help="answer with a simulated user who wants the scenario's intended fix")
     who.add_argument("--script", metavar="FILE",
-                     help="replay explain:/answer: lines from FILE (format: parsec_tui/script.py)")
+                     help="replay explain:/answer: lines from FILE (the format: parsec_tui/session/script.py)")
     p.add_argument("--explanation", metavar="TEXT",
                    help="what went wrong (default: the script's first explain: line, or the scenario's example)")
     p.add_argument("--method", default=None,
                    help=f"query method (default: the script's method: line, else {DEFAULT_METHOD})")
     p.add_argument("--mode", choices=("bound", "cost"), default="bound",
                    help="how --simulate adds constraints (default bound; scripts say mode: per iteration)")
-    p.add_argument("--screen", choices=("auto", "on", "off"), default="auto",
-                   help="the feasibility screen for the first dialogue (every candidate re-planned once): "
+    p.add_argument("--feasibility", "--screen", dest="feasibility", choices=("auto", "on", "off"), default="auto",
+                   help="the feasibility check for the first dialogue (every candidate re-planned once): "
                         "auto = use it when cached, on = compute it if needed (20-60 s, then cached), off")
-    p.add_argument("--max-iterations", type=int, default=3, help="explanations to try before giving up (3)")
+    p.add_argument("--max-iterations", type=int, default=3, metavar="N",
+                   help="explanations to try before giving up (3)")
     p.add_argument("--seed", type=int, default=0, help="seed for the dialogue's tie-breaking shuffle")
     p.add_argument("--json", action="store_true", help="print the repair record as JSON")
     p.add_argument("--meshcat", action="store_true", help="show the plans in Meshcat on localhost")
@@ -50,38 +52,34 @@ def _say(args, text: str) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from parsec_tui.core.methods import available_methods
     from parsec_tui.scenario import load_scenario
-    from parsec_tui.script import load_script
+    from parsec_tui.session.script import load_script
 
     if args.explanation is not None and not args.explanation.strip():
-        print("parsec-tui: the explanation is empty; say in a few words what went wrong", file=sys.stderr)
-        return 2
+        return fail("the explanation is empty; say in a few words what went wrong")
     if args.max_iterations < 1:
-        print("parsec-tui: --max-iterations must be at least 1", file=sys.stderr)
-        return 2
+        return fail("--max-iterations must be at least 1")
     scenario = load_scenario(args.scenario)
     script = load_script(args.script) if args.script else None  # bad lines fail before any planning
     # a script replays best under the method its answers were given to
     args.method = args.method or (script.method if script else None) or DEFAULT_METHOD
-    if args.method not in available_methods():
-        where = f" (from {args.script})" if script is not None and script.method == args.method else ""
-        print(f"parsec-tui: unknown method '{args.method}'{where} (known: {', '.join(available_methods())})",
-              file=sys.stderr)
-        return 2
+    where = f"(from {args.script})" if script is not None and script.method == args.method else ""
+    problem_text = method_problem(args.method, where)
+    if problem_text:
+        return fail(problem_text)
     if args.html:
-        from parsec_tui.cli import output_problem
-
         problem_text = output_problem(args.html, force=args.force)
         if problem_text:  # said now, not after a minute of planning
-            print(f"parsec-tui: cannot write the replay to {args.html}: {problem_text}", file=sys.stderr)
-            return 2
+            return fail(f"cannot write the replay to {args.html}: {problem_text}")
 
     _say(args, f"{scenario.title}: loading the robot and the scene…")
-    from parsec_tui.planning.planner import PlanningProblem, describe_metrics
-    from parsec_tui.planning.repair import ScriptResponder, SimulatedResponder, repair
+    from parsec_tui.planning.planner import describe_metrics
+    from parsec_tui.planning.scenario_planner import ScenarioPlanner
+    from parsec_tui.session.repair import RepairSession, SimulatedResponder, drive
+    from parsec_tui.session.script import ScriptResponder
 
-    problem = PlanningProblem.from_scenario(scenario)
+    planner = ScenarioPlanner.from_scenario(scenario)
+    problem = planner.problem
     if script is not None:
         responder = ScriptResponder(script, args.explanation, scenario)
     else:
@@ -105,7 +103,7 @@ def run(args: argparse.Namespace) -> int:
                 print(f"  - {v}")
             if plan.trajectory is None and plan.fault:
                 print(f"  {plan.fault}")
-        elif kind == "screening":
+        elif kind == "feasibility":
             print("re-planning every candidate constraint once, to learn which ones the robot can do "
                   "(20-60 s the first time for this scenario, then cached)…")
         elif kind == "explanation":
@@ -127,12 +125,15 @@ def run(args: argparse.Namespace) -> int:
                 print(f"  {plan.fault}")
             if viewer is not None and args.meshcat:
                 viewer.record([("plan", plan)])
+        elif kind == "dropped":
+            print(f"robot: {data['message']}")
 
-    screen = {"auto": None, "on": True, "off": False}[args.screen]
-    if args.screen == "auto" and script is not None and script.screen is not None:
-        screen = script.screen  # replay as the session was: with the screen (computed if needed) or not
-    outcome = repair(problem, scenario, responder, method=args.method, max_iterations=args.max_iterations,
-                     seed=args.seed, on_event=on_event, screen=screen)
+    feasibility = {"auto": None, "on": True, "off": False}[args.feasibility]
+    if args.feasibility == "auto" and script is not None and script.feasibility is not None:
+        feasibility = script.feasibility  # replay as the session was: with the check (computed if needed) or not
+    session = RepairSession(planner, scenario, method=args.method, seed=args.seed, feasibility=feasibility,
+                            on_feasibility=lambda: on_event("feasibility", {}))  # the first time: 20-60 s
+    outcome = drive(session, responder, max_iterations=args.max_iterations, on_event=on_event)
     record = outcome.record
     if script is not None:
         unused = responder.unused_lines()
@@ -142,8 +143,7 @@ def run(args: argparse.Namespace) -> int:
             if undo_unused:
                 what += (" and " if what else "") + f"the final {script.trailing_undo} 'undo'"
             # stderr, so that --json output stays one record
-            print(f"parsec-tui: note: {script.path}: {what} not used (the session ended before them)",
-                  file=sys.stderr)
+            note(f"{script.path}: {what} not used (the session ended before them)")
     if viewer is not None:
         plans = [("faulty", outcome.baseline)]
         if outcome.final is not outcome.baseline:
@@ -153,7 +153,7 @@ def run(args: argparse.Namespace) -> int:
             try:
                 path = viewer.write_html(args.html)
             except OSError as exc:
-                print(f"parsec-tui: cannot write the replay to {args.html}: {exc.strerror}", file=sys.stderr)
+                fail(f"cannot write the replay to {args.html}: {exc.strerror}")
             else:
                 record["html"] = str(path)
                 _say(args, f"replay written to {path}")

@@ -1,4 +1,5 @@
-"""Algorithm 1 end to end: baseline fails, dialogue finds the fix, re-plan passes verification."""
+"""Algorithm 1 end to end, as one repair session: baseline fails, dialogue finds the fix,
+re-plan passes verification; a constraint the robot cannot plan with is taken back."""
 
 from __future__ import annotations
 
@@ -6,10 +7,16 @@ import json
 
 import pytest
 
-from parsec_tui.planning import ScriptResponder, SimulatedResponder, repair
+from parsec_tui.errors import FileError
+from parsec_tui.planning import ScenarioPlanner
 from parsec_tui.scenario import load_scenario
-from parsec_tui.script import parse_script
-from parsec_tui.yamlio import FileError
+from parsec_tui.session.repair import RepairSession, SimulatedResponder, drive
+from parsec_tui.session.script import ScriptResponder, parse_script
+
+
+def repair(problem, scenario, responder, *, scorer=None, on_event=None, **options):
+    session = RepairSession(ScenarioPlanner(problem, scenario), scenario, scorer=scorer, **options)
+    return drive(session, responder, on_event=on_event)
 
 EXPLANATIONS = {
     "handoff": ("The tea spilled because the cup tilted, keep the cup upright.", "max_cup_tilt_deg", 25, "lower"),

@@ -74,7 +74,8 @@ def test_an_answer_that_is_not_yes_or_no_is_asked_again():
 
 
 def test_cli_turns_an_uncaught_answer_error_into_one_line(monkeypatch, capsys):
-    from parsec_tui import ask, cli
+    from parsec_tui import cli
+    from parsec_tui.commands import ask
     from parsec_tui.core.answers import AnswerError
 
     def bad_run(args):

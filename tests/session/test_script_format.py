@@ -1,10 +1,10 @@
-"""The run --script format (parsec_tui/script.py)."""
+"""The run --script format (parsec_tui/session/script.py): read and written in one place."""
 
 from __future__ import annotations
 
 import pytest
 
-from parsec_tui.script import load_script, parse_script
+from parsec_tui.session.script import load_script, parse_script, script_lines
 from parsec_tui.yamlio import FileError
 
 
@@ -34,8 +34,8 @@ give up
     ("explain: x\nmode: maybe\n", 2, "bound' or 'cost"),
     ("explain:\n", 1, "needs some text"),
     ("explain: x\ngive up\nanswer: yes\n", 3, "nothing may follow"),
-    ("screen: maybe\nexplain: x\n", 1, "'on' or 'off'"),
-    ("explain: x\nscreen: on\n", 2, "before the first 'explain:'"),
+    ("feasibility: maybe\nexplain: x\n", 1, "'on' or 'off'"),
+    ("explain: x\nfeasibility: on\n", 2, "before the first 'explain:'"),
 ])
 def test_bad_lines_name_their_line(text, line, words):
     with pytest.raises(FileError) as err:
@@ -54,30 +54,26 @@ def test_script_module_does_not_import_drake():
     import subprocess
     import sys
 
-    code = "import sys, parsec_tui.script; sys.exit(1 if any(m.startswith('pydrake') for m in sys.modules) else 0)"
+    code = "import sys, parsec_tui.session.script; sys.exit(1 if any(m.startswith('pydrake') for m in sys.modules) else 0)"
     assert subprocess.run([sys.executable, "-c", code]).returncode == 0
 
 
-
 def test_a_script_names_the_method_its_answers_were_given_to():
-    from parsec_tui.script import parse_script
-
     script = parse_script("method: tree\nexplain: the cup spilled\nanswer: yes\n", "s.txt")
     assert script.method == "tree"
     with pytest.raises(FileError, match="line 2.*before the first 'explain:'"):
         parse_script("explain: the cup spilled\nmethod: tree\n", "s.txt")
 
 
-def test_a_script_says_whether_the_first_dialogue_used_the_screen():
-    from parsec_tui.tui.transcript import script_lines
-
-    assert parse_script("screen: off\nexplain: x\n").screen is False
-    assert parse_script("explain: x\n").screen is None
+def test_a_script_says_whether_the_first_dialogue_used_the_feasibility_check():
+    assert parse_script("feasibility: off\nexplain: x\n").feasibility is False
+    assert parse_script("screen: off\nexplain: x\n").feasibility is False  # the older spelling still reads
+    assert parse_script("explain: x\n").feasibility is None
     records = [{"event": "scenario", "name": "handoff", "path": "h.yaml", "method": "eig"},
-               {"event": "explanation", "text": "you spilled it"}, {"event": "screen", "used": True},
+               {"event": "explanation", "text": "you spilled it"}, {"event": "feasibility", "used": True},
                {"event": "answer", "text": "yes"}, {"event": "explanation", "text": "and slower"},
-               {"event": "screen", "used": False}]
+               {"event": "feasibility", "used": False}]
     lines = script_lines(records)
-    assert lines.index("screen: on") == lines.index("explain: you spilled it") - 1
-    assert "screen: off" not in lines  # only the first dialogue can use the screen
-    assert parse_script("\n".join(lines)).screen is True
+    assert lines.index("feasibility: on") == lines.index("explain: you spilled it") - 1
+    assert "feasibility: off" not in lines  # only the first dialogue can use the check
+    assert parse_script("\n".join(lines)).feasibility is True

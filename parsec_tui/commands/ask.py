@@ -1,4 +1,4 @@
-"""``parsec-tui ask``: one constraint-discovery dialogue in a plain terminal.
+"""Find one constraint from an explanation: one constraint-discovery dialogue in a plain terminal, no planning.
 
 Interactive on stdin/stdout (y/n answers, values for follow-ups), or answered by the
 scenario's simulated user with ``--simulate``. Drives the core Dialogue, nothing else.
@@ -11,12 +11,13 @@ import json
 import sys
 import time
 
+from parsec_tui.commands.common import description, fail, method_problem
 from parsec_tui.core.dialogue import Dialogue
 from parsec_tui.core.feedback import FeedbackScorer
 from parsec_tui.core.methods import DEFAULT_METHOD
 from parsec_tui.core.simulated_user import SimulatedUser
 from parsec_tui.core.tree import ParsecTree
-from parsec_tui.core.turns import Answer, Question
+from parsec_tui.core.turns import Question
 from parsec_tui.errors import AnswerError
 from parsec_tui.scenario import load_scenario
 from parsec_tui.session.lexicon import UserLexicon
@@ -26,11 +27,11 @@ def add_parser(subparsers) -> None:
     from parsec_tui.core.methods import available_methods
 
     p = subparsers.add_parser("ask", help="find one constraint from an explanation (no planning)",
-                              description=__doc__.splitlines()[0])
+                              description=description(__doc__))
     p.add_argument("scenario", help="scenario file, or a name from scenarios/ (handoff, pouring, cleaning)")
     p.add_argument("explanation", help="what went wrong, in your own words")
-    p.add_argument("--method", default=DEFAULT_METHOD, choices=available_methods(),
-                   help=f"query method (default {DEFAULT_METHOD})")
+    p.add_argument("--method", default=DEFAULT_METHOD, metavar="METHOD",
+                   help=f"query method: {', '.join(available_methods())} (default {DEFAULT_METHOD})")
     p.add_argument("--simulate", action="store_true",
                    help="answer with the simulated user who wants the scenario's intended fix")
     p.add_argument("--seed", type=int, default=0, help="seed for the tie-breaking shuffle")
@@ -49,15 +50,14 @@ def _prompt(question: Question, out=None) -> str:
 def run(args: argparse.Namespace) -> int:
     explanation = args.explanation.strip()
     if not explanation:
-        print("parsec-tui: the explanation is empty; say in a few words what went wrong, "
-              "e.g. \"you spilled the cup\"", file=sys.stderr)
-        return 2
+        return fail("the explanation is empty; say in a few words what went wrong, e.g. \"you spilled the cup\"")
+    problem = method_problem(args.method)
+    if problem:
+        return fail(problem)
     scenario = load_scenario(args.scenario)
     if args.simulate and not scenario.intended:
-        print(f"parsec-tui: {scenario.path} names no intended fix for the simulated user to want; "
-              "add an 'intended' list or answer the questions yourself (leave out --simulate)",
-              file=sys.stderr)
-        return 2
+        return fail(f"{scenario.path} names no intended fix for the simulated user to want; "
+                    "add an 'intended' list or answer the questions yourself (leave out --simulate)")
     tree = ParsecTree.build(scenario.domain)
     scorer = FeedbackScorer(scenario.domain)
     t0 = time.perf_counter()
@@ -86,8 +86,7 @@ def run(args: argparse.Namespace) -> int:
         try:
             text = _prompt(question, talk)
         except EOFError:
-            print("parsec-tui: input ended before the dialogue finished", file=sys.stderr)
-            return 2
+            return fail("input ended before the dialogue finished")
         try:
             question = dialogue.answer(text)
         except AnswerError as exc:
@@ -112,4 +111,4 @@ def run(args: argparse.Namespace) -> int:
     return 0 if outcome.found else 1
 
 
-__all__ = ["add_parser", "run", "Answer"]
+__all__ = ["add_parser", "run"]

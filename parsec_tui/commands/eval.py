@@ -1,4 +1,4 @@
-"""``parsec-tui eval``: the paper's Sec. IV study with simulated users.
+"""The paper's Sec. IV study with simulated users: questions per method over an explanations corpus.
 
 By default every dialogue gets the evidence of the scenario's failed plan (planned once
 per worker with Drake), as the TUI does; ``--grounding none`` is the paper's setting.
@@ -14,7 +14,8 @@ import shlex
 import sys
 from pathlib import Path
 
-from parsec_tui.yamlio import FileError
+from parsec_tui.commands.common import fail, method_problem, output_problem
+from parsec_tui.errors import FileError
 
 DEFAULT_TRIALS = 100
 DEFAULT_SEED = 0
@@ -51,10 +52,6 @@ def add_parser(subparsers) -> None:
     p.add_argument("--quiet", action="store_true", help="no progress bar or tables")
 
 
-def _error(message: str) -> int:
-    print(f"parsec-tui eval: {message}", file=sys.stderr)
-    return 2
-
 
 def _methods(spec: str | None) -> list[str]:
     from parsec_tui.core.methods import available_methods
@@ -63,12 +60,12 @@ def _methods(spec: str | None) -> list[str]:
     if not spec:
         return known
     methods = list(dict.fromkeys(m.strip() for m in spec.split(",") if m.strip()))
-    unknown = [m for m in methods if m not in known]
-    if unknown:
-        raise ValueError(f"unknown method{'s' if len(unknown) > 1 else ''} {', '.join(unknown)} "
-                         f"(available: {', '.join(known)})")
+    for m in methods:
+        problem = method_problem(m, "in --methods")
+        if problem:
+            raise ValueError(problem)
     if not methods:
-        raise ValueError(f"--methods is empty (available: {', '.join(known)})")
+        raise ValueError(f"--methods is empty (choose from: {', '.join(known)})")
     return methods
 
 
@@ -102,30 +99,28 @@ def run(args: argparse.Namespace) -> int:
     from parsec_tui.evaluation.runner import TrialError, default_jobs, run_study
 
     if args.trials < 1:
-        return _error("--trials must be at least 1")
+        return fail("--trials must be at least 1")
     if args.jobs is not None and args.jobs < 1:
-        return _error("--jobs must be at least 1")
+        return fail("--jobs must be at least 1")
     if not 0.0 <= args.noise < 0.5:
-        return _error("--noise must be a probability below 0.5 (a user who is wrong more often "
+        return fail("--noise must be a probability below 0.5 (a user who is wrong more often "
                       "than right is better read backwards)")
     if args.explanations and len(args.scenarios) != 1:
-        return _error("--explanations runs one corpus against one scenario; give exactly one SCENARIO")
+        return fail("--explanations runs one corpus against one scenario; give exactly one SCENARIO")
     try:
         methods = _methods(args.methods)
     except ValueError as exc:
-        return _error(str(exc))
+        return fail(str(exc))
     try:
         tasks = build_tasks(args.scenarios, args.explanations)
     except ValueError as exc:
         if isinstance(exc, FileError):
             raise  # the CLI prints file errors with file and line
-        return _error(str(exc))
-    from parsec_tui.cli import output_problem
-
+        return fail(str(exc))
     for path, directory in ((args.json, False), (args.report, True)):
         problem = path and output_problem(path, directory, force=args.force)
         if problem:  # said now, not after the whole study has run
-            return _error(f"cannot write {path}: {problem}")
+            return fail(f"cannot write {path}: {problem}")
     ensure_wordnet()  # fail here with the install hint, not inside a worker
     jobs = args.jobs or default_jobs()
     jobs = min(jobs, sum(len(t.explanations) for t in tasks))
@@ -136,7 +131,7 @@ def run(args: argparse.Namespace) -> int:
     err_console = Console(stderr=True)
     total = sum(len(t.explanations) for t in tasks) * len(methods) * args.trials
     if args.grounding == "plan" and not args.quiet:
-        from parsec_tui.evaluation.runner import has_planning, unscreened
+        from parsec_tui.evaluation.runner import has_planning, without_feasibility
         from parsec_tui.scenario import load_scenario
 
         for task in tasks:
@@ -144,7 +139,7 @@ def run(args: argparse.Namespace) -> int:
                 err_console.print(f"{task.name}: no scene/skill to plan, so its dialogues get no failed-plan "
                                   "evidence (as with --grounding none).")
 
-        missing = unscreened([t.scenario_path for t in tasks])
+        missing = without_feasibility([t.scenario_path for t in tasks])
         if missing:
             err_console.print(f"Re-planning every candidate constraint of {len(missing)} scenario(s) once, "
                               "to know which ones the robot can satisfy (20-60 s each, then cached).")
@@ -155,7 +150,7 @@ def run(args: argparse.Namespace) -> int:
             results, timing = run_study(tasks, methods, args.trials, args.seed, jobs, advance,
                                         grounding=args.grounding == "plan", noise=args.noise)
     except TrialError as exc:
-        return _error(f"a dialogue misbehaved (a bug in the query method): {exc}")
+        return fail(f"a dialogue misbehaved (a bug in the query method): {exc}")
 
     if not args.quiet:
         from parsec_tui.evaluation.terminal import hypotheses_table, results_table
@@ -182,7 +177,7 @@ def run(args: argparse.Namespace) -> int:
                 write_json(results, Path(args.report) / "eval.json")
                 written.append(str(Path(args.report) / "eval.json"))
     except OSError as exc:
-        return _error(f"cannot write {exc.filename or 'the output'}: {exc.strerror}")
+        return fail(f"cannot write {exc.filename or 'the output'}: {exc.strerror}")
     for path in written:
         console.print(f"wrote {path}")
     return 0

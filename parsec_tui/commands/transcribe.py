@@ -1,12 +1,10 @@
-"""``parsec-tui transcribe FILE.wav``: recognise a WAV file with the scenario's domain model."""
+"""Recognise speech in a WAV file (offline) with the scenario's domain model."""
 
 from __future__ import annotations
 
 import argparse
 import json
 import sys
-
-from .errors import SpeechError
 
 
 def add_parser(subparsers) -> argparse.ArgumentParser:
@@ -18,14 +16,14 @@ def add_parser(subparsers) -> argparse.ArgumentParser:
     p.add_argument("wav", metavar="FILE.wav", help="audio file (converted to 16 kHz mono with sox if needed)")
     p.add_argument("--scenario", dest="speech_scenario", metavar="S", default=None,
                    help="scenario file or name whose domain adapts the recogniser (default: kitchen domain)")
-    from .speech_input import ENGINES
+    from parsec_tui.speech.speech_input import ENGINES
 
     p.add_argument("--engine", choices=ENGINES, default=None,
                    help="default: vosk when a model is set, else whisper, else moonshine (when installed), "
                         "else pocketsphinx")
     p.add_argument("--vosk-model", metavar="DIR", default=None,
                    help="Vosk model directory (else $PARSEC_VOSK_MODEL or vosk_model in the config file)")
-    from .engines import MODES
+    from parsec_tui.speech.engines import MODES
 
     p.add_argument("--mode", choices=MODES, default="free",
                    help="free explanation (default), or the answer grammar of a yes/no or value question")
@@ -46,16 +44,13 @@ def _domain_for(scenario_arg):
 
 
 def run(args) -> int:
-    from .speech_input import SpeechInput, default_engine
+    from parsec_tui.speech.speech_input import SpeechInput, default_engine
 
-    try:
-        speech = SpeechInput(args.engine or default_engine(args.vosk_model),
-                             domain=_domain_for(getattr(args, "speech_scenario", None)), vosk_model=args.vosk_model)
-        speech.start()  # a bad model directory is reported before the audio file
-        transcript = speech.transcribe_wav(args.wav, args.mode, getattr(args, "question", None))
-    except SpeechError as exc:
-        print(f"parsec-tui transcribe: {exc}", file=sys.stderr)
-        return 2
+    # a SpeechError (no engine, bad model, unreadable audio) is said in one line by the CLI
+    speech = SpeechInput(args.engine or default_engine(args.vosk_model),
+                         domain=_domain_for(getattr(args, "speech_scenario", None)), vosk_model=args.vosk_model)
+    speech.start()  # a bad model directory is reported before the audio file
+    transcript = speech.transcribe_wav(args.wav, args.mode, getattr(args, "question", None))
     if args.json:
         print(json.dumps(transcript.as_json(), ensure_ascii=False))
     else:

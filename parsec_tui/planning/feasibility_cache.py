@@ -1,0 +1,124 @@
+"""Where feasibility checks are kept: one JSON file per scenario under the user cache dir
+(``$PARSEC_CACHE_DIR/feasibility`` when set), keyed by everything that decides the check.
+
+The key is built from data and declared versions, never from source code: the scenario,
+domain and model files, drake's version, this package's version, ``FEASIBILITY_VERSION``
+(bump it when what a check computes changes), ``planner.PLANNER_VERSION`` (bump it when a
+change moves what a plan computes), ``core.grounding.VIOLATION_MODEL_VERSION`` and the
+shared tables (``THRESHOLD_RANGE``, ``FAMILY_BOUND``, the mild-limit step). A check of an
+older key is deleted once it is a week old (another checkout may still use it).
+"""
+
+from __future__ import annotations
+
+import contextlib
+import hashlib
+import json
+import logging
+import os
+import re
+import time
+from dataclasses import asdict
+from importlib import metadata
+from pathlib import Path
+from typing import TYPE_CHECKING
+
+from parsec_tui.core.grounding import FAMILY_BOUND, THRESHOLD_RANGE, VIOLATION_MODEL_VERSION
+from parsec_tui.resources import models_dir
+
+if TYPE_CHECKING:
+    from parsec_tui.planning.feasibility import Verdict
+
+log = logging.getLogger(__name__)
+
+FEASIBILITY_VERSION = 3  # bump when what a check computes changes (3: the check's own cache and key)
+MILD = 0.1  # the mildest limit checked: 10% better than the failed plan measured (used by feasibility)
+STALE_AFTER_S = 7 * 24 * 3600  # an older check of the same scenario is deleted after a week
+
+
+def _files_for(scenario) -> list[Path]:
+    files = [Path(scenario.path)]
+    domain_field = scenario.doc.data.get("domain") if hasattr(scenario.doc, "data") else None
+    if isinstance(domain_field, str):  # else the domain is inline, inside the scenario file
+        files.append(Path(scenario.path).parent / domain_field)
+    models = models_dir()
+    if models.is_dir():
+        files += sorted(p for p in models.rglob("*") if p.is_file())
+    return files
+
+
+def _package_version() -> str:
+    try:
+        return metadata.version("parsec-tui")
+    except metadata.PackageNotFoundError:  # run from a checkout that is not installed
+        return "unknown"
+
+
+def cache_key(scenario) -> str:
+    import pydrake
+
+    from parsec_tui.planning.planner import PLANNER_VERSION
+
+    versions = (f"feasibility v{FEASIBILITY_VERSION} planner v{PLANNER_VERSION} "
+                f"violation model v{VIOLATION_MODEL_VERSION} parsec-tui {_package_version()} "
+                f"drake {getattr(pydrake, '__version__', '?')}")
+    h = hashlib.sha256(versions.encode())
+    h.update(repr((MILD, THRESHOLD_RANGE, FAMILY_BOUND)).encode())
+    for path in _files_for(scenario):
+        h.update(str(path.name).encode())
+        try:
+            h.update(path.read_bytes())
+        except OSError as exc:
+            log.debug("feasibility cache key: %s unreadable (%s)", path, exc)
+    return h.hexdigest()[:20]
+
+
+def cache_dir() -> Path:
+    override = os.environ.get("PARSEC_CACHE_DIR")
+    if override:
+        return Path(override) / "feasibility"
+    from platformdirs import user_cache_dir
+
+    return Path(user_cache_dir("parsec-tui")) / "feasibility"
+
+
+def cache_path(scenario) -> Path:
+    return cache_dir() / f"{scenario.name}-{cache_key(scenario)}.json"
+
+
+def load_cached(scenario) -> dict[str, Verdict] | None:
+    from parsec_tui.planning.feasibility import Verdict  # the check imports this module
+
+    path = cache_path(scenario)
+    try:
+        data = json.loads(path.read_text())
+        return {k: Verdict(**v) for k, v in data["verdicts"].items()}
+    except FileNotFoundError:
+        return None
+    except (OSError, ValueError, KeyError, TypeError) as exc:
+        log.warning("feasibility cache %s unreadable (%s); it will be computed again", path, exc)
+        return None
+
+
+def save(scenario, table: dict[str, Verdict]) -> Path | None:
+    """Write the check to the cache; None when the cache cannot be written (the check
+    is then used from memory this time and computed again next time)."""
+    path = cache_path(scenario)
+    tmp = path.with_name(f"{path.stem}.{os.getpid()}.tmp")  # one per process: two writers never mix
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        tmp.write_text(json.dumps({"version": FEASIBILITY_VERSION, "scenario": str(scenario.path),
+                                   "verdicts": {k: asdict(v) for k, v in table.items()}}, indent=1))
+        tmp.replace(path)  # atomic: a reader never sees half a file
+        # checks of this scenario's older files or versions, once they are a week old
+        # (another checkout sharing the cache may still use a recent one)
+        mine = re.compile(rf"^{re.escape(scenario.name)}-[0-9a-f]{{20}}\.json$")
+        for stale in path.parent.iterdir():
+            if stale != path and mine.match(stale.name) and time.time() - stale.stat().st_mtime > STALE_AFTER_S:
+                stale.unlink(missing_ok=True)
+    except OSError as exc:
+        log.warning("cannot write the feasibility cache %s: %s", path, exc)
+        with contextlib.suppress(OSError):
+            tmp.unlink(missing_ok=True)
+        return None
+    return path
