@@ -202,7 +202,7 @@ def test_ctrl_c_inside_the_solver_is_an_interrupt_not_a_planner_fault(problem):
 
     c = constraint("cleaning", "min_distance(arm, alex, distance)", distance=0.3)
     with pytest.raises(KeyboardInterrupt):
-        p.plan([ActiveConstraint(c, "cost")], cancel=interrupt_after_a_few_checks)
+        p.plan([ActiveConstraint(c, "cost")], cancelled=interrupt_after_a_few_checks)
     assert len(calls) > 3  # it was raised inside the solve, not before it
 
 
