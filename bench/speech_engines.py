@@ -395,10 +395,7 @@ def bench_end_to_end(engines: dict, items: list[tuple[str, str, str, object]], t
     from parsec_tui.core.tree import ParsecTree
     from parsec_tui.scenario import load_scenario
 
-    try:
-        from parsec_tui.core.engine import Dialogue
-    except ImportError:  # the core's dialogue module may be split
-        from parsec_tui.core.dialogue import Dialogue  # type: ignore
+    from parsec_tui.core.dialogue import Dialogue
     runnable = [(k, task, text, voice, samples) for k, (task, text, voice, samples) in enumerate(items)
                 if (ROOT / "scenarios" / f"{task}.yaml").is_file()]
     skipped = sorted({task for task, *_ in items} - {task for _, task, *_ in runnable})
