@@ -70,7 +70,8 @@ def well_formed(text: str, mode: str) -> bool:
     if said is None:
         return False
     if said[0] == "value":
-        from parsec_tui.core.quantities import DISPLAY_UNITS, find_quantities
+        from parsec_tui.core.quantities import find_quantities
+        from parsec_tui.core.units import DISPLAY_UNITS
 
         lifted = lifted_of(mode)
         for q in find_quantities(text, default_unit=DISPLAY_UNITS.get(lifted[0]) if len(lifted) == 1 else None):

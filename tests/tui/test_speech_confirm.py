@@ -86,7 +86,7 @@ async def test_a_sure_answer_is_used_and_a_doubtful_one_is_asked_back():
         assert speech.questions[-1] == value_question.text
         await pilot.press("enter")  # the heard reading (focused first)
         await settle(app, pilot, until=lambda a: a.phase in ("done", "explain"))
-        assert app.active[0].value == "20°"
+        assert app.active[0].constraint.value("angle") == 20.0
         assert ptt.confirmations == 1 and ptt.state != CONFIRMING
 
 
@@ -119,7 +119,7 @@ async def test_an_alternative_can_be_chosen_and_no_asks_again():
         await wait_until(pilot, lambda: ptt.state == CONFIRMING)
         _button(ptt, "choice-1").press()
         await settle(app, pilot, until=lambda a: a.phase in ("done", "explain"))
-        assert app.active[0].value == "30°"
+        assert app.active[0].constraint.value("angle") == 30.0
         assert ptt.confirmations == 2
 
 
@@ -144,4 +144,4 @@ async def test_typing_while_asked_back_drops_the_choices():
         await wait_until(pilot, lambda: ptt.state == CONFIRMING)
         await type_text(app, pilot, "25 degrees")
         await settle(app, pilot, until=lambda a: a.phase in ("done", "explain"))
-        assert app.active[0].value == "25°" and ptt.state != CONFIRMING and ptt.choices == ()
+        assert app.active[0].constraint.value("angle") == 25.0 and ptt.state != CONFIRMING and ptt.choices == ()
