@@ -18,6 +18,7 @@ from parsec_tui.scenario import load_scenario
 def pytest_configure(config):
     os.environ["PARSEC_CACHE_DIR"] = tempfile.mkdtemp(prefix="parsec-test-cache-")
     os.environ["PARSEC_NO_FEASIBILITY"] = "1"
+    os.environ["PARSEC_LOG_DIR"] = tempfile.mkdtemp(prefix="parsec-test-log-")  # never the user's log
     os.environ.setdefault("PARSEC_PLAN_TIMEOUT_S", "300")
 
 

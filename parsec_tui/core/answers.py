@@ -27,12 +27,17 @@ it comes back as ``kind="value"``.
 
 from __future__ import annotations
 
+import logging
 import re
+
 from parsec_tui.core.quantities import Quantity, find_quantities, parse_quantity
 from parsec_tui.core.text import FUNCTION_WORDS, NEGATORS, expand_contractions
 from parsec_tui.core.turns import Answer, Question
 from parsec_tui.core.units import DISPLAY_UNITS, spoken_example
 from parsec_tui.errors import AnswerError
+from parsec_tui.logs import record
+
+log = logging.getLogger(__name__)
 
 
 AFFIRM = {
@@ -241,7 +246,8 @@ def _proposed_value(question) -> float | None:
         return None
     try:
         return proposed.value(lifted)
-    except Exception:
+    except Exception as exc:  # a question without a readable proposal: no value to resolve against
+        record(log, "the proposed value", exc, logging.DEBUG)
         return None
 
 

@@ -36,7 +36,7 @@ from functools import lru_cache
 import yaml
 
 from parsec_tui.core.domain import Domain, ParamType, ParamValue
-from parsec_tui.core.feedback import STOP_WORDS, normalise
+from parsec_tui.core.text import STOP_WORDS, words
 
 RELATIONS = ("synonym", "derivation", "verb group", "similar to", "attribute", "antonym", "adverb")
 
@@ -88,7 +88,7 @@ def _word(lemma_name: str) -> str:
 
 
 def _key(word: str) -> tuple[str, ...]:
-    return tuple(normalise(word))
+    return tuple(words(word))
 
 
 class DomainWordProposer:

@@ -15,10 +15,14 @@ questioner uses them as evidence.
 
 from __future__ import annotations
 
+import logging
 import math
 from typing import Protocol, runtime_checkable
 
 from parsec_tui.core.domain import Constraint, Domain
+from parsec_tui.logs import record
+
+log = logging.getLogger(__name__)
 
 
 @runtime_checkable
@@ -63,11 +67,12 @@ def violation_probability(grounding: Grounding, domain: Domain, constraint: Cons
         try:
             if movable(constraint) is False:
                 return 0.0  # fixed by the scene: adding it cannot be the repair
-        except Exception:
-            pass
+        except Exception as exc:  # a planner fault: no evidence, the question goes on
+            record(log, f"movable({constraint.key})", exc, logging.WARNING)
     try:
         verdict = grounding.violated(constraint)
-    except Exception:  # a planner fault must not end the dialogue; it is no evidence
+    except Exception as exc:  # a planner fault must not end the dialogue; it is no evidence
+        record(log, f"violated({constraint.key})", exc, logging.WARNING)
         return None
     if verdict is not None:
         return 1.0 if verdict else 0.0
@@ -77,7 +82,8 @@ def violation_probability(grounding: Grounding, domain: Domain, constraint: Cons
         return None
     try:
         measured = grounding.measured(constraint)
-    except Exception:
+    except Exception as exc:  # as above: no evidence
+        record(log, f"measured({constraint.key})", exc, logging.WARNING)
         return None
     if measured is None or not math.isfinite(measured):
         return None
@@ -94,5 +100,6 @@ def optional_feasible(grounding: Grounding, constraint: Constraint) -> bool | No
         return None
     try:
         return feasible(constraint)
-    except Exception:  # no evidence, not an error
+    except Exception as exc:  # no evidence, not an error
+        record(log, f"feasible({constraint.key})", exc, logging.WARNING)
         return None

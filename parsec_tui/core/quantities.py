@@ -22,6 +22,7 @@ that confirms it shows the number ("about 60 cm?") rather than silently using it
 
 from __future__ import annotations
 
+import logging
 import math
 import re
 import warnings
@@ -30,6 +31,9 @@ from functools import lru_cache
 
 from parsec_tui.core.text import DETERMINERS, NEGATORS, OBJECT_PRONOUNS
 from parsec_tui.core.units import LIFTED_TYPES, SI_UNITS, pint_registry
+from parsec_tui.logs import record
+
+log = logging.getLogger(__name__)
 
 
 # Colloquial lengths with no unit in any registry; approximate on purpose.
@@ -126,7 +130,8 @@ def _quantulum_parse(text: str):
         warnings.simplefilter("ignore")
         try:
             return parser.parse(text)
-        except Exception:  # a library bug must not reach the user; the text stays unread
+        except Exception as exc:  # a library bug must not reach the user; the text stays unread
+            record(log, f"quantulum3 could not parse {text!r}", exc, logging.WARNING)
             return []
 
 
@@ -299,7 +304,8 @@ def _english_base(word: str) -> str | None:
         from parsec_tui.core.wordnet_data import load_wordnet
 
         return load_wordnet().morphy(word)
-    except Exception:
+    except Exception as exc:  # no WordNet: a typo is then not told from an English word
+        record(log, f"WordNet base form of {word!r}", exc, logging.DEBUG)
         return None
 
 
@@ -375,7 +381,8 @@ def _unit_expression(quantity, keep: int | None = None) -> str | None:
                 candidate = "degree"
             try:
                 ureg.Unit(candidate)
-            except Exception:
+            except Exception as exc:  # not a unit pint knows: try the next reading
+                record(log, f"pint unit {candidate!r}", exc, logging.DEBUG)
                 continue
             chosen = candidate
             break
@@ -392,7 +399,8 @@ def _classify(value: float, expression: str, entity: str) -> tuple[str, float] |
     try:
         unit = ureg.parse_expression(expression)
         q = value * unit
-    except Exception:
+    except Exception as exc:  # an expression pint cannot read is no quantity of ours
+        record(log, f"pint expression {expression!r}", exc, logging.DEBUG)
         return None
     dims = q.dimensionality
     try:
@@ -403,7 +411,8 @@ def _classify(value: float, expression: str, entity: str) -> tuple[str, float] |
         if entity == "angle" or (dims == ureg.radian.dimensionality and str(q.units) in
                                  ("degree", "radian", "arcminute", "arcsecond", "turn", "gradian")):
             return "angle", float(q.to("degree").magnitude)
-    except Exception:
+    except Exception as exc:  # a conversion pint refuses: none of our types
+        record(log, f"pint conversion of {q}", exc, logging.DEBUG)
         return None
     return None
 

@@ -10,6 +10,7 @@ initializer.
 
 from __future__ import annotations
 
+import logging
 import multiprocessing
 import os
 import signal
@@ -23,6 +24,9 @@ import numpy as np
 
 from parsec_tui.evaluation.corpus import Explanation
 from parsec_tui.evaluation.results import MethodTable, ScenarioResult
+from parsec_tui.logs import record
+
+log = logging.getLogger(__name__)
 
 
 @dataclass(frozen=True)
@@ -118,6 +122,7 @@ def init_worker(scenario_paths: Sequence[str], load_wordnet: bool = True, ground
     except Exception as exc:  # noqa: BLE001
         # An initializer that raises breaks the pool with a worker traceback; keep the
         # error and hand it to the parent from the first task instead.
+        record(log, "eval worker set-up", exc, logging.WARNING)
         _WORKER["error"] = exc
     _WORKER["contexts"] = contexts
     _WORKER["setup_s"] = time.perf_counter() - started
@@ -261,7 +266,8 @@ def run_study(tasks: Sequence[Task], methods: Sequence[str], trials: int, seed: 
                         results.append(future.result())  # re-raises a worker's error here
                         if progress:
                             progress(per_unit)
-            except BaseException:
+            except BaseException as exc:
+                record(log, "eval stopped", exc)
                 # Do not wait for the running units (an interrupt should stop now).
                 for process in list((getattr(pool, "_processes", None) or {}).values()):
                     process.terminate()

@@ -28,6 +28,7 @@ from typing import Any
 from parsec_tui.core.grounding import THRESHOLD_RANGE, violation_probability
 from parsec_tui.core.domain import ActiveConstraint
 from parsec_tui.planning.feasibility_cache import MILD, load_cached, save
+from parsec_tui.logs import record
 from parsec_tui.planning.grounding import grounding_of, planned_key
 
 log = logging.getLogger(__name__)
@@ -102,7 +103,7 @@ def check(problem, baseline, tree, domain, progress=None, only: set[str] | None 
             before = grounding.measured(c)
             planned = mild_limit(c, domain, before, model.worst)
         except Exception as exc:  # noqa: BLE001 - a candidate the planner cannot encode is no evidence
-            log.debug("feasibility: %s not encodable: %s", c.key, exc, exc_info=True)
+            record(log, f"feasibility: {c.key} not encodable", exc)
             planned, before = None, None
         if planned is None:
             continue
@@ -112,7 +113,7 @@ def check(problem, baseline, tree, domain, progress=None, only: set[str] | None 
             try:
                 after = grounding_of(problem, result).measured(planned)
             except Exception as exc:  # noqa: BLE001 - no measurement after is no evidence either
-                log.debug("feasibility: %s not measurable after planning: %s", c.key, exc, exc_info=True)
+                record(log, f"feasibility: {c.key} not measurable after planning", exc)
                 after = None
         feasible = bool(result.solver_success and not result.constraint_violations)
         lifted = planned.lifted_types(domain)

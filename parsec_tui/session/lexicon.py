@@ -19,6 +19,7 @@ from pathlib import Path
 import platformdirs
 
 from parsec_tui.core.domain import Domain
+from parsec_tui.logs import record
 
 log = logging.getLogger(__name__)
 
@@ -31,7 +32,7 @@ def current_user() -> str:
     try:
         return getpass.getuser()
     except Exception as exc:  # no login name (a container without a passwd entry)
-        log.debug("no user name (%s); the lexicon is the default one", exc)
+        record(log, "no user name; the lexicon is the default one", exc)
         return "default"
 
 

@@ -11,15 +11,20 @@ from __future__ import annotations
 import hashlib
 import io
 import json
+import logging
 import os
 import tempfile
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
+from parsec_tui.logs import record
+
 from .corpus import answer_sentences, generate_sentences, shipped_sentences
 from .common_words import load_common_words
 from .grammar import grammar_words, pronunciation_variants
 from .vocabulary import DomainWords, words_of
+
+log = logging.getLogger(__name__)
 
 # One spelling per word, so homophones do not split the LM's counts.
 SPELLING = {
@@ -75,7 +80,8 @@ def cache_root() -> Path:
         from platformdirs import user_cache_dir
 
         return Path(user_cache_dir("parsec-tui")) / "speech"
-    except Exception:  # no writable home: a temp dir still works, just not across runs
+    except Exception as exc:  # no writable home: a temp dir still works, just not across runs
+        record(log, "the speech cache dir", exc)
         return Path(tempfile.gettempdir()) / "parsec-tui-speech"
 
 

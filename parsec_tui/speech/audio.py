@@ -8,6 +8,7 @@ voice-activity ``Endpointer``), or when push-to-talk is released / ``stop()`` is
 
 from __future__ import annotations
 
+import logging
 import shutil
 import subprocess
 import tempfile
@@ -19,7 +20,11 @@ from pathlib import Path
 
 import numpy as np
 
+from parsec_tui.logs import record
+
 from .errors import AudioFileError, AudioTooLong, MicrophoneUnavailable
+
+log = logging.getLogger(__name__)
 
 SAMPLE_RATE = 16000
 BLOCK = 480  # 30 ms at 16 kHz: the Endpointer's frame
@@ -178,6 +183,7 @@ def microphone_status() -> str | None:
         try:
             sd.check_input_settings(samplerate=SAMPLE_RATE, channels=1, dtype="int16")
         except Exception as exc:  # PortAudioError, ValueError: no default input device
+            record(log, "the microphone", exc)
             return f"no microphone found ({exc}); type your answer instead"
     except MicrophoneUnavailable as exc:
         return str(exc)
@@ -218,6 +224,7 @@ class MicrophoneSource(AudioSource):
                                          blocksize=frame, callback=callback, device=self.device)
             stream.start()
         except Exception as exc:  # sounddevice.PortAudioError or ValueError: no usable device
+            record(log, "opening the microphone", exc)
             raise MicrophoneUnavailable(f"no microphone found ({exc}); type your answer instead") from None
         started = time.monotonic()
         heard_speech = False

@@ -8,6 +8,7 @@ Algorithm 1's loop lives here only as "plan; if it fails, ask again".
 from __future__ import annotations
 
 import asyncio
+import logging
 import threading
 import time
 from concurrent.futures import Future, ThreadPoolExecutor
@@ -24,7 +25,8 @@ from textual.worker import get_current_worker
 
 from parsec_tui.core.domain import ActiveConstraint
 from parsec_tui.core.methods import DEFAULT_METHOD
-from parsec_tui.errors import describe
+from parsec_tui.errors import ParsecError, describe
+from parsec_tui.logs import record
 from parsec_tui.session.log import SessionLog, default_data_dir
 from parsec_tui.session.script import write_script
 
@@ -46,6 +48,8 @@ from .widgets.constraints import ConstraintsPane, ConstraintTable
 from .widgets.conversation import ConversationPane
 from .widgets.parsec_tree import ParsecTreePane
 from .widgets.plan import PlanPane
+
+log = logging.getLogger(__name__)
 
 # (action, title, help) for the command palette; keys come from BINDINGS.
 COMMANDS = [
@@ -202,6 +206,11 @@ class ParsecApp(App[int]):
             pane.border_title = type(pane).BORDER_TITLE
         self.start_scenario(self.scenario_path)
 
+    def background_failed(self, what: str, exc: BaseException) -> None:
+        """A worker's fault: logged (traceback at debug), then one line for the person."""
+        record(log, f"TUI {what}", exc, logging.INFO if isinstance(exc, ParsecError) else logging.WARNING)
+        self.post_message(BackgroundFailed(what, describe(exc)))
+
     def say(self, who: str, text: str) -> None:
         self.conversation.add(who, text)
 
@@ -237,7 +246,7 @@ class ParsecApp(App[int]):
         try:
             scenario, tree = backend.load(path)
         except Exception as exc:  # FileError and friends: one line for the person
-            self.post_message(BackgroundFailed("scenario", describe(exc)))
+            self.background_failed("scenario", exc)
             return
         self.post_message(ScenarioLoaded(scenario, tree))
 
@@ -273,7 +282,7 @@ class ParsecApp(App[int]):
         try:
             scorer = self._scorers.get(key) or self.scorer_factory(scenario)
         except Exception as exc:
-            self.post_message(BackgroundFailed("scorer", describe(exc)))
+            self.background_failed("scorer", exc)
             return
         self._scorers[key] = scorer
         self.post_message(ScorerReady(scorer))
@@ -292,7 +301,7 @@ class ParsecApp(App[int]):
         try:
             planner = self.planner_factory(scenario)
         except Exception as exc:
-            self.post_message(BackgroundFailed("planner", describe(exc)))
+            self.background_failed("planner", exc)
             return
         self.post_message(PlannerReady(planner))
         self._run_plan(planner, [], baseline=True, started=started)
@@ -319,7 +328,7 @@ class ParsecApp(App[int]):
         try:
             result = backend.plan(planner, active, progress=progress, cancelled=cancelled)
         except Exception as exc:
-            self.post_message(BackgroundFailed("plan", describe(exc)))
+            self.background_failed("plan", exc)
             return
         if cancelled():
             self.post_message(BackgroundFailed("cancelled", "planning cancelled"))
@@ -460,7 +469,7 @@ class ParsecApp(App[int]):
             )
             question = dialogue.question
         except Exception as exc:
-            self.post_message(BackgroundFailed("dialogue", describe(exc)))
+            self.background_failed("dialogue", exc)
             return
         self.post_message(DialogueStep(dialogue, question))
 
@@ -474,7 +483,7 @@ class ParsecApp(App[int]):
             self.post_message(BackgroundFailed("answer", describe(exc)))
             return
         except Exception as exc:
-            self.post_message(BackgroundFailed("dialogue", describe(exc)))
+            self.background_failed("dialogue", exc)
             return
         self.post_message(DialogueStep(dialogue, question, answered=(said, answer)))
 
@@ -671,6 +680,8 @@ class ParsecApp(App[int]):
     def _fatal_error(self) -> None:
         """A bug must not print a traceback at the person: log it, say one line, exit."""
         import traceback
+
+        log.error("internal error in the TUI", exc_info=True)
 
         import tempfile
 

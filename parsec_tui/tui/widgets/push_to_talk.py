@@ -18,6 +18,7 @@ on (nothing is probed at start-up, so the widget looks the same on every machine
 
 from __future__ import annotations
 
+import logging
 from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
@@ -26,6 +27,10 @@ from textual import on, work
 from textual.containers import Horizontal
 from textual.message import Message
 from textual.widgets import Button, Input, Static
+
+from parsec_tui.logs import record
+
+log = logging.getLogger(__name__)
 
 IDLE, STARTING, LISTENING, DECODING, OFF, CONFIRMING = "idle", "starting", "listening", "decoding", "off", "confirming"
 LABELS = {
@@ -55,6 +60,7 @@ def _engine_hint() -> str:
 
         setting = resolve_vosk_model()
     except Exception as exc:  # a broken config file: say so, PocketSphinx still works
+        record(log, "the speech configuration", exc, logging.WARNING)
         return f"Speech: PocketSphinx (built-in English). {exc}"
     if setting.path is None:
         from parsec_tui.speech.engines import moonshine_model_dir, whisper_model_dir
@@ -207,6 +213,7 @@ class PushToTalk(Horizontal):
             call(self._show_notice, str(exc))
             return
         except Exception as exc:  # an engine fault must not take the app down
+            record(log, "speech recognition", exc, logging.WARNING)
             call(self._show_notice, f"speech failed ({exc.__class__.__name__}: {exc}); type instead")
             return
         call(self._heard, transcript)
@@ -292,6 +299,7 @@ class PushToTalk(Horizontal):
             if getattr(node, "id", None) == "answer-bar":
                 try:
                     return node.query_one("#answer-input", Input)
-                except Exception:
+                except Exception as exc:  # no answer box on this screen
+                    record(log, "the answer box", exc, logging.DEBUG)
                     return None
         return None

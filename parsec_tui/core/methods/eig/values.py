@@ -3,6 +3,7 @@ question that confirms them."""
 
 from __future__ import annotations
 
+import logging
 import re
 
 from parsec_tui.core.domain import Constraint
@@ -12,6 +13,9 @@ from parsec_tui.core.state import DialogueState
 from parsec_tui.core.tree import Node
 from parsec_tui.core.turns import YES_NO, Question
 from parsec_tui.core.units import format_quantity
+from parsec_tui.logs import record
+
+log = logging.getLogger(__name__)
 
 
 def _measured(state: DialogueState, constraint: Constraint) -> float | None:
@@ -19,7 +23,8 @@ def _measured(state: DialogueState, constraint: Constraint) -> float | None:
         return None
     try:
         return state.grounding.measured(constraint)
-    except Exception:
+    except Exception as exc:  # a planner fault: a relative value then stays unread
+        record(log, f"measured({constraint.key})", exc, logging.WARNING)
         return None
 
 
@@ -81,7 +86,8 @@ def leaf_question(state: DialogueState, node: Node, constraint: Constraint,
     if state.grounding is not None and constraint.is_resolved(domain):
         try:
             preview = state.grounding.preview(constraint)
-        except Exception:
+        except Exception as exc:  # a planner fault: the question goes without its preview
+            record(log, f"preview({constraint.key})", exc, logging.WARNING)
             preview = None
     if preview:
         text = f"If I {constraint.render(domain)}: {preview.strip()} Shall I?"
