@@ -35,3 +35,11 @@ def scenarios_dir() -> Path:
 def models_dir() -> Path:
     """Model files and the ``package.xml`` that makes ``package://parsec_models/...`` resolve."""
     return data_root() / "models"
+
+
+def built_data_dir() -> Path:
+    """``<user data dir>``: data built on first use outside a checkout (NLTK's WordNet).
+    Here so that the core, which builds it, never looks up a user's directories itself."""
+    from platformdirs import user_data_dir  # lazy: only a first use outside a checkout needs it
+
+    return Path(user_data_dir("parsec-tui"))

@@ -23,6 +23,7 @@ import time
 from pathlib import Path
 
 from parsec_tui.errors import WordNetMissing
+from parsec_tui.resources import built_data_dir
 
 DEBIAN_WORDNET_DIR = Path("/usr/share/wordnet")
 
@@ -64,9 +65,7 @@ def default_install_root() -> Path:
 
 def user_install_root() -> Path:
     """``<user data dir>/nltk_data``: where the first use builds WordNet outside a checkout."""
-    from platformdirs import user_data_dir
-
-    return Path(user_data_dir("parsec-tui")) / "nltk_data"
+    return built_data_dir() / "nltk_data"
 
 
 def build_corpus(source: Path = DEBIAN_WORDNET_DIR, root: Path | None = None) -> Path:

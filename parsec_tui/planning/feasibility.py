@@ -22,42 +22,16 @@ from __future__ import annotations
 import logging
 import math
 import time
-from dataclasses import dataclass
 from typing import Any
 
 from parsec_tui.core.grounding import THRESHOLD_RANGE, violation_probability
 from parsec_tui.core.domain import ActiveConstraint
-from parsec_tui.planning.feasibility_cache import MILD, load_cached, save
+from parsec_tui.planning.feasibility_cache import MILD, Verdict, load_cached, save
 from parsec_tui.logs import record
 from parsec_tui.planning.grounding import grounding_of, planned_key
 
 log = logging.getLogger(__name__)
 
-
-
-@dataclass
-class Verdict:
-    """One candidate's verdict: could the robot do its skill with it (and what changed)?"""
-
-    key: str  # the candidate's key (without a value)
-    feasible: bool
-    planned: str  # the constraint actually planned (with the limit used, if any)
-    measured_before: float | None
-    measured_after: float | None
-    seconds: float
-    limit: float | None = None  # the value planned with (None: the constraint has none)
-    worst: str = "max"  # "max": the limit is an upper bound (tilt, speed); "min": a lower one
-
-    def holds_for(self, value: float | None) -> bool | None:
-        """Is a constraint with limit ``value`` feasible, as far as this check tells? A
-        stricter limit than one found infeasible is infeasible too, a milder one than one
-        found feasible is feasible; the other cases were not planned (None)."""
-        if value is None or self.limit is None or math.isclose(value, self.limit, rel_tol=1e-6):
-            return self.feasible
-        milder = value > self.limit if self.worst == "max" else value < self.limit
-        if self.feasible:
-            return True if milder else None
-        return None if milder else False
 
 
 def mild_limit(constraint, domain, measured: float | None, worst: str) -> Any:

@@ -15,25 +15,47 @@ import contextlib
 import hashlib
 import json
 import logging
+import math
 import os
 import re
 import time
-from dataclasses import asdict
+from dataclasses import asdict, dataclass
 from importlib import metadata
 from pathlib import Path
-from typing import TYPE_CHECKING
 
 from parsec_tui.core.grounding import FAMILY_BOUND, THRESHOLD_RANGE, VIOLATION_MODEL_VERSION
 from parsec_tui.resources import models_dir
-
-if TYPE_CHECKING:
-    from parsec_tui.planning.feasibility import Verdict
 
 log = logging.getLogger(__name__)
 
 FEASIBILITY_VERSION = 3  # bump when what a check computes changes (3: the check's own cache and key)
 MILD = 0.1  # the mildest limit checked: 10% better than the failed plan measured (used by feasibility)
 STALE_AFTER_S = 7 * 24 * 3600  # an older check of the same scenario is deleted after a week
+
+
+@dataclass
+class Verdict:
+    """One candidate's verdict: could the robot do its skill with it (and what changed)?"""
+
+    key: str  # the candidate's key (without a value)
+    feasible: bool
+    planned: str  # the constraint actually planned (with the limit used, if any)
+    measured_before: float | None
+    measured_after: float | None
+    seconds: float
+    limit: float | None = None  # the value planned with (None: the constraint has none)
+    worst: str = "max"  # "max": the limit is an upper bound (tilt, speed); "min": a lower one
+
+    def holds_for(self, value: float | None) -> bool | None:
+        """Is a constraint with limit ``value`` feasible, as far as this check tells? A
+        stricter limit than one found infeasible is infeasible too, a milder one than one
+        found feasible is feasible; the other cases were not planned (None)."""
+        if value is None or self.limit is None or math.isclose(value, self.limit, rel_tol=1e-6):
+            return self.feasible
+        milder = value > self.limit if self.worst == "max" else value < self.limit
+        if self.feasible:
+            return True if milder else None
+        return None if milder else False
 
 
 def _files_for(scenario) -> list[Path]:
@@ -87,8 +109,6 @@ def cache_path(scenario) -> Path:
 
 
 def load_cached(scenario) -> dict[str, Verdict] | None:
-    from parsec_tui.planning.feasibility import Verdict  # the check imports this module
-
     path = cache_path(scenario)
     try:
         data = json.loads(path.read_text())
