@@ -147,3 +147,35 @@ def test_importing_the_core_loads_no_drake_or_textual():
     )
     result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
     assert result.returncode == 0, result.stdout + result.stderr
+
+
+def test_the_architecture_map_lists_every_module_and_only_those():
+    """docs/ARCHITECTURE.md's tree names each module of the package (no drift either way)."""
+    import re
+
+    text = (PACKAGE.parent / "docs" / "ARCHITECTURE.md").read_text(encoding="utf-8")
+    block = text.split("```", 2)[1]
+    listed: set[str] = set()
+    stack: list[str] = []
+    inside = False
+    for line in block.splitlines():
+        if not line.strip():
+            continue
+        indent = (len(line) - len(line.lstrip())) // 2
+        first = re.split(r"\s{2,}", line.strip())[0]
+        if indent == 0:
+            inside = first == "parsec_tui/"
+            stack = []
+            continue
+        if not inside:
+            continue
+        del stack[indent - 1:]
+        for entry in first.split():
+            if entry.endswith("/") and entry.count("/") == 1:
+                stack.append(entry.rstrip("/"))
+            elif entry.endswith(".py"):
+                listed.add("/".join(stack + [entry]))
+    actual = {p.relative_to(PACKAGE).as_posix() for p in PACKAGE.rglob("*.py")}
+    modules = {p for p in actual if not p.endswith("__init__.py")}
+    assert listed <= actual, f"listed but missing: {sorted(listed - actual)}"
+    assert modules <= listed, f"not in docs/ARCHITECTURE.md: {sorted(modules - listed)}"
