@@ -98,7 +98,9 @@ def build_corpus(source: Path = DEBIAN_WORDNET_DIR, root: Path | None = None) ->
 
 
 def _nltk_has_wordnet() -> bool:
-    import nltk
+    from parsec_tui.core.wordnet_index import import_nltk
+
+    nltk = import_nltk()
 
     try:
         nltk.data.find("corpora/wordnet")
@@ -112,7 +114,9 @@ def _nltk_has_wordnet() -> bool:
 
 
 def _search(root: Path) -> None:
-    import nltk
+    from parsec_tui.core.wordnet_index import import_nltk
+
+    nltk = import_nltk()
 
     if str(root) not in nltk.data.path:
         nltk.data.path.append(str(root))
@@ -143,14 +147,26 @@ def _own_files_after_fork() -> None:
 
 
 def load_wordnet():
-    """The NLTK WordNet reader, loaded once per process (it takes a few seconds)."""
+    """The NLTK WordNet reader, loaded once per process: ``wordnet_index``'s reader on the
+    corpus NLTK finds (its parsed indexes cached on disk), or NLTK's own for a zipped one."""
     global _WORDNET
     if _WORDNET is None:
         ensure_wordnet()
-        from nltk.corpus import wordnet
+        import nltk
 
-        wordnet.ensure_loaded()
-        _WORDNET = wordnet
+        try:
+            root = nltk.data.find("corpora/wordnet")
+        except LookupError:
+            root = None
+        if isinstance(root, nltk.data.FileSystemPathPointer) and Path(root.path).is_dir():
+            from parsec_tui.core.wordnet_index import open_wordnet
+
+            _WORDNET = open_wordnet(root.path)
+        else:  # a zipped corpus: NLTK's reader reads it in place
+            from nltk.corpus import wordnet
+
+            wordnet.ensure_loaded()
+            _WORDNET = wordnet
         os.register_at_fork(after_in_child=_own_files_after_fork)
     return _WORDNET
 

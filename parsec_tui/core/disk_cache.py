@@ -1,0 +1,70 @@
+"""Small derived-data caches on disk (what costs a second to compute at each start and is
+the same every time): where they live, and reading them as untrusted input.
+
+A cache file carries the key it was made for and a SHA-256 digest of its own content; a
+file with another key is stale (made again), and a damaged one is ignored with one log
+line and made again. Nothing here is user data: deleting the folder only costs time.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import hashlib
+import json
+import logging
+import os
+from pathlib import Path
+
+log = logging.getLogger(__name__)
+
+
+def cache_dir(kind: str) -> Path:
+    """``$PARSEC_CACHE_DIR/<kind>`` when set, else the user cache dir's."""
+    override = os.environ.get("PARSEC_CACHE_DIR")
+    if override:
+        return Path(override) / kind
+    from platformdirs import user_cache_dir
+
+    return Path(user_cache_dir("parsec-tui")) / kind
+
+
+def write_atomically(path: Path, blob: bytes) -> bool:
+    """A reader never sees half a file; False (logged) when it cannot be written."""
+    tmp = path.with_name(f"{path.name}.{os.getpid()}.tmp")
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        tmp.write_bytes(blob)
+        tmp.replace(path)
+        return True
+    except OSError as exc:
+        log.warning("cannot write the cache %s: %s (it is made again next time)", path, exc)
+        with contextlib.suppress(OSError):
+            tmp.unlink(missing_ok=True)
+        return False
+
+
+def read_json(path: Path, key: str):
+    """The payload cached at ``path`` for ``key``, or None (missing, stale or damaged)."""
+    try:
+        record = json.loads(path.read_text(encoding="utf-8"))
+    except FileNotFoundError:
+        return None
+    except (OSError, ValueError) as exc:
+        log.warning("cache %s ignored: unreadable (%s)", path, exc)
+        return None
+    if not isinstance(record, dict) or not isinstance(record.get("payload"), (dict, list)):
+        log.warning("cache %s ignored: not a cache file", path)
+        return None
+    if record.get("key") != key:
+        return None
+    body = json.dumps(record["payload"], sort_keys=True, ensure_ascii=True)
+    if record.get("digest") != hashlib.sha256(body.encode()).hexdigest():
+        log.warning("cache %s ignored: its content does not match its digest", path)
+        return None
+    return record["payload"]
+
+
+def write_json(path: Path, key: str, payload) -> bool:
+    body = json.dumps(payload, sort_keys=True, ensure_ascii=True)
+    record = {"key": key, "digest": hashlib.sha256(body.encode()).hexdigest(), "payload": payload}
+    return write_atomically(path, json.dumps(record, sort_keys=True).encode())
