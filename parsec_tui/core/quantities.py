@@ -125,6 +125,8 @@ def _quantulum_parser():
 
 
 def _quantulum_parse(text: str):
+    if not _may_hold_quantity(text):
+        return []
     parser = _quantulum_parser()
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
@@ -258,15 +260,80 @@ _REWRITES = [
 _SPELLING_ENTITIES = ("length", "angle", "time", "speed")
 
 
-@lru_cache(maxsize=1)
-def _unit_words() -> dict[str, str]:
-    """Single-word unit names (singular and plural) of the lifted types' dimensions, from
-    quantulum's unit list: word -> the unit it names."""
+def _quantulum_units():
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
         from quantulum3 import load
 
-        units = load.units("en_US")
+        return load.units("en_US")
+
+
+@lru_cache(maxsize=1)
+def _unit_vocabulary() -> dict:
+    """What is read from quantulum's unit list without a parse: the misspelling targets
+    (``_unit_words``) and every unit surface and symbol as tokens (``_may_hold_quantity``).
+    Loading quantulum costs about half a CPU second, so this is cached on disk per
+    quantulum version (``disk_cache``) and quantulum is loaded only for a text that may
+    hold a quantity."""
+    from importlib.metadata import version
+
+    from parsec_tui.core.disk_cache import cache_dir, read_json, write_json
+
+    key = f"quantulum3 {version('quantulum3')} vocabulary v2"
+    path = cache_dir("quantities") / "vocabulary.json"
+    cached = read_json(path, key)
+    if isinstance(cached, dict) and isinstance(cached.get("unit_words"), dict) \
+            and isinstance(cached.get("surfaces"), list) and isinstance(cached.get("numbers"), list) \
+            and all(isinstance(k, str) and isinstance(v, str) for k, v in cached["unit_words"].items()) \
+            and all(isinstance(s, list) and all(isinstance(t, str) for t in s) for s in cached["surfaces"]):
+        return cached
+    units = _quantulum_units()
+    surfaces = set()
+    for table in (units.surfaces_all, units.symbols_all, units.surfaces_lower, units.symbols_lower):
+        for surface in table:
+            tokens = _surface_tokens(surface)
+            if tokens:
+                surfaces.add(tuple(sorted(tokens)))
+    from quantulum3 import language
+
+    lists = language.get("regex", "en_US")
+    numbers = {w for w in [*lists.UNITS, *lists.TENS, *lists.SCALES, *lists.DECIMALS] if w}
+    numbers |= {w + "s" for w in lists.DECIMALS} | {"halves"}  # "two thirds", "three quarters"
+    vocabulary = {"unit_words": _spelling_targets(units), "surfaces": sorted(list(s) for s in surfaces),
+                  "numbers": sorted(numbers)}
+    write_json(path, key, vocabulary)
+    return vocabulary
+
+
+def _surface_tokens(text: str) -> set[str]:
+    """Lower-case words and single symbols ("m/s" -> m, /, s): how a unit may show in a text."""
+    return set(re.findall(r"[^\W\d_]+|[^\w\s]", text.lower()))
+
+
+def _may_hold_quantity(text: str) -> bool:
+    """Could quantulum read a number here? Only with a digit, a number word, or "a"/"an"
+    with a unit's words ("a foot"); a text with none of them is not parsed (saving the
+    library's load for most explanations). tests/core/test_quantities.py checks that this
+    changes no reading."""
+    if any(c.isnumeric() for c in text):
+        return True
+    tokens = _surface_tokens(text)
+    vocabulary = _unit_vocabulary()
+    if not tokens.isdisjoint(vocabulary["numbers"]):
+        return True
+    if not tokens & {"a", "an"}:
+        return False
+    return any(tokens.issuperset(surface) for surface in vocabulary["surfaces"])
+
+
+@lru_cache(maxsize=1)
+def _unit_words() -> dict[str, str]:
+    """Single-word unit names (singular and plural) of the lifted types' dimensions, from
+    quantulum's unit list: word -> the unit it names."""
+    return _unit_vocabulary()["unit_words"]
+
+
+def _spelling_targets(units) -> dict[str, str]:
     words: dict[str, str] = {}
     for unit in units.names.values():
         if unit.entity.name not in _SPELLING_ENTITIES:

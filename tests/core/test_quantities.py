@@ -299,3 +299,46 @@ def test_spoken_number_keeps_the_span_on_the_spoken_words():
 def test_a_lone_number_word_is_not_a_quantity():
     assert find_quantities("take the one on the left") == []
     assert find_quantities("two of them and a half of that") == []
+
+
+def _sentences() -> list[str]:
+    from parsec_tui.resources import scenarios_dir
+
+    out = []
+    for corpus in sorted((scenarios_dir() / "explanations").glob("*.txt")):
+        for line in corpus.read_text(encoding="utf-8").splitlines():
+            if line.strip() and not line.startswith("#"):
+                out.append(line.split("|", 1)[-1].strip())
+    return out + ["keep it a foot away", "an arm's length", "half a metre", "a centimter closer",
+                  "tilt it a bit less", "½ m away", "a couple of inches", "go a tad slower",
+                  "keep the cup upright", "stay away from me"]
+
+
+def test_texts_without_a_number_are_not_parsed_and_read_the_same(monkeypatch):
+    """quantulum3 costs half a CPU second to load: a text with no digit, no number word and
+    no "a"/"an" before a unit is not given to it. Every shipped explanation reads the same
+    with that shortcut as without it, and most of them take it."""
+    from parsec_tui.core import quantities
+
+    texts = _sentences()
+    gated = [quantities.find_quantities(t) for t in texts]
+    skipped = sum(not quantities._may_hold_quantity(quantities._rewrite(t)[0]) for t in texts)
+    monkeypatch.setattr(quantities, "_may_hold_quantity", lambda text: True)
+    assert [quantities.find_quantities(t) for t in texts] == gated
+    assert skipped > len(texts) // 4  # the shortcut is taken, not only allowed
+
+
+def test_a_damaged_unit_vocabulary_cache_is_made_again(tmp_path, monkeypatch):
+    from parsec_tui.core import quantities
+
+    monkeypatch.setenv("PARSEC_CACHE_DIR", str(tmp_path))
+    quantities._unit_vocabulary.cache_clear()
+    try:
+        fresh = quantities._unit_vocabulary()
+        path = tmp_path / "quantities" / "vocabulary.json"
+        for damage in ("not json", '{"key": 1, "payload": []}', path.read_text().replace('"foot"', '"fott"', 1)):
+            path.write_text(damage)
+            quantities._unit_vocabulary.cache_clear()
+            assert quantities._unit_vocabulary() == fresh
+    finally:
+        quantities._unit_vocabulary.cache_clear()
