@@ -19,6 +19,7 @@ from dataclasses import dataclass, field
 from functools import cached_property
 
 from parsec_tui.core.domain import Constraint, Domain
+from parsec_tui.errors import ParsecError
 
 ROOT, TYPE, FUNCTION, COMBO, LEAF = "root", "type", "function", "combo", "leaf"
 
@@ -120,7 +121,9 @@ class ParsecTree:
 
     @classmethod
     def build(cls, domain: Domain) -> "ParsecTree":
-        """Algorithm 3 (CreatePARSECTree)."""
+        """Algorithm 3 (CreatePARSECTree). A domain past ``MAX_CONSTRAINTS`` is refused
+        (``DomainTooLarge``) before anything is built."""
+        check_size(domain)
         nodes: list[Node] = []
 
         def add(kind: str, params: tuple[str, ...], level: int, constraint: Constraint | None = None) -> Node:
@@ -179,6 +182,43 @@ class ParsecTree:
                     link(node, add(LEAF, constraint.args, i + 2, constraint))
             prev_level = list(combos.values())
         return cls(domain, nodes)
+
+
+# The most constraints (leaves) a domain may have. Time and memory grow with the number of
+# nodes (about 1.4 per leaf): 500 objects in the kitchen domain's functions are ~760,000
+# leaves, ~1.7 GB and about 30 CPU seconds to the first question (bench/domain_scaling.py);
+# twice the objects would be four times that, past what a person waits for.
+MAX_CONSTRAINTS = 1_000_000
+
+
+def constraint_count(domain: Domain) -> int:
+    """How many leaves the tree would have, at most (every argument choice of every function)."""
+    total = 0
+    for fn in domain.functions:
+        count = 1
+        for tname in fn.params:
+            count *= max(1, len(domain.types[tname].values))
+        total += count
+    return total
+
+
+def check_size(domain: Domain) -> None:
+    count = constraint_count(domain)
+    if count > MAX_CONSTRAINTS:
+        raise DomainTooLarge(domain, count)
+
+
+class DomainTooLarge(ParsecError, ValueError):
+    """The domain names more possible constraints than a dialogue can weigh."""
+
+    def __init__(self, domain: Domain, count: int):
+        sizes = ", ".join(f"{len(t.values)} {name}" for name, t in domain.types.items() if not t.lifted)
+        where = f"{domain.path}: " if domain.path else ""
+        super().__init__(
+            f"{where}the domain '{domain.name}' allows {count:,} possible constraints ({sizes}); "
+            f"parsec-tui weighs at most {MAX_CONSTRAINTS:,} (about 550 objects with the kitchen "
+            "domain's functions). Leave out the values no scene of this domain uses, or split it "
+            "into one domain per kind of task.")
 
 
 def _order(domain: Domain):

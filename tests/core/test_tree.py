@@ -56,3 +56,38 @@ def test_questions_read_naturally(tiny):
     assert leaf.question(tiny) == "Should I keep the cup away from Alex?"
     c = leaf.constraint.with_value("distance", 0.3)
     assert c.render(tiny) == "keep the cup at least 30 cm from Alex"
+
+
+def _objects_domain(count: int):
+    from tests.core.conftest import make_domain
+
+    values = "\n".join(f"      thing{i}: {{label: thing {i}}}" for i in range(count))
+    return make_domain(f"""
+name: many
+types:
+  objects:
+    noun: one of the objects
+    values:
+{values}
+functions:
+  - name: above
+    params: [objects, objects]
+    question: Should {{0}} be above {{1}}?
+    render: keep {{0}} above {{1}}
+""")
+
+
+def test_a_domain_past_the_size_limit_is_refused_in_one_line_before_building():
+    import pytest
+
+    from parsec_tui.core.tree import MAX_CONSTRAINTS, DomainTooLarge, constraint_count
+
+    small = _objects_domain(30)
+    assert constraint_count(small) == 900 >= len(ParsecTree.build(small).leaves)
+    big = _objects_domain(1001)
+    assert constraint_count(big) > MAX_CONSTRAINTS
+    with pytest.raises(DomainTooLarge) as refused:
+        ParsecTree.build(big)
+    message = refused.value.user_message
+    assert "1,002,001 possible constraints (1001 objects)" in message and "\n" not in message
+    assert refused.value.exit_code == 2

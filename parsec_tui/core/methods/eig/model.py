@@ -5,6 +5,7 @@ set in data/heldout/, never fitted to the eval corpus."""
 
 from __future__ import annotations
 
+import itertools
 import math
 from dataclasses import dataclass, field
 
@@ -24,6 +25,49 @@ BOUND_AGREEMENT = 3.0
 ORDER_AGREEMENT = 3.0
 
 
+class Relevance:
+    """Which leaves a truthful "yes" to each node is true for, as a sparse [node, leaf]
+    matrix (CSR rows and CSC columns as numpy index arrays). A dense one has nodes x leaves
+    cells, 95 million at 50 objects: it was the default method's wall at larger domains."""
+
+    def __init__(self, n_nodes: int, n_leaves: int, node_of: np.ndarray, leaf_of: np.ndarray):
+        self.shape = (n_nodes, n_leaves)
+        order = np.lexsort((leaf_of, node_of))  # by node, then leaf
+        self.row_leaves = leaf_of[order]
+        self.row_start = np.zeros(n_nodes + 1, dtype=np.int64)
+        np.cumsum(np.bincount(node_of, minlength=n_nodes), out=self.row_start[1:])
+        order = np.lexsort((node_of, leaf_of))  # by leaf, then node
+        self.col_nodes = node_of[order]
+        self.col_start = np.zeros(n_leaves + 1, dtype=np.int64)
+        np.cumsum(np.bincount(leaf_of, minlength=n_leaves), out=self.col_start[1:])
+        self._row_of_entry = np.repeat(np.arange(n_nodes), np.diff(self.row_start))
+
+    def leaves_of(self, node_id: int) -> np.ndarray:
+        return self.row_leaves[self.row_start[node_id]:self.row_start[node_id + 1]]
+
+    def row(self, node_id: int) -> np.ndarray:
+        """[leaf] bool: the leaves a yes to this node is true for."""
+        out = np.zeros(self.shape[1], dtype=bool)
+        out[self.leaves_of(node_id)] = True
+        return out
+
+    def column(self, leaf: int) -> np.ndarray:
+        """[node] bool: the nodes a truthful user says yes to if ``leaf`` is intended."""
+        out = np.zeros(self.shape[0], dtype=bool)
+        out[self.col_nodes[self.col_start[leaf]:self.col_start[leaf + 1]]] = True
+        return out
+
+    def node_sums(self, per_leaf: np.ndarray) -> np.ndarray:
+        """[node] the sum of ``per_leaf`` over each node's leaves (the product with the
+        dense 0/1 matrix, summed in leaf order per node)."""
+        return np.bincount(self._row_of_entry, weights=per_leaf[self.row_leaves], minlength=self.shape[0])
+
+    def dense(self) -> np.ndarray:
+        out = np.zeros(self.shape, dtype=bool)
+        out[self._row_of_entry, self.row_leaves] = True
+        return out
+
+
 @dataclass
 class LeafModel:
     """Per tree: the leaves as hypotheses and which nodes a "yes" is true for."""
@@ -31,11 +75,10 @@ class LeafModel:
     tree: ParsecTree
     leaves: list[Node]
     constraints: list[Constraint]
-    relevant: np.ndarray  # [node, leaf] bool: a truthful user says yes to node if l intended
+    relevant: Relevance  # [node, leaf]: a truthful user says yes to node if l intended
     askable: list[Node]
     index: dict[int, int] = field(default_factory=dict)  # leaf node id -> hypothesis index
     single: dict[str, Node] = field(default_factory=dict)  # element -> its one-parameter node
-    relevant_float: np.ndarray | None = None
     same_as: np.ndarray | None = None  # node id -> the first node asking the same thing
     leaf_ids: np.ndarray | None = None  # node id of each hypothesis
 
@@ -48,33 +91,48 @@ class LeafModel:
     def _build(cls, tree: ParsecTree) -> "LeafModel":
         leaves = [n for n in tree.leaves if n.constraint is not None]
         constraints = [n.constraint for n in leaves]
-        relevant = np.zeros((len(tree.nodes), len(leaves)), dtype=bool)
-        leaf_types = [set(c.function.params) for c in constraints]
-        leaf_params = [c.parameters for c in constraints]
+        # A leaf's relevant nodes, found from the leaf: the nodes of its own key, the type
+        # nodes of its parameter types, and the combinations that are subsets of its
+        # parameter set (at most 2^k of them for k parameters), rather than testing every
+        # node against every leaf.
+        by_key: dict[str, list[int]] = {}
+        by_type: dict[str, list[int]] = {}
+        by_set: dict[frozenset, list[int]] = {}
         for node in tree.nodes:
             if node.kind == ROOT:
                 continue
-            for j, c in enumerate(constraints):
-                if node.constraint is not None:
-                    relevant[node.id, j] = node.constraint.key == c.key
-                elif node.kind == TYPE:
-                    relevant[node.id, j] = node.params[0] in leaf_types[j]
-                else:
-                    relevant[node.id, j] = node.param_set <= leaf_params[j]
+            if node.constraint is not None:
+                by_key.setdefault(node.constraint.key, []).append(node.id)
+            elif node.kind == TYPE:
+                by_type.setdefault(node.params[0], []).append(node.id)
+            else:
+                by_set.setdefault(node.param_set, []).append(node.id)
+        node_of: list[int] = []
+        leaf_of: list[int] = []
+        for j, c in enumerate(constraints):
+            hits = list(by_key.get(c.key, ()))
+            for tname in set(c.function.params):
+                hits.extend(by_type.get(tname, ()))
+            params = sorted(c.parameters)
+            for k in range(len(params) + 1):
+                for subset in itertools.combinations(params, k):
+                    hits.extend(by_set.get(frozenset(subset), ()))
+            node_of.extend(hits)
+            leaf_of.extend([j] * len(hits))
+        relevant = Relevance(len(tree.nodes), len(leaves), np.array(node_of, dtype=np.int64),
+                             np.array(leaf_of, dtype=np.int64))
         askable = [n for n in tree.nodes if n.kind != ROOT]
         model = cls(tree, leaves, constraints, relevant, askable)
         model.index = {n.id: j for j, n in enumerate(leaves)}
-        model.relevant_float = relevant.astype(float)
         # nodes whose answer is the same under every leaf ask the same thing
         # ("Is the problem about an angle?" / "Is it about an angle?")
         seen: dict[bytes, int] = {}
-        model.same_as = np.array([seen.setdefault(np.packbits(relevant[n.id]).tobytes(), n.id)
+        model.same_as = np.array([seen.setdefault(relevant.leaves_of(n.id).tobytes(), n.id)
                                   for n in tree.nodes])
         model.leaf_ids = np.array([n.id for n in leaves])
         # the node that asks about one value or type alone ("Is it about the bowl?")
         model.single = {n.params[0]: n for n in tree.nodes if n.kind in (COMBO, TYPE) and len(n.params) == 1}
         return model
-
 
 
 def _ratio(v: float) -> float:

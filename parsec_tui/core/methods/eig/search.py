@@ -71,7 +71,7 @@ class Search:
         for c in self.found:
             j = next((k for k, x in enumerate(self.model.constraints) if x.key == c.key), None)
             if j is not None:
-                self.settled |= self.model.relevant[:, j]
+                self.settled |= self.model.relevant.column(j)
 
     def joint(self) -> tuple[np.ndarray, np.ndarray]:
         """Normalised P(leaf, reliability) [2, n] and P(none, reliability) [2]."""
@@ -107,7 +107,7 @@ class Search:
             return  # "not sure" is equally likely under every leaf
         if self.settled[node.id]:
             return
-        rel = self.model.relevant[node.id][None, :]
+        rel = self.model.relevant.row(node.id)[None, :]
         etas = self.etas[:, None]
         if said == "yes":
             self.answer_log += np.where(rel, np.log(1 - etas), np.log(etas))
@@ -133,11 +133,11 @@ class Search:
         p_none = float(p_none_joint.sum())
         mass = p_joint.sum(axis=1) + p_none_joint
         eta = float((mass * self.etas).sum() / max(mass.sum(), 1e-300))
-        rel = self.model.relevant_float
+        rel = self.model.relevant
         plogp = np.where(p > 0, p * np.log2(np.where(p > 0, p, 1.0)), 0.0)
         total_plogp = plogp.sum() + (p_none * math.log2(p_none) if p_none > 0 else 0.0)
-        in_mass = rel @ p  # P(node relevant)
-        in_plogp = rel @ plogp
+        in_mass = rel.node_sums(p)  # P(node relevant)
+        in_plogp = rel.node_sums(plogp)
         out_mass = 1.0 - in_mass  # includes "none"
         out_plogp = total_plogp - in_plogp
 
