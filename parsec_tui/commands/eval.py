@@ -121,6 +121,11 @@ def run(args: argparse.Namespace) -> int:
         problem = path and output_problem(path, directory, force=args.force)
         if problem:  # said now, not after the whole study has run
             return fail(f"cannot write {path}: {problem}")
+    from parsec_tui.core.methods import uses_grounding
+
+    # The failed plans and the feasibility check cost minutes per scenario: only when a
+    # chosen method reads them (nlp, tree and tree-nlp never do).
+    grounded = args.grounding == "plan" and uses_grounding(methods)
     ensure_wordnet()  # fail here with the install hint, not inside a worker
     jobs = args.jobs or default_jobs()
     jobs = min(jobs, sum(len(t.explanations) for t in tasks))
@@ -130,7 +135,10 @@ def run(args: argparse.Namespace) -> int:
         console = Console(stderr=False, width=120)  # a file or pipe: no need to squeeze tables
     err_console = Console(stderr=True)
     total = sum(len(t.explanations) for t in tasks) * len(methods) * args.trials
-    if args.grounding == "plan" and not args.quiet:
+    if args.grounding == "plan" and not grounded and not args.quiet:
+        err_console.print(f"None of {', '.join(methods)} reads the failed plan, so nothing is planned "
+                          "(the same numbers as --grounding none).")
+    if grounded and not args.quiet:
         from parsec_tui.evaluation.runner import has_planning, without_feasibility
         from parsec_tui.scenario import load_scenario
 
@@ -148,7 +156,7 @@ def run(args: argparse.Namespace) -> int:
 
         with progress_bar(total, err_console, enabled=not args.quiet) as advance:
             results, timing = run_study(tasks, methods, args.trials, args.seed, jobs, advance,
-                                        grounding=args.grounding == "plan", noise=args.noise)
+                                        grounding=grounded, noise=args.noise)
     except TrialError as exc:
         return fail(f"a dialogue misbehaved (a bug in the query method): {exc}")
 
@@ -171,7 +179,7 @@ def run(args: argparse.Namespace) -> int:
             command = "parsec-tui " + " ".join(shlex.quote(a) for a in sys.argv[1:]) if sys.argv[1:2] == ["eval"] \
                 else _reconstruct(args, methods)
             info = RunInfo(command, args.trials, args.seed, jobs, timing.describe(jobs),
-                           {t.name: t.corpus_path for t in tasks}, args.grounding == "plan", args.noise)
+                           {t.name: t.corpus_path for t in tasks}, grounded, args.noise)
             written.append(str(write_report(results, args.report, info)))
             if not args.json:  # the report's raw numbers live beside it
                 write_json(results, Path(args.report) / "eval.json")

@@ -169,3 +169,25 @@ def test_a_scenario_with_nothing_to_plan_is_evaluated_without_grounding(tmp_path
                  "--methods", "eig", "--json", str(tmp_path / "e.json")]) == 0
     assert "no scene/skill to plan" in capsys.readouterr().err
     assert json.loads((tmp_path / "e.json").read_text())["scenarios"][0]["methods"]["eig"]["found_rate"] == 1.0
+
+
+def test_eval_plans_nothing_when_no_chosen_method_reads_the_failed_plan(corpus, tmp_path, monkeypatch, capsys):
+    """The paper's methods never read the failed plan: with the default --grounding plan,
+    eval neither plans the skill nor runs the feasibility check, and the numbers are those
+    of --grounding none."""
+    from parsec_tui.evaluation import runner
+    from parsec_tui.planning import feasibility
+
+    def no_planning(*args, **kwargs):
+        raise AssertionError("planned for methods that do not read the plan")
+
+    monkeypatch.setattr(runner, "failed_plan_grounding", no_planning)
+    monkeypatch.setattr(feasibility, "feasibility_for", no_planning)
+    common = ["eval", "handoff", "--explanations", str(corpus), "--trials", "2", "--jobs", "1",
+              "--methods", "nlp,tree,tree-nlp"]
+    assert main([*common, "--json", str(tmp_path / "default.json")]) == 0
+    assert "reads the failed plan, so nothing is planned" in capsys.readouterr().err
+    assert main([*common, "--grounding", "none", "--quiet", "--json", str(tmp_path / "none.json")]) == 0
+    default = json.loads((tmp_path / "default.json").read_text())["scenarios"][0]["methods"]
+    plain = json.loads((tmp_path / "none.json").read_text())["scenarios"][0]["methods"]
+    assert default == plain

@@ -48,6 +48,11 @@ def available_methods() -> list[str]:
     return list(METHODS)
 
 
+def uses_grounding(names) -> bool:
+    """Does any of these methods read the failed plan's evidence?"""
+    return any(get_method(name).uses_grounding for name in names)
+
+
 def get_method(name: str) -> QueryMethod:
     try:
         return METHODS[name]
@@ -56,4 +61,4 @@ def get_method(name: str) -> QueryMethod:
 
 
 __all__ = ["DEFAULT_METHOD", "METHODS", "QueryMethod", "Run", "UnknownMethod", "available_methods",
-           "get_method", "register_method", "unknown_method_message"]
+           "get_method", "register_method", "unknown_method_message", "uses_grounding"]

@@ -16,6 +16,9 @@ Run = Generator[Question, Answer, "Constraint | list[Constraint] | None"]
 class QueryMethod:
     name = "?"
     description = ""
+    # Does the method read ``state.grounding`` (the failed plan's evidence and the
+    # feasibility check)? eval plans and checks nothing for a study whose methods do not.
+    uses_grounding = False
 
     def run(self, state: DialogueState, explanation: str) -> Run:  # pragma: no cover - abstract
         raise NotImplementedError

@@ -77,6 +77,7 @@ CLAUSE_BUDGET = 2  # questions at most for each further clause of eig-multi
 
 
 class _PosteriorMethod(QueryMethod):
+    uses_grounding = True  # the posterior weighs the failed plan and the feasibility check
     multi = False
     accept = ACCEPT
     # A careful user is never asked the same thing twice (the engine's promise);
