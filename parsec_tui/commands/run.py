@@ -135,6 +135,12 @@ def run(args: argparse.Namespace) -> int:
                             on_feasibility=lambda: on_event("feasibility", {}))  # the first time: 20-60 s
     outcome = drive(session, responder, max_iterations=args.max_iterations, on_event=on_event)
     record = outcome.record
+    if session.goal_unreachable:  # the scenario's own skill cannot be done: bad input, no dialogue ran
+        from parsec_tui.errors import FileError
+        from parsec_tui.session.repair import GOAL_UNREACHABLE
+
+        raise FileError(scenario.path, f"{GOAL_UNREACHABLE} ({outcome.baseline.fault})",
+                        scenario.doc.line("skill.goal"), "skill.goal")
     if script is not None:
         unused = responder.unused_lines()
         undo_unused = script.trailing_undo and not record.get("undone_at_end")

@@ -426,12 +426,14 @@ class PlanningProblem:
         blamed = [a for a in active if any(n.startswith(a.key) for n in names)]
         hard = sorted({n for n in names if n.startswith("the skill")})
         status = str(result.get_solution_result()).split(".")[-1]
+        if not active:  # the trained skill alone: no constraint to blame, no good plan to keep
+            why = f" ({', '.join(hard)})" if hard else ""
+            return (f"no motion does the trained skill's task even with nothing added{why} [solver: {status}]; "
+                    "check skill.goal and skill.start in the scenario file")
         if blamed:
             what = "; ".join(self.render(a.constraint) for a in blamed)
-        elif active:
-            what = "; ".join(self.render(a.constraint) for a in active)
         else:
-            what = "the trained skill itself"
+            what = "; ".join(self.render(a.constraint) for a in active)
         also = f" (it also conflicts with {', '.join(hard)})" if hard else ""
         return (f"I could not find a motion that can {what}{also} [solver: {status}]. "
                 f"Try relaxing the value, making it a cost instead of a bound, or removing a constraint. "

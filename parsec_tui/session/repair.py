@@ -68,6 +68,9 @@ class Planner(Protocol):
         now with ``compute``), or the plain evidence when there is none."""
 
 
+GOAL_UNREACHABLE = "the trained skill cannot reach its goal"
+
+
 def infeasible(plan: PlanResult) -> bool:
     """No motion with these constraints: the solver failed, or the motion breaks one of
     them between the points the planner checked."""
@@ -154,8 +157,16 @@ class RepairSession:
 
     @property
     def can_plan(self) -> bool:
-        """Was there a trained skill to start from (the baseline has a trajectory)?"""
-        return self.baseline is not None and self.baseline.trajectory is not None
+        """Was there a trained skill to start from (its own plan was found)?"""
+        return self.baseline is not None and self.baseline.trajectory is not None and not self.goal_unreachable
+
+    @property
+    def goal_unreachable(self) -> bool:
+        """The solver ran on the trained skill alone, with nothing added, and found no motion:
+        the scenario's skill cannot be done (its goal out of reach, or inside something), so
+        no constraint a person adds can repair it, and there is no good plan to keep."""
+        plan = self.baseline
+        return plan is not None and plan.trajectory is not None and not plan.solver_success
 
     # ------------------------------------------------------------------ steps
     def start(self, *, progress: Progress | None = None, cancelled: Cancelled | None = None) -> PlanStep:
@@ -170,6 +181,9 @@ class RepairSession:
             message = self.record["note"] = "the trained skill already does what is needed; nothing to repair"
         elif plan.trajectory is None:
             message = self.record["note"] = f"the trained skill could not be planned: {plan.fault}"
+        elif self.goal_unreachable:
+            self.record["goal_unreachable"] = True
+            message = self.record["note"] = f"skill.goal: {GOAL_UNREACHABLE} ({plan.fault})"
         return PlanStep(plan, baseline=True, repaired=plan.success, kept=True, message=message)
 
     def evidence(self) -> Grounding | None:
@@ -456,5 +470,5 @@ def drive(session: RepairSession, responder: Responder, *, max_iterations: int =
     return RepairOutcome(record, session.baseline, session.current, list(session.active))
 
 
-__all__ = ["DialogueEnd", "PlanStep", "Planner", "RepairOutcome", "RepairSession", "Responder",
+__all__ = ["GOAL_UNREACHABLE", "DialogueEnd", "PlanStep", "Planner", "RepairOutcome", "RepairSession", "Responder",
            "SimulatedResponder", "drive", "infeasible", "took_back_message"]

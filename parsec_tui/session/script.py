@@ -121,8 +121,35 @@ def parse_script(text: str, path: str | Path = "<script>") -> Script:
     return Script(Path(path), iterations, gives_up, pending_undo, method, feasibility)
 
 
-def load_script(path: str | Path) -> Script:
-    return parse_script(read_text_file(path, "a script file"), Path(path))
+def load_script(path: str | Path, check_audio: bool = True) -> Script:
+    """Read and check a script; with ``check_audio`` every WAV file it names is opened now
+    (missing, empty, unreadable or too long: a FileError naming its line), so a bad one
+    fails before any planning rather than after the skill has been planned."""
+    script = parse_script(read_text_file(path, "a script file"), Path(path))
+    if check_audio:
+        check_audio_lines(script)
+    return script
+
+
+def audio_lines(script: Script) -> list[ScriptLine]:
+    """The ``explain:`` and ``answer:`` lines that name a WAV file."""
+    lines = [line for it in script.iterations for line in (it.explanation, *it.answers)]
+    return [line for line in lines if line.text.strip().lower().endswith(".wav")]
+
+
+def check_audio_lines(script: Script) -> None:
+    wavs = audio_lines(script)
+    if not wavs:
+        return
+    from parsec_tui.speech.audio import read_wav  # no speech engine: only the file is read
+
+    base = Path(str(script.path)).parent
+    for line in wavs:
+        path = Path(line.text.strip())
+        try:
+            read_wav(path if path.is_absolute() else base / path)
+        except SpeechError as exc:
+            raise FileError(script.path, str(exc), line.line) from None
 
 
 # ---------------------------------------------------------------------- replay

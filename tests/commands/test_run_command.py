@@ -126,3 +126,30 @@ def test_meshcat_serves_on_loopback_only(problem):
             continue
         with pytest.raises(OSError):
             socket.create_connection((address, url.port), timeout=5).close()
+
+
+def _handoff_copy(tmp_path, old: str, new: str):
+    from pathlib import Path
+
+    source = Path(__file__).resolve().parents[2] / "scenarios" / "handoff.yaml"
+    text = source.read_text().replace("domain: domains/kitchen.yaml", f"domain: {source.parent}/domains/kitchen.yaml")
+    assert old in text
+    path = tmp_path / "changed.yaml"
+    path.write_text(text.replace(old, new))
+    return path
+
+
+@pytest.mark.parametrize("json_flag", [[], ["--json"]])
+def test_a_skill_that_cannot_reach_its_goal_is_bad_input_and_runs_no_dialogue(tmp_path, capsys, json_flag):
+    """The trained skill alone cannot be planned (its goal 4 m away): no constraint a person
+    adds can repair that, so no dialogue runs, nothing claims a 'last good plan', and the
+    one line names skill.goal (reliability review S40/S41)."""
+    scenario = _handoff_copy(tmp_path, "    cup: [0.97, 0.0, 0.95]\n", "    cup: [3.0, 3.0, 3.0]\n")
+    line = next(i for i, l in enumerate(scenario.read_text().splitlines(), 1) if l.strip().startswith("goal:"))
+    assert main(["run", str(scenario), "--simulate", "--screen", "off", *json_flag]) == 2
+    captured = capsys.readouterr()
+    assert f"line {line}, field 'skill.goal': the trained skill cannot reach its goal" in captured.err
+    assert "Traceback" not in captured.err
+    output = captured.out + captured.err
+    assert "robot:" not in output and "Should I" not in output  # no doomed dialogue
+    assert "last good plan" not in output and "last plan that worked" not in output

@@ -77,3 +77,38 @@ def test_a_script_says_whether_the_first_dialogue_used_the_feasibility_check():
     assert lines.index("feasibility: on") == lines.index("explain: you spilled it") - 1
     assert "feasibility: off" not in lines  # only the first dialogue can use the check
     assert parse_script("\n".join(lines)).feasibility is True
+
+
+@pytest.mark.parametrize("kind", ["missing", "empty", "corrupt", "text", "traversal"])
+def test_a_bad_wav_line_fails_with_its_line_before_any_planning(tmp_path, monkeypatch, capsys, kind):
+    """load_script opens every WAV a script names, so a bad one is one line with exit 2
+    before the skill is planned (reliability review SC05-SC07, SC21, SC22)."""
+    import os
+
+    from parsec_tui.cli import main
+    from parsec_tui.planning import scenario_planner
+
+    names = {"missing": "nosuch.wav", "empty": "empty.wav", "corrupt": "corrupt.wav", "text": "text.wav",
+             "traversal": "../../../../../../etc/passwd.wav"}
+    (tmp_path / "empty.wav").write_bytes(b"")
+    (tmp_path / "corrupt.wav").write_bytes(os.urandom(4096))
+    (tmp_path / "text.wav").write_text("root:x:0:0:root:/root:/bin/bash\n" * 20)
+    script = tmp_path / "s.txt"
+    script.write_text(f"explain: the cup spilled\nanswer: {names[kind]}\n")
+
+    def no_planning(*args, **kwargs):
+        raise AssertionError("planned before the script was checked")
+
+    monkeypatch.setattr(scenario_planner.ScenarioPlanner, "from_scenario", no_planning)
+    assert main(["run", "handoff", "--script", str(script), "--screen", "off"]) == 2
+    err = capsys.readouterr().err
+    assert f"{script}, line 2:" in err and "Traceback" not in err
+    assert ("no such audio file" in err) if kind in ("missing", "traversal") else ("cannot read" in err or "not a PCM WAV" in err)
+
+
+def test_a_wav_script_is_read_without_opening_its_audio_when_asked(tmp_path):
+    script = tmp_path / "s.txt"
+    script.write_text("explain: the cup spilled\nanswer: nosuch.wav\n")
+    with pytest.raises(FileError, match="line 2"):
+        load_script(script)
+    assert load_script(script, check_audio=False).iterations[0].answers[0].text == "nosuch.wav"
