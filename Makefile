@@ -17,8 +17,11 @@ run: $(STAMP)
 test: $(STAMP)
 	TEXTUAL_ANIMATIONS=none $(VENV)/bin/python -m pytest -q -n auto
 
-# Benchmarks (numbers, not pass/fail): planning re-plan + verification, speech, eval speed.
+# Benchmarks (numbers, not pass/fail): start-up to the first question, cost by domain size,
+# planning re-plan + verification, speech, eval speed.
 bench: $(STAMP)
+	$(VENV)/bin/python -m bench.startup
+	$(VENV)/bin/python -m bench.domain_scaling
 	$(VENV)/bin/python -m bench.planning_bench
 	$(VENV)/bin/python -m bench.speech_bench
 	$(VENV)/bin/python -m bench.speech_engines

@@ -11,6 +11,7 @@ code knows which case it is in.
 
 from __future__ import annotations
 
+import os
 from functools import cache
 from importlib.resources import files
 from pathlib import Path
@@ -43,3 +44,14 @@ def built_data_dir() -> Path:
     from platformdirs import user_data_dir  # lazy: only a first use outside a checkout needs it
 
     return Path(user_data_dir("parsec-tui"))
+
+
+def cache_root() -> Path:
+    """``$PARSEC_CACHE_DIR`` when set, else ``<user cache dir>``: derived data that only saves
+    time (start-up indexes); the core's caches are kept under it without a user lookup of their own."""
+    override = os.environ.get("PARSEC_CACHE_DIR")
+    if override:
+        return Path(override)
+    from platformdirs import user_cache_dir  # lazy, as above
+
+    return Path(user_cache_dir("parsec-tui"))

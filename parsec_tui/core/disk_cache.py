@@ -19,13 +19,10 @@ log = logging.getLogger(__name__)
 
 
 def cache_dir(kind: str) -> Path:
-    """``$PARSEC_CACHE_DIR/<kind>`` when set, else the user cache dir's."""
-    override = os.environ.get("PARSEC_CACHE_DIR")
-    if override:
-        return Path(override) / kind
-    from platformdirs import user_cache_dir
+    """``$PARSEC_CACHE_DIR/<kind>`` when set, else the user cache dir's (``resources.cache_root``)."""
+    from parsec_tui.resources import cache_root
 
-    return Path(user_cache_dir("parsec-tui")) / kind
+    return cache_root() / kind
 
 
 def write_atomically(path: Path, blob: bytes) -> bool:
