@@ -60,6 +60,16 @@ async def _wait_idle(pilot, widget, rounds=6000):
     raise AssertionError(f"push-to-talk did not finish: state={widget.state}")
 
 
+async def _until(pilot, condition, rounds=6000):
+    # the widget posts Heard after it turns idle: the app handles it a moment later (a hang
+    # detector of about 300 s, as above)
+    for _ in range(rounds):
+        if condition():
+            return
+        await pilot.pause(0.05)
+    raise AssertionError("the message never arrived")
+
+
 @pytest.fixture
 def shared_speech(speech):
     return lambda domain: speech
@@ -76,7 +86,8 @@ async def test_push_to_talk_puts_what_was_heard_in_the_answer_box(speak, shared_
         await _wait_idle(pilot, widget)
         box = app.query_one("#answer-input", Input)
         assert "laptop" in box.value  # shown to be confirmed or edited, not submitted
-        assert app.heard and app.heard[0].engine == "pocketsphinx"
+        await _until(pilot, lambda: app.heard)
+        assert app.heard[0].engine == "pocketsphinx"
         assert app.focused is box
 
 
@@ -137,7 +148,8 @@ async def test_no_microphone_is_a_notice_and_typing_carries_on():
         widget = app.query_one(PushToTalk)
         await pilot.press("f2")
         await _wait_idle(pilot, widget)
-        assert app.notices and "microphone" in app.notices[0]
+        await _until(pilot, lambda: app.notices)
+        assert "microphone" in app.notices[0]
         assert "type instead" in str(widget.query_one("#speech-status").render())
         await pilot.click("#answer-input")
         await pilot.press("y", "e", "s")
