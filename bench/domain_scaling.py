@@ -78,12 +78,12 @@ def measure(scenario_path: str, method: str) -> dict:
     scenario = load_scenario(scenario_path)
     scorer = FeedbackScorer(scenario.domain)
     scorer.wn  # noqa: B018 - WordNet's start is the start-up bench's, not this one's
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.process_time()
     tree = ParsecTree.build(scenario.domain)
-    build_s = time.perf_counter() - t0
-    t0 = time.perf_counter()
+    build_s, build_cpu = time.perf_counter() - t0, time.process_time() - c0
+    t0, c0 = time.perf_counter(), time.process_time()
     dialogue = Dialogue(tree, scorer, EXPLANATION, method, seed=0)
-    first_s = time.perf_counter() - t0
+    first_s, first_cpu = time.perf_counter() - t0, time.process_time() - c0
     user = SimulatedUser(scenario.domain, scenario.intended)
     question, asked = dialogue.question, 0
     while question is not None:
@@ -95,6 +95,7 @@ def measure(scenario_path: str, method: str) -> dict:
         "objects": len(scenario.domain.types["objects"].values),
         "nodes": len(tree.nodes), "leaves": len(tree.leaves),
         "build_s": round(build_s, 3), "first_question_s": round(first_s, 3),
+        "build_cpu_s": round(build_cpu, 3), "first_question_cpu_s": round(first_cpu, 3),
         "dialogue_s": round(total_s, 3), "questions": asked,
         "found": found.key if found else None,
         "peak_rss_mb": round(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024, 1),
@@ -115,7 +116,8 @@ def main(argv: list[str] | None = None) -> int:
     sizes = [int(s) for s in args.sizes.split(",") if s.strip()]
     rows = []
     print(f"domain scaling, method {args.method}, load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores")
-    print(f"{'objects':>8} {'nodes':>9} {'leaves':>8} {'build s':>8} {'1st q s':>8} {'dialogue s':>10} {'peak MB':>8}  found")
+    print("(wall seconds, and in brackets the process's CPU seconds: on an idle machine wall ~ CPU)")
+    print(f"{'objects':>8} {'nodes':>9} {'leaves':>8} {'build s':>15} {'1st question s':>15} {'dialogue s':>10} {'peak MB':>8}  found")
     with tempfile.TemporaryDirectory(prefix="parsec-scaling-") as tmp:
         for size in sizes:
             scenario = write_domain(size, Path(tmp))
@@ -134,8 +136,10 @@ def main(argv: list[str] | None = None) -> int:
                 continue
             row = json.loads(out.stdout.strip().splitlines()[-1])
             rows.append(row)
-            print(f"{row['objects']:>8} {row['nodes']:>9} {row['leaves']:>8} {row['build_s']:>8.2f} "
-                  f"{row['first_question_s']:>8.2f} {row['dialogue_s']:>10.2f} {row['peak_rss_mb']:>8.0f}  {row['found']}")
+            print(f"{row['objects']:>8} {row['nodes']:>9} {row['leaves']:>8} "
+                  f"{row['build_s']:>7.2f} [{row['build_cpu_s']:>5.2f}] "
+                  f"{row['first_question_s']:>7.2f} [{row['first_question_cpu_s']:>5.2f}] "
+                  f"{row['dialogue_s']:>10.2f} {row['peak_rss_mb']:>8.0f}  {row['found']}")
     if args.json:
         Path(args.json).write_text(json.dumps({"method": args.method, "load": os.getloadavg()[0], "rows": rows}, indent=1))
     return 0

@@ -191,33 +191,93 @@ def _argument_log_weights(model: LeafModel) -> np.ndarray:
     return np.array([sum(weight(a) for a in c.args) for c in model.constraints])
 
 
+@dataclass
+class _LikelihoodIndex:
+    """What ``leaf_log_likelihood`` reads of each leaf, as arrays (built once per tree):
+    its function variant, its discrete (argument, type) pairs in argument order, and for an
+    asymmetric relation of two same-typed arguments, the figure and the ground."""
+
+    variant: np.ndarray  # [leaf] index into domain.functions
+    slots: np.ndarray  # [leaf, k] index into pairs (len(pairs) = no argument: adds 0)
+    pairs: list[tuple[str, str]]
+    ordered: np.ndarray  # leaves whose argument order the sentence may tell
+    figure: np.ndarray  # [ordered] index into values_in_order
+    ground: np.ndarray
+    values_in_order: list[str]
+
+    @classmethod
+    def of(cls, model: "LeafModel", domain: Domain) -> "_LikelihoodIndex":
+        return model.tree.derived("eig.LikelihoodIndex", lambda: cls._build(model, domain))
+
+    @classmethod
+    def _build(cls, model: "LeafModel", domain: Domain) -> "_LikelihoodIndex":
+        fn_index = {fn.variant: i for i, fn in enumerate(domain.functions)}
+        pair_index: dict[tuple[str, str], int] = {}
+        value_index: dict[str, int] = {}
+        variants, rows, ordered, figure, ground = [], [], [], [], []
+        for j, c in enumerate(model.constraints):
+            fn = c.function
+            variants.append(fn_index[fn.variant])
+            discrete = [(a, t) for a, t in zip(c.args, fn.params) if not domain.types[t].lifted]
+            rows.append([pair_index.setdefault(pair, len(pair_index)) for pair in discrete])
+            if len(discrete) == 2 and not fn.symmetric and discrete[0][1] == discrete[1][1]:
+                ordered.append(j)
+                figure.append(value_index.setdefault(discrete[0][0], len(value_index)))
+                ground.append(value_index.setdefault(discrete[1][0], len(value_index)))
+        width = max((len(r) for r in rows), default=0)
+        slots = np.full((len(rows), width), len(pair_index), dtype=np.int64)
+        for j, r in enumerate(rows):
+            slots[j, :len(r)] = r
+        return cls(np.array(variants, dtype=np.int64), slots, list(pair_index), np.array(ordered, dtype=np.int64),
+                   np.array(figure, dtype=np.int64), np.array(ground, dtype=np.int64), list(value_index))
+
+
+# log of _order_factor for each score -2..2 (index score + 2)
+_ORDER_LOG = np.array([math.log(ORDER_AGREEMENT ** (score / 2)) for score in range(-2, 3)])
+
+
 def leaf_log_likelihood(model: LeafModel, domain: Domain, ev: Evidence) -> np.ndarray:
-    """log P(E | l) for every leaf, up to a constant."""
-    fn_index = {fn.variant: i for i, fn in enumerate(domain.functions)}
+    """log P(E | l) for every leaf, up to a constant.
+
+    Per leaf: log r(v) of its predicate (its function's own words, its lifted type's words,
+    a quantity of that type), plus log r(v) of each discrete argument, plus the agreement
+    of a quantity's bound with the predicate's, plus the figure/ground order. Computed per
+    function variant and per (argument, type) pair, then gathered for every leaf, adding
+    the terms in that order (the same floating-point sums as one leaf at a time)."""
+    index = _LikelihoodIndex.of(model, domain)
     quantity_types = {q.lifted_type for q in ev.quantities}
-    out = np.zeros(len(model.constraints))
-    for j, c in enumerate(model.constraints):
-        fn = c.function
-        v_fn, fn_pos = ev.function_scores[fn_index[fn.variant]]
+    base, positions_of_relation, bound_terms = [], [], []
+    for i, fn in enumerate(domain.functions):
+        v_fn, fn_pos = ev.function_scores[i]
         lifted = [t for t in fn.params if domain.types[t].lifted]
         v_pred = max([v_fn] + [ev.values.get(t, 0.0) for t in lifted]
                      + [1.0 for t in lifted if t in quantity_types])
-        log = math.log(_ratio(v_pred))
-        discrete = [(a, t) for a, t in zip(c.args, fn.params) if not domain.types[t].lifted]
-        for arg, tname in discrete:
-            v_arg = max(ev.values.get(arg, 0.0), 0.5 * ev.values.get(tname, 0.0))
-            log += math.log(_ratio(v_arg))
+        base.append(math.log(_ratio(v_pred)))
+        positions_of_relation.append(fn_pos)
         # the bound the sentence put on a quantity agrees with the predicate's bound?
         family_bound = FAMILY_BOUND.get(fn.name)
-        for q in ev.quantities:
-            if q.lifted_type in lifted and q.bound and family_bound:
-                log += math.log(BOUND_AGREEMENT if q.bound == family_bound else 1 / BOUND_AGREEMENT)
-        # figure before the relation word, ground after it
-        if (len(discrete) == 2 and not fn.symmetric and discrete[0][1] == discrete[1][1]
-                and fn_pos is not None):
-            log += math.log(_order_factor(ev.positions.get(discrete[0][0]),
-                                          ev.positions.get(discrete[1][0]), fn_pos))
-        out[j] = log
+        bound_terms.append([(math.log(BOUND_AGREEMENT if q.bound == family_bound else 1 / BOUND_AGREEMENT)
+                             if q.lifted_type in lifted and q.bound and family_bound else None)
+                            for q in ev.quantities])
+    out = np.array(base)[index.variant]
+    arg_logs = np.array([math.log(_ratio(max(ev.values.get(arg, 0.0), 0.5 * ev.values.get(tname, 0.0))))
+                         for arg, tname in index.pairs] + [0.0])
+    for k in range(index.slots.shape[1]):
+        out = out + arg_logs[index.slots[:, k]]
+    for n in range(len(ev.quantities)):
+        term = np.array([terms[n] if terms[n] is not None else 0.0 for terms in bound_terms])
+        if any(terms[n] is not None for terms in bound_terms):
+            out = out + term[index.variant]
+    # figure before the relation word, ground after it
+    if len(index.ordered):
+        relation = np.array([np.nan if p is None else p for p in positions_of_relation])[index.variant[index.ordered]]
+        where = np.array([ev.positions.get(v, np.nan) for v in index.values_in_order] or [np.nan], dtype=float)
+        fig, gro = where[index.figure], where[index.ground]
+        score = (np.where(np.isnan(fig), 0, np.where(fig < relation, 1, -1))
+                 + np.where(np.isnan(gro), 0, np.where(gro > relation, 1, -1)))
+        told = ~np.isnan(relation)
+        ordered = index.ordered[told]
+        out[ordered] = out[ordered] + _ORDER_LOG[score[told] + 2]
     return out
 
 
