@@ -63,8 +63,8 @@ class FeedbackScorer:
     """Scores explanations against one domain. WordNet loads once per process."""
 
     def __init__(self, domain: Domain, *, measure: str = "wup", threshold: float = 0.8,
-                 max_senses: int = 3, assign: str = "all", phrases: bool = True,
-                 sense_order: str = "wordnet", things_as_nouns: bool = False, wordnet=None):
+                 max_senses: int = 3, assign: str = "kind", phrases: bool = True,
+                 sense_order: str = "frequency", things_as_nouns: bool = True, wordnet=None):
         if measure not in ("wup", "path", "exact"):
             raise ValueError(f"unknown similarity measure '{measure}' (wup, path, exact)")
         if assign not in ASSIGNMENTS:
@@ -102,6 +102,7 @@ class FeedbackScorer:
         self._function_targets: dict[str, list] = {}
         self._function_cache: dict[tuple[str, str], float] = {}
         self._forms_cache: dict[str, frozenset[str]] = {}
+        self._top_cache: dict[str, tuple] = {}
 
     # ------------------------------------------------------------ WordNet plumbing
     @property
@@ -310,20 +311,58 @@ class FeedbackScorer:
         noun_forms = self.lemmas(word, "n") if self.things_as_nouns else forms
         out = {}
         for el in self.domain.elements():
-            if el.name not in self._lifted:
-                forms_el = noun_forms
-            else:
-                forms_el = forms
+            thing = el.name not in self._lifted
+            forms_el = noun_forms if thing else forms
             if forms_el & self._exact[el.name]:
                 v = 1.0
             elif self.measure == "exact":
                 continue
+            elif self.sense_order == "frequency":
+                v = self._reading_similarity(word, el.name, nouns_only=thing and self.things_as_nouns)
             else:
                 v = max((self.word_similarity(f, el.name) for f in forms_el), default=0.0)
-                if v < self.threshold:
-                    continue
+            if v < self.threshold:
+                continue
             out[el.name] = v
         return out
+
+    def top_senses(self, word: str) -> tuple:
+        """The word's ``max_senses`` most frequent senses over all its readings: each base
+        form in its own part of speech ("facing" is the noun "facing" or the verb "face",
+        never the noun "face"), ranked by SemCor's count of that form in the sense, ties in
+        WordNet's order. "smoother" is then the adjective, not the noun (a smoothing tool)."""
+        cached = self._top_cache.get(word)
+        if cached is not None:
+            return cached
+        ranked, seen = [], set()
+        for pos in ("n", "v", "a", "r"):
+            for base in dict.fromkeys(self.wn._morphy(word, pos)):
+                for synset in self.wn.synsets(base, pos):
+                    if synset in seen:
+                        continue
+                    seen.add(synset)
+                    uses = sum(lemma.count() for lemma in synset.lemmas() if lemma.name().lower() == base)
+                    ranked.append((-uses, len(ranked), synset))
+        top = tuple(s for _, _, s in sorted(ranked)[: self.max_senses])
+        self._top_cache[word] = top
+        return top
+
+    def _reading_similarity(self, word: str, element_name: str, nouns_only: bool) -> float:
+        if self._targets is None:
+            self._targets = {el.name: self.target_synsets(el) for el in self.domain.elements()}
+        targets = self._targets.get(element_name, [])
+        anchors = []
+        for synset in self.top_senses(word):
+            if nouns_only and synset.pos() != "n":
+                continue
+            anchors.extend(self._anchors(synset))
+        best = 0.0
+        for a in dict.fromkeys(anchors):
+            for t in targets:
+                best = max(best, self.synset_similarity(a, t))
+                if best >= 1.0:
+                    return 1.0
+        return best
 
     def _chosen(self, sims: dict[str, float]) -> dict[str, float]:
         """The elements a word supports under the assignment rule."""

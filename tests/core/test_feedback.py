@@ -164,3 +164,40 @@ def test_negations_in_the_corpus_never_change_the_scores(scorer):
                 checked += 1
                 assert scorer.score(e.text).values == scorer.score(negator.sub("", e.text)).values, e.text
     assert checked >= 10
+
+
+# ---------------------------------------------------------------- which element a word names
+
+
+def test_a_word_supports_the_value_it_names_best(scorer):
+    s = scorer.score("keep the cup upright")
+    assert s["cup"] == 1.0 and s["angle"] == 1.0
+    # plate 0.95 and bowl 0.93 under Wu-Palmer: not what "cup" names
+    assert s["plate"] == s["bowl"] == 0.0
+    assert s["objects"] > 0.9  # types choose apart from values: a cup is an object
+    everyone = FeedbackScorer(scorer.domain, assign="all", wordnet=scorer.wn).score("keep the cup upright")
+    assert everyone["plate"] >= 0.9 and everyone["bowl"] >= 0.9
+
+
+def test_a_word_that_names_two_elements_equally_supports_both(scorer):
+    s = scorer.score("you were too close to the person")
+    assert s["humans"] == 1.0 and s["alex"] == 1.0  # "person": the type exactly, Alex by his N
+
+
+def test_one_choice_over_all_of_d_lets_a_value_explain_its_type_away(scorer):
+    s = FeedbackScorer(scorer.domain, assign="best", wordnet=scorer.wn).score("the cup")
+    assert s["cup"] == 1.0 and s["objects"] == 0.0 and s["plate"] == 0.0
+
+
+def test_a_thing_is_named_by_a_noun(scorer):
+    assert scorer.score("keep its opening facing up")["alex_head"] == 0.0  # the verb "face"
+    assert scorer.score("my face")["alex_head"] == 1.0
+    assert scorer.score("both faces")["alex_head"] == 1.0
+
+
+def test_a_word_is_read_in_its_most_frequent_senses(scorer):
+    # WordNet lists every noun sense first; "hold" as a noun is a grip (the gripper)
+    assert scorer.score("hold it")["gripper"] == 0.0
+    old = FeedbackScorer(scorer.domain, sense_order="wordnet", things_as_nouns=False, wordnet=scorer.wn)
+    assert old._senses("hold")[0].pos() == "n"
+    assert scorer._senses("hold")[0].pos() == "v"
