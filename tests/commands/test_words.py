@@ -57,7 +57,7 @@ def test_write_puts_the_proposals_in_the_file_and_a_second_run_has_none(tmp_path
 def test_a_scenario_file_leads_to_its_domain_file():
     result = _words("propose", str(ROOT / "scenarios/handoff.yaml"))
     assert result.returncode == 0, result.stderr
-    assert result.stdout.startswith(f"--- a/{ROOT / 'scenarios/domains/kitchen.yaml'}") or not result.stdout
+    assert result.stdout == ""  # the shipped domain is reviewed: nothing left to propose
 
 
 def test_senses_lists_what_each_similar_entry_stands_for(tmp_path):

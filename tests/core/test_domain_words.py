@@ -135,3 +135,13 @@ def test_the_diff_is_a_unified_diff_of_additions(proposer):
     # the only lines replaced are the exact lists (and flow mappings) that grow
     assert all("exact" in line or "{" in line for line in removed)
     assert "+          drinking glass," in diff
+
+
+def test_the_shipped_domain_is_reviewed(wordnet):
+    # the kitchen domain was rebuilt with the command: every proposal is in or reviewed out
+    from pathlib import Path
+
+    path = Path(__file__).resolve().parents[2] / "scenarios/domains/kitchen.yaml"
+    text = path.read_text()
+    domain = domain_from_doc(parse_yaml(text, path))
+    assert DomainWordProposer(domain, wordnet).propose(text) == []
