@@ -276,3 +276,31 @@ def test_a_whole_is_meant_before_its_parts_unless_a_part_is_named(kitchen):
                   grounding=whole)
     assert outcome.constraint.key == "min_distance(gripper, alex_head, distance)"
     assert outcome.yes_no_questions <= 2
+
+
+def test_a_phrase_is_evidence_for_what_it_names(kitchen):
+    # the scorer matches "drinking glass" (the cup) and "keep clear" (a distance) as phrases;
+    # eig reads them at the phrase's position, not as a word it cannot find
+    from parsec_tui.core.methods.eig.evidence import evidence_from
+    from parsec_tui.core.state import DialogueState
+
+    domain, tree, scorer = kitchen
+    text = "keep the drinking glass upright and keep clear of me"
+    state = DialogueState(tree, scorer.score(text), 0, scorer=scorer)
+    ev = evidence_from(state, text)
+    assert ev.values["cup"] == 1.0 and ev.values["distance"] == 1.0
+    assert ev.positions["cup"] == 2  # "keep the [drinking glass]"
+    outcome = run(kitchen, "hold the drinking glass upright", ["upright(cup, angle)"])
+    assert outcome.constraint.key == "upright(cup, angle)" and outcome.yes_no_questions <= 2
+
+
+def test_a_tied_word_goes_to_the_value_the_sentence_also_names(kitchen):
+    # "arm" names the robot arm and Alex's arm exactly; "robot" names only the robot arm
+    from parsec_tui.core.methods.eig.evidence import evidence_from
+    from parsec_tui.core.state import DialogueState
+
+    domain, tree, scorer = kitchen
+    text = "the robot arm came too close"
+    state = DialogueState(tree, scorer.score(text), 0, scorer=scorer)
+    values = evidence_from(state, text).values
+    assert values["arm"] == 1.0 and values.get("alex_hands", 0.0) == 0.0

@@ -72,11 +72,17 @@ def evidence_from(state: DialogueState, text: str, scores: ElementScores | None 
     outside_words = set(words(outside))
     values: dict[str, float] = {}
     positions: dict[str, int] = {}
+    # a phrase that scored an element ("drinking glass", "keep clear") spans these tokens
+    spans = {" ".join(p): (a, b) for a, b, p in state.scorer.find_phrases(tokens)} \
+        if state.scorer is not None and scores.phrases else {}
     for element, v in _explained_away(state.domain, scores, state.scorer).items():
         v = _mention(state.scorer, v)
         word = scores.evidence.get(element)
-        index = tokens.index(word) if word in tokens else None
-        if word is not None and word not in outside_words and element in state.domain.values \
+        span = spans.get(word) if word is not None else None
+        index = span[0] if span else (tokens.index(word) if word in tokens else None)
+        said = tokens[span[0]:span[1]] if span else [word]
+        if word is not None and not all(w in outside_words for w in said) \
+                and element in state.domain.values \
                 and not state.domain.types[state.domain.values[element].type].lifted:
             v = 0.0
         if word in PERSONAL_PRONOUNS:
@@ -109,13 +115,18 @@ def _mention(scorer, v: float) -> float:
 
 
 def _explained_away(domain: Domain, scores: ElementScores, scorer=None) -> dict[str, float]:
-    """One word names one thing: when a word matches a value exactly, its WordNet
-    similarity to sibling values ("cup" ~ bowl 0.93) is no mention of them."""
+    """One word names one thing. The scorer already gives a word only to the values it
+    names best (its default rule): "cup" scores the cup, not the bowl it resembles. What
+    is left here is a tie: a word that exactly names several values ("arm": the robot arm,
+    Alex's arms) goes to the one the rest of the sentence also names ("robot arm").
+    With a scorer that lets every element score (``assign="all"``, kept for the study),
+    a word's similarity to the siblings of the value it names exactly is discounted here."""
     by_word: dict[str, list[str]] = {}
     for element, word in scores.evidence.items():
         if element in domain.values and not domain.types[domain.values[element].type].lifted:
             by_word.setdefault(word, []).append(element)
     values = dict(scores.values)
+    explains_away = getattr(scorer, "assign", "all") != "all"
     if scorer is not None:
         # A word that exactly names several values ("arm": the robot arm, Alex's arms)
         # goes to the one the rest of the sentence also names ("robot arm").
@@ -133,7 +144,9 @@ def _explained_away(domain: Domain, scores: ElementScores, scorer=None) -> dict[
                 most = max(support[h] for h in hits)
                 for h in hits:
                     if support[h] < most and values.get(h, 0.0) >= 1.0:
-                        values[h] = support[h] / most
+                        values[h] = 0.0 if explains_away else support[h] / most
+    if explains_away:
+        return values
     for word, elements in by_word.items():
         best = max(values[e] for e in elements)
         for e in elements:
