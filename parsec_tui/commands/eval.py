@@ -33,6 +33,10 @@ def add_parser(subparsers) -> None:
     p.add_argument("--explanations", metavar="FILE",
                    help="explanations corpus for the (single) scenario; default "
                         "scenarios/explanations/<scenario name>.txt")
+    p.add_argument("--sets", nargs="+", metavar="DIR",
+                   help="explanation folders, each with <scenario name>.txt: every scenario runs on "
+                        "every folder in one study, as tasks named 'handoff (heldout)' "
+                        "(e.g. --sets scenarios/explanations data/heldout)")
     p.add_argument("--methods", metavar="M1,M2,...",
                    help="comma-separated query methods (default: every registered method)")
     p.add_argument("--trials", type=int, default=DEFAULT_TRIALS,
@@ -69,7 +73,7 @@ def _methods(spec: str | None) -> list[str]:
     return methods
 
 
-def build_tasks(scenario_args: list[str], explanations: str | None):
+def build_tasks(scenario_args: list[str], explanations: str | None, sets: list[str] | None = None):
     from parsec_tui.evaluation.corpus import load_corpus
     from parsec_tui.evaluation.runner import Task, default_corpus
     from parsec_tui.scenario import load_scenario
@@ -80,12 +84,20 @@ def build_tasks(scenario_args: list[str], explanations: str | None):
         if not scenario.intended:
             raise FileError(scenario.path, "names no intended constraint, so there is nothing for the "
                                            "simulated user to want (add an 'intended' list)")
-        corpus = Path(explanations) if explanations else default_corpus(scenario.path, scenario.name)
-        if not explanations and not corpus.exists():
-            raise FileError(corpus, f"no explanations corpus for scenario '{scenario.name}' "
-                                    "(write one, or pass --explanations FILE)")
-        tasks.append(Task(str(scenario.path), scenario.name, scenario.title,
-                          tuple(c.key for c in scenario.intended), tuple(load_corpus(corpus)), str(corpus)))
+        if sets:
+            corpora = [(Path(d) / f"{scenario.name}.txt", f"{scenario.name} ({Path(d).name})") for d in sets]
+            for corpus, _ in corpora:
+                if not corpus.is_file():
+                    raise FileError(corpus, f"no explanations for scenario '{scenario.name}' in this set")
+        else:
+            corpus = Path(explanations) if explanations else default_corpus(scenario.path, scenario.name)
+            if not explanations and not corpus.exists():
+                raise FileError(corpus, f"no explanations corpus for scenario '{scenario.name}' "
+                                        "(write one, or pass --explanations FILE)")
+            corpora = [(corpus, scenario.name)]
+        for corpus, name in corpora:
+            tasks.append(Task(str(scenario.path), name, scenario.title, tuple(c.key for c in scenario.intended),
+                              tuple(load_corpus(corpus)), str(corpus)))
     names = [t.name for t in tasks]
     if len(set(names)) < len(names):
         raise ValueError(f"a scenario is given twice ({', '.join(names)})")
@@ -107,12 +119,14 @@ def run(args: argparse.Namespace) -> int:
                       "than right is better read backwards)")
     if args.explanations and len(args.scenarios) != 1:
         return fail("--explanations runs one corpus against one scenario; give exactly one SCENARIO")
+    if args.explanations and args.sets:
+        return fail("give either --explanations FILE or --sets DIR..., not both")
     try:
         methods = _methods(args.methods)
     except ValueError as exc:
         return fail(str(exc))
     try:
-        tasks = build_tasks(args.scenarios, args.explanations)
+        tasks = build_tasks(args.scenarios, args.explanations, args.sets)
     except ValueError as exc:
         if isinstance(exc, FileError):
             raise  # the CLI prints file errors with file and line
@@ -198,4 +212,6 @@ def _reconstruct(args: argparse.Namespace, methods: list[str]) -> str:
         parts += ["--noise", str(args.noise)]
     if args.explanations:
         parts += ["--explanations", args.explanations]
+    if args.sets:
+        parts += ["--sets", *args.sets]
     return " ".join(shlex.quote(p) for p in parts)

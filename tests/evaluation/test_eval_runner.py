@@ -191,3 +191,22 @@ def test_eval_plans_nothing_when_no_chosen_method_reads_the_failed_plan(corpus, 
     default = json.loads((tmp_path / "default.json").read_text())["scenarios"][0]["methods"]
     plain = json.loads((tmp_path / "none.json").read_text())["scenarios"][0]["methods"]
     assert default == plain
+
+
+def test_sets_run_every_scenario_on_every_folder(tmp_path):
+    # one study over the corpus and a held-out folder: a task per (scenario, folder)
+    first, second = tmp_path / "corpus", tmp_path / "heldout"
+    for folder, text in ((first, CORPUS), (second, "high|hold the mug level\n")):
+        folder.mkdir()
+        (folder / "handoff.txt").write_text(text, encoding="utf-8")
+    tasks = build_tasks(["handoff"], None, [str(first), str(second)])
+    assert [t.name for t in tasks] == ["handoff (corpus)", "handoff (heldout)"]
+    assert [len(t.explanations) for t in tasks] == [3, 1]
+    results, _ = run_study(tasks, ["tree-nlp"], trials=2, seed=0, jobs=1)
+    assert [r.scenario for r in results] == ["handoff (corpus)", "handoff (heldout)"]
+    (second / "handoff.txt").unlink()
+    from parsec_tui.yamlio import FileError
+
+    with pytest.raises(FileError):
+        build_tasks(["handoff"], None, [str(first), str(second)])
+    assert main(["eval", "handoff", "--sets", str(first), "--explanations", str(first / "handoff.txt")]) == 2
