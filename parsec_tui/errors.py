@@ -43,6 +43,10 @@ class AnswerError(ParsecError, ValueError):
     """The answer could not be read; the message is fit to show to the user."""
 
 
+class ExplanationError(AnswerError):
+    """An explanation the dialogue cannot start from (too long); the message says why."""
+
+
 class WordNetMissing(ParsecError, RuntimeError):
     """WordNet is neither on NLTK's path nor buildable from Debian's copy."""
 

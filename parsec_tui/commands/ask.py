@@ -16,6 +16,7 @@ from parsec_tui.core.dialogue import Dialogue
 from parsec_tui.core.feedback import FeedbackScorer
 from parsec_tui.core.methods import DEFAULT_METHOD
 from parsec_tui.core.simulated_user import SimulatedUser
+from parsec_tui.core.text import explanation_problem
 from parsec_tui.core.tree import ParsecTree
 from parsec_tui.core.turns import Question
 from parsec_tui.errors import AnswerError
@@ -51,6 +52,9 @@ def run(args: argparse.Namespace) -> int:
     explanation = args.explanation.strip()
     if not explanation:
         return fail("the explanation is empty; say in a few words what went wrong, e.g. \"you spilled the cup\"")
+    too_long = explanation_problem(explanation)
+    if too_long:
+        return fail(too_long)
     problem = method_problem(args.method)
     if problem:
         return fail(problem)
@@ -91,6 +95,10 @@ def run(args: argparse.Namespace) -> int:
             question = dialogue.answer(text)
         except AnswerError as exc:
             print(f"robot: {exc}", file=talk)
+            continue
+        note = dialogue.state.turns[-1][1].note if dialogue.state.turns else ""
+        if note:  # a value the robot chose ("not sure") or worked out ("a bit less")
+            print(f"robot: {note}", file=talk)
 
     outcome = dialogue.outcome
     if args.json:

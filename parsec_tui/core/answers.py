@@ -28,12 +28,16 @@ it comes back as ``kind="value"``.
 from __future__ import annotations
 
 import logging
+import math
 import re
 
+from parsec_tui.core.grounding import THRESHOLD_RANGE
 from parsec_tui.core.quantities import Quantity, find_quantities, parse_quantity
-from parsec_tui.core.text import FUNCTION_WORDS, NEGATORS, expand_contractions
+from parsec_tui.core.value_changes import (PLAIN_STEP, ValueChange, default_value, degree_only, display_round,
+                                           read_value_change, value_words)
+from parsec_tui.core.text import FUNCTION_WORDS, MAX_ANSWER_CHARS, NEGATORS, expand_contractions, quoted
 from parsec_tui.core.turns import Answer, Question
-from parsec_tui.core.units import DISPLAY_UNITS, spoken_example
+from parsec_tui.core.units import DISPLAY_UNITS, SI_UNITS, format_quantity, spoken_example
 from parsec_tui.errors import AnswerError
 from parsec_tui.logs import record
 
@@ -269,17 +273,20 @@ def parse_answer(text: str, question: Question | None = None) -> Answer:
     lifted = _question_attr(question, "lifted_type")
     if not raw:
         raise AnswerError("I didn't get an answer. Please say yes, no or not sure.")
+    if len(raw) > MAX_ANSWER_CHARS:
+        raise AnswerError(f"That answer is too long for me ({len(raw):,} characters); please "
+                          "answer in a few words: yes, no, not sure, or what you meant.")
 
     if kind == "value":
-        default_unit = DISPLAY_UNITS.get(lifted) if lifted else None
-        quantity = parse_quantity(raw, lifted, default_unit=default_unit) if lifted else None
-        if quantity is not None:
-            value = _quantity_value(quantity, question)
-            if value is not None:
-                return _make("value", raw, value)
+        change = _value_change(raw, question)
+        if change is not None:
+            return _from_change(change, raw)
         said = polarity(raw)
-        if said == "unsure" or said == "no" and not content_words(raw):
-            return _make("unsure", raw)
+        step = degree_only(raw)
+        if step is not None or said == "unsure" or said == "no" and not content_words(raw):
+            # "not sure", "just a little": the robot chooses, from the failed run, and says so
+            chosen = unsure_value(question, step or PLAIN_STEP, raw)
+            return chosen if chosen is not None else _make("unsure", raw)
         if said == "yes" and _proposed_value(question) is not None:
             return _make("value", raw, _proposed_value(question))
         other = [q for q in find_quantities(raw) if q.lifted_type != lifted]
@@ -290,14 +297,14 @@ def parse_answer(text: str, question: Question | None = None) -> Answer:
         raise AnswerError(
             f"I need {_noun(lifted)}: say it like {spoken_example(lifted)}, or 'not sure'.")
 
-    # yes/no question. A value for the constraint's own lifted parameter confirms it.
+    # yes/no question. A value for the proposal's own lifted parameter ("20 degrees",
+    # "yes, but 40 cm", "a bit farther", "30 cm is enough") confirms it with that value;
+    # the dialogue turns it into a correction when it also names something else.
     said = polarity(raw)
-    if lifted:
-        quantity = parse_quantity(raw, lifted)
-        if quantity is not None and said != "unsure" and not correction_text_without_quantities(raw, quantity):
-            value = _quantity_value(quantity, question)
-            if value is not None:
-                return _make("value", raw, value)
+    if lifted and said != "unsure":
+        change = _value_change(raw, question)
+        if change is not None and not (said == "no" and _other_content(raw)):
+            return _from_change(change, raw)
     content = correction_text(raw)
     if content and said in ("no", None):
         # the raw words: correction_text()/rejected_text() split them for the dialogue
@@ -305,8 +312,65 @@ def parse_answer(text: str, question: Question | None = None) -> Answer:
     if said in ("yes", "no", "unsure"):
         return _make(said, raw)
     raise AnswerError(
-        f"I didn't catch a yes or a no in \"{raw}\". Please answer yes, no or not sure, "
+        f"I didn't catch a yes or a no in \"{quoted(raw)}\". Please answer yes, no or not sure, "
         "or say what you meant, like \"no, the bowl\".")
+
+
+def _value_change(raw: str, question) -> ValueChange | None:
+    lifted = _question_attr(question, "lifted_type")
+    if not lifted:
+        return None
+    current = _proposed_value(question)
+    if current is None:
+        current = _question_attr(question, "suggested")
+    return read_value_change(raw, lifted, current=current, measured=_question_attr(question, "measured"),
+                             bound=_question_attr(question, "bound"))
+
+
+def _from_change(change: ValueChange, raw: str) -> Answer:
+    note = ""
+    if change.relative:
+        note = f"I will use {change.describe()}; say another value to change it."
+    return Answer("value", change.value, raw, note=note)
+
+
+def unsure_value(question, step: float = PLAIN_STEP, text: str = "not sure") -> Answer | None:
+    """The value a person who leaves it to the robot gets ("not sure", "just a little"):
+    the failed run's measurement moved ``step`` times toward what the constraint asks;
+    without a measurement, the middle of the limits people plausibly ask for. The
+    answer's ``note`` says which."""
+    lifted = _question_attr(question, "lifted_type")
+    if not lifted or lifted not in THRESHOLD_RANGE:
+        return None
+    measured, bound = _question_attr(question, "measured"), _question_attr(question, "bound")
+    unit = SI_UNITS[lifted]
+    chosen = default_value(lifted, measured, bound, step, text)
+    if chosen is not None:
+        way = "more" if bound == "min" else "less"
+        note = (f"I will use {format_quantity(unit, chosen.value)}, {'a little ' if step < PLAIN_STEP else ''}"
+                f"{way} than the {format_quantity(unit, measured)} the failed run measured; "
+                "say another value to change it.")
+        return Answer("value", chosen.value, text, note=note)
+    low, high = THRESHOLD_RANGE[lifted]
+    middle = display_round(lifted, math.sqrt(low * high))
+    note = (f"I will use {format_quantity(unit, middle)}, a middle value for {_noun(lifted)} limit; "
+            "say another value to change it.")
+    return Answer("value", middle, text, note=note)
+
+
+_VALUE_FILLERS = frozenset("""enough plenty fine good ok okay sufficient suffice suffices will do works work
+then instead use say let lets put set change changed just make keep stay be go try it that this actually
+is be would fine great perfect alright right sure""".split())
+
+
+def _other_content(raw: str) -> bool:
+    """Words beyond a value and its comparatives: "no, the bowl, 40 cm" has some."""
+    rest = raw
+    for q in find_quantities(raw, default_unit="cm"):
+        rest = rest[:q.span[0]] + " " * (q.span[1] - q.span[0]) + rest[q.span[1]:]
+    vocabulary = value_words()
+    return any(w not in vocabulary and w not in _VALUE_FILLERS and not re.fullmatch(r"\d+", w)
+               for w in content_words(correction_text(rest)))
 
 
 def correction_text_without_quantities(raw: str, quantity: Quantity) -> str:
@@ -324,5 +388,5 @@ def _noun(lifted_type: str | None) -> str:
     return {"distance": "a distance", "angle": "an angle", "speed": "a speed"}.get(lifted_type or "", "a value")
 
 
-__all__ = ["AnswerError", "parse_answer", "polarity", "content_words", "correction_text",
+__all__ = ["AnswerError", "parse_answer", "unsure_value", "polarity", "content_words", "correction_text",
            "rejected_text"]

@@ -16,13 +16,14 @@ from __future__ import annotations
 
 from collections.abc import Iterable
 
-from parsec_tui.core.answers import AnswerError, parse_answer, polarity
+from parsec_tui.core.answers import AnswerError, parse_answer, polarity, unsure_value
+from parsec_tui.errors import ExplanationError
 from parsec_tui.core.domain import Constraint, Domain
 from parsec_tui.core.feedback import ElementScores, FeedbackScorer
 from parsec_tui.core.grounding import Grounding
 from parsec_tui.core.methods import get_method
 from parsec_tui.core.state import DialogueState, Lexicon
-from parsec_tui.core.text import words
+from parsec_tui.core.text import MAX_ANSWER_CHARS, explanation_problem, quoted, words
 from parsec_tui.core.tree import ParsecTree
 from parsec_tui.core.turns import VALUE, Answer, Outcome, Question
 from parsec_tui.core.units import value_example
@@ -40,7 +41,9 @@ class Dialogue:
                  grounding: Grounding | None = None, scores: ElementScores | None = None,
                  lexicon: Lexicon | None = None):
         """``lexicon``: words this person taught before (read, and taught what this
-        dialogue confirms); None learns nothing."""
+        dialogue confirms); None learns nothing. An explanation longer than a few
+        sentences raises ExplanationError (``check_explanation``)."""
+        check_explanation(explanation)
         self.explanation = explanation
         self.method_name = method
         self.method = get_method(method)
@@ -81,35 +84,68 @@ class Dialogue:
         """Give the answer to the pending question; returns the next one (or None)."""
         if self.question is None:
             raise AnswerError("The dialogue is over; there is no question to answer.")
+        text = answer if isinstance(answer, str) else answer.text
+        if len(text) > MAX_ANSWER_CHARS:
+            raise AnswerError(f"That answer is too long for me ({len(text):,} characters); please "
+                              "answer in a few words: yes, no, not sure, or what you meant.")
         if isinstance(answer, str):
             answer = parse_answer(answer, self.question)
         if self.question.kind == VALUE:
             if answer.kind == "yes" and self.question.suggested is not None:
                 answer = Answer.of_value(self.question.suggested, answer.text)
-            if answer.kind == "unsure":  # the answer parser offers "not sure"; say what helps
-                raise AnswerError(f"I need a value to plan with; a rough guess is fine, "
-                                  f"e.g. {value_example(self.question.unit)}.")
+            if answer.kind == "unsure":  # the prompt offers "not sure": the robot chooses, and says so
+                answer = unsure_value(self.question, text=answer.text) or answer
             if answer.kind != "value" or answer.value is None:
                 raise AnswerError(f"Please give a value, e.g. {value_example(self.question.unit)}.")
-            if answer.value <= 0:
-                raise AnswerError("The value has to be greater than zero.")
+            self._check_value(self.question.lifted_type, answer.value)
         elif answer.kind == "correction" and not self._names_something(answer.text):
             # "banana" (or "no, the spoon") names nothing the robot knows: it is no
             # correction. With a "no" in it, it is a plain no; otherwise it is no answer.
             if polarity(answer.text) != "no":
                 raise AnswerError(
-                    f"I didn't catch a yes or a no in \"{answer.text}\". Please answer yes, no or "
+                    f"I didn't catch a yes or a no in \"{quoted(answer.text)}\". Please answer yes, no or "
                     "not sure, or say what you meant, like \"no, the bowl\".")
             answer = Answer.no(answer.text)
         elif answer.kind == "value":
-            # A leaf question that confirms a value read from the sentence (it carries
-            # lifted_type) also takes another value: "no, 40 cm".
+            # A leaf question with a value type also takes a value: "20 degrees", "no, 40
+            # cm", "30 cm is enough". One that names something else too ("40 cm from
+            # the child") corrects the proposal instead.
             if self.question.lifted_type is None or answer.value is None:
                 raise AnswerError("Please answer yes or no.")
-            if answer.value <= 0:
-                raise AnswerError("The value has to be greater than zero.")
+            if self._names_other(answer.text, self.question.proposed):
+                answer = Answer.correction(answer.text)
+            else:
+                self._check_value(self.question.lifted_type, answer.value)
         self._advance(answer)
         return self.question
+
+    def _check_value(self, lifted_type: str | None, value: float) -> None:
+        """A value no limit of its kind can mean (400°, a million miles) is asked back, in
+        words, never planned with."""
+        if not value > 0 or value != value:
+            raise AnswerError("The value has to be greater than zero.")
+        kind = self.domain.types.get(lifted_type) if lifted_type else None
+        why = kind.implausible(value) if kind is not None else None
+        if why:
+            raise AnswerError(f"{why[:1].upper()}{why[1:]}; what value should I use, e.g. "
+                              f"{value_example(self.question.unit)}?")
+
+    def _names_other(self, text: str, proposed: Constraint | None) -> bool:
+        """Does ``text`` name a thing (exactly) that is none of ``proposed``'s arguments,
+        nor a part or the whole of one?"""
+        scorer = self.state.scorer
+        if proposed is None or scorer is None:
+            return False
+        args = set(proposed.args)
+        related = args | {v.part_of for a in args if (v := self.domain.values.get(a)) is not None and v.part_of}
+        related |= {name for name, v in self.domain.values.items() if v.part_of in args}
+        for element, v in scorer.score(text).values.items():
+            value = self.domain.values.get(element)
+            if value is None or self.domain.types[value.type].lifted or v < 1.0:
+                continue
+            if element not in related:
+                return True
+        return False
 
     def _names_something(self, text: str) -> bool:
         """Does ``text`` name any element of the domain (exactly or through WordNet)?"""
@@ -118,3 +154,11 @@ class Dialogue:
             return any(v > 0 for v in scorer.score(text).values.values())
         return bool(set(words(text)) & self.domain.vocabulary())
 
+
+
+def check_explanation(text: str) -> None:
+    """Raise ExplanationError when ``text`` is too long to be one explanation (before
+    anything scores it: a 100 KB text would take minutes)."""
+    problem = explanation_problem(text)
+    if problem:
+        raise ExplanationError(problem)

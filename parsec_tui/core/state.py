@@ -3,6 +3,8 @@ so far, and ``ask`` / ``resolve``, which keep the engine's promises."""
 
 from __future__ import annotations
 
+import logging
+import math
 import random
 from collections.abc import Callable, Generator, Iterable, Sequence
 from typing import Protocol
@@ -10,10 +12,13 @@ from typing import Protocol
 from parsec_tui.core.answers import polarity
 from parsec_tui.core.domain import Constraint, Domain
 from parsec_tui.core.feedback import ElementScores, FeedbackScorer
-from parsec_tui.core.grounding import Grounding
+from parsec_tui.core.grounding import FAMILY_BOUND, Grounding
 from parsec_tui.core.scoring import score_tree
 from parsec_tui.core.tree import TYPE, Node, ParsecTree
 from parsec_tui.core.turns import VALUE, YES_NO, Answer, Question
+from parsec_tui.logs import record
+
+log = logging.getLogger(__name__)
 
 
 def node_scores(tree: ParsecTree, scores: ElementScores) -> tuple[float, ...]:
@@ -67,6 +72,8 @@ class DialogueState:
             if key in tree.by_key:
                 self.pruned[tree.by_key[key].id] = True
         self.turns: list[tuple[Question, Answer]] = []
+        # values a person gave while confirming a leaf ("yes, 20 degrees"): key -> {type: SI}
+        self.given: dict[str, dict[str, float]] = {}
         # A method with its own belief over the leaves (e.g. a posterior) sets this, so a
         # display can show what the method itself ranks first: () -> [(leaf, belief)].
         self.leaf_ranking: Callable[[], list[tuple[Node, float]]] | None = None
@@ -110,13 +117,45 @@ class DialogueState:
         if twin is not None and twin in self.answers:  # the same question, already answered
             self.answers[node.id] = self.answers[twin]
             return self.answers[node.id]
-        question = Question(YES_NO, text or node.question(self.domain), node, proposed=node.constraint)
+        question = Question(YES_NO, text or node.question(self.domain), node, proposed=node.constraint,
+                            **self.value_context(node.constraint))
         answer = yield from self.pose(question)
+        if answer.kind == "value" and question.lifted_type is not None and answer.value is not None:
+            # "20 degrees" / "yes, 20 degrees" to "Should I keep the cup upright?": a yes
+            # that also says the value, so the follow-up is not asked
+            self.given.setdefault(node.constraint.key, {})[question.lifted_type] = answer.value
+            self.answers[node.id] = "yes"
+        kind = self.answers[node.id]
         if twin is not None:
-            self.answers[twin] = answer.kind
-        if answer.kind == "no" or answer.kind == "correction" and polarity(answer.text) == "no":
+            self.answers[twin] = kind
+        if kind == "no" or kind == "correction" and polarity(answer.text) == "no":
             self.reject(node)  # "no, the bowl" says no to this node too
-        return answer.kind
+        return kind
+
+    def value_type(self, constraint: Constraint | None) -> str | None:
+        """The one lifted type a leaf's value is of (None: none, or several)."""
+        if constraint is None:
+            return None
+        lifted = constraint.lifted_types(self.domain)
+        return lifted[0] if len(lifted) == 1 else None
+
+    def value_context(self, constraint: Constraint | None) -> dict:
+        """What a question about ``constraint`` needs to read a value said in reply ("20
+        degrees", "a bit farther", "not sure"): its value type and unit, what the failed
+        plan measured, and which way the constraint bounds the value."""
+        lifted = self.value_type(constraint)
+        if lifted is None:
+            return {}
+        measured = None
+        if self.grounding is not None:
+            try:
+                measured = self.grounding.measured(constraint)
+            except Exception as exc:  # a planner fault: relative answers then stay unread
+                record(log, f"measured({constraint.key})", exc, logging.WARNING)
+        if measured is not None and not (math.isfinite(measured) and measured > 0):
+            measured = None
+        return {"lifted_type": lifted, "unit": self.domain.types[lifted].unit, "measured": measured,
+                "bound": FAMILY_BOUND.get(constraint.function.name)}
 
     def reject(self, node: Node) -> None:
         """Rule out ``node`` and every node containing its parameters."""
@@ -140,10 +179,16 @@ class DialogueState:
         for lifted_type in constraint.lifted_types(self.domain):
             if constraint.value(lifted_type) is not None:
                 continue
+            given = self.given.get(constraint.key, {}).get(lifted_type)
+            if given is not None:
+                constraint = constraint.with_value(lifted_type, given)
+                continue
             node = self.tree.leaf(constraint.key)
+            context = self.value_context(constraint) if self.value_type(constraint) == lifted_type else {}
             question = Question(VALUE, constraint.followup(self.domain), node, proposed=constraint,
                                 lifted_type=lifted_type, unit=self.domain.types[lifted_type].unit,
-                                suggested=(suggested or {}).get(lifted_type))
+                                suggested=(suggested or {}).get(lifted_type),
+                                measured=context.get("measured"), bound=context.get("bound"))
             answer = yield question
             self.record(question, answer)
             constraint = constraint.with_value(lifted_type, answer.value)

@@ -81,3 +81,33 @@ some any all more most much many really quite let thanks
 thank wait sorry hey ok okay instead rather about again still now yet go ahead
 least most than within under over below above minimum maximum max min tops make keep
 """.split())
+
+
+def quoted(text: str, limit: int = 60) -> str:
+    """``text`` as a message may echo it: one line, at most ``limit`` characters (an
+    answer of 100 KB is not printed back whole)."""
+    flat = " ".join(text.split())
+    return flat if len(flat) <= limit else flat[:limit - 1].rstrip() + "…"
+
+
+# Longer than this, an explanation is no account of one failure but a document: it is
+# refused with a message rather than scored and questioned for minutes.
+MAX_EXPLANATION_CHARS = 600
+MAX_EXPLANATION_SENTENCES = 5
+MAX_ANSWER_CHARS = 300  # an answer is a few words; a correction a short sentence
+
+
+def sentences(text: str) -> list[str]:
+    """The sentences of ``text`` (split at . ! ? and line breaks), those with a word."""
+    return [s for s in re.split(r"[.!?]+(?:\s|$)|\n+", text) if re.search(r"[A-Za-z0-9]", s)]
+
+
+def explanation_problem(text: str) -> str | None:
+    """Why ``text`` is too long to be one explanation, in words; None when it is fine."""
+    n_chars, n_sentences = len(text.strip()), len(sentences(text))
+    if n_chars <= MAX_EXPLANATION_CHARS and n_sentences <= MAX_EXPLANATION_SENTENCES:
+        return None
+    size = (f"{n_sentences} sentences" if n_sentences > MAX_EXPLANATION_SENTENCES
+            else f"{n_chars:,} characters")
+    return (f"That explanation is too long for me ({size}); say in one or two sentences what "
+            "went wrong, e.g. \"you spilled the cup\" or \"stay farther from me\".")

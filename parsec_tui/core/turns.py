@@ -24,6 +24,8 @@ class Question:
     lifted_type: str | None = None  # VALUE questions: which quantity
     unit: str | None = None  # VALUE questions: SI unit the value is given in
     suggested: float | None = None  # a value already read from the explanation, to confirm
+    measured: float | None = None  # the proposal's quantity on the failed plan (SI), for "a bit more"
+    bound: str | None = None  # "min" | "max": which way the proposal bounds its value
 
     def to_json(self) -> dict[str, Any]:
         out: dict[str, Any] = {"kind": self.kind, "text": self.text, "node": self.node.id}
@@ -40,6 +42,7 @@ class Answer:
     kind: AnswerKind
     value: float | None = None  # SI units (m, deg, m/s)
     text: str = ""
+    note: str = ""  # how a value the person did not say was chosen, to tell them
 
     @classmethod
     def yes(cls, text: str = "yes") -> "Answer":

@@ -36,6 +36,9 @@ FILE_EXAMPLES = {"m": "30 cm", "deg": "20 deg", "m/s": "10 cm/s"}
 
 def format_quantity(unit: str, value: float) -> str:
     """A value in SI ``unit`` as people say it: 0.3 m -> "30 cm", 20 deg -> "20°"."""
+    if abs(value) >= 1e5:  # a slip ("1e308 degrees") is echoed short, not as 300 digits
+        short = {"m": " m", "deg": "°", "m/s": " m/s"}.get(unit, f" {unit}")
+        return f"{value:.3g}{short}"
     if unit == "m":
         if abs(value) < 1.0:
             return f"{value * 100:.0f} cm"

@@ -32,7 +32,7 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any, Protocol
 
-from parsec_tui.core.dialogue import Dialogue
+from parsec_tui.core.dialogue import Dialogue, check_explanation
 from parsec_tui.core.domain import MODES, ActiveConstraint
 from parsec_tui.core.feedback import FeedbackScorer
 from parsec_tui.core.grounding import Grounding
@@ -212,6 +212,7 @@ class RepairSession:
         """Start a dialogue on the person's explanation; its first question, or its end."""
         if mode not in MODES:
             raise ValueError(f"mode must be one of {MODES}, not {mode!r}")
+        check_explanation(text)  # before the feasibility check or any scoring
         self.log.write("explanation", text=text)
         evidence = self.evidence()
         if not self.active and self.feasibility_used is None:

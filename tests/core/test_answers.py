@@ -67,13 +67,13 @@ def test_rejected_part_of_a_correction():
     ("yes but 40 cm", 0.4),
     ("no, 40 cm", 0.4),
     ("make it half a metre", 0.5),
-    ("a bit farther", 0.375),  # relative to the proposed 30 cm
+    ("a bit farther", 0.38),  # relative to the proposed 30 cm, to the cm it is said in
     ("yes, at least a foot", 0.3048),
 ])
 def test_value_inside_a_constraint_question(text, value):
     answer = parse_answer(text, LEAF_30CM)
     assert answer.kind == "value"
-    assert answer.value == pytest.approx(value)
+    assert answer.value == pytest.approx(value, abs=1e-3)
 
 
 def test_correction_with_value_is_a_correction():
@@ -94,8 +94,12 @@ def test_bare_number_angle_is_degrees():
 
 
 @pytest.mark.parametrize("text", ["not sure", "I don't know", "up to you", "whatever you think"])
-def test_value_question_unsure(text):
-    assert parse_answer(text, VALUE_DISTANCE).kind == "unsure"
+def test_value_question_unsure_gets_a_value_the_robot_chooses_and_says(text):
+    # the prompt offers "not sure", so it is never refused: without a measurement of the
+    # failed run, the middle of the plausible limits, said in the answer's note
+    answer = parse_answer(text, VALUE_DISTANCE)
+    assert answer.kind == "value" and 0.05 < answer.value < 1.0
+    assert "middle value" in answer.note
 
 
 @pytest.mark.parametrize("text, fragment", [

@@ -93,11 +93,19 @@ def test_value_questions_reject_yes_no_and_non_positive(tiny):
         dialogue.answer(Answer.no())
     with pytest.raises(AnswerError):
         dialogue.answer(Answer.of_value(-1))
-    with pytest.raises(AnswerError, match="a rough guess is fine"):  # not "Please give a value"
-        dialogue.answer("not sure")
     assert dialogue.question.kind == VALUE  # nothing lost: the question is still pending
     assert dialogue.answer(Answer.of_value(0.25)) is None
     assert dialogue.outcome.constraint.value("distance") == 0.25
+
+
+def test_not_sure_to_a_value_question_gets_a_value_the_robot_says(tiny):
+    tree = ParsecTree.build(tiny)
+    dialogue = Dialogue(tree, None, "x", "nlp", seed=None, scores=SCORES)
+    dialogue.answer(Answer.yes())
+    assert dialogue.answer(Answer.unsure()) is None  # offered, so never refused
+    chosen = dialogue.state.turns[-1][1]
+    assert chosen.kind == "value" and "say another value" in chosen.note
+    assert dialogue.outcome.constraint.value("distance") == chosen.value
 
 
 def test_yes_no_questions_reject_values(tiny):

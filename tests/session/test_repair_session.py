@@ -73,8 +73,8 @@ def test_a_recorded_simulated_session_replays_from_a_script(problem, scorer_for)
 
 def test_script_answer_that_does_not_fit_names_its_line(problem, scorer_for):
     scenario = load_scenario("handoff")
-    # A bare number where a yes or no is asked.
-    script = parse_script("# session\nexplain: the cup tilted, keep it upright\nanswer: 12\n", "s.txt")
+    # A weight where a yes or no (or a tilt) is asked. (A bare "12" would be 12°.)
+    script = parse_script("# session\nexplain: the cup tilted, keep it upright\nanswer: 12 kg\n", "s.txt")
     with pytest.raises(FileError) as err:
         repair(problem("handoff"), scenario, ScriptResponder(script), scorer=scorer_for(scenario))
     assert "line 3" in str(err.value) and "12" in str(err.value)

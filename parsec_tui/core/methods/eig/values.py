@@ -54,8 +54,8 @@ def value_from_sentence(state: DialogueState, ev: Evidence, constraint: Constrai
         absolute = [q for q in candidates if q.relative is None]
         chosen = min(absolute or candidates, key=distance_to_args)
         value = chosen.resolve(_measured(state, constraint))
-        if value is None or value <= 0:
-            continue
+        if value is None or value <= 0 or state.domain.types[lifted_type].implausible(value):
+            continue  # "a million miles" is no limit: the value is asked instead
         constraint = constraint.with_value(lifted_type, value)
         used[lifted_type] = chosen
     return constraint, used
@@ -91,7 +91,12 @@ def leaf_question(state: DialogueState, node: Node, constraint: Constraint,
             preview = None
     if preview:
         text = f"If I {constraint.render(domain)}: {preview.strip()} Shall I?"
-    lifted = next(iter(used), None)
+    # the leaf's value type even when the sentence gave none: "20 degrees" answers it
+    context = state.value_context(constraint)
+    lifted = next(iter(used), None) or context.get("lifted_type")
+    if lifted != context.get("lifted_type"):
+        context = {}
     return Question(YES_NO, text, node, proposed=constraint, lifted_type=lifted,
                     unit=domain.types[lifted].unit if lifted else None,
-                    suggested=constraint.value(lifted) if lifted else None)
+                    suggested=constraint.value(lifted) if lifted in used else None,
+                    measured=context.get("measured"), bound=context.get("bound"))
