@@ -339,49 +339,82 @@ import sys, time
 t = time.perf_counter()
 from parsec_tui.speech.speech_input import SpeechInput
 s = SpeechInput(sys.argv[1])
-s.start()
-print(time.perf_counter() - t)
+engine = s.start()
+ready = time.perf_counter() - t
+engine.warm()  # what answers add (grammars, a second reading), loaded in the background after start
+print(ready, time.perf_counter() - t)
+s.close()
 """
 
 
-def bench_start(engines: list[str], out: dict) -> None:
-    """Engine start in a fresh process (imports + model + domain adaptation, warm disk cache)."""
-    print(f"\nengine start, fresh process each time ({load_now()})")
+def bench_start(engines: list[str], out: dict, repeats: int = 5) -> None:
+    """Engine start as the product does it, in a fresh program each time: from importing the
+    speech package to a speech process that can decode an explanation (imports, model, domain
+    adaptation; warm disk cache); and until what answers add has loaded in the background."""
+    print(f"\nengine start, fresh program each time, {repeats} runs ({load_now()})")
     rows = {}
     for name in engines:
-        times = []
-        for _ in range(3):
+        times, warm = [], []
+        loads = []
+        for _ in range(repeats):
+            loads.append(os.getloadavg()[0])
             proc = subprocess.run([sys.executable, "-c", _START, name], capture_output=True, text=True, cwd=ROOT)
             if proc.returncode != 0:
                 print(f"  {name}: could not start ({proc.stderr.strip().splitlines()[-1:]})")
                 break
-            times.append(float(proc.stdout.strip().splitlines()[-1]))
+            ready, answers = (float(x) for x in proc.stdout.strip().splitlines()[-1].split())
+            times.append(ready)
+            warm.append(answers)
         if times:
-            rows[name] = {"median_s": round(statistics.median(times), 2), "worst_s": round(max(times), 2)}
-            print(f"  {name:13s} median {rows[name]['median_s']:.2f} s, worst of 3 {rows[name]['worst_s']:.2f} s")
+            rows[name] = {"median_s": round(statistics.median(times), 2), "worst_s": round(max(times), 2),
+                          "answers_ready_median_s": round(statistics.median(warm), 2),
+                          "load_median": round(statistics.median(loads), 1)}
+            print(f"  {name:13s} ready for an explanation: median {rows[name]['median_s']:.2f} s, worst "
+                  f"{rows[name]['worst_s']:.2f} s; answers' helpers loaded too: median "
+                  f"{rows[name]['answers_ready_median_s']:.2f} s (load median {rows[name]['load_median']})")
     out["start"] = rows
 
 
-def bench_responsiveness(engines: dict, samples, out: dict) -> None:
-    """The longest the main thread waited for the GIL while a worker decoded one utterance: what
-    the TUI's event loop would feel (it redraws and takes keys on the main thread)."""
-    print(f"\nresponsiveness: main-thread stall while a worker decodes {len(samples) / 16000:.1f} s of audio "
+def _stall(decode) -> tuple[float, float]:
+    """(longest, median) extra wait in ms of a main thread ticking every 10 ms while ``decode``
+    runs in a worker thread: what the TUI's event loop feels (it draws and reads keys there)."""
+    done = threading.Event()
+    worker = threading.Thread(target=lambda: (decode(), done.set()))
+    gaps = []
+    worker.start()
+    last = time.perf_counter()
+    while not done.is_set():
+        time.sleep(0.01)
+        now = time.perf_counter()
+        gaps.append(now - last - 0.01)
+        last = now
+    worker.join()
+    return 1000 * max(gaps), 1000 * statistics.median(gaps)
+
+
+def bench_responsiveness(engines: dict, samples, out: dict, repeats: int = 3) -> None:
+    """Main-thread stall while one utterance decodes: in a worker thread of this process (how
+    decoding ran before) and in the speech process (``SpeechInput``, as shipped). Medians of
+    ``repeats``, with a baseline of the same loop with nothing decoding (the machine's load)."""
+    from parsec_tui.speech import SpeechInput
+
+    print(f"\nresponsiveness: main-thread stall while {len(samples) / 16000:.1f} s of audio decodes "
           f"({load_now()})")
-    rows = {}
+    idle = [_stall(lambda: time.sleep(2.0)) for _ in range(repeats)]
+    rows = {"nothing decoding": {"max_stall_ms": round(statistics.median(m for m, _ in idle), 1),
+                                 "median_stall_ms": round(statistics.median(d for _, d in idle), 1)}}
+    print(f"  {'baseline':13s} nothing decoding: longest {rows['nothing decoding']['max_stall_ms']:.0f} ms")
     for name, engine in engines.items():
-        done = threading.Event()
-        worker = threading.Thread(target=lambda: (engine.decode(samples, "free"), done.set()))
-        gaps = []
-        worker.start()
-        last = time.perf_counter()
-        while not done.is_set():
-            time.sleep(0.01)
-            now = time.perf_counter()
-            gaps.append(now - last - 0.01)
-            last = now
-        worker.join()
-        rows[name] = {"max_stall_ms": round(1000 * max(gaps), 1), "median_stall_ms": round(1000 * statistics.median(gaps), 1)}
-        print(f"  {name:13s} longest stall {rows[name]['max_stall_ms']:.0f} ms, median {rows[name]['median_stall_ms']:.1f} ms")
+        thread = [_stall(lambda: engine.decode(samples, "free")) for _ in range(repeats)]
+        speech = SpeechInput(name)
+        speech.start()
+        process = [_stall(lambda: speech.transcribe_samples(samples)) for _ in range(repeats)]
+        speech.close()
+        rows[name] = {"thread_max_stall_ms": round(statistics.median(m for m, _ in thread), 1),
+                      "max_stall_ms": round(statistics.median(m for m, _ in process), 1),
+                      "median_stall_ms": round(statistics.median(d for _, d in process), 1)}
+        print(f"  {name:13s} longest stall, worker thread {rows[name]['thread_max_stall_ms']:.0f} ms; speech process "
+              f"(shipped) {rows[name]['max_stall_ms']:.0f} ms (medians of {repeats}; {load_now()})")
     out["responsiveness"] = rows
 
 
@@ -459,15 +492,15 @@ def main(argv: list[str] | None = None) -> int:
     cpu = next((line.split(":", 1)[1].strip() for line in Path("/proc/cpuinfo").read_text().splitlines()
                 if line.startswith("model name")), "cpu")
     print(f"machine: {cpu}, {os.cpu_count()} cores; {load_now()}")
-    print(f"voices (espeak-ng voice@words per minute): explanations {', '.join(f'{v}@{s}' for v, s in VOICES)}; "
+    step = 3 if args.quick else 1
+    voices = VOICES[::2] if args.quick or args.three_voices else VOICES
+    print(f"voices (espeak-ng voice@words per minute): explanations {', '.join(f'{v}@{s}' for v, s in voices)}; "
           f"held-out answers {', '.join(f'{v}@{s}' for v, s in HELDOUT_ANSWER_VOICES)}")
     words = load_domain_words()
     domain = build_adaptation(words).content_words
     questions = question_texts()
     engines = build_engines(words, [e for e in args.engines.split(",") if e])
-    out: dict = {"machine": cpu, "voices": VOICES, "questions": questions}
-    step = 3 if args.quick else 1
-    voices = VOICES[::2] if args.quick or args.three_voices else VOICES
+    out: dict = {"machine": cpu, "voices": voices, "questions": questions}
     with tempfile.TemporaryDirectory() as tmp:
         folder = Path(tmp)
         heldout_items = None

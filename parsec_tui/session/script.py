@@ -177,14 +177,16 @@ class ScriptResponder:
             return self.override
         return self._heard(item.explanation, "free")
 
-    def _heard(self, line, mode: str) -> str:
-        """The line's text, or what is heard in the WAV file it names (relative to the script)."""
+    def _heard(self, line, mode: str, question: str | None = None) -> str:
+        """The line's text, or what is heard in the WAV file it names (relative to the script),
+        by the product's default engine, told the pending question as push-to-talk does."""
         if not line.text.strip().lower().endswith(".wav"):
             return line.text
         from parsec_tui.speech import script_turn_text  # speech loads its engines only for a WAV turn
 
         try:
-            return script_turn_text(line.text, Path(str(self.script.path)).parent, self.scenario, mode)
+            return script_turn_text(line.text, Path(str(self.script.path)).parent, self.scenario, mode,
+                                    question=question)
         except SpeechError as exc:
             raise FileError(self.script.path, str(exc), line.line) from None
 
@@ -196,7 +198,7 @@ class ScriptResponder:
         if text.strip().lower().endswith(".wav"):
             from parsec_tui.speech import mode_for  # as above: only for a WAV turn
 
-            heard = self._heard(self._line, mode_for(question))  # the question's answer grammar
+            heard = self._heard(self._line, mode_for(question), question.text)  # its grammar and prompt
             self._line = type(self._line)(self._line.line, f"{text.strip()} (heard '{heard}')")
             text = heard
         try:

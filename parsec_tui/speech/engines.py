@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import json
 import logging
+import threading
 import time
 from dataclasses import dataclass
 from pathlib import Path
@@ -58,6 +59,42 @@ class Engine:
 def _check_mode(mode: str) -> None:
     if mode not in MODES:
         raise SpeechError(f"unknown listening mode '{mode}' (expected one of {', '.join(MODES)})")
+
+
+class Lazy:
+    """An engine built on first use (``get()``), once, from any thread: what only answers need
+    (PocketSphinx's grammars, a second free reading) costs an explanation nothing."""
+
+    def __init__(self, make):
+        self._make = make
+        self._value = None
+        self._lock = threading.Lock()
+
+    def get(self):
+        with self._lock:
+            if self._make is not None:
+                make, self._make = self._make, None
+                try:
+                    self._value = make()
+                except BaseException:
+                    self._make = make  # not built: the next use tries again (and says why)
+                    raise
+            return self._value
+
+    @property
+    def built(self) -> bool:
+        return self._make is None
+
+
+def _lazy(engine) -> Lazy:
+    """``engine`` may be an Engine, None, or a zero-argument function that builds one."""
+    if isinstance(engine, Lazy):
+        return engine
+    if engine is None or isinstance(engine, Engine):
+        holder = Lazy(None)
+        holder._value = engine
+        return holder
+    return Lazy(engine)
 
 
 @dataclass
@@ -271,10 +308,17 @@ class MoonshineEngine(Engine):
         except Exception as exc:  # MoonshineError, OSError from the shared library
             raise ModelDirError(f"{model_dir}: Moonshine could not load this model ({exc})") from None
         self.model_dir = model_dir
-        self.grammar_engine = grammar_engine
-        if self.grammar_engine is None and words is not None:
-            self.grammar_engine = PocketSphinxEngine(words)
+        if grammar_engine is None and words is not None:
+            grammar_engine = lambda: PocketSphinxEngine(words)  # noqa: E731 - built at the first answer
+        self._grammar = _lazy(grammar_engine)
         self.start_seconds = time.perf_counter() - started
+
+    @property
+    def grammar_engine(self) -> Engine | None:
+        return self._grammar.get()
+
+    def warm(self) -> None:
+        self._grammar.get()
 
     def describe(self) -> str:
         return "moonshine (tiny-en English; answers checked against PocketSphinx's grammar)"
@@ -407,10 +451,10 @@ class WhisperEngine(Engine):
             raise ModelDirError(f"{model_dir}: Whisper could not load this model ({exc})") from None
         self.model_dir = model_dir
         self.words = words
-        self.grammar_engine = grammar_engine
-        if self.grammar_engine is None and words is not None:
-            self.grammar_engine = PocketSphinxEngine(words)
-        self.second_engine = second_engine  # another free recogniser (Moonshine) for answers, if any
+        if grammar_engine is None and words is not None:
+            grammar_engine = lambda: PocketSphinxEngine(words)  # noqa: E731 - built at the first answer
+        self._grammar = _lazy(grammar_engine)
+        self._second = _lazy(second_engine)  # another free recogniser (Moonshine) for answers, if any
         self._free_prompt = None
         self._hotwords = None
         if words is not None:
@@ -420,6 +464,18 @@ class WhisperEngine(Engine):
             self._hotwords = hotwords(words)
         self.last_logprob = 0.0
         self.start_seconds = time.perf_counter() - started
+
+    @property
+    def grammar_engine(self) -> Engine | None:
+        return self._grammar.get()
+
+    @property
+    def second_engine(self) -> Engine | None:
+        return self._second.get()
+
+    def warm(self) -> None:
+        self._grammar.get()
+        self._second.get()
 
     def describe(self) -> str:
         return "whisper (tiny.en English, offline; answers checked against PocketSphinx's grammar)"
@@ -488,3 +544,27 @@ class WhisperEngine(Engine):
         sure = clean and logprob >= self.settings.min_logprob
         chosen, confident, alternatives = fuse_readings(text, sure, others, mode)
         return Decoding(chosen, alternatives, time.perf_counter() - started, confident)
+
+
+def build_engine(name: str, words: DomainWords, vosk_model: str | Path | None = None) -> Engine:
+    """The engine ``name`` as the product runs it, building only what an explanation needs now:
+    Whisper's and Moonshine's answer helpers (PocketSphinx's grammars; Moonshine as Whisper's
+    second reading of an answer, when installed) are built at the first answer or by ``warm()``."""
+    if name == "pocketsphinx":
+        return PocketSphinxEngine(words)
+    if name == "whisper":
+        grammar = Lazy(lambda: PocketSphinxEngine(words))
+
+        def second() -> Engine | None:
+            if moonshine_model_dir() is None:
+                return None
+            return MoonshineEngine()  # a free reading only: no grammar of its own
+
+        return WhisperEngine(words, grammar_engine=grammar, second_engine=second)
+    if name == "moonshine":
+        return MoonshineEngine(words)
+    if name == "vosk":
+        if vosk_model is None:
+            raise SpeechError("the Vosk engine needs a model directory (--vosk-model DIR)")
+        return VoskEngine(vosk_model, words)
+    raise SpeechError(f"unknown speech engine '{name}'")

@@ -22,8 +22,8 @@ import numpy as np
 
 from .audio import MAX_AUDIO_SECONDS, SAMPLE_RATE, AudioSource, MicrophoneSource, collect, microphone_status, read_wav
 from .config import config_path, how_to_add_vosk_model, resolve_vosk_model
-from .engines import (MODES, Engine, MoonshineEngine, PocketSphinxEngine, VoskEngine, WhisperEngine,
-                      moonshine_model_dir, whisper_model_dir)
+from .decoder_process import DecoderProcess, EngineSpec
+from .engines import MODES, Engine, build_engine, moonshine_model_dir, whisper_model_dir
 from .errors import AudioTooLong, SpeechError
 from .vocabulary import DomainWords, load_domain_words
 
@@ -106,10 +106,15 @@ def mode_for(question: Any) -> str:
 
 
 class SpeechInput:
-    """One speech engine adapted to one domain, plus the microphone."""
+    """One speech engine adapted to one domain, plus the microphone.
+
+    The engine runs in a child process (``decoder_process``) unless ``isolated=False``: a
+    decode then never holds the caller's main thread, whatever the engine does with the GIL.
+    ``builder`` ("module:function", tests) builds another engine in its place.
+    """
 
     def __init__(self, engine: str = "pocketsphinx", domain: Any = None,
-                 vosk_model: str | Path | None = None):
+                 vosk_model: str | Path | None = None, isolated: bool = True, builder: str | None = None):
         if engine not in ENGINES:
             raise SpeechError(f"unknown speech engine '{engine}' (choose {', '.join(ENGINES)})")
         self.engine_name = engine
@@ -119,8 +124,10 @@ class SpeechInput:
             raise SpeechError("the Vosk engine needs a model directory: unpack a Vosk model (e.g. "
                               "vosk-model-small-en-us) and pass --vosk-model DIR, set $PARSEC_VOSK_MODEL, "
                               f"or put vosk_model = \"DIR\" in {config_path()}")
+        self.isolated = isolated
+        self.builder = builder
         self._words: DomainWords | None = None
-        self._engine: Engine | None = None
+        self._engine: Engine | DecoderProcess | None = None
         self._lock = threading.Lock()
         self._source: AudioSource | None = None
 
@@ -131,23 +138,29 @@ class SpeechInput:
             self._words = load_domain_words(self.domain)
         return self._words
 
-    def start(self) -> Engine:
-        """Load the engine and build the domain adaptation (PocketSphinx: ~0.2 s)."""
+    def start(self) -> Engine | DecoderProcess:
+        """Start the engine (blocks until it can decode an explanation; call it in a worker).
+
+        Only what an explanation needs is loaded now; what answers add (PocketSphinx's
+        grammars, Whisper's second reading) loads in the background right after."""
         with self._lock:
             if self._engine is None:
-                if self.engine_name == "pocketsphinx":
-                    engine: Engine = PocketSphinxEngine(self.words)
-                elif self.engine_name == "whisper":
-                    # Moonshine, when installed, is a second free reading of each answer
-                    ps = PocketSphinxEngine(self.words)
-                    second = MoonshineEngine(grammar_engine=ps) if moonshine_model_dir() is not None else None
-                    engine = WhisperEngine(self.words, grammar_engine=ps, second_engine=second)
-                elif self.engine_name == "moonshine":
-                    engine = MoonshineEngine(self.words)
+                vosk = str(self.vosk_setting.path) if self.vosk_setting is not None else None
+                spec = EngineSpec(self.engine_name, self.words, vosk, self.builder)
+                if self.isolated:
+                    self._engine = DecoderProcess(spec).start()
                 else:
-                    engine = VoskEngine(self.vosk_setting.path, self.words)
-                self._engine = engine
+                    from .decoder_process import _build
+
+                    self._engine = _build(spec)
             return self._engine
+
+    def close(self) -> None:
+        """Stop the engine (its process, when isolated); the next use starts it again."""
+        with self._lock:
+            engine, self._engine = self._engine, None
+        if isinstance(engine, DecoderProcess):
+            engine.close()
 
     @property
     def started(self) -> bool:
@@ -192,7 +205,10 @@ class SpeechInput:
             raise AudioTooLong(f"{seconds:.0f} s of audio: one turn takes at most {MAX_AUDIO_SECONDS:.0f} s; "
                                "say it in shorter parts")
         engine = self.start()
-        result = run_interruptible(lambda: engine.decode(samples, mode, question))
+        if isinstance(engine, DecoderProcess):
+            result = engine.decode(samples, mode, question)  # waits on a pipe: Ctrl-C ends the wait
+        else:
+            result = run_interruptible(lambda: engine.decode(samples, mode, question))
         return Transcript(text=result.text, engine=self.engine_name, audio_seconds=round(seconds, 3),
                           decode_seconds=round(result.decode_seconds, 3), mode=mode, heard=result.text,
                           confident=result.confident, alternatives=tuple(result.nbest if mode != "free" else ()))
@@ -237,26 +253,33 @@ _CACHE: dict[tuple, SpeechInput] = {}
 
 
 def transcribe_file(path: str | Path, scenario: Any = None, mode: str = "free",
-                    engine: str = "pocketsphinx", vosk_model: str | Path | None = None) -> Transcript:
+                    engine: str | None = None, vosk_model: str | Path | None = None,
+                    question: str | None = None) -> Transcript:
     """Recognise one WAV file (script turns that name a WAV); engines are reused per process.
 
-    ``scenario`` may be a Scenario, a Domain, a domain YAML path, or None (kitchen domain).
+    ``scenario`` may be a Scenario, a Domain, a domain YAML path, or None (kitchen domain);
+    ``engine`` None is the product's default (``default_engine``, as push-to-talk and
+    ``transcribe``); ``question`` the pending question's text (Whisper is prompted with it).
     """
-    key = (engine, str(vosk_model), id(scenario) if scenario is not None and not isinstance(scenario, (str, Path))
-           else str(scenario))
+    engine = engine or default_engine(vosk_model)
+    domain = getattr(scenario, "domain", scenario)  # a Scenario adapts speech through its domain
+    key = (engine, str(vosk_model), id(domain) if domain is not None and not isinstance(domain, (str, Path))
+           else str(domain))
     speech = _CACHE.get(key)
     if speech is None:
-        speech = _CACHE[key] = SpeechInput(engine, domain=scenario, vosk_model=vosk_model)
-    return speech.transcribe_wav(path, mode)
+        speech = _CACHE[key] = SpeechInput(engine, domain=domain, vosk_model=vosk_model)
+    return speech.transcribe_wav(path, mode, question)
 
 
 def script_turn_text(text: str, base_dir: str | Path = ".", scenario: Any = None, mode: str = "free",
-                     engine: str = "pocketsphinx", vosk_model: str | Path | None = None) -> str:
+                     engine: str | None = None, vosk_model: str | Path | None = None,
+                     question: str | None = None) -> str:
     """A script turn's text: itself, or what is heard in the WAV file it names.
 
     ``explain: recordings/spilled.wav`` or ``answer: yes.wav`` (paths relative to the script's
-    folder, ``base_dir``); ``mode`` is ``mode_for(question)`` for an answer. Raises SpeechError
-    (e.g. AudioFileError for a missing file) with a message fit for the user.
+    folder, ``base_dir``); ``mode`` is ``mode_for(question)`` and ``question`` its text for an
+    answer. The engine is the product's default unless named. Raises SpeechError (e.g.
+    AudioFileError for a missing file) with a message fit for the user.
     """
     stripped = text.strip()
     if not stripped.lower().endswith(".wav"):
@@ -264,4 +287,5 @@ def script_turn_text(text: str, base_dir: str | Path = ".", scenario: Any = None
     path = Path(stripped)
     if not path.is_absolute():
         path = Path(base_dir) / path
-    return transcribe_file(path, scenario=scenario, mode=mode, engine=engine, vosk_model=vosk_model).text
+    return transcribe_file(path, scenario=scenario, mode=mode, engine=engine, vosk_model=vosk_model,
+                           question=question).text

@@ -70,8 +70,11 @@ def test_transcript_json_has_the_contract_fields(speech, speak):
     assert answer["confident"] is False  # a grammar alone always hears one of its phrases
 
 
-def test_partial_grammar_paths_are_completed_to_an_answer(speech):
-    snapper = speech.start().snappers["yes_no"]
+def test_partial_grammar_paths_are_completed_to_an_answer():
+    from parsec_tui.speech.engines import PocketSphinxEngine
+    from parsec_tui.speech.vocabulary import load_domain_words
+
+    snapper = PocketSphinxEngine(load_domain_words()).snappers["yes_no"]
     assert snapper.snap("not") in ("nope", "no", "not sure")
     assert snapper.snap("yes") == "yes"
     assert snapper.snap("") == ""

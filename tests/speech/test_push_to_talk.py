@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+import os
+
+import numpy as np
 import pytest
 from textual.app import App
 from textual.binding import Binding
@@ -154,3 +157,36 @@ async def test_no_microphone_is_a_notice_and_typing_carries_on():
         await pilot.click("#answer-input")
         await pilot.press("y", "e", "s")
         assert app.query_one("#answer-input", Input).value == "yes"
+
+
+async def test_keys_are_handled_while_a_decode_is_in_progress(monkeypatch, tmp_path):
+    """The decode runs in the speech process: while it is held there, the app takes keys."""
+    from pathlib import Path
+
+    from parsec_tui.speech import SpeechInput
+
+    monkeypatch.setenv("PARSEC_TEST_GATE", str(tmp_path))
+    monkeypatch.setenv("PYTHONPATH", str(Path(__file__).parent))  # where the child finds held_engine
+    speech = SpeechInput("pocketsphinx", builder="held_engine:build")
+    app = TalkApp(lambda domain: speech, lambda: FakeAudioSource(np.zeros(8000, dtype=np.int16)))
+    try:
+        async with app.run_test() as pilot:
+            widget = app.query_one(PushToTalk)
+            box = app.query_one("#answer-input", Input)
+            await pilot.press("f2")
+            for _ in range(6000):  # a hang detector (300 s), not a speed check
+                if (tmp_path / "started").exists():
+                    break
+                await pilot.pause(0.05)
+            assert (tmp_path / "started").exists(), "the decode never started"
+            assert int((tmp_path / "started").read_text()) != os.getpid()  # in the speech process
+            box.focus()
+            await pilot.press("o", "k")
+            await pilot.pause()
+            assert box.value == "ok"  # keys were handled ...
+            assert widget.state == "decoding" and widget.last_transcript is None  # ... while it decodes
+            (tmp_path / "release").write_text("go")
+            await _wait_idle(pilot, widget)
+            assert widget.last_transcript.text == "keep the cup upright" and box.value == "keep the cup upright"
+    finally:
+        speech.close()

@@ -4,7 +4,6 @@ repetition guard, spoken-word normalisation. Keywords and meanings are asserted,
 from __future__ import annotations
 
 import json
-import os
 
 import pytest
 
@@ -70,7 +69,9 @@ def test_whisper_hears_an_explanation(whisper_speech, speak):
     t = whisper_speech.transcribe_wav(speak("keep the cup upright and stay away from alex"))
     assert t.engine == "whisper"
     assert len({"cup", "upright", "away", "alex"} & set(t.text.split())) >= 3, t.text
-    assert os.environ.get("HF_HUB_OFFLINE") == "1"  # never reaches for a model hub
+    # the engine runs in the speech process, told never to reach for a model hub
+    pid = whisper_speech.start().pid
+    assert b"HF_HUB_OFFLINE=1" in open(f"/proc/{pid}/environ", "rb").read().split(b"\0")
 
 
 @pytest.mark.slow
