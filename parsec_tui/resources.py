@@ -28,6 +28,12 @@ def data_root() -> Path:
     return Path(__file__).resolve().parent.parent  # the checkout's root
 
 
+def import_root() -> Path:
+    """The folder this ``parsec_tui`` package is imported from: a child process of ours (the
+    speech process) puts it first on its path, so it runs this same code."""
+    return Path(__file__).resolve().parent.parent
+
+
 def scenarios_dir() -> Path:
     """Scenario files, ``domains/`` and ``explanations/``."""
     return data_root() / "scenarios"

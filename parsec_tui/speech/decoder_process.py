@@ -28,7 +28,6 @@ import threading
 import time
 import weakref
 from dataclasses import dataclass
-from pathlib import Path
 from typing import Any, BinaryIO
 
 import numpy as np
@@ -108,7 +107,9 @@ class DecoderProcess:
     def _spawn(self) -> None:
         started = time.perf_counter()
         env = dict(os.environ, HF_HUB_OFFLINE="1", HF_HUB_DISABLE_TELEMETRY="1")
-        root = str(Path(__file__).resolve().parents[2])  # the package's parent, first on the child's path
+        from parsec_tui.resources import import_root
+
+        root = str(import_root())  # first on the child's path: it runs this same code
         env["PYTHONPATH"] = root + (os.pathsep + env["PYTHONPATH"] if env.get("PYTHONPATH") else "")
         stderr = _child_log()
         try:
