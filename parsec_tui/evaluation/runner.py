@@ -254,8 +254,11 @@ def run_study(tasks: Sequence[Task], methods: Sequence[str], trials: int, seed: 
             if progress:
                 progress(per_unit)
     else:
+        # forkserver, not fork: the parent may be multi-threaded (a test runner, a log
+        # handler), and a child forked while another thread holds a lock can deadlock.
         with ProcessPoolExecutor(max_workers=jobs, initializer=init_worker,
-                                 initargs=(paths, True, grounding)) as pool:
+                                 initargs=(paths, True, grounding),
+                                 mp_context=multiprocessing.get_context("forkserver")) as pool:
             try:
                 # Start every worker (and load WordNet) before the timed part begins.
                 setup_s = max(pool.map(_setup_probe, range(jobs)))
