@@ -21,7 +21,8 @@ SUBCOMMANDS = {
     "eval": ("parsec_tui.commands.eval", "the paper's study: methods x explanations x trials"),
     "transcribe": ("parsec_tui.commands.transcribe", "speech to text from a WAV file"),
     "feasibility": ("parsec_tui.commands.feasibility", "fill the feasibility-check cache of scenarios"),
-    "words": ("parsec_tui.commands.words", "propose a domain's words from WordNet, for review"),
+    "check": ("parsec_tui.commands.check", "validate a scenario, plan its baseline and intended fix"),
+    "words": ("parsec_tui.commands.words", "propose a domain's words from WordNet; list or forget taught words"),
 }
 DEFAULT_SCENARIO = "handoff"
 PREFIX = "parsec-tui:"

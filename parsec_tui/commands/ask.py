@@ -11,7 +11,7 @@ import json
 import sys
 import time
 
-from parsec_tui.commands.common import description, fail, method_problem
+from parsec_tui.commands.common import description, fail, method_problem, note
 from parsec_tui.core.dialogue import Dialogue
 from parsec_tui.core.feedback import FeedbackScorer
 from parsec_tui.core.methods import DEFAULT_METHOD
@@ -74,7 +74,7 @@ def run(args: argparse.Namespace) -> int:
         print("robot: I did not recognise any of those words, so I will ask step by step.")
     user = SimulatedUser(scenario.domain, scenario.intended) if args.simulate else None
     # a person answers: remember the new words they confirm (a simulated user teaches nothing)
-    lexicon = UserLexicon() if user is None else None
+    lexicon = UserLexicon(scenario=scenario.name) if user is None else None
     dialogue = Dialogue(tree, scorer, explanation, args.method, seed=args.seed, scores=scores, lexicon=lexicon)
     # with --json, stdout carries only the JSON record: the conversation goes to stderr
     talk = sys.stderr if args.json else sys.stdout
@@ -101,6 +101,8 @@ def run(args: argparse.Namespace) -> int:
             print(f"robot: {note}", file=talk)
 
     outcome = dialogue.outcome
+    for message in (lexicon.notices if lexicon is not None else ()):
+        note(message)
     if args.json:
         record = outcome.to_json(scenario.domain)
         record["scenario"] = scenario.name

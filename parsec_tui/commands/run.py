@@ -98,7 +98,7 @@ def run(args: argparse.Namespace) -> int:
         if kind == "baseline":
             plan = data["plan"]
             state = "works" if plan.success else "fails"
-            print(f"trained skill {state}: {describe_metrics(plan.metrics)}")
+            print(f"trained skill {state}: {describe_metrics(plan.metrics, plan.metric_views)}")
             for v in plan.violations:
                 print(f"  - {v}")
             if plan.trajectory is None and plan.fault:
@@ -120,7 +120,7 @@ def run(args: argparse.Namespace) -> int:
             plan = data["plan"]
             state = "works" if plan.success else "still fails"
             print(f"plan {state} ({plan.solve_seconds:.2f} s solve + {plan.verify_seconds:.2f} s check): "
-                  f"{describe_metrics(plan.metrics)}")
+                  f"{describe_metrics(plan.metrics, plan.metric_views)}")
             if plan.fault:
                 print(f"  {plan.fault}")
             if viewer is not None and args.meshcat:
@@ -135,6 +135,10 @@ def run(args: argparse.Namespace) -> int:
                             on_feasibility=lambda: on_event("feasibility", {}))  # the first time: 20-60 s
     outcome = drive(session, responder, max_iterations=args.max_iterations, on_event=on_event)
     record = outcome.record
+    from parsec_tui.planning.feasibility_cache import take_notices
+
+    for message in take_notices():  # a damaged cache file, an unwritable cache dir: said once
+        note(message)
     if session.goal_unreachable:  # the scenario's own skill cannot be done: bad input, no dialogue ran
         from parsec_tui.errors import FileError
         from parsec_tui.session.repair import GOAL_UNREACHABLE
@@ -167,7 +171,7 @@ def run(args: argparse.Namespace) -> int:
         print(json.dumps(record, indent=2, ensure_ascii=False))
     else:
         if record["repaired"]:
-            print(f"\nrepaired: {describe_metrics(outcome.final.metrics)}")
+            print(f"\nrepaired: {describe_metrics(outcome.final.metrics, outcome.final.metric_views)}")
         else:
             print("\nnot repaired" + (f": {record.get('note')}" if record.get("note") else ""))
     if args.meshcat and not args.json:

@@ -2,6 +2,8 @@
 
     parsec-tui words propose DOMAIN.yaml [--write] [--hide-rejected] [--element NAME ...]
     parsec-tui words senses DOMAIN.yaml
+    parsec-tui words list [--scenario S]
+    parsec-tui words forget (WORD | --all) [--scenario S]
 
 ``propose`` prints a unified diff of the domain file with WordNet's words for every
 element written into its ``exact`` list, one per line with where it came from; words
@@ -10,6 +12,9 @@ the rules reject are there too, commented out. Review it, then apply it (``--wri
 ``similar`` list stands for, with WordNet's definitions, so a wrong sense (``tilt.n.01``
 is a joust) is seen before it is expanded. The rules are in ``core/domain_words.py``;
 the guide for scenario authors is docs/DOMAIN_WORDS.md.
+
+``list`` shows the words you taught in dialogues (per domain, and per scenario for a
+word that names a thing of one scene); ``forget`` removes one, or all of them.
 """
 
 from __future__ import annotations
@@ -35,6 +40,12 @@ def add_parser(sub) -> None:
                          help="only this element (a type or value name; repeatable)")
     senses = actions.add_parser("senses", help="list the WordNet senses behind each element's 'similar'")
     senses.add_argument("domain", help="a domain file (or a scenario file, for its domain)")
+    listing = actions.add_parser("list", help="list the words you taught in dialogues")
+    listing.add_argument("--scenario", metavar="S", help="only the domain of this scenario (and its words)")
+    forget = actions.add_parser("forget", help="forget a word you taught (or --all)")
+    forget.add_argument("word", nargs="?", help="the word to forget")
+    forget.add_argument("--all", action="store_true", help="forget every word you taught")
+    forget.add_argument("--scenario", metavar="S", help="only in this scenario's domain (and its words)")
 
 
 def _domain_file(path: Path):
@@ -56,7 +67,59 @@ def _domain_file(path: Path):
     return path, text, domain_from_doc(doc)
 
 
+def _taught_domains(scenario: str | None):
+    """(scenario name or None, Domain) for the scenario given, else every shipped scenario's domain once."""
+    from parsec_tui.resources import scenarios_dir
+    from parsec_tui.scenario import load_scenario
+
+    if scenario:
+        found = load_scenario(scenario)
+        return [(found.name, found.domain)]
+    out, seen = [], set()
+    for path in sorted(scenarios_dir().glob("*.yaml")):
+        try:
+            found = load_scenario(path)
+        except FileError:
+            continue
+        if found.domain.name not in seen:
+            seen.add(found.domain.name)
+            out.append((None, found.domain))
+    return out
+
+
+def _taught(args: argparse.Namespace) -> int:
+    from parsec_tui.commands.common import fail, note
+    from parsec_tui.session.lexicon import UserLexicon
+
+    if args.words_command == "forget" and bool(args.word) == bool(args.all):
+        return fail("give a word to forget, or --all")
+    lexicon = UserLexicon()
+    total = 0
+    for scenario, domain in _taught_domains(args.scenario):
+        if args.words_command == "list":
+            rows = lexicon.entries(domain)
+            if args.scenario:
+                rows = [r for r in rows if r[0] in ("domain", f"scenario {scenario}")]
+            for scope, word, element, count in rows:
+                label = domain.values[element].label if element in domain.values else element
+                print(f"{domain.name:16} {scope:24} {word:16} -> {label} (taught {count:g}x)")
+            total += len(rows)
+        else:
+            total += lexicon.forget(domain, None if args.all else args.word.lower())
+    for message in lexicon.notices:
+        note(message)
+    if args.words_command == "list":
+        if not total:
+            print(f"no taught words (they are kept in {lexicon.directory})")
+    else:
+        print(f"forgot {total} entr{'y' if total == 1 else 'ies'}" + ("" if total or args.all else
+              f": '{args.word}' was not a taught word"))
+    return 0
+
+
 def run(args: argparse.Namespace) -> int:
+    if args.words_command in ("list", "forget"):
+        return _taught(args)
     from parsec_tui.core.domain_words import DomainWordProposer, proposal_diff, proposed_text
 
     path, text, domain = _domain_file(Path(args.domain))

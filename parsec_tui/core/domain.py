@@ -441,7 +441,75 @@ def domain_from_doc(doc: Doc, prefix: str = "", families: tuple[str, ...] | None
 
 
 def load_domain(path: str | Path, families: tuple[str, ...] | None = None) -> Domain:
-    return domain_from_doc(load_yaml(path), families=families)
+    return domain_from_doc(extended_doc(load_yaml(path), Path(path), families), families=families)
+
+
+EXTENDS_DEPTH = 4  # a domain may extend one that extends another, this deep at most
+
+
+def domain_files(path: str | Path) -> list[Path]:
+    """The domain file and every file it extends (what decides the domain)."""
+    files, path = [], Path(path)
+    while len(files) <= EXTENDS_DEPTH:
+        files.append(path)
+        try:
+            data = load_yaml(path).data
+        except FileError:
+            break
+        if not (isinstance(data, dict) and isinstance(data.get("extends"), str)):
+            break
+        path = path.parent / data["extends"]
+    return files
+
+
+def extended_doc(doc: Doc, path: Path, families: tuple[str, ...] | None = None, depth: int = 0) -> Doc:
+    """A domain written as another plus values (``extends: kitchen.yaml`` and
+    ``add_values: {objects: {shelf: {label: ..., exact: [...]}}}``), merged into one.
+
+    A scenario that needs a thing the kitchen lacks (a shelf) extends it instead of
+    copying it, so the kitchen's words stay in one place. The base is checked on its
+    own first (its errors name its own file and lines); an error in an added value names
+    this file's line."""
+    data = doc.data
+    if not (isinstance(data, dict) and "extends" in data):
+        return doc
+    _check_keys(doc, "", data, {"name", "extends", "add_values"})
+    base_name = data["extends"]
+    if not isinstance(base_name, str) or not base_name.strip():
+        raise doc.error("extends", "expected the path of the domain file this one extends")
+    base_path = path.parent / base_name
+    if not base_path.is_file():
+        raise doc.error("extends", f"no domain file at '{base_name}' (looked for {base_path})")
+    if depth >= EXTENDS_DEPTH:
+        raise doc.error("extends", f"domains extend each other more than {EXTENDS_DEPTH} deep (a loop?)")
+    base = extended_doc(load_yaml(base_path), base_path, families, depth + 1)
+    domain_from_doc(base, families=families)
+    import copy
+
+    merged = copy.deepcopy(base.data)
+    merged["name"] = data.get("name") or f"{merged.get('name', 'domain')}+"
+    lines = {"": doc.lines.get("", 1), "name": doc.lines.get("name", doc.lines.get("", 1))}
+    add = data.get("add_values") or {}
+    if not isinstance(add, dict):
+        raise doc.error("add_values", "expected a mapping of type name -> {value name: {label, exact, similar}}")
+    for tname, vals in add.items():
+        where = f"add_values.{tname}"
+        t = merged["types"].get(tname)
+        if t is None or t.get("kind", "discrete") != "discrete":
+            known = ", ".join(n for n, v in merged["types"].items() if v.get("kind", "discrete") == "discrete")
+            raise doc.error(where, f"'{tname}' is not a discrete type of {base_name} (there are: {known})")
+        if not isinstance(vals, dict) or not vals:
+            raise doc.error(where, "expected a mapping of value name -> {label, exact, similar}")
+        for vname, spec in vals.items():
+            if vname in t["values"]:
+                raise doc.error(f"{where}.{vname}", f"'{vname}' is already a value of {base_name}")
+            t["values"][vname] = spec
+    # this file's lines for what it added; the rest was checked with the base's own lines
+    for key, line in doc.lines.items():
+        if key.startswith("add_values."):
+            tname, _, rest = key.removeprefix("add_values.").partition(".")
+            lines[f"types.{tname}.values" + (f".{rest}" if rest else "")] = line
+    return Doc(path, merged, lines)
 
 
 __all__ = [

@@ -36,8 +36,10 @@ class Lexicon(Protocol):
     def learned(self, domain: Domain) -> dict[str, dict[str, float]]:
         """word -> {element: weight in [0, 1]}."""
 
-    def teach(self, domain: Domain, words: Sequence[str], elements: Sequence[str]) -> None:
-        """Remember that ``words`` meant ``elements`` (the dialogue confirmed them)."""
+    def teach(self, domain: Domain, words: Sequence[str], elements: Sequence[str], *,
+              scene_specific: bool = False) -> None:
+        """Remember that ``words`` meant ``elements`` (the dialogue confirmed them);
+        ``scene_specific``: the word names a thing of this scenario only (a name)."""
 
 
 class DialogueState:

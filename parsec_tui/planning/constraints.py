@@ -19,7 +19,6 @@ import numpy as np
 from pydrake.multibody.inverse_kinematics import (
     AngleBetweenVectorsConstraint,
     MinimumDistanceLowerBoundConstraint,
-    PointToPointDistanceConstraint,
     PositionConstraint,
 )
 from pydrake.autodiffutils import AutoDiffXd, ExtractGradient, ExtractValue, InitializeAutoDiff
@@ -235,12 +234,18 @@ class MinDistance(ConstraintModel):
 
 
 class MaxDistance(ConstraintModel):
-    """max_distance(a, b, distance): their reference points stay within distance of each other."""
+    """max_distance(a, b, distance): the gap between their geometries stays at most distance.
 
-    family, unit, worst, quantity = "max_distance", "m", "max", "distance between their centres"
+    The gap, like min_distance's, is the signed distance between the two (what "keep the
+    bowl within 15 cm of the table" means), not between two centre points (a bowl carried
+    along a 1.4 m table is never within 15 cm of its centre)."""
+
+    family, unit, worst, quantity = "max_distance", "m", "max", "gap between them"
 
     def measure(self, q, v=None):
-        return float(np.linalg.norm(self.world.point(self.args[0], q) - self.world.point(self.args[1], q)))
+        if self.args[0] == self.args[1]:
+            return 0.0
+        return self.world.signed_distance(self.args[0], self.args[1], q)
 
     def threshold(self):
         return _lifted(self.constraint, "distance")
@@ -252,9 +257,12 @@ class MaxDistance(ConstraintModel):
         limit = self.threshold() - MARGINS["distance"]
         if limit <= 0:
             raise EncodingError(f"{self.format(self.threshold())} is too close to plan with")
-        (fa, pa), (fb, pb) = self.world.reference(self.args[0]), self.world.reference(self.args[1])
-        w = self.world
-        return [Term(PointToPointDistanceConstraint(w.plant, fa, pa, fb, pb, 0.0, limit, w.plant_context), s, False)
+        from pydrake.multibody.inverse_kinematics import MinimumDistanceUpperBoundConstraint
+
+        ctx = self.world.distance_context(self.args[0], self.args[1])
+        # a wide influence distance: pairs far beyond the bound must still pull them together
+        return [Term(MinimumDistanceUpperBoundConstraint(self.world.plant, limit, ctx.plant_context,
+                                                         influence_distance_offset=2.0), s, False)
                 for s in samples]
 
 

@@ -28,7 +28,7 @@ from parsec_tui.resources import models_dir
 
 log = logging.getLogger(__name__)
 
-FEASIBILITY_VERSION = 3  # bump when what a check computes changes (3: the check's own cache and key)
+FEASIBILITY_VERSION = 4  # bump when what a check computes changes (4: a digest of the verdicts in the file)
 MILD = 0.1  # the mildest limit checked: 10% better than the failed plan measured (used by feasibility)
 STALE_AFTER_S = 7 * 24 * 3600  # an older check of the same scenario is deleted after a week
 
@@ -62,7 +62,9 @@ def _files_for(scenario) -> list[Path]:
     files = [Path(scenario.path)]
     domain_field = scenario.doc.data.get("domain") if hasattr(scenario.doc, "data") else None
     if isinstance(domain_field, str):  # else the domain is inline, inside the scenario file
-        files.append(Path(scenario.path).parent / domain_field)
+        from parsec_tui.core.domain import domain_files
+
+        files += domain_files(Path(scenario.path).parent / domain_field)  # and the domains it extends
     models = models_dir()
     if models.is_dir():
         files += sorted(p for p in models.rglob("*") if p.is_file())
@@ -108,15 +110,71 @@ def cache_path(scenario) -> Path:
     return cache_dir() / f"{scenario.name}-{cache_key(scenario)}.json"
 
 
+# What one verdict in a cache file must look like: field -> accepted JSON types.
+_VERDICT_FIELDS = {"key": (str,), "feasible": (bool,), "planned": (str,), "measured_before": (float, int, type(None)),
+                   "measured_after": (float, int, type(None)), "seconds": (float, int),
+                   "limit": (float, int, type(None)), "worst": (str,)}
+_NOTICES: list[str] = []
+_NOTICED: set[str] = set()
+
+
+def notice(message: str, once_per: str) -> None:
+    """A problem the person should hear about once (a bad cache file, an unwritable cache
+    dir); drivers print ``take_notices()``; the log has it too."""
+    log.warning("%s", message)
+    if once_per not in _NOTICED:
+        _NOTICED.add(once_per)
+        _NOTICES.append(message)
+
+
+def take_notices() -> list[str]:
+    """The notices not shown yet (each is handed out once)."""
+    out = list(_NOTICES)
+    _NOTICES.clear()
+    return out
+
+
+def digest(verdicts: dict) -> str:
+    """A digest of the verdicts' own content, written beside them: an edited or truncated
+    file (every verdict flipped, a value changed) no longer matches it."""
+    return hashlib.sha256(json.dumps(verdicts, sort_keys=True, separators=(",", ":")).encode()).hexdigest()
+
+
+def _verdicts_from(data) -> dict[str, Verdict]:
+    """The verdicts of a cache file's JSON; ValueError naming what is wrong with its shape."""
+    if not isinstance(data, dict) or not isinstance(data.get("verdicts"), dict):
+        raise ValueError("no 'verdicts' mapping")
+    if data.get("version") != FEASIBILITY_VERSION:
+        raise ValueError(f"version {data.get('version')!r}, not {FEASIBILITY_VERSION}")
+    if data.get("digest") != digest(data["verdicts"]):
+        raise ValueError("its content does not match its digest (edited or damaged)")
+    out = {}
+    for key, v in data["verdicts"].items():
+        if not isinstance(v, dict) or set(v) != set(_VERDICT_FIELDS):
+            raise ValueError(f"verdict {key!r} has the wrong fields")
+        for name, types in _VERDICT_FIELDS.items():
+            value = v[name]
+            if not isinstance(value, types) or (isinstance(value, bool) and bool not in types):
+                raise ValueError(f"verdict {key!r}: {name} is {value!r}")
+            if name in ("limit", "seconds") and isinstance(value, float) and not math.isfinite(value):
+                raise ValueError(f"verdict {key!r}: {name} is {value!r}")
+        if v["key"] != key or v["worst"] not in ("max", "min"):
+            raise ValueError(f"verdict {key!r} is inconsistent")
+        out[key] = Verdict(**v)
+    return out
+
+
 def load_cached(scenario) -> dict[str, Verdict] | None:
+    """The scenario's cached check, or None. A file of the wrong shape, or whose content
+    does not match its digest, is ignored (and computed again) with one notice."""
     path = cache_path(scenario)
     try:
-        data = json.loads(path.read_text())
-        return {k: Verdict(**v) for k, v in data["verdicts"].items()}
+        return _verdicts_from(json.loads(path.read_text()))
     except FileNotFoundError:
         return None
-    except (OSError, ValueError, KeyError, TypeError) as exc:
-        log.warning("feasibility cache %s unreadable (%s); it will be computed again", path, exc)
+    except (OSError, ValueError, UnicodeDecodeError, RecursionError) as exc:
+        notice(f"The feasibility check cached in {path} is unusable ({exc}); I ignore it and check again.",
+               once_per=str(path))
         return None
 
 
@@ -127,8 +185,9 @@ def save(scenario, table: dict[str, Verdict]) -> Path | None:
     tmp = path.with_name(f"{path.stem}.{os.getpid()}.tmp")  # one per process: two writers never mix
     try:
         path.parent.mkdir(parents=True, exist_ok=True)
+        verdicts = {k: asdict(v) for k, v in table.items()}
         tmp.write_text(json.dumps({"version": FEASIBILITY_VERSION, "scenario": str(scenario.path),
-                                   "verdicts": {k: asdict(v) for k, v in table.items()}}, indent=1))
+                                   "verdicts": verdicts, "digest": digest(verdicts)}, indent=1))
         tmp.replace(path)  # atomic: a reader never sees half a file
         # checks of this scenario's older files or versions, once they are a week old
         # (another checkout sharing the cache may still use a recent one)
@@ -137,7 +196,9 @@ def save(scenario, table: dict[str, Verdict]) -> Path | None:
             if stale != path and mine.match(stale.name) and time.time() - stale.stat().st_mtime > STALE_AFTER_S:
                 stale.unlink(missing_ok=True)
     except OSError as exc:
-        log.warning("cannot write the feasibility cache %s: %s", path, exc)
+        notice(f"I cannot write the feasibility cache in {path.parent} ({exc.strerror or exc}); the check is "
+               "used from memory and computed again next time (set PARSEC_CACHE_DIR to a writable folder).",
+               once_per=f"unwritable {path.parent}")
         with contextlib.suppress(OSError):
             tmp.unlink(missing_ok=True)
         return None

@@ -45,7 +45,7 @@ from parsec_tui.planning.world import PlanningWorld
 ProgressCallback = Callable[[float, str], None]  # (fraction done 0..1, stage in words)
 
 # Bump when a change moves what plan() computes (the feasibility cache is keyed on it).
-PLANNER_VERSION = 1
+PLANNER_VERSION = 2  # 2: max_distance is the gap between geometries
 
 
 @dataclass
@@ -63,6 +63,8 @@ class PlanResult:
     trajectory: Any = None  # BsplineTrajectory (None when nothing was solved)
     solver_status: str = ""
     constraint_violations: int = 0  # how many of ``violations`` are active constraints (they come first)
+    # metric name -> how to show it: (label, shown unit, SI-to-shown factor, series key in samples or None)
+    metric_views: dict[str, tuple[str, str, float, str | None]] = field(default_factory=dict)
 
     def to_json(self) -> dict[str, Any]:
         return {
@@ -72,6 +74,7 @@ class PlanResult:
             "solve_seconds": round(self.solve_seconds, 4),
             "verify_seconds": round(self.verify_seconds, 4),
             "metrics": {k: round(v, 4) for k, v in self.metrics.items()},
+            "metric_labels": {k: view[0] for k, view in self.metric_views.items()},
             "violations": self.violations,
             "constraints": self.constraints,
             "fault": self.fault,
@@ -404,6 +407,7 @@ class PlanningProblem:
     def _static_faults(self, active: list[ActiveConstraint]) -> list[str]:
         """Constraints on things the robot does not move: they hold or not whatever the plan."""
         faults = []
+        zero_v = np.zeros(self.world.plant.num_velocities())
         for item in active:
             model = self.model(item.constraint)
             if model.threshold() is None:
@@ -413,6 +417,13 @@ class PlanningProblem:
                 faults.append(f"I cannot {self.render(item.constraint)}: none of it moves with the robot "
                               f"({model.quantity} is {model.format(model.measure(self.q_start))}). "
                               f"Remove this constraint.")
+            elif item.mode == "bound" and model.moves() and model.segment()[0] <= 0.0 \
+                    and not model.holds_at(self.q_start, zero_v):
+                # The skill's start is fixed: a bound it breaks there is infeasible, whatever the solver
+                # would try (so it is said as such, not as a time-out after seconds of searching).
+                faults.append(f"It is impossible to {self.render(item.constraint)}: the skill starts where "
+                              f"the {model.quantity} is {model.format(model.measure(self.q_start, zero_v))}, "
+                              f"and its start is fixed. Try a looser value.")
         return faults
 
     def _solver_fault(self, result, kto, active: list[ActiveConstraint]) -> str:
@@ -485,9 +496,17 @@ class PlanningProblem:
                                   f"{model.format(worst_value)} at t = {worst_time:.2f} s")
         constraint_violations = len(violations)
         intent_ok = True
+        views = {name: view for name, view in LEGACY_VIEWS.items() if name in metrics}
         for check in self.intent.checks:
-            value = metrics.get(check.metric)
-            if value is None or not check.holds(value):
+            if check.predicate:
+                value, ok, values = self._predicate_intent(check, s_of, qs, vs)
+                metrics[check.metric] = value
+                series[check.metric] = values
+                views[check.metric] = self.metric_view(check)
+            else:
+                value = metrics.get(check.metric)
+                ok = value is not None and check.holds(value)
+            if not ok:
                 intent_ok = False
                 violations.append(self._intent_words(check, value))
         verify_seconds = time.perf_counter() - start
@@ -495,10 +514,83 @@ class PlanningProblem:
         samples = {"t": [float(t) for t in times]}
         samples.update({k: [float(x) for x in v] for k, v in series.items()})
         return PlanResult(success, True, intent_ok, 0.0, verify_seconds, metrics, violations, [],
-                          samples=samples, trajectory=trajectory, constraint_violations=constraint_violations)
+                          samples=samples, trajectory=trajectory, constraint_violations=constraint_violations,
+                          metric_views=views)
+
+    # --- intents stated with the domain's predicates ------------------------------------------
+
+    def intent_segment(self, check) -> tuple[float, float]:
+        if check.during == "whole":
+            return (0.0, 1.0)
+        if check.during == "action":
+            return tuple(self.skill.action_segment)
+        return (0.0, 1.0) if check.never else self.model(check.constraint).segment()
+
+    def _predicate_intent(self, check, s_of, qs, vs) -> tuple[float, bool, np.ndarray]:
+        """(reported value, whether the check holds, per-sample series) of a predicate intent.
+
+        Bounded: the worst measure over the segment (the smallest for at_least, the largest
+        for at_most). Unbounded: the predicate holds at every state of the segment; the
+        value is its worst measure. never: the share of the segment's states where it
+        holds (0 when it never does)."""
+        model = self.model(check.constraint)
+        lo, hi = self.intent_segment(check)
+        inside = (s_of >= lo - 1e-9) & (s_of <= hi + 1e-9)
+        values = np.array([model.measure(q, v) for q, v in zip(qs, vs)])
+        if not inside.any():
+            return math.nan, False, values
+        if check.never or not check.bounded:
+            holding = np.array([bool(model.holds_at(q, v)) for q, v in zip(qs, vs)])
+            if check.never:
+                share = float(holding[inside].mean())
+                return share, share == 0.0, holding.astype(float)
+            chosen = values[inside]
+            worst = float(chosen.max() if model.worst == "max" else chosen.min())
+            return worst, bool(holding[inside].all()), values
+        chosen = values[inside]
+        worst = float(chosen.min() if check.at_least is not None else chosen.max())
+        return worst, check.holds(worst), values
+
+    def metric_view(self, check) -> tuple[str, str, float, str | None]:
+        """(label, shown unit, factor from SI, series key) of a predicate intent's metric."""
+        if not check.predicate:
+            return LEGACY_VIEWS.get(check.metric, (check.metric, "", 1.0, None))
+        constraint = check.constraint
+        names = [self._label(a) for a, p in zip(constraint.args, constraint.function.params)
+                 if not (self.domain is not None and self.domain.types[p].lifted)]
+        family = constraint.function.name
+        if check.never:
+            return (f"share of the motion with {names[0]} {family} {names[1]}", "%", 100.0, check.metric)
+        words = {
+            "upright": "largest tilt of {0}",
+            "above": "{0} off the centre of {1}",
+            "below": "{0} above the underside of {1}",
+            "min_distance": "closest {0} comes to {1}",
+            "max_distance": "farthest {0} gets from {1}",
+            "max_speed": "top speed of {0}",
+        }.get(family, check.metric)
+        unit, factor = {"deg": ("°", 1.0), "m": ("cm", 100.0), "m/s": ("cm/s", 100.0)}[
+            self.model(constraint).unit or "m"]
+        return (words.format(*names), unit, factor, check.metric)
+
+    def _label(self, value: str) -> str:
+        if self.domain is not None and value in self.domain.values:
+            return self.domain.values[value].label
+        return value
 
     def _intent_words(self, check, value: float | None) -> str:
         limit = check.at_most if check.at_most is not None else check.at_least
+        if check.predicate:
+            label, unit, factor, _ = self.metric_view(check)
+            if value is None or not math.isfinite(value):
+                return f"{label} could not be measured"
+            if check.never:
+                return f"{label} is {value * 100:.0f}% (it must never happen)"
+            if not check.bounded:
+                return (f"{self.render(check.constraint)} does not hold "
+                        f"({label} reaches {_shown(value, unit, factor)})")
+            words = "at most" if check.at_most is not None else "at least"
+            return f"{label} is {_shown(value, unit, factor)} ({words} {_shown(limit, unit, factor)} is acceptable)"
         if value is None:
             return f"{METRICS[check.metric]} could not be measured"
         if check.metric == "max_cup_tilt_deg":
@@ -541,8 +633,23 @@ def _interrupted(exc: RuntimeError) -> bool:
     return "KeyboardInterrupt" in str(exc)
 
 
-def describe_metrics(metrics: dict[str, float]) -> str:
-    """Metrics in words: 'cup tilt up to 63°, closest to Alex 12 cm, pour 25 cm from the bowl centre'."""
+# How the named metrics of the first scenarios are shown: (label, unit, factor, series key).
+LEGACY_VIEWS: dict[str, tuple[str, str, float, str | None]] = {
+    "max_cup_tilt_deg": ("largest cup tilt", "°", 1.0, "cup_tilt_deg"),
+    "closest_to_person_m": ("closest to the person", "cm", 100.0, "distance_to_person_m"),
+    "pour_offset_m": ("pour off the target's centre", "cm", 100.0, "offset_from_target_m"),
+}
+
+
+def _shown(value: float, unit: str, factor: float) -> str:
+    shown = value * factor
+    text = f"{shown:.0f}" if abs(shown) >= 10 or shown == 0 else f"{shown:.1f}"
+    return f"{text}°" if unit == "°" else f"{text}{unit}" if unit == "%" else f"{text} {unit}"
+
+
+def describe_metrics(metrics: dict[str, float], views: dict | None = None) -> str:
+    """Metrics in words: 'cup tilt up to 63°, closest to Alex 12 cm, pour 25 cm from the bowl centre'
+    (and each predicate intent's metric by its label, when ``views`` gives them)."""
     parts = []
     if "max_cup_tilt_deg" in metrics:
         parts.append(f"cup tilt up to {metrics['max_cup_tilt_deg']:.0f}°")
@@ -550,6 +657,9 @@ def describe_metrics(metrics: dict[str, float]) -> str:
         parts.append(f"closest to the person {metrics['closest_to_person_m'] * 100:.0f} cm")
     if "pour_offset_m" in metrics:
         parts.append(f"pour {metrics['pour_offset_m'] * 100:.0f} cm from the target's centre")
+    for name, (label, unit, factor, _) in (views or {}).items():
+        if name in metrics and name not in LEGACY_VIEWS and math.isfinite(metrics[name]):
+            parts.append(f"{label} {_shown(metrics[name], unit, factor)}")
     return ", ".join(parts)
 
 

@@ -14,7 +14,8 @@ from typing import Any
 from parsec_tui.resources import models_dir
 from parsec_tui.yamlio import Doc, FileError
 
-# Metrics a person understands; an intent check names one of them.
+# The named metrics of the first scenarios (kept so their files and numbers stay as they
+# were); any other intent is stated with the domain's own predicates (IntentCheck.constraint).
 METRICS = {
     "max_cup_tilt_deg": "largest tilt of the held cup from upright, in degrees",
     "closest_to_person_m": "smallest distance between the robot and the seated person, in metres",
@@ -103,11 +104,34 @@ class SkillSpec:
         return "+".join(self.keep_clear)
 
 
+# Where a predicate intent is checked: over the whole motion, or the skill's action segment.
+INTENT_SEGMENTS = ("whole", "action")
+
+
 @dataclass(frozen=True)
 class IntentCheck:
-    metric: str
+    """One thing the motion must do.
+
+    Either a named metric (``METRICS``) with a bound, or a domain predicate
+    (``constraint``, a core Constraint whose lifted value is left empty): its measure's
+    worst value over the segment is bounded (``at_most``/``at_least``), or, with neither,
+    the predicate itself must hold at every state (``never``: at no state).
+    """
+
+    metric: str  # the name the metric is reported under
     at_most: float | None = None
     at_least: float | None = None
+    constraint: Any = None  # core.domain.Constraint for a predicate intent, else None
+    during: str | None = None  # "whole" | "action" | None (the predicate's own segment)
+    never: bool = False
+
+    @property
+    def predicate(self) -> bool:
+        return self.constraint is not None
+
+    @property
+    def bounded(self) -> bool:
+        return self.at_most is not None or self.at_least is not None
 
     def holds(self, value: float) -> bool:
         if self.at_most is not None and value > self.at_most:
@@ -238,7 +262,7 @@ def load_planning_spec(doc: Doc, domain: Any) -> PlanningSpec:
     top = r.mapping(doc.data, "")
     scene = _load_scene(r, r.get(top, "scene", ""), domain)
     skill = _load_skill(r, r.get(top, "skill", ""), scene)
-    intent = _load_intent(r, r.get(top, "intent", ""), scene, skill)
+    intent = _load_intent(r, r.get(top, "intent", ""), scene, skill, domain)
     return PlanningSpec(scene, skill, intent)
 
 
@@ -356,27 +380,122 @@ def _load_skill(r: _Reader, value: Any, scene: SceneSpec) -> SkillSpec:
     )
 
 
-def _load_intent(r: _Reader, value: Any, scene: SceneSpec, skill: SkillSpec) -> IntentSpec:
+def _load_intent(r: _Reader, value: Any, scene: SceneSpec, skill: SkillSpec, domain: Any = None) -> IntentSpec:
     m = r.mapping(value, "intent")
     r.unknown(m, {"summary", "require"}, "intent")
     checks_v = r.get(m, "require", "intent")
     if not isinstance(checks_v, list) or not checks_v:
-        raise r.err("intent.require", "expected a list of checks like {metric: max_cup_tilt_deg, at_most: 25}")
+        raise r.err("intent.require", "expected a list of checks like {holds: \"upright(cup)\", at_most: 25 deg} "
+                                      "or {metric: max_cup_tilt_deg, at_most: 25}")
     checks = []
     for i, c in enumerate(checks_v):
         where = f"intent.require[{i}]"
         cm = r.mapping(c, where)
-        r.unknown(cm, {"metric", "at_most", "at_least"}, where)
-        metric = r.text(r.get(cm, "metric", where), f"{where}.metric")
-        if metric not in METRICS:
-            raise r.err(f"{where}.metric", f"unknown metric '{metric}'; known: {', '.join(METRICS)}")
-        if metric == "pour_offset_m" and skill.target is None:
-            raise r.err(f"{where}.metric", "pour_offset_m needs skill.target (the object poured into)")
-        if ("at_most" in cm) == ("at_least" in cm):
-            raise r.err(where, "give exactly one of at_most or at_least")
-        checks.append(IntentCheck(
-            metric,
-            at_most=r.number(cm["at_most"], f"{where}.at_most") if "at_most" in cm else None,
-            at_least=r.number(cm["at_least"], f"{where}.at_least") if "at_least" in cm else None,
-        ))
+        if "holds" in cm or "never" in cm:
+            check = _predicate_check(r, cm, where, domain)
+        else:
+            check = _metric_check(r, cm, where, skill)
+        if check.metric in {c.metric for c in checks}:
+            raise r.err(where, f"'{check.metric}' is checked twice; give one bound per check")
+        checks.append(check)
     return IntentSpec(r.text(r.get(m, "summary", "intent"), "intent.summary"), tuple(checks))
+
+
+def _metric_check(r: _Reader, cm: dict, where: str, skill: SkillSpec) -> IntentCheck:
+    r.unknown(cm, {"metric", "at_most", "at_least"}, where)
+    if "metric" not in cm:
+        raise r.err(where, "give holds: \"predicate(args)\", never: \"predicate(args)\" or metric: NAME")
+    metric = r.text(cm["metric"], f"{where}.metric")
+    if metric not in METRICS:
+        raise r.err(f"{where}.metric", f"unknown metric '{metric}'; known: {', '.join(METRICS)} "
+                                       "(or state the intent as holds: \"predicate(args)\")")
+    if metric == "pour_offset_m" and skill.target is None:
+        raise r.err(f"{where}.metric", "pour_offset_m needs skill.target (the object poured into)")
+    if ("at_most" in cm) == ("at_least" in cm):
+        raise r.err(where, "give exactly one of at_most or at_least")
+    return IntentCheck(
+        metric,
+        at_most=r.number(cm["at_most"], f"{where}.at_most") if "at_most" in cm else None,
+        at_least=r.number(cm["at_least"], f"{where}.at_least") if "at_least" in cm else None,
+    )
+
+
+# The families whose predicate holds or not without a value (above, below): they can be
+# required as they are; the others need a bound on what they measure.
+VALUELESS_FAMILIES = ("above", "below")
+# The unit of what each family measures (above/below measure an offset or a height).
+FAMILY_UNITS = {"upright": "deg", "above": "m", "below": "m", "min_distance": "m", "max_distance": "m",
+                "max_speed": "m/s"}
+
+
+def intent_constraint(domain: Any, text: str):
+    """``"min_distance(cup, laptop)"`` (lifted arguments may be left out) as a domain Constraint."""
+    import re
+
+    match = re.fullmatch(r"\s*([A-Za-z_]\w*)\s*\(([^()]*)\)\s*", text)
+    if not match:
+        raise ValueError(f"'{text}' is not of the form predicate(arg, arg), e.g. min_distance(cup, laptop)")
+    name = match.group(1)
+    args = [a.strip() for a in match.group(2).split(",") if a.strip()]
+    discrete = [a for a in args if not (a in domain.types and domain.types[a].lifted)]
+    for fn in domain.functions:
+        if fn.name != name:
+            continue
+        wanted = [p for p in fn.params if not domain.types[p].lifted]
+        if len(wanted) == len(discrete) and all(
+                a in domain.values and domain.values[a].type == p for a, p in zip(discrete, wanted)):
+            full = list(discrete) + [p for p in fn.params if domain.types[p].lifted]
+            return domain.constraint(f"{name}({', '.join(full)})")
+    return domain.constraint(text)  # raises ValueError with the domain's own explanation
+
+
+def _predicate_check(r: _Reader, cm: dict, where: str, domain: Any) -> IntentCheck:
+    from parsec_tui.core.units import file_value
+
+    r.unknown(cm, {"holds", "never", "at_most", "at_least", "during"}, where)
+    if "holds" in cm and "never" in cm:
+        raise r.err(where, "give one of holds or never")
+    never = "never" in cm
+    field = "never" if never else "holds"
+    text = r.text(cm[field], f"{where}.{field}")
+    if domain is None:
+        raise r.err(f"{where}.{field}", "a predicate intent needs the scenario's domain")
+    try:
+        constraint = intent_constraint(domain, text)
+    except ValueError as exc:
+        raise r.err(f"{where}.{field}", str(exc)) from None
+    family = constraint.function.name
+    unit = FAMILY_UNITS.get(family)
+    if unit is None:
+        raise r.err(f"{where}.{field}", f"the planner cannot measure '{family}'")
+    during = cm.get("during")
+    if during is not None and during not in INTENT_SEGMENTS:
+        raise r.err(f"{where}.during", f"'{during}' is not one of: {', '.join(INTENT_SEGMENTS)}")
+    if "at_most" in cm and "at_least" in cm:
+        raise r.err(where, "give at most one of at_most or at_least")
+    bounds = {}
+    for key in ("at_most", "at_least"):
+        if key in cm:
+            try:
+                bounds[key] = file_value(cm[key], unit)
+            except ValueError as exc:
+                raise r.err(f"{where}.{key}", str(exc)) from None
+            if not math.isfinite(bounds[key]):
+                raise r.err(f"{where}.{key}", f"expected a finite value, got {cm[key]!r}")
+    if never and bounds:
+        raise r.err(where, "never takes no bound: the predicate must hold at no moment "
+                           "(write holds: ... with at_least/at_most to bound what it measures)")
+    if not never and not bounds and family not in VALUELESS_FAMILIES:
+        raise r.err(where, f"'{family}' needs a value: add at_most or at_least "
+                           f"(e.g. at_most: {'25 deg' if unit == 'deg' else '30 cm/s' if unit == 'm/s' else '20 cm'})")
+    if never and family not in VALUELESS_FAMILIES:
+        raise r.err(f"{where}.never", f"never needs a predicate that holds or not by itself "
+                                      f"({', '.join(VALUELESS_FAMILIES)}); bound '{family}' with holds: instead")
+    discrete = [a for a, p in zip(constraint.args, constraint.function.params) if not domain.types[p].lifted]
+    name = f"{family}({', '.join(discrete)})"
+    if during is not None:
+        name += f" during {during}" if during == "action" else ""
+    if never:
+        name = f"never {name}"
+    return IntentCheck(name, at_most=bounds.get("at_most"), at_least=bounds.get("at_least"),
+                       constraint=constraint, during=during, never=never)

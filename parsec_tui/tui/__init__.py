@@ -18,7 +18,9 @@ def run_tui(scenario_path: str | Path = "handoff", method: str | None = None,
     from .app import ParsecApp
 
     # remember this user's confirmed new words ("the tupperware" -> bowl)
-    app = ParsecApp(scenario_path, method=method, seed=seed, lexicon=UserLexicon())
+    # (words that name a thing of one scene are kept for the scenario the app opened with)
+    app = ParsecApp(scenario_path, method=method, seed=seed,
+                    lexicon=UserLexicon(scenario=Path(str(scenario_path)).stem if scenario_path else None))
     result = app.run()
     code = int(app.return_code or result or 0)  # 1 after an internal error
     import os

@@ -56,23 +56,31 @@ def summarize(result: Any) -> PlanSummary:
     # A "fault" for the UI is a plan that could not be made at all (infeasible, timeout,
     # cancelled, bad encoding); a plan that exists but still fails is not a fault.
     is_fault = (not success) and not (violations and solver_ok)
+    views = views_of(result)
     metrics = {}
     for name, value in metrics_raw.items():
-        label, unit, factor, _ = METRIC_VIEW.get(name, (name, "", 1.0, None))
+        label, unit, factor, _ = views.get(name, (name, "", 1.0, None))
         metrics[label] = _fmt(value, unit, factor)
     return PlanSummary(success, str(headline), metrics, violations,
                        str(fault) if (is_fault and fault) else None, _series(result))
+
+
+def views_of(result: Any) -> dict[str, tuple]:
+    """How each metric is shown: the planner says it for the metrics it names after a
+    scenario's intent (``metric_views``); the fixed ones are known here."""
+    return {**METRIC_VIEW, **dict(getattr(result, "metric_views", None) or {})}
 
 
 def _intent_words(result: Any, metrics: dict[str, float]) -> str:
     """'largest cup tilt 11° (at most 25°)' for each metric the scenario's intent checks."""
     problem = getattr(result, "problem", None)
     checks = getattr(getattr(problem, "intent", None), "checks", ()) or ()
+    views = views_of(result)
     parts = []
     for check in checks:
         name = getattr(check, "metric", "")
-        if name in metrics and name in METRIC_VIEW:
-            label, unit, factor, _ = METRIC_VIEW[name]
+        if name in metrics and name in views:
+            label, unit, factor, _ = views[name]
             limit, word = (check.at_most, "at most") if check.at_most is not None else (check.at_least, "at least")
             bound = f" ({word} {_fmt(limit, unit, factor)})" if limit is not None else ""
             parts.append(f"{label} {_fmt(metrics[name], unit, factor)}{bound}")
@@ -101,12 +109,13 @@ def _series(result: Any) -> Series | None:
     # The intent's first check picks the metric to plot (tilt for handoff, distance for cleaning).
     problem = getattr(result, "problem", None)
     checks = getattr(getattr(problem, "intent", None), "checks", ()) or ()
+    views = views_of(result)
     for check in checks:
-        view = METRIC_VIEW.get(getattr(check, "metric", ""))
+        view = views.get(getattr(check, "metric", ""))
         if view and view[3] in samples:
             label, unit, factor, key = view
             limit = check.at_most if check.at_most is not None else check.at_least
-            return Series(SERIES_NAMES.get(key, key), unit, list(samples["t"]),
+            return Series(SERIES_NAMES.get(key, label), unit, list(samples["t"]),
                           [v * factor for v in samples[key]],
                           None if limit is None else limit * factor)
     return None

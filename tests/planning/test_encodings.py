@@ -64,16 +64,17 @@ def test_max_speed_cost_slows_the_cup(problem):
 @pytest.mark.parametrize("mode", ["bound", "cost"])
 def test_max_distance_keeps_the_cup_near_the_bowl_during_the_whole_pour(problem, mode):
     p = problem("pouring")
-    c = constraint("pouring", "max_distance(cup, bowl, distance)", distance=0.45)
+    # max_distance is the gap between the cup and the bowl (their geometries), not their centres
+    c = constraint("pouring", "max_distance(cup, bowl, distance)", distance=0.3)
     model = p.model(c)
     farthest = lambda plan: max(model.measure(q) for q in p.sample(plan.trajectory)[1])
     baseline = p.plan([], seed_from_last=False)
-    assert farthest(baseline) > 0.45
+    assert farthest(baseline) > 0.3
     result = p.plan([ActiveConstraint(c, mode)], seed_from_last=False)
     assert result.solver_success, result.fault
     assert farthest(result) < farthest(baseline)
     if mode == "bound":
-        assert farthest(result) <= 0.45
+        assert farthest(result) <= 0.3
 
 
 def test_the_users_value_flows_into_the_bound(problem):

@@ -121,3 +121,37 @@ def test_a_verdict_covers_only_the_limits_it_implies():
     feasible = feasibility.Verdict("min_distance(arm, alex, distance)", True, "", 0.11, 0.13, 0.1, limit=0.12, worst="min")
     assert feasible.holds_for(0.05) is True  # a milder lower bound than a feasible one
     assert feasible.holds_for(0.30) is None  # stricter: not planned
+
+
+@pytest.mark.parametrize("damage", [
+    lambda d: {"version": d["version"], "screened": []},                        # K03: the wrong shape
+    lambda d: {**d, "verdicts": {k: {**v, "feasible": "no", "limit": "abc"} for k, v in d["verdicts"].items()}},  # K04
+    lambda d: {**d, "verdicts": {k: {**v, "feasible": not v["feasible"]} for k, v in d["verdicts"].items()}},  # K05
+    lambda d: {**d, "digest": "0" * 64},
+    lambda d: [1, 2, 3],
+])
+def test_a_malformed_or_tampered_cache_is_ignored_with_one_notice(pouring_check, tmp_path, monkeypatch, damage):
+    import json
+
+    scenario, problem, baseline, table = pouring_check
+    monkeypatch.setenv("PARSEC_CACHE_DIR", str(tmp_path))
+    feasibility_cache.take_notices()
+    path = feasibility_cache.save(scenario, table)
+    assert feasibility_cache.load_cached(scenario) is not None and not feasibility_cache.take_notices()
+    path.write_text(json.dumps(damage(json.loads(path.read_text()))))
+    assert feasibility_cache.load_cached(scenario) is None
+    assert feasibility_cache.load_cached(scenario) is None  # read twice ...
+    notices = feasibility_cache.take_notices()
+    assert len(notices) == 1 and "unusable" in notices[0]  # ... said once
+
+
+def test_an_unwritable_cache_dir_is_said_once(pouring_check, tmp_path, monkeypatch):
+    scenario, problem, baseline, table = pouring_check
+    blocker = tmp_path / "file"
+    blocker.write_text("")
+    monkeypatch.setenv("PARSEC_CACHE_DIR", str(blocker))  # a file where the folder should be
+    feasibility_cache.take_notices()
+    assert feasibility_cache.save(scenario, table) is None
+    assert feasibility_cache.save(scenario, table) is None
+    notices = feasibility_cache.take_notices()
+    assert len(notices) == 1 and "cannot write the feasibility cache" in notices[0]

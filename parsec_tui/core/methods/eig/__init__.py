@@ -70,6 +70,7 @@ from parsec_tui.core.methods.eig.model import LeafModel, grounding_log_likelihoo
 from parsec_tui.core.methods.eig.search import ACCEPT, MAX_ASKS, USER_PRIOR, Search, ranking, run_search
 from parsec_tui.core.methods.eig.values import value_from_sentence
 from parsec_tui.core.state import DialogueState
+from parsec_tui.core.text import OBJECT_PRONOUNS, STOP_WORDS, words
 
 USER_PRIOR_ROBUST = np.array([0.8, 0.2])  # eig-robust expects more careless answers
 ACCEPT_ROBUST = 0.97  # eig-robust: for users whose answers may be wrong
@@ -140,7 +141,8 @@ class _PosteriorMethod(QueryMethod):
                 constraint = yield from state.resolve(constraint)
             resolved.append(constraint)
         if state.lexicon is not None and ev.unknown:
-            state.lexicon.teach(state.domain, ev.unknown, _taught_elements(state.domain, ev, resolved))
+            for word, element, scene_specific in words_to_teach(state.domain, state.scorer, ev, resolved):
+                state.lexicon.teach(state.domain, [word], [element], scene_specific=scene_specific)
         return resolved
 
 
@@ -159,18 +161,67 @@ def _names_a_predicate(ev: Evidence) -> bool:
 
 
 
-def _taught_elements(domain: Domain, ev: Evidence, confirmed: Sequence[Constraint]) -> list[str]:
-    """The confirmed constraint's arguments the explanation did not name: what unknown
-    words most likely meant ("put it in the Tupperware" -> bowl, and the held cup)."""
-    out = []
-    for c in confirmed:
-        for arg, tname in zip(c.args, c.function.params):
-            if domain.types[tname].lifted:
-                continue
-            if ev.values.get(arg, 0.0) < 0.5:
-                out.append(arg)
-    return list(dict.fromkeys(out))
+def words_to_teach(domain: Domain, scorer, ev: Evidence, confirmed: Sequence[Constraint]
+                   ) -> list[tuple[str, str, bool]]:
+    """(word, value, scene-specific) for each word worth remembering after a confirmed dialogue.
 
+    A word is taught only for the one value the person confirmed and the explanation did
+    not name ("tip the mug into the tupperware" -> bowl): when two arguments went unnamed
+    and the sentence has a pronoun, the pronoun names the first (the thing moved, "put
+    it in the tupperware"); otherwise nothing is learned rather than a guess. Only words
+    that may name a thing are taught (``learnable_word``). A word written with a capital
+    inside the sentence ("Jamie") names someone or something of this scene, so it is
+    remembered for the scenario only."""
+    unnamed: list[str] = []
+    first_args: set[str] = set()
+    for c in confirmed:
+        discrete = [(a, t) for a, t in zip(c.args, c.function.params) if not domain.types[t].lifted]
+        if discrete:
+            first_args.add(discrete[0][0])
+        for arg, _ in discrete:
+            if ev.values.get(arg, 0.0) < 0.5 and arg not in unnamed:
+                unnamed.append(arg)
+    tokens = words(ev.text)
+    if len(unnamed) > 1 and any(t in OBJECT_PRONOUNS | {"this", "that"} for t in tokens):
+        unnamed = [a for a in unnamed if a not in first_args] or unnamed
+    if len(unnamed) != 1:
+        return []
+    capitalised = {m.lower() for m in re.findall(r"(?<![.!?]\s)(?<!^)\b([A-Z][a-z]+)\b", ev.text.strip())}
+    out = []
+    for word in dict.fromkeys(ev.unknown):
+        if learnable_word(domain, scorer, word):
+            out.append((word, unnamed[0], word in capitalised))
+    return out
+
+
+def learnable_word(domain: Domain, scorer, word: str) -> bool:
+    """May ``word`` be remembered as a name of a thing? Not a stop word, not a word the
+    domain already knows anywhere (another value's E list, a type, a label), and not a
+    word WordNet knows as a verb, adjective or adverb ("keep", "give", "half", "ok"): a
+    thing's name is a noun, or a word the dictionary does not know at all ("blorp")."""
+    if not re.fullmatch(r"[a-z][a-z'-]{2,}", word) or word in STOP_WORDS:
+        return False
+    if word in domain_words(domain):
+        return False
+    if scorer is None:
+        return True
+    try:
+        senses = scorer.wn.synsets(word)
+    except Exception:  # noqa: BLE001 - no WordNet: the other rules still hold
+        return True
+    return all(s.pos() == "n" for s in senses)
+
+
+def domain_words(domain: Domain) -> frozenset[str]:
+    """Every word the domain already uses for something (never learned as another thing)."""
+    cached = getattr(domain, "_known_words", None)
+    if cached is None:
+        cached = frozenset(domain.vocabulary())
+        try:
+            object.__setattr__(domain, "_known_words", cached)
+        except (AttributeError, TypeError):
+            pass
+    return cached
 
 
 class EIGMethod(_PosteriorMethod):

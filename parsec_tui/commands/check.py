@@ -1,0 +1,133 @@
+"""Check a scenario the way its author needs: is the file right, does the trained skill fail its intent, does the intended fix repair it, and which candidate fixes can the planner satisfy?
+
+    parsec-tui check SCENARIO [--fixes N] [--no-fixes] [--jobs N] [--json]
+
+Exit code 0 when the scenario is ready (valid, the baseline fails its intent, the
+intended constraints repair it), 1 when it is valid but not ready (said why), 2 for a
+file it cannot use (file, line, field). The candidate fixes come from the feasibility
+check (cached; 20-60 s per scenario the first time, ``--jobs`` shares it).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+
+from parsec_tui.commands.common import description, fail, note
+
+
+def add_parser(subparsers) -> None:
+    p = subparsers.add_parser("check", help="validate a scenario, plan its baseline and intended fix",
+                              description=description(__doc__))
+    p.add_argument("scenario", metavar="SCENARIO", help="scenario file, or a name from scenarios/")
+    p.add_argument("--fixes", type=int, default=12, metavar="N",
+                   help="how many feasible candidate fixes to list (default 12)")
+    p.add_argument("--no-fixes", action="store_true", help="skip the feasibility check of candidate fixes")
+    p.add_argument("--jobs", type=int, default=1, help="processes for the feasibility check (default 1)")
+    p.add_argument("--json", action="store_true", help="print one JSON record instead of text")
+
+
+def run(args: argparse.Namespace) -> int:
+    from parsec_tui.core.domain import ActiveConstraint
+    from parsec_tui.core.tree import ParsecTree
+    from parsec_tui.planning.feasibility_cache import take_notices
+    from parsec_tui.planning.planner import PlanningProblem, describe_metrics
+    from parsec_tui.scenario import load_scenario
+
+    if args.jobs < 1:
+        return fail("--jobs must be at least 1")
+    if args.fixes < 0:
+        return fail("--fixes must be 0 or more")
+    say = (lambda *a: None) if args.json else print
+    scenario = load_scenario(args.scenario)  # FileError -> one line, exit 2 (the CLI)
+    tree = ParsecTree.build(scenario.domain)
+    say(f"{scenario.path}: valid ({scenario.domain.name} domain, {len(tree.leaves)} candidate constraints)")
+    problem = PlanningProblem.from_scenario(scenario)  # scene/skill/intent errors are FileErrors too
+    intent = problem.intent
+    say(f"intent: {intent.summary}")
+    for check in intent.checks:
+        say(f"  - {_check_words(check, scenario.domain)}")
+    record: dict = {"scenario": scenario.name, "path": str(scenario.path), "ready": False, "problems": []}
+
+    baseline = problem.plan([])
+    record["baseline"] = baseline.to_json()
+    if baseline.trajectory is None:
+        record["problems"].append(f"the trained skill cannot be planned: {baseline.fault}")
+        return _finish(args, record, say)
+    say(f"trained skill: {describe_metrics(baseline.metrics, baseline.metric_views)}")
+    if baseline.intent_ok:
+        record["problems"].append("the trained skill already does what the intent asks: there is nothing to "
+                                  "repair (make the demonstration break the intent, or tighten the intent)")
+    else:
+        failed = baseline.violations[baseline.constraint_violations:]
+        say("  fails its intent, as it should: " + "; ".join(failed))
+
+    if scenario.intended:
+        fix = problem.plan([ActiveConstraint(c) for c in scenario.intended], seed_from_last=False, remember=False)
+        names = "; ".join(problem.render(c) for c in scenario.intended)
+        record["intended"] = {"constraints": [c.key for c in scenario.intended], "plan": fix.to_json()}
+        if fix.success:
+            say(f"intended fix ({names}): repairs it: {describe_metrics(fix.metrics, fix.metric_views)}")
+        else:
+            why = fix.fault or "; ".join(fix.violations)
+            record["problems"].append(f"the intended fix ({names}) does not repair it: {why}")
+    else:
+        record["problems"].append("no intended constraint: the simulated user and eval need one")
+
+    if not args.no_fixes:
+        from parsec_tui.planning.feasibility import feasibility_for
+
+        say("candidate fixes: re-planning each candidate the failed run breaks (cached after the first time) ...")
+        table = feasibility_for(scenario, problem, baseline, jobs=args.jobs)
+        feasible = [v for v in table.values() if v.feasible]
+        record["candidates"] = {"checked": len(table), "feasible": [v.key for v in feasible]}
+        say(f"  {len(table)} candidates checked, {len(feasible)} feasible")
+        intended_keys = {c.key for c in scenario.intended}
+        shown = sorted(feasible, key=lambda v: (v.key not in intended_keys, v.key))[:args.fixes]
+        for v in shown:
+            mark = "*" if v.key in intended_keys else " "
+            model = problem.model(scenario.domain.constraint(v.key))
+            change = ""
+            if v.measured_before is not None and v.measured_after is not None:
+                change = f": {model.quantity} {model.format(v.measured_before)} -> {model.format(v.measured_after)}"
+            say(f"  {mark} {v.key}{change}")
+        if len(feasible) > len(shown):
+            say(f"    ... and {len(feasible) - len(shown)} more (--fixes N)")
+        for key in sorted(intended_keys):
+            if key in table and not table[key].feasible:
+                record["problems"].append(f"the feasibility check finds the intended {key} infeasible at its "
+                                          "mildest limit: the dialogue would steer away from it")
+            elif key not in table:
+                say(f"  (the intended {key} is no candidate: the failed run does not break it)")
+    for message in take_notices():
+        note(message)
+    record["ready"] = not record["problems"]
+    return _finish(args, record, say)
+
+
+def _finish(args, record: dict, say) -> int:
+    if args.json:
+        print(json.dumps(record, indent=1))
+    else:
+        for problem in record["problems"]:
+            say(f"NOT READY: {problem}")
+        if record["ready"]:
+            say("ready: the baseline fails its intent and the intended fix repairs it")
+    return 0 if record["ready"] else 1
+
+
+def _check_words(check, domain) -> str:
+    if not check.predicate:
+        return f"{check.metric} {check.bound_words()}"
+    text = check.metric
+    if check.at_most is not None or check.at_least is not None:
+        unit = domain.types[[p for p in check.constraint.function.params if domain.types[p].lifted][0]].unit \
+            if any(domain.types[p].lifted for p in check.constraint.function.params) else "m"
+        from parsec_tui.core.units import format_quantity
+
+        word, value = ("at most", check.at_most) if check.at_most is not None else ("at least", check.at_least)
+        text += f" {word} {format_quantity(unit, value)}"
+    elif not check.never:
+        text += " holds throughout"
+    return text

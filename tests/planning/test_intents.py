@@ -1,0 +1,117 @@
+"""Intents stated with the domain's own predicates: parsing, measuring, and the new scenarios."""
+
+import math
+
+import pytest
+
+from parsec_tui.core.domain import ActiveConstraint
+from parsec_tui.planning.spec import intent_constraint, load_planning_spec
+from parsec_tui.scenario import load_scenario
+from parsec_tui.yamlio import FileError
+
+NEW_SCENARIOS = ("bottle_to_sam", "soup_low", "under_shelf", "tea_and_face", "over_laptop", "child_nearby")
+
+
+def _spec_with(tmp_path, require: str):
+    """handoff.yaml with its intent replaced by ``require`` (YAML list items)."""
+    text = load_scenario("handoff").path.read_text()
+    head, _, _ = text.rpartition("\nintent:\n")
+    path = tmp_path / "handoff.yaml"
+    path.write_text(head + "\nintent:\n  summary: test\n  require:\n" + require)
+    (tmp_path / "domains").symlink_to(load_scenario("handoff").path.parent / "domains")
+    scenario = load_scenario(path)
+    return load_planning_spec(scenario.doc, scenario.domain)
+
+
+def test_predicate_intents_parse_with_units_and_default_segments(tmp_path):
+    spec = _spec_with(tmp_path, '    - {holds: "min_distance(cup, laptop)", at_least: 20 cm}\n'
+                                '    - {holds: "above(cup, bowl)", during: action}\n'
+                                '    - {never: "above(cup, laptop)"}\n'
+                                '    - {holds: "max_speed(gripper)", at_most: 30 cm/s}\n'
+                                '    - {holds: "upright(cup, angle)", at_most: 25 deg}\n')
+    names = [c.metric for c in spec.intent.checks]
+    assert names == ["min_distance(cup, laptop)", "above(cup, bowl) during action", "never above(cup, laptop)",
+                     "max_speed(gripper)", "upright(cup)"]
+    by = {c.metric: c for c in spec.intent.checks}
+    assert math.isclose(by["min_distance(cup, laptop)"].at_least, 0.2)
+    assert math.isclose(by["max_speed(gripper)"].at_most, 0.3)
+    assert by["never above(cup, laptop)"].never and not by["never above(cup, laptop)"].bounded
+    assert by["min_distance(cup, laptop)"].constraint.key == "min_distance(cup, laptop, distance)"
+
+
+@pytest.mark.parametrize("item, words", [
+    ('{holds: "hovers(cup, bowl)"}', "not a constraint function"),
+    ('{holds: "min_distance(cup, laptop)"}', "needs a value"),
+    ('{never: "above(cup, laptop)", at_least: 3 cm}', "never takes no bound"),
+    ('{never: "min_distance(cup, laptop)"}', "never needs a predicate"),
+    ('{holds: "min_distance(cup, laptop)", at_least: 20 kg}', "not a quantity"),
+    ('{holds: "above(cup, bowl)", during: lunch}', "not one of"),
+    ('{holds: "above(cup, dragon)"}', "not a value of the domain"),
+    ('{holds: "above(cup, bowl)", never: "above(cup, bowl)"}', "one of holds or never"),
+    ('{metric: spill_volume, at_most: 3}', "unknown metric"),
+])
+def test_a_wrong_intent_is_one_clear_error_with_its_line(tmp_path, item, words):
+    with pytest.raises(FileError) as err:
+        _spec_with(tmp_path, f"    - {item}\n")
+    assert words in str(err.value) and "line" in str(err.value)
+
+
+def test_lifted_arguments_may_be_left_out_or_given(kitchen_domain):
+    assert intent_constraint(kitchen_domain, "max_speed(arm)").key == "max_speed(arm, speed)"
+    assert intent_constraint(kitchen_domain, "max_speed(arm, speed)").key == "max_speed(arm, speed)"
+    assert intent_constraint(kitchen_domain, "below(cup, bowl)").key == "below(cup, bowl)"
+
+
+@pytest.fixture
+def kitchen_domain():
+    return load_scenario("handoff").domain
+
+
+@pytest.mark.parametrize("name", NEW_SCENARIOS)
+def test_new_scenario_baseline_fails_its_intent_and_the_intended_fix_repairs_it(problem, name):
+    scenario = load_scenario(name)
+    p = problem(name)
+    baseline = p.plan([], seed_from_last=False, remember=False)
+    assert baseline.trajectory is not None and not baseline.intent_ok
+    for check in p.intent.checks:
+        if check.predicate:
+            assert check.metric in baseline.metrics and check.metric in baseline.metric_views
+            assert check.metric in baseline.to_json()["metrics"]
+    fixed = p.plan([ActiveConstraint(c) for c in scenario.intended], seed_from_last=False, remember=False)
+    assert fixed.success, fixed.fault or fixed.violations
+
+
+def test_never_above_is_the_share_of_the_motion_over_the_object(problem):
+    scenario = load_scenario("under_shelf")
+    p = problem("under_shelf")
+    baseline = p.plan([], seed_from_last=False, remember=False)
+    share = baseline.metrics["never above(cup, shelf)"]
+    assert 0.0 < share < 1.0  # the trained path passes over the shelf for a while
+    assert any("must never happen" in v for v in baseline.violations)
+    fixed = p.plan([ActiveConstraint(c) for c in scenario.intended], seed_from_last=False, remember=False)
+    assert fixed.metrics["never above(cup, shelf)"] == 0.0
+    series = fixed.samples["never above(cup, shelf)"]
+    assert len(series) == len(fixed.samples["t"]) and set(series) <= {0.0, 1.0}
+
+
+def test_two_faults_need_both_constraints(problem):
+    """tea_and_face: each intended constraint alone leaves the other need unmet."""
+    scenario = load_scenario("tea_and_face")
+    p = problem("tea_and_face")
+    for c in scenario.intended:
+        alone = p.plan([ActiveConstraint(c)], seed_from_last=False, remember=False)
+        assert not alone.intent_ok
+
+
+def test_old_metric_names_keep_their_numbers(problem):
+    result = problem("pouring").plan([], seed_from_last=False, remember=False)
+    assert {"max_cup_tilt_deg", "closest_to_person_m", "pour_offset_m"} <= set(result.metrics)
+    assert result.metric_views["pour_offset_m"][0] == "pour off the target's centre"
+
+
+def test_a_bound_the_fixed_start_breaks_is_infeasible_not_a_time_out(problem):
+    scenario = load_scenario("handoff")
+    c = scenario.domain.constraint("min_distance(arm, table, distance)").with_value("distance", 1.0)
+    result = problem("handoff").plan([ActiveConstraint(c)])
+    assert not result.success and result.fault.startswith("It is impossible")
+    assert "gave up" not in result.fault
