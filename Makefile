@@ -4,6 +4,10 @@ VENV := .venv
 STAMP := $(VENV)/.bootstrapped
 
 .PHONY: run test bench setup eval
+# Every shipped scenario (the paper's three first).
+SCENARIOS := scenarios/handoff.yaml scenarios/pouring.yaml scenarios/cleaning.yaml \
+	scenarios/bottle_to_sam.yaml scenarios/soup_low.yaml scenarios/under_shelf.yaml \
+	scenarios/tea_and_face.yaml scenarios/over_laptop.yaml scenarios/child_nearby.yaml
 
 $(STAMP): pyproject.toml scripts/bootstrap.sh
 	bash scripts/bootstrap.sh
@@ -25,7 +29,8 @@ bench: $(STAMP)
 	$(VENV)/bin/python -m bench.planning_bench
 	$(VENV)/bin/python -m bench.speech_bench
 	$(VENV)/bin/python -m bench.speech_engines
+	$(VENV)/bin/python -m bench.feasibility_bench
 	$(VENV)/bin/parsec-tui eval scenarios/handoff.yaml scenarios/pouring.yaml scenarios/cleaning.yaml --methods nlp,tree,tree-nlp --grounding none --trials 100
 
 eval: $(STAMP)
-	$(VENV)/bin/parsec-tui eval scenarios/handoff.yaml scenarios/pouring.yaml scenarios/cleaning.yaml --trials 100 --report out/eval
+	$(VENV)/bin/parsec-tui eval $(SCENARIOS) --trials 100 --report out/eval

@@ -78,7 +78,20 @@ skill:
   timeout_s: 5.0                            # a re-plan that takes longer is reported as a time-out
 
 # intent: what the person actually needs. The baseline must fail it; the repair must pass it.
-# Metrics: max_cup_tilt_deg, closest_to_person_m, pour_offset_m (needs skill.target).
+# Each check states a domain predicate over the motion, with any values of the domain
+# (lifted arguments may be left out) and a value with its unit:
+#   {holds: "upright(cup)", at_most: 25 deg}             the worst tilt over the motion
+#   {holds: "min_distance(cup, laptop)", at_least: 20 cm} the closest approach
+#   {holds: "max_distance(bowl, table)", at_most: 15 cm}  the widest gap between them
+#   {holds: "max_speed(arm)", at_most: 30 cm/s}          the top speed
+#   {holds: "above(cup, bowl)", during: action}           holds at every moment of the segment
+#   {never: "above(cup, laptop)"}                         holds at no moment of the motion
+# during: whole | action (skill.action_segment); the default is the predicate's own
+# segment (above: the action; the others: the whole motion; never: the whole motion).
+# Each check is reported by name ("min_distance(cup, laptop)") in `run --json` and the
+# plan pane. The older named metrics still work: max_cup_tilt_deg (the held object's
+# tilt), closest_to_person_m (the arm vs scene.person), pour_offset_m (needs skill.target).
+# `parsec-tui check SCENARIO` plans the baseline and the intended fix (docs/SCENARIOS.md).
 intent:
   summary: the tea reaches Alex without spilling (cup tilt stays under 25 degrees)
   require:

@@ -18,15 +18,20 @@ def add_parser(subparsers) -> None:
                               description=description(__doc__))
     p.add_argument("scenarios", nargs="+", metavar="SCENARIO",
                    help="scenario file, or a name from scenarios/ (handoff, pouring, cleaning)")
-    p.add_argument("--jobs", type=int, default=1, help="processes to share the candidates (default 1)")
+    p.add_argument("--jobs", type=int, default=None,
+                   help="worker processes sharing the candidates (default: one per core)")
     p.add_argument("--quiet", action="store_true", help="no progress")
 
 
 def run(args: argparse.Namespace) -> int:
-    from parsec_tui.planning.feasibility import feasibility_for
+    import os
+
+    from parsec_tui.planning.feasibility import run_check
     from parsec_tui.planning.feasibility_cache import cache_dir, cache_path, load_cached
     from parsec_tui.scenario import load_scenario
 
+    if args.jobs is None:
+        args.jobs = max(1, min(os.cpu_count() or 1, 4))
     if args.jobs < 1:
         return fail("--jobs must be at least 1")
     scenarios = [load_scenario(name) for name in args.scenarios]  # every file checked before any planning
@@ -37,7 +42,9 @@ def run(args: argparse.Namespace) -> int:
             if not args.quiet and (done % 10 == 0 or done == total):
                 print(f"\r{scenario.name}: {done}/{total}", end="", file=sys.stderr, flush=True)
 
-        table = feasibility_for(scenario, progress=None if args.jobs > 1 else progress, jobs=args.jobs)
+        table = load_cached(scenario)
+        if table is None:  # likeliest candidates first, the partial table written as it grows
+            table = run_check(scenario, args.jobs, progress=progress)
         if not args.quiet:
             feasible = sum(v.feasible for v in table.values())
             where = cache_path(scenario) if load_cached(scenario) is not None else \

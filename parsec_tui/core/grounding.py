@@ -46,6 +46,10 @@ class Grounding(Protocol):
         """Could the robot satisfy ``constraint`` and still do its skill (the planner's
         feasibility screen)? None when unknown. Optional, like ``movable``."""
 
+    def focus(self, constraints: list[Constraint]) -> None:
+        """The dialogue ranks these candidates highest, best first (a feasibility check
+        still running checks them next). Optional, like ``movable``."""
+
 
 # Which way each predicate family bounds its lifted value (the planner's predicates).
 FAMILY_BOUND = {"min_distance": "min", "max_distance": "max", "max_speed": "max", "upright": "max"}

@@ -22,6 +22,7 @@ from __future__ import annotations
 import logging
 import math
 import time
+from dataclasses import asdict
 from typing import Any
 
 from parsec_tui.core.grounding import THRESHOLD_RANGE, violation_probability
@@ -54,105 +55,235 @@ def mild_limit(constraint, domain, measured: float | None, worst: str) -> Any:
 
 
 def candidates(tree, grounding, domain) -> list:
-    """Leaves the failed plan may violate (checking the others would tell nothing)."""
-    out = []
+    """Leaves the failed plan may violate (checking the others would tell nothing), the
+    likeliest violations first: before an explanation, what the failed plan shows is all
+    the posterior has, so those are the verdicts the first dialogue most likely needs."""
+    scored = []
     for leaf in tree.leaves:
         p = violation_probability(grounding, domain, leaf.constraint)
         if p is None or p > 0.0:
-            out.append(leaf.constraint)
-    return out
+            scored.append((-(0.5 if p is None else p), len(scored), leaf.constraint))
+    return [c for _, _, c in sorted(scored, key=lambda t: (t[0], t[1]))]
+
+
+def check_one(problem, grounding, domain, c) -> Verdict | None:
+    """Plan ``c`` alone from scratch (never from another candidate's plan, and never
+    remembered as the problem's last good plan); None when it cannot be encoded or has
+    no limit to plan with."""
+    started = time.perf_counter()
+    try:
+        model = problem.model(c)
+        before = grounding.measured(c)
+        planned = mild_limit(c, domain, before, model.worst)
+    except Exception as exc:  # noqa: BLE001 - a candidate the planner cannot encode is no evidence
+        record(log, f"feasibility: {c.key} not encodable", exc)
+        return None
+    if planned is None:
+        return None
+    result = problem.plan([ActiveConstraint(planned)], seed_from_last=False, remember=False)
+    after = None
+    if result.trajectory is not None and result.solver_success:
+        try:
+            after = grounding_of(problem, result).measured(planned)
+        except Exception as exc:  # noqa: BLE001 - no measurement after is no evidence either
+            record(log, f"feasibility: {c.key} not measurable after planning", exc)
+            after = None
+    feasible = bool(result.solver_success and not result.constraint_violations)
+    lifted = planned.lifted_types(domain)
+    return Verdict(c.key, feasible, planned_key(planned), before, after, time.perf_counter() - started,
+                   planned.value(lifted[0]) if lifted else None, model.worst)
 
 
 def check(problem, baseline, tree, domain, progress=None, only: set[str] | None = None) -> dict[str, Verdict]:
-    """Plan each candidate alone from scratch (never from another candidate's plan, and
-    never remembered as the problem's last good plan); ``only``: the keys to check (a
-    share of the work for one process)."""
+    """Plan each candidate alone, in this process; ``only``: the keys to check."""
     grounding = grounding_of(problem, baseline)
     todo = [c for c in candidates(tree, grounding, domain) if only is None or c.key in only]
     out: dict[str, Verdict] = {}
     for i, c in enumerate(todo):
-        started = time.perf_counter()
-        try:
-            model = problem.model(c)
-            before = grounding.measured(c)
-            planned = mild_limit(c, domain, before, model.worst)
-        except Exception as exc:  # noqa: BLE001 - a candidate the planner cannot encode is no evidence
-            record(log, f"feasibility: {c.key} not encodable", exc)
-            planned, before = None, None
-        if planned is None:
-            continue
-        result = problem.plan([ActiveConstraint(planned)], seed_from_last=False, remember=False)
-        after = None
-        if result.trajectory is not None and result.solver_success:
-            try:
-                after = grounding_of(problem, result).measured(planned)
-            except Exception as exc:  # noqa: BLE001 - no measurement after is no evidence either
-                record(log, f"feasibility: {c.key} not measurable after planning", exc)
-                after = None
-        feasible = bool(result.solver_success and not result.constraint_violations)
-        lifted = planned.lifted_types(domain)
-        out[c.key] = Verdict(c.key, feasible, planned_key(planned), before, after, time.perf_counter() - started,
-                              planned.value(lifted[0]) if lifted else None, model.worst)
+        verdict = check_one(problem, grounding, domain, c)
+        if verdict is not None:
+            out[c.key] = verdict
         if progress:
             progress(i + 1, len(todo))
     return out
 
 
-def _check_share(path: str, keys: list[str]) -> dict[str, Verdict]:
-    """Worker process: its own plant and failed plan, then its share of the candidates."""
-    from parsec_tui.core.tree import ParsecTree
-    from parsec_tui.planning.planner import PlanningProblem
-    from parsec_tui.scenario import load_scenario
+def _worker(path: str, conn) -> None:
+    """A checking process: its own plant and failed plan, then one candidate per request
+    (the parent decides the order, so a dialogue's focus re-orders what is left)."""
+    import signal
 
-    scenario = load_scenario(path)
-    problem = PlanningProblem.from_scenario(scenario)
-    baseline = problem.plan([])
-    if baseline.trajectory is None:
-        return {}
-    return check(problem, baseline, ParsecTree.build(scenario.domain), scenario.domain, only=set(keys))
+    signal.signal(signal.SIGINT, signal.SIG_IGN)  # the parent stops the workers
+    try:
+        from parsec_tui.planning.planner import PlanningProblem
+        from parsec_tui.scenario import load_scenario
+
+        scenario = load_scenario(path)
+        problem = PlanningProblem.from_scenario(scenario)
+        baseline = problem.plan([])
+        grounding = grounding_of(problem, baseline)
+        constraints = {leaf.constraint.key: leaf.constraint for leaf in _tree(scenario).leaves}
+        conn.send(("ready", None, None))
+        while True:
+            key = conn.recv()
+            if key is None:
+                break
+            verdict = check_one(problem, grounding, scenario.domain, constraints[key]) if grounding else None
+            conn.send(("verdict", key, None if verdict is None else asdict(verdict)))
+    except (EOFError, BrokenPipeError, KeyboardInterrupt):
+        pass
+    except Exception as exc:  # noqa: BLE001 - a worker that fails leaves its share to the others
+        record(log, "feasibility worker failed", exc)
+        try:
+            conn.send(("failed", None, str(exc)))
+        except OSError:
+            pass
+
+
+def _tree(scenario):
+    from parsec_tui.core.tree import ParsecTree
+
+    return ParsecTree.build(scenario.domain)
+
+
+def next_candidate(order: list[str], focus, taken: set[str]) -> str | None:
+    """The next candidate to check: the dialogue's focus first (best first), then the
+    likeliest violations; None when every one is checked or being checked."""
+    for key in [k for k in focus if k in set(order)] + list(order):
+        if key not in taken:
+            return key
+    return None
+
+
+def run_check(scenario, jobs: int = 2, problem=None, baseline=None, progress=None,
+              save_every_s: float = 0.5, only: set[str] | None = None) -> dict[str, Verdict]:
+    """Check every candidate on ``jobs`` worker processes, likeliest first, writing the
+    partial table to the cache as verdicts arrive (a dialogue reads it while it grows;
+    ``feasibility_cache.load_check``), and re-ordering what is left whenever a dialogue
+    says what it is looking at (``feasibility_cache.write_focus``). A partial table left
+    by an interrupted check is resumed, not redone."""
+    import multiprocessing
+    from multiprocessing.connection import wait
+
+    from parsec_tui.planning.feasibility_cache import load_check, read_focus, save
+
+    from parsec_tui.planning.planner import PlanningProblem
+
+    ctx = multiprocessing.get_context("spawn")  # Drake and threads: a fresh interpreter per worker
+    workers = []
+    for _ in range(max(1, jobs)):  # started first: they load Drake while this process ranks the candidates
+        parent_end, child_end = ctx.Pipe()
+        process = ctx.Process(target=_worker, args=(str(scenario.path), child_end), daemon=True)
+        process.start()
+        child_end.close()
+        workers.append((process, parent_end))
+    try:
+        problem = problem or PlanningProblem.from_scenario(scenario)
+        baseline = baseline or problem.plan([])
+        if baseline.trajectory is None:
+            return {}
+        grounding = grounding_of(problem, baseline)
+        order = [c.key for c in candidates(_tree(scenario), grounding, scenario.domain)
+                 if only is None or c.key in only]
+        previous = load_check(scenario)
+        table: dict[str, Verdict] = dict(previous[0]) if previous else {}
+        done: set[str] = set(table) | {k for k in order if previous and k in previous[2]}
+        skipped: set[str] = set(previous[2]) if previous else set()
+        busy: dict = {}
+        alive = {conn: process for process, conn in workers}
+        last_save = time.perf_counter()
+
+        def next_key():
+            return next_candidate(order, read_focus(scenario), done | set(busy.values()))
+
+        while alive:
+            for conn in wait(list(alive)):
+                try:
+                    kind, key, payload = conn.recv()
+                except (EOFError, OSError):
+                    kind, key, payload = "failed", None, "ended"
+                if kind == "failed":
+                    alive.pop(conn).join(timeout=1)
+                    lost = busy.pop(conn, None)
+                    if lost is not None and not alive:
+                        break
+                    continue
+                if kind == "verdict":
+                    busy.pop(conn, None)
+                    done.add(key)
+                    if payload is None:
+                        skipped.add(key)
+                    else:
+                        table[key] = Verdict(**payload)
+                    if progress:
+                        progress(len(done), len(order))
+                key = next_key()
+                if key is None:
+                    conn.send(None)
+                    alive.pop(conn).join(timeout=5)
+                else:
+                    busy[conn] = key
+                    conn.send(key)
+            if time.perf_counter() - last_save >= save_every_s:
+                save(scenario, _ordered(table, order), complete=False, skipped=skipped)
+                last_save = time.perf_counter()
+        complete = all(k in done for k in order)
+        table = _ordered(table, order)
+        save(scenario, table, complete=complete, skipped=skipped)
+        return table
+    finally:
+        for process, conn in workers:
+            if process.is_alive():
+                process.terminate()
+            process.join(timeout=5)
+            conn.close()
+
+
+def _ordered(table: dict, order: list[str]) -> dict:
+    return {k: table[k] for k in order if k in table}
 
 
 def feasibility_for(scenario, problem=None, baseline=None, progress=None, jobs: int = 1) -> dict[str, Verdict]:
     """The scenario's feasibility check from the cache, or computed now (on ``jobs``
-    processes) and cached."""
+    worker processes, or in this process with jobs 1) and cached."""
     table = load_cached(scenario)
     if table is not None:
         return table
-    from parsec_tui.core.tree import ParsecTree
     from parsec_tui.planning.planner import PlanningProblem
 
+    if jobs > 1:
+        return run_check(scenario, jobs, problem, baseline, progress)
     problem = problem or PlanningProblem.from_scenario(scenario)
     baseline = baseline or problem.plan([])
     if baseline.trajectory is None:
         return {}
-    tree = ParsecTree.build(scenario.domain)
-    if jobs > 1:
-        from concurrent.futures import ProcessPoolExecutor
-
-        keys = [c.key for c in candidates(tree, grounding_of(problem, baseline), scenario.domain)]
-        shares = [keys[i::jobs] for i in range(jobs)]
-        table = {}
-        with ProcessPoolExecutor(max_workers=jobs) as pool:
-            for part in pool.map(_check_share, [str(scenario.path)] * jobs, shares):
-                table.update(part)
-        table = {k: table[k] for k in keys if k in table}  # candidate order, whatever the split
-    else:
-        table = check(problem, baseline, tree, scenario.domain, progress)
+    table = check(problem, baseline, _tree(scenario), scenario.domain, progress)
     save(scenario, table)
     return table
 
 
-def attach(problem, baseline, scenario, *, compute: bool = False, live: bool = False, on_compute=None):
+def attach(problem, baseline, scenario, *, compute: bool = False, live: bool = False, on_compute=None,
+           running: bool = False):
     """The failed plan's grounding with the scenario's feasibility check, when there is
-    one: from the cache, or (``compute``) computed now, after calling ``on_compute()``.
-    Without one (or a trajectory) the plain grounding, or None. The check only holds for
-    ``baseline``, the run with no constraint added."""
+    one: from the cache, or (``compute``) computed now, after calling ``on_compute()``;
+    ``running``: a check is being made in another process, so its verdicts are read as
+    they arrive (the dialogue says which it has not checked yet). Without any, the plain
+    grounding, or None. The check only holds for ``baseline``, the run with no
+    constraint added."""
+    from parsec_tui.planning.feasibility_cache import load_check
+    from parsec_tui.planning.grounding import RunningCheck
+
     grounding = grounding_of(problem, baseline) if baseline is not None else None
     if grounding is None:
         return None
-    table = load_cached(scenario)
-    if table is None and compute:
+    found = load_check(scenario)
+    if found is not None and found[1]:
+        return grounding.with_feasibility(found[0], live=live)
+    if compute:
         if on_compute:
             on_compute()
         table = feasibility_for(scenario, problem, baseline)
-    return grounding.with_feasibility(table, live=live) if table else grounding
+        return grounding.with_feasibility(table, live=live) if table else grounding
+    if running or found is not None:
+        return grounding.with_feasibility(found[0] if found else {}, live=live, check=RunningCheck(scenario))
+    return grounding

@@ -134,10 +134,11 @@ def take_notices() -> list[str]:
     return out
 
 
-def digest(verdicts: dict) -> str:
-    """A digest of the verdicts' own content, written beside them: an edited or truncated
+def digest(verdicts: dict, complete=True, skipped=()) -> str:
+    """A digest of the check's own content, written beside it: an edited or truncated
     file (every verdict flipped, a value changed) no longer matches it."""
-    return hashlib.sha256(json.dumps(verdicts, sort_keys=True, separators=(",", ":")).encode()).hexdigest()
+    content = {"verdicts": verdicts, "complete": complete, "skipped": sorted(skipped)}
+    return hashlib.sha256(json.dumps(content, sort_keys=True, separators=(",", ":")).encode()).hexdigest()
 
 
 def _verdicts_from(data) -> dict[str, Verdict]:
@@ -146,7 +147,7 @@ def _verdicts_from(data) -> dict[str, Verdict]:
         raise ValueError("no 'verdicts' mapping")
     if data.get("version") != FEASIBILITY_VERSION:
         raise ValueError(f"version {data.get('version')!r}, not {FEASIBILITY_VERSION}")
-    if data.get("digest") != digest(data["verdicts"]):
+    if data.get("digest") != digest(data["verdicts"], data.get("complete", True), data.get("skipped", [])):
         raise ValueError("its content does not match its digest (edited or damaged)")
     out = {}
     for key, v in data["verdicts"].items():
@@ -164,30 +165,73 @@ def _verdicts_from(data) -> dict[str, Verdict]:
     return out
 
 
-def load_cached(scenario) -> dict[str, Verdict] | None:
-    """The scenario's cached check, or None. A file of the wrong shape, or whose content
-    does not match its digest, is ignored (and computed again) with one notice."""
+def load_check(scenario) -> tuple[dict[str, Verdict], bool, frozenset[str]] | None:
+    """(verdicts, complete, keys checked without a verdict) of the scenario's cached check,
+    partial or complete, or None. A file of the wrong shape, or whose content does not
+    match its digest, is ignored (and computed again) with one notice."""
     path = cache_path(scenario)
     try:
-        return _verdicts_from(json.loads(path.read_text()))
+        data = json.loads(path.read_text())
+        table = _verdicts_from(data)
+        skipped = data.get("skipped", [])
+        if not isinstance(skipped, list) or not all(isinstance(k, str) for k in skipped):
+            raise ValueError("'skipped' is not a list of keys")
+        complete = data.get("complete", True)
+        if not isinstance(complete, bool):
+            raise ValueError("'complete' is not true or false")
+        return table, complete, frozenset(skipped)
     except FileNotFoundError:
         return None
-    except (OSError, ValueError, UnicodeDecodeError, RecursionError) as exc:
+    except (OSError, ValueError, TypeError, UnicodeDecodeError, RecursionError) as exc:
         notice(f"The feasibility check cached in {path} is unusable ({exc}); I ignore it and check again.",
                once_per=str(path))
         return None
 
 
-def save(scenario, table: dict[str, Verdict]) -> Path | None:
-    """Write the check to the cache; None when the cache cannot be written (the check
-    is then used from memory this time and computed again next time)."""
+def load_cached(scenario) -> dict[str, Verdict] | None:
+    """The scenario's complete cached check, or None (no check, a partial one, or an unusable file)."""
+    found = load_check(scenario)
+    return found[0] if found is not None and found[1] else None
+
+
+def focus_path(scenario) -> Path:
+    return cache_path(scenario).with_suffix(".focus.json")
+
+
+def write_focus(scenario, keys) -> None:
+    """Say which candidates a dialogue is looking at, best first: a running check plans
+    those next. Best effort: a focus that cannot be written only leaves the order as it was."""
+    path = focus_path(scenario)
+    tmp = path.with_name(f"{path.stem}.{os.getpid()}.tmp")
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        tmp.write_text(json.dumps([str(k) for k in keys]))
+        tmp.replace(path)
+    except OSError as exc:
+        log.debug("feasibility focus %s not written: %s", path, exc)
+
+
+def read_focus(scenario) -> tuple[str, ...]:
+    try:
+        keys = json.loads(focus_path(scenario).read_text())
+    except (OSError, ValueError):
+        return ()
+    return tuple(k for k in keys if isinstance(k, str)) if isinstance(keys, list) else ()
+
+
+def save(scenario, table: dict[str, Verdict], complete: bool = True, skipped=()) -> Path | None:
+    """Write the check to the cache (``complete`` False: a check still running or
+    interrupted; ``skipped``: keys checked that have no verdict); None when the cache
+    cannot be written (the check is then used from memory this time and computed again
+    next time)."""
     path = cache_path(scenario)
     tmp = path.with_name(f"{path.stem}.{os.getpid()}.tmp")  # one per process: two writers never mix
     try:
         path.parent.mkdir(parents=True, exist_ok=True)
         verdicts = {k: asdict(v) for k, v in table.items()}
         tmp.write_text(json.dumps({"version": FEASIBILITY_VERSION, "scenario": str(scenario.path),
-                                   "verdicts": verdicts, "digest": digest(verdicts)}, indent=1))
+                                   "complete": bool(complete), "skipped": sorted(skipped),
+                                   "verdicts": verdicts, "digest": digest(verdicts, bool(complete), skipped)}, indent=1))
         tmp.replace(path)  # atomic: a reader never sees half a file
         # checks of this scenario's older files or versions, once they are a week old
         # (another checkout sharing the cache may still use a recent one)

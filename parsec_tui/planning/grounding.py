@@ -17,6 +17,34 @@ from parsec_tui.planning.constraints import EncodingError
 from parsec_tui.planning.planner import PlanningProblem, PlanResult
 
 GROUNDING_SAMPLES = 60  # enough to find the worst state of a smooth 10-point spline; cheap to repeat
+REFRESH_S = 0.5  # a running check's file is read again at most this often
+
+
+class RunningCheck:
+    """A feasibility check another process is still making: its partial table, read from
+    the cache as it grows, and the focus it plans next."""
+
+    def __init__(self, scenario):
+        self.scenario = scenario
+        self._read_at = -1e9
+        self._last: tuple[dict, bool] = ({}, False)
+
+    def table(self) -> tuple[dict, bool]:
+        import time
+
+        from parsec_tui.planning.feasibility_cache import load_check
+
+        if time.monotonic() - self._read_at >= REFRESH_S:
+            self._read_at = time.monotonic()
+            found = load_check(self.scenario)
+            if found is not None:
+                self._last = (found[0], found[1])
+        return self._last
+
+    def focus(self, keys) -> None:
+        from parsec_tui.planning.feasibility_cache import write_focus
+
+        write_focus(self.scenario, keys)
 
 
 def planned_key(constraint: Any) -> str:
@@ -44,16 +72,20 @@ class FailedPlanSamples:
 
 class PlanGrounding:
     def __init__(self, problem: PlanningProblem, failed: PlanResult, samples: int = GROUNDING_SAMPLES, *,
-                 feasibility: dict | None = None, live: bool = False, sampled: FailedPlanSamples | None = None):
+                 feasibility: dict | None = None, live: bool = False, sampled: FailedPlanSamples | None = None,
+                 check: "RunningCheck | None" = None):
         """``feasibility``: key -> ``feasibility.Verdict`` (the check, for the plan with no
         constraint added); ``live``: a proposal with a value the check did not plan is
         re-planned for its preview (~0.1-0.3 s per question; off in eval, where nobody
-        reads the question)."""
+        reads the question); ``check``: a check still running, whose verdicts are read
+        as they arrive (and told which candidates the dialogue looks at)."""
         if failed.trajectory is None:
             raise ValueError("grounding needs a solved (if failed) trajectory")
         self.problem = problem
         self.failed = failed
         self.feasibility: dict = dict(feasibility or {})
+        self.check = check
+        self.checking = feasibility is not None or check is not None  # a check is (being) made
         self.live = live
         self._replanned: dict[str, float | None] = {}
         if sampled is None:
@@ -116,17 +148,32 @@ class PlanGrounding:
         feasibility check, ``planning.feasibility``)? None when it was not checked, or
         when its value is one the check's verdict does not cover (stricter than a
         feasible limit, milder than an infeasible one)."""
-        found = self.feasibility.get(constraint.key)
+        found = self._verdicts().get(constraint.key)
         if found is None:
             return None
         lifted = constraint.lifted_types(self.problem.domain) if self.problem.domain is not None else []
         value = constraint.value(lifted[0]) if len(lifted) == 1 else None
         return found.holds_for(value)
 
-    def with_feasibility(self, table: dict, live: bool = False) -> "PlanGrounding":
+    def with_feasibility(self, table: dict, live: bool = False, check: "RunningCheck | None" = None
+                         ) -> "PlanGrounding":
         """This evidence plus the feasibility check (which only holds for the plan it was
         made from: the run with no constraint added); the samples and measurements are shared."""
-        return PlanGrounding(self.problem, self.failed, feasibility=table, live=live, sampled=self.sampled)
+        return PlanGrounding(self.problem, self.failed, feasibility=table, live=live, sampled=self.sampled,
+                             check=check)
+
+    def _verdicts(self) -> dict:
+        if self.check is not None:
+            table, complete = self.check.table()
+            self.feasibility = table
+            if complete:
+                self.check = None
+        return self.feasibility
+
+    def focus(self, constraints) -> None:
+        """The dialogue is looking at these candidates, best first: a running check plans them next."""
+        if self.check is not None:
+            self.check.focus([c.key for c in constraints])
 
     def _replan(self, constraint: Any) -> float | None:
         """The constraint's quantity after planning with it alone (None if infeasible);
@@ -146,7 +193,11 @@ class PlanGrounding:
             return None
         model = self.problem.model(constraint)
         worst, violated = out
-        screened = self.feasibility.get(constraint.key)
+        screened = self._verdicts().get(constraint.key)
+        replans = screened is not None and self.live and violated  # its own value is re-planned below
+        if violated is not False and self.checking and self.feasible(constraint) is None and not replans:
+            return (self._measured_words(model, worst, violated) + " I have not checked yet whether I can "
+                    "do this and still do the task.")
         if violated is not False and self.feasible(constraint) is False:
             return ("I could not find a motion that does this and still does the task (not even with the "
                     "loosest limit I would expect), so adding it would likely make planning fail.")
@@ -161,6 +212,9 @@ class PlanGrounding:
         if after is not None:
             return (f"I re-planned with it: the {model.quantity} becomes {model.format(after)} "
                     f"(it was {model.format(worst)}).")
+        return self._measured_words(model, worst, violated)
+
+    def _measured_words(self, model, worst: float, violated: bool | None) -> str:
         where = "during the action" if model.segment() != (0.0, 1.0) else "on the failed run"
         words = {"max": "reaches", "min": "gets down to"}[model.worst]
         sentence = f"{where.capitalize()}, the {model.quantity} {words} {model.format(worst)}"

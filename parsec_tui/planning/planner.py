@@ -423,7 +423,8 @@ class PlanningProblem:
                 # would try (so it is said as such, not as a time-out after seconds of searching).
                 faults.append(f"It is impossible to {self.render(item.constraint)}: the skill starts where "
                               f"the {model.quantity} is {model.format(model.measure(self.q_start, zero_v))}, "
-                              f"and its start is fixed. Try a looser value.")
+                              f"and its start is fixed. Try relaxing the value, making it a cost instead of a bound, "
+                              f"or removing it. The last good plan is kept.")
         return faults
 
     def _solver_fault(self, result, kto, active: list[ActiveConstraint]) -> str:

@@ -28,6 +28,9 @@ class ScenarioPlanner:
         return grounding_of(self.problem, plan)
 
     def with_feasibility(self, baseline: PlanResult, *, compute: bool, live: bool = True,
-                         on_compute: Callable[[], None] | None = None) -> PlanGrounding | None:
-        """``live``: a proposal whose value the check did not plan is re-planned for its preview."""
-        return attach(self.problem, baseline, self.scenario, compute=compute, live=live, on_compute=on_compute)
+                         on_compute: Callable[[], None] | None = None, running: bool = False
+                         ) -> PlanGrounding | None:
+        """``live``: a proposal whose value the check did not plan is re-planned for its preview;
+        ``running``: a check is being made in another process (its verdicts are read as they come)."""
+        return attach(self.problem, baseline, self.scenario, compute=compute, live=live, on_compute=on_compute,
+                      running=running)

@@ -63,7 +63,7 @@ class Planner(Protocol):
         """Evidence from ``plan`` for a dialogue; None without a trajectory."""
 
     def with_feasibility(self, baseline: PlanResult, *, compute: bool, live: bool = True,
-                         on_compute: Callable[[], None] | None = None) -> Grounding | None:
+                         on_compute: Callable[[], None] | None = None, running: bool = False) -> Grounding | None:
         """The baseline's evidence plus the feasibility check (from its cache, or computed
         now with ``compute``), or the plain evidence when there is none."""
 

@@ -161,5 +161,5 @@ def grounding(planner: Any, result: Any, scenario: Any = None) -> Any:
     if result is None or planner is None or not hasattr(planner, "grounding"):
         return None
     if scenario is not None and not getattr(result, "constraints", None):
-        return planner.with_feasibility(result, compute=False)
+        return planner.with_feasibility(result, compute=False, running=feasibility_running())
     return planner.grounding(result)

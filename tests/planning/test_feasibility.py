@@ -155,3 +155,44 @@ def test_an_unwritable_cache_dir_is_said_once(pouring_check, tmp_path, monkeypat
     assert feasibility_cache.save(scenario, table) is None
     notices = feasibility_cache.take_notices()
     assert len(notices) == 1 and "cannot write the feasibility cache" in notices[0]
+
+
+def test_the_check_in_worker_processes_gives_the_same_verdicts_and_writes_as_it_goes(pouring_check, tmp_path,
+                                                                                      monkeypatch):
+    scenario, problem, baseline, table = pouring_check
+    monkeypatch.setenv("PARSEC_CACHE_DIR", str(tmp_path))
+    seen = []
+    parallel = feasibility.run_check(scenario, jobs=2, problem=problem, baseline=baseline,
+                                     progress=lambda done, total: seen.append((done, total)), only=KEYS)
+    assert {k: (v.feasible, v.planned) for k, v in parallel.items()} == \
+        {k: (v.feasible, v.planned) for k, v in table.items()}
+    assert seen[-1] == (len(KEYS), len(KEYS))
+    found = feasibility_cache.load_check(scenario)
+    assert found is not None and found[1]  # complete
+    assert feasibility_cache.load_cached(scenario) == parallel
+
+
+def test_the_dialogues_focus_is_checked_first():
+    order = ["a", "b", "c", "d"]
+    assert feasibility.next_candidate(order, (), set()) == "a"
+    assert feasibility.next_candidate(order, ("c", "zzz"), set()) == "c"
+    assert feasibility.next_candidate(order, ("c",), {"c"}) == "a"
+    assert feasibility.next_candidate(order, (), set(order)) is None
+
+
+def test_a_partial_check_says_what_it_has_not_checked_yet(pouring_check, tmp_path, monkeypatch):
+    scenario, problem, baseline, table = pouring_check
+    monkeypatch.setenv("PARSEC_CACHE_DIR", str(tmp_path))
+    bowl_only = {"above(cup, bowl)": table["above(cup, bowl)"]}
+    feasibility_cache.save(scenario, bowl_only, complete=False)
+    g = feasibility.attach(problem, baseline, scenario, running=True)
+    vase = scenario.domain.constraint("above(cup, vase)")
+    assert g.feasible(vase) is None and "not checked yet" in g.preview(vase)
+    assert g.feasible(scenario.domain.constraint("above(cup, bowl)")) is True
+    g.focus([vase])  # the running check is told what the dialogue looks at
+    assert feasibility_cache.read_focus(scenario) == ("above(cup, vase)",)
+    from parsec_tui.planning import grounding as grounding_module
+
+    monkeypatch.setattr(grounding_module, "REFRESH_S", 0.0)  # read the file again at once
+    feasibility_cache.save(scenario, table, complete=True)  # the check finishes while the person reads
+    assert g.feasible(vase) is False

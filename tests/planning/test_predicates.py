@@ -89,13 +89,16 @@ def test_min_distance_between_static_things_is_constant(problem):
     assert not model.holds_at(p.q_start)  # Alex's hands rest on the laptop
 
 
-def test_max_distance_is_between_reference_points(problem):
+def test_max_distance_is_the_gap_between_the_geometries(problem):
+    """"Keep the cup within 20 cm of the bowl": the gap between them, not between their centres."""
     p = problem("pouring")
     model = p.model(constraint("pouring", "max_distance(cup, bowl, distance)", distance=0.2))
     bowl = p.world.point("bowl", p.q_start)
     near = cup_at(p, [bowl[0] + 0.1, bowl[1], bowl[2] + 0.1])
     far = cup_at(p, [bowl[0], bowl[1] - 0.4, bowl[2] + 0.1])
-    assert model.measure(near) == pytest.approx(math.hypot(0.1, 0.1), abs=0.01)
+    gap = model.measure(near)
+    assert gap == pytest.approx(p.world.signed_distance("cup", "bowl", near))
+    assert gap < math.hypot(0.1, 0.1) - 0.02  # the rims are closer than the centres
     assert model.holds_at(near) and not model.holds_at(far)
 
 

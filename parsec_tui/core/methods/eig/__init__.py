@@ -57,6 +57,7 @@ from __future__ import annotations
 
 from __future__ import annotations
 
+import logging
 import re
 from collections.abc import Sequence
 
@@ -71,6 +72,9 @@ from parsec_tui.core.methods.eig.search import ACCEPT, MAX_ASKS, USER_PRIOR, Sea
 from parsec_tui.core.methods.eig.values import value_from_sentence
 from parsec_tui.core.state import DialogueState
 from parsec_tui.core.text import OBJECT_PRONOUNS, STOP_WORDS, words
+from parsec_tui.logs import record
+
+log = logging.getLogger(__name__)
 
 USER_PRIOR_ROBUST = np.array([0.8, 0.2])  # eig-robust expects more careless answers
 ACCEPT_ROBUST = 0.97  # eig-robust: for users whose answers may be wrong
@@ -102,6 +106,7 @@ class _PosteriorMethod(QueryMethod):
                         accept=self.accept, user_prior=np.array(self.user_prior),
                         reask_only_contradicted=self.reask_only_contradicted, max_asks=self.max_asks)
         state.leaf_ranking = ranking(search)
+        _focus(state)
         found: list[Constraint] = []
         first = yield from run_search(state, search, values_for)
         if first is None:
@@ -145,6 +150,20 @@ class _PosteriorMethod(QueryMethod):
                 state.lexicon.teach(state.domain, [word], [element], scene_specific=scene_specific)
         return resolved
 
+
+
+FOCUS = 24  # the leaves a running feasibility check is asked to plan next
+
+
+def _focus(state: DialogueState) -> None:
+    """Tell the grounding which leaves the posterior ranks highest (optional: a running
+    feasibility check plans those next, so the verdicts this dialogue needs come first)."""
+    focus = getattr(state.grounding, "focus", None)
+    if callable(focus) and state.leaf_ranking is not None:
+        try:
+            focus([node.constraint for node, _ in state.leaf_ranking()[:FOCUS]])
+        except Exception as exc:  # noqa: BLE001 - a focus that fails only leaves the check's order
+            record(log, "grounding focus", exc)
 
 
 def further_clauses(explanation: str) -> list[str]:

@@ -1,0 +1,113 @@
+"""Feasibility-check benchmark: ``python -m bench.feasibility_bench [SCENARIO ...] [--jobs N] [--json FILE]``.
+
+For each scenario, the check is run from nothing (an empty cache dir of its own) the way
+the TUI runs it when a scenario opens (``parsec-tui feasibility``: worker processes,
+likeliest candidates first, the partial table written as it grows), and this measures,
+from the start:
+
+- first verdict: the first verdict readable from the cache (what a dialogue can use);
+- first useful: every intended constraint's verdict readable (the one the person means,
+  ranked high by what the failed plan shows);
+- whole: every candidate checked;
+- idle estimate: the parent's CPU time plus the workers' CPU time spread over the cores
+  (what "whole" would be on this machine idle; CPU seconds stretch less under load than
+  wall seconds, but do stretch: caches are shared).
+
+Targets (issue 14.4): first useful <= 5 s, whole <= 30 s, on this machine idle. The load
+average is printed with every number: on a shared, loaded machine the times stretch.
+Not a test: numbers depend on the machine.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import resource
+import statistics
+import tempfile
+import threading
+import time
+
+from parsec_tui.scenario import load_scenario
+
+SCENARIOS = ("handoff", "pouring", "cleaning", "bottle_to_sam", "soup_low", "under_shelf", "tea_and_face",
+             "over_laptop", "child_nearby")
+TARGET_FIRST_USEFUL_S, TARGET_WHOLE_S = 5.0, 30.0
+
+
+def measure(name: str, jobs: int) -> dict:
+    from parsec_tui.planning import feasibility, feasibility_cache
+
+    scenario = load_scenario(name)
+    intended = {c.key for c in scenario.intended}
+    folder = tempfile.mkdtemp(prefix="parsec-feasibility-bench-")
+    os.environ["PARSEC_CACHE_DIR"] = folder
+    seen: dict[str, float] = {}
+    started = time.perf_counter()
+    done = threading.Event()
+
+    def watch() -> None:  # what a dialogue would read, as it would read it: the cache file
+        while not done.is_set():
+            found = feasibility_cache.load_check(scenario)
+            if found is not None:
+                now = time.perf_counter() - started
+                seen.setdefault("first verdict", now)
+                if intended and all(k in found[0] for k in intended):
+                    seen.setdefault("first useful", now)
+            time.sleep(0.05)
+
+    watcher = threading.Thread(target=watch, daemon=True)
+    watcher.start()
+    load_before = os.getloadavg()[0]
+    children_before = resource.getrusage(resource.RUSAGE_CHILDREN)
+    self_before = time.process_time()
+    table = feasibility.run_check(scenario, jobs)
+    whole = time.perf_counter() - started
+    children = resource.getrusage(resource.RUSAGE_CHILDREN)
+    worker_cpu = (children.ru_utime - children_before.ru_utime) + (children.ru_stime - children_before.ru_stime)
+    parent_cpu = time.process_time() - self_before
+    done.set()
+    watcher.join()
+    intended_checked = [k for k in intended if k in table]
+    return {"scenario": name, "jobs": jobs, "candidates": len(table),
+            "first_verdict_s": seen.get("first verdict"),
+            "first_useful_s": seen.get("first useful") if intended_checked else None,
+            "intended_checked": intended_checked, "whole_s": whole,
+            "worker_cpu_s": round(worker_cpu, 2), "parent_cpu_s": round(parent_cpu, 2),
+            # what the whole check would take with the workers' CPU time spread over idle cores
+            "whole_idle_estimate_s": round(parent_cpu + worker_cpu / min(jobs, os.cpu_count() or 1), 1),
+            "load_before": round(load_before, 2), "load_after": round(os.getloadavg()[0], 2)}
+
+
+def main(argv=None) -> int:
+    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    p.add_argument("scenarios", nargs="*", default=list(SCENARIOS))
+    p.add_argument("--jobs", type=int, default=max(1, min(os.cpu_count() or 1, 4)))
+    p.add_argument("--json", metavar="FILE")
+    args = p.parse_args(argv)
+    rows = []
+    print(f"{'scenario':14} {'cands':>5} {'first':>7} {'useful':>7} {'whole':>7} {'idle est':>8}  load   "
+          f"({args.jobs} workers, {os.cpu_count()} cores)")
+    for name in args.scenarios:
+        row = measure(name, args.jobs)
+        rows.append(row)
+        fmt = lambda v: "   n/a" if v is None else f"{v:6.1f}s"  # noqa: E731
+        print(f"{name:14} {row['candidates']:5d} {fmt(row['first_verdict_s'])} {fmt(row['first_useful_s'])} "
+              f"{fmt(row['whole_s'])} {row['whole_idle_estimate_s']:7.1f}s  "
+              f"{row['load_before']:.1f}->{row['load_after']:.1f}", flush=True)
+    useful = [r["first_useful_s"] for r in rows if r["first_useful_s"] is not None]
+    wholes = [r["whole_s"] for r in rows]
+    if useful:
+        print(f"first useful: median {statistics.median(useful):.1f} s, worst {max(useful):.1f} s "
+              f"(target <= {TARGET_FIRST_USEFUL_S:g} s idle)")
+    print(f"whole check: median {statistics.median(wholes):.1f} s, worst {max(wholes):.1f} s "
+          f"(target <= {TARGET_WHOLE_S:g} s idle)")
+    if args.json:
+        with open(args.json, "w") as f:
+            json.dump(rows, f, indent=1)
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
