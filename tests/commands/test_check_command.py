@@ -1,0 +1,51 @@
+"""parsec-tui check: ready, not ready (said why) and unusable scenario files, by exit code."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+
+from parsec_tui.cli import main
+
+SCENARIOS = Path(__file__).resolve().parents[2] / "scenarios"
+
+
+def _copy(tmp_path, name, old, new) -> Path:
+    text = (SCENARIOS / f"{name}.yaml").read_text()
+    text = text.replace("domain: domains/", f"domain: {SCENARIOS}/domains/")
+    assert old in text
+    path = tmp_path / f"{name}_edited.yaml"
+    path.write_text(text.replace(old, new))
+    return path
+
+
+def test_a_ready_scenario_exits_0_with_its_failed_intent_and_fix(capsys):
+    rc = main(["check", "soup_low", "--no-fixes", "--json"])
+    record = json.loads(capsys.readouterr().out)
+    assert rc == 0 and record["ready"] is True and record["problems"] == []
+    assert record["baseline"]["intent_ok"] is False
+    assert record["intended"]["plan"]["success"] is True
+    assert record["intended"]["constraints"] == ["max_distance(bowl, table, distance)"]
+
+
+def test_an_intent_the_baseline_already_meets_is_not_ready(tmp_path, capsys):
+    path = _copy(tmp_path, "soup_low", '{holds: "max_distance(bowl, table)", at_most: 20 cm}',
+                 '{holds: "max_distance(bowl, table)", at_most: 200 cm}')
+    rc = main(["check", str(path), "--no-fixes"])
+    out = capsys.readouterr().out
+    assert rc == 1
+    assert "NOT READY" in out and "already does what the intent asks" in out
+
+
+@pytest.mark.parametrize("old,new,field", [
+    ('{holds: "below(cup, shelf)"}', '{holds: "below(cup, attic)"}', "intent.require"),
+    ('{never: "above(cup, shelf)"}', '{never: "above(cup, shelf)", at_most: 3 cm}', "intent.require"),
+])
+def test_a_bad_intent_is_one_line_naming_the_field_exit_2(tmp_path, capsys, old, new, field):
+    path = _copy(tmp_path, "under_shelf", old, new)
+    rc = main(["check", str(path), "--no-fixes"])
+    err = capsys.readouterr().err
+    assert rc == 2 and "Traceback" not in err
+    assert str(path) in err and field in err
