@@ -7,8 +7,6 @@ from pathlib import Path
 def run_tui(scenario_path: str | Path = "handoff", method: str | None = None,
             seed: int = 0) -> int:
     """Open the TUI on a scenario (a path, or a name from scenarios/); returns the exit code."""
-    import sys
-
     from parsec_tui.core.methods import DEFAULT_METHOD, get_method
 
     method = method or DEFAULT_METHOD
@@ -22,16 +20,6 @@ def run_tui(scenario_path: str | Path = "handoff", method: str | None = None,
     app = ParsecApp(scenario_path, method=method, seed=seed,
                     lexicon=UserLexicon(scenario=Path(str(scenario_path)).stem if scenario_path else None))
     result = app.run()
-    code = int(app.return_code or result or 0)  # 1 after an internal error
-    import os
-    import threading
-
-    from .app import WORKER_THREAD
-
-    if any(t.name == WORKER_THREAD and t.is_alive() for t in threading.enumerate()):
-        # A plan or WordNet is still loading in a daemon thread: leave now rather than
-        # finalise the interpreter under it (the transcript is already on disk).
-        sys.stdout.flush()
-        sys.stderr.flush()
-        os._exit(code)
-    return code
+    # The background steps run in daemon threads and the planner in its own process (stopped
+    # on quit): nothing keeps the interpreter up.
+    return int(app.return_code or result or 0)  # 1 after an internal error

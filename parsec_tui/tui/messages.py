@@ -1,64 +1,84 @@
-"""Messages the workers post to the app (module level, like harlequin: they bubble up to the App)."""
+"""Messages the background steps post to the repair screen (harlequin's ``messages.py``):
+typed payloads, the heavy types imported for type checking only."""
+
 from __future__ import annotations
 
-from typing import Any
+from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 from textual.message import Message
 
+if TYPE_CHECKING:
+    from parsec_tui.core.feedback import FeedbackScorer
+    from parsec_tui.core.tree import Node, ParsecTree
+    from parsec_tui.core.turns import Question
+    from parsec_tui.scenario import Scenario
+    from parsec_tui.session.repair import DialogueEnd, PlanStep
 
+    from .ports import Planner, Session
+
+
+@dataclass
 class ScenarioLoaded(Message):
-    def __init__(self, scenario: Any, tree: Any) -> None:
-        super().__init__()
-        self.scenario = scenario
-        self.tree = tree
+    scenario: Scenario
+    tree: ParsecTree
 
 
+@dataclass
 class ScorerReady(Message):
-    def __init__(self, scorer: Any) -> None:
-        super().__init__()
-        self.scorer = scorer
+    """WordNet and the quantity reader are loaded: explanations can be read."""
+
+    scorer: FeedbackScorer
 
 
-class PlannerReady(Message):
-    def __init__(self, planner: Any) -> None:
-        super().__init__()
-        self.planner = planner
+@dataclass
+class SessionOpened(Message):
+    """The planner is up and the session exists (the trained skill is being planned)."""
+
+    session: Session
+    planner: Planner
 
 
+@dataclass
 class PlanProgress(Message):
     """Progress of the running plan, 0..1 (queued updates collapse)."""
 
-    def __init__(self, fraction: float, text: str = "") -> None:
-        super().__init__()
-        self.fraction = fraction
-        self.text = text
+    fraction: float
+    text: str = ""
 
     def can_replace(self, message: Message) -> bool:
         return isinstance(message, PlanProgress)
 
 
-class PlanFinished(Message):
-    def __init__(self, result: Any, baseline: bool, seconds: float) -> None:
-        super().__init__()
-        self.result = result
-        self.baseline = baseline
-        self.seconds = seconds
+@dataclass
+class Planned(Message):
+    """A plan finished (the trained skill's, or a re-plan); ``step`` says what it did to the session."""
+
+    step: PlanStep
 
 
-class DialogueStep(Message):
-    """The engine moved: a new question, or the dialogue ended (question is None)."""
+@dataclass
+class Turned(Message):
+    """The dialogue moved: the next question, or its end (read in the step thread)."""
 
-    def __init__(self, dialogue: Any, question: Any, answered: tuple[str, Any] | None = None) -> None:
-        super().__init__()
-        self.dialogue = dialogue
-        self.question = question
-        self.answered = answered  # (what the person said, the Answer) that led here
+    turn: Question | DialogueEnd
+    said: str | None = None  # the answer that led here (None: an explanation started it)
+    candidates: tuple[str, ...] = ()  # the best-ranked open constraints, in words for the tree pane
+    marks: tuple[tuple[Node, str], ...] = ()  # (asked node, "yes" | "no" | "unsure") to mark in the tree
+    recognised: bool | None = None  # did the explanation's words score anything (None: not an explanation)
 
 
-class BackgroundFailed(Message):
-    """A worker hit an error; ``text`` is one line fit for the user."""
+@dataclass
+class ConstraintsChanged(Message):
+    """A constraint was taken back or changed by the person (undo, remove, bound/cost)."""
 
-    def __init__(self, what: str, text: str) -> None:
-        super().__init__()
-        self.what = what
-        self.text = text
+    note: str
+    closed_question: bool = False  # an open question was set aside
+
+
+@dataclass
+class StepFailed(Message):
+    """A step stopped on an error: ``text`` is one line fit for the person."""
+
+    what: str  # "scenario" | "planner" | "scorer" | "answer" | "step"
+    text: str

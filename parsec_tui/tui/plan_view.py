@@ -1,36 +1,34 @@
-"""What the TUI shows of a planner result (an adapter: the planner's PlanResult stays theirs)."""
+"""What the TUI shows of a plan: plain words and formatted metrics, from the plan's data.
+
+The metric rendering is driven by the metric's name: a few names have a label of their
+own, any other name is shown by its unit suffix (``_deg`` degrees, ``_m`` centimetres,
+``_m_s`` cm/s, ``_s`` seconds), so a metric a scenario adds shows without code here.
+"""
+
 from __future__ import annotations
 
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
-from typing import Any, Sequence
+
+from .ports import MetricLimit, Plan
 
 
 @dataclass(frozen=True)
-class Series:
-    name: str  # "tilt of the cup"
-    unit: str  # "°"
-    times: Sequence[float]
-    values: Sequence[float]
-    limit: float | None = None  # the intent's bound, drawn as a line
+class MetricView:
+    label: str  # "largest cup tilt"
+    unit: str  # the unit shown: "°", "cm", "cm/s", "s", ""
+    factor: float  # SI -> shown
+    series: str | None = None  # the key of its time series in ``Plan.samples``
 
 
-@dataclass(frozen=True)
-class PlanSummary:
-    success: bool
-    headline: str  # plain words: "the cup tilted 44° — it would spill"
-    metrics: dict[str, str] = field(default_factory=dict)  # name -> formatted value
-    violations: tuple[str, ...] = ()
-    fault: str | None = None  # the planner could not run (not: the plan failed)
-    series: Series | None = None
-
-
-# The planner's metric names -> (label, unit, SI-to-shown factor, series key in PlanResult.samples)
-METRIC_VIEW = {
-    "max_cup_tilt_deg": ("largest cup tilt", "°", 1.0, "cup_tilt_deg"),
-    "closest_to_person_m": ("closest to the person", "cm", 100.0, "distance_to_person_m"),
-    "pour_offset_m": ("pour off the target's centre", "cm", 100.0, "offset_from_target_m"),
-    "duration_s": ("duration", "s", 1.0, None),
+# Labels of the planner's own metric names (planning.spec.METRICS) and their time series.
+NAMED = {
+    "max_cup_tilt_deg": MetricView("max cup tilt", "°", 1.0, "cup_tilt_deg"),
+    "closest_to_person_m": MetricView("closest to person", "cm", 100.0, "distance_to_person_m"),
+    "pour_offset_m": MetricView("pour off centre", "cm", 100.0, "offset_from_target_m"),
+    "duration_s": MetricView("duration", "s", 1.0),
 }
+SUFFIXES = (("_m_s", "cm/s", 100.0), ("_deg", "°", 1.0), ("_m", "cm", 100.0), ("_s", "s", 1.0))
 SERIES_NAMES = {
     "cup_tilt_deg": "cup tilt",
     "distance_to_person_m": "distance to the person",
@@ -38,92 +36,114 @@ SERIES_NAMES = {
 }
 
 
-def summarize(result: Any) -> PlanSummary:
-    """Read a planning result duck-typed (parsec_tui.planning's PlanResult, or a test double)."""
-    success = bool(getattr(result, "success", False))
-    fault = getattr(result, "fault", None)
-    violations = tuple(str(v) for v in (getattr(result, "violations", None) or ()))
-    solver_ok = getattr(result, "solver_success", True)
-    metrics_raw = dict(getattr(result, "metrics", None) or {})
-    headline = getattr(result, "headline", None)
-    if not headline:
-        if success:
-            headline = _intent_words(result, metrics_raw) or _metrics_words(metrics_raw) or "the skill works"
-        elif violations and solver_ok:
-            headline = "; ".join(violations[:2])  # a plan exists but breaks the intent or a constraint
-        else:
-            headline = str(fault or "the planner found no plan")
-    # A "fault" for the UI is a plan that could not be made at all (infeasible, timeout,
-    # cancelled, bad encoding); a plan that exists but still fails is not a fault.
-    is_fault = (not success) and not (violations and solver_ok)
-    views = views_of(result)
-    metrics = {}
-    for name, value in metrics_raw.items():
-        label, unit, factor, _ = views.get(name, (name, "", 1.0, None))
-        metrics[label] = _fmt(value, unit, factor)
-    return PlanSummary(success, str(headline), metrics, violations,
-                       str(fault) if (is_fault and fault) else None, _series(result))
+Views = Mapping[str, tuple[str, str, float, "str | None"]]  # name -> (label, unit, factor, series)
 
 
-def views_of(result: Any) -> dict[str, tuple]:
-    """How each metric is shown: the planner says it for the metrics it names after a
-    scenario's intent (``metric_views``); the fixed ones are known here."""
-    return {**METRIC_VIEW, **dict(getattr(result, "metric_views", None) or {})}
+def views_of(plan: Plan) -> Views:
+    """The views the planner gives for the metrics it names after a scenario's intent
+    (``PlanResult.metric_views``: "largest tilt of the cup"); plans without any have none."""
+    views = getattr(plan, "metric_views", None)
+    return views if isinstance(views, Mapping) else {}
 
 
-def _intent_words(result: Any, metrics: dict[str, float]) -> str:
-    """'largest cup tilt 11° (at most 25°)' for each metric the scenario's intent checks."""
-    problem = getattr(result, "problem", None)
-    checks = getattr(getattr(problem, "intent", None), "checks", ()) or ()
-    views = views_of(result)
+def metric_view(name: str, views: Views | None = None) -> MetricView:
+    if views and name in views:
+        label, unit, factor, series = views[name]
+        return MetricView(str(label), str(unit), float(factor), series)
+    if name in NAMED:
+        return NAMED[name]
+    for suffix, unit, factor in SUFFIXES:
+        if name.endswith(suffix):
+            return MetricView(name[: -len(suffix)].replace("_", " "), unit, factor, name)
+    return MetricView(name.replace("_", " "), "", 1.0, name)
+
+
+def fmt(value: float, view: MetricView) -> str:
+    shown = value * view.factor
+    text = f"{shown:.0f}" if abs(shown) >= 10 else f"{shown:.1f}"
+    return f"{text}°" if view.unit == "°" else f"{text} {view.unit}".strip()
+
+
+def limit_words(limit: MetricLimit, views: Views | None = None) -> str:
+    """'≤ 25°', '≥ 30 cm'."""
+    view = metric_view(limit.metric, views)
+    if limit.at_most is not None:
+        return f"≤ {fmt(limit.at_most, view)}"
+    if limit.at_least is not None:
+        return f"≥ {fmt(limit.at_least, view)}"
+    return ""
+
+
+@dataclass(frozen=True)
+class Series:
+    name: str  # "cup tilt"
+    unit: str  # "°"
+    times: Sequence[float]
+    values: Sequence[float]
+    limit: float | None = None  # the intent's bound, drawn as a line
+
+
+@dataclass(frozen=True)
+class MetricCell:
+    text: str  # "62°"
+    ok: bool | None  # against the intent's limit; None when the intent does not check it
+
+
+@dataclass(frozen=True)
+class PlanSummary:
+    success: bool
+    headline: str  # plain words: "the cup tilts up to 62° (at most 25° is acceptable)"
+    metrics: dict[str, MetricCell] = field(default_factory=dict)  # label -> value
+    limits: dict[str, str] = field(default_factory=dict)  # label -> "≤ 25°"
+    fault: str | None = None  # no motion at all (infeasible, cancelled, a planner fault)
+    series: Series | None = None
+
+
+def summarize(plan: Plan, limits: Sequence[MetricLimit] = ()) -> PlanSummary:
+    checks = {limit.metric: limit for limit in limits}
+    views = views_of(plan)
+    violations = list(plan.violations)
+    if plan.success:
+        headline = _metric_words(plan.metrics, limits, views) or "the skill works"
+    elif violations and plan.solver_success:
+        headline = "; ".join(violations[:2])  # a motion exists but breaks the intent or a constraint
+    else:
+        headline = plan.fault or "the planner found no motion"
+    metrics: dict[str, MetricCell] = {}
+    shown_limits: dict[str, str] = {}
+    ordered = [name for name in checks if name in plan.metrics] + [n for n in plan.metrics if n not in checks]
+    for name in ordered:
+        view = metric_view(name, views)
+        value = float(plan.metrics[name])
+        limit = checks.get(name)
+        metrics[view.label] = MetricCell(fmt(value, view), None if limit is None else limit.holds(value))
+        if limit is not None:
+            shown_limits[view.label] = limit_words(limit, views)
+    # a fault is no motion at all (infeasible, cancelled, a planner fault), not a motion that fails
+    no_motion = not plan.success and not (plan.solver_success and violations)
+    fault = (plan.fault or headline) if no_motion else None
+    return PlanSummary(plan.success, headline, metrics, shown_limits, fault, _series(plan, limits, views))
+
+
+def _metric_words(metrics: Mapping[str, float], limits: Sequence[MetricLimit], views: Views) -> str:
+    """'largest cup tilt 11° (≤ 25°)' for each metric the intent checks."""
     parts = []
-    for check in checks:
-        name = getattr(check, "metric", "")
-        if name in metrics and name in views:
-            label, unit, factor, _ = views[name]
-            limit, word = (check.at_most, "at most") if check.at_most is not None else (check.at_least, "at least")
-            bound = f" ({word} {_fmt(limit, unit, factor)})" if limit is not None else ""
-            parts.append(f"{label} {_fmt(metrics[name], unit, factor)}{bound}")
+    for limit in limits:
+        if limit.metric in metrics:
+            view = metric_view(limit.metric, views)
+            parts.append(f"{view.label} {fmt(float(metrics[limit.metric]), view)} ({limit_words(limit, views)})")
     return ", ".join(parts)
 
 
-def _metrics_words(metrics: dict[str, float]) -> str:
-    parts = []
-    for name, value in metrics.items():
-        if name in METRIC_VIEW:
-            label, unit, factor, _ = METRIC_VIEW[name]
-            parts.append(f"{label} {_fmt(value, unit, factor)}")
-    return ", ".join(parts)
-
-
-def _series(result: Any) -> Series | None:
-    raw = getattr(result, "series", None)
-    if raw is not None:  # a ready series (test doubles)
-        try:
-            return Series(str(raw.name), str(raw.unit), list(raw.times), list(raw.values), raw.limit)
-        except (AttributeError, TypeError):
-            return None
-    samples = getattr(result, "samples", None) or {}
+def _series(plan: Plan, limits: Sequence[MetricLimit], views: Views) -> Series | None:
+    samples = plan.samples
     if "t" not in samples:
         return None
-    # The intent's first check picks the metric to plot (tilt for handoff, distance for cleaning).
-    problem = getattr(result, "problem", None)
-    checks = getattr(getattr(problem, "intent", None), "checks", ()) or ()
-    views = views_of(result)
-    for check in checks:
-        view = views.get(getattr(check, "metric", ""))
-        if view and view[3] in samples:
-            label, unit, factor, key = view
-            limit = check.at_most if check.at_most is not None else check.at_least
-            return Series(SERIES_NAMES.get(key, label), unit, list(samples["t"]),
-                          [v * factor for v in samples[key]],
-                          None if limit is None else limit * factor)
+    for limit in limits:  # the intent's first plotted metric (tilt for handoff, distance for cleaning)
+        view = metric_view(limit.metric, views)
+        if view.series and view.series in samples:
+            bound = limit.at_most if limit.at_most is not None else limit.at_least
+            return Series(SERIES_NAMES.get(view.series, view.label), view.unit, list(samples["t"]),
+                          [v * view.factor for v in samples[view.series]],
+                          None if bound is None else bound * view.factor)
     return None
-
-
-def _fmt(value: Any, unit: str = "", factor: float = 1.0) -> str:
-    if isinstance(value, (int, float)):
-        shown = value * factor
-        text = f"{shown:.0f}" if abs(shown) >= 10 else f"{shown:.1f}"
-        return f"{text}°" if unit == "°" else f"{text} {unit}".strip()
-    return str(value)

@@ -7,45 +7,38 @@ import os
 import numpy as np
 import pytest
 from textual.app import App
-from textual.binding import Binding
-from textual.containers import Vertical
 from textual.widgets import Input
 
 from parsec_tui.speech import FakeAudioSource, MicrophoneUnavailable
+from parsec_tui.tui.widgets.answer_bar import AnswerBar, Prompt
 from parsec_tui.tui.widgets.push_to_talk import CONFIRMING, IDLE, PushToTalk
 
 
 class _Question:
-    kind, lifted_type, unit, proposed, node = "yes_no", None, None, None, None
-
-
-class _Bar(Vertical):
-    """The answer bar's one method push-to-talk calls: a used answer."""
-
-    def submit_spoken(self, text):
-        self.app.submitted.append(text)
+    kind, lifted_type, unit, proposed, node, text = "yes_no", None, None, None, None, "Is it about the cup?"
 
 
 class TalkApp(App):
-    """The slice of the parsec app push-to-talk touches: an answer bar with its input."""
-
-    BINDINGS = [Binding("f2", "talk", "Talk", priority=True)]
+    """The slice of the parsec app push-to-talk touches: the answer bar it sits in."""
 
     def __init__(self, speech_factory=None, source_factory=None):
         super().__init__()
         self.speech_factory, self.source_factory = speech_factory, source_factory
-        self.phase, self.question, self.scenario = "explain", None, None
         self.heard = []
         self.notices = []
         self.submitted = []
 
     def compose(self):
-        with _Bar(id="answer-bar"):
-            yield Input(id="answer-input")
-            yield PushToTalk(speech_factory=self.speech_factory, source_factory=self.source_factory)
+        yield AnswerBar(id="answer-bar")
 
-    def action_talk(self):
-        self.query_one(PushToTalk).toggle()
+    def on_mount(self):
+        widget = self.query_one(PushToTalk)
+        widget.speech_factory = self.speech_factory or widget.speech_factory
+        widget.source_factory = self.source_factory
+        self.query_one(AnswerBar).ask(Prompt("explain"))
+
+    def on_answer_bar_submitted(self, message):
+        self.submitted.append(message.text)
 
     def on_push_to_talk_heard(self, message):
         self.heard.append(message.transcript)
@@ -97,7 +90,7 @@ async def test_push_to_talk_puts_what_was_heard_in_the_answer_box(speak, shared_
 async def test_push_to_talk_listens_for_answers_while_a_question_is_pending(speak, shared_speech):
     app = TalkApp(shared_speech, lambda: FakeAudioSource(speak("nope")))
     async with app.run_test() as pilot:
-        app.phase, app.question = "asking", _Question()
+        app.query_one(AnswerBar).ask(Prompt("yes_no", _Question()))
         widget = app.query_one(PushToTalk)
         await pilot.press("f2")
         for _ in range(400):  # a grammar reading alone is never sure: it is asked back

@@ -1,67 +1,86 @@
-"""Stand-ins injected through ParsecApp's constructor (tests only; never shipped).
+"""Stand-ins injected through ParsecApp's constructor (tests only; never shipped). They
+implement the same ``tui.ports`` Protocols as the real objects (test_ports.py checks it).
 
 FakePlanner answers like a planner would for a scenario: the plan succeeds once every
-intended constraint is active with a value at least as strict as intended, a distance
-over 2 m is infeasible, and the intent metric is a short deterministic time series.
+intended constraint is active, a distance over 2 m is infeasible (no motion), and the
+tilt of the cup is a short deterministic time series. ``gate``: every plan with a
+constraint waits for it (a plan held in progress, for tests of what happens meanwhile).
 """
 from __future__ import annotations
 
 import threading
-from dataclasses import dataclass, field
+from collections.abc import Callable, Sequence
 
+from parsec_tui.core.domain import ActiveConstraint
+from parsec_tui.core.grounding import Grounding
+from parsec_tui.tui.planners import PlanHandle, PlanRecord
+from parsec_tui.tui.ports import MetricLimit
 
-@dataclass
-class FakeSeries:
-    name: str
-    unit: str
-    times: list[float]
-    values: list[float]
-    limit: float | None = None
-
-
-@dataclass
-class FakeResult:
-    success: bool
-    headline: str
-    metrics: dict = field(default_factory=dict)
-    violations: list = field(default_factory=list)
-    fault: str | None = None
-    series: FakeSeries | None = None
+LIMIT_DEG = 25.0
 
 
 class FakePlanner:
-    def __init__(self, scenario, delay: float = 0.0, fail_always: bool = False):
+    def __init__(self, scenario, delay: float = 0.0, fail_always: bool = False,
+                 gate: threading.Event | None = None, raise_on_constraints: str | None = None):
         self.scenario = scenario
         self.delay = delay
         self.fail_always = fail_always
+        self.gate = gate
+        self.raise_on_constraints = raise_on_constraints
         self.calls: list[list[str]] = []
+        self.waiting = threading.Event()  # set while a plan waits at the gate
+        self.closed = False
 
-    def plan(self, active, progress=None, cancelled=lambda: False):
+    def plan(self, active: Sequence[ActiveConstraint], *, progress: Callable[[float, str], None] | None = None,
+             cancelled: Callable[[], bool] | None = None, seed_from_last: bool = True) -> PlanRecord:
+        cancelled = cancelled or (lambda: False)
         constraints = [a.constraint for a in active]
-        self.calls.append([c.key for c in constraints])
+        keys = [c.key for c in constraints]
+        self.calls.append(keys)
+        if constraints and self.raise_on_constraints:
+            raise RuntimeError(self.raise_on_constraints)
+        if constraints and self.gate is not None:
+            self.waiting.set()
+            while not self.gate.wait(0.01):
+                if cancelled():
+                    break
+            self.waiting.clear()
         steps = 10
         for i in range(steps):
             if cancelled():
-                return FakeResult(False, "cancelled")
+                return PlanRecord.failed(active, "Planning was cancelled.")
             if progress:
-                progress((i + 1) / steps)
+                progress((i + 1) / steps, "solving")
             if self.delay:
                 threading.Event().wait(self.delay / steps)
-        keys = {c.key for c in constraints}
         for c in constraints:
             d = c.value("distance")
             if d is not None and d > 2.0:
-                return FakeResult(False, f"no plan can {c.render(self.scenario.domain)}",
-                                  violations=["infeasible"], metrics={"closest to Alex": "—"})
+                return PlanRecord.failed(active, f"I could not find a motion that can {c.render(self.scenario.domain)}.")
         intended = {c.key for c in self.scenario.intended}
-        ok = intended <= keys and not self.fail_always
+        ok = intended <= set(keys) and not self.fail_always
         top = 12.0 if ok else 44.0
         times = [i * 0.2 for i in range(21)]
         values = [top * (1 - abs(t - 2.0) / 2.0) for t in times]
-        headline = "the cup stays within 12° of upright" if ok else "the cup tilted 44° — it would spill"
-        return FakeResult(ok, headline, metrics={"max tilt": f"{top:.0f}°"},
-                          violations=[] if ok else [headline],
-                          series=FakeSeries("tilt", "°", times, values, 20.0))
+        violations = [] if ok else [f"the cup tilts up to {top:.0f}° (at most {LIMIT_DEG:.0f}° is acceptable)"]
+        return PlanRecord(ok, True, ok, 0.01, 0.01, {"max_cup_tilt_deg": top, "duration_s": 4.0}, violations,
+                          [f"{k} [bound]" for k in keys], fault=None if ok else "The plan does not do what is needed.",
+                          samples={"t": times, "cup_tilt_deg": values}, trajectory=PlanHandle(len(self.calls), 0))
+
+    def grounding(self, plan: PlanRecord) -> Grounding | None:
+        return None
+
+    def with_feasibility(self, baseline: PlanRecord, *, compute: bool, live: bool = True,
+                         on_compute: Callable[[], None] | None = None, running: bool = False) -> Grounding | None:
+        return None
+
+    def limits(self) -> tuple[MetricLimit, ...]:
+        return (MetricLimit("max_cup_tilt_deg", at_most=LIMIT_DEG),)
+
+    def close(self) -> None:
+        self.closed = True
+        if self.gate is not None:
+            self.gate.set()
 
 
 def fake_planner_factory(**kwargs):

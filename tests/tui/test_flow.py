@@ -1,11 +1,27 @@
-"""Pilot tests of the whole TUI flow: explanation → questions → constraint → re-plan."""
+"""Pilot tests of the whole TUI flow: explanation → questions → constraint → re-plan, with a
+fake planner (no Drake) and the real WordNet scorer. The TUI is a view on a RepairSession:
+these tests check what the person sees and what the session did."""
 from __future__ import annotations
 
 import json
+import threading
 
 import pytest
 
-from .conftest import SCENARIOS, SIZE, drive, explain_until_asked, make_app, settle, type_text, wait_until
+from .conftest import (
+    SCENARIOS,
+    SIZE,
+    answer_as,
+    answer_into_a_held_plan,
+    drive,
+    explain_until_asked,
+    make_app,
+    ready,
+    say_value,
+    settle,
+    type_text,
+    wait_until,
+)
 from .fakes import FakePlanner
 
 EXPLANATIONS = {
@@ -15,34 +31,38 @@ EXPLANATIONS = {
 }
 
 
+def texts(screen) -> list[str]:
+    return [t.text for t in screen.conversation.turns]
+
+
 @pytest.mark.parametrize("name", SCENARIOS)
 async def test_whole_flow_repairs_the_skill(name, data_dir):
     app = make_app(name, data_dir=data_dir)
     async with app.run_test(size=SIZE) as pilot:
         await drive(app, pilot, EXPLANATIONS[name])
-        assert app.phase == "done", [t.text for t in app.conversation.turns]
-        assert [a.constraint.key for a in app.active] == [c.key for c in app.scenario.intended]
-        assert app.active[0].constraint == app.scenario.intended[0]  # value included
-        assert app.plan_pane.state == "success"
-        texts = [t.text for t in app.conversation.turns]
-        assert any(t.startswith("Done") for t in texts)
-        assert app.tree_pane.tree_view.marked()  # asked nodes are marked in the tree
+        s = app.repair
+        assert s.phase == "done", texts(s)
+        assert [a.constraint.key for a in s.active] == [c.key for c in s.scenario.intended]
+        assert s.active[0].constraint == s.scenario.intended[0]  # value included
+        assert s.plan_pane.state == "success"
+        assert any(t.startswith("Done") for t in texts(s))
+        assert s.tree_pane.tree_view.marked()  # asked nodes are marked in the tree
         # the planner saw no constraint first (the failing run), then the repair
-        assert app.planner.calls[0] == [] and app.planner.calls[-1] == [app.active[0].constraint.key]
-    records = [json.loads(line) for line in app.transcript.path.read_text().splitlines()]
+        assert s.planner.calls[0] == [] and s.planner.calls[-1] == [s.active[0].constraint.key]
+        assert s.session.repaired  # the session, not the screen, decided it
+        log_path = s.session_log.path
+    records = [json.loads(line) for line in log_path.read_text().splitlines()]
     events = [r["event"] for r in records]
     assert events[0] == "scenario" and "explanation" in events and "constraint" in events
-    assert records[-1]["event"] == "plan" and records[-1]["success"] is True
+    assert [r for r in records if r["event"] == "plan"][-1]["success"] is True
 
 
 async def test_first_screen_says_how_the_skill_failed_without_waiting():
-    """The failure is told before WordNet or the planner are ready (they load in workers)."""
-    import threading
-
+    """The failure is told before WordNet or the planner are ready (they load in the background)."""
     gate = threading.Event()
 
     def slow_planner(scenario):
-        gate.wait(300)  # stands in for `import pydrake` + building the plant
+        gate.wait(300)  # stands in for starting the planner process
         return FakePlanner(scenario)
 
     def slow_scorer(scenario):
@@ -55,12 +75,35 @@ async def test_first_screen_says_how_the_skill_failed_without_waiting():
     app.scorer_factory = slow_scorer
     try:
         async with app.run_test(size=SIZE) as pilot:
+            s = app.repair
             # the gate stays shut: whatever is shown was shown without the planner or WordNet
-            await wait_until(pilot, lambda: bool(app.conversation.turns))
-            assert app.planner is None and app.scorer is None
-            assert "the cup tilted 44°" in app.conversation.turns[0].text.lower()
-            assert app.answer_bar.mode == "explain"
+            await wait_until(pilot, lambda: bool(s.conversation.turns))
+            assert s.planner is None and s.scorer is None
+            assert "the cup tilted 44°" in s.conversation.turns[0].text.lower()
+            assert s.answer_bar.mode == "explain"
             gate.set()
+    finally:
+        gate.set()
+
+
+async def test_an_explanation_typed_before_the_planner_is_ready_is_queued_and_used():
+    gate = threading.Event()
+
+    def slow_planner(scenario):
+        gate.wait(300)
+        return FakePlanner(scenario)
+
+    app = make_app("handoff", planner=slow_planner)
+    try:
+        async with app.run_test(size=SIZE) as pilot:
+            s = app.repair
+            await wait_until(pilot, lambda: s.phase == "explain")
+            await type_text(app, pilot, "keep the cup upright")
+            assert list(s.pending) == ["keep the cup upright"] and s.session is None
+            assert "keep the cup upright" in str(s.answer_bar.query_one("#pending").render())
+            gate.set()
+            await settle(app, pilot, until=lambda a: a.repair.phase == "asking")
+            assert not s.pending and "keep the cup upright" in texts(s)
     finally:
         gate.set()
 
@@ -69,85 +112,119 @@ async def test_typed_words_answer_yes_no_questions():
     app = make_app("handoff")
     async with app.run_test(size=SIZE) as pilot:
         await explain_until_asked(app, pilot, "the cup tilted too much")
-        first = app.question
+        s = app.repair
+        first = s.question
         await type_text(app, pilot, "nope")
-        await settle(app, pilot, until=lambda a: a.phase == "asking")
-        assert app.tree_pane.tree_view.marks[id(first.node)] == "no"
-        assert app.conversation.turns[-2].text == "nope"
+        await settle(app, pilot, until=lambda a: a.repair.phase == "asking")
+        assert s.tree_pane.tree_view.marks[id(first.node)] == "no"
+        assert s.conversation.turns[-2].text == "nope"
+
+
+def _upright(question) -> bool:
+    return question.node.constraint is None or question.node.constraint.key == "upright(cup, angle)"
 
 
 async def test_a_bad_answer_gets_a_friendly_line_and_the_question_stays():
     app = make_app("handoff")
     async with app.run_test(size=SIZE) as pilot:
         await explain_until_asked(app, pilot, "keep the cup upright")
-        while app.question.kind != "value":
-            key = "y" if app.question.node.constraint is None or app.question.node.constraint.key == "upright(cup, angle)" else "n"
-            await pilot.press(key)
-            await settle(app, pilot, until=lambda a: a.phase == "asking")
-        value_question = app.question
+        s = app.repair
+        while s.question.kind != "value":
+            await pilot.press("y" if _upright(s.question) else "n")
+            await settle(app, pilot, until=lambda a: a.repair.phase == "asking")
+        value_question = s.question
         await type_text(app, pilot, "banana")
-        await settle(app, pilot, until=lambda a: a.phase == "asking")
-        assert app.conversation.turns[-1].who == "error"
-        assert app.question is value_question
+        await settle(app, pilot, until=lambda a: a.repair.phase == "asking")
+        assert s.conversation.turns[-1].who == "error"
+        assert s.question is value_question and s.session.question is value_question
         await type_text(app, pilot, "a foot")  # a distance for an angle question: also refused
-        await settle(app, pilot, until=lambda a: a.phase == "asking")
-        assert app.conversation.turns[-1].who == "error"
+        await settle(app, pilot, until=lambda a: a.repair.phase == "asking")
+        assert s.conversation.turns[-1].who == "error"
         await type_text(app, pilot, "20°")
-        await settle(app, pilot, until=lambda a: a.phase in ("done", "explain"))
-        assert app.phase == "done"
-        assert app.active[0].constraint.value("angle") == 20.0
+        await settle(app, pilot, until=lambda a: a.repair.phase in ("done", "explain"))
+        assert s.phase == "done"
+        assert s.active[0].constraint.value("angle") == 20.0
 
 
-async def test_undo_removes_the_constraint_and_plans_again():
+async def test_undo_takes_the_constraint_back_and_plans_again():
     app = make_app("handoff")
     async with app.run_test(size=SIZE) as pilot:
         await drive(app, pilot, EXPLANATIONS["handoff"])
-        assert app.phase == "done"
+        s = app.repair
+        assert s.phase == "done"
         await pilot.press("ctrl+z")
-        await settle(app, pilot, until=lambda a: a.phase in ("explain", "done"))
-        assert app.active == []
-        assert app.planner.calls[-1] == []
-        assert app.plan_pane.state == "failed"
-        assert app.phase == "explain"
-        assert any(r["event"] == "undo" for r in app.transcript.records)
+        await settle(app, pilot, until=lambda a: a.repair.phase in ("explain", "done") and not a.repair.planning)
+        assert s.active == []
+        assert s.planner.calls[-1] == []
+        assert s.plan_pane.state == "failed"
+        assert s.phase == "explain"
+        assert any(r["event"] == "undo" for r in s.session_log.records)
 
 
-async def test_still_failing_asks_again_then_an_infeasible_value_is_reported():
-    """Algorithm 1's loop: a constraint that does not fix the skill leads to a new question round."""
+async def test_undo_during_a_question_closes_it_and_plans_again():
+    """ctrl+z while a question is open: the question was about the plan before the change,
+    so it is set aside, the constraint is taken back, and the skill is planned again."""
     app = make_app("cleaning")
     async with app.run_test(size=SIZE) as pilot:
-        await settle(app, pilot, until=lambda a: a.phase == "explain" and a.planner is not None)
+        await drive(app, pilot, "you came too close to me", user=_wants(app, "upright(cup, angle)", angle=20.0))
+        s = app.repair
+        assert [a.key for a in s.active] == ["upright(cup, angle)"] and s.phase == "explain"  # still failing
+        calls = len(s.planner.calls)
         await type_text(app, pilot, "you came too close to me")
-        await settle(app, pilot, until=lambda a: a.phase == "asking")
-        while app.question.kind != "value":
-            node = app.question.node
-            wanted = {"humans", "robots", "distance", "alex", "arm"}
-            key = "y" if set(node.params) <= wanted and (node.constraint is None or node.constraint.key == "min_distance(arm, alex, distance)") else "n"
-            await pilot.press(key)
-            await settle(app, pilot, until=lambda a: a.phase == "asking")
-        await type_text(app, pilot, "3 m")  # the fake planner finds no plan farther than 2 m
-        await settle(app, pilot, until=lambda a: a.phase in ("explain", "done"))
-        assert app.phase == "explain"
-        assert app.plan_pane.state == "failed"
-        assert "still fails" in app.conversation.turns[-1].text
-        assert app.answer_bar.mode == "explain"  # ready for the next explanation
+        await settle(app, pilot, until=lambda a: a.repair.phase == "asking")
+        stale = s.question
+        await pilot.press("ctrl+z")
+        await settle(app, pilot, until=lambda a: a.repair.phase == "explain" and not a.repair.planning)
+        assert s.active == [] and s.question is None and s.session.question is None
+        assert s.planner.calls[calls:] == [[]]  # re-planned without the constraint
+        assert s.answer_bar.mode == "explain" and s.answer_bar.prompt.question is None
+        assert any("set the open question aside" in t for t in texts(s))
+        assert stale.text in texts(s)
+        events = [r["event"] for r in s.session_log.records]
+        assert events[-3:] == ["outcome", "undo", "plan"] or events[-4:-1] == ["outcome", "undo", "plan"]
 
 
-class BrokenPlanner(FakePlanner):
-    def plan(self, constraints, **kwargs):
-        if constraints:
-            raise RuntimeError("SNOPT exited with code 41")
-        return super().plan(constraints, **kwargs)
+def _wants(app, key: str, **values):
+    from parsec_tui.core.simulated_user import SimulatedUser
+    from parsec_tui.scenario import load_scenario
+
+    from .conftest import scenario_file
+
+    scenario = load_scenario(scenario_file("cleaning"))
+    c = scenario.domain.constraint(key)
+    for lifted, v in values.items():
+        c = c.with_value(lifted, v)
+    return SimulatedUser(scenario.domain, [c])
+
+
+async def test_an_infeasible_constraint_is_taken_back_as_run_does():
+    """The one infeasible-constraint policy (the session's): taken back, the last plan that
+    worked is kept and shown, said in the session's own sentence."""
+    from parsec_tui.core.simulated_user import SimulatedUser
+
+    app = make_app("cleaning")
+    async with app.run_test(size=SIZE) as pilot:
+        await settle(app, pilot, until=ready)
+        s = app.repair
+        far = s.scenario.intended[0].with_value("distance", 3.0)  # the fake planner finds no plan beyond 2 m
+        await drive(app, pilot, "you came too close to me", user=SimulatedUser(s.scenario.domain, [far]))
+        assert s.phase == "explain" and s.active == []  # taken back
+        assert s.current is s.baseline  # the plan shown is the one in force
+        said = [t.text for t in s.conversation.turns if "took it back" in t.text]
+        assert said and "the last plan that worked is kept" in said[0]
+        assert any(r["event"] == "dropped" for r in s.session_log.records)
+        assert s.plan_pane.state == "failed" and "did not work" in s.plan_pane.status_text
 
 
 async def test_a_planner_fault_is_one_line_not_a_traceback():
-    app = make_app("handoff", planner=lambda s: BrokenPlanner(s))
+    app = make_app("handoff", planner=lambda sc: FakePlanner(sc, raise_on_constraints="SNOPT exited with code 41"))
     async with app.run_test(size=SIZE) as pilot:
         await drive(app, pilot, EXPLANATIONS["handoff"])
-        assert app.phase == "explain"
-        errors = [t.text for t in app.conversation.turns if t.who == "error"]
-        assert errors and "SNOPT exited with code 41" in errors[-1]
-        assert app.plan_pane.state == "failed"
+        s = app.repair
+        assert s.phase == "explain"
+        errors = [t.text for t in s.conversation.turns if t.who == "error"]
+        assert errors and "SNOPT exited with code 41" in errors[-1] and "Traceback" not in errors[-1]
+        assert s.plan_pane.state == "failed"
 
 
 async def test_a_planner_that_cannot_load_leaves_the_dialogue_usable():
@@ -156,83 +233,42 @@ async def test_a_planner_that_cannot_load_leaves_the_dialogue_usable():
 
     app = make_app("handoff", planner=no_planner)
     async with app.run_test(size=SIZE) as pilot:
-        await settle(app, pilot, until=lambda a: a.phase == "explain" and a.scorer is not None)
-        assert any("pydrake" in t.text for t in app.conversation.turns if t.who == "error")
+        await settle(app, pilot, until=ready)
+        s = app.repair
+        assert any("pydrake" in t.text for t in s.conversation.turns if t.who == "error")
         await type_text(app, pilot, "the cup tilted")
-        await settle(app, pilot, until=lambda a: a.phase == "asking")
-        assert app.question is not None
-        await answer_as_intended(app, pilot)
-        assert app.active and app.phase == "explain"  # the constraint is kept, nothing hangs
-        assert "I cannot plan" in [t.text for t in app.conversation.turns if t.who == "error"][-1]
-
-
-async def answer_as_intended(app, pilot) -> None:
-    from parsec_tui.core.simulated_user import SimulatedUser
-
-    from .conftest import say_value
-
-    user = SimulatedUser(app.scenario.domain, app.scenario.intended)
-    while app.phase == "asking":
-        answer = user.respond(app.question)
-        if app.question.kind == "value":
-            await type_text(app, pilot, say_value(app.question, answer.value))
-        else:
-            await pilot.press("y" if answer.kind == "yes" else "n")
-        await settle(app, pilot, until=lambda a: a.phase in ("asking", "explain", "done", "planning"))
-
-
-async def test_a_constraint_found_before_the_planner_is_ready_is_planned_when_it_is():
-    import threading
-
-    gate = threading.Event()
-    planners = []
-
-    def slow_planner(scenario):
-        gate.wait(30)  # `import pydrake` on a slow machine
-        planners.append(FakePlanner(scenario))
-        return planners[-1]
-
-    app = make_app("handoff", planner=slow_planner)
-    async with app.run_test(size=SIZE) as pilot:
-        await wait_until(pilot, lambda: app.phase == "explain" and app.scorer is not None)
-        await type_text(app, pilot, "keep the cup upright")
-        await wait_until(pilot, lambda: app.phase == "asking")
+        await settle(app, pilot, until=lambda a: a.repair.phase == "asking")
         from parsec_tui.core.simulated_user import SimulatedUser
 
-        from .conftest import say_value
-
-        user = SimulatedUser(app.scenario.domain, app.scenario.intended)
-        while app.phase == "asking":
-            question = app.question
-            answer = user.respond(question)
-            if question.kind == "value":
-                app.answer_bar.input.value = say_value(question, answer.value)
-                await pilot.press("enter")
-            else:
-                await pilot.press("y" if answer.kind == "yes" else "n")
-            await wait_until(pilot, lambda: app.phase in ("asking", "planning") and app.question is not question)
-        assert app.phase == "planning" and app.replan_pending
-        gate.set()
-        await wait_until(pilot, lambda: app.phase == "done")
-        assert planners[0].calls == [[], ["upright(cup, angle)"]]
+        await answer_as(app, pilot, SimulatedUser(s.scenario.domain, s.scenario.intended))
+        assert s.phase == "explain"  # nothing hangs; the plan says why it failed
+        assert any("pydrake" in t for t in texts(s)[-2:])
 
 
 async def test_a_long_plan_can_be_cancelled():
-    app = make_app("handoff", planner=lambda s: FakePlanner(s, delay=30.0))
-    async with app.run_test(size=SIZE) as pilot:
-        await wait_until(pilot, lambda: app.plan_running and app.planner is not None)
-        await pilot.press("escape")
-        await wait_until(pilot, lambda: not app.plan_running)
-        assert app.plan_pane.state == "idle"
-        assert "cancel" in app.conversation.turns[-1].text.lower()
-        assert app.phase == "explain"  # the person can still explain while nothing is planned
+    gate = threading.Event()
+    app = make_app("handoff", planner=lambda sc: FakePlanner(sc, gate=gate))
+    try:
+        async with app.run_test(size=SIZE) as pilot:
+            await answer_into_a_held_plan(app, pilot, EXPLANATIONS["handoff"])
+            s = app.repair
+            assert s.planning and s.planner.waiting.is_set()
+            await pilot.press("escape")
+            await wait_until(pilot, lambda: not s.planning)
+            assert s.plan_pane.state == "idle"
+            assert "cancel" in s.conversation.turns[-1].text.lower()
+            assert s.phase == "explain"  # the person can still explain while nothing is planned
+            assert len(s.active) == 1  # a cancelled plan takes nothing back
+    finally:
+        gate.set()
 
 
 async def test_a_broken_scenario_file_is_explained_and_another_can_be_picked():
     app = make_app("broken")
     async with app.run_test(size=SIZE) as pilot:
-        await settle(app, pilot, until=lambda a: a.phase == "broken")
-        error = app.conversation.turns[-1]
+        await settle(app, pilot, until=lambda a: a.repair.phase == "broken")
+        s = app.repair
+        error = s.conversation.turns[-1]
         assert error.who == "error" and "broken.yaml" in error.text and "ctrl+o" in error.text
         await pilot.press("ctrl+o")
         await pilot.pause()
@@ -243,19 +279,22 @@ async def test_a_broken_scenario_file_is_explained_and_another_can_be_picked():
         index = [p.stem for p in picker.files].index("pouring")
         picker.query_one("OptionList").highlighted = index
         await pilot.press("enter")
-        await settle(app, pilot, until=lambda a: a.phase == "explain" and a.scenario is not None)
-        assert app.scenario.name == "pouring"
+        await settle(app, pilot, until=ready)
+        assert s.scenario.name == "pouring"
 
 
 async def test_restart_forgets_constraints(data_dir):
     app = make_app("handoff", data_dir=data_dir)
     async with app.run_test(size=SIZE) as pilot:
         await drive(app, pilot, EXPLANATIONS["handoff"])
-        first = app.transcript.path
+        s = app.repair
+        first = s.session_log.path
+        old = s.planner
         await pilot.press("ctrl+r")
-        await settle(app, pilot, until=lambda a: a.phase == "explain" and a.plan_pane.state == "failed")
-        assert app.active == [] and app.transcript.path != first
-        assert len(app.conversation.turns) == 1
+        await settle(app, pilot, until=lambda a: ready(a) and a.repair.plan_pane.state == "failed")
+        assert s.active == [] and s.session_log.path != first
+        assert [t.who for t in s.conversation.turns] == ["robot"] * len(s.conversation.turns)  # a new start
+        assert old.closed  # the old planner was let go
 
 
 async def test_save_writes_a_script_and_a_plain_transcript(data_dir):
@@ -264,13 +303,15 @@ async def test_save_writes_a_script_and_a_plain_transcript(data_dir):
         await drive(app, pilot, EXPLANATIONS["handoff"])
         await pilot.press("ctrl+s")
         await pilot.pause()
-    saved = [r for r in app.transcript.records if r["event"] == "saved"][0]
+        s = app.repair
+    saved = [r for r in s.session_log.records if r["event"] == "saved"][0]
     from pathlib import Path
 
     script = Path(saved["script"]).read_text()
     assert f"explain: {EXPLANATIONS['handoff']}" in script
     assert "answer: yes" in script
     assert "Robot:" in Path(saved["text"]).read_text()
+    assert any("--script" in t and t.startswith("Saved") for t in texts(s))  # the whole path, unbroken
 
 
 async def test_help_lists_the_keys_and_closes():
@@ -282,19 +323,20 @@ async def test_help_lists_the_keys_and_closes():
 
         assert isinstance(app.screen, HelpScreen)
         keys = [k for k, _ in app.screen.app_bindings]
-        assert {"ctrl+z", "ctrl+r", "ctrl+o", "ctrl+s", "f5", "escape"} <= set(keys)
+        assert {"ctrl+z", "ctrl+r", "ctrl+o", "ctrl+s", "f5", "escape", "ctrl+t"} <= set(keys)
         await pilot.press("escape")
         await pilot.pause()
         assert not isinstance(app.screen, HelpScreen)
 
 
-async def test_every_action_is_in_the_command_palette():
+async def test_the_command_palette_lists_only_what_can_run_now():
     app = make_app("handoff")
     async with app.run_test(size=SIZE) as pilot:
-        await settle(app, pilot, until=lambda a: a.phase == "explain")
+        await settle(app, pilot, until=ready)
         titles = {c.title for c in app.get_system_commands(app.screen)}
-        assert {"Help", "Undo last constraint", "Plan again", "Cancel plan", "Restart",
-                "Switch scenario", "Save session"} <= titles
+        assert {"Help", "Restart", "Switch scenario", "Save session", "Plan again", "Quit"} <= titles
+        assert "Cancel plan" not in titles and "Undo last constraint" not in titles  # nothing runs, nothing to undo
+        assert not titles & {"Theme", "Keys", "Screenshot", "Maximize"}  # Textual's own entries are not mixed in
 
 
 async def test_the_saved_script_is_what_run_script_reads(data_dir):
@@ -303,19 +345,20 @@ async def test_the_saved_script_is_what_run_script_reads(data_dir):
     app = make_app("handoff", data_dir=data_dir)
     async with app.run_test(size=SIZE) as pilot:
         await drive(app, pilot, EXPLANATIONS["handoff"])
-        app.constraints_pane.query_one("ConstraintTable").focus()
+        s = app.repair
+        s.constraints_pane.query_one("ConstraintTable").focus()
         await pilot.press("m")  # the found constraint becomes a cost
-        await settle(app, pilot, until=lambda a: a.phase in ("done", "explain"))
-        assert app.active[0].mode == "cost"
+        await settle(app, pilot, until=lambda a: a.repair.phase in ("done", "explain") and not a.repair.planning)
+        assert s.active[0].mode == "cost"
         await pilot.press("ctrl+s")
         await pilot.pause()
-    saved = [r for r in app.transcript.records if r["event"] == "saved"][0]
+    saved = [r for r in s.session_log.records if r["event"] == "saved"][0]
     script = parse_script(open(saved["script"]).read(), saved["script"])
     assert len(script.iterations) == 1
     iteration = script.iterations[0]
     assert iteration.explanation.text == EXPLANATIONS["handoff"]
     assert iteration.mode == "cost"
-    answers = [r["text"] for r in app.transcript.records if r["event"] == "answer"]
+    answers = [r["text"] for r in s.session_log.records if r["event"] == "answer"]
     assert [a.text for a in iteration.answers] == answers
 
 
@@ -323,17 +366,18 @@ async def test_buttons_answer_and_not_sure_is_accepted():
     app = make_app("handoff")
     async with app.run_test(size=SIZE) as pilot:
         await explain_until_asked(app, pilot, "the cup tilted too much")
-        first = app.question
+        s = app.repair
+        first = s.question
         await pilot.click("#btn-unsure")
-        await settle(app, pilot, until=lambda a: a.phase == "asking")
-        assert app.conversation.turns[-2].text == "not sure"
-        assert app.question is not first
-        second = app.question
+        await settle(app, pilot, until=lambda a: a.repair.phase == "asking")
+        assert s.conversation.turns[-2].text == "not sure"
+        assert s.question is not first
+        second = s.question
         await pilot.click("#btn-no")
-        await settle(app, pilot, until=lambda a: a.phase == "asking")
-        assert app.tree_pane.tree_view.marks[id(second.node)] == "no"
+        await settle(app, pilot, until=lambda a: a.repair.phase == "asking")
+        assert s.tree_pane.tree_view.marks[id(second.node)] == "no"
         await pilot.press("i")  # to the text box, then back to the buttons
-        assert app.focused is app.answer_bar.input
+        assert app.focused is s.answer_bar.input
         await pilot.press("escape")
         await pilot.pause()
         assert app.focused.id == "btn-yes"
@@ -352,9 +396,26 @@ async def test_an_explanation_with_no_known_word_is_said_and_asked_step_by_step(
 
     app = make_app("handoff", data_dir=data_dir)
     async with app.run_test(size=SIZE) as pilot:
-        await settle(app, pilot, until=lambda a: a.phase == "explain" and a.planner is not None)
+        await settle(app, pilot, until=ready)
         await type_text(app, pilot, "blorf zzkt")
         await settle(app, pilot, until=asking_or_idle)
-        texts = [t.text for t in app.conversation.turns]
-        assert any("did not recognise any of those words" in t for t in texts)
-        assert app.phase == "asking"  # and the dialogue goes on
+        s = app.repair
+        assert any("did not recognise any of those words" in t for t in texts(s))
+        assert s.phase == "asking"  # and the dialogue goes on
+
+
+async def test_a_value_is_answered_with_its_words():
+    app = make_app("cleaning")
+    async with app.run_test(size=SIZE) as pilot:
+        await explain_until_asked(app, pilot, "you came too close to me")
+        s = app.repair
+        from parsec_tui.core.simulated_user import SimulatedUser
+
+        user = SimulatedUser(s.scenario.domain, s.scenario.intended)
+        while s.phase == "asking" and s.question.kind != "value":
+            await pilot.press("y" if user.respond(s.question).kind == "yes" else "n")
+            await settle(app, pilot, until=lambda a: a.repair.phase in ("asking", "explain", "done"))
+        assert s.question.kind == "value"
+        await type_text(app, pilot, say_value(s.question, 0.5))
+        await settle(app, pilot, until=lambda a: a.repair.phase in ("explain", "done") and not a.repair.planning)
+        assert s.active[0].constraint.value("distance") == pytest.approx(0.5)

@@ -8,7 +8,7 @@ import numpy as np
 from parsec_tui.speech import FakeAudioSource, Transcript
 from parsec_tui.speech.audio import collect
 
-from .conftest import SIZE, make_app, settle, type_text, wait_until
+from .conftest import SIZE, make_app, ready, settle, type_text, wait_until
 
 
 class ScriptedSpeech:
@@ -49,22 +49,22 @@ def _upright_first(question):
 
 async def _to_value_question(app, pilot, ptt):
     """Answer every yes/no question by speech, sure of each: they go straight to the dialogue."""
-    while app.question.kind != "value":
-        asked = app.question
+    while app.repair.question.kind != "value":
+        asked = app.repair.question
         await pilot.press("f2")
-        await settle(app, pilot, until=lambda a: a.question is not asked and a.phase in ("asking", "done"))
-    return app.question
+        await settle(app, pilot, until=lambda a: a.repair.question is not asked and a.repair.phase in ("asking", "done"))
+    return app.repair.question
 
 
 async def test_a_sure_answer_is_used_and_a_doubtful_one_is_asked_back():
     app = make_app("handoff")
     async with app.run_test(size=SIZE) as pilot:
-        await settle(app, pilot, until=lambda a: a.phase == "explain" and a.planner is not None)
+        await settle(app, pilot, until=ready)
         from parsec_tui.tui.widgets.push_to_talk import CONFIRMING, PushToTalk
 
         def reply(mode, question):
             if mode == "yes_no":
-                return ("yes" if _upright_first(app.question) else "no"), True, []
+                return ("yes" if _upright_first(app.repair.question) else "no"), True, []
             return "twenty degrees", False, ["twelve degrees", "seventy degrees"]
 
         speech = ScriptedSpeech(reply)
@@ -72,40 +72,40 @@ async def test_a_sure_answer_is_used_and_a_doubtful_one_is_asked_back():
         ptt.speech_factory = lambda domain: speech
         ptt.source_factory = lambda: FakeAudioSource(np.zeros(8000, dtype=np.int16))
         await type_text(app, pilot, "keep the cup upright")
-        await settle(app, pilot, until=lambda a: a.phase == "asking")
+        await settle(app, pilot, until=lambda a: a.repair.phase == "asking")
         value_question = await _to_value_question(app, pilot, ptt)
         assert ptt.confirmations == 0  # sure answers were not asked back
         assert all(q for q in speech.questions)  # the recogniser was told each question
 
         await pilot.press("f2")
-        await wait_until(pilot, lambda: ptt.state == CONFIRMING)
-        assert app.question is value_question and app.phase == "asking"  # nothing used yet
+        await wait_until(pilot, lambda: ptt.state == CONFIRMING and "heard" in app.repair.conversation.turns[-1].text)
+        assert app.repair.question is value_question and app.repair.phase == "asking"  # nothing used yet
         assert ptt.choices == ("twenty degrees", "twelve degrees", "seventy degrees")
-        said = app.conversation.turns[-1]
+        said = app.repair.conversation.turns[-1]
         assert said.who == "robot" and "twenty degrees" in said.text and "right" in said.text
         assert speech.questions[-1] == value_question.text
         await pilot.press("enter")  # the heard reading (focused first)
-        await settle(app, pilot, until=lambda a: a.phase in ("done", "explain"))
-        assert app.active[0].constraint.value("angle") == 20.0
+        await settle(app, pilot, until=lambda a: a.repair.phase in ("done", "explain"))
+        assert app.repair.active[0].constraint.value("angle") == 20.0
         assert ptt.confirmations == 1 and ptt.state != CONFIRMING
 
 
 async def test_an_alternative_can_be_chosen_and_no_asks_again():
     app = make_app("handoff")
     async with app.run_test(size=SIZE) as pilot:
-        await settle(app, pilot, until=lambda a: a.phase == "explain" and a.planner is not None)
+        await settle(app, pilot, until=ready)
         from parsec_tui.tui.widgets.push_to_talk import CONFIRMING, IDLE, PushToTalk
 
         def reply(mode, question):
             if mode == "yes_no":
-                return ("yes" if _upright_first(app.question) else "no"), True, []
+                return ("yes" if _upright_first(app.repair.question) else "no"), True, []
             return "thirteen degrees", False, ["thirty degrees"]
 
         ptt = app.query_one(PushToTalk)
         ptt.speech_factory = lambda domain: ScriptedSpeech(reply)
         ptt.source_factory = lambda: FakeAudioSource(np.zeros(8000, dtype=np.int16))
         await type_text(app, pilot, "keep the cup upright")
-        await settle(app, pilot, until=lambda a: a.phase == "asking")
+        await settle(app, pilot, until=lambda a: a.repair.phase == "asking")
         value_question = await _to_value_question(app, pilot, ptt)
 
         await pilot.press("f2")
@@ -113,35 +113,35 @@ async def test_an_alternative_can_be_chosen_and_no_asks_again():
         _button(ptt, "none").press()
         await wait_until(pilot, lambda: ptt.state == IDLE)
         await pilot.pause()
-        assert app.question is value_question and app.phase == "asking"  # "No": nothing was used
+        assert app.repair.question is value_question and app.repair.phase == "asking"  # "No": nothing was used
 
         await pilot.press("f2")
         await wait_until(pilot, lambda: ptt.state == CONFIRMING)
         _button(ptt, "choice-1").press()
-        await settle(app, pilot, until=lambda a: a.phase in ("done", "explain"))
-        assert app.active[0].constraint.value("angle") == 30.0
+        await settle(app, pilot, until=lambda a: a.repair.phase in ("done", "explain"))
+        assert app.repair.active[0].constraint.value("angle") == 30.0
         assert ptt.confirmations == 2
 
 
 async def test_typing_while_asked_back_drops_the_choices():
     app = make_app("handoff")
     async with app.run_test(size=SIZE) as pilot:
-        await settle(app, pilot, until=lambda a: a.phase == "explain" and a.planner is not None)
+        await settle(app, pilot, until=ready)
         from parsec_tui.tui.widgets.push_to_talk import CONFIRMING, PushToTalk
 
         def reply(mode, question):
             if mode == "yes_no":
-                return ("yes" if _upright_first(app.question) else "no"), True, []
+                return ("yes" if _upright_first(app.repair.question) else "no"), True, []
             return "fifteen degrees", False, ["fifty degrees"]
 
         ptt = app.query_one(PushToTalk)
         ptt.speech_factory = lambda domain: ScriptedSpeech(reply)
         ptt.source_factory = lambda: FakeAudioSource(np.zeros(8000, dtype=np.int16))
         await type_text(app, pilot, "keep the cup upright")
-        await settle(app, pilot, until=lambda a: a.phase == "asking")
+        await settle(app, pilot, until=lambda a: a.repair.phase == "asking")
         await _to_value_question(app, pilot, ptt)
         await pilot.press("f2")
         await wait_until(pilot, lambda: ptt.state == CONFIRMING)
         await type_text(app, pilot, "25 degrees")
-        await settle(app, pilot, until=lambda a: a.phase in ("done", "explain"))
-        assert app.active[0].constraint.value("angle") == 25.0 and ptt.state != CONFIRMING and ptt.choices == ()
+        await settle(app, pilot, until=lambda a: a.repair.phase in ("done", "explain"))
+        assert app.repair.active[0].constraint.value("angle") == 25.0 and ptt.state != CONFIRMING and ptt.choices == ()

@@ -3,7 +3,7 @@ from __future__ import annotations
 
 import pytest
 
-from .conftest import SIZE, make_app, settle, wait_until
+from .conftest import SIZE, make_app, ready, settle, wait_until
 
 
 @pytest.fixture(scope="module")
@@ -33,7 +33,7 @@ async def test_push_to_talk_explains_and_answers(spoken, speech):
 
     app = make_app("handoff")
     async with app.run_test(size=SIZE) as pilot:
-        await settle(app, pilot, until=lambda a: a.phase == "explain" and a.planner is not None)
+        await settle(app, pilot, until=ready)
         ptt = app.query_one(PushToTalk)
         ptt.speech_factory = lambda domain: speech
         wav = {"now": spoken["explain"]}
@@ -42,23 +42,24 @@ async def test_push_to_talk_explains_and_answers(spoken, speech):
         await pilot.press("f2")  # push to talk while explaining
         await wait_until(pilot, lambda: ptt.state == "listening")  # the visible listening state
         await wait_until(pilot, lambda: ptt.state == IDLE and ptt.last_transcript is not None)
-        box = app.answer_bar.input
+        box = app.repair.answer_bar.input
         assert "water" in box.value  # shown, not yet used: the person confirms or edits
-        assert app.phase == "explain"
+        assert app.repair.phase == "explain"
         await pilot.press("enter")  # confirm what was heard
-        await settle(app, pilot, until=lambda a: a.phase in ("asking", "done"))
-        assert any(t.text == box.value or "water" in t.text for t in app.conversation.turns)
+        await settle(app, pilot, until=lambda a: a.repair.phase in ("asking", "done"))
+        assert any(t.text == box.value or "water" in t.text for t in app.repair.conversation.turns)
 
-        assert app.phase == "asking" and app.question.kind == "yes_no"
+        assert app.repair.phase == "asking" and app.repair.question.kind == "yes_no"
         wav["now"] = spoken["yes"]
         ptt.last_transcript = None
         await pilot.press("f2")  # answers are heard against the yes/no grammar
         # PocketSphinx's grammar alone is never sure: the reading is asked back before use
-        await wait_until(pilot, lambda: ptt.state == CONFIRMING)
+        # and the screen says the reading back in the conversation (a message from the widget)
+        await wait_until(pilot, lambda: ptt.state == CONFIRMING and "heard" in app.repair.conversation.turns[-1].text)
         assert ptt.last_transcript.mode == "yes_no" and ptt.choices[0] == "yes"
-        assert app.conversation.turns[-1].who == "robot" and "yes" in app.conversation.turns[-1].text
-        asked = app.question
-        assert app.question is asked and app.phase == "asking"
+        assert app.repair.conversation.turns[-1].who == "robot" and "yes" in app.repair.conversation.turns[-1].text
+        asked = app.repair.question
+        assert app.repair.question is asked and app.repair.phase == "asking"
         await pilot.press("enter")  # the heard reading
-        await settle(app, pilot, until=lambda a: a.question is not asked)
-        assert any(t.text == "yes" for t in app.conversation.turns)
+        await settle(app, pilot, until=lambda a: a.repair.question is not asked)
+        assert any(t.text == "yes" for t in app.repair.conversation.turns)

@@ -11,7 +11,8 @@ from textual.widgets import Static
 INTRO = (
     "The robot ran a skill and it failed. Tell it in your own words what went wrong; "
     "it then asks yes/no questions, one at a time, to find the rule it broke, adds that rule "
-    "as a constraint and plans the skill again. If the skill still fails it asks you again."
+    "as a constraint and plans the skill again. If the skill still fails it asks you again. "
+    "You can type at any time: what you send while the robot works is queued and used in order."
 )
 
 # (keys, what) for keys that belong to widgets, shown next to the app's own bindings.
@@ -19,9 +20,10 @@ WIDGET_KEYS = [
     ("y / n / u", "answer Yes / No / Not sure (when a yes/no question is asked)"),
     ("i", "type an answer in words instead (\"yes\", \"nope\", \"not sure\")"),
     ("enter", "send what you typed"),
-    ("tab / shift+tab", "move between the panes"),
+    ("1 … 9", "pick a numbered choice (when the robot offers choices)"),
+    ("tab / shift+tab", "move between the panes (the pane with the keys has a bright border)"),
     ("x / delete", "remove the selected constraint (in the Constraints pane)"),
-    ("m", "switch the selected constraint between bound (must hold) and cost (preferred)"),
+    ("m", "bound/cost of the selected constraint (in the Constraints pane; ctrl+t anywhere)"),
     ("ctrl+p", "command palette: every action by name"),
 ]
 

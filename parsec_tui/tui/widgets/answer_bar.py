@@ -1,17 +1,23 @@
-"""The input bar: a text box, Yes / No / Not sure buttons, and the slot for push-to-talk.
+"""The input bar: a text box, Yes / No / Not sure buttons, numbered choices, and the slot
+for push-to-talk.
 
-Modes: ``explain`` (free text), ``yes_no`` (buttons focused so the y / n / u keys answer at
-once; ``i`` moves to the text box for typed words), ``value`` (text box for "30 cm"),
-``busy`` (the robot is thinking; typing is kept but not submitted).
+What it asks for is one ``Prompt``: ``explain`` (free text), ``yes_no`` (buttons focused
+so the y / n / u keys answer at once; ``i`` moves to the text box for typed words),
+``value`` (text box for "30 cm"), ``choice`` (numbered options: a digit key, or words),
+``busy`` (the robot is working) and ``done``. The text box takes typing in every mode:
+what is sent while the robot works is queued by the screen and shown here as pending.
 
-Speech (parsec_tui/speech) plugs in here: mount its push-to-talk widget into
-``#speech-slot`` (replacing ``#speech-status``) and hand recognised text to
-``submit_spoken(text)``; it then goes the same way as typed text (core parse_answer).
+Speech (parsec_tui/speech) plugs in here: its push-to-talk widget sits in
+``#speech-slot``, reads the pending question from ``prompt`` and hands recognised text to
+``submit_spoken(text)``, which goes the same way as typed text.
 """
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
+from rich.text import Text
 from textual import on
 from textual.binding import Binding
 from textual.containers import Horizontal, Vertical
@@ -20,86 +26,127 @@ from textual.widgets import Button, Input, Static
 
 from .push_to_talk import PushToTalk
 
+if TYPE_CHECKING:
+    from parsec_tui.core.domain import Domain
+    from parsec_tui.core.turns import Question
+
 PLACEHOLDERS = {
-    "explain": "say what went wrong, then Enter",
-    "yes_no": "y / n / u — or i to type",
+    "explain": "what went wrong? (Enter)",
+    "yes_no": "y / n / u, or i to type",
     "value": "type a value, then Enter",
-    "busy": "one moment…",
-    "done": "it works — more feedback? or ctrl+r",
+    "choice": "a number, or say it in words",
+    "busy": "type ahead: it is queued",
+    "done": "more feedback? (Enter)",
+    "off": "",
 }
 
 VALUE_EXAMPLES = {
-    "m": "a distance, e.g. 30 cm, a foot, 0.3 m — then Enter",
-    "deg": "an angle, e.g. 20 degrees, 15° — then Enter",
-    "m/s": "a speed, e.g. 10 cm/s, 0.1 m/s — then Enter",
+    "m": "e.g. 30 cm, a foot, 0.3 m",
+    "deg": "e.g. 20 degrees, 15°",
+    "m/s": "e.g. 10 cm/s, 0.1 m/s",
 }
+
+
+@dataclass(frozen=True)
+class Prompt:
+    """What the bar asks for now."""
+
+    mode: str = "busy"  # explain | yes_no | value | choice | busy | done | off
+    question: Question | None = None  # the pending question (speech listens for its answers)
+    unit: str | None = None  # value questions: the SI unit
+    suggested: str | None = None  # value questions: a value read from the explanation ("30 cm")
+    options: tuple[str, ...] = ()  # choice questions, numbered from 1
 
 
 class AnswerBar(Vertical):
     BINDINGS = [
-        Binding("y", "choose('yes')", "Yes", id="answer.yes"),
-        Binding("n", "choose('no')", "No", id="answer.no"),
-        Binding("u", "choose('unsure')", "Not sure", id="answer.unsure"),
-        Binding("i", "type_answer", "Type", id="answer.type"),
+        # the buttons show their keys ("Yes (y)"): the footer keeps its room for the rest
+        Binding("y", "choose('yes')", "Yes", id="answer.yes", show=False),
+        Binding("n", "choose('no')", "No", id="answer.no", show=False),
+        Binding("u", "choose('unsure')", "Not sure", id="answer.unsure", show=False),
+        Binding("i", "type_answer", "Type", id="answer.type", show=False),
+        *[Binding(str(i), f"option({i})", f"Choice {i}", show=False, id=f"answer.option{i}") for i in range(1, 10)],
         Binding("escape", "to_buttons", "Back to buttons", show=False, id="answer.buttons"),
-        Binding("f2", "talk", "Talk", priority=True, id="answer.talk"),  # push-to-talk (speech)
+        Binding("f2", "talk", "Talk", priority=True, id="answer.talk", show=False),  # the Talk button shows it
     ]
 
     @dataclass
     class Submitted(Message):
-        """The person pressed Enter in the text box."""
+        """The person sent text (Enter in the box, or speech)."""
 
         text: str
 
     @dataclass
     class Chosen(Message):
-        """A button or key gave a yes/no/unsure answer."""
+        """A button or key gave an answer: "yes", "no", "unsure", or option ``index`` (from 1)."""
 
         kind: str
+        index: int | None = None
 
     def __init__(self, **kwargs) -> None:
         super().__init__(**kwargs)
-        self.mode = "busy"
+        self.prompt = Prompt()
+        self.domain: Domain | None = None  # the scenario's (speech adapts to its words)
+
+    @property
+    def mode(self) -> str:
+        return self.prompt.mode
 
     def compose(self):
+        yield Static("", id="choice-list")
         with Horizontal(id="answer-row"):
             yield Input(placeholder=PLACEHOLDERS["busy"], id="answer-input")
-            # Push-to-talk lands here (parsec_tui/speech mounts its widget into #speech-slot).
             with Horizontal(id="speech-slot"):
                 yield PushToTalk()
         with Horizontal(id="choice-row"):
             yield Button("Yes (y)", id="btn-yes", variant="success", classes="choice")
             yield Button("No (n)", id="btn-no", variant="error", classes="choice")
             yield Button("Not sure (u)", id="btn-unsure", classes="choice")
+        yield Static("", id="pending")
 
     @property
     def input(self) -> Input:
         return self.query_one("#answer-input", Input)
 
-    def set_mode(self, mode: str, unit: str | None = None, suggested: str | None = None) -> None:
-        self.mode = mode
-        if mode != "busy":  # a new question or phase: a doubtful reading of the last one is moot
+    def ask(self, prompt: Prompt) -> None:
+        """Show ``prompt``; focus goes where the answer is given (buttons or the text box)."""
+        before, self.prompt = self.prompt, prompt
+        mode = prompt.mode
+        if mode != "busy":  # a new question or phase: a doubtful spoken reading of the last one is moot
             self.query_one(PushToTalk).clear_confirmation()
-        if mode != "busy":  # while thinking the buttons stay put, so focus does not jump away
+            # while busy the buttons stay, so a y typed ahead still answers the next question
             self.set_class(mode == "yes_no", "-yes-no")
+            self.set_class(mode == "choice", "-choice")
+        choices = self.query_one("#choice-list", Static)
+        choices.update(Text("\n".join(f"{i}. {o}" for i, o in enumerate(prompt.options, start=1))))
         box = self.input
-        if mode == "value" and suggested:
-            box.placeholder = f"“yes” keeps {suggested}, or type another value"
+        if mode == "value" and prompt.suggested:
+            box.placeholder = f"Enter or “yes” keeps {prompt.suggested}; or type another value"
         elif mode == "value":
-            box.placeholder = VALUE_EXAMPLES.get(unit or "", PLACEHOLDERS["value"])
+            box.placeholder = VALUE_EXAMPLES.get(prompt.unit or "", PLACEHOLDERS["value"])
         else:
             box.placeholder = PLACEHOLDERS.get(mode, "")
         # Focus after the class change has been laid out (a hidden widget cannot take focus).
-        if mode == "yes_no":
+        if mode == "yes_no" and not box.value:
             self.call_after_refresh(self.query_one("#btn-yes", Button).focus)
-        elif mode in ("explain", "value"):
+        elif mode in ("explain", "value", "choice", "done") or (mode == "busy" and before.mode != "yes_no"):
             self.call_after_refresh(box.focus)
         self.refresh_bindings()
+
+    def pending_question(self) -> Question | None:
+        """The question waiting for an answer (push-to-talk listens for its answers)."""
+        return self.prompt.question if self.mode in ("yes_no", "value", "choice") else None
+
+    def show_pending(self, texts: Sequence[str]) -> None:
+        """What the person sent while the robot worked, in the order it will be used."""
+        pending = self.query_one("#pending", Static)
+        pending.update(Text("queued: " + " · ".join(f"“{t}”" for t in texts), style="italic") if texts else "")
+        pending.display = bool(texts)
 
     def submit_spoken(self, text: str) -> None:
         """Recognised speech: treated exactly like text typed and sent with Enter."""
         text = text.strip()
-        if text and self.mode != "busy":
+        if text:
             self.post_message(self.Submitted(text))
 
     def action_talk(self) -> None:
@@ -108,15 +155,25 @@ class AnswerBar(Vertical):
     def set_speech_status(self, text: str) -> None:
         self.query_one("#speech-status", Static).update(text)
 
+    def _buttons_shown(self) -> bool:
+        return self.has_class("-yes-no") and self.mode in ("yes_no", "busy")
+
     def check_action(self, action: str, parameters: tuple[object, ...]) -> bool | None:
         if action in ("choose", "type_answer"):
-            return self.mode == "yes_no"
-        if action == "to_buttons":  # otherwise escape goes on to the app (cancel plan)
-            return self.mode == "yes_no" and self.input.has_focus
+            return self._buttons_shown() and not self.input.has_focus
+        if action == "option":
+            index = parameters[0] if parameters else 0
+            return self.mode == "choice" and isinstance(index, int) and index <= len(self.prompt.options) \
+                and not self.input.value
+        if action == "to_buttons":  # otherwise escape goes on to the screen (cancel plan)
+            return self._buttons_shown() and self.input.has_focus and not self.input.value
         return True
 
     def action_choose(self, kind: str) -> None:
         self.post_message(self.Chosen(kind))
+
+    def action_option(self, index: int) -> None:
+        self.post_message(self.Chosen("option", index))
 
     def action_type_answer(self) -> None:
         self.input.focus()
@@ -134,7 +191,9 @@ class AnswerBar(Vertical):
     def _submitted(self, event: Input.Submitted) -> None:
         event.stop()
         text = event.value.strip()
-        if not text or self.mode == "busy":
+        if not text and self.mode == "value" and self.prompt.suggested:
+            text = "yes"  # Enter on an empty box keeps the suggested value, as the placeholder says
+        if not text:
             return
         event.input.value = ""
         self.query_one(PushToTalk).clear_confirmation()  # typed instead of choosing

@@ -1,31 +1,28 @@
-"""The constraints pane: the active constraints in plain words, their value, bound or cost."""
+"""The constraints pane: the active constraints in plain words, their value, bound or cost.
+
+A list whose rows wrap, so a long constraint stays readable in a narrow terminal. ``x``
+removes the selected one, ``m`` switches it between bound and cost (ctrl+t does that from
+any pane).
+"""
 from __future__ import annotations
 
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
+from rich.text import Text
 from textual.binding import Binding
 from textual.containers import Vertical
 from textual.message import Message
-from textual.widgets import DataTable, Static
-
-from parsec_tui.core.units import format_quantity
+from textual.widgets import OptionList, Static
 
 if TYPE_CHECKING:
     from parsec_tui.core.domain import ActiveConstraint, Domain
 
 
-def value_words(item: "ActiveConstraint", domain: "Domain") -> str:
-    """"30 cm", or "" when the constraint has no lifted value."""
-    values = []
-    for lifted_type in item.constraint.lifted_types(domain):
-        v = item.constraint.value(lifted_type)
-        if v is not None:
-            values.append(format_quantity(domain.types[lifted_type].unit or "", v))
-    return ", ".join(values)
+MODE_WORDS = {"bound": "must hold", "cost": "preferred"}
 
 
-class ConstraintTable(DataTable):
+class ConstraintTable(OptionList):
     BINDINGS = [
         Binding("x,delete", "remove", "Remove", id="constraints.remove"),
         Binding("m", "toggle_mode", "Bound/cost", id="constraints.mode"),
@@ -39,22 +36,25 @@ class ConstraintTable(DataTable):
     class ModeToggled(Message):
         index: int
 
-    def on_mount(self) -> None:
-        self.cursor_type = "row"
-        self.zebra_stripes = False
-        self.add_columns("constraint", "value", "as")
+    @property
+    def row_count(self) -> int:
+        return self.option_count
+
+    @property
+    def cursor_row(self) -> int:
+        return self.highlighted if self.highlighted is not None else 0
 
     def check_action(self, action: str, parameters: tuple[object, ...]) -> bool | None:
         if action in ("remove", "toggle_mode"):
-            return self.row_count > 0
+            return True if self.option_count else None
         return True
 
     def action_remove(self) -> None:
-        if self.row_count:
+        if self.option_count:
             self.post_message(self.RemoveRequested(self.cursor_row))
 
     def action_toggle_mode(self) -> None:
-        if self.row_count:
+        if self.option_count:
             self.post_message(self.ModeToggled(self.cursor_row))
 
 
@@ -62,17 +62,19 @@ class ConstraintsPane(Vertical):
     BORDER_TITLE = "Constraints"
 
     def compose(self):
-        yield Static("none yet — the robot adds one when you confirm it", id="constraints-empty")
+        yield Static("none yet: the robot adds one when you confirm it", id="constraints-empty")
         yield ConstraintTable(id="constraints-table")
 
-    def show(self, active: "list[ActiveConstraint]", domain: "Domain | None" = None) -> None:
+    def show(self, active: list[ActiveConstraint], domain: Domain | None = None) -> None:
         table = self.query_one(ConstraintTable)
         row = table.cursor_row
-        table.clear()
+        table.clear_options()
         for item in active:
-            table.add_row(item.constraint.render(domain), value_words(item, domain) or "—", item.mode)
+            text = Text(item.constraint.render(domain) if domain is not None else item.key)
+            text.append(f"  ({MODE_WORDS[item.mode]})", style="dim" if item.mode == "bound" else "italic")
+            table.add_option(text)
         self.query_one("#constraints-empty").display = not active
         table.display = bool(active)
         if active:
-            table.move_cursor(row=min(row, len(active) - 1))
+            table.highlighted = min(row, len(active) - 1)
         table.refresh_bindings()

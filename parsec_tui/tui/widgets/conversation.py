@@ -41,8 +41,15 @@ class ConversationPane(VerticalScroll):
         turn = Turn(who, text)
         self.turns.append(turn)
         self.mount(TurnView(turn))
-        self.scroll_end(animate=False)
+        self.call_after_refresh(self.follow)
         return turn
+
+    def follow(self) -> None:
+        """Show the latest turn (max_scroll_y is never below 0, unlike an early scroll_end)."""
+        self.scroll_to(y=self.max_scroll_y, animate=False, immediate=True)
+
+    def on_resize(self) -> None:
+        self.call_after_refresh(self.follow)  # a narrower pane wraps longer: still the latest turn
 
     def clear_turns(self) -> None:
         self.turns.clear()

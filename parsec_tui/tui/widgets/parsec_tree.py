@@ -5,17 +5,21 @@ above the tree lists the best-ranked candidates the engine reports.
 """
 from __future__ import annotations
 
-from typing import Any, Callable, Iterator
+from collections.abc import Callable, Iterator
+from typing import TYPE_CHECKING
 
 from rich.text import Text
 from textual.containers import Vertical
 from textual.widgets import Static, Tree
 from textual.widgets.tree import TreeNode
 
+if TYPE_CHECKING:
+    from parsec_tui.core.tree import Node
+
 MARKS = {"yes": ("✓ ", "bold green"), "no": ("✗ ", "red"), "unsure": ("? ", "yellow")}
 
 
-def walk(node: Any) -> Iterator[Any]:
+def walk(node: Node) -> Iterator[Node]:
     """Every node once (the tree is a DAG)."""
     seen: set[int] = set()
     stack = [node]
@@ -25,20 +29,20 @@ def walk(node: Any) -> Iterator[Any]:
             continue
         seen.add(id(current))
         yield current
-        stack.extend(reversed(getattr(current, "children", ()) or ()))
+        stack.extend(reversed(current.children))
 
 
-def path_to(root: Any, target: Any) -> list[Any] | None:
+def path_to(root: Node, target: Node) -> list[Node] | None:
     """One path of nodes from root to target (the tree is a DAG: a node has several parents)."""
     seen: set[int] = set()
 
-    def search(node: Any) -> list[Any] | None:
+    def search(node: Node) -> list[Node] | None:
         if node is target:
             return [node]
         if id(node) in seen:
             return None
         seen.add(id(node))
-        for child in getattr(node, "children", ()) or ():
+        for child in node.children:
             found = search(child)
             if found:
                 return [node, *found]
@@ -54,14 +58,14 @@ class ParsecTreeView(Tree):
         super().__init__("PARSEC tree", **kwargs)
         self.show_root = False
         self.guide_depth = 2
-        self.describe: Callable[[Any], str] = lambda node: str(node)
+        self.describe: Callable[[Node], str] = lambda node: str(node)
         self.marks: dict[int, str] = {}  # id(core node) -> yes | no | unsure
-        self.current: Any = None
+        self.current: Node | None = None
         self._views: dict[int, list[TreeNode]] = {}  # id(core node) -> where it is shown (DAG)
         self._populated: set[int] = set()
 
     # building ---------------------------------------------------------------
-    def load(self, core_root: Any, describe: Callable[[Any], str]) -> None:
+    def load(self, core_root: Node, describe: Callable[[Node], str]) -> None:
         self.describe = describe
         self.marks.clear()
         self.current = None
@@ -72,7 +76,7 @@ class ParsecTreeView(Tree):
         self._populate(self.root)
         self.root.expand()
 
-    def _label(self, core: Any) -> Text:
+    def _label(self, core: Node) -> Text:
         text = Text()
         mark = self.marks.get(id(core))
         if mark in MARKS:
@@ -89,8 +93,8 @@ class ParsecTreeView(Tree):
         if core is None or id(core) in self._populated:
             return
         self._populated.add(id(core))
-        for child in getattr(core, "children", ()) or ():
-            has_children = bool(getattr(child, "children", None))
+        for child in core.children:
+            has_children = bool(child.children)
             node = view.add(self._label(child), data=child, allow_expand=has_children)
             self._views.setdefault(id(child), []).append(node)
 
@@ -98,15 +102,23 @@ class ParsecTreeView(Tree):
         self._populate(event.node)
 
     # marking ------------------------------------------------------------------
-    def _relabel(self, core: Any) -> None:
+    def _relabel(self, core: Node) -> None:
         for view in self._views.get(id(core), ()):
             view.set_label(self._label(core))
 
-    def mark(self, core: Any, answer: str) -> None:
+    def clear_marks(self) -> None:
+        """A new dialogue: the last one's answers no longer apply."""
+        marked, self.marks = list(self.marks), {}
+        for key in marked:
+            for view in self._views.get(key, ()):
+                if view.data is not None:
+                    view.set_label(self._label(view.data))
+
+    def mark(self, core: Node, answer: str) -> None:
         self.marks[id(core)] = answer
         self._relabel(core)
 
-    def show_current(self, core: Any | None) -> None:
+    def show_current(self, core: Node | None) -> None:
         previous, self.current = self.current, core
         if previous is not None:
             self._relabel(previous)

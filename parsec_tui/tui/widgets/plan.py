@@ -1,15 +1,44 @@
-"""The plan pane: status (planning… / works / still failing), before-vs-after metrics, a plot
-of the intent metric over the trajectory (tilt, or distance to the person, against time)."""
+"""The plan pane: the verdict (planning… / works / still failing), before-vs-now metrics with
+the intent's limit, and a plot of the intent metric over the motion.
+
+"now" is always the plan in force (the last one that worked, when a re-plan failed): a
+failed attempt is described in the verdict line, never shown as if it were the plan.
+"""
 from __future__ import annotations
 
+import math
+
 from rich.text import Text
+from textual import events
 from textual.containers import Vertical
 from textual.widgets import DataTable, ProgressBar, Static
 from textual_plotext import PlotextPlot
 
-from ..plan_view import PlanSummary, Series
+from ..plan_view import MetricCell, PlanSummary, Series
 
 STATUS_STYLE = {"planning": "bold yellow", "success": "bold green", "failed": "bold red", "idle": "dim"}
+STATUS_MARK = {"planning": "… ", "success": "✓ ", "failed": "✗ ", "idle": ""}
+COLOURS = {"before": "orange", "now": "green", "limit": "red"}  # plotext's names
+KEY_STYLES = {"before": "dark_orange", "now": "green", "limit": "red"}  # the same colours in Rich
+
+
+def nice_ticks(low: float, high: float, count: int = 5) -> list[float]:
+    """Evenly spaced round ticks (1, 2 or 5 times a power of ten) covering [low, high]."""
+    if not (math.isfinite(low) and math.isfinite(high)) or high <= low:
+        return [low]
+    raw = (high - low) / max(count - 1, 1)
+    power = 10 ** math.floor(math.log10(raw))
+    step = next(m * power for m in (1, 2, 5, 10) if m * power >= raw)
+    start = math.floor(low / step) * step
+    ticks, value = [], start
+    while value <= high + step * 1e-9:
+        ticks.append(round(value, 10))
+        value += step
+    return ticks
+
+
+def tick_label(value: float) -> str:
+    return f"{value:g}"
 
 
 class PlanPane(Vertical):
@@ -18,22 +47,29 @@ class PlanPane(Vertical):
     def compose(self):
         yield Static("", id="plan-status")
         yield ProgressBar(total=1.0, show_eta=False, show_percentage=True, id="plan-progress")
-        metrics = DataTable(id="plan-metrics", cursor_type="none", show_cursor=False)
+        metrics = DataTable(id="plan-metrics", cursor_type="none", show_cursor=False, zebra_stripes=False)
         metrics.can_focus = False  # display only: tab should not stop here
         yield metrics
         yield PlotextPlot(id="plan-plot")
+        yield Static("", id="plan-key")  # the curves' colours, under the plot (a legend box covers the curve)
+
+    COMPACT_BELOW = 44  # columns: narrower, the "needed" column goes (the verdict line says it)
 
     def on_mount(self) -> None:
-        self.query_one("#plan-metrics", DataTable).add_columns("metric", "before", "now")
+        self.compact = False
+        self.query_one("#plan-metrics", DataTable).add_columns("metric", "before", "now", "needed")
         self.query_one("#plan-progress").display = False
         self.before: PlanSummary | None = None
-        self.after: PlanSummary | None = None
+        self.now: PlanSummary | None = None
         self.state = "idle"
+        self.status_text = ""
         self.set_status("idle", "waiting for the skill to run")
 
     def set_status(self, state: str, text: str) -> None:
         self.state = state
-        self.query_one("#plan-status", Static).update(Text(text, style=STATUS_STYLE.get(state, "")))
+        self.status_text = text
+        self.query_one("#plan-status", Static).update(
+            Text(STATUS_MARK.get(state, "") + text, style=STATUS_STYLE.get(state, "")))
         bar = self.query_one("#plan-progress", ProgressBar)
         bar.display = state == "planning"
         if state == "planning":
@@ -42,32 +78,47 @@ class PlanPane(Vertical):
     def set_progress(self, fraction: float) -> None:
         self.query_one("#plan-progress", ProgressBar).update(progress=max(0.0, min(1.0, fraction)))
 
-    def show_result(self, summary: PlanSummary, baseline: bool) -> None:
-        if baseline:
-            self.before, self.after = summary, None
-        else:
-            self.after = summary
+    def show(self, before: PlanSummary | None, now: PlanSummary | None) -> None:
+        """The trained skill's plan and the plan in force (None: not planned yet)."""
+        self.before, self.now = before, now
         self._metrics()
         self._plot()
 
     def reset(self) -> None:
-        self.before = self.after = None
-        self._metrics()
-        self._plot()
+        self.show(None, None)
+
+    def on_resize(self, event: events.Resize) -> None:
+        compact = event.size.width < self.COMPACT_BELOW
+        if compact != self.compact:
+            self.compact = compact
+            table = self.query_one("#plan-metrics", DataTable)
+            table.clear(columns=True)
+            table.add_columns(*(("metric", "before", "now") if compact else ("metric", "before", "now", "needed")))
+            self._metrics()
 
     def _metrics(self) -> None:
         table = self.query_one("#plan-metrics", DataTable)
         table.clear()
         names: list[str] = []
-        for summary in (self.before, self.after):
-            for name in (summary.metrics if summary else {}):
-                if name not in names:
-                    names.append(name)
+        limits: dict[str, str] = {}
+        for summary in (self.before, self.now):
+            if summary is None:
+                continue
+            limits.update(summary.limits)
+            names += [name for name in summary.metrics if name not in names]
         for name in names:
-            before = self.before.metrics.get(name, "—") if self.before else "—"
-            after = self.after.metrics.get(name, "—") if self.after else "—"
-            table.add_row(name, before, after)
-        table.display = bool(names)
+            cells = [name, self._cell(self.before, name), self._cell(self.now, name)]
+            table.add_row(*(cells if self.compact else [*cells, limits.get(name, "")]))
+        table.set_class(not names, "-empty")
+
+    @staticmethod
+    def _cell(summary: PlanSummary | None, name: str) -> Text:
+        cell: MetricCell | None = summary.metrics.get(name) if summary is not None else None
+        if cell is None:
+            return Text("—", style="dim")
+        style = {True: "green", False: "bold red"}.get(cell.ok, "") if cell.ok is not None else ""
+        mark = {True: " ✓", False: " ✗"}.get(cell.ok, "") if cell.ok is not None else ""
+        return Text(cell.text + mark, style=style)
 
     def _plot(self) -> None:
         widget = self.query_one("#plan-plot", PlotextPlot)
@@ -75,18 +126,30 @@ class PlanPane(Vertical):
         plt.clear_data()
         plt.clear_figure()
         series: list[tuple[str, Series]] = []
-        if self.before and self.before.series:
+        if self.before is not None and self.before.series is not None:
             series.append(("before", self.before.series))
-        if self.after and self.after.series:
-            series.append(("now", self.after.series))
-        widget.display = bool(series)
+        if self.now is not None and self.now.series is not None and self.now is not self.before:
+            series.append(("now", self.now.series))
+        widget.set_class(not series, "-empty")  # a class, not display=: the layout may hide it too
+        key = self.query_one("#plan-key", Static)
+        key.set_class(not series, "-empty")
         if not series:
             return
         first = series[0][1]
-        for label, s in series:
-            plt.plot(list(s.times), list(s.values), label=label, marker="braille")
+        xs = [t for _, s in series for t in s.times]
+        ys = [v for _, s in series for v in s.values] + ([first.limit] if first.limit is not None else [])
+        for label, s in series:  # colours named in the title: a legend box would cover the curve
+            plt.plot(list(s.times), list(s.values), marker="braille", color=COLOURS[label])
         if first.limit is not None:
-            plt.hline(first.limit, "red")
-        plt.title(f"{first.name} ({first.unit}) over time")
-        plt.xlabel("t (s)")
+            plt.hline(first.limit, COLOURS["limit"])
+        x_ticks = nice_ticks(min(xs), max(xs))
+        y_ticks = nice_ticks(min(ys), max(ys), 4)
+        plt.xticks(x_ticks, [tick_label(t) for t in x_ticks])
+        plt.yticks(y_ticks, [tick_label(t) for t in y_ticks])
+        plt.title(f"{first.name} ({first.unit}) over time (s)")
+        words = Text()
+        for label in [name for name, _ in series] + (["limit"] if first.limit is not None else []):
+            words.append("━━ ", style=KEY_STYLES[label])
+            words.append(f"{label}   ")
+        key.update(words)
         widget.refresh()

@@ -21,7 +21,7 @@ from __future__ import annotations
 import logging
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Any
+from typing import TYPE_CHECKING, Any, Protocol, runtime_checkable
 
 from textual import on, work
 from textual.containers import Horizontal
@@ -30,7 +30,28 @@ from textual.widgets import Button, Input, Static
 
 from parsec_tui.logs import record
 
+if TYPE_CHECKING:
+    from parsec_tui.core.domain import Domain
+    from parsec_tui.core.turns import Question
+
 log = logging.getLogger(__name__)
+
+
+@runtime_checkable
+class SpeechHost(Protocol):
+    """What push-to-talk needs of the bar it sits in (the answer bar implements it)."""
+
+    domain: Domain | None  # the scenario's: recognition adapts to its words
+
+    @property
+    def input(self) -> Input:
+        """The text box an explanation is put in, for the person to send or edit."""
+
+    def pending_question(self) -> Question | None:
+        """The question waiting for an answer (None while explaining or busy)."""
+
+    def submit_spoken(self, text: str) -> None:
+        """Use ``text`` as if it had been typed and sent."""
 
 IDLE, STARTING, LISTENING, DECODING, OFF, CONFIRMING = "idle", "starting", "listening", "decoding", "off", "confirming"
 LABELS = {
@@ -177,24 +198,25 @@ class PushToTalk(Horizontal):
         self._set_state(STARTING)
         self.listen_worker(self._current_mode(), self._current_domain(), self._current_question())
 
+    def _question(self) -> Question | None:
+        """The question the answer bar asks now (None while explaining or busy)."""
+        bar = self._answer_bar()
+        return bar.pending_question() if bar is not None else None
+
     def _current_mode(self) -> str:
         from parsec_tui.speech import mode_for
 
-        app = self.app
-        if getattr(app, "phase", None) == "asking":
-            return mode_for(getattr(app, "question", None))
-        return "free"
+        question = self._question()
+        return mode_for(question) if question is not None else "free"
 
     def _current_question(self) -> str | None:
         """The pending question's text: Whisper is prompted with it."""
-        app = self.app
-        if getattr(app, "phase", None) == "asking":
-            return getattr(getattr(app, "question", None), "text", None)
-        return None
+        question = self._question()
+        return question.text if question is not None else None
 
-    def _current_domain(self) -> Any:
-        scenario = getattr(self.app, "scenario", None)
-        return getattr(scenario, "domain", None)
+    def _current_domain(self) -> Domain | None:
+        bar = self._answer_bar()
+        return bar.domain if bar is not None else None
 
     @work(thread=True, exclusive=True, group="speech", exit_on_error=False, description="listen")
     def listen_worker(self, mode: str, domain: Any, question: str | None = None) -> None:
@@ -224,12 +246,11 @@ class PushToTalk(Horizontal):
             self._set_state(IDLE, "didn't catch that — F2 to try again, or type")
             return
         bar = self._answer_bar()
-        asking = getattr(self.app, "phase", None) == "asking" and getattr(transcript, "mode", "free") != "free"
-        submit = getattr(bar, "submit_spoken", None)
-        if asking and getattr(transcript, "confident", False) and submit is not None:
+        asking = self._question() is not None and getattr(transcript, "mode", "free") != "free"
+        if asking and getattr(transcript, "confident", False) and bar is not None:
             self._set_state(IDLE, f"heard ({transcript.engine})")
             self.post_message(self.Heard(transcript))
-            submit(transcript.text)  # sure of it: used like a typed answer
+            bar.submit_spoken(transcript.text)  # sure of it: used like a typed answer
             return
         if asking:
             self.ask_back(transcript)
@@ -248,11 +269,7 @@ class PushToTalk(Horizontal):
         choices = tuple(dict.fromkeys([transcript.text, *getattr(transcript, "alternatives", ())]))[:3]
         self.choices = choices
         self.confirmations += 1
-        say = getattr(self.app, "say", None)
-        if callable(say):
-            others = "".join(f" or “{c}”" for c in choices[1:])
-            say("robot", f"I heard “{choices[0]}”{others} — which is right? (Enter: the first; "
-                         "No: say or type it again)")
+        # the screen says it in the conversation ("I heard “X” or “Y”: which is right?")
         panel = self.query_one("#ptt-confirm", Horizontal)
         panel.remove_children()
         buttons = [Button(f"{c}", name=f"choice-{i}", variant="success" if i == 0 else "default")
@@ -276,9 +293,8 @@ class PushToTalk(Horizontal):
             if box is not None:
                 box.focus()
             return
-        submit = getattr(bar, "submit_spoken", None)
-        if submit is not None:
-            submit(choices[index])
+        if bar is not None:
+            bar.submit_spoken(choices[index])
 
     def clear_confirmation(self) -> None:
         """Drop the choices (an answer was typed, the question changed, or F2 again)."""
@@ -288,18 +304,12 @@ class PushToTalk(Horizontal):
         self.query_one("#ptt-confirm", Horizontal).remove_children()
         self._set_state(IDLE)
 
-    def _answer_bar(self) -> Any:
+    def _answer_bar(self) -> SpeechHost | None:
         for node in self.ancestors:
-            if getattr(node, "id", None) == "answer-bar":
+            if isinstance(node, SpeechHost):
                 return node
         return None
 
     def _answer_input(self) -> Input | None:
-        for node in self.ancestors:
-            if getattr(node, "id", None) == "answer-bar":
-                try:
-                    return node.query_one("#answer-input", Input)
-                except Exception as exc:  # no answer box on this screen
-                    record(log, "the answer box", exc, logging.DEBUG)
-                    return None
-        return None
+        bar = self._answer_bar()
+        return bar.input if bar is not None else None

@@ -1,0 +1,184 @@
+"""The planners the TUI can plan with (``ports.Planner``), and the feasibility check it
+starts in the background.
+
+``local_planner`` plans in the TUI's own process (pydrake imported in the step thread).
+Every function here is called off the UI thread.
+"""
+
+from __future__ import annotations
+
+import logging
+import os
+import subprocess
+import sys
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
+
+from parsec_tui.errors import PlannerUnavailable
+
+from .ports import Cancelled, MetricLimit, Progress
+
+if TYPE_CHECKING:
+    from parsec_tui.core.domain import ActiveConstraint
+    from parsec_tui.core.grounding import Grounding
+    from parsec_tui.planning.planner import PlanningProblem, PlanResult
+    from parsec_tui.planning.scenario_planner import ScenarioPlanner
+    from parsec_tui.scenario import Scenario
+
+log = logging.getLogger(__name__)
+
+NO_FEASIBILITY_ENV = ("PARSEC_NO_FEASIBILITY", "PARSEC_NO_SCREEN")  # the second: its older name
+
+
+def limits_of(problem: PlanningProblem) -> tuple[MetricLimit, ...]:
+    """The scenario intent's checks, in SI units."""
+    return tuple(MetricLimit(check.metric, check.at_most, check.at_least) for check in problem.intent.checks)
+
+
+@dataclass(frozen=True)
+class PlanHandle:
+    """Where a plan's trajectory lives (a planner process keeps it; this process has no Drake)."""
+
+    plan_id: int
+    generation: int  # the planner process that made it (a restarted one has no such plan)
+
+
+@dataclass
+class PlanRecord:
+    """A plan as plain data (``ports.Plan``), the fields of ``planning.PlanResult`` without Drake:
+    what a planner process sends back, and what a planner that cannot start returns."""
+
+    success: bool
+    solver_success: bool
+    intent_ok: bool
+    solve_seconds: float
+    verify_seconds: float
+    metrics: dict[str, float]
+    violations: list[str]
+    constraints: list[str]
+    fault: str | None = None
+    samples: dict[str, list[float]] = field(default_factory=dict)
+    solver_status: str = ""
+    constraint_violations: int = 0
+    trajectory: PlanHandle | None = None  # None when nothing was solved
+
+    @classmethod
+    def failed(cls, active: Sequence[ActiveConstraint], fault: str) -> PlanRecord:
+        return cls(False, False, False, 0.0, 0.0, {}, [], [f"{a.key} [{a.mode}]" for a in active], fault=fault)
+
+    def to_json(self) -> dict[str, object]:  # the same record as PlanResult.to_json
+        return {
+            "success": self.success,
+            "solver_success": self.solver_success,
+            "intent_ok": self.intent_ok,
+            "solve_seconds": round(self.solve_seconds, 4),
+            "verify_seconds": round(self.verify_seconds, 4),
+            "metrics": {k: round(v, 4) for k, v in self.metrics.items()},
+            "violations": self.violations,
+            "constraints": self.constraints,
+            "fault": self.fault,
+        }
+
+
+class UnavailablePlanner:
+    """A planner that cannot start here (no pydrake, a scene it cannot build): every plan
+    fails with the reason, so the dialogue still works and the session says why."""
+
+    def __init__(self, reason: str) -> None:
+        self.reason = reason
+
+    def plan(self, active: Sequence[ActiveConstraint], *, progress: Progress | None = None,
+             cancelled: Cancelled | None = None, seed_from_last: bool = True) -> PlanRecord:
+        return PlanRecord.failed(active, f"I cannot plan here: {self.reason}")
+
+    def grounding(self, plan: PlanRecord) -> Grounding | None:
+        return None
+
+    def with_feasibility(self, baseline: PlanRecord, *, compute: bool, live: bool = True,
+                         on_compute: Callable[[], None] | None = None, running: bool = False) -> Grounding | None:
+        return None
+
+    def limits(self) -> tuple[MetricLimit, ...]:
+        return ()
+
+    def close(self) -> None:
+        return None
+
+
+class LocalPlanner:
+    """The scenario's Drake planner in this process (``planning.ScenarioPlanner``)."""
+
+    def __init__(self, planner: ScenarioPlanner, checks: FeasibilityChecks | None = None) -> None:
+        self.inner = planner
+        self.checks = checks
+        self._limits = limits_of(planner.problem)
+
+    def plan(self, active: Sequence[ActiveConstraint], *, progress: Progress | None = None,
+             cancelled: Cancelled | None = None, seed_from_last: bool = True) -> PlanResult:
+        return self.inner.plan(active, progress=progress, cancelled=cancelled, seed_from_last=seed_from_last)
+
+    def grounding(self, plan: PlanResult) -> Grounding | None:
+        return self.inner.grounding(plan)
+
+    def with_feasibility(self, baseline: PlanResult, *, compute: bool, live: bool = True,
+                         on_compute: Callable[[], None] | None = None, running: bool = False) -> Grounding | None:
+        # a check this app started in another process is read as it grows
+        running = running or (self.checks is not None and self.checks.running())
+        return self.inner.with_feasibility(baseline, compute=compute, live=live, on_compute=on_compute,
+                                           running=running)
+
+    def limits(self) -> tuple[MetricLimit, ...]:
+        return self._limits
+
+    def close(self) -> None:
+        return None
+
+
+def local_planner(scenario: Scenario, checks: FeasibilityChecks | None = None) -> LocalPlanner:
+    """Build the scenario's planner here (imports pydrake; ~1-3 s) and start the feasibility
+    check in ``checks`` (when given)."""
+    try:
+        from parsec_tui.planning.scenario_planner import ScenarioPlanner
+    except ImportError as exc:
+        raise PlannerUnavailable(f"the planner cannot start: {exc}") from None
+    planner = LocalPlanner(ScenarioPlanner.from_scenario(scenario), checks)
+    if checks is not None:
+        checks.start(scenario)
+    return planner
+
+
+class FeasibilityChecks:
+    """The feasibility check (every candidate constraint re-planned once, cached on disk;
+    20-60 s the first time) run in separate, niced processes while the person reads and
+    types, so the dialogue can tell what the robot can and cannot do."""
+
+    def __init__(self) -> None:
+        self._processes: list[subprocess.Popen[bytes]] = []
+
+    def start(self, scenario: Scenario) -> bool:
+        """Start it for ``scenario`` unless it is cached or turned off ($PARSEC_NO_FEASIBILITY=1)."""
+        from parsec_tui.planning.feasibility_cache import load_cached
+
+        if any(os.environ.get(name) for name in NO_FEASIBILITY_ENV) or load_cached(scenario) is not None:
+            return False
+        try:
+            process = subprocess.Popen(
+                [sys.executable, "-m", "parsec_tui.cli", "feasibility", str(scenario.path), "--quiet"],
+                stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                preexec_fn=lambda: os.nice(10))  # the app's own plans and keys come first
+        except OSError as exc:  # no check: the dialogue works without it, with more questions
+            log.warning("cannot start the feasibility check: %s", exc)
+            return False
+        self._processes.append(process)
+        return True
+
+    def running(self) -> bool:
+        return any(process.poll() is None for process in self._processes)
+
+    def stop(self) -> None:
+        for process in self._processes:
+            if process.poll() is None:
+                process.terminate()
+        self._processes.clear()
+
