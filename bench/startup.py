@@ -106,21 +106,22 @@ async def main():
     app = ParsecApp("handoff", data_dir=sys.argv[2], lexicon=None)
     out = {}
     async with app.run_test(size=(160, 45)) as pilot:
-        while not (app.phase == "explain" and app.conversation.turns):
+        screen = app.repair  # the repair screen: the app's default screen, a view on the session
+        while not (screen.phase == "explain" and screen.conversation.turns):
             await asyncio.sleep(0.005)
         out["screen"] = time.time() - launched
-        box = app.answer_bar.input
+        box = screen.answer_bar.input
         box.focus()
         box.value = sys.argv[3]
         await pilot.pause()
         entered = time.time()
         await pilot.press("enter")
-        while app.phase != "asking":
-            if app.phase in ("broken",):
+        while screen.phase != "asking":
+            if screen.phase in ("broken",):
                 raise SystemExit("the TUI broke")
             await asyncio.sleep(0.005)
         out["question"] = time.time() - entered
-        out["text"] = app.question.text
+        out["text"] = screen.question.text
     print(json.dumps(out))
 asyncio.run(main())
 """
