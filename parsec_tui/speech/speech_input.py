@@ -13,6 +13,7 @@ dialogue uses it. No microphone / no PortAudio raises ``MicrophoneUnavailable`` 
 from __future__ import annotations
 
 import threading
+from collections import OrderedDict
 from collections.abc import Callable
 from dataclasses import asdict, dataclass
 from pathlib import Path
@@ -249,7 +250,11 @@ class SpeechInput:
         return microphone_status()
 
 
-_CACHE: dict[tuple, SpeechInput] = {}
+# The engines script turns reuse, newest last. Each holds a decoder process (and a model in
+# memory), so only the last few are kept: a process that reads many scenarios in turn (a
+# test run, a batch of scripts) would otherwise keep one process per scenario alive.
+_CACHE: OrderedDict[tuple, SpeechInput] = OrderedDict()
+_CACHE_SIZE = 2
 
 
 def transcribe_file(path: str | Path, scenario: Any = None, mode: str = "free",
@@ -265,9 +270,10 @@ def transcribe_file(path: str | Path, scenario: Any = None, mode: str = "free",
     domain = getattr(scenario, "domain", scenario)  # a Scenario adapts speech through its domain
     key = (engine, str(vosk_model), id(domain) if domain is not None and not isinstance(domain, (str, Path))
            else str(domain))
-    speech = _CACHE.get(key)
-    if speech is None:
-        speech = _CACHE[key] = SpeechInput(engine, domain=domain, vosk_model=vosk_model)
+    speech = _CACHE.pop(key, None) or SpeechInput(engine, domain=domain, vosk_model=vosk_model)
+    _CACHE[key] = speech  # the cached one holds its domain, so the id in the key is not reused
+    while len(_CACHE) > _CACHE_SIZE:
+        _CACHE.popitem(last=False)[1].close()
     return speech.transcribe_wav(path, mode, question)
 
 

@@ -136,6 +136,9 @@ async def test_no_microphone_is_a_notice_and_typing_carries_on():
         def stop(self):
             pass
 
+        def close(self):
+            pass
+
         def listen(self, mode, on_state=None, source=None):
             raise MicrophoneUnavailable("no microphone found (no default input device); type your answer instead")
 

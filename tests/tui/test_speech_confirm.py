@@ -26,6 +26,9 @@ class ScriptedSpeech:
     def stop(self):
         pass
 
+    def close(self):
+        pass
+
     def listen(self, mode, on_state=None, source=None, question=None):
         notify = on_state or (lambda s: None)
         notify("listening")

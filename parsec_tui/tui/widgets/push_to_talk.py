@@ -19,6 +19,7 @@ on (nothing is probed at start-up, so the widget looks the same on every machine
 from __future__ import annotations
 
 import logging
+import threading
 from collections.abc import Callable
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any, Protocol, runtime_checkable
@@ -143,6 +144,13 @@ class PushToTalk(Horizontal):
         self.choices: tuple[str, ...] = ()  # readings offered while confirming
         self.confirmations = 0  # doubtful answers asked back this session
 
+    def on_unmount(self) -> None:
+        # The decoder process goes with the widget (a new app, or a test's, starts its own);
+        # off the UI thread, as close() waits for a decode in progress.
+        speech, self.speech = self.speech, None
+        if speech is not None:
+            threading.Thread(target=speech.close, name="speech-close", daemon=True).start()
+
     def compose(self):
         yield Button("Talk", id="ptt-button")
         yield Horizontal(id="ptt-confirm")
@@ -225,6 +233,8 @@ class PushToTalk(Horizontal):
         call = self.app.call_from_thread
         try:
             if self.speech is None or self._speech_domain is not domain:
+                if self.speech is not None:
+                    self.speech.close()  # the old scene's decoder process goes with it
                 self.speech = self.speech_factory(domain)
                 self._speech_domain = domain
                 self.speech.start()
