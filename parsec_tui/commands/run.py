@@ -125,7 +125,7 @@ def run(args: argparse.Namespace) -> int:
                 print(f"  {plan.fault}")
             if viewer is not None and args.meshcat:
                 viewer.record([("plan", plan)])
-        elif kind == "dropped":
+        elif kind in ("dropped", "said") and data.get("message"):
             print(f"robot: {data['message']}")
 
     feasibility = {"auto": None, "on": True, "off": False}[args.feasibility]

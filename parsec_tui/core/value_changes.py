@@ -80,7 +80,7 @@ _TOO = {
 # Strictness: +1 asks more of the constraint (a larger minimum, a smaller maximum).
 _STRICTER = {"stricter": 1, "strict": 1, "tighter": 1, "tight": 1, "safer": 1, "careful": 1, "cautious": 1, "conservative": 1,
              "looser": -1, "loose": -1, "relax": -1, "relaxed": -1, "loosen": -1, "lenient": -1, "laxer": -1,
-             "lax": -1, "generous": -1}
+             "lax": -1, "generous": -1, "slack": -1, "leeway": -1}
 # Verbs and particles of change: "slow down", "speed up", "back off", "ease off".
 _PHRASES = [
     (r"\bslow(?:s|ed)? (?:it )?down\b", ("speed", -1)), (r"\bspeed(?:s|ed)? (?:it )?up\b", ("speed", 1)),
@@ -195,7 +195,7 @@ def _absolute(text: str, lifted_type: str, current: float | None) -> Quantity | 
     multiples = [multiple[2]] if multiple is not None else []
     plain = []
     for q in found:
-        if q.relative is not None:
+        if q.relative is not None or _offset_sign(text, q) is not None:
             continue
         if any(a < q.span[1] and q.span[0] < b for a, b in multiples) and not re.search(r"\d", q.text):
             continue
@@ -211,11 +211,38 @@ def _absolute(text: str, lifted_type: str, current: float | None) -> Quantity | 
     return plain[-1] if plain else None  # people self-correct: the last number stands
 
 
-def _offset(text: str, lifted_type: str, current: float | None) -> Quantity | None:
+# "reduce it by 10", "add 5 cm", "another 10 cm", "take 5 cm off": a number that is an offset
+_OFFSET_BEFORE = {"add": 1, "plus": 1, "another": 1, "extra": 1, "additional": 1, "minus": -1, "subtract": -1}
+_OFFSET_VERBS = {"increase": 1, "raise": 1, "extend": 1, "widen": 1, "up": 1, "decrease": -1, "reduce": -1,
+                 "lower": -1, "cut": -1, "drop": -1, "shrink": -1, "down": -1}
+
+
+def _offset_sign(text: str, q: Quantity) -> int | None:
+    """+1 / -1 when the number ``q`` is said as a change rather than a value, else None."""
+    before = _normalise(text[:q.span[0]]).split()
+    after = _normalise(text[q.span[1]:]).split()
+    if before and before[-1] in _OFFSET_BEFORE:
+        return _OFFSET_BEFORE[before[-1]]
+    if before and before[-1] == "by":
+        verbs = [_OFFSET_VERBS[w] for w in before[-5:-1] if w in _OFFSET_VERBS]
+        if verbs:
+            return verbs[-1]
+    if before and before[-1] in ("take", "takes") and after[:1] == ["off"]:
+        return -1
+    return None
+
+
+def _offset(text: str, lifted_type: str, current: float | None) -> tuple[float, str] | None:
+    """An offset in SI and its words ("10 cm more", "reduce it by 10", "add 5 cm")."""
     unit = shown_unit(lifted_type, current)
     for q in find_quantities(text, default_unit=unit):
-        if q.lifted_type == lifted_type and q.relative is not None and q.relative.offset:
-            return q
+        if q.lifted_type != lifted_type:
+            continue
+        if q.relative is not None and q.relative.offset:
+            return q.relative.offset, q.text
+        sign = _offset_sign(text, q)
+        if sign is not None and q.value is not None:
+            return sign * q.value, q.text
     return None
 
 
@@ -325,15 +352,16 @@ def _direction(normal: str, lifted_type: str, bound: str | None) -> tuple[int, f
                 continue
             if any(nxt in nouns for kind, nouns in _QUANTITY_NOUNS.items() if kind != lifted_type):
                 continue  # "more speed" says nothing about a distance
-            if nxt == "than":
-                continue  # "more than": a bound on a number, read as a number
+            if len(after) > 1 and nxt == "than" and re.match(r"\d", after[1]):
+                continue  # "more than 30 cm": a bound on a number, read as the number
         if word in _TYPED_DIRECTION and _TYPED_DIRECTION[word] is not None:
             kind, sign = _TYPED_DIRECTION[word]
             if kind == lifted_type:
                 add(start, sign, word)
             continue
-        if word in _STRICTER and (word.endswith("er") or word in ("relax", "loosen", "relaxed")):
-            if strict_sign:
+        if word in _STRICTER and (word.endswith("er") or word in ("relax", "loosen", "relaxed")
+                                  or _negated(normal[:start])):
+            if strict_sign:  # "stricter", "relax it", "not so strict"
                 add(start, _STRICTER[word] * strict_sign, word)
             continue
         if word in _DIMENSION_ADJECTIVES and _negated(normal[:start]):
@@ -342,8 +370,8 @@ def _direction(normal: str, lifted_type: str, bound: str | None) -> tuple[int, f
                 found.append((start, -sign, PLAIN_STEP, word))
             continue
         if word in _VALUE_DIRECTION:
-            if after and after[0] == "than":
-                continue
+            if len(after) > 1 and after[0] == "than" and re.match(r"\d", after[1]):
+                continue  # "less than 30 cm": a bound on a number, read as the number
             add(start, _VALUE_DIRECTION[word], word)
     if not found:
         return None
@@ -375,9 +403,9 @@ def read_value_change(text: str, lifted_type: str, *, current: float | None = No
         return ValueChange(lifted_type, display_round(lifted_type, base * factor), current, base, "multiple", words)
     offset = _offset(text, lifted_type, current)
     if offset is not None:
-        value = base + offset.relative.offset
+        value = base + offset[0]
         if value > 0:
-            return ValueChange(lifted_type, display_round(lifted_type, value), current, base, "offset", offset.text)
+            return ValueChange(lifted_type, display_round(lifted_type, value), current, base, "offset", offset[1])
     direction = _direction(normal, lifted_type, bound)
     if direction is not None:
         sign, step, words = direction

@@ -135,6 +135,18 @@ class PlanGrounding:
         out = self._evaluate(constraint)
         return None if out is None else out[0]
 
+    def quantity(self, constraint: Any) -> str | None:
+        """What ``measured(constraint)`` is, in plain words ("closest distance", "largest tilt
+        from vertical", "top speed"), for saying what a change did."""
+        try:
+            model = self.problem.model(constraint)
+        except (EncodingError, KeyError, ValueError):
+            return None
+        words = model.quantity
+        if model.worst == "max" and not words.startswith(("top", "largest")):
+            words = f"largest {words}"
+        return words
+
     def movable(self, constraint: Any) -> bool | None:
         """Can the robot's motion change whether ``constraint`` holds? A relation fixed by
         the scene (the bowl's place beside the plate) is no repair, whatever it measures."""

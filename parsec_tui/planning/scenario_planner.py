@@ -21,8 +21,10 @@ class ScenarioPlanner:
         return cls(PlanningProblem.from_scenario(scenario), scenario)
 
     def plan(self, active: Sequence[ActiveConstraint], *, progress: ProgressCallback | None = None,
-             cancelled: Callable[[], bool] | None = None, seed_from_last: bool = True) -> PlanResult:
-        return self.problem.plan(active, progress=progress, cancelled=cancelled, seed_from_last=seed_from_last)
+             cancelled: Callable[[], bool] | None = None, seed_from_last: bool = True,
+             remember: bool = True) -> PlanResult:
+        return self.problem.plan(active, progress=progress, cancelled=cancelled, seed_from_last=seed_from_last,
+                                 remember=remember)
 
     def grounding(self, plan: PlanResult) -> PlanGrounding | None:
         return grounding_of(self.problem, plan)

@@ -28,6 +28,8 @@ planner through the ``Planner`` protocol (``planning.ScenarioPlanner`` implement
 
 from __future__ import annotations
 
+import logging
+import math
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any, Protocol
@@ -39,9 +41,18 @@ from parsec_tui.core.grounding import Grounding
 from parsec_tui.core.methods import DEFAULT_METHOD
 from parsec_tui.core.state import Lexicon
 from parsec_tui.core.tree import ParsecTree
-from parsec_tui.core.turns import Answer, Outcome, Question
+from parsec_tui.core.answers import parse_answer, polarity
+from parsec_tui.core.grounding import FAMILY_BOUND
+from parsec_tui.core.turns import YES_NO, Answer, Outcome, Question
+from parsec_tui.core.units import format_quantity
+from parsec_tui.core.value_changes import display_round, read_value_change
 from parsec_tui.errors import AnswerError, FileError
+from parsec_tui.logs import record
 from parsec_tui.session.log import SessionLog
+
+log = logging.getLogger(__name__)
+
+NEAREST_PROBES = 4  # plans to find the nearest value the planner can do (bisection, ~11% apart on 5x)
 
 if TYPE_CHECKING:
     from parsec_tui.planning.planner import PlanResult
@@ -56,8 +67,10 @@ class Planner(Protocol):
     """What the session needs from a planner (``planning.ScenarioPlanner``)."""
 
     def plan(self, active: Sequence[ActiveConstraint], *, progress: Progress | None = None,
-             cancelled: Cancelled | None = None, seed_from_last: bool = True) -> PlanResult:
-        """Plan with ``active``; never raises for planning problems (``PlanResult.fault``)."""
+             cancelled: Cancelled | None = None, seed_from_last: bool = True,
+             remember: bool = True) -> PlanResult:
+        """Plan with ``active``; never raises for planning problems (``PlanResult.fault``).
+        ``remember=False``: a probe, which never becomes the plan re-plans start from."""
 
     def grounding(self, plan: PlanResult) -> Grounding | None:
         """Evidence from ``plan`` for a dialogue; None without a trajectory."""
@@ -77,12 +90,28 @@ def infeasible(plan: PlanResult) -> bool:
     return not plan.solver_success or bool(plan.constraint_violations)
 
 
-def took_back_message(dropped: Sequence[ActiveConstraint], domain) -> str:
-    """The one wording of the infeasible-constraint policy."""
+def changed_back_message(changes: Sequence["ValueChanged"], domain) -> str:
+    """The policy's wording when the plan that failed was a value change: the old value stays."""
+    parts = []
+    for change in changes:
+        asked = change.new.constraint.render(domain)
+        if change.old is not None:
+            parts.append(f"I could not plan a motion that does its task and can {asked}, so I kept "
+                         f"the value before: I {change.old.constraint.render(domain)}.")
+        else:
+            parts.append(f"I could not plan a motion that does its task and can {asked} either.")
+    return " ".join(parts)
+
+
+def took_back_message(dropped: Sequence[ActiveConstraint], domain, advice: bool = True) -> str:
+    """The one wording of the infeasible-constraint policy (``advice``: say what to try;
+    not when the session offers the nearest value it can do instead)."""
     what = " and ".join(a.constraint.render(domain) for a in dropped)
-    return (f"I could not plan a motion that does its task and can {what}, so I took "
-            f"{'them' if len(dropped) > 1 else 'it'} back; the last plan that worked is kept. "
-            "Say what went wrong in other words, or add it as a cost (mode: cost).")
+    message = (f"I could not plan a motion that does its task and can {what}, so I took "
+               f"{'them' if len(dropped) > 1 else 'it'} back; the last plan that worked is kept.")
+    if advice:
+        message += " Say what went wrong in other words, or add it as a cost (mode: cost)."
+    return message
 
 
 @dataclass(frozen=True)
@@ -96,15 +125,32 @@ class PlanStep:
     cancelled: bool = False
     dropped: tuple[ActiveConstraint, ...] = ()  # taken back by the infeasible-constraint policy
     message: str = ""  # one sentence for the person ("" when the plan speaks for itself)
+    offer: Question | None = None  # after a failed plan: the nearest value the planner can do, to confirm
+    changed: tuple[ValueChanged, ...] = ()  # value changes this plan tried
+
+
+@dataclass(frozen=True)
+class ValueChanged:
+    """The value of a constraint in force changed ("30 cm is enough"): from ``old`` (None
+    when it was taken back by the last plan, and comes back with the new value) to ``new``."""
+
+    old: ActiveConstraint | None
+    new: ActiveConstraint
+    before: float | None  # the old value, SI
+    after: float  # the new value, SI
+    how: str  # how the value was read or chosen, for the person ("40 cm, a bit less than 50 cm")
 
 
 @dataclass(frozen=True)
 class DialogueEnd:
-    """A dialogue finished: what it found, now active (``added``)."""
+    """A dialogue finished: what it found, now active (``added``). A value change of the
+    constraint in play ends a turn the same way, with ``changed`` saying what changed."""
 
     outcome: Outcome
     added: tuple[ActiveConstraint, ...]
     entry: dict[str, Any]  # the iteration's record (JSON-able)
+    changed: tuple[ValueChanged, ...] = ()
+    message: str = ""  # one sentence for the person ("" when there is nothing to add)
 
 
 @dataclass
@@ -132,6 +178,10 @@ class RepairSession:
     _entry: dict[str, Any] | None = None
     _mode: str = "bound"
     _evidence: dict[str, Any] = field(default_factory=dict)
+    offer: Question | None = None  # the session's own question: the nearest value the planner can do
+    _offer_for: ActiveConstraint | None = None
+    _changes: list[ValueChanged] = field(default_factory=list)  # value changes since the last kept plan
+    last_dropped: tuple[ActiveConstraint, ...] = ()  # what the last plan took back (the value in play)
 
     def __post_init__(self) -> None:
         self.tree = self.tree or ParsecTree.build(self.scenario.domain)
@@ -149,6 +199,9 @@ class RepairSession:
 
     @property
     def question(self) -> Question | None:
+        """The pending question: the session's offer after a failed plan, else the dialogue's."""
+        if self.offer is not None:
+            return self.offer
         return self.dialogue.question if self.dialogue is not None else None
 
     @property
@@ -214,6 +267,11 @@ class RepairSession:
             raise ValueError(f"mode must be one of {MODES}, not {mode!r}")
         check_explanation(text)  # before the feasibility check or any scoring
         self.log.write("explanation", text=text)
+        self._close_offer()
+        in_play = self.value_change_in_play(text)
+        if in_play is not None:  # "ok, keep 30 cm from me then": the value, not a new search
+            item, change = in_play
+            return self._apply_change(item, change.value, change.describe(), text)
         evidence = self.evidence()
         if not self.active and self.feasibility_used is None:
             self.feasibility_used = bool(getattr(evidence, "feasibility", None))
@@ -227,10 +285,27 @@ class RepairSession:
         return self._turn()
 
     def answer(self, answer: Answer | str) -> Question | DialogueEnd:
-        """Answer the pending question. AnswerError (the answer cannot be read) leaves it standing."""
+        """Answer the pending question. AnswerError (the answer cannot be read) leaves it standing.
+
+        The answer may change the value of the constraint in play instead: at the offer
+        after a failed plan ("yes", "35 cm then"), or, at a question that proposes no
+        constraint, for the constraint added last ("30 cm is enough"), which ends the
+        dialogue the person has moved on from."""
+        if self.offer is not None:
+            return self._answer_offer(answer)
         if self.dialogue is None or self.dialogue.question is None:
             raise AnswerError("There is no question to answer; say what went wrong first.")
         question = self.dialogue.question
+        if isinstance(answer, str) and question.proposed is None:
+            in_play = self.value_change_in_play(answer, polar=False)
+            if in_play is not None:
+                item, change = in_play
+                self.log.write("answer", text=answer, kind="value_change", value=change.value,
+                               question=question.text)
+                self.dialogue = None
+                if self._entry is not None:
+                    self._entry["note"] = "the person changed a value instead"
+                return self._apply_change(item, change.value, change.describe(), answer)
         self.dialogue.answer(answer)  # raises AnswerError before anything changes
         accepted = self.dialogue.state.turns[-1][1] if self.dialogue.state.turns else None
         self.log.write("answer", text=answer if isinstance(answer, str) else answer.text,
@@ -286,24 +361,250 @@ class RepairSession:
         if cancelled is not None and cancelled():
             return PlanStep(plan, baseline=False, repaired=False, kept=False, cancelled=True,
                             message="Planning was cancelled; the constraints stay and the last plan is kept.")
+        changes, self._changes = tuple(self._changes), []
         if infeasible(plan):
             dropped = tuple(self._pending)
+            restored = []
             if dropped:
                 for item in dropped:
-                    self.active.remove(item)
+                    change = next((c for c in changes if c.new == item), None)
+                    if change is not None and change.old is not None:
+                        self.active[self.active.index(item)] = change.old  # the value in force before stays
+                        restored.append(change.old)
+                    else:
+                        self.active.remove(item)
                 self.log.write("dropped", constraints=[a.key for a in dropped])
                 if self._entry is not None and self._entry.get("constraint"):
                     self._entry["dropped"] = True
             self._pending.clear()
-            message = took_back_message(dropped, self.domain) if dropped else ""
-            return PlanStep(plan, baseline=False, repaired=False, kept=False, dropped=dropped, message=message)
+            self.last_dropped = dropped
+            offer = self._nearest_offer(dropped, progress=progress, cancelled=cancelled) if dropped else None
+            if dropped and changes:
+                message = changed_back_message(changes, self.domain)
+            else:
+                message = took_back_message(dropped, self.domain, advice=offer is None) if dropped else ""
+            return PlanStep(plan, baseline=False, repaired=False, kept=False, dropped=dropped, message=message,
+                            offer=offer, changed=changes)
         self._pending.clear()
+        self.last_dropped = ()
         self.current = plan
         self.record["repaired"] = bool(plan.success)
-        return PlanStep(plan, baseline=False, repaired=plan.success, kept=True)
+        message = self._changed_message(changes, plan) if changes else ""
+        return PlanStep(plan, baseline=False, repaired=plan.success, kept=True, message=message, changed=changes)
+
+    # ------------------------------------------------------------------ values in play
+    def in_play(self) -> list[ActiveConstraint]:
+        """The constraints a value change may be about, most likely first: what the last
+        plan took back (the person answers its failure), then the ones added last."""
+        out = [a for a in reversed(self.last_dropped)]
+        out += [a for a in reversed(self.active) if a.key not in {d.key for d in out}]
+        return [a for a in out if self._value_type(a.constraint) is not None]
+
+    def _value_type(self, constraint) -> str | None:
+        lifted = constraint.lifted_types(self.domain)
+        return lifted[0] if len(lifted) == 1 else None
+
+    def _measured(self, constraint) -> float | None:
+        plan = self.current or self.baseline
+        grounding = self._grounding_of(plan) if plan is not None else None
+        if grounding is None:
+            return None
+        try:
+            value = grounding.measured(constraint)
+        except Exception as exc:  # a planner fault: a relative change then has nothing to go by
+            record(log, f"measured({constraint.key})", exc, logging.WARNING)
+            return None
+        return value if value is not None and math.isfinite(value) and value > 0 else None
+
+    def value_change_in_play(self, text: str, polar: bool = True):
+        """(the constraint in play, the ValueChange ``text`` asks of it), or None when the
+        text asks for none: it names no value or direction of the constraint's kind, or it
+        names a thing the constraint is not about ("30 cm from the child" is a new wish).
+        ``polar=False``: a yes or no in it makes it an answer to the question, not a change."""
+        if not polar and polarity(text) in ("yes", "no"):
+            return None
+        for item in self.in_play()[:1]:  # the one in play: guessing among several would surprise
+            c = item.constraint
+            lifted = self._value_type(c)
+            change = read_value_change(text, lifted, current=c.value(lifted), measured=self._measured(c),
+                                       bound=FAMILY_BOUND.get(c.function.name))
+            if change is None or self._names_other(text, c):
+                return None
+            if change.value is None or not change.value > 0:
+                return None
+            return item, change
+        return None
+
+    def _names_other(self, text: str, constraint) -> bool:
+        """Does ``text`` name (exactly) a thing ``constraint`` is not about?"""
+        args = set(constraint.args)
+        related = args | {v.part_of for a in args if (v := self.domain.values.get(a)) is not None and v.part_of}
+        related |= {name for name, v in self.domain.values.items() if v.part_of in args}
+        for element, v in self.scorer.score(text).values.items():
+            value = self.domain.values.get(element)
+            if value is None or self.domain.types[value.type].lifted or v < 1.0:
+                continue
+            if element not in related:
+                return True
+        return False
+
+    def change_value(self, item: ActiveConstraint, value: float, how: str = "", said: str = "") -> DialogueEnd:
+        """Set the value of ``item`` (active, or just taken back by a failed plan) to
+        ``value`` (SI); the driver re-plans. AnswerError for a value no limit can mean."""
+        lifted = self._value_type(item.constraint)
+        if lifted is None:
+            raise AnswerError(f"'{item.constraint.render(self.domain)}' has no value to change.")
+        why = self.domain.types[lifted].implausible(value)
+        if why:
+            raise AnswerError(f"{why[:1].upper()}{why[1:]}; say another value.")
+        return self._apply_change(item, value, how or format_quantity(self.domain.types[lifted].unit or "", value),
+                                  said)
+
+    def _apply_change(self, item: ActiveConstraint, value: float, how: str, said: str) -> DialogueEnd:
+        lifted = self._value_type(item.constraint)
+        why = self.domain.types[lifted].implausible(value)
+        if why:
+            raise AnswerError(f"{why[:1].upper()}{why[1:]}; say another value.")
+        self._close_offer()
+        new = ActiveConstraint(item.constraint.with_value(lifted, value), item.mode)
+        before = item.constraint.value(lifted)
+        if item in self.active:
+            self.active[self.active.index(item)] = new
+            old = item
+            if item in self._pending:
+                self._pending.remove(item)
+        else:  # taken back by the last plan: it comes back with the new value
+            self.active.append(new)
+            old = None
+        self.last_dropped = tuple(a for a in self.last_dropped if a.key != item.key)
+        self._pending.append(new)
+        change = ValueChanged(old, new, before, value, how)
+        self._changes.append(change)
+        self.log.write("value_change", constraint=new.key, before=before, after=value, how=how,
+                       text=new.constraint.render(self.domain))
+        outcome = Outcome([new.constraint], 0, 0, [], self.method, said)
+        entry = {"explanation": said, "constraint": new.key, "rendered": new.constraint.render(self.domain),
+                 "mode": new.mode, "values": dict(new.constraint.lifted), "yes_no_questions": 0, "followups": 0,
+                 "plan": None, "value_change": {"before": before, "after": value, "how": how}}
+        self.record["iterations"].append(entry)
+        self._entry = entry
+        message = f"I will {new.constraint.render(self.domain)}"
+        if before is not None:
+            shown = format_quantity(self.domain.types[lifted].unit or '', before)
+            message += f" (it was {shown})" if old is not None else f" ({shown} was more than I could plan)"
+        return DialogueEnd(outcome, (new,), entry, changed=(change,), message=message + ".")
+
+    def _changed_message(self, changes: Sequence[ValueChanged], plan: PlanResult) -> str:
+        """"I will keep the robot arm at least 30 cm from Alex (it was 50 cm): the closest
+        distance becomes 31 cm." for each change the kept plan made."""
+        grounding = self._grounding_of(plan)
+        parts = []
+        for change in changes:
+            c = change.new.constraint
+            unit = self.domain.types[self._value_type(c)].unit or ""
+            text = f"I will {c.render(self.domain)}"
+            if change.before is not None and change.old is not None:
+                text += f" (it was {format_quantity(unit, change.before)})"
+            after = quantity = None
+            if grounding is not None:
+                try:
+                    after = grounding.measured(c)
+                    quantity = getattr(grounding, "quantity", lambda _: None)(c)
+                except Exception as exc:  # a planner fault: the change is said without its effect
+                    record(log, f"measured({c.key}) after a change", exc, logging.WARNING)
+            if after is not None and quantity:
+                text += f": the {quantity} becomes {format_quantity(unit, after)}"
+            parts.append(text + ".")
+        return " ".join(parts)
+
+    # ------------------------------------------------------------------ the offer
+    def _nearest_offer(self, dropped: Sequence[ActiveConstraint], *, progress: Progress | None,
+                       cancelled: Cancelled | None) -> Question | None:
+        """After a failed plan, the nearest value of the constraint taken back that the
+        planner can do, as a question ("I can keep the robot arm at least 38 cm from Alex
+        here; shall I?"), found by bisection between what the kept plan measures and the
+        value asked (NEAREST_PROBES plans). None for a constraint with no value, or
+        when no value is better than the kept plan's own."""
+        item = next((a for a in dropped if self._value_type(a.constraint) is not None), None)
+        if item is None or len(dropped) != 1:
+            return None
+        c = item.constraint
+        lifted = self._value_type(c)
+        asked, bound = c.value(lifted), FAMILY_BOUND.get(c.function.name)
+        measured = self._measured(c)
+        if asked is None or bound not in ("min", "max") or measured is None:
+            return None
+        stricter = (lambda a, b: a > b) if bound == "min" else (lambda a, b: a < b)
+        if not stricter(asked, measured):
+            return None  # the kept plan already does it: the failure is something else
+        others = [a for a in self.active if a.key != c.key]
+        good, bad = measured, asked
+        for i in range(NEAREST_PROBES):
+            if cancelled is not None and cancelled():
+                return None
+            if progress is not None:
+                progress(i / NEAREST_PROBES, "looking for the nearest value I can do")
+            probe = math.sqrt(good * bad)
+            plan = self.planner.plan([*others, ActiveConstraint(c.with_value(lifted, probe), item.mode)],
+                                     cancelled=cancelled, remember=False)
+            if infeasible(plan):
+                bad = probe
+            else:
+                good = probe
+        best = display_round(lifted, good)
+        step = display_round(lifted, 1e-9)  # one display step (1 cm, 1°, 1 cm/s)
+        if bound == "min" and best > good:
+            best = max(best - step, step)
+        elif bound == "max" and best < good:
+            best = best + step
+        if not stricter(best, measured) or abs(best - measured) < max(step, 0.05 * measured):
+            self.log.write("nearest", constraint=c.key, asked=asked, found=None)
+            return None
+        offered = c.with_value(lifted, best)
+        self.log.write("nearest", constraint=c.key, asked=asked, found=best)
+        self._offer_for = item
+        unit = self.domain.types[lifted].unit
+        self.offer = Question(YES_NO, f"I can {offered.render(self.domain)} here; shall I?",
+                              self.tree.leaf(c.key), proposed=offered, lifted_type=lifted, unit=unit,
+                              suggested=best, measured=measured, bound=bound)
+        return self.offer
+
+    def _answer_offer(self, answer: Answer | str) -> Question | DialogueEnd:
+        offer, item = self.offer, self._offer_for
+        parsed = parse_answer(answer, offer) if isinstance(answer, str) else answer
+        text = answer if isinstance(answer, str) else answer.text
+        lifted = offer.lifted_type
+        if parsed.kind == "value" and parsed.value is not None:
+            value, how = parsed.value, parsed.note or format_quantity(offer.unit or "", parsed.value)
+        elif parsed.kind == "yes":
+            value, how = offer.suggested, "the nearest value I can do"
+        else:  # no, not sure, or something else: the constraint stays taken back
+            self.log.write("answer", text=text, kind=parsed.kind, value=None, question=offer.text)
+            self._close_offer()
+            outcome = Outcome([], 0, 0, [(offer, parsed)], self.method, text)
+            entry = {"explanation": None, "constraint": None, "note": "the nearest value was declined"}
+            return DialogueEnd(outcome, (), entry, message=(
+                f"Then I will not {item.constraint.render(self.domain)}; say what went wrong in other words."))
+        self.log.write("answer", text=text, kind="value", value=value, question=offer.text)
+        why = self.domain.types[lifted].implausible(value)
+        if why:
+            raise AnswerError(f"{why[:1].upper()}{why[1:]}; say another value.")
+        self._close_offer()
+        return self._apply_change(item, value, how, text)
+
+    def _close_offer(self) -> None:
+        self.offer = None
+        self._offer_for = None
+
+    def decline_offer(self) -> None:
+        """The person has nothing to say to the offer: the constraint stays taken back."""
+        if self.offer is not None:
+            self.log.write("offer_declined", question=self.offer.text)
+        self._close_offer()
 
     def undo(self) -> ActiveConstraint | None:
         """Take back the constraint added last (the driver re-plans)."""
+        self._close_offer()
         if not self.active:
             return None
         item = self.active.pop()
@@ -414,6 +715,19 @@ class RepairOutcome:
         return bool(self.record["repaired"])
 
 
+def _replan(session: RepairSession, turn: DialogueEnd, emit: EventCallback) -> PlanStep:
+    """Plan with what ``turn`` added, and tell the driver what happened."""
+    for item in turn.added:
+        emit("constraint", {"constraint": item.constraint, "mode": item.mode})
+    step = session.replan()
+    emit("plan", {"plan": step.plan, "entry": turn.entry})
+    if step.dropped:
+        emit("dropped", {"constraints": list(step.dropped), "message": step.message})
+    elif step.message:
+        emit("said", {"message": step.message})  # what a value change did
+    return step
+
+
 def drive(session: RepairSession, responder: Responder, *, max_iterations: int = 3,
           on_event: EventCallback | None = None) -> RepairOutcome:
     """Algorithm 1 with a responder in the person's place; returns the record
@@ -452,12 +766,22 @@ def drive(session: RepairSession, responder: Responder, *, max_iterations: int =
         if not turn.added:
             emit("no_constraint", {"entry": turn.entry})
             continue
-        for item in turn.added:
-            emit("constraint", {"constraint": item.constraint, "mode": item.mode})
-        step = session.replan()
-        emit("plan", {"plan": step.plan, "entry": turn.entry})
-        if step.dropped:
-            emit("dropped", {"constraints": list(step.dropped), "message": step.message})
+        step = _replan(session, turn, emit)
+        while session.offer is not None:  # the nearest value the planner can do, to confirm
+            offer = session.offer
+            answer = responder.answer(offer)
+            if answer is None:
+                session.decline_offer()
+                break
+            emit("question", {"question": offer, "answer": answer})
+            try:
+                turn = session.answer(answer)
+            except AnswerError as exc:
+                raise responder.answer_error(offer, exc) from None
+            if not turn.added:
+                emit("said", {"message": turn.message})
+                break
+            step = _replan(session, turn, emit)
         if step.repaired:
             break
     trailing = min(responder.trailing_undo(), len(session.active))
@@ -472,4 +796,5 @@ def drive(session: RepairSession, responder: Responder, *, max_iterations: int =
 
 
 __all__ = ["GOAL_UNREACHABLE", "DialogueEnd", "PlanStep", "Planner", "RepairOutcome", "RepairSession", "Responder",
-           "SimulatedResponder", "drive", "infeasible", "took_back_message"]
+           "SimulatedResponder", "ValueChanged", "changed_back_message", "drive", "infeasible",
+           "took_back_message"]

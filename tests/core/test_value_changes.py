@@ -38,6 +38,11 @@ ROOT = Path(__file__).resolve().parents[2]
     ("10 cm more", "distance", 0.5, "min", 0.60),
     ("5 degrees less", "angle", 20.0, "max", 15.0),
     ("5 cm closer", "distance", 0.3, "min", 0.25),
+    ("reduce it by 10", "distance", 0.5, "min", 0.40),
+    ("add 5 cm", "distance", 0.5, "min", 0.55),
+    ("take 5 cm off", "distance", 0.5, "min", 0.45),
+    ("can you do 35 instead?", "distance", 0.5, "min", 0.35),
+    ("more like 10 degrees", "angle", 20.0, "max", 10.0),
 ])
 def test_a_value_said_outright_or_as_a_multiple_or_offset(text, lifted, current, bound, expected):
     change = read_value_change(text, lifted, current=current, bound=bound)
@@ -66,6 +71,9 @@ def test_a_value_said_outright_or_as_a_multiple_or_offset(text, lifted, current,
     ("too much", "distance", 0.5, "min", -1),
     ("lower it", "speed", 0.3, "max", -1),
     ("bump it up", "distance", 0.2, "min", 1),
+    ("less than that", "distance", 0.5, "min", -1),
+    ("not so strict", "angle", 10.0, "max", 1),
+    ("give it more slack", "distance", 0.5, "min", -1),
 ])
 def test_a_direction_moves_the_value_in_force(text, lifted, current, bound, direction):
     change = read_value_change(text, lifted, current=current, bound=bound)

@@ -1,0 +1,188 @@
+"""Values are conversation: the repair session changes the value of the constraint in play
+("30 cm is enough", "a bit less", "make it 25"), re-plans and says what changed; a plan
+that fails offers the nearest value the planner can do, found by bisection. A planner
+without Drake: keeping the arm more than 38 cm from Alex is impossible here."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import pytest
+
+from parsec_tui.core.turns import Question
+from parsec_tui.scenario import load_scenario
+from parsec_tui.session.repair import DialogueEnd, RepairSession, SimulatedResponder, drive
+
+KEY = "min_distance(arm, alex, distance)"
+LIMIT = 0.38  # the farthest the arm can stay from Alex and still do the handoff
+BASELINE_CLOSEST = 0.09
+
+
+@dataclass
+class Plan:
+    success: bool
+    closest: float | None
+    solver_success: bool = True
+    constraint_violations: int = 0
+    fault: str | None = None
+    trajectory: object = "a trajectory"
+    metrics: dict = field(default_factory=dict)
+    violations: list = field(default_factory=list)
+    constraints: list = field(default_factory=list)
+
+    def to_json(self) -> dict:
+        return {"success": self.success, "closest": self.closest}
+
+
+class Measured:
+    """The evidence of one plan: its closest distance to Alex."""
+
+    def __init__(self, closest):
+        self.closest = closest
+
+    def measured(self, c):
+        return self.closest if c.key == KEY else None
+
+    def violated(self, c):
+        return None
+
+    def preview(self, c):
+        return None
+
+    def quantity(self, c):
+        return "closest distance" if c.key == KEY else None
+
+
+class ClearancePlanner:
+    def __init__(self):
+        self.probes = 0
+        self.plans = 0
+
+    def plan(self, active, *, progress=None, cancelled=None, seed_from_last=True, remember=True):
+        if remember:
+            self.plans += 1
+        else:
+            self.probes += 1
+        wanted = [a.constraint.value("distance") for a in active if a.key == KEY]
+        if wanted and wanted[0] > LIMIT:
+            return Plan(False, None, solver_success=False, fault="I could not find a motion.")
+        closest = max(wanted[0] + 0.01, BASELINE_CLOSEST) if wanted else BASELINE_CLOSEST
+        return Plan(closest >= 0.25, closest)
+
+    def grounding(self, plan):
+        return Measured(plan.closest) if plan.closest is not None else None
+
+    def with_feasibility(self, baseline, *, compute, live=True, on_compute=None):
+        return self.grounding(baseline)
+
+
+@pytest.fixture
+def session(scorer_for):
+    scenario = load_scenario("handoff")
+    s = RepairSession(ClearancePlanner(), scenario, method="eig-multi", scorer=scorer_for(scenario))
+    s.start()
+    return s
+
+
+def agree(session, turn):
+    while isinstance(turn, Question):
+        turn = session.answer("yes")
+    return turn
+
+
+def value_of(session):
+    item = next(a for a in session.active if a.key == KEY)
+    return item.constraint.value("distance")
+
+
+def test_a_failed_plan_offers_the_nearest_value_and_yes_takes_it(session):
+    end = agree(session, session.explain("robot arm, stay 50 cm away from me"))
+    assert [a.key for a in end.added] == [KEY]
+    step = session.replan()
+    assert step.dropped and session.active == []
+    assert step.offer is not None and session.question is step.offer
+    assert step.offer.text == "I can keep the robot arm at least 36 cm from Alex here; shall I?"
+    assert "took it back" in step.message and session.planner.probes == 4  # bisection, never remembered
+    end = session.answer("yes")
+    assert isinstance(end, DialogueEnd) and end.changed and value_of(session) == pytest.approx(0.36)
+    step = session.replan()
+    assert step.kept and step.repaired and session.offer is None
+    assert step.message == "I will keep the robot arm at least 36 cm from Alex: the closest distance becomes 37 cm."
+
+
+def test_the_offer_takes_another_value_or_a_no(session):
+    agree(session, session.explain("robot arm, stay 50 cm away from me"))
+    session.replan()
+    end = session.answer("30 cm then")
+    assert value_of(session) == pytest.approx(0.30) and end.changed[0].old is None
+    assert "(50 cm was more than I could plan)" in end.message
+    assert session.replan().kept and session.offer is None
+
+
+def test_declining_the_offer_keeps_the_constraint_out(session):
+    agree(session, session.explain("robot arm, stay 50 cm away from me"))
+    session.replan()
+    end = session.answer("no")
+    assert isinstance(end, DialogueEnd) and not end.added and session.active == []
+    assert "in other words" in end.message and session.question is None
+
+
+@pytest.mark.parametrize("said, value", [
+    ("ok, then 25 cm is enough", 0.25), ("a bit less", 0.29), ("make it 33", 0.33),
+    ("keep 30 cm from me then", 0.30), ("halve that", 0.18),
+])
+def test_after_a_plan_a_value_change_re_plans_instead_of_a_new_search(session, said, value):
+    agree(session, session.explain("robot arm, stay 36 cm away from me"))
+    assert session.replan().kept
+    turn = session.explain(said)
+    assert isinstance(turn, DialogueEnd), "read as a new search"
+    assert turn.changed and value_of(session) == pytest.approx(value)
+    assert "(it was 36 cm)" in turn.message
+    step = session.replan()
+    assert step.kept and "(it was 36 cm)" in step.message and "closest distance becomes" in step.message
+
+
+def test_a_new_wish_is_still_a_new_search(session):
+    agree(session, session.explain("robot arm, stay 36 cm away from me"))
+    session.replan()
+    assert isinstance(session.explain("stay 30 cm away from the child too"), Question)
+
+
+def test_a_value_change_the_planner_cannot_do_keeps_the_value_before(session):
+    agree(session, session.explain("robot arm, stay 36 cm away from me"))
+    session.replan()
+    session.explain("make it 60")
+    step = session.replan()
+    assert not step.kept and value_of(session) == pytest.approx(0.36)  # the old value stays
+    assert "kept the value before" in step.message
+    assert step.offer is None  # 37 cm is already the most: nothing nearer to offer
+
+
+def test_a_value_change_at_a_question_about_something_else_applies_to_the_last_constraint(session):
+    agree(session, session.explain("robot arm, stay 36 cm away from me"))
+    session.replan()
+    q = session.explain("hmm, that was not great")
+    while isinstance(q, Question) and q.proposed is not None:
+        q = session.answer("no")
+    assert isinstance(q, Question) and q.proposed is None  # "Is it about ...?"
+    end = session.answer("make it 25")
+    assert isinstance(end, DialogueEnd) and value_of(session) == pytest.approx(0.25)
+    assert session.dialogue is None and session.question is None
+
+
+def test_implausible_value_change_is_refused(session):
+    agree(session, session.explain("robot arm, stay 36 cm away from me"))
+    session.replan()
+    with pytest.raises(Exception, match="more than any distance"):
+        session.explain("make it a million miles")
+    assert value_of(session) == pytest.approx(0.36)
+
+
+def test_drive_answers_the_offer_with_the_simulated_user():
+    scenario = load_scenario("handoff")
+    wanted = scenario.domain.constraint(KEY).with_value("distance", 0.5)
+    responder = SimulatedResponder(scenario, "robot arm, stay 50 cm away from me")
+    responder.user.intended = [wanted]
+    outcome = drive(RepairSession(ClearancePlanner(), scenario, method="eig-multi"), responder)
+    assert outcome.repaired
+    assert [a.constraint.value("distance") for a in outcome.active] == [pytest.approx(0.36)]
