@@ -40,7 +40,7 @@ def add_parser(subparsers) -> None:
 
 
 def _prompt(question: Question, out=None) -> str:
-    hint = " [y/n]" if question.kind == "yes_no" else ""
+    hint = {"yes_no": " [y/n]", "choice": f" [1-{len(question.options)}]"}.get(question.kind, "")
     print(f"robot: {question.text}{hint}", file=out or sys.stdout, flush=True)
     line = sys.stdin.readline()
     if line == "":
@@ -115,7 +115,8 @@ def run(args: argparse.Namespace) -> int:
         print(json.dumps(record, indent=2))
     elif outcome.found:
         print(f"robot: I will {outcome.constraint.render(scenario.domain)}. "
-              f"({outcome.yes_no_questions} yes/no questions, {outcome.followups} follow-ups)")
+              f"({outcome.yes_no_questions} yes/no questions, {outcome.followups} follow-ups"
+              f"{f', {outcome.choice_questions} choice' if outcome.choice_questions else ''})")
     else:
         print("robot: I could not find a constraint that matches; try explaining it differently.")
     return 0 if outcome.found else 1

@@ -277,6 +277,9 @@ def parse_answer(text: str, question: Question | None = None) -> Answer:
         raise AnswerError(f"That answer is too long for me ({len(raw):,} characters); please "
                           "answer in a few words: yes, no, not sure, or what you meant.")
 
+    if kind == "choice":
+        return _choice_answer(raw, question)
+
     if kind == "value":
         change = _value_change(raw, question)
         if change is not None:
@@ -314,6 +317,47 @@ def parse_answer(text: str, question: Question | None = None) -> Answer:
     raise AnswerError(
         f"I didn't catch a yes or a no in \"{quoted(raw)}\". Please answer yes, no or not sure, "
         "or say what you meant, like \"no, the bowl\".")
+
+
+_ORDINALS = {"one": 1, "first": 1, "1st": 1, "two": 2, "second": 2, "2nd": 2, "three": 3, "third": 3, "3rd": 3,
+             "four": 4, "fourth": 4, "4th": 4, "five": 5, "fifth": 5, "5th": 5}
+_ELSE = re.compile(r"\b(?:something else|anything else|none|neither|nothing|other|another thing|none of (?:them|those|these))\b")
+
+
+def _choice_answer(raw: str, question) -> Answer:
+    """A CHOICE answer: the option's number ("2", "the second one"), its key letter ("b"),
+    "something else" (the last option, which names no constraint), or words of one
+    option ("the tilt"), the option whose words it shares most of."""
+    options = list(_question_attr(question, "options", ()) or ())
+    n = len(options)
+    said = polarity(raw)
+    lowered = expand_contractions(raw.lower()).strip(" .!?")
+    if said == "unsure":
+        return _make("unsure", raw)
+    m = re.fullmatch(r"(?:option |number |no\.? ?|#)?(\d+)[.)]?", lowered)
+    if m is None and re.fullmatch(r"[a-z][.)]?", lowered) and n <= 26:
+        index = ord(lowered[0]) - ord("a")
+        if index < n:
+            return Answer.of_choice(index, raw)
+    tokens = re.findall(r"[a-z0-9]+", lowered)
+    number = int(m.group(1)) if m else next((_ORDINALS[t] for t in tokens if t in _ORDINALS), None)
+    if number is None and len(tokens) <= 3:
+        number = next((int(t) for t in tokens if t.isdigit()), None)
+    if number is not None:
+        if 1 <= number <= n:
+            return Answer.of_choice(number - 1, raw)
+        raise AnswerError(f"There are {n} options; say a number from 1 to {n}, or what you noticed.")
+    if _ELSE.search(lowered) or said == "no" and not content_words(raw):
+        other = next((i for i, (_, c) in enumerate(options) if c is None), None)
+        if other is not None:
+            return Answer.of_choice(other, raw)
+    said_words = set(content_words(raw))
+    overlap = [len(said_words & set(content_words(text))) for text, _ in options]
+    best = max(overlap, default=0)
+    if best > 0 and overlap.count(best) == 1:
+        return Answer.of_choice(overlap.index(best), raw)
+    raise AnswerError(f"I didn't catch which one in \"{quoted(raw)}\". Say a number from 1 to {n}, "
+                      "or 'something else'.")
 
 
 def _value_change(raw: str, question) -> ValueChange | None:

@@ -25,7 +25,7 @@ from parsec_tui.core.methods import get_method
 from parsec_tui.core.state import DialogueState, Lexicon
 from parsec_tui.core.text import MAX_ANSWER_CHARS, explanation_problem, quoted, words
 from parsec_tui.core.tree import ParsecTree
-from parsec_tui.core.turns import VALUE, Answer, Outcome, Question
+from parsec_tui.core.turns import CHOICE, VALUE, Answer, Outcome, Question
 from parsec_tui.core.units import value_example
 
 
@@ -78,7 +78,8 @@ class Dialogue:
                 found = list(result)
             self.question = None
             self.outcome = Outcome(found, self.state.yes_no_questions, self.state.followups,
-                                   list(self.state.turns), self.method_name, self.explanation)
+                                   list(self.state.turns), self.method_name, self.explanation,
+                                   self.state.choice_questions)
 
     def answer(self, answer: Answer | str) -> Question | None:
         """Give the answer to the pending question; returns the next one (or None)."""
@@ -90,7 +91,10 @@ class Dialogue:
                               "answer in a few words: yes, no, not sure, or what you meant.")
         if isinstance(answer, str):
             answer = parse_answer(answer, self.question)
-        if self.question.kind == VALUE:
+        if self.question.kind == CHOICE:
+            if answer.kind not in ("choice", "unsure"):
+                raise AnswerError(f"Say a number from 1 to {len(self.question.options)}, or what you noticed.")
+        elif self.question.kind == VALUE:
             if answer.kind == "yes" and self.question.suggested is not None:
                 answer = Answer.of_value(self.question.suggested, answer.text)
             if answer.kind == "unsure":  # the prompt offers "not sure": the robot chooses, and says so

@@ -14,7 +14,7 @@ from collections.abc import Sequence
 
 from parsec_tui.core.domain import Constraint, Domain
 from parsec_tui.core.units import format_quantity
-from parsec_tui.core.turns import VALUE, Answer, Question
+from parsec_tui.core.turns import CHOICE, VALUE, Answer, Question
 from parsec_tui.core.tree import TYPE, Node
 
 
@@ -45,6 +45,19 @@ class SimulatedUser:
         unit = question.unit or self.domain.types[question.lifted_type].unit or ""
         return Answer.of_value(value, format_quantity(unit, value))
 
+    def _choose(self, question: Question) -> Answer:
+        """What I noticed: the option that is an intended constraint, else "something
+        else"; a noisy user picks another option with probability ``noise``."""
+        keys = {c.key for c in self.intended}
+        truth = next((i for i, (_, c) in enumerate(question.options) if c is not None and c.key in keys), None)
+        if truth is None:
+            truth = next((i for i, (_, c) in enumerate(question.options) if c is None), 0)
+        if self.unsure and self.rng.random() < self.unsure:
+            return Answer.unsure()
+        if self.noise and len(question.options) > 1 and self.rng.random() < self.noise:
+            truth = self.rng.choice([i for i in range(len(question.options)) if i != truth])
+        return Answer.of_choice(truth, question.options[truth][0])
+
     def respond(self, question: Question) -> Answer:
         if question.kind == VALUE:
             for c in self.intended:
@@ -60,6 +73,8 @@ class SimulatedUser:
                              if c.value(question.lifted_type) is not None]
                 return self._value(question, question.suggested or (same_kind[0] if same_kind else 1.0))
             raise ValueError(f"asked a value for {question.proposed}, which is not intended")
+        if question.kind == CHOICE:
+            return self._choose(question)
         if self.unsure and self.rng.random() < self.unsure:
             return Answer.unsure()
         truth = self.wants(question.node)

@@ -15,7 +15,7 @@ from parsec_tui.core.feedback import ElementScores, FeedbackScorer
 from parsec_tui.core.grounding import FAMILY_BOUND, Grounding
 from parsec_tui.core.scoring import score_tree
 from parsec_tui.core.tree import TYPE, Node, ParsecTree
-from parsec_tui.core.turns import VALUE, YES_NO, Answer, Question
+from parsec_tui.core.turns import CHOICE, VALUE, YES_NO, Answer, Question
 from parsec_tui.logs import record
 
 log = logging.getLogger(__name__)
@@ -80,7 +80,8 @@ class DialogueState:
         # display can show what the method itself ranks first: () -> [(leaf, belief)].
         self.leaf_ranking: Callable[[], list[tuple[Node, float]]] | None = None
         self.yes_no_questions = 0
-        self.followups = 0
+        self.followups = 0  # value questions
+        self.choice_questions = 0
 
     # ---------------------------------------------------------------- ordering
     def by_score(self, nodes: Iterable[Node]) -> list[Node]:
@@ -98,6 +99,8 @@ class DialogueState:
         self.turns.append((question, answer))
         if question.kind == YES_NO:
             self.yes_no_questions += 1
+        elif question.kind == CHOICE:
+            self.choice_questions += 1
         else:
             self.followups += 1
 

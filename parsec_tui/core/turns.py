@@ -11,13 +11,13 @@ from typing import Any, Literal
 from parsec_tui.core.domain import Constraint, Domain
 from parsec_tui.core.tree import Node
 
-YES_NO, VALUE = "yes_no", "value"
-AnswerKind = Literal["yes", "no", "value", "unsure", "correction"]
+YES_NO, VALUE, CHOICE = "yes_no", "value", "choice"
+AnswerKind = Literal["yes", "no", "value", "unsure", "correction", "choice"]
 
 
 @dataclass(frozen=True)
 class Question:
-    kind: str  # YES_NO | VALUE
+    kind: str  # YES_NO | VALUE | CHOICE
     text: str
     node: Node
     proposed: Constraint | None = None  # the constraint a yes would add (leaf questions)
@@ -26,6 +26,9 @@ class Question:
     suggested: float | None = None  # a value already read from the explanation, to confirm
     measured: float | None = None  # the proposal's quantity on the failed plan (SI), for "a bit more"
     bound: str | None = None  # "min" | "max": which way the proposal bounds its value
+    # CHOICE questions ("what I noticed"): each option's words and the constraint it
+    # points to (None: "something else", always last); answered by number or words
+    options: tuple[tuple[str, Constraint | None], ...] = ()
 
     def to_json(self) -> dict[str, Any]:
         out: dict[str, Any] = {"kind": self.kind, "text": self.text, "node": self.node.id}
@@ -34,6 +37,9 @@ class Question:
         if self.lifted_type:
             out["lifted_type"] = self.lifted_type
             out["unit"] = self.unit
+        if self.options:
+            out["options"] = [{"text": text, "constraint": c.key if c is not None else None}
+                              for text, c in self.options]
         return out
 
 
@@ -43,6 +49,7 @@ class Answer:
     value: float | None = None  # SI units (m, deg, m/s)
     text: str = ""
     note: str = ""  # how a value the person did not say was chosen, to tell them
+    choice: int | None = None  # CHOICE questions: the option chosen (0-based)
 
     @classmethod
     def yes(cls, text: str = "yes") -> "Answer":
@@ -59,6 +66,10 @@ class Answer:
     @classmethod
     def of_value(cls, value: float, text: str = "") -> "Answer":
         return cls("value", value=float(value), text=text or f"{value:g}")
+
+    @classmethod
+    def of_choice(cls, index: int, text: str = "") -> "Answer":
+        return cls("choice", text=text or str(index + 1), choice=index)
 
     @classmethod
     def correction(cls, text: str) -> "Answer":
@@ -78,6 +89,12 @@ class Outcome:
     turns: list[tuple[Question, Answer]]
     method: str
     explanation: str
+    choice_questions: int = 0  # "what I noticed" questions (one question, several options)
+
+    @property
+    def all_questions(self) -> int:
+        """Every question the person answered: yes/no, value and choice questions."""
+        return self.yes_no_questions + self.followups + self.choice_questions
 
     @property
     def found(self) -> bool:
@@ -93,6 +110,7 @@ class Outcome:
             "questions": [{"text": q.text, "kind": q.kind, "answer": a.text or a.kind} for q, a in self.turns],
             "yes_no_questions": self.yes_no_questions,
             "followups": self.followups,
+            "choice_questions": self.choice_questions,
             "found": self.found,
             "method": self.method,
         }

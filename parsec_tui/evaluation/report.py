@@ -193,15 +193,17 @@ def write_report(results: list[ScenarioResult], directory: str | Path, info: Run
     w("")
 
     w("## Mean yes/no questions\n")
-    w("| task | method | combined | high | low | sd by explanation | sd by skill | found | follow-ups |")
-    w("|---|---|---|---|---|---|---|---|---|")
+    w("| task | method | combined | high | low | sd by explanation | sd by skill | found | follow-ups "
+      "| all questions | all, low |")
+    w("|---|---|---|---|---|---|---|---|---|---|---|")
     for r in results:
         for m in r.methods:
             by_e, by_s = r.by_explanation(m), r.by_skill(m)
             w(f"| {r.scenario} | {m} | {_cell(r.mean_questions(m))} | {_cell(r.mean_questions(m, 'high'))} | "
               f"{_cell(r.mean_questions(m, 'low'))} | {_cell(float(by_e.std(ddof=1)) if by_e.size > 1 else None)} | "
               f"{_cell(float(by_s.std(ddof=1)) if by_s.size > 1 else None, 2)} | "
-              f"{r.found_rate(m):.0%} | {_cell(r.mean_followups(m), 2)} |")
+              f"{r.found_rate(m):.0%} | {_cell(r.mean_followups(m), 2)} | "
+              f"{_cell(r.mean_all_questions(m))} | {_cell(r.mean_all_questions(m, 'low'))} |")
     w("")
     w(f"![Fig. 4 style: by explanation, per quality bin]({fig4.name})\n")
     w("*By explanation* (cf. the paper's Fig. 4): each explanation's mean over trials, averaged per "

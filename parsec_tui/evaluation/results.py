@@ -39,6 +39,13 @@ class MethodTable:
     questions: np.ndarray  # yes/no questions until the dialogue ended
     followups: np.ndarray  # value questions (e.g. "how far?") on the way
     found: np.ndarray  # bool: the dialogue ended on the intended constraint
+    choices: np.ndarray | None = None  # "what I noticed" questions (each one question; None: none asked)
+
+    @property
+    def all_questions(self) -> np.ndarray:
+        """Every question the person answered: yes/no, value and choice questions."""
+        extra = self.choices if self.choices is not None else 0
+        return self.questions + self.followups + extra
 
 
 @dataclass(frozen=True)
@@ -90,6 +97,14 @@ class ScenarioResult:
     def mean_questions(self, method: str, bin_name: str = "combined") -> float | None:
         table = self.methods[method].questions[self.rows(bin_name)]
         return float(table.mean()) if table.size else None
+
+    def mean_all_questions(self, method: str, bin_name: str = "combined") -> float | None:
+        table = self.methods[method].all_questions[self.rows(bin_name)]
+        return float(table.mean()) if table.size else None
+
+    def mean_choices(self, method: str) -> float:
+        choices = self.methods[method].choices
+        return float(choices.mean()) if choices is not None and choices.size else 0.0
 
     def found_rate(self, method: str) -> float:
         return float(self.methods[method].found.mean())
@@ -179,6 +194,7 @@ def scenario_record(result: ScenarioResult) -> dict[str, Any]:
                 "mean_questions": _num(float(table.questions[i].mean())),
                 "found_rate": _num(float(table.found[i].mean())),
                 "mean_followups": _num(float(table.followups[i].mean())),
+                "mean_all_questions": _num(float(table.all_questions[i].mean())),
                 "scores": result.recognised(i),
                 "ranking": result.rankings[i] if i < len(result.rankings) else {},
             }
@@ -188,7 +204,10 @@ def scenario_record(result: ScenarioResult) -> dict[str, Any]:
             "mean_questions": _num(result.mean_questions(name)),
             "found_rate": _num(result.found_rate(name)),
             "mean_followups": _num(result.mean_followups(name)),
+            "mean_choice_questions": _num(result.mean_choices(name)),
+            "mean_all_questions": _num(result.mean_all_questions(name)),
             "by_quality": {q: _num(result.mean_questions(name, q)) for q in ("high", "low")},
+            "all_by_quality": {q: _num(result.mean_all_questions(name, q)) for q in ("high", "low")},
             "per_explanation": per_explanation,
         }
     def cell(bin_name: str, averaging: str, family: str) -> dict[str, Any]:

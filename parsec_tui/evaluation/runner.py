@@ -48,6 +48,7 @@ class UnitResult:
     questions: dict[str, list[int]]  # method -> per trial
     followups: dict[str, list[int]]
     found: dict[str, list[bool]]
+    choices: dict[str, list[int]]  # "what I noticed" questions (each one question)
     scores: dict[str, float]  # the explanation's non-zero element scores v (III-C)
     ranking: dict  # the best-scored tree nodes (III-D) and where the intended leaf ranks
     seconds: float  # wall time inside the unit
@@ -148,10 +149,11 @@ def run_unit(task_index: int, task: Task, explanation_index: int, methods: Seque
     questions: dict[str, list[int]] = {}
     followups: dict[str, list[int]] = {}
     found: dict[str, list[bool]] = {}
+    choices: dict[str, list[int]] = {}
     cpu_by_method: dict[str, float] = {}
     for method in methods:
         method_started = time.process_time()
-        q_row, f_row, found_row = [], [], []
+        q_row, f_row, found_row, c_row = [], [], [], []
         for trial in range(trials):
             user = SimulatedUser(scenario.domain, scenario.intended, noise=noise, seed=seed + trial)
             dialogue = Dialogue(tree, scorer, explanation, method, seed=seed + trial, scores=scores,
@@ -166,11 +168,12 @@ def run_unit(task_index: int, task: Task, explanation_index: int, methods: Seque
             outcome = dialogue.outcome
             q_row.append(outcome.yes_no_questions)
             f_row.append(outcome.followups)
+            c_row.append(outcome.choice_questions)
             found_row.append(outcome.constraint is not None and outcome.constraint.key in targets)
-        questions[method], followups[method], found[method] = q_row, f_row, found_row
+        questions[method], followups[method], found[method], choices[method] = q_row, f_row, found_row, c_row
         cpu_by_method[method] = time.process_time() - method_started
     recognised = {name: round(v, 3) for name, v in scores.values.items() if v > 0}
-    return UnitResult(task_index, explanation_index, questions, followups, found, recognised,
+    return UnitResult(task_index, explanation_index, questions, followups, found, choices, recognised,
                       node_ranking(tree, scores.values, task.target),
                       time.perf_counter() - started, time.process_time() - cpu_started, cpu_by_method)
 
@@ -289,7 +292,8 @@ def assemble(tasks: Sequence[Task], methods: Sequence[str], trials: int, seed: i
     for i, task in enumerate(tasks):
         n = len(task.explanations)
         shape = (n, trials)
-        arrays = {m: (np.zeros(shape), np.zeros(shape), np.zeros(shape, dtype=bool)) for m in methods}
+        arrays = {m: (np.zeros(shape), np.zeros(shape), np.zeros(shape, dtype=bool), np.zeros(shape))
+                  for m in methods}
         for unit in units:
             if unit.task != i:
                 continue
@@ -297,6 +301,7 @@ def assemble(tasks: Sequence[Task], methods: Sequence[str], trials: int, seed: i
                 arrays[m][0][unit.explanation] = unit.questions[m]
                 arrays[m][1][unit.explanation] = unit.followups[m]
                 arrays[m][2][unit.explanation] = unit.found[m]
+                arrays[m][3][unit.explanation] = unit.choices[m]
         result = ScenarioResult(task.name, task.title, list(task.target), list(task.explanations), trials, seed)
         result.scores = [{} for _ in range(n)]
         result.rankings = [{} for _ in range(n)]

@@ -50,7 +50,7 @@ def results_table(results: list[ScenarioResult]) -> Table:
     table = Table(title="Mean yes/no questions until the intended constraint is found", box=box.SIMPLE_HEAD)
     for column, justify in (("task", "left"), ("method", "left"), ("combined", "right"),
                             ("high", "right"), ("low", "right"), ("found", "right"),
-                            ("follow-ups", "right")):
+                            ("follow-ups", "right"), ("all questions", "right"), ("all, low", "right")):
         table.add_column(column, justify=justify)
     for k, r in enumerate(results):
         best = min(r.methods, key=lambda m: r.mean_questions(m) or 0.0)
@@ -62,6 +62,7 @@ def results_table(results: list[ScenarioResult]) -> Table:
                           f"[bold]{combined}[/]" if m == best else combined,
                           cell(r.mean_questions(m, "high")), cell(r.mean_questions(m, "low")),
                           f"{r.found_rate(m):.0%}", f"{r.mean_followups(m):.2f}",
+                          cell(r.mean_all_questions(m)), cell(r.mean_all_questions(m, "low")),
                           end_section=i == len(r.methods) - 1 and k < len(results) - 1)
     return table
 

@@ -147,6 +147,15 @@ class PlanGrounding:
             words = f"largest {words}"
         return words
 
+    def noticed(self, constraint: Any) -> str | None:
+        """What the failed plan measured for ``constraint``, in words with its unit
+        ("largest tilt from vertical 62°"), for the "what I noticed" question."""
+        out = self._evaluate(constraint)
+        words = self.quantity(constraint)
+        if out is None or not words:
+            return None
+        return f"{words} {self.problem.model(constraint).format(out[0])}"
+
     def movable(self, constraint: Any) -> bool | None:
         """Can the robot's motion change whether ``constraint`` holds? A relation fixed by
         the scene (the bowl's place beside the plate) is no repair, whatever it measures."""

@@ -43,7 +43,7 @@ from parsec_tui.core.state import Lexicon
 from parsec_tui.core.tree import ParsecTree
 from parsec_tui.core.answers import parse_answer, polarity
 from parsec_tui.core.grounding import FAMILY_BOUND
-from parsec_tui.core.turns import YES_NO, Answer, Outcome, Question
+from parsec_tui.core.turns import CHOICE, YES_NO, Answer, Outcome, Question
 from parsec_tui.core.units import format_quantity
 from parsec_tui.core.value_changes import display_round, read_value_change
 from parsec_tui.errors import AnswerError, FileError
@@ -296,7 +296,7 @@ class RepairSession:
         if self.dialogue is None or self.dialogue.question is None:
             raise AnswerError("There is no question to answer; say what went wrong first.")
         question = self.dialogue.question
-        if isinstance(answer, str) and question.proposed is None:
+        if isinstance(answer, str) and question.proposed is None and question.kind != CHOICE:
             in_play = self.value_change_in_play(answer, polar=False)
             if in_play is not None:
                 item, change = in_play

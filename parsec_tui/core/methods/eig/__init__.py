@@ -45,6 +45,13 @@ Hypotheses are the leaves l (fully parameterised constraints). The posterior is
   likelihood under every leaf, so it changes nothing; a correction is a "no" to the node
   plus a new explanation weighed like E.
 
+What I noticed (``noticed.py``): when the explanation names no relation or quantity and
+the posterior is not yet sure enough to propose, the first question is one CHOICE
+question listing what the failed plan measured as likely wrong (one option per
+relation, the most likely instance, and "something else"); the chosen option is a yes
+to its leaf, "something else" a no to each listed one. It counts as one question
+(``Outcome.choice_questions``), apart from the yes/no questions.
+
 Question choice: the node (type, combination or leaf) with the largest expected
 information gain H(P(yes)) - H(η) over the posterior. Stop rule: when the top leaf has
 posterior ≥ PROPOSE, ask it (the proposal is a leaf question and counts as a yes/no
@@ -68,6 +75,7 @@ from parsec_tui.core.methods.base import QueryMethod, Run
 from parsec_tui.core.methods.eig.evidence import Evidence, evidence_from
 from parsec_tui.core.methods.eig.model import LeafModel, grounding_log_likelihood, leaf_log_likelihood, \
     sensible_instance_prior
+from parsec_tui.core.methods.eig.noticed import apply_choice, noticed_question
 from parsec_tui.core.methods.eig.search import ACCEPT, MAX_ASKS, USER_PRIOR, Search, ranking, run_search
 from parsec_tui.core.methods.eig.values import value_from_sentence
 from parsec_tui.core.state import DialogueState
@@ -99,7 +107,7 @@ class _PosteriorMethod(QueryMethod):
         def values_for(constraint: Constraint):
             return value_from_sentence(state, ev, constraint)
 
-        ground, _ = grounding_log_likelihood(model, state, ev, values_for)
+        ground, verdicts = grounding_log_likelihood(model, state, ev, values_for)
         prior = sensible_instance_prior(model, ground)
         log_post = prior + leaf_log_likelihood(model, state.domain, ev)
         search = Search(state, model, ev, log_post, exclude=set(state.excluded),
@@ -107,6 +115,13 @@ class _PosteriorMethod(QueryMethod):
                         reask_only_contradicted=self.reask_only_contradicted, max_asks=self.max_asks)
         state.leaf_ranking = ranking(search)
         _focus(state)
+        if not _names_a_predicate(ev):
+            # the explanation names no relation or quantity: ask what went wrong from
+            # what the failed plan measured, in one choice question
+            noticed = noticed_question(state, search, verdicts)
+            if noticed is not None:
+                answer = yield from state.pose(noticed)
+                apply_choice(state, search, noticed, answer)
         found: list[Constraint] = []
         first = yield from run_search(state, search, values_for)
         if first is None:
