@@ -90,7 +90,7 @@ class UnavailablePlanner:
         self.reason = reason
 
     def plan(self, active: Sequence[ActiveConstraint], *, progress: Progress | None = None,
-             cancelled: Cancelled | None = None, seed_from_last: bool = True) -> PlanRecord:
+             cancelled: Cancelled | None = None, seed_from_last: bool = True, remember: bool = True) -> PlanRecord:
         return PlanRecord.failed(active, f"I cannot plan here: {self.reason}")
 
     def grounding(self, plan: PlanRecord) -> Grounding | None:
@@ -116,8 +116,9 @@ class LocalPlanner:
         self._limits = limits_of(planner.problem)
 
     def plan(self, active: Sequence[ActiveConstraint], *, progress: Progress | None = None,
-             cancelled: Cancelled | None = None, seed_from_last: bool = True) -> PlanResult:
-        return self.inner.plan(active, progress=progress, cancelled=cancelled, seed_from_last=seed_from_last)
+             cancelled: Cancelled | None = None, seed_from_last: bool = True, remember: bool = True) -> PlanResult:
+        return self.inner.plan(active, progress=progress, cancelled=cancelled, seed_from_last=seed_from_last,
+                               remember=remember)
 
     def grounding(self, plan: PlanResult) -> Grounding | None:
         return self.inner.grounding(plan)

@@ -83,8 +83,9 @@ class Planner(Protocol):
     what the plan pane shows (the intent's limits) and a way to let it go."""
 
     def plan(self, active: Sequence[ActiveConstraint], *, progress: Progress | None = None,
-             cancelled: Cancelled | None = None, seed_from_last: bool = True) -> Plan:
-        """Plan with ``active``; never raises for planning problems (the plan's ``fault``)."""
+             cancelled: Cancelled | None = None, seed_from_last: bool = True, remember: bool = True) -> Plan:
+        """Plan with ``active``; never raises for planning problems (the plan's ``fault``).
+        ``remember=False``: a probe (the nearest value the session offers), never the plan re-plans start from."""
 
     def grounding(self, plan: Plan) -> Grounding | None:
         """Evidence from ``plan`` for a dialogue; None without a trajectory."""

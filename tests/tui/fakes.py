@@ -32,7 +32,8 @@ class FakePlanner:
         self.closed = False
 
     def plan(self, active: Sequence[ActiveConstraint], *, progress: Callable[[float, str], None] | None = None,
-             cancelled: Callable[[], bool] | None = None, seed_from_last: bool = True) -> PlanRecord:
+             cancelled: Callable[[], bool] | None = None, seed_from_last: bool = True,
+             remember: bool = True) -> PlanRecord:
         cancelled = cancelled or (lambda: False)
         constraints = [a.constraint for a in active]
         keys = [c.key for c in constraints]
