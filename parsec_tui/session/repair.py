@@ -432,8 +432,22 @@ class RepairSession:
                 return None
             if change.value is None or not change.value > 0:
                 return None
+            if item in self.last_dropped and self._tightens(c, lifted, change.value):
+                # The planner could not do this constraint even at its value: asking for
+                # more of it ("you came too close to me" after 3 m failed) cannot be a
+                # change to it, so the text is read as what it says, a new explanation.
+                return None
             return item, change
         return None
+
+    @staticmethod
+    def _tightens(constraint, lifted: str, value: float) -> bool:
+        """Would ``value`` ask more of ``constraint`` than its current value?"""
+        current = constraint.value(lifted)
+        bound = FAMILY_BOUND.get(constraint.function.name)
+        if current is None or bound is None:
+            return False
+        return value > current if bound == "min" else value < current
 
     def _names_other(self, text: str, constraint) -> bool:
         """Does ``text`` name (exactly) a thing ``constraint`` is not about?"""

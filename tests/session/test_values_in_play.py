@@ -142,6 +142,17 @@ def test_after_a_plan_a_value_change_re_plans_instead_of_a_new_search(session, s
     assert step.kept and "(it was 36 cm)" in step.message and "closest distance becomes" in step.message
 
 
+def test_asking_more_of_what_could_not_be_planned_is_a_new_explanation(session):
+    agree(session, session.explain("robot arm, stay 50 cm away from me"))
+    assert session.replan().dropped
+    turn = session.explain("you came too close to me")  # not "more than 50 cm"
+    assert isinstance(turn, Question) and session.offer is None
+    agree(session, session.explain("robot arm, stay 50 cm away from me"))
+    session.replan()
+    assert isinstance(session.explain("a bit less"), DialogueEnd)  # towards what can be done: a change
+    assert value_of(session) < 0.50
+
+
 def test_a_new_wish_is_still_a_new_search(session):
     agree(session, session.explain("robot arm, stay 36 cm away from me"))
     session.replan()
