@@ -119,30 +119,65 @@ def sound_alike(text: str) -> str | None:
     return None
 
 
+def grammar_can_say(text: str, mode: str) -> bool:
+    """Whether the question's answer grammar holds ``text`` as one of its phrases: only then is a
+    grammar recogniser's different reading evidence against it (it cannot hear "i think so")."""
+    return " ".join(text.split()) in _phrases(mode)
+
+
+@lru_cache(maxsize=16)
+def _phrases(mode: str) -> frozenset[str]:
+    from .grammar import answer_phrases
+
+    return frozenset(answer_phrases(mode))
+
+
 def fuse_readings(primary: str, primary_sure: bool, others: list[str], mode: str,
-                  policy: str | None = None) -> tuple[str, bool, list[str]]:
+                  policy: str | None = None, grammar: str | None = None,
+                  rules: frozenset[str] = frozenset({"grammar_scope", "two_others"})) -> tuple[str, bool, list[str]]:
     """(text to use, confident, alternatives) from a free recogniser's reading of an answer
-    (``primary``, Whisper: ``primary_sure`` when its own scores raise no doubt) and the other
-    recognisers' readings (PocketSphinx's grammar, Moonshine).
+    (``primary``, Whisper: ``primary_sure`` when its own scores raise no doubt), the other free
+    recognisers' readings (``others``: Moonshine) and the answer grammar's (``grammar``:
+    PocketSphinx; for older callers it may also be the first of ``others``).
 
     The primary reading is used when it is a well-formed answer of the question's kind, else
     the first other reading that is. It is confident when the primary was used, was sure, and
-    (``policy``) every / at least one other reading means the same. Alternatives: the other
-    readings with a different meaning, then the -teen/-ty twin of the used one, at most
-    ``MAX_CHOICES - 1``, for a confirmation turn.
+    (``policy``) every / at least one other reading means the same. ``rules``:
+
+    - "grammar_scope": the grammar's different reading counts against the primary only when
+      the grammar could have said the primary's phrase (a phrase outside it, "i think so",
+      is one the grammar recogniser can only mishear);
+    - "two_others": when the primary has no meaning of the asked kind, two other recognisers
+      that mean the same, with none meaning something else, are sure together.
+
+    Alternatives: the other readings with a different meaning, then the -teen/-ty twin of the
+    used one, at most ``MAX_CHOICES - 1``, for a confirmation turn.
     """
     policy = policy or FUSION_POLICY["yes_no" if mode == "yes_no" else "value"]
-    readings = [r for r in [primary] + list(others) if r]
+    free_others = [r for r in others if r]
+    if grammar is None and others:  # older callers: the grammar's reading first
+        grammar, free_others = others[0], [r for r in others[1:] if r]
+    grammar = grammar or ""
+    readings = [r for r in [primary, grammar, *free_others] if r]
     chosen = next((r for r in readings if well_formed(r, mode)), None)
     if chosen is None:
-        chosen = next((r for r in others if r and meaning(r, mode) is not None), primary)
+        chosen = next((r for r in [grammar, *free_others] if r and meaning(r, mode) is not None), primary)
     said = meaning(chosen, mode)
-    other_meanings = [meaning(r, mode) for r in others if r]
+    voters = list(free_others)
+    if grammar:
+        if "grammar_scope" not in rules or grammar_can_say(chosen, mode) or meaning(grammar, mode) == said:
+            voters.append(grammar)
+    other_meanings = [meaning(r, mode) for r in voters]
     agree = [m == said for m in other_meanings if m is not None]
     confident = chosen == primary and primary_sure and said is not None and (
         # sure needs corroboration: another recogniser that means the same (and, "all_agree",
         # none that means something else)
         (any(agree) and all(agree)) if policy == "all_agree" else any(agree) if policy == "one_agrees" else True)
+    if not confident and "two_others" in rules and said is not None and chosen != primary \
+            and meaning(primary, mode) is None:
+        meanings = [meaning(r, mode) for r in [grammar, *free_others] if r]
+        known = [m for m in meanings if m is not None]
+        confident = len(known) >= 2 and all(m == said for m in known)
     alternatives: list[str] = []
     seen = {said}
     candidates = [r for r in readings if r != chosen]

@@ -27,6 +27,7 @@ import sys
 import threading
 import time
 import weakref
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any, BinaryIO
 
@@ -86,10 +87,14 @@ def _raise(reply: tuple) -> None:
 class DecoderProcess:
     """An engine in a child process: ``start()`` (blocks until it can decode an explanation),
     ``decode(samples, mode, question)`` (blocks on a pipe, GIL released), ``close()``.
-    Thread-safe: one request at a time."""
+    Thread-safe: one request at a time.
 
-    def __init__(self, spec: EngineSpec):
+    ``spec`` may be a function that makes the EngineSpec: it is called once the child is
+    launched, so reading the domain here overlaps the child's imports."""
+
+    def __init__(self, spec: EngineSpec | Callable[[], EngineSpec], engine: str | None = None):
         self.spec = spec
+        self.engine = engine or getattr(spec, "engine", None)
         self.start_seconds = 0.0
         self._proc: subprocess.Popen | None = None
         self._lock = threading.Lock()
@@ -113,7 +118,8 @@ class DecoderProcess:
         env["PYTHONPATH"] = root + (os.pathsep + env["PYTHONPATH"] if env.get("PYTHONPATH") else "")
         stderr = _child_log()
         try:
-            self._proc = subprocess.Popen([sys.executable, "-m", "parsec_tui.speech.decoder_process"],
+            command = [sys.executable, "-m", "parsec_tui.speech.decoder_process"] + ([self.engine] if self.engine else [])
+            self._proc = subprocess.Popen(command,
                                           stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=stderr, env=env,
                                           start_new_session=False)
         except OSError as exc:
@@ -124,6 +130,8 @@ class DecoderProcess:
         # at exit (or when this object goes), the child goes too, even in the middle of a decode
         self._finalizer = weakref.finalize(self, _kill_process, self._proc)
         try:
+            if callable(self.spec):
+                self.spec = self.spec()
             reply = self._call_locked(("start", self.spec))
         except BaseException:
             self._kill()
@@ -247,10 +255,22 @@ def serve(requests: BinaryIO, replies: BinaryIO) -> None:
         _send(replies, reply)
 
 
+# what each engine imports before it can load a model: imported while the parent reads the domain
+_PRELOAD = {"whisper": "faster_whisper", "moonshine": "moonshine_voice", "pocketsphinx": "pocketsphinx",
+            "vosk": "vosk"}
+
+
 def main() -> None:
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the parent's to handle; it ends us
     replies = os.fdopen(os.dup(1), "wb")
     os.dup2(2, 1)  # anything printed goes to the log, never into a frame
+    os.environ["HF_HUB_OFFLINE"] = "1"
+    module = _PRELOAD.get(sys.argv[1]) if len(sys.argv) > 1 else None
+    if module:
+        try:
+            importlib.import_module(module)
+        except Exception as exc:  # not installed or broken: building the engine says so properly
+            record(log, f"preloading {module}", exc, logging.DEBUG)
     serve(sys.stdin.buffer, replies)
 
 

@@ -39,6 +39,9 @@ class Decoding:
     # False when the recogniser has reason to doubt an answer (two recognisers disagree, or the
     # one that gave it heard something that is no answer): the caller should confirm it
     confident: bool = True
+    # what each recogniser behind a combined reading heard (name -> text; "logprob", "clean"),
+    # for the benchmark's before/after rows
+    parts: dict | None = None
 
 
 class Engine:
@@ -375,6 +378,10 @@ class WhisperSettings:
     # a reading whose mean token log-probability is below this is doubted (answers)
     min_logprob: float = -0.7
     retry_temperature: float = 0.4  # re-decode once at this temperature when the text repeats
+    # an explanation: where Whisper heard a word that is none of the scene's and the second
+    # recogniser (Moonshine) heard a scene word, take that (combine.py). Chosen on the tuning
+    # explanations only: content recall 0.835 -> 0.848, WER 0.137 -> 0.111 (a third of them, en-us@150)
+    combine_free: bool = True
 
 
 def repetitive(text: str) -> bool:
@@ -457,6 +464,7 @@ class WhisperEngine(Engine):
         self._second = _lazy(second_engine)  # another free recogniser (Moonshine) for answers, if any
         self._free_prompt = None
         self._hotwords = None
+        self._scene_words = frozenset(words.content_words()) if words is not None else frozenset()
         if words is not None:
             from .prompts import domain_prompt, hotwords
 
@@ -474,8 +482,8 @@ class WhisperEngine(Engine):
         return self._second.get()
 
     def warm(self) -> None:
+        self._second.get()  # explanations use it first
         self._grammar.get()
-        self._second.get()
 
     def describe(self) -> str:
         return "whisper (tiny.en English, offline; answers checked against PocketSphinx's grammar)"
@@ -533,17 +541,23 @@ class WhisperEngine(Engine):
         text, logprob, clean = self.read(data, mode, question)
         self.last_logprob = logprob
         if mode == "free":
-            return Decoding(text, [], time.perf_counter() - started, clean)
+            parts = {"whisper": text, "logprob": logprob, "clean": clean}
+            second = self.second_engine if self.settings.combine_free and self.words is not None else None
+            if second is not None and text:
+                from .combine import combine
+
+                parts["moonshine"] = second.decode(data, "free").text
+                text = combine(text, parts["moonshine"], self._scene_words)
+            return Decoding(text, [], time.perf_counter() - started, clean, parts)
         from .answers import fuse_readings
 
-        others = []
-        if self.grammar_engine is not None:
-            others.append(self.grammar_engine.decode(data, mode).text)
-        if self.second_engine is not None:
-            others.append(self.second_engine.decode(data, "free").text)
+        grammar = self.grammar_engine.decode(data, mode).text if self.grammar_engine is not None else ""
+        others = [self.second_engine.decode(data, "free").text] if self.second_engine is not None else []
         sure = clean and logprob >= self.settings.min_logprob
-        chosen, confident, alternatives = fuse_readings(text, sure, others, mode)
-        return Decoding(chosen, alternatives, time.perf_counter() - started, confident)
+        chosen, confident, alternatives = fuse_readings(text, sure, others, mode, grammar=grammar)
+        parts = {"whisper": text, "logprob": logprob, "clean": clean, "sure": sure, "grammar": grammar,
+                 "moonshine": others[0] if others else ""}
+        return Decoding(chosen, alternatives, time.perf_counter() - started, confident, parts)
 
 
 def build_engine(name: str, words: DomainWords, vosk_model: str | Path | None = None) -> Engine:

@@ -147,13 +147,16 @@ class SpeechInput:
         with self._lock:
             if self._engine is None:
                 vosk = str(self.vosk_setting.path) if self.vosk_setting is not None else None
-                spec = EngineSpec(self.engine_name, self.words, vosk, self.builder)
-                if self.isolated:
-                    self._engine = DecoderProcess(spec).start()
+
+                def spec() -> EngineSpec:
+                    return EngineSpec(self.engine_name, self.words, vosk, self.builder)
+
+                if self.isolated:  # the child imports its engine while the domain is read here
+                    self._engine = DecoderProcess(spec, self.engine_name).start()
                 else:
                     from .decoder_process import _build
 
-                    self._engine = _build(spec)
+                    self._engine = _build(spec())
             return self._engine
 
     def close(self) -> None:

@@ -104,3 +104,24 @@ def test_a_bad_whisper_model_dir_is_a_clear_error(tmp_path):
     (tmp_path / "model.bin").write_bytes(b"not a model")
     with pytest.raises(SpeechError, match="could not load"):
         WhisperEngine(model_dir=tmp_path)
+
+
+def test_a_grammar_disagreeing_with_a_phrase_it_cannot_say_is_no_evidence():
+    # "i think so" is no phrase of the yes/no grammar: its "no" cannot count against it
+    text, sure, _ = fuse_readings("i think so", True, ["i think so"], "yes_no", grammar="no")
+    assert (text, sure) == ("i think so", True)
+    # "yeah" is one of its phrases: then its "no" is a real disagreement
+    text, sure, alternatives = fuse_readings("yeah", True, ["yeah"], "yes_no", grammar="no")
+    assert not sure and alternatives == ["no"]
+    assert not fuse_readings("i think so", True, ["i think so"], "yes_no", grammar="no", rules=frozenset())[1]
+
+
+def test_two_other_recognisers_agreeing_are_sure_when_whisper_heard_no_answer():
+    text, sure, _ = fuse_readings("and degrees", True, ["ten degrees"], "value:angle", grammar="ten degrees")
+    assert (text, sure) == ("ten degrees", True)
+    # one of them means something else: asked back
+    text, sure, _ = fuse_readings("and degrees", True, ["twenty degrees"], "value:angle", grammar="ten degrees")
+    assert not sure
+    # Whisper heard another answer: never overruled into sureness
+    text, sure, _ = fuse_readings("seven degrees", True, ["seventy degrees"], "value:angle", grammar="seventy degrees")
+    assert text == "seven degrees" and not sure
