@@ -528,6 +528,8 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--engines", default="", help="comma-separated subset (default: every installed one)")
     parser.add_argument("--no-e2e", action="store_true", help="skip the end-to-end dialogues")
     parser.add_argument("--answers-only", action="store_true", help="only the answer sets")
+    parser.add_argument("--explanations-only", action="store_true",
+                        help="no answer sets: explanations, engine start, responsiveness, end to end")
     parser.add_argument("--three-voices", action="store_true",
                         help="explanations in every other voice (en-us, en-us+f3, en-us+m3): half the time")
     parser.add_argument("--json", metavar="FILE", help="write every number (and every miss) to FILE")
@@ -557,15 +559,16 @@ def main(argv: list[str] | None = None) -> int:
                              synthesize_items(folder, "heldx", [t for _, t in held], voices)]
             if not args.answers_only:
                 bench_explanations(engine_sets, heldout_items, "held-out data/speech/explanations.txt", out)
-            answers = synthesize_answers(folder, "helda", heldout_answers()[::step], HELDOUT_ANSWER_VOICES)
-            bench_answers(engines, answers, questions, "held-out data/speech/answers.tsv", out)
+            if not args.explanations_only:
+                answers = synthesize_answers(folder, "helda", heldout_answers()[::step], HELDOUT_ANSWER_VOICES)
+                bench_answers(engines, answers, questions, "held-out data/speech/answers.tsv", out)
         if "tuning" in sets:
             tuning = tuning_explanations()[::step]
             items = [] if args.answers_only else synthesize_items(folder, "tunex", [t for _, t in tuning],
                                                                    voices[:3] if not args.quick else voices[:1])
             if items:
                 bench_explanations(engine_sets, items, "tuning: data/heldout + bench-data explanations", out)
-            for k, (answer_items, answer_voices) in enumerate(tuning_answers()):
+            for k, (answer_items, answer_voices) in enumerate([] if args.explanations_only else tuning_answers()):
                 synthesized = synthesize_answers(folder, f"tuna{k}", answer_items[::step], answer_voices)
                 bench_answers(engines, synthesized, questions, f"tuning answers {k + 1}", out, verbose=False)
         if args.answers_only:
