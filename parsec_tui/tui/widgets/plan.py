@@ -95,6 +95,8 @@ class PlanPane(Vertical):
             table.clear(columns=True)
             table.add_columns(*(("metric", "before", "now") if compact else ("metric", "before", "now", "needed")))
             self._metrics()
+        elif compact:
+            self._metrics()  # the metric names are fitted to the width
 
     def _metrics(self) -> None:
         table = self.query_one("#plan-metrics", DataTable)
@@ -106,10 +108,22 @@ class PlanPane(Vertical):
                 continue
             limits.update(summary.limits)
             names += [name for name in summary.metrics if name not in names]
-        for name in names:
-            cells = [name, self._cell(self.before, name), self._cell(self.now, name)]
+        rows = [(name, self._cell(self.before, name), self._cell(self.now, name)) for name in names]
+        name_width = self._name_width(rows) if self.compact else None
+        for name, before, now in rows:
+            label = Text(name)
+            if name_width is not None:  # narrow: the name gives way, the values stay whole
+                label.truncate(name_width, overflow="ellipsis")
+            cells = [label, before, now]
             table.add_row(*(cells if self.compact else [*cells, limits.get(name, "")]))
         table.set_class(not names, "-empty")
+
+    def _name_width(self, rows: list[tuple[str, Text, Text]]) -> int:
+        """The widest metric name that leaves the before and now columns whole."""
+        values = sum(max([len(header), *(len(cells[i].plain) for cells in rows)])
+                     for i, header in ((1, "before"), (2, "now")))
+        padding = 2 * 3  # DataTable's cell padding, one column each side, three columns
+        return max(8, self.content_size.width - values - padding)
 
     @staticmethod
     def _cell(summary: PlanSummary | None, name: str) -> Text:
