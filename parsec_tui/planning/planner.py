@@ -9,6 +9,7 @@ result densely and checks every active constraint's predicate and the scenario's
 
 from __future__ import annotations
 
+import logging
 import math
 import os
 import threading
@@ -41,6 +42,8 @@ from parsec_tui.planning.constraints import (
 )
 from parsec_tui.planning.spec import METRICS, CupPose, PlanningSpec, load_planning_spec
 from parsec_tui.planning.world import PlanningWorld
+
+log = logging.getLogger(__name__)
 
 ProgressCallback = Callable[[float, str], None]  # (fraction done 0..1, stage in words)
 
@@ -331,9 +334,8 @@ class PlanningProblem:
                 if stop_reason == ["timeout"]:
                     costs = any(a.mode == "cost" for a in active)
                     advice = "making a cost a bound" if costs else "removing one"
-                    return self._failed(keys, f"The planner gave up after {self.timeout_s:g} s "
-                                              f"(skill.timeout_s). Try a looser value, or {advice}. "
-                                              f"The last good plan is kept.",
+                    return self._failed(keys, f"The planner gave up after {self.timeout_s:g} s. "
+                                              f"Try a looser value, or {advice}.",
                                         time.perf_counter() - start)
                 raise
             solve_seconds = time.perf_counter() - start
@@ -374,7 +376,7 @@ class PlanningProblem:
                 raise KeyboardInterrupt from None
             first = str(exc).strip().splitlines()[0][:200] if str(exc).strip() else exc.__class__.__name__
             return self._failed(keys, f"The planner failed ({first}). Try removing the last constraint "
-                                      f"or making it a cost. The last good plan is kept.", 0.0)
+                                      f"or making it a cost.", 0.0)
 
     @staticmethod
     def _add_watchdog(kto, deadline: float, is_cancelled: Callable[[], bool],
@@ -423,8 +425,7 @@ class PlanningProblem:
                 # would try (so it is said as such, not as a time-out after seconds of searching).
                 faults.append(f"It is impossible to {self.render(item.constraint)}: the skill starts where "
                               f"the {model.quantity} is {model.format(model.measure(self.q_start, zero_v))}, "
-                              f"and its start is fixed. Try relaxing the value, making it a cost instead of a bound, "
-                              f"or removing it. The last good plan is kept.")
+                              f"and its start is fixed.")
         return faults
 
     def _solver_fault(self, result, kto, active: list[ActiveConstraint]) -> str:
@@ -447,9 +448,8 @@ class PlanningProblem:
         else:
             what = "; ".join(self.render(a.constraint) for a in active)
         also = f" (it also conflicts with {', '.join(hard)})" if hard else ""
-        return (f"I could not find a motion that can {what}{also} [solver: {status}]. "
-                f"Try relaxing the value, making it a cost instead of a bound, or removing a constraint. "
-                f"The last good plan is kept.")
+        log.info("no motion for %s: solver %s", what, status)  # the solver's code is for the log, not the person
+        return f"I could not find a motion that can {what}{also}."
 
     # --- verification ---------------------------------------------------------------------
 

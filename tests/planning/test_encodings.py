@@ -94,7 +94,9 @@ def test_below_bound_is_reported_infeasible_in_plain_words(problem):
     result = p.plan([ActiveConstraint(constraint("pouring", "below(cup, vase)"), "bound")])
     assert not result.success and not result.solver_success
     assert "keep the cup below the vase" in result.fault
-    assert "relax" in result.fault.lower() and "cost" in result.fault and "remov" in result.fault
+    # facts only: the solver's status code is for the log, and what happens next (taken back,
+    # the last plan that worked kept, what to try) is the repair session's one sentence
+    assert "[solver" not in result.fault and "plan is kept" not in result.fault
     assert p.last_good is good  # the last good plan is kept
 
 
