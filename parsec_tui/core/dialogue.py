@@ -29,6 +29,20 @@ from parsec_tui.core.turns import CHOICE, VALUE, Answer, Outcome, Question
 from parsec_tui.core.units import value_example
 
 
+def names_other_thing(text: str, constraint: Constraint, domain, scorer) -> bool:
+    """Does ``text`` name a thing (exactly) that is none of ``constraint``'s arguments,
+    nor a part or the whole of one? ("30 cm from the child" is then a new wish.)"""
+    args = set(constraint.args)
+    related = args | {v.part_of for a in args if (v := domain.values.get(a)) is not None and v.part_of}
+    related |= {name for name, v in domain.values.items() if v.part_of in args}
+    for element, v in scorer.score(text).values.items():
+        value = domain.values.get(element)
+        if value is None or domain.types[value.type].lifted or v < 1.0:
+            continue
+        if element not in related:
+            return True
+    return False
+
 class Dialogue:
     """One resumable constraint-discovery dialogue.
 
@@ -135,21 +149,10 @@ class Dialogue:
                               f"{value_example(self.question.unit)}?")
 
     def _names_other(self, text: str, proposed: Constraint | None) -> bool:
-        """Does ``text`` name a thing (exactly) that is none of ``proposed``'s arguments,
-        nor a part or the whole of one?"""
         scorer = self.state.scorer
         if proposed is None or scorer is None:
             return False
-        args = set(proposed.args)
-        related = args | {v.part_of for a in args if (v := self.domain.values.get(a)) is not None and v.part_of}
-        related |= {name for name, v in self.domain.values.items() if v.part_of in args}
-        for element, v in scorer.score(text).values.items():
-            value = self.domain.values.get(element)
-            if value is None or self.domain.types[value.type].lifted or v < 1.0:
-                continue
-            if element not in related:
-                return True
-        return False
+        return names_other_thing(text, proposed, self.domain, scorer)
 
     def _names_something(self, text: str) -> bool:
         """Does ``text`` name any element of the domain (exactly or through WordNet)?"""

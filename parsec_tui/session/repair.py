@@ -34,7 +34,7 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any, Protocol
 
-from parsec_tui.core.dialogue import Dialogue, check_explanation
+from parsec_tui.core.dialogue import Dialogue, check_explanation, names_other_thing
 from parsec_tui.core.domain import MODES, ActiveConstraint
 from parsec_tui.core.feedback import FeedbackScorer
 from parsec_tui.core.grounding import Grounding
@@ -428,7 +428,7 @@ class RepairSession:
             lifted = self._value_type(c)
             change = read_value_change(text, lifted, current=c.value(lifted), measured=self._measured(c),
                                        bound=FAMILY_BOUND.get(c.function.name))
-            if change is None or self._names_other(text, c):
+            if change is None or names_other_thing(text, c, self.domain, self.scorer):
                 return None
             if change.value is None or not change.value > 0:
                 return None
@@ -448,19 +448,6 @@ class RepairSession:
         if current is None or bound is None:
             return False
         return value > current if bound == "min" else value < current
-
-    def _names_other(self, text: str, constraint) -> bool:
-        """Does ``text`` name (exactly) a thing ``constraint`` is not about?"""
-        args = set(constraint.args)
-        related = args | {v.part_of for a in args if (v := self.domain.values.get(a)) is not None and v.part_of}
-        related |= {name for name, v in self.domain.values.items() if v.part_of in args}
-        for element, v in self.scorer.score(text).values.items():
-            value = self.domain.values.get(element)
-            if value is None or self.domain.types[value.type].lifted or v < 1.0:
-                continue
-            if element not in related:
-                return True
-        return False
 
     def change_value(self, item: ActiveConstraint, value: float, how: str = "", said: str = "") -> DialogueEnd:
         """Set the value of ``item`` (active, or just taken back by a failed plan) to
