@@ -17,7 +17,7 @@ The planning sections (``scene``, ``skill``, ``intent``) are validated by
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 from parsec_tui.core.domain import PREDICATE_FAMILIES, Constraint, Domain, domain_from_doc, load_domain
@@ -29,6 +29,11 @@ COMMON_FIELDS = {"name", "title", "description", "domain", "intended", "example_
                  "failure_summary"}
 PLANNING_FIELDS = {"scene", "skill", "intent", "planner"}
 SCENARIO_DIR = scenarios_dir()
+
+# How questions name a skill's main motion (its action_segment) when the file does not
+# say (skill.action_name): by the skill's kind; any other kind is "the motion".
+ACTION_NAMES = {"pour": "the pour", "handoff": "the handover", "carry": "the carry", "move": "the move",
+                "place": "the placing", "clear": "the clearing", "wipe": "the wipe"}
 
 
 @dataclass
@@ -42,6 +47,18 @@ class Scenario:
     path: Path
     doc: Doc = field(repr=False)
     failure_summary: str = ""
+
+
+def _action_name(doc: Doc, skill, default: str) -> str:
+    """``{action}`` in the domain's texts: skill.action_name, else a name for skill.kind."""
+    if not isinstance(skill, dict):
+        return default  # planning validates the skill section, with its line
+    name = skill.get("action_name")
+    if name is None:
+        return ACTION_NAMES.get(str(skill.get("kind", "move")).strip().lower(), default)
+    if not isinstance(name, str) or not name.strip():
+        raise doc.error("skill.action_name", "expected a few words naming the main motion, e.g. 'the carry'")
+    return " ".join(name.split())
 
 
 def resolve_path(path: str | Path) -> Path:
@@ -129,6 +146,7 @@ def load_scenario(path: str | Path) -> Scenario:
             raise doc.error(key, "expected text")
         return value.strip()
 
+    domain = replace(domain, action=_action_name(doc, data.get("skill"), domain.action))
     return Scenario(
         name=text("name"), title=text("title"), description=text("description"), domain=domain,
         intended=intended, example_explanation=text("example_explanation"), path=path, doc=doc,

@@ -68,7 +68,10 @@ skill:
     objects: [table, laptop]                #   clearance (m) to these objects
     clearance: 0.01
   action_segment: [0.8, 1.0]                # the part of the motion where the skill does its job
-                                            # ("while I pour" constraints such as above() apply here)
+                                            # (constraints such as above() apply here)
+  action_name: the handover                 # how questions name that part ("... during the handover?");
+                                            # optional: from kind (pour, handoff, carry, move, place,
+                                            # clear, wipe), else "the motion"
   seed_deg: [0, -40, 0, 80, 0, 50, 0]      # joint angles the inverse kinematics starts from
   duration: {min: 1.0, max: 8.0, cost: 1.0} # seconds; cost per second
   path_energy_cost: 1.0

@@ -21,6 +21,7 @@ from parsec_tui.yamlio import Doc, FileError, load_yaml
 
 # The predicate families the planner can encode (planning/constraints.py implements each;
 # a test keeps the two lists equal). A domain function must name one of them.
+DEFAULT_ACTION = "the motion"  # {action} when no scenario names its skill's main motion
 PREDICATE_FAMILIES = ("upright", "above", "below", "min_distance", "max_distance", "max_speed")
 
 
@@ -138,14 +139,14 @@ class Constraint:
         return labels
 
     def question(self, domain: "Domain") -> str:
-        return _capitalise(self.function.question.format(*self._labels(domain)))
+        return _capitalise(self.function.question.format(*self._labels(domain), action=domain.action))
 
     def followup(self, domain: "Domain") -> str:
         template = self.function.followup or "What value should I use?"
-        return _capitalise(template.format(*self._labels(domain)))
+        return _capitalise(template.format(*self._labels(domain), action=domain.action))
 
     def render(self, domain: "Domain") -> str:
-        return self.function.render_template.format(*self._labels(domain))
+        return self.function.render_template.format(*self._labels(domain), action=domain.action)
 
     def to_json(self) -> dict[str, Any]:
         return {"key": self.key, "function": self.function.name, "args": list(self.args),
@@ -189,6 +190,9 @@ class Domain:
     _constraints: dict[str, Constraint] = field(default_factory=dict, repr=False)
     source: Doc | None = field(default=None, repr=False, compare=False)  # the file, for errors
     similar_fields: dict[str, str] = field(default_factory=dict, repr=False, compare=False)
+    # What ``{action}`` says in a template: the scenario's name for its skill's main motion
+    # ("the pour", "the carry"), so one domain serves pouring and carrying scenarios alike.
+    action: str = DEFAULT_ACTION
 
     def similar_error(self, element: str, message: str) -> FileError:
         """A FileError at the ``similar`` list of ``element`` (file, line, field when known)."""
@@ -248,7 +252,7 @@ class Domain:
         for fn in self.functions:
             words.update(fn.exact)
             for template in (fn.question, fn.render_template, fn.followup or ""):
-                add_text(re.sub(r"\{\d+\}", " ", template))
+                add_text(re.sub(r"\{\w+\}", " ", template))
         words.discard("")
         return words
 
@@ -300,13 +304,13 @@ def _check_keys(doc: Doc, where: str, mapping: dict, allowed: set[str]) -> None:
 
 
 def _template(doc: Doc, where: str, template: str, arity: int) -> str:
-    usage = f"template '{template}' may only use {{0}}..{{{arity - 1}}}"
+    usage = f"template '{template}' may only use {{0}}..{{{arity - 1}}} and {{action}}"
     try:
         parts = list(string.Formatter().parse(template))
     except ValueError:  # "{0 upright", a lone "}"
         raise doc.error(where, f"{usage}, each brace closed (write {{{{ and }}}} for a literal brace)") from None
     fields = [f for _, f, _, _ in parts if f is not None]
-    if any(not f.isdigit() or int(f) >= arity for f in fields):
+    if any(f != "action" and (not f.isdigit() or int(f) >= arity) for f in fields):
         raise doc.error(where, usage)
     if any(spec or conv for _, f, spec, conv in parts if f is not None):
         # arguments are filled in as words ("the cup", "30 cm"): no number formats

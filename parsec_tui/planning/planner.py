@@ -48,7 +48,7 @@ log = logging.getLogger(__name__)
 ProgressCallback = Callable[[float, str], None]  # (fraction done 0..1, stage in words)
 
 # Bump when a change moves what plan() computes (the feasibility cache is keyed on it).
-PLANNER_VERSION = 2  # 2: max_distance is the gap between geometries
+PLANNER_VERSION = 3  # 2: max_distance is the gap between geometries; 3: fault texts without the session's policy (cached previews kept the old wording)
 
 
 @dataclass

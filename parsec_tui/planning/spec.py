@@ -317,7 +317,7 @@ def _load_scene(r: _Reader, value: Any, domain: Any) -> SceneSpec:
 
 def _load_skill(r: _Reader, value: Any, scene: SceneSpec) -> SkillSpec:
     m = r.mapping(value, "skill")
-    allowed = {"kind", "start", "goal", "demonstration", "action_segment", "target", "seed_deg", "duration", "keep_clear",
+    allowed = {"kind", "action_name", "start", "goal", "demonstration", "action_segment", "target", "seed_deg", "duration", "keep_clear",
                "path_energy_cost", "control_points", "constraint_samples", "verify_samples", "timeout_s"}
     r.unknown(m, allowed, "skill")
     if scene.held is None:

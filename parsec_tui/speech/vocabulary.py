@@ -117,7 +117,7 @@ def domain_words_from_data(data: dict[str, Any]) -> DomainWords:
             if w not in dw.functions[fam]:
                 dw.functions[fam].append(w)
         for key in ("question", "followup", "render"):
-            dw.phrasing.update(words_of(re.sub(r"\{\d+\}", " ", str(f.get(key, "")))))
+            dw.phrasing.update(words_of(re.sub(r"\{\w+\}", " ", str(f.get(key, "")))))
     return dw
 
 

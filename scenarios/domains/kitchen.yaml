@@ -23,7 +23,9 @@
 #              min_distance, max_distance, max_speed)
 #   params:    parameter types, in the predicate's argument order
 #   symmetric: true when f(a, b, ...) means the same as f(b, a, ...)
-#   question:  the yes/no question for the leaf, {0}, {1}, ... are the arguments
+#   question:  the yes/no question for the leaf, {0}, {1}, ... are the arguments; {action} is
+#              the scenario's name for its main motion ("the pour": skill.action_name, or
+#              one derived from skill.kind)
 #   followup:  the question that asks the lifted value once the leaf is confirmed
 #   render:    the constraint in plain words, with the lifted value filled in
 #   exact/similar: words that describe the function itself (optional; used by the
@@ -528,14 +530,14 @@ functions:
     similar: [upright.s.01, vertical.a.01]
   - name: above
     params: [objects, objects]
-    question: Should {0} be above {1} while I pour?
-    render: keep {0} above {1} during the pour
+    question: Should {0} be above {1} during {action}?
+    render: keep {0} above {1} during {action}
     exact: [above, over, into, onto, top]
     similar: [above.r.02, over.r.04, top.n.01]
   - name: above
     params: [robots, objects]
-    question: Should {0} be above {1} while I pour?
-    render: keep {0} above {1} during the pour
+    question: Should {0} be above {1} during {action}?
+    render: keep {0} above {1} during {action}
     exact: [above, over, top]
     similar: [above.r.02, over.r.04]
   - name: below

@@ -197,3 +197,37 @@ def test_the_planner_encodes_exactly_the_families_a_domain_may_name():
     from parsec_tui.planning.constraints import FAMILIES
 
     assert set(FAMILIES) == set(PREDICATE_FAMILIES)
+
+
+def test_questions_name_each_scenario_s_own_main_motion(tmp_path):
+    # one kitchen domain serves pouring and carrying: "while I pour" was asked of a carry
+    pouring, carrying = load_scenario(ROOT / "scenarios/pouring.yaml"), load_scenario(ROOT / "scenarios/soup_low.yaml")
+    above = "above(cup, bowl)"
+    assert pouring.domain.constraint(above).question(pouring.domain) == "Should the cup be above the bowl during the pour?"
+    assert carrying.domain.constraint(above).render(carrying.domain) == "keep the cup above the bowl during the carry"
+    # skill.action_name overrides the kind's name; an unknown kind is "the motion"
+    text = (ROOT / "scenarios/over_laptop.yaml").read_text()
+    assert "  kind: move\n" in text
+    named = tmp_path / "named.yaml"
+    named.write_text(text.replace("  kind: move\n", "  kind: move\n  action_name: the  carry across\n", 1)
+                     .replace("domains/kitchen.yaml", str(ROOT / "scenarios/domains/kitchen.yaml")))
+    s = load_scenario(named)
+    assert s.domain.constraint(above).question(s.domain) == "Should the cup be above the bowl during the carry across?"
+    other = tmp_path / "other.yaml"
+    other.write_text(named.read_text().replace("  kind: move\n  action_name: the  carry across\n", "  kind: sweep\n"))
+    assert load_scenario(other).domain.action == "the motion"
+    empty = tmp_path / "empty.yaml"
+    empty.write_text(named.read_text().replace("action_name: the  carry across", "action_name: ''"))
+    with pytest.raises(FileError, match=r"line \d+, field 'skill.action_name'"):
+        load_scenario(empty)
+
+
+def test_templates_may_name_the_action_but_no_other_field(tmp_path):
+    text = (ROOT / "scenarios/domains/kitchen.yaml").read_text()
+    path = tmp_path / "d.yaml"
+    path.write_text(text.replace("question: Should I keep {0} upright?", "question: Should I keep {0} upright during {action}?", 1))
+    domain = load_domain(path)
+    assert domain.constraint("upright(cup, angle)").question(domain) == "Should I keep the cup upright during the motion?"
+    path.write_text(text.replace("question: Should I keep {0} upright?", "question: Should I keep {0} upright {when}?", 1))
+    with pytest.raises(FileError, match=r"functions\[0\]\.question.*\{action\}"):
+        load_domain(path)
