@@ -29,7 +29,7 @@ from parsec_tui.core.grounding import THRESHOLD_RANGE, violation_probability
 from parsec_tui.core.domain import ActiveConstraint
 from parsec_tui.planning.feasibility_cache import MILD, Verdict, load_cached, save
 from parsec_tui.logs import record
-from parsec_tui.planning.grounding import grounding_of, planned_key
+from parsec_tui.planning.grounding import grounding_of, own_violations, planned_key
 
 log = logging.getLogger(__name__)
 
@@ -80,7 +80,14 @@ def check_one(problem, grounding, domain, c) -> Verdict | None:
         return None
     if planned is None:
         return None
+    failed = getattr(grounding, "failed", None)
     result = problem.plan([ActiveConstraint(planned)], seed_from_last=False, remember=False)
+    if result.solver_success and own_violations(result, failed):
+        # Solved, but the motion breaks a bound between the sampled times: the samples were
+        # too sparse, which says nothing of the limit (a stricter one may well plan), so
+        # plan once more with twice the samples before calling it infeasible.
+        result = problem.plan([ActiveConstraint(planned)], samples=2 * problem.skill.constraint_samples,
+                              seed_from_last=False, remember=False)
     after = None
     if result.trajectory is not None and result.solver_success:
         try:
@@ -88,7 +95,7 @@ def check_one(problem, grounding, domain, c) -> Verdict | None:
         except Exception as exc:  # noqa: BLE001 - no measurement after is no evidence either
             record(log, f"feasibility: {c.key} not measurable after planning", exc)
             after = None
-    feasible = bool(result.solver_success and not result.constraint_violations)
+    feasible = bool(result.solver_success and not own_violations(result, failed))
     lifted = planned.lifted_types(domain)
     return Verdict(c.key, feasible, planned_key(planned), before, after, time.perf_counter() - started,
                    planned.value(lifted[0]) if lifted else None, model.worst)

@@ -28,7 +28,7 @@ from parsec_tui.resources import models_dir
 
 log = logging.getLogger(__name__)
 
-FEASIBILITY_VERSION = 4  # bump when what a check computes changes (4: a digest of the verdicts in the file)
+FEASIBILITY_VERSION = 5  # bump when what a check computes changes (5: violations the failed plan shares and sparse samples are not held against a candidate)
 MILD = 0.1  # the mildest limit checked: 10% better than the failed plan measured (used by feasibility)
 STALE_AFTER_S = 7 * 24 * 3600  # an older check of the same scenario is deleted after a week
 

@@ -52,6 +52,26 @@ def planned_key(constraint: Any) -> str:
     return f"{constraint.key}{constraint.lifted}" if constraint.lifted else constraint.key
 
 
+def own_violations(result, failed) -> int:
+    """The violations a candidate's plan is to blame for: its own bound broken, and the
+    skill's keep-clear distance broken further than the failed plan broke it. The question
+    is whether the candidate stops the robot doing its skill; a clearance the trained
+    skill itself does not keep (it grazes the laptop between samples) is no verdict on the
+    candidate, or every candidate of that scene would be "infeasible"."""
+    if result.clearance is None:
+        return result.constraint_violations
+    own = result.constraint_violations - 1  # the clearance comes first
+    allowed = getattr(failed, "clearance", None)
+    if allowed is None or result.clearance < allowed - CLEARANCE_SLACK:
+        own += 1
+    return own
+
+
+# How much closer than the failed plan a candidate's plan may come to a keep-clear object
+# before it is to blame (a few millimetres: the verifier's samples land differently).
+CLEARANCE_SLACK = 0.005
+
+
 def grounding_of(problem: PlanningProblem, plan: PlanResult) -> "PlanGrounding | None":
     """The evidence ``plan`` gives a dialogue, or None when it has no trajectory."""
     if plan is None or plan.trajectory is None:
@@ -203,7 +223,7 @@ class PlanGrounding:
         if key not in self._replanned:
             result = self.problem.plan([ActiveConstraint(constraint)], seed_from_last=False, remember=False)
             after = None
-            if result.solver_success and not result.constraint_violations and result.trajectory is not None:
+            if result.solver_success and not own_violations(result, self.failed) and result.trajectory is not None:
                 after = PlanGrounding(self.problem, result).measured(constraint)
             self._replanned[key] = after
         return self._replanned[key]

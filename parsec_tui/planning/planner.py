@@ -66,6 +66,9 @@ class PlanResult:
     trajectory: Any = None  # BsplineTrajectory (None when nothing was solved)
     solver_status: str = ""
     constraint_violations: int = 0  # how many of ``violations`` are active constraints (they come first)
+    # the closest the robot came to the skill's keep_clear objects when it broke the clearance
+    # (that violation is the first of ``violations``), None when it kept clear
+    clearance: float | None = None
     # metric name -> how to show it: (label, shown unit, SI-to-shown factor, series key in samples or None)
     metric_views: dict[str, tuple[str, str, float, str | None]] = field(default_factory=dict)
 
@@ -471,6 +474,7 @@ class PlanningProblem:
         metrics = self.metrics_from(series, s_of)
         metrics["duration_s"] = float(duration)
         violations = []
+        clearance = None
         if self.skill.keep_clear:
             required = self.skill.clearance - 1e-6
             near = [d for d in (self.world.nearest_within(self.mover, self.skill.clear_of, q, max(required, 0.0))
@@ -516,7 +520,7 @@ class PlanningProblem:
         samples.update({k: [float(x) for x in v] for k, v in series.items()})
         return PlanResult(success, True, intent_ok, 0.0, verify_seconds, metrics, violations, [],
                           samples=samples, trajectory=trajectory, constraint_violations=constraint_violations,
-                          metric_views=views)
+                          metric_views=views, clearance=clearance)
 
     # --- intents stated with the domain's predicates ------------------------------------------
 

@@ -196,3 +196,36 @@ def test_a_partial_check_says_what_it_has_not_checked_yet(pouring_check, tmp_pat
     monkeypatch.setattr(grounding_module, "REFRESH_S", 0.0)  # read the file again at once
     feasibility_cache.save(scenario, table, complete=True)  # the check finishes while the person reads
     assert g.feasible(vase) is False
+
+
+def test_a_candidate_is_not_blamed_for_what_the_failed_plan_breaks_too():
+    """over_laptop's trained skill grazes the laptop between samples (its keep-clear is
+    broken before any constraint is added): a candidate's plan that grazes it no more is
+    not infeasible for that, and a bound broken between the planner's samples is planned
+    again with denser samples before it counts. Before both rules the scenario's own
+    intended fix, keeping the cup 5 cm from the laptop, was "infeasible"."""
+    from parsec_tui.planning import PlanningProblem
+
+    scenario = load_scenario("over_laptop")
+    problem = PlanningProblem.from_scenario(scenario)
+    baseline = problem.plan([])
+    assert baseline.clearance is not None and baseline.clearance < problem.skill.clearance
+    keys = {"min_distance(cup, laptop, distance)", "upright(cup, angle)"}
+    table = feasibility.check(problem, baseline, ParsecTree.build(scenario.domain), scenario.domain, only=keys)
+    assert table["min_distance(cup, laptop, distance)"].feasible
+    assert table["min_distance(cup, laptop, distance)"].measured_after >= 0.05
+    assert table["upright(cup, angle)"].feasible
+
+
+def test_own_violations_count_the_clearance_only_when_it_is_worse_than_the_failed_plans():
+    from types import SimpleNamespace as Plan
+
+    from parsec_tui.planning.grounding import own_violations
+
+    grazing = Plan(clearance=-0.006, constraint_violations=1)
+    assert own_violations(Plan(clearance=None, constraint_violations=0), grazing) == 0
+    assert own_violations(Plan(clearance=0.007, constraint_violations=1), grazing) == 0  # less than before
+    assert own_violations(Plan(clearance=-0.03, constraint_violations=1), grazing) == 1  # deeper than before
+    assert own_violations(Plan(clearance=0.007, constraint_violations=2), grazing) == 1  # its own bound broken
+    clean = Plan(clearance=None, constraint_violations=0)
+    assert own_violations(Plan(clearance=0.007, constraint_violations=1), clean) == 1  # the skill kept clear
