@@ -304,3 +304,55 @@ def test_a_tied_word_goes_to_the_value_the_sentence_also_names(kitchen):
     state = DialogueState(tree, scorer.score(text), 0, scorer=scorer)
     values = evidence_from(state, text).values
     assert values["arm"] == 1.0 and values.get("alex_hands", 0.0) == 0.0
+
+
+def _evidence(kitchen, text):
+    from parsec_tui.core.methods.eig.evidence import evidence_from
+    from parsec_tui.core.state import DialogueState
+
+    domain, tree, scorer = kitchen
+    state = DialogueState(tree, scorer.score(text), 0, scorer=scorer)
+    return domain, evidence_from(state, text)
+
+
+def _variants(domain, ev, indices):
+    return {domain.functions[i].variant for i in indices}
+
+
+@pytest.mark.parametrize("text", [
+    "do not carry the cup over the bowl",
+    "the cup should never be above the bowl",
+    "carry the cup around the bowl rather than over it",
+])
+def test_a_negated_relation_is_what_must_not_happen(kitchen, text):
+    # the domain has no "not above" leaf: the relation's own leaves are what the person ruled
+    # out, and the things it relates stay named
+    domain, ev = _evidence(kitchen, text)
+    assert "above(objects, objects)" in _variants(domain, ev, ev.negated)
+    above = [i for i, fn in enumerate(domain.functions) if fn.name == "above"]
+    assert all(ev.function_scores[i][0] == 0.0 for i in above)
+    assert ev.values["cup"] == 1.0 and ev.values["bowl"] == 1.0
+    outcome = run(kitchen, text, ["min_distance(cup, bowl, distance)"])
+    assert outcome.constraint.key == "min_distance(cup, bowl, distance)"
+    assert outcome.yes_no_questions <= 2
+
+
+def test_a_negation_does_not_reach_into_the_next_clause_nor_turn_a_quantity_round(kitchen):
+    domain, ev = _evidence(kitchen, "don't rush, and keep the cup over the bowl")
+    assert not ev.negated
+    assert outcome_key(kitchen, "don't rush, and keep the cup over the bowl", "above(cup, bowl)") == "above(cup, bowl)"
+    domain, ev = _evidence(kitchen, "do not tilt the cup")
+    assert not ev.negated  # a bounded quantity keeps its reading: upright(cup) is the fix
+    assert outcome_key(kitchen, "do not tilt the cup", "upright(cup, angle)") == "upright(cup, angle)"
+
+
+def outcome_key(kitchen, text, key):
+    return run(kitchen, text, [key]).constraint.key
+
+
+def test_a_relation_word_with_no_ground_after_it_is_a_particle(kitchen):
+    domain, ev = _evidence(kitchen, "take your time when you bring the bottle over")
+    above = [i for i, fn in enumerate(domain.functions) if fn.name == "above"]
+    assert all(ev.function_scores[i][0] == 0.0 for i in above) and not ev.negated
+    domain, ev = _evidence(kitchen, "bring the bottle over the bowl")
+    assert all(ev.function_scores[i][0] == 1.0 for i in above)

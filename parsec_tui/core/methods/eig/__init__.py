@@ -191,7 +191,7 @@ def further_clauses(explanation: str) -> list[str]:
 
 def _names_a_predicate(ev: Evidence) -> bool:
     """A clause asks for its own constraint only if it names a relation or a quantity."""
-    return any(v >= 0.99 for v, _ in ev.function_scores) or bool(ev.quantities)
+    return any(v >= 0.99 for v, _ in ev.function_scores) or bool(ev.quantities) or bool(ev.negated)
 
 
 

@@ -26,21 +26,79 @@ class Evidence:
     function_scores: list[tuple[float, int | None]]  # per domain function variant
     quantities: list[Quantity]
     unknown: tuple[str, ...] = ()
+    # function variants whose relation word the text negates ("don't carry it over the
+    # laptop") and that have no quantity to bound: what went wrong, not the fix
+    negated: frozenset[int] = frozenset()
 
 
-def _function_scores(state: DialogueState, tokens: Sequence[str]) -> list[tuple[float, int | None]]:
+def _function_scores(state: DialogueState, tokens: Sequence[str], things_at: frozenset[int] = frozenset()
+                     ) -> tuple[list[tuple[float, int | None]], frozenset[int]]:
     """v for each function variant from its own exact/similar words (the domain's
-    ``functions[].exact/similar``, meant for methods beyond the paper)."""
+    ``functions[].exact/similar``, meant for methods beyond the paper), and the variants
+    whose words all stand under a negation. ``things_at``: the token positions that name
+    a thing (a value or a type of things).
+
+    A relation with no quantity relates its figure to a ground said after its word ("over
+    the bowl", "above it"); the same word with no ground after it is a verb's particle
+    ("bring the bottle over", "ease it over"), and names no relation.
+
+    A relation with no quantity (above, below) said under a negation ("don't carry it
+    over the laptop", "never above it", "around it rather than over it") names what the
+    failed motion did and must not do: the domain has no leaf for "not above", so the
+    relation's own leaves are the one thing the person ruled out, and its word is no
+    mention of them (the things it relates still are). A predicate with a quantity keeps
+    its reading ("don't tilt the cup" still asks for upright(cup)): its leaf is the bound."""
     scorer = state.scorer
-    out = []
-    for fn in state.domain.functions:
+    domain = state.domain
+    out, negated = [], set()
+    for k, fn in enumerate(domain.functions):
         best, where = 0.0, None
+        hits = []
+        relation = not any(domain.types[t].lifted for t in fn.params)
         for i, word in enumerate(tokens):
             v = _function_word_score(scorer, fn, word)
+            if v > 0.0 and relation and not _ground_follows(tokens, i, things_at):
+                v = 0.0
+            if v > 0.0:
+                hits.append(i)
             if v > best:
                 best, where = v, i
+        if relation and hits and all(negated_at(tokens, i) for i in hits):
+            negated.add(k)
+            best, where = 0.0, None
         out.append((best, where))
-    return out
+    return out, frozenset(negated)
+
+
+# A negation reaches a few words forward ("do not carry the coffee over"), not past a
+# conjunction that starts another clause ("don't rush, and keep it over the bowl").
+NEGATION_REACH = 5
+CLAUSE_WORDS = frozenset({"and", "but", "or", "then", "so", "because", "while", "instead", "just", "only"})
+CONTRAST = (("rather", "than"), ("instead", "of"))  # "around it rather than over it"
+# "no" is left out: "no, keep it over the bowl" answers a question, it negates nothing
+# ("not"/"never"/"without"; the tokenizer reads "don't" as "do not").
+NEGATORS = frozenset({"not", "never", "without"})
+
+
+GROUND_REACH = 4  # "over [Alex's laptop]", "above [the open laptop]"
+GROUND_PRONOUNS = frozenset({"it", "them", "him", "her", "me", "us", "this", "these", "those"})
+
+
+def _ground_follows(tokens: Sequence[str], i: int, things_at: frozenset[int]) -> bool:
+    return any(j in things_at or tokens[j] in GROUND_PRONOUNS
+               for j in range(i + 1, min(len(tokens), i + 1 + GROUND_REACH)))
+
+
+def negated_at(tokens: Sequence[str], i: int) -> bool:
+    """Does a negation take the word at ``tokens[i]`` in its scope?"""
+    for j in range(i - 1, max(-1, i - 1 - NEGATION_REACH), -1):
+        if j >= 1 and (tokens[j - 1], tokens[j]) in CONTRAST:
+            return True
+        if tokens[j] in NEGATORS:
+            return True
+        if tokens[j] in CLAUSE_WORDS:
+            return False
+    return False
 
 
 _FN_CACHE: dict[tuple[int, str, str], float] = {}
@@ -100,8 +158,12 @@ def evidence_from(state: DialogueState, text: str, scores: ElementScores | None 
                 values[element] = weight
                 if word in tokens:
                     positions[element] = tokens.index(word)
-    return Evidence(text, values, positions, _function_scores(state, tokens),
-                    quantities, tuple(scores.unknown))
+    domain = state.domain
+    things_at = frozenset(positions[e] for e, v in values.items() if v > 0 and e in positions and (
+        (e in domain.values and not domain.types[domain.values[e].type].lifted)
+        or (e in domain.types and not domain.types[e].lifted)))
+    function_scores, negated = _function_scores(state, tokens, things_at)
+    return Evidence(text, values, positions, function_scores, quantities, tuple(scores.unknown), negated)
 
 
 def _mention(scorer, v: float) -> float:

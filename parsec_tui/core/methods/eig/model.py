@@ -252,7 +252,10 @@ def leaf_log_likelihood(model: LeafModel, domain: Domain, ev: Evidence) -> np.nd
         lifted = [t for t in fn.params if domain.types[t].lifted]
         v_pred = max([v_fn] + [ev.values.get(t, 0.0) for t in lifted]
                      + [1.0 for t in lifted if t in quantity_types])
-        base.append(math.log(_ratio(v_pred)))
+        # a negated relation ("don't carry it over the laptop") is what must not happen:
+        # the person would name it that way if it were not the fix (φ) rather than if it
+        # were (θ), the mention ratio turned round
+        base.append(math.log(_ratio(v_pred)) + (math.log(PHI / THETA) if i in ev.negated else 0.0))
         positions_of_relation.append(fn_pos)
         # the bound the sentence put on a quantity agrees with the predicate's bound?
         family_bound = FAMILY_BOUND.get(fn.name)
