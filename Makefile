@@ -25,6 +25,7 @@ test: $(STAMP)
 # planning re-plan + verification, speech, eval speed.
 bench: $(STAMP)
 	$(VENV)/bin/python -m bench.startup
+	$(VENV)/bin/python -m bench.tui_latency
 	$(VENV)/bin/python -m bench.domain_scaling
 	$(VENV)/bin/python -m bench.planning_bench
 	$(VENV)/bin/python -m bench.speech_bench

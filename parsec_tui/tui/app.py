@@ -23,7 +23,8 @@ from textual.screen import Screen
 from parsec_tui.core.methods import DEFAULT_METHOD
 from parsec_tui.session.log import default_data_dir
 
-from .planners import FeasibilityChecks, local_planner
+from .planner_process import ProcessPlanner
+from .planners import FeasibilityChecks
 from .screens.help import HelpScreen
 from .screens.repair import COMMANDS, RepairScreen
 
@@ -61,8 +62,8 @@ class ParsecApp(App[int]):
     def __init__(self, scenario_path: str | Path, method: str = DEFAULT_METHOD, seed: int | None = 0, *,
                  planner_factory: PlannerFactory | None = None, scorer_factory: ScorerFactory | None = None,
                  data_dir: Path | None | bool = True, lexicon: Lexicon | None = None) -> None:
-        """``planner_factory(scenario)`` and ``scorer_factory(scenario)`` default to the real
-        Drake planner and WordNet scorer; tests inject others. ``data_dir=None`` writes no
+        """``planner_factory(scenario)`` and ``scorer_factory(scenario)`` default to the Drake
+        planner in its own process and the WordNet scorer; tests inject others. ``data_dir=None`` writes no
         session log; ``True`` uses the user's data directory. ``lexicon``: the person's taught
         words (``session.lexicon.UserLexicon``); None learns nothing."""
         super().__init__()
@@ -71,7 +72,8 @@ class ParsecApp(App[int]):
         self.method = method
         self.seed = seed
         self.lexicon = lexicon
-        self.planner_factory: PlannerFactory = planner_factory or functools.partial(local_planner, checks=self.checks)
+        self.planner_factory: PlannerFactory = planner_factory or functools.partial(ProcessPlanner.start,
+                                                                                     checks=self.checks)
         self.scorer_factory: ScorerFactory = scorer_factory or real_scorer
         self.data_dir = default_data_dir() if data_dir is True else (data_dir or None)
 

@@ -159,11 +159,16 @@ class FeasibilityChecks:
     def __init__(self) -> None:
         self._processes: list[subprocess.Popen[bytes]] = []
 
-    def start(self, scenario: Scenario) -> bool:
-        """Start it for ``scenario`` unless it is cached or turned off ($PARSEC_NO_FEASIBILITY=1)."""
-        from parsec_tui.planning.feasibility_cache import load_cached
+    def start(self, scenario: Scenario, *, cached: bool | None = None) -> bool:
+        """Start it for ``scenario`` unless it is cached or turned off ($PARSEC_NO_FEASIBILITY=1).
+        ``cached``: whether the cache holds it, when known (looking it up imports the planner)."""
+        if any(os.environ.get(name) for name in NO_FEASIBILITY_ENV):
+            return False
+        if cached is None:
+            from parsec_tui.planning.feasibility_cache import load_cached
 
-        if any(os.environ.get(name) for name in NO_FEASIBILITY_ENV) or load_cached(scenario) is not None:
+            cached = load_cached(scenario) is not None
+        if cached:
             return False
         try:
             process = subprocess.Popen(

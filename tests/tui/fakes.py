@@ -86,3 +86,49 @@ class FakePlanner:
 
 def fake_planner_factory(**kwargs):
     return lambda scenario: FakePlanner(scenario, **kwargs)
+
+
+# ---------------------------------------------------------------------- a planner process with the fake in it
+
+HOLD_ENV = "PARSEC_TEST_HOLD"  # a file: while it exists, plans with a constraint are held mid-solve
+STUCK_ENV = "PARSEC_TEST_STUCK"  # set: a held plan ignores cancel (a solve stuck in C code)
+SILENT_ENV = "PARSEC_TEST_SILENT"  # set: a held plan also stops the heartbeat (a hung process)
+
+
+class HeldPlanner(FakePlanner):
+    """The fake planner, held by a file instead of an Event (it runs in another process)."""
+
+    def __init__(self, scenario, child):
+        super().__init__(scenario)
+        self.child = child
+
+    def plan(self, active, *, progress=None, cancelled=None, seed_from_last=True):
+        import os
+        from pathlib import Path
+
+        hold = os.environ.get(HOLD_ENV)
+        if active and hold and Path(hold).exists():
+            if progress:
+                progress(0.05, "held at the gate")
+            if os.environ.get(SILENT_ENV):
+                self.child.beating.clear()
+            while Path(hold).exists():
+                if cancelled and cancelled() and not os.environ.get(STUCK_ENV):
+                    break
+                threading.Event().wait(0.01)
+        return super().plan(active, progress=progress, cancelled=cancelled, seed_from_last=seed_from_last)
+
+
+def fake_child(conn, scenario_path, log_level="info"):
+    """A planner process's main (``ProcessPlanner(child=fake_child)``) serving HeldPlanner."""
+    from parsec_tui.scenario import load_scenario
+    from parsec_tui.tui.planner_process import Child, quiet_child
+
+    quiet_child(log_level)
+    child = Child(conn)
+
+    def build():
+        planner = HeldPlanner(load_scenario(scenario_path), child)
+        return planner, planner.limits(), True
+
+    child.run(build)

@@ -1,0 +1,524 @@
+"""The planner in its own process: the TUI never stalls while Drake holds the GIL, and a
+planner that crashes or hangs cannot take the TUI with it.
+
+``ProcessPlanner`` (a ``ports.Planner``) starts a child process that builds the scenario's
+``PlanningProblem`` once and then answers requests over a pipe: plan (sending progress
+back), the evidence of a plan for a dialogue (``RemoteGrounding`` asks the child, which
+holds the trajectory), and the feasibility check. Plans come back as ``PlanRecord``s
+(plain data: this process never imports pydrake); their trajectories stay in the child.
+
+- Cancel: the child is asked to stop (the planner polls it inside SNOPT); a child that
+  does not answer within ``CANCEL_GRACE_S`` is killed, and a new one starts when the next
+  request comes. So esc stops even a stuck solve within about a second.
+- Crash: a child that dies mid-request is reported in plain words (``PlannerCrashed``);
+  the session keeps its last good plan and the next request starts a new child.
+- Hang: the child sends a heartbeat twice a second from its own thread; one that sends
+  nothing for ``hang_after_s`` is killed and reported the same way.
+- A child that cannot start at all (no pydrake, a scene it cannot build) says why once;
+  every plan then fails with that reason, and no new child is tried.
+
+Plans made by a child that was since restarted are gone with it: their evidence then
+answers "unknown" (None), which the dialogue treats as no evidence.
+"""
+
+from __future__ import annotations
+
+import logging
+import multiprocessing
+import os
+import queue
+import signal
+import sys
+import threading
+import time
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from typing import TYPE_CHECKING, Protocol
+
+from parsec_tui.errors import PlanningFault, describe
+from parsec_tui.logs import record
+
+from .planners import FeasibilityChecks, PlanHandle, PlanRecord
+from .ports import Cancelled, MetricLimit, Progress
+
+if TYPE_CHECKING:
+    from multiprocessing.connection import Connection
+    from multiprocessing.process import BaseProcess
+
+    from parsec_tui.core.domain import ActiveConstraint, Constraint
+    from parsec_tui.core.grounding import Grounding
+    from parsec_tui.planning.planner import PlanResult
+    from parsec_tui.scenario import Scenario
+
+    Plan = PlanResult | PlanRecord  # what a child's planner returns
+
+log = logging.getLogger(__name__)
+
+CANCEL_GRACE_S = 0.5  # a cancelled plan that has not stopped by then is killed with its process
+HEARTBEAT_S = 0.5
+HANG_AFTER_S = 60.0  # no word from the child for this long (not even a heartbeat): it is stuck
+START_GRACE_S = 300.0  # the same while a new child starts (a python and pydrake on a loaded machine)
+CHILD_NICE = 5  # the person's keys come before the planner's sums (2 cores, shared)
+
+
+def tracker_running() -> None:
+    """Start multiprocessing's resource tracker with a real stderr. It passes
+    ``sys.stderr.fileno()`` to the tracker, and under Textual ``sys.stderr`` is Textual's
+    capture (fileno -1), so starting a child from inside the app would fail with "bad
+    value(s) in fds_to_keep"; the tracker gets /dev/null for the few ms it takes."""
+    from multiprocessing import resource_tracker
+
+    stderr = sys.stderr
+    try:
+        ok = stderr is not None and stderr.fileno() >= 0
+    except (AttributeError, OSError, ValueError):
+        ok = False
+    if ok:
+        resource_tracker.ensure_running()
+        return
+    with open(os.devnull, "w") as devnull:
+        sys.stderr = devnull
+        try:
+            resource_tracker.ensure_running()
+        finally:
+            sys.stderr = stderr
+
+
+class PlannerCrashed(PlanningFault):
+    """The planner process died or stopped answering; the message says so in plain words."""
+
+
+@dataclass(frozen=True)
+class ChildReady:
+    """What the child says once its planning problem is built."""
+
+    limits: tuple[MetricLimit, ...]
+    feasibility_cached: bool
+
+
+class ProcessPlanner:
+    """A scenario's planner in a child process (``ports.Planner``)."""
+
+    def __init__(self, scenario: Scenario, *, checks: FeasibilityChecks | None = None,
+                 hang_after_s: float = HANG_AFTER_S, child: Callable[[Connection, str, str], None] | None = None,
+                 context: str = "spawn") -> None:
+        """``child(conn, scenario_path, log_level)`` is the child's main (default: ``serve``;
+        tests give one that crashes or hangs on purpose)."""
+        self.scenario = scenario
+        self.checks = checks
+        self.hang_after_s = hang_after_s
+        self._child_main = child or serve
+        self._context = multiprocessing.get_context(context)
+        self._lock = threading.Lock()  # one request at a time (the step thread; close from the UI thread)
+        self._process: BaseProcess | None = None
+        self._conn: Connection | None = None
+        self._ready: ChildReady | None = None
+        self._unavailable: str | None = None  # the child could not start: why (never retried)
+        self._generation = 0
+        self._requests = 0
+        self._closed = False
+        self._spawn()  # starts now: pydrake loads while the person reads the first screen
+
+    @classmethod
+    def start(cls, scenario: Scenario, checks: FeasibilityChecks | None = None) -> ProcessPlanner:
+        return cls(scenario, checks=checks)
+
+    # ------------------------------------------------------------------ the child
+    @property
+    def pid(self) -> int | None:
+        return self._process.pid if self._process is not None else None
+
+    def _spawn(self) -> None:
+        tracker_running()
+        parent, child = self._context.Pipe()
+        level = logging.getLevelName(logging.getLogger("parsec_tui").getEffectiveLevel()).lower()
+        process = self._context.Process(target=self._child_main, args=(child, str(self.scenario.path), level),
+                                        name="parsec-planner", daemon=True)
+        process.start()
+        child.close()
+        self._generation += 1
+        self._process, self._conn, self._ready = process, parent, None
+
+    def _kill(self) -> None:
+        process, conn = self._process, self._conn
+        self._process = self._conn = None
+        self._ready = None
+        if process is not None and process.is_alive():
+            process.kill()
+        if process is not None:
+            process.join(timeout=5)
+        if conn is not None:
+            conn.close()
+
+    def _ensure(self, cancelled: Cancelled) -> ChildReady | None:
+        """A child that is up (started now if the last one was killed); None if it cannot start."""
+        if self._unavailable is not None or self._closed:
+            return None
+        if self._process is None:
+            self._spawn()
+        if self._ready is None:
+            reply = self._wait(None, cancelled=cancelled, starting=True)
+            if isinstance(reply, str):  # the child could not build the problem: why, in words
+                self._unavailable = reply
+                self._kill()
+                return None
+            if reply is None:  # cancelled while it started
+                return None
+            assert isinstance(reply, ChildReady)
+            self._ready = reply
+            if self.checks is not None and not reply.feasibility_cached:
+                self.checks.start(self.scenario, cached=False)
+        return self._ready
+
+    def _wait(self, request: int | None, *, cancelled: Cancelled | None = None, progress: Progress | None = None,
+              on_event: Callable[[], None] | None = None, starting: bool = False) -> object:
+        """The child's answer to ``request`` (or its ready message when ``starting``).
+
+        Returns None when cancelled (the child is stopped); raises ``PlannerCrashed``."""
+        conn, process = self._conn, self._process
+        assert conn is not None and process is not None
+        heard = time.monotonic()
+        silence = max(self.hang_after_s, START_GRACE_S) if starting else self.hang_after_s
+        cancel_sent: float | None = None
+        while True:
+            try:
+                has_message = conn.poll(0.05)
+            except (OSError, EOFError):
+                has_message = False
+                if self._closed:
+                    return None
+                self._crashed("its process ended")
+            if has_message:
+                try:
+                    message = conn.recv()
+                except (EOFError, OSError):
+                    if self._closed:
+                        return None
+                    self._crashed("its process ended")
+                heard = time.monotonic()
+                kind = message[0]
+                if kind == "beat":
+                    pass
+                elif kind == "ready" and starting:
+                    return message[1]
+                elif kind == "unavailable" and starting:
+                    return message[1]
+                elif kind == "progress" and message[1] == request and progress is not None:
+                    progress(message[2], message[3])
+                elif kind == "event" and message[1] == request and on_event is not None:
+                    on_event()
+                elif kind == "result" and message[1] == request:
+                    return message[2]
+                elif kind == "error" and message[1] == request:
+                    raise PlanningFault(message[2])
+                continue
+            if self._closed:
+                return None
+            if not process.is_alive():
+                self._crashed(f"its process ended (exit code {process.exitcode})")
+            now = time.monotonic()
+            if cancelled is not None and cancelled():
+                if cancel_sent is None:
+                    cancel_sent = now
+                    try:
+                        conn.send(("cancel",))
+                    except (OSError, BrokenPipeError):
+                        pass
+                elif now - cancel_sent > CANCEL_GRACE_S:
+                    log.info("the planner did not stop within %.1f s of cancel: killed", CANCEL_GRACE_S)
+                    self._kill()
+                    return None
+            if now - heard > silence:
+                self._crashed(f"it gave no sign of life for {silence:.0f} s", hung=True)
+
+    def _crashed(self, what: str, hung: bool = False) -> None:
+        self._kill()
+        if hung:
+            text = (f"The planner stopped answering ({what}), so I stopped it; it starts again with the next "
+                    "plan. The plan shown is still the one in force; F5 plans again.")
+        else:
+            text = (f"The planner stopped unexpectedly ({what}); it starts again with the next plan. The plan "
+                    "shown is still the one in force; F5 plans again.")
+        log.warning("planner process: %s", what)
+        raise PlannerCrashed(text)
+
+    def _ask(self, what: str, *args: object, cancelled: Cancelled | None = None, progress: Progress | None = None,
+             on_event: Callable[[], None] | None = None) -> object:
+        """Send a request and wait for its result: None when cancelled or the child cannot start."""
+        with self._lock:
+            if self._ensure(cancelled or (lambda: False)) is None:
+                return None
+            self._requests += 1
+            request = self._requests
+            assert self._conn is not None
+            try:
+                self._conn.send((what, request, *args))
+            except (OSError, BrokenPipeError):
+                self._crashed("its process ended")
+            value = self._wait(request, cancelled=cancelled, progress=progress, on_event=on_event)
+            if isinstance(value, PlanRecord) and value.trajectory is not None:  # which child holds it
+                value.trajectory = PlanHandle(value.trajectory.plan_id, self._generation)
+            return value
+
+    # ------------------------------------------------------------------ ports.Planner
+    def plan(self, active: Sequence[ActiveConstraint], *, progress: Progress | None = None,
+             cancelled: Cancelled | None = None, seed_from_last: bool = True) -> PlanRecord:
+        value = self._ask("plan", list(active), seed_from_last, cancelled=cancelled, progress=progress)
+        if isinstance(value, PlanRecord):
+            return value
+        if self._unavailable is not None:
+            return PlanRecord.failed(active, f"I cannot plan here: {self._unavailable}")
+        return PlanRecord.failed(active, "Planning was cancelled.")
+
+    def grounding(self, plan: PlanRecord) -> RemoteGrounding | None:
+        handle = plan.trajectory
+        if handle is None or handle.generation != self._generation:
+            return None
+        value = self._ask("grounding", handle.plan_id)
+        return RemoteGrounding(self, value, handle.generation, False) if isinstance(value, int) else None
+
+    def with_feasibility(self, baseline: PlanRecord, *, compute: bool, live: bool = True,
+                         on_compute: Callable[[], None] | None = None, running: bool = False
+                         ) -> RemoteGrounding | None:
+        handle = baseline.trajectory
+        if handle is None or handle.generation != self._generation:
+            return None
+        running = running or (self.checks is not None and self.checks.running())  # read as it grows
+        value = self._ask("feasibility", handle.plan_id, compute, live, running, on_event=on_compute)
+        if not isinstance(value, tuple):
+            return None
+        grounding_id, has_table = value
+        return RemoteGrounding(self, grounding_id, handle.generation, bool(has_table))
+
+    def limits(self) -> tuple[MetricLimit, ...]:
+        return self._ready.limits if self._ready is not None else ()
+
+    def close(self) -> None:
+        """Stop the child now (quit, restart): it holds nothing worth waiting for."""
+        self._closed = True
+        self._kill()
+
+    def ask_evidence(self, generation: int, grounding_id: int, method: str, constraint: Constraint) -> object:
+        """One question to a grounding in the child (None: unknown, or its child is gone)."""
+        if generation != self._generation or self._closed:
+            return None
+        try:
+            value = self._ask("ask", grounding_id, method, constraint)
+        except PlanningFault as exc:  # no evidence, not an error: the dialogue goes on without it
+            record(log, f"evidence {method}", exc, logging.WARNING)
+            return None
+        return value
+
+
+class RemoteGrounding:
+    """The evidence of a plan the child holds (``core.grounding.Grounding``), asked over the
+    pipe; answers are kept here, since a dialogue asks about the same leaves again."""
+
+    def __init__(self, planner: ProcessPlanner, grounding_id: int, generation: int, feasibility: bool) -> None:
+        self.planner = planner
+        self.grounding_id = grounding_id
+        self.generation = generation
+        self.feasibility = feasibility  # does it carry the feasibility check (the session records it)
+        self._answers: dict[tuple[str, str, tuple[tuple[str, float], ...]], object] = {}
+
+    def _ask(self, method: str, constraint: Constraint) -> object:
+        key = (method, constraint.key, constraint.lifted)
+        if key not in self._answers:
+            self._answers[key] = self.planner.ask_evidence(self.generation, self.grounding_id, method, constraint)
+        return self._answers[key]
+
+    def violated(self, constraint: Constraint) -> bool | None:
+        value = self._ask("violated", constraint)
+        return value if isinstance(value, bool) else None
+
+    def measured(self, constraint: Constraint) -> float | None:
+        value = self._ask("measured", constraint)
+        return float(value) if isinstance(value, (int, float)) and not isinstance(value, bool) else None
+
+    def preview(self, constraint: Constraint) -> str | None:
+        value = self._ask("preview", constraint)
+        return value if isinstance(value, str) else None
+
+    def movable(self, constraint: Constraint) -> bool | None:
+        value = self._ask("movable", constraint)
+        return value if isinstance(value, bool) else None
+
+    def feasible(self, constraint: Constraint) -> bool | None:
+        value = self._ask("feasible", constraint)
+        return value if isinstance(value, bool) else None
+
+
+# ---------------------------------------------------------------------- the child's side
+
+EVIDENCE_METHODS = ("violated", "measured", "preview", "movable", "feasible")
+
+
+class Planning(Protocol):
+    """What the child plans with (``planning.ScenarioPlanner``; a fake in tests)."""
+
+    def plan(self, active: Sequence[ActiveConstraint], *, progress: Progress | None = None,
+             cancelled: Cancelled | None = None, seed_from_last: bool = True) -> Plan: ...
+
+    def grounding(self, plan: Plan) -> Grounding | None: ...
+
+    def with_feasibility(self, baseline: Plan, *, compute: bool, live: bool = True,
+                         on_compute: Callable[[], None] | None = None, running: bool = False
+                         ) -> Grounding | None: ...
+
+
+Built = tuple[Planning, tuple[MetricLimit, ...], bool]  # the planner, the intent's limits, is the check cached
+
+
+def serve(conn: Connection, scenario_path: str, log_level: str = "info") -> None:
+    """The child's main: build the scenario's problem once, then answer requests until the pipe closes."""
+    quiet_child(log_level)
+    Child(conn).run(lambda: build_real(scenario_path))
+
+
+def build_real(scenario_path: str) -> Built:
+    from parsec_tui.planning.feasibility_cache import load_cached
+    from parsec_tui.planning.scenario_planner import ScenarioPlanner
+    from parsec_tui.scenario import load_scenario
+
+    scenario = load_scenario(scenario_path)
+    planner = ScenarioPlanner.from_scenario(scenario)
+    limits = tuple(MetricLimit(c.metric, c.at_most, c.at_least) for c in planner.problem.intent.checks)
+    return planner, limits, load_cached(scenario) is not None
+
+
+def quiet_child(log_level: str) -> None:
+    """The child draws nothing on the TUI's terminal: its output goes to /dev/null, its log
+    to the one log file; ctrl+c is the TUI's, and the person's keys come first."""
+    devnull = os.open(os.devnull, os.O_RDWR)
+    for fd in (0, 1, 2):
+        os.dup2(devnull, fd)
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    try:
+        os.nice(CHILD_NICE)
+    except OSError:
+        pass
+    from parsec_tui import logs
+
+    try:
+        logs.setup(log_level)
+    except ValueError:
+        logs.setup(None)
+
+
+class Child:
+    """The child's side of the pipe: a heartbeat from the start, one reader (so a cancel
+    reaches a plan while it solves), and the requests answered in order."""
+
+    def __init__(self, conn: Connection) -> None:
+        self.conn = conn
+        self._sending = threading.Lock()
+        self.beating = threading.Event()  # cleared: no more heartbeats (tests of a hung child)
+        self.beating.set()
+        self.cancel = threading.Event()
+        self.requests: queue.SimpleQueue[tuple[object, ...] | None] = queue.SimpleQueue()
+        threading.Thread(target=self._beat, name="planner-heartbeat", daemon=True).start()
+
+    def send(self, message: tuple[object, ...]) -> None:
+        with self._sending:
+            self.conn.send(message)
+
+    def _beat(self) -> None:  # importing pydrake and building the problem take a while: from the start
+        while self.beating.is_set():
+            try:
+                self.send(("beat",))
+            except (OSError, ValueError):
+                return
+            time.sleep(HEARTBEAT_S)
+
+    def _read(self) -> None:
+        try:
+            while True:
+                message = self.conn.recv()
+                if message[0] == "cancel":
+                    self.cancel.set()
+                else:
+                    self.requests.put(message)
+        except (EOFError, OSError):
+            self.requests.put(None)
+
+    def run(self, build: Callable[[], Built]) -> None:
+        try:
+            planner, limits, cached = build()
+        except ImportError as exc:
+            self.send(("unavailable", f"the planner cannot start: {exc}"))
+            return
+        except Exception as exc:  # a scene it cannot build: said once, in the person's words
+            record(log, "planner process start", exc, logging.WARNING)
+            self.send(("unavailable", describe(exc)))
+            return
+        threading.Thread(target=self._read, name="planner-reader", daemon=True).start()
+        self.send(("ready", ChildReady(limits, cached)))
+        Server(planner, self).loop()
+
+
+class Server:
+    """The child's requests, answered one at a time; plans and their evidence kept by number."""
+
+    def __init__(self, planner: Planning, child: Child) -> None:
+        self.planner = planner
+        self.child = child
+        self.plans: dict[int, Plan] = {}
+        self.groundings: dict[int, Grounding] = {}
+
+    def loop(self) -> None:
+        while True:
+            message = self.child.requests.get()
+            if message is None:
+                return
+            what, request, *args = message
+            try:
+                value = getattr(self, f"do_{what}")(request, *args)
+            except Exception as exc:  # a fault in one request: said in words, the child carries on
+                record(log, f"planner process {what}", exc, logging.WARNING)
+                self.child.send(("error", request, describe(exc)))
+                continue
+            self.child.send(("result", request, value))
+
+    def do_plan(self, request: int, active: list[ActiveConstraint], seed_from_last: bool) -> PlanRecord:
+        self.child.cancel.clear()
+        result = self.planner.plan(active, progress=lambda f, text: self.child.send(("progress", request, f, text)),
+                                   cancelled=self.child.cancel.is_set, seed_from_last=seed_from_last)
+        plan_id = len(self.plans) + 1
+        self.plans[plan_id] = result
+        return record_of(result, PlanHandle(plan_id, 0) if result.trajectory is not None else None)
+
+    def do_grounding(self, request: int, plan_id: int) -> int | None:
+        plan = self.plans.get(plan_id)
+        return self._keep(self.planner.grounding(plan) if plan is not None else None)
+
+    def do_feasibility(self, request: int, plan_id: int, compute: bool, live: bool,
+                       running: bool) -> tuple[int, bool] | None:
+        plan = self.plans.get(plan_id)
+        if plan is None:
+            return None
+        grounding = self.planner.with_feasibility(plan, compute=compute, live=live, running=running,
+                                                  on_compute=lambda: self.child.send(("event", request)))
+        kept = self._keep(grounding)
+        return None if kept is None else (kept, bool(getattr(grounding, "feasibility", None)))
+
+    def do_ask(self, request: int, grounding_id: int, method: str, constraint: Constraint) -> object:
+        grounding = self.groundings.get(grounding_id)
+        if grounding is None or method not in EVIDENCE_METHODS:
+            return None
+        return getattr(grounding, method)(constraint)
+
+    def _keep(self, grounding: Grounding | None) -> int | None:
+        if grounding is None:
+            return None
+        grounding_id = len(self.groundings) + 1
+        self.groundings[grounding_id] = grounding
+        return grounding_id
+
+
+def record_of(plan: Plan, handle: PlanHandle | None) -> PlanRecord:
+    """A plan as plain data (its trajectory stays in this process)."""
+    return PlanRecord(plan.success, plan.solver_success, plan.intent_ok, plan.solve_seconds, plan.verify_seconds,
+                      dict(plan.metrics), list(plan.violations), list(plan.constraints), fault=plan.fault,
+                      samples={k: list(v) for k, v in plan.samples.items()}, solver_status=plan.solver_status,
+                      constraint_violations=plan.constraint_violations, trajectory=handle,
+                      metric_views=dict(getattr(plan, "metric_views", None) or {}))

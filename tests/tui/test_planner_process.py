@@ -1,0 +1,187 @@
+"""The planner in its own process: the TUI plans through a pipe, carries on when the planner
+process is killed mid-solve or hangs, cancels a stuck solve, and handles keys while a plan
+is in progress. Ordering, not timing: a plan is held mid-solve (a file the fake child
+waits on) while the test acts, so nothing here depends on how fast the machine is."""
+from __future__ import annotations
+
+import os
+import signal
+import subprocess
+import sys
+import textwrap
+from pathlib import Path
+
+import pytest
+
+from parsec_tui.tui.planner_process import ProcessPlanner
+from parsec_tui.tui.planners import PlanRecord
+
+from .conftest import SIZE, make_app, ready, scenario_file, settle, wait_until
+from .fakes import HOLD_ENV, SILENT_ENV, STUCK_ENV, fake_child
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+@pytest.fixture
+def hold(tmp_path, monkeypatch):
+    """While the returned file exists, the fake child holds every plan with a constraint."""
+    path = tmp_path / "hold"
+    path.touch()
+    monkeypatch.setenv(HOLD_ENV, str(path))
+    return path
+
+
+def process_app(name="handoff", **kwargs):
+    return make_app(name, planner=lambda scenario: ProcessPlanner(scenario, child=fake_child, **kwargs))
+
+
+async def hold_a_replan(app, pilot, held=True):
+    """Explain and answer until the re-plan is held in the child (its progress says so);
+    ``held=False``: until the re-plan has started (a child that may already be gone)."""
+    await settle(app, pilot, until=ready)
+    s = app.repair
+    from parsec_tui.core.simulated_user import SimulatedUser
+
+    from .conftest import say_value, type_text
+
+    user = SimulatedUser(s.scenario.domain, s.scenario.intended)
+    await type_text(app, pilot, "you spilled my coffee")
+    await settle(app, pilot, until=lambda a: a.repair.phase == "asking")
+    while s.phase == "asking":
+        question = s.question
+        answer = user.respond(question)
+        if question.kind == "value":
+            await type_text(app, pilot, say_value(question, answer.value))
+        else:
+            await pilot.press("y" if answer.kind == "yes" else "n")
+        if not held:
+            await wait_until(pilot, lambda: s.question is not question and s.phase != "thinking")
+            continue
+        await wait_until(pilot, lambda: s.question is not question and s.phase in ("asking", "planning")
+                         and (s.phase == "asking" or "held at the gate" in s.plan_pane.status_text))
+    if held:
+        assert s.planning and "held at the gate" in s.plan_pane.status_text
+
+
+@pytest.mark.slow
+def test_the_ui_process_plans_with_drake_without_importing_it():
+    """The real planner in its child: a plan, its evidence and the intent's limits come back as
+    plain data, and the process that asked never imported pydrake."""
+    code = textwrap.dedent(f"""
+        import sys
+        sys.path.insert(0, {str(ROOT)!r})
+        from parsec_tui.core.domain import ActiveConstraint
+        from parsec_tui.scenario import load_scenario
+        from parsec_tui.tui.planner_process import ProcessPlanner
+        scenario = load_scenario("handoff")
+        planner = ProcessPlanner(scenario)
+        plan = planner.plan([])
+        upright = scenario.domain.constraint("upright(cup, angle)")
+        evidence = planner.grounding(plan)
+        print(type(plan).__name__, plan.success, round(plan.metrics["max_cup_tilt_deg"]),
+              round(evidence.measured(upright)), evidence.violated(upright.with_value("angle", 20.0)),
+              [l.metric for l in planner.limits()], "pydrake" in sys.modules)
+        repaired = planner.plan([ActiveConstraint(upright.with_value("angle", 20.0))])
+        print(repaired.success, round(repaired.metrics["max_cup_tilt_deg"]))
+        planner.close()
+    """)
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=600, cwd=ROOT)
+    assert out.returncode == 0, out.stderr[-2000:]
+    first, second = out.stdout.strip().splitlines()
+    kind, success, tilt, measured, violated, limits, drake = first.split(" ", 6)
+    assert kind == "PlanRecord" and success == "False" and int(tilt) > 25 and abs(int(measured) - int(tilt)) <= 2
+    assert violated == "True" and "max_cup_tilt_deg" in limits and drake == "False"
+    assert second.split()[0] == "True"
+
+
+async def test_killing_the_planner_process_mid_solve_is_said_and_the_session_goes_on(hold):
+    app = process_app()
+    async with app.run_test(size=SIZE) as pilot:
+        await hold_a_replan(app, pilot)
+        s = app.repair
+        killed = s.planner.pid
+        os.kill(killed, signal.SIGKILL)
+        await settle(app, pilot, until=lambda a: not a.repair.planning)
+        errors = [t.text for t in s.conversation.turns if t.who == "error"]
+        assert errors and "The planner stopped unexpectedly" in errors[-1] and "Traceback" not in errors[-1]
+        assert "the one in force" in errors[-1]
+        assert len(s.active) == 1  # the constraint stays: a crash is not an infeasible constraint
+        assert s.session.current is s.session.baseline and s.current is s.baseline  # the last good plan, shown
+        assert s.phase == "explain" and s.plan_pane.state == "failed"
+        hold.unlink()  # a new child plans the next time
+        await pilot.press("f5")
+        await settle(app, pilot, until=lambda a: a.repair.phase == "done")
+        assert s.planner.pid not in (None, killed) and s.plan_pane.state == "success"
+
+
+async def test_keys_are_handled_while_a_replan_is_in_progress(hold):
+    """Each key is handled while the plan is held in the planner process (the file still
+    exists, so the plan cannot have finished): typing, a queued answer, help and back."""
+    from parsec_tui.tui.screens.help import HelpScreen
+
+    app = process_app()
+    async with app.run_test(size=SIZE) as pilot:
+        await hold_a_replan(app, pilot)
+        s = app.repair
+        box = s.answer_bar.input
+
+        def in_progress() -> bool:
+            return s.planning and hold.exists() and "held at the gate" in s.plan_pane.status_text
+
+        for key in "more":
+            await pilot.press(key)
+            assert in_progress()
+        assert box.value == "more"
+        await pilot.press("enter")
+        assert in_progress() and list(s.pending) == ["more"] and box.value == ""
+        await pilot.press("f1")
+        assert in_progress() and isinstance(app.screen, HelpScreen)
+        await pilot.press("escape")
+        assert in_progress() and app.screen is s
+        hold.unlink()
+        await settle(app, pilot, until=lambda a: not a.repair.planning and not a.repair.pending)
+        assert s.plan_pane.state == "success"
+        assert [t.text for t in s.conversation.turns if t.who == "user"][-1] == "more"  # used, in order
+
+
+async def test_cancel_stops_a_solve_stuck_in_the_planner_process(hold, monkeypatch):
+    monkeypatch.setenv(STUCK_ENV, "1")  # the held plan ignores the cancel request
+    app = process_app()
+    async with app.run_test(size=SIZE) as pilot:
+        await hold_a_replan(app, pilot)
+        s = app.repair
+        stuck = s.planner._process
+        await pilot.press("escape")
+        await settle(app, pilot, until=lambda a: not a.repair.planning)
+        assert not stuck.is_alive()  # killed: it did not stop by itself
+        assert any("cancelled" in t.text.lower() for t in s.conversation.turns[-2:])
+        assert len(s.active) == 1 and s.phase == "explain"
+        hold.unlink()
+        await pilot.press("f5")
+        await settle(app, pilot, until=lambda a: a.repair.phase == "done")
+
+
+async def test_a_planner_process_that_stops_answering_is_said_and_replaced(hold, monkeypatch):
+    monkeypatch.setenv(SILENT_ENV, "1")  # the held plan also stops the heartbeat
+    app = process_app(hang_after_s=1.0)  # no word for 1 s while planning: hung (the fake never answers)
+    async with app.run_test(size=SIZE) as pilot:
+        await hold_a_replan(app, pilot, held=False)  # it may be found hung before the test looks
+        s = app.repair
+        await settle(app, pilot, until=lambda a: not a.repair.planning)
+        errors = [t.text for t in s.conversation.turns if t.who == "error"]
+        assert errors and "stopped answering" in errors[-1]
+        assert s.planner.pid is None and len(s.active) == 1  # killed; a new one starts with the next plan
+
+
+def test_a_planner_process_that_cannot_start_says_why_and_plans_fail_with_it():
+    from types import SimpleNamespace
+
+    planner = ProcessPlanner(SimpleNamespace(path=scenario_file("broken")))  # the child reads the broken file
+    try:
+        plan = planner.plan([])
+        assert isinstance(plan, PlanRecord) and not plan.success and plan.trajectory is None
+        assert plan.fault.startswith("I cannot plan here:") and "broken.yaml" in plan.fault
+        assert planner.plan([]).fault == plan.fault and planner.pid is None  # said once, not tried again
+        assert planner.grounding(plan) is None
+    finally:
+        planner.close()
