@@ -4,8 +4,10 @@
   the real Drake planner, handoff) is explained to and answered as the simulated user until
   the dialogue adds its constraint; then, while the re-plan runs (F5 starts another when
   one ends), letters are pressed one at a time and each is timed from being sent to being
-  handled (it is in the answer box and the screen has processed it: ``Pilot.press``
-  returns). Only keys sent and handled while a plan was running count. Reported: the median
+  handled: from the key event given to Textual's driver (as a terminal's key arrives) to the
+  answer box's value taking it (on the UI thread). ``Pilot.press`` is not the clock: it
+  returns once the whole app is idle, after a short re-plan has ended. Keys are sent 20 ms
+  apart, and only keys sent and handled while a plan was running count. Reported: the median
   and worst of ``--keys`` keys, with the planner in its own process (what the TUI uses)
   and, for comparison, in the TUI's process (``local_planner``: pydrake holds the GIL).
 * quit: from ctrl+q to the TUI's process having ended (a fresh process each time), when
@@ -18,6 +20,7 @@ printed as met or missed, with the load average beside (the machine is shared).
 from __future__ import annotations
 
 import argparse
+import asyncio
 import json
 import os
 import statistics
@@ -75,6 +78,35 @@ async def _type(pilot, screen, text):
     await pilot.press("enter")
 
 
+def _send(app, key: str, character: str | None = None) -> None:
+    """One key as the terminal sends it (Textual's driver), without waiting: ``Pilot.press``
+    returns only once the whole app is idle, i.e. after a short re-plan has ended."""
+    from textual import events
+
+    event = events.Key(key, character)
+    event.set_sender(app)
+    app._driver.send_message(event)
+
+
+async def _soon(condition) -> None:
+    end = time.monotonic() + HANG_S
+    while not condition():
+        if time.monotonic() > end:
+            raise SystemExit("the TUI hung")
+        await asyncio.sleep(0.001)
+
+
+async def _key_handled(pilot, screen, box, letter: str, handled: dict) -> None:
+    """Send one key and wait until the answer box holds it."""
+    handled.clear()
+    _send(pilot.app, letter, letter)
+    end = time.monotonic() + HANG_S
+    while "at" not in handled:
+        if time.monotonic() > end:
+            raise SystemExit(f"the key {letter!r} was never handled: {box.value!r}")
+        await asyncio.sleep(0.001)
+
+
 async def measure_keys(planner: str, keys: int) -> dict:
     from parsec_tui.tui.app import ParsecApp
     from parsec_tui.tui.planners import local_planner
@@ -88,26 +120,34 @@ async def measure_keys(planner: str, keys: int) -> dict:
         await _repaired_once(app, pilot)
         screen = app.repair
         box = screen.answer_bar.input
+        handled: dict[str, object] = {}
+
+        def changed(value: str) -> None:  # runs as the box takes the key (on the UI thread)
+            handled.setdefault("at", time.perf_counter())
+            handled.setdefault("planning", screen.planning)
+
+        screen.watch(box, "value", changed, init=False)
         letters = "abcdefghijklmnopqrstuvwxyz"
         end = time.monotonic() + HANG_S
         while len(latencies) < keys and time.monotonic() < end:
             if not screen.planning:
                 await _until(pilot, lambda: screen.phase in ("explain", "done") and not screen.planning)
                 box.value = ""
-                await pilot.press("f5")
-                await _until(pilot, lambda: screen.planning)
+                before = screen.session.last
+                _send(app, "f5")
+                await _soon(lambda: screen.planning or screen.session.last is not before)
                 replans += 1
                 continue
             letter = letters[len(latencies) % len(letters)]
-            before = box.value
-            sent = time.perf_counter()
+            before_text = box.value
             was_planning = screen.planning
-            await pilot.press(letter)
-            handled = time.perf_counter()
-            if box.value != before + letter:
-                raise SystemExit(f"the key {letter!r} was not handled: {box.value!r}")
-            if was_planning and screen.planning:  # sent and handled during a re-plan
-                latencies.append(handled - sent)
+            sent = time.perf_counter()
+            await _key_handled(pilot, screen, box, letter, handled)
+            if box.value != before_text + letter:
+                raise SystemExit(f"the key {letter!r} was not handled as typing: {box.value!r}")
+            if was_planning and handled["planning"]:  # sent and handled during a re-plan
+                latencies.append(float(handled["at"]) - sent)
+            await asyncio.sleep(0.02)  # a person's keys are tens of ms apart, not back to back
         await pilot.press("ctrl+q")
     return {"planner": planner, "latency_s": latencies, "replans": replans}
 
@@ -174,13 +214,9 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--child-quit", help=argparse.SUPPRESS)
     args = parser.parse_args(argv)
     if args.child_keys:
-        import asyncio
-
         print(json.dumps(asyncio.run(measure_keys(args.child_keys, args.keys))))
         return 0
     if args.child_quit:
-        import asyncio
-
         asyncio.run(quit_child(args.child_quit))
         return 0
     report: dict = {"load_before": os.getloadavg()[0], "cores": os.cpu_count(), "keys": [], "quit": []}

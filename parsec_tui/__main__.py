@@ -4,4 +4,5 @@ import sys
 
 from parsec_tui.cli import main
 
-sys.exit(main())
+if __name__ == "__main__":  # the planner process is spawned: it imports this module again
+    sys.exit(main())

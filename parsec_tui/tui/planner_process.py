@@ -19,6 +19,11 @@ holds the trajectory), and the feasibility check. Plans come back as ``PlanRecor
 
 Plans made by a child that was since restarted are gone with it: their evidence then
 answers "unknown" (None), which the dialogue treats as no evidence.
+
+The child is started with "spawn" (a fresh interpreter: no copy of the TUI's threads or
+its Textual state), which imports the parent's ``__main__`` again: a script that starts
+the TUI needs an ``if __name__ == "__main__":`` guard (the console script and
+``python -m parsec_tui`` have one).
 """
 
 from __future__ import annotations
@@ -262,8 +267,8 @@ class ProcessPlanner:
 
     # ------------------------------------------------------------------ ports.Planner
     def plan(self, active: Sequence[ActiveConstraint], *, progress: Progress | None = None,
-             cancelled: Cancelled | None = None, seed_from_last: bool = True) -> PlanRecord:
-        value = self._ask("plan", list(active), seed_from_last, cancelled=cancelled, progress=progress)
+             cancelled: Cancelled | None = None, seed_from_last: bool = True, remember: bool = True) -> PlanRecord:
+        value = self._ask("plan", list(active), seed_from_last, remember, cancelled=cancelled, progress=progress)
         if isinstance(value, PlanRecord):
             return value
         if self._unavailable is not None:
@@ -298,21 +303,37 @@ class ProcessPlanner:
         self._closed = True
         self._kill()
 
-    def ask_evidence(self, generation: int, grounding_id: int, method: str, constraint: Constraint) -> object:
-        """One question to a grounding in the child (None: unknown, or its child is gone)."""
-        if generation != self._generation or self._closed:
-            return None
+    def ask_evidence(self, generation: int, grounding_id: int, method: str,
+                     constraint: Constraint) -> tuple[object, bool]:
+        """One question to a grounding in the child: (the answer, is it settled). None, not
+        settled: unknown for now (its child is gone, or it failed)."""
+        if generation != self._generation or self._closed or self._process is None:
+            return None, False
         try:
             value = self._ask("ask", grounding_id, method, constraint)
         except PlanningFault as exc:  # no evidence, not an error: the dialogue goes on without it
             record(log, f"evidence {method}", exc, logging.WARNING)
-            return None
-        return value
+            return None, False
+        if isinstance(value, tuple) and len(value) == 2 and isinstance(value[1], bool):
+            return value[0], value[1]
+        return None, False
+
+    def tell_focus(self, generation: int, grounding_id: int, constraints: list[Constraint]) -> None:
+        """Pass the dialogue's focus to a grounding in the child (nothing when its child is gone)."""
+        if generation != self._generation or self._closed or self._process is None:
+            return
+        try:
+            self._ask("focus", grounding_id, constraints)
+        except PlanningFault as exc:  # a focus is a hint: without it the check keeps its own order
+            record(log, "evidence focus", exc, logging.WARNING)
 
 
 class RemoteGrounding:
-    """The evidence of a plan the child holds (``core.grounding.Grounding``), asked over the
-    pipe; answers are kept here, since a dialogue asks about the same leaves again."""
+    """The evidence of a plan the child holds (``core.grounding.Grounding`` and the optional
+    methods the session and the questioner call: ``quantity``, ``noticed``, ``focus``), asked
+    over the pipe. Answers are kept here, since a dialogue asks about the same leaves again,
+    but only once they are settled: while a feasibility check is still being made,
+    ``feasible`` and ``preview`` change as its verdicts arrive, so they are asked again."""
 
     def __init__(self, planner: ProcessPlanner, grounding_id: int, generation: int, feasibility: bool) -> None:
         self.planner = planner
@@ -323,9 +344,12 @@ class RemoteGrounding:
 
     def _ask(self, method: str, constraint: Constraint) -> object:
         key = (method, constraint.key, constraint.lifted)
-        if key not in self._answers:
-            self._answers[key] = self.planner.ask_evidence(self.generation, self.grounding_id, method, constraint)
-        return self._answers[key]
+        if key in self._answers:
+            return self._answers[key]
+        value, settled = self.planner.ask_evidence(self.generation, self.grounding_id, method, constraint)
+        if settled:
+            self._answers[key] = value
+        return value
 
     def violated(self, constraint: Constraint) -> bool | None:
         value = self._ask("violated", constraint)
@@ -347,17 +371,33 @@ class RemoteGrounding:
         value = self._ask("feasible", constraint)
         return value if isinstance(value, bool) else None
 
+    def quantity(self, constraint: Constraint) -> str | None:
+        """What ``measured`` is, in words ("closest distance"), for saying what a change did."""
+        value = self._ask("quantity", constraint)
+        return value if isinstance(value, str) else None
+
+    def noticed(self, constraint: Constraint) -> str | None:
+        """What the plan measured for ``constraint``, in words ("largest tilt from vertical 62°")."""
+        value = self._ask("noticed", constraint)
+        return value if isinstance(value, str) else None
+
+    def focus(self, constraints: list[Constraint]) -> None:
+        """The candidates the dialogue looks at, best first (a running check plans them next)."""
+        self.planner.tell_focus(self.generation, self.grounding_id, list(constraints))
+
 
 # ---------------------------------------------------------------------- the child's side
 
-EVIDENCE_METHODS = ("violated", "measured", "preview", "movable", "feasible")
+# What a child's grounding answers about one constraint (RemoteGrounding's methods, focus apart).
+EVIDENCE_METHODS = ("violated", "measured", "preview", "movable", "feasible", "quantity", "noticed")
+CHANGING = ("feasible", "preview")  # answers that change while a feasibility check is being made
 
 
 class Planning(Protocol):
     """What the child plans with (``planning.ScenarioPlanner``; a fake in tests)."""
 
     def plan(self, active: Sequence[ActiveConstraint], *, progress: Progress | None = None,
-             cancelled: Cancelled | None = None, seed_from_last: bool = True) -> Plan: ...
+             cancelled: Cancelled | None = None, seed_from_last: bool = True, remember: bool = True) -> Plan: ...
 
     def grounding(self, plan: Plan) -> Grounding | None: ...
 
@@ -479,10 +519,12 @@ class Server:
                 continue
             self.child.send(("result", request, value))
 
-    def do_plan(self, request: int, active: list[ActiveConstraint], seed_from_last: bool) -> PlanRecord:
+    def do_plan(self, request: int, active: list[ActiveConstraint], seed_from_last: bool,
+                remember: bool = True) -> PlanRecord:
         self.child.cancel.clear()
         result = self.planner.plan(active, progress=lambda f, text: self.child.send(("progress", request, f, text)),
-                                   cancelled=self.child.cancel.is_set, seed_from_last=seed_from_last)
+                                   cancelled=self.child.cancel.is_set, seed_from_last=seed_from_last,
+                                   remember=remember)
         plan_id = len(self.plans) + 1
         self.plans[plan_id] = result
         return record_of(result, PlanHandle(plan_id, 0) if result.trajectory is not None else None)
@@ -501,11 +543,19 @@ class Server:
         kept = self._keep(grounding)
         return None if kept is None else (kept, bool(getattr(grounding, "feasibility", None)))
 
-    def do_ask(self, request: int, grounding_id: int, method: str, constraint: Constraint) -> object:
+    def do_ask(self, request: int, grounding_id: int, method: str, constraint: Constraint) -> tuple[object, bool]:
+        """(the answer, is it settled); an optional method the grounding lacks answers None."""
         grounding = self.groundings.get(grounding_id)
-        if grounding is None or method not in EVIDENCE_METHODS:
-            return None
-        return getattr(grounding, method)(constraint)
+        answer = getattr(grounding, method, None) if method in EVIDENCE_METHODS else None
+        if not callable(answer):
+            return None, True
+        value = answer(constraint)  # may read the check's latest verdicts, and find it complete
+        return value, method not in CHANGING or getattr(grounding, "check", None) is None
+
+    def do_focus(self, request: int, grounding_id: int, constraints: list[Constraint]) -> None:
+        focus = getattr(self.groundings.get(grounding_id), "focus", None)
+        if callable(focus):
+            focus(constraints)
 
     def _keep(self, grounding: Grounding | None) -> int | None:
         if grounding is None:

@@ -93,14 +93,14 @@ async def test_push_to_talk_listens_for_answers_while_a_question_is_pending(spea
         app.query_one(AnswerBar).ask(Prompt("yes_no", _Question()))
         widget = app.query_one(PushToTalk)
         await pilot.press("f2")
-        for _ in range(400):  # a grammar reading alone is never sure: it is asked back
-            await pilot.pause(0.05)
-            if widget.state == CONFIRMING:
-                break
-        assert widget.last_transcript.mode == "yes_no"
+        # a grammar reading alone is never sure: it is asked back, the heard reading's button
+        # focused (after the buttons are mounted: Enter before that would go to the text box)
+        await _until(pilot, lambda: widget.state in (CONFIRMING, IDLE) and widget.last_transcript is not None)
+        assert widget.state == CONFIRMING and widget.last_transcript.mode == "yes_no"
         assert widget.choices[0] in ("nope", "no") and app.submitted == []
-        await pilot.press("enter")  # the heard reading is focused first
-        await pilot.pause()
+        await _until(pilot, lambda: getattr(app.focused, "name", None) == "choice-0")
+        await pilot.press("enter")
+        await _until(pilot, lambda: app.submitted)
         assert app.submitted == [widget.last_transcript.text]
 
 

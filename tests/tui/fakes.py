@@ -102,7 +102,7 @@ class HeldPlanner(FakePlanner):
         super().__init__(scenario)
         self.child = child
 
-    def plan(self, active, *, progress=None, cancelled=None, seed_from_last=True):
+    def plan(self, active, *, progress=None, cancelled=None, seed_from_last=True, remember=True):
         import os
         from pathlib import Path
 
@@ -116,7 +116,8 @@ class HeldPlanner(FakePlanner):
                 if cancelled and cancelled() and not os.environ.get(STUCK_ENV):
                     break
                 threading.Event().wait(0.01)
-        return super().plan(active, progress=progress, cancelled=cancelled, seed_from_last=seed_from_last)
+        return super().plan(active, progress=progress, cancelled=cancelled, seed_from_last=seed_from_last,
+                            remember=remember)
 
 
 def fake_child(conn, scenario_path, log_level="info"):
@@ -129,6 +130,65 @@ def fake_child(conn, scenario_path, log_level="info"):
 
     def build():
         planner = HeldPlanner(load_scenario(scenario_path), child)
+        return planner, planner.limits(), True
+
+    child.run(build)
+
+
+class FakeEvidence:
+    """A grounding with an answer for every method the session and the questioner call; its
+    feasibility check is still being made until ``feasible`` has been asked twice."""
+
+    feasibility = True
+
+    def __init__(self):
+        self.check: str | None = "running"
+        self.feasible_asked = 0
+        self.focused: list[str] = []
+
+    def violated(self, c):
+        return "cup" in c.key
+
+    def measured(self, c):
+        return 0.25
+
+    def preview(self, c):
+        return f"adding {c.key} would change the tilt" if self.check is None else "not checked yet"
+
+    def movable(self, c):
+        return True
+
+    def feasible(self, c):
+        self.feasible_asked += 1
+        if self.feasible_asked >= 2:
+            self.check = None  # the check is complete
+        return None if self.check is not None else True
+
+    def quantity(self, c):
+        return "largest tilt from vertical"
+
+    def noticed(self, c):
+        return f"largest tilt from vertical 62° (focus: {', '.join(self.focused)})"
+
+    def focus(self, constraints):
+        self.focused = [c.key for c in constraints]
+
+
+class EvidencePlanner(FakePlanner):
+    def with_feasibility(self, baseline, *, compute, live=True, on_compute=None, running=False):
+        return FakeEvidence()
+
+
+def evidence_child(conn, scenario_path, log_level="info"):
+    """A planner process whose evidence is ``FakeEvidence``."""
+    from parsec_tui.scenario import load_scenario
+    from parsec_tui.tui.planner_process import Child, quiet_child
+
+    quiet_child(log_level)
+    child = Child(conn)
+
+    def build():
+        planner = EvidencePlanner(load_scenario(scenario_path))
         return planner, planner.limits(), True
 
     child.run(build)

@@ -17,7 +17,7 @@ from parsec_tui.tui.planner_process import ProcessPlanner
 from parsec_tui.tui.planners import PlanRecord
 
 from .conftest import SIZE, make_app, ready, scenario_file, settle, wait_until
-from .fakes import HOLD_ENV, SILENT_ENV, STUCK_ENV, fake_child
+from .fakes import HOLD_ENV, SILENT_ENV, STUCK_ENV, evidence_child, fake_child
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -81,17 +81,20 @@ def test_the_ui_process_plans_with_drake_without_importing_it():
         print(type(plan).__name__, plan.success, round(plan.metrics["max_cup_tilt_deg"]),
               round(evidence.measured(upright)), evidence.violated(upright.with_value("angle", 20.0)),
               [l.metric for l in planner.limits()], "pydrake" in sys.modules)
+        print(evidence.quantity(upright), "|", evidence.noticed(upright))
         repaired = planner.plan([ActiveConstraint(upright.with_value("angle", 20.0))])
         print(repaired.success, round(repaired.metrics["max_cup_tilt_deg"]))
         planner.close()
     """)
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=600, cwd=ROOT)
     assert out.returncode == 0, out.stderr[-2000:]
-    first, second = out.stdout.strip().splitlines()
+    first, words, second = out.stdout.strip().splitlines()
     kind, success, tilt, measured, violated, limits, drake = first.split(" ", 6)
     assert kind == "PlanRecord" and success == "False" and int(tilt) > 25 and abs(int(measured) - int(tilt)) <= 2
     assert violated == "True" and "max_cup_tilt_deg" in limits and drake == "False"
     assert second.split()[0] == "True"
+    quantity, noticed = words.split(" | ")
+    assert "tilt" in quantity and noticed.startswith(quantity) and "°" in noticed  # the session's words, from the child
 
 
 async def test_killing_the_planner_process_mid_solve_is_said_and_the_session_goes_on(hold):
@@ -183,5 +186,38 @@ def test_a_planner_process_that_cannot_start_says_why_and_plans_fail_with_it():
         assert plan.fault.startswith("I cannot plan here:") and "broken.yaml" in plan.fault
         assert planner.plan([]).fault == plan.fault and planner.pid is None  # said once, not tried again
         assert planner.grounding(plan) is None
+    finally:
+        planner.close()
+
+
+def test_the_evidence_in_the_planner_process_answers_all_the_session_asks():
+    """Every method of core.grounding.Grounding and the optional ones the session and the
+    questioner call (quantity, noticed, focus) reach the grounding in the child, typed; an
+    answer that changes while the feasibility check is being made is asked again until the
+    check is complete, then kept."""
+    import inspect
+
+    from parsec_tui.core.grounding import Grounding
+    from parsec_tui.scenario import load_scenario
+    from parsec_tui.tui.planner_process import RemoteGrounding
+
+    wanted = {name for name, _ in inspect.getmembers(Grounding, inspect.isfunction) if not name.startswith("_")}
+    assert wanted <= set(dir(RemoteGrounding)) and {"quantity", "noticed"} <= set(dir(RemoteGrounding))
+    scenario = load_scenario(scenario_file("handoff"))
+    planner = ProcessPlanner(scenario, child=evidence_child)
+    try:
+        evidence = planner.with_feasibility(planner.plan([]), compute=False)
+        cup = scenario.domain.constraint("upright(cup, angle)")
+        assert evidence.feasibility is True
+        evidence.focus([cup])
+        assert evidence.violated(cup) is True and evidence.measured(cup) == 0.25 and evidence.movable(cup) is True
+        assert evidence.quantity(cup) == "largest tilt from vertical"
+        assert evidence.noticed(cup) == "largest tilt from vertical 62° (focus: upright(cup, angle))"
+        assert evidence.preview(cup) == "not checked yet"  # the check is still being made
+        assert evidence.feasible(cup) is None  # not known yet: asked again next time
+        assert evidence.feasible(cup) is True  # the check completed meanwhile
+        assert evidence.preview(cup) == "adding upright(cup, angle) would change the tilt"  # asked again too
+        planner.close()  # settled answers are kept: no child needed for them
+        assert evidence.feasible(cup) is True and evidence.measured(cup) == 0.25
     finally:
         planner.close()

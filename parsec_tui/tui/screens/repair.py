@@ -186,6 +186,8 @@ class RepairScreen(Screen[None]):
         self.planner = None
 
     def say(self, who: str, text: str) -> None:
+        if not self.conversation.is_attached:  # quitting: a step's last message came after the panes went
+            return
         self.conversation.add(who, text)
 
     def words(self, item: ActiveConstraint) -> str:
