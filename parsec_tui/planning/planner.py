@@ -501,7 +501,7 @@ class PlanningProblem:
                                   f"{model.format(worst_value)} at t = {worst_time:.2f} s")
         constraint_violations = len(violations)
         intent_ok = True
-        views = {name: view for name, view in LEGACY_VIEWS.items() if name in metrics}
+        views = {name: view for name, view in self.legacy_views().items() if name in metrics}
         for check in self.intent.checks:
             if check.predicate:
                 value, ok, values = self._predicate_intent(check, s_of, qs, vs)
@@ -556,10 +556,19 @@ class PlanningProblem:
         worst = float(chosen.min() if check.at_least is not None else chosen.max())
         return worst, check.holds(worst), values
 
+    def legacy_views(self) -> dict[str, tuple[str, str, float, str | None]]:
+        """The first scenarios' metric names, labelled with this scene's things: the held
+        object's tilt is "largest tilt of the bowl" when the robot holds a bowl."""
+        scene, target = self.spec.scene, self.skill.target
+        labels = {"max_cup_tilt_deg": f"largest tilt of {self._label(scene.held)}",
+                  "closest_to_person_m": f"closest to {self._label(scene.person)}",
+                  "pour_offset_m": f"pour off the centre of {self._label(target)}" if target else None}
+        return {name: (labels[name] or view[0], *view[1:]) for name, view in LEGACY_VIEWS.items()}
+
     def metric_view(self, check) -> tuple[str, str, float, str | None]:
         """(label, shown unit, factor from SI, series key) of a predicate intent's metric."""
         if not check.predicate:
-            return LEGACY_VIEWS.get(check.metric, (check.metric, "", 1.0, None))
+            return self.legacy_views().get(check.metric, (check.metric, "", 1.0, None))
         constraint = check.constraint
         names = [self._label(a) for a, p in zip(constraint.args, constraint.function.params)
                  if not (self.domain is not None and self.domain.types[p].lifted)]
@@ -599,11 +608,11 @@ class PlanningProblem:
         if value is None:
             return f"{METRICS[check.metric]} could not be measured"
         if check.metric == "max_cup_tilt_deg":
-            return f"the cup tilts up to {value:.0f}° ({check.bound_words()}° is acceptable)"
+            return f"{self._label(self.spec.scene.held)} tilts up to {value:.0f}° ({check.bound_words()}° is acceptable)"
         if check.metric == "closest_to_person_m":
-            return (f"the robot comes within {value * 100:.0f} cm of {self.spec.scene.person.capitalize()} "
+            return (f"the robot comes within {value * 100:.0f} cm of {self._label(self.spec.scene.person)} "
                     f"(at least {limit * 100:.0f} cm is acceptable)")
-        return (f"the pour is {value * 100:.0f} cm from the {self.skill.target}'s centre "
+        return (f"the pour is {value * 100:.0f} cm from the centre of {self._label(self.skill.target)} "
                 f"(at most {limit * 100:.0f} cm is acceptable)")
 
     def metric_series(self, qs: np.ndarray, s_of: np.ndarray) -> dict[str, np.ndarray]:
@@ -653,18 +662,17 @@ def _shown(value: float, unit: str, factor: float) -> str:
 
 
 def describe_metrics(metrics: dict[str, float], views: dict | None = None) -> str:
-    """Metrics in words: 'cup tilt up to 63°, closest to Alex 12 cm, pour 25 cm from the bowl centre'
-    (and each predicate intent's metric by its label, when ``views`` gives them)."""
+    """Metrics in words, each by its label: 'largest tilt of the cup 63°, closest to Alex 12 cm,
+    top speed of the robot arm 23 cm/s' (``views``: a plan's ``metric_views``, which name the
+    scene's things; without them the first scenarios' metrics get generic labels)."""
+    views = views or {}
+    names = [n for n in LEGACY_VIEWS if n in metrics] + [n for n in views if n not in LEGACY_VIEWS and n in metrics]
     parts = []
-    if "max_cup_tilt_deg" in metrics:
-        parts.append(f"cup tilt up to {metrics['max_cup_tilt_deg']:.0f}°")
-    if "closest_to_person_m" in metrics:
-        parts.append(f"closest to the person {metrics['closest_to_person_m'] * 100:.0f} cm")
-    if "pour_offset_m" in metrics:
-        parts.append(f"pour {metrics['pour_offset_m'] * 100:.0f} cm from the target's centre")
-    for name, (label, unit, factor, _) in (views or {}).items():
-        if name in metrics and name not in LEGACY_VIEWS and math.isfinite(metrics[name]):
-            parts.append(f"{label} {_shown(metrics[name], unit, factor)}")
+    for name in names:
+        label, unit, factor, _ = views.get(name) or LEGACY_VIEWS[name]
+        part = f"{label} {_shown(metrics[name], unit, factor)}"
+        if math.isfinite(metrics[name]) and part not in parts:  # an intent on the held thing's tilt is that metric
+            parts.append(part)
     return ", ".join(parts)
 
 

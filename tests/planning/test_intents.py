@@ -5,6 +5,7 @@ import math
 import pytest
 
 from parsec_tui.core.domain import ActiveConstraint
+from parsec_tui.planning.planner import describe_metrics
 from parsec_tui.planning.spec import intent_constraint, load_planning_spec
 from parsec_tui.scenario import load_scenario
 from parsec_tui.yamlio import FileError
@@ -106,7 +107,18 @@ def test_two_faults_need_both_constraints(problem):
 def test_old_metric_names_keep_their_numbers(problem):
     result = problem("pouring").plan([], seed_from_last=False, remember=False)
     assert {"max_cup_tilt_deg", "closest_to_person_m", "pour_offset_m"} <= set(result.metrics)
-    assert result.metric_views["pour_offset_m"][0] == "pour off the target's centre"
+    assert result.metric_views["pour_offset_m"][0] == "pour off the centre of the bowl"
+
+
+def test_the_first_metrics_name_the_scene_s_held_thing_and_person(problem):
+    # a scenario holding a bottle and handing to Sam said "cup tilt" and "the person"
+    result = problem("bottle_to_sam").plan([], seed_from_last=False, remember=False)
+    labels = {name: view[0] for name, view in result.metric_views.items()}
+    assert labels["max_cup_tilt_deg"] == "largest tilt of the bottle"
+    assert labels["closest_to_person_m"] == "closest to Sam"
+    words = describe_metrics(result.metrics, result.metric_views)
+    assert words.startswith("largest tilt of the bottle ") and "closest to Sam " in words
+    assert "top speed of the robot arm" in words
 
 
 def test_a_bound_the_fixed_start_breaks_is_infeasible_not_a_time_out(problem):
