@@ -145,6 +145,44 @@ async def test_typing_while_asked_back_drops_the_choices():
         await _to_value_question(app, pilot, ptt)
         await pilot.press("f2")
         await wait_until(pilot, lambda: ptt.state == CONFIRMING)
+        # the person reads the choices first (their first one takes the focus), then types
+        await wait_until(pilot, lambda: _button(ptt, "choice-0").has_focus)
         await type_text(app, pilot, "25 degrees")
         await settle(app, pilot, until=lambda a: a.repair.phase in ("done", "explain"))
         assert app.repair.active[0].constraint.value("angle") == 25.0 and ptt.state != CONFIRMING and ptt.choices == ()
+
+
+async def test_a_late_refresh_does_not_take_the_box_the_person_types_in():
+    # ask_back focuses the first choice after the next refresh; on a loaded machine that came
+    # after the person had begun typing, and Enter then took the heard reading instead
+    app = make_app("handoff")
+    async with app.run_test(size=SIZE) as pilot:
+        await settle(app, pilot, until=ready)
+        from parsec_tui.tui.widgets.push_to_talk import CONFIRMING, PushToTalk
+
+        def reply(mode, question):
+            if mode == "yes_no":
+                return ("yes" if _upright_first(app.repair.question) else "no"), True, []
+            return "fifteen degrees", False, ["fifty degrees"]
+
+        ptt = app.query_one(PushToTalk)
+        ptt.speech_factory = lambda domain: ScriptedSpeech(reply)
+        ptt.source_factory = lambda: FakeAudioSource(np.zeros(8000, dtype=np.int16))
+        await type_text(app, pilot, "keep the cup upright")
+        await settle(app, pilot, until=lambda a: a.repair.phase == "asking")
+        await _to_value_question(app, pilot, ptt)
+        await pilot.press("f2")
+        await wait_until(pilot, lambda: ptt.state == CONFIRMING)
+        box = app.repair.answer_bar.input
+        box.focus()
+        await pilot.pause()
+        box.value = "25 degrees"
+        ptt._focus_first_choice(_button(ptt, "choice-0"))  # the refresh arriving late
+        await pilot.pause()
+        assert box.has_focus
+        box.value = ""
+        box.focus()
+        await pilot.pause()
+        ptt._focus_first_choice(_button(ptt, "choice-0"))  # nothing typed yet: Enter takes the heard one
+        await pilot.pause()
+        assert _button(ptt, "choice-0").has_focus

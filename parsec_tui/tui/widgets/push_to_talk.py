@@ -288,7 +288,14 @@ class PushToTalk(Horizontal):
         panel.mount_all(buttons)
         self._set_state(CONFIRMING)
         self.post_message(self.Confirming(transcript, choices))
-        self.call_after_refresh(buttons[0].focus)
+        self.call_after_refresh(self._focus_first_choice, buttons[0])
+
+    def _focus_first_choice(self, button: Button) -> None:
+        """Enter takes the heard reading, unless the person already began typing an answer
+        (the refresh comes later on a loaded machine: it must not steal the text box)."""
+        box = self._answer_input()
+        if self.state == CONFIRMING and button.is_attached and not (box is not None and box.value.strip()):
+            button.focus()
 
     def choose(self, index: int | None) -> None:
         """The person picked ``choices[index]`` (None: none of them)."""
