@@ -149,8 +149,10 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--repeats", type=int, default=5)
     parser.add_argument("--states", default="warm,cold,first")
+    parser.add_argument("--what", default="ask,tui", help="ask, tui or both (default)")
     parser.add_argument("--json", metavar="FILE")
     args = parser.parse_args(argv)
+    what = {w.strip() for w in args.what.split(",") if w.strip()}
     states = [s.strip() for s in args.states.split(",") if s.strip()]
     report: dict = {"load_before": os.getloadavg()[0], "cores": os.cpu_count(), "rows": []}
     print(f"start-up, median of {args.repeats}; load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores")
@@ -163,7 +165,7 @@ def main(argv: list[str] | None = None) -> int:
         warm_cache, data = tmp / "cache", tmp / "data"
         time_ask("keep the cup upright", warm_cache, data)  # fills the caches the warm and cold runs use
         for state in states:
-            for label, explanation in ASK_EXPLANATIONS.items():
+            for label, explanation in (ASK_EXPLANATIONS.items() if "ask" in what else ()):
                 walls, cpus = [], []
                 for i in range(args.repeats):
                     cache = tmp / f"first-{label}-{i}" if state == "first" else warm_cache
@@ -177,6 +179,8 @@ def main(argv: list[str] | None = None) -> int:
                       f"CPU {statistics.median(cpus):4.2f} s  [target {TARGETS['ask']:g} s: {met}]")
                 report["rows"].append({"what": "ask", "explanation": label, "state": state,
                                        "wall_s": walls, "cpu_s": cpus})
+            if "tui" not in what:
+                continue
             screens, questions, cpus = [], [], []
             for i in range(args.repeats):
                 cache = tmp / f"first-tui-{i}" if state == "first" else warm_cache

@@ -23,7 +23,7 @@ from textual.screen import Screen
 from parsec_tui.core.methods import DEFAULT_METHOD
 from parsec_tui.session.log import default_data_dir
 
-from .planner_process import ProcessPlanner
+from .planner_process import EarlyPlanner
 from .planners import FeasibilityChecks
 from .screens.help import HelpScreen
 from .screens.repair import COMMANDS, RepairScreen
@@ -72,8 +72,10 @@ class ParsecApp(App[int]):
         self.method = method
         self.seed = seed
         self.lexicon = lexicon
-        self.planner_factory: PlannerFactory = planner_factory or functools.partial(ProcessPlanner.start,
-                                                                                     checks=self.checks)
+        self.early: EarlyPlanner | None = None
+        if planner_factory is None:  # the planner process starts now, before Textual and the scenario
+            self.early = planner_factory = EarlyPlanner(self.scenario_path, self.checks)
+        self.planner_factory: PlannerFactory = planner_factory
         self.scorer_factory: ScorerFactory = scorer_factory or real_scorer
         self.data_dir = default_data_dir() if data_dir is True else (data_dir or None)
 
@@ -105,6 +107,8 @@ class ParsecApp(App[int]):
 
     async def action_quit(self) -> None:
         self.repair.close()  # the planner process and the feasibility check stop now
+        if self.early is not None:
+            self.early.close()
         self.checks.stop()
         self.exit(0)
 

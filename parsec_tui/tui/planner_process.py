@@ -16,6 +16,13 @@ holds the trajectory), and the feasibility check. Plans come back as ``PlanRecor
   nothing for ``hang_after_s`` is killed and reported the same way.
 - A child that cannot start at all (no pydrake, a scene it cannot build) says why once;
   every plan then fails with that reason, and no new child is tried.
+- Prefetch (the TUI's planner): as soon as its problem is built the child plans the
+  trained skill and makes that plan's evidence, with the answers to what a first dialogue
+  asks of every candidate (``Prefetch``), while the person reads and types. The session
+  then asks for exactly that (``RepairSession.start``, then ``with_feasibility`` of its
+  baseline) and gets it at once: the same calls with the same arguments, answered earlier,
+  so the questions are the ones ``ask`` and ``run`` ask. ``EarlyPlanner`` starts the child
+  with the app, before the scenario is even loaded in the TUI's process.
 
 Plans made by a child that was since restarted are gone with it: their evidence then
 answers "unknown" (None), which the dialogue treats as no evidence.
@@ -38,12 +45,13 @@ import threading
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
+from pathlib import Path
 from typing import TYPE_CHECKING, Protocol
 
 from parsec_tui.errors import PlanningFault, describe
 from parsec_tui.logs import record
 
-from .planners import FeasibilityChecks, PlanHandle, PlanRecord
+from .planners import NO_FEASIBILITY_ENV, FeasibilityChecks, PlanHandle, PlanRecord
 from .ports import Cancelled, MetricLimit, Progress
 
 if TYPE_CHECKING:
@@ -58,6 +66,16 @@ if TYPE_CHECKING:
     Plan = PlanResult | PlanRecord  # what a child's planner returns
 
 log = logging.getLogger(__name__)
+
+ChildMain = Callable[["Connection", str, str, "Prefetch | None"], None]  # (conn, scenario path, log level, prefetch)
+Answered = tuple[str, str, tuple[tuple[str, float], ...], object]  # (method, constraint key, its values, answer)
+
+
+class ScenarioPath(Protocol):
+    """All a planner process needs of its scenario before it is loaded here: where it is."""
+
+    @property
+    def path(self) -> Path: ...
 
 CANCEL_GRACE_S = 0.5  # a cancelled plan that has not stopped by then is killed with its process
 HEARTBEAT_S = 0.5
@@ -94,6 +112,24 @@ class PlannerCrashed(PlanningFault):
 
 
 @dataclass(frozen=True)
+class Prefetch:
+    """What the child makes before it is asked (see the module docstring). ``checks``: the
+    TUI starts the feasibility check in another process when it is not cached, so the
+    evidence then reads it as it grows (``running``), as ``with_feasibility`` will ask."""
+
+    checks: bool
+    live: bool = True  # the TUI's session re-plans a proposal for its preview (RepairSession.live_previews)
+
+
+# What a dialogue asks of every candidate on the trained skill's plan, answered in one
+# message with the evidence (RemoteGrounding keeps them). ``violated``, ``measured``,
+# ``quantity`` and ``noticed`` only matter for candidates the motion can change (the
+# questioner asks ``movable`` first); ``preview`` may re-plan and is asked when needed.
+TABLE_METHODS = ("movable", "feasible")
+TABLE_MOVABLE = ("violated", "measured", "quantity", "noticed")
+
+
+@dataclass(frozen=True)
 class ChildReady:
     """What the child says once its planning problem is built."""
 
@@ -104,13 +140,16 @@ class ChildReady:
 class ProcessPlanner:
     """A scenario's planner in a child process (``ports.Planner``)."""
 
-    def __init__(self, scenario: Scenario, *, checks: FeasibilityChecks | None = None,
-                 hang_after_s: float = HANG_AFTER_S, child: Callable[[Connection, str, str], None] | None = None,
-                 context: str = "spawn") -> None:
-        """``child(conn, scenario_path, log_level)`` is the child's main (default: ``serve``;
-        tests give one that crashes or hangs on purpose)."""
+    def __init__(self, scenario: Scenario | ScenarioPath, *, checks: FeasibilityChecks | None = None,
+                 hang_after_s: float = HANG_AFTER_S, child: ChildMain | None = None,
+                 context: str = "spawn", prefetch: bool = False) -> None:
+        """``child(conn, scenario_path, log_level, prefetch)`` is the child's main (default:
+        ``serve``; tests give one that crashes or hangs on purpose). ``prefetch``: the child
+        plans the trained skill and makes its evidence before it is asked (the TUI's
+        session asks for them first; another first plan would find them made, a waste)."""
         self.scenario = scenario
         self.checks = checks
+        self.prefetch = prefetch
         self.hang_after_s = hang_after_s
         self._child_main = child or serve
         self._context = multiprocessing.get_context(context)
@@ -126,7 +165,7 @@ class ProcessPlanner:
 
     @classmethod
     def start(cls, scenario: Scenario, checks: FeasibilityChecks | None = None) -> ProcessPlanner:
-        return cls(scenario, checks=checks)
+        return cls(scenario, checks=checks, prefetch=True)
 
     # ------------------------------------------------------------------ the child
     @property
@@ -137,7 +176,12 @@ class ProcessPlanner:
         tracker_running()
         parent, child = self._context.Pipe()
         level = logging.getLevelName(logging.getLogger("parsec_tui").getEffectiveLevel()).lower()
-        process = self._context.Process(target=self._child_main, args=(child, str(self.scenario.path), level),
+        prefetch = None
+        if self.prefetch and self._generation == 0:  # a restarted child: the session has its baseline
+            checks = self.checks is not None and not any(os.environ.get(name) for name in NO_FEASIBILITY_ENV)
+            prefetch = Prefetch(checks)
+        process = self._context.Process(target=self._child_main,
+                                        args=(child, str(self.scenario.path), level, prefetch),
                                         name="parsec-planner", daemon=True)
         process.start()
         child.close()
@@ -292,8 +336,10 @@ class ProcessPlanner:
         value = self._ask("feasibility", handle.plan_id, compute, live, running, on_event=on_compute)
         if not isinstance(value, tuple):
             return None
-        grounding_id, has_table = value
-        return RemoteGrounding(self, grounding_id, handle.generation, bool(has_table))
+        grounding_id, has_check, answers = value
+        grounding = RemoteGrounding(self, grounding_id, handle.generation, bool(has_check))
+        grounding.know(answers)
+        return grounding
 
     def limits(self) -> tuple[MetricLimit, ...]:
         return self._ready.limits if self._ready is not None else ()
@@ -328,6 +374,43 @@ class ProcessPlanner:
             record(log, "evidence focus", exc, logging.WARNING)
 
 
+@dataclass(frozen=True)
+class _Located:
+    path: Path
+
+
+class EarlyPlanner:
+    """The TUI's planner factory (``ports.PlannerFactory``) with its first child started at
+    once, with the app: pydrake loads and the trained skill is planned while Textual starts
+    and the scenario loads in this process. The factory hands that child to the scenario
+    it was started for; any other scenario (or a restart) gets a new one."""
+
+    def __init__(self, scenario_path: str | Path, checks: FeasibilityChecks | None = None) -> None:
+        from parsec_tui.scenario import resolve_path
+
+        self.checks = checks
+        self._early: ProcessPlanner | None = None
+        try:
+            self._early = ProcessPlanner(_Located(resolve_path(scenario_path)), checks=checks, prefetch=True)
+        except Exception as exc:  # no file there, or no process: the screen says why when it loads it
+            record(log, "early planner process", exc, logging.INFO)
+
+    def __call__(self, scenario: Scenario) -> ProcessPlanner:
+        early, self._early = self._early, None
+        if early is not None and Path(early.scenario.path) == Path(scenario.path):
+            early.scenario = scenario
+            return early
+        if early is not None:
+            early.close()
+        return ProcessPlanner.start(scenario, self.checks)
+
+    def close(self) -> None:
+        """Stop a child no scenario took (quit before the scenario loaded)."""
+        early, self._early = self._early, None
+        if early is not None:
+            early.close()
+
+
 class RemoteGrounding:
     """The evidence of a plan the child holds (``core.grounding.Grounding`` and the optional
     methods the session and the questioner call: ``quantity``, ``noticed``, ``focus``), asked
@@ -341,11 +424,20 @@ class RemoteGrounding:
         self.generation = generation
         self.feasibility = feasibility  # does it carry the feasibility check (the session records it)
         self._answers: dict[tuple[str, str, tuple[tuple[str, float], ...]], object] = {}
+        self.asked = 0  # questions that went to the child (the rest were known)
+        self.known_ahead = 0  # answers that came with the evidence
+
+    def know(self, answers: Sequence[Answered]) -> None:
+        """Settled answers the child sent with the evidence (the prefetched table)."""
+        self.known_ahead = len(answers)
+        for method, key, lifted, value in answers:
+            self._answers[(method, key, lifted)] = value
 
     def _ask(self, method: str, constraint: Constraint) -> object:
         key = (method, constraint.key, constraint.lifted)
         if key in self._answers:
             return self._answers[key]
+        self.asked += 1
         value, settled = self.planner.ask_evidence(self.generation, self.grounding_id, method, constraint)
         if settled:
             self._answers[key] = value
@@ -406,16 +498,19 @@ class Planning(Protocol):
                          ) -> Grounding | None: ...
 
 
-Built = tuple[Planning, tuple[MetricLimit, ...], bool]  # the planner, the intent's limits, is the check cached
+# The planner, the intent's limits, is the check cached, and the candidates a dialogue asks
+# about (the scenario tree's leaves: what the prefetched table answers for).
+Built = tuple[Planning, tuple[MetricLimit, ...], bool, Sequence["Constraint"]]
 
 
-def serve(conn: Connection, scenario_path: str, log_level: str = "info") -> None:
+def serve(conn: Connection, scenario_path: str, log_level: str = "info", prefetch: Prefetch | None = None) -> None:
     """The child's main: build the scenario's problem once, then answer requests until the pipe closes."""
     quiet_child(log_level)
-    Child(conn).run(lambda: build_real(scenario_path))
+    Child(conn).run(lambda: build_real(scenario_path), prefetch)
 
 
 def build_real(scenario_path: str) -> Built:
+    from parsec_tui.core.tree import ParsecTree
     from parsec_tui.planning.feasibility_cache import load_cached
     from parsec_tui.planning.scenario_planner import ScenarioPlanner
     from parsec_tui.scenario import load_scenario
@@ -423,7 +518,8 @@ def build_real(scenario_path: str) -> Built:
     scenario = load_scenario(scenario_path)
     planner = ScenarioPlanner.from_scenario(scenario)
     limits = tuple(MetricLimit(c.metric, c.at_most, c.at_least) for c in planner.problem.intent.checks)
-    return planner, limits, load_cached(scenario) is not None
+    leaves = [leaf.constraint for leaf in ParsecTree.build(scenario.domain).leaves if leaf.constraint is not None]
+    return planner, limits, load_cached(scenario) is not None, leaves
 
 
 def quiet_child(log_level: str) -> None:
@@ -481,9 +577,9 @@ class Child:
         except (EOFError, OSError):
             self.requests.put(None)
 
-    def run(self, build: Callable[[], Built]) -> None:
+    def run(self, build: Callable[[], Built], prefetch: Prefetch | None = None) -> None:
         try:
-            planner, limits, cached = build()
+            planner, limits, cached, candidates = build()
         except ImportError as exc:
             self.send(("unavailable", f"the planner cannot start: {exc}"))
             return
@@ -493,7 +589,13 @@ class Child:
             return
         threading.Thread(target=self._read, name="planner-reader", daemon=True).start()
         self.send(("ready", ChildReady(limits, cached)))
-        Server(planner, self).loop()
+        server = Server(planner, self)
+        if prefetch is not None:
+            try:
+                server.prefetch(candidates, running=prefetch.checks and not cached, live=prefetch.live)
+            except Exception as exc:  # nothing made ahead: each request is answered when it comes
+                record(log, "planner process prefetch", exc, logging.WARNING)
+        server.loop()
 
 
 class Server:
@@ -504,6 +606,25 @@ class Server:
         self.child = child
         self.plans: dict[int, Plan] = {}
         self.groundings: dict[int, Grounding] = {}
+        self.baseline: Plan | None = None  # the prefetched plan of the trained skill, until asked for
+        # (plan id, compute, live, running) -> (grounding id, has a check, answers): prefetched evidence
+        self.evidence: dict[tuple[int, bool, bool, bool], tuple[int, bool, list[Answered]]] = {}
+
+    def prefetch(self, candidates: Sequence[Constraint], *, running: bool, live: bool) -> None:
+        """Plan the trained skill and make its evidence as ``RepairSession`` will ask for them
+        (``start``: no constraint, from scratch; then ``with_feasibility(compute=False)``)."""
+        baseline = self.planner.plan([], seed_from_last=False)
+        self.baseline = baseline
+        plan_id = len(self.plans) + 1
+        self.plans[plan_id] = baseline
+        if baseline.trajectory is None:
+            return
+        grounding = self.planner.with_feasibility(baseline, compute=False, live=live, running=running)
+        grounding_id = self._keep(grounding)
+        if grounding_id is None:
+            return
+        self.evidence[(plan_id, False, live, running)] = (grounding_id, bool(getattr(grounding, "feasibility", None)),
+                                                          table(grounding, candidates))
 
     def loop(self) -> None:
         while True:
@@ -521,6 +642,11 @@ class Server:
 
     def do_plan(self, request: int, active: list[ActiveConstraint], seed_from_last: bool,
                 remember: bool = True) -> PlanRecord:
+        if self.baseline is not None and not active and not seed_from_last and remember:
+            baseline, self.baseline = self.baseline, None  # asked for once, as prefetched
+            plan_id = next(i for i, plan in self.plans.items() if plan is baseline)
+            return record_of(baseline, PlanHandle(plan_id, 0) if baseline.trajectory is not None else None)
+        self.baseline = None  # another plan came first: the prefetched one is no longer what [] gives
         self.child.cancel.clear()
         result = self.planner.plan(active, progress=lambda f, text: self.child.send(("progress", request, f, text)),
                                    cancelled=self.child.cancel.is_set, seed_from_last=seed_from_last,
@@ -538,10 +664,13 @@ class Server:
         plan = self.plans.get(plan_id)
         if plan is None:
             return None
+        made = self.evidence.pop((plan_id, compute, live, running), None)
+        if made is not None:
+            return made
         grounding = self.planner.with_feasibility(plan, compute=compute, live=live, running=running,
                                                   on_compute=lambda: self.child.send(("event", request)))
         kept = self._keep(grounding)
-        return None if kept is None else (kept, bool(getattr(grounding, "feasibility", None)))
+        return None if kept is None else (kept, bool(getattr(grounding, "feasibility", None)), [])
 
     def do_ask(self, request: int, grounding_id: int, method: str, constraint: Constraint) -> tuple[object, bool]:
         """(the answer, is it settled); an optional method the grounding lacks answers None."""
@@ -563,6 +692,27 @@ class Server:
         grounding_id = len(self.groundings) + 1
         self.groundings[grounding_id] = grounding
         return grounding_id
+
+
+def table(grounding: Grounding, candidates: Sequence[Constraint]) -> list[Answered]:
+    """The settled answers of ``grounding`` to what a dialogue asks of each candidate."""
+    settled = getattr(grounding, "check", None) is None  # else feasible() changes as the check grows
+    out: list[Answered] = []
+    for c in candidates:
+        for method in TABLE_METHODS:
+            if method in CHANGING and not settled:
+                continue
+            answer = getattr(grounding, method, None)
+            if callable(answer):
+                out.append((method, c.key, c.lifted, answer(c)))
+        movable = getattr(grounding, "movable", None)
+        if callable(movable) and movable(c) is False:
+            continue
+        for method in TABLE_MOVABLE:
+            answer = getattr(grounding, method, None)
+            if callable(answer):
+                out.append((method, c.key, c.lifted, answer(c)))
+    return out
 
 
 def record_of(plan: Plan, handle: PlanHandle | None) -> PlanRecord:

@@ -120,7 +120,7 @@ class HeldPlanner(FakePlanner):
                             remember=remember)
 
 
-def fake_child(conn, scenario_path, log_level="info"):
+def fake_child(conn, scenario_path, log_level="info", prefetch=None):
     """A planner process's main (``ProcessPlanner(child=fake_child)``) serving HeldPlanner."""
     from parsec_tui.scenario import load_scenario
     from parsec_tui.tui.planner_process import Child, quiet_child
@@ -130,9 +130,9 @@ def fake_child(conn, scenario_path, log_level="info"):
 
     def build():
         planner = HeldPlanner(load_scenario(scenario_path), child)
-        return planner, planner.limits(), True
+        return planner, planner.limits(), True, []
 
-    child.run(build)
+    child.run(build, prefetch)
 
 
 class FakeEvidence:
@@ -179,7 +179,7 @@ class EvidencePlanner(FakePlanner):
         return FakeEvidence()
 
 
-def evidence_child(conn, scenario_path, log_level="info"):
+def evidence_child(conn, scenario_path, log_level="info", prefetch=None):
     """A planner process whose evidence is ``FakeEvidence``."""
     from parsec_tui.scenario import load_scenario
     from parsec_tui.tui.planner_process import Child, quiet_child
@@ -189,6 +189,6 @@ def evidence_child(conn, scenario_path, log_level="info"):
 
     def build():
         planner = EvidencePlanner(load_scenario(scenario_path))
-        return planner, planner.limits(), True
+        return planner, planner.limits(), True, []
 
-    child.run(build)
+    child.run(build, prefetch)

@@ -221,3 +221,36 @@ def test_the_evidence_in_the_planner_process_answers_all_the_session_asks():
         assert evidence.feasible(cup) is True and evidence.measured(cup) == 0.25
     finally:
         planner.close()
+
+
+@pytest.mark.slow
+def test_the_prefetched_plan_and_evidence_give_the_questions_run_asks():
+    """The TUI's planner process plans the trained skill and makes its evidence before it is
+    asked; the session's dialogues then ask exactly what ``run`` (the planner in its own
+    process, nothing made ahead) asks, and the prefetched answers spare most trips to the child."""
+    from parsec_tui.planning.scenario_planner import ScenarioPlanner
+    from parsec_tui.scenario import load_scenario
+    from parsec_tui.session.repair import RepairSession, SimulatedResponder, drive
+
+    scenario = load_scenario("handoff")
+    in_process = ScenarioPlanner.from_scenario(scenario)
+
+    def questions(planner, explanation):
+        asked = []
+        session = RepairSession(planner, scenario, method="eig-multi")
+        responder = SimulatedResponder(scenario, explanation)
+        drive(session, responder, max_iterations=1,
+              on_event=lambda kind, data: asked.append(data["question"].text) if kind == "question" else None)
+        return asked, session
+
+    for explanation in ("keep the cup within 20 degrees of upright", "that was bad"):  # a value; the choice question
+        in_process.problem.forget_last_good()
+        expected, _ = questions(in_process, explanation)
+        planner = ProcessPlanner(scenario, prefetch=True)
+        try:
+            asked, session = questions(planner, explanation)
+            evidence = session._evidence["feasibility"]
+        finally:
+            planner.close()
+        assert expected and asked == expected, explanation
+        assert evidence.known_ahead > 4 * evidence.asked, (evidence.known_ahead, evidence.asked)  # most came ahead
