@@ -162,9 +162,14 @@ async def quit_child(state: str) -> None:
         await _until(pilot, lambda: screen.phase in ("explain", "done") and screen.session is not None
                      and screen.scorer is not None and not screen.planning)
         if state == "replanning":
-            await pilot.press("f5")
-            await _until(pilot, lambda: screen.planning)
-            await pilot.pause(0.3)  # into the solve
+            for _ in range(100):  # a re-plan from the last good plan may take 0.1 s: try until caught
+                before = screen.session.last
+                _send(app, "f5")
+                await _soon(lambda: screen.planning or screen.session.last is not before)
+                await asyncio.sleep(0.05)  # into the solve
+                if screen.planning:
+                    break
+                await _until(pilot, lambda: not screen.planning)
         print(json.dumps({"sent": time.time(), "planning": screen.planning}), flush=True)
         await pilot.press("ctrl+q")
 
@@ -217,8 +222,10 @@ def main(argv: list[str] | None = None) -> int:
         print(json.dumps(asyncio.run(measure_keys(args.child_keys, args.keys))))
         return 0
     if args.child_quit:
+        from parsec_tui.tui import leave
+
         asyncio.run(quit_child(args.child_quit))
-        return 0
+        leave(0)  # as the parsec-tui command ends once the app has closed
     report: dict = {"load_before": os.getloadavg()[0], "cores": os.cpu_count(), "keys": [], "quit": []}
     print(f"TUI keys during a re-plan and quit; load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores")
     for planner in [p.strip() for p in args.planners.split(",") if p.strip()]:

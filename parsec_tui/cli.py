@@ -82,9 +82,9 @@ def main(argv: list[str] | None = None) -> int:
     log.info("parsec-tui %s: %s", version(), " ".join(argv) or "(the TUI)")
     try:
         if args.command is None:
-            from parsec_tui.tui import run_tui
+            from parsec_tui.tui import leave, run_tui
 
-            return run_tui(args.scenario, method=args.method)
+            leave(run_tui(args.scenario, method=args.method))  # no interpreter teardown to wait for
         return modules[args.command].run(args)
     except ParsecError as exc:  # bad files, answers, missing WordNet, planner faults: one line
         log.info("%s: %s", type(exc).__name__, exc.user_message)

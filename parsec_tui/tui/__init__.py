@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 from pathlib import Path
+from typing import NoReturn
 
 
 def run_tui(scenario_path: str | Path = "handoff", method: str | None = None,
@@ -23,3 +24,24 @@ def run_tui(scenario_path: str | Path = "handoff", method: str | None = None,
     # The background steps run in daemon threads and the planner in its own process (stopped
     # on quit): nothing keeps the interpreter up.
     return int(app.return_code or result or 0)  # 1 after an internal error
+
+
+def leave(code: int) -> NoReturn:
+    """End the process at once once the TUI has closed. The session log, the person's
+    words and the log file are written as they go and the planner process is stopped at
+    quit, so the interpreter's own teardown (freeing WordNet's index and the rest: 2-5 s on
+    a busy machine, measured by bench.tui_latency) would only be a wait for the person."""
+    import logging
+    import multiprocessing
+    import os
+    import sys
+
+    for child in multiprocessing.active_children():  # stopped at quit already; not after a crash
+        child.kill()
+    logging.shutdown()
+    for stream in (sys.stdout, sys.stderr):
+        try:
+            stream.flush()
+        except (OSError, ValueError):
+            pass
+    os._exit(code)
