@@ -161,6 +161,7 @@ class ProcessPlanner:
         self._generation = 0
         self._requests = 0
         self._closed = False
+        self._notices: list[str] = []  # what the child said the person should hear of, not handed out yet
         self._spawn()  # starts now: pydrake loads while the person reads the first screen
 
     @classmethod
@@ -256,6 +257,8 @@ class ProcessPlanner:
                     progress(message[2], message[3])
                 elif kind == "event" and message[1] == request and on_event is not None:
                     on_event()
+                elif kind == "notice":
+                    self._notices.append(message[1])
                 elif kind == "result" and message[1] == request:
                     return message[2]
                 elif kind == "error" and message[1] == request:
@@ -343,6 +346,10 @@ class ProcessPlanner:
 
     def limits(self) -> tuple[MetricLimit, ...]:
         return self._ready.limits if self._ready is not None else ()
+
+    def take_notices(self) -> list[str]:
+        out, self._notices = self._notices, []
+        return out
 
     def close(self) -> None:
         """Stop the child now (quit, restart): it holds nothing worth waiting for."""
@@ -636,9 +643,18 @@ class Server:
                 value = getattr(self, f"do_{what}")(request, *args)
             except Exception as exc:  # a fault in one request: said in words, the child carries on
                 record(log, f"planner process {what}", exc, logging.WARNING)
+                self.send_notices()
                 self.child.send(("error", request, describe(exc)))
                 continue
+            self.send_notices()  # before the result: the parent has them when the request ends
             self.child.send(("result", request, value))
+
+    def send_notices(self) -> None:
+        """The feasibility cache's notices (a damaged file, a folder it cannot write): they
+        are for the person, who sees the TUI, not this process's (silenced) terminal."""
+        cache = sys.modules.get("parsec_tui.planning.feasibility_cache")  # not loaded: nothing to say
+        for text in cache.take_notices() if cache is not None else ():
+            self.child.send(("notice", text))
 
     def do_plan(self, request: int, active: list[ActiveConstraint], seed_from_last: bool,
                 remember: bool = True) -> PlanRecord:

@@ -104,6 +104,9 @@ class UnavailablePlanner:
     def limits(self) -> tuple[MetricLimit, ...]:
         return ()
 
+    def take_notices(self) -> list[str]:
+        return []
+
     def close(self) -> None:
         return None
 
@@ -133,6 +136,11 @@ class LocalPlanner:
 
     def limits(self) -> tuple[MetricLimit, ...]:
         return self._limits
+
+    def take_notices(self) -> list[str]:
+        from parsec_tui.planning.feasibility_cache import take_notices
+
+        return take_notices()
 
     def close(self) -> None:
         return None

@@ -98,6 +98,10 @@ class Planner(Protocol):
     def limits(self) -> tuple[MetricLimit, ...]:
         """The intent's checks, first the one the plot shows."""
 
+    def take_notices(self) -> list[str]:
+        """What the planner could not do that the person should hear of once (a damaged
+        feasibility cache file, a cache folder it cannot write), not handed out before."""
+
     def close(self) -> None:
         """Stop planning and free what the planner holds (a child process); idempotent."""
 

@@ -78,6 +78,9 @@ class FakePlanner:
     def limits(self) -> tuple[MetricLimit, ...]:
         return (MetricLimit("max_cup_tilt_deg", at_most=LIMIT_DEG),)
 
+    def take_notices(self) -> list[str]:
+        return []
+
     def close(self) -> None:
         self.closed = True
         if self.gate is not None:
@@ -174,8 +177,14 @@ class FakeEvidence:
         self.focused = [c.key for c in constraints]
 
 
+NOTICE = "The feasibility check cached in /x/handoff-1.json is unusable (bad JSON); I ignore it and check again."
+
+
 class EvidencePlanner(FakePlanner):
     def with_feasibility(self, baseline, *, compute, live=True, on_compute=None, running=False):
+        from parsec_tui.planning.feasibility_cache import notice
+
+        notice(NOTICE, once_per="/x/handoff-1.json")  # what a damaged cache file says, in the child
         return FakeEvidence()
 
 

@@ -17,7 +17,7 @@ from parsec_tui.tui.planner_process import ProcessPlanner
 from parsec_tui.tui.planners import PlanRecord
 
 from .conftest import SIZE, make_app, ready, scenario_file, settle, wait_until
-from .fakes import HOLD_ENV, SILENT_ENV, STUCK_ENV, evidence_child, fake_child
+from .fakes import HOLD_ENV, NOTICE, SILENT_ENV, STUCK_ENV, evidence_child, fake_child
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -217,6 +217,7 @@ def test_the_evidence_in_the_planner_process_answers_all_the_session_asks():
         assert evidence.feasible(cup) is None  # not known yet: asked again next time
         assert evidence.feasible(cup) is True  # the check completed meanwhile
         assert evidence.preview(cup) == "adding upright(cup, angle) would change the tilt"  # asked again too
+        assert planner.take_notices() == [NOTICE] and planner.take_notices() == []  # the child's, handed out once
         planner.close()  # settled answers are kept: no child needed for them
         assert evidence.feasible(cup) is True and evidence.measured(cup) == 0.25
     finally:

@@ -114,6 +114,8 @@ class RepairScreen(Screen[None]):
         self.data_dir = data_dir
         self.lexicon = lexicon
         self.scorers: dict[str, FeedbackScorer] = {}  # domain name -> scorer (WordNet loads once)
+        self._noticed: set[str] = set()  # notices said (once each while the app runs)
+        self._lexicon_notices = 0  # how many of the lexicon's notices were said
         self.steps: StepRunner | None = None
         self.loader: StepRunner | None = None
         self._early_log = SessionLog(path=None)
@@ -184,6 +186,19 @@ class RepairScreen(Screen[None]):
         if self.planner is not None:
             self.planner.close()
         self.planner = None
+
+    def show_notices(self) -> None:
+        """What the planner and the person's word list could not do (a damaged cache or word
+        file, a folder that cannot be written), said plainly in the conversation, once each."""
+        texts = self.planner.take_notices() if self.planner is not None else []
+        notices = getattr(self.lexicon, "notices", None)  # session.lexicon.UserLexicon's, said once each
+        if isinstance(notices, list):
+            texts += [text for text in notices[self._lexicon_notices:] if isinstance(text, str)]
+            self._lexicon_notices = len(notices)
+        for text in texts:
+            if text not in self._noticed:
+                self._noticed.add(text)
+                self.say("note", sentence(text))
 
     def say(self, who: str, text: str) -> None:
         if not self.conversation.is_attached:  # quitting: a step's last message came after the panes went
@@ -351,6 +366,7 @@ class RepairScreen(Screen[None]):
         return summarize(step.plan, limits)
 
     def on_planned(self, message: Planned) -> None:
+        self.show_notices()
         step = message.step
         self.planning = False
         summary = self._summary(step)
@@ -479,6 +495,7 @@ class RepairScreen(Screen[None]):
     def on_turned(self, message: Turned) -> None:
         if self.session is None or self.scenario is None:
             return
+        self.show_notices()
         turn = message.turn
         self.tree_pane.show_candidates(list(message.candidates))
         for node, kind in message.marks:
@@ -505,6 +522,7 @@ class RepairScreen(Screen[None]):
         self._replan()
 
     def on_step_failed(self, message: StepFailed) -> None:
+        self.show_notices()
         self.session_log.write("problem", what=message.what, text=message.text)
         if message.what == "answer" and self.question is not None:
             self.session_log.write("bad_answer", text=self.conversation.turns[-1].text, error=message.text)
