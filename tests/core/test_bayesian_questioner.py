@@ -181,6 +181,17 @@ def test_multi_stops_after_one_no_when_only_one_was_meant(kitchen):
     assert [c.key for c in outcome.constraints] == ["upright(cup, angle)"]
 
 
+@pytest.mark.parametrize("text", [
+    "keep at least 40 cm of clearance between the robot arm and Alex",  # "between X and Y" is no second clause
+    "keep the robot arm away from Alex; stay further from him",  # the second restates the first
+])
+def test_multi_offers_no_clause_that_only_restates_what_was_found(kitchen, text):
+    multi = run(kitchen, text, ["min_distance(arm, alex, distance)"], method="eig-multi")
+    single = run(kitchen, text, ["min_distance(arm, alex, distance)"], method="eig")
+    assert [c.key for c in multi.constraints] == ["min_distance(arm, alex, distance)"]
+    assert multi.yes_no_questions == single.yes_no_questions
+
+
 @pytest.mark.parametrize("seed", range(8))
 def test_noisy_user_still_found(kitchen, seed):
     outcome = run(kitchen, "put the cup over the bowl before pouring", ["above(cup, bowl)"],

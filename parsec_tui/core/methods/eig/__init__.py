@@ -138,7 +138,7 @@ class _PosteriorMethod(QueryMethod):
                 explained = max(range(len(clauses)), key=lambda k: clauses[k][1][j_first] - clauses[k][1].max())
                 clauses = [c for k, c in enumerate(clauses) if k != explained]
             for clause_ev, clause_log in clauses:
-                if not _names_a_predicate(clause_ev):
+                if not _names_a_predicate(clause_ev) or not asks_for_more(state.domain, clause_ev, found):
                     continue
                 clause_log = clause_log + prior
 
@@ -193,6 +193,27 @@ def _names_a_predicate(ev: Evidence) -> bool:
     """A clause asks for its own constraint only if it names a relation or a quantity."""
     return any(v >= 0.99 for v, _ in ev.function_scores) or bool(ev.quantities) or bool(ev.negated)
 
+
+
+def asks_for_more(domain, ev: Evidence, found: Sequence[Constraint]) -> bool:
+    """Does a further clause ask for something the constraints found so far do not hold?
+    It does when it names a thing none of them is about, or only predicates none of them
+    is ("keep it upright and stay away from my head": a distance, and my head). A clause
+    that restates a part of what was found ("clearance between the arm and the child",
+    split at its "and"; "...; go around further from him") offers nothing new."""
+    names = {c.function.name for c in found} | {t for c in found for t in c.lifted_types(domain)}
+    args = {a for c in found for a in c.args}
+    things = {e for e, v in ev.values.items() if v >= 0.99 and e in domain.values
+              and not domain.types[domain.values[e].type].lifted}
+    # a word that names a found argument and another thing alike ("arm": the robot's, or
+    # Alex's) names nothing new
+    said_for_found = {ev.positions.get(a) for a in args} - {None}
+    if any(ev.positions.get(e) not in said_for_found for e in things - args):
+        return True
+    said = {fn.name for fn, (v, _) in zip(domain.functions, ev.function_scores) if v >= 0.99}
+    said |= {q.lifted_type for q in ev.quantities}
+    said |= {domain.functions[i].name for i in ev.negated}
+    return bool(said) and not (said & names)
 
 
 def words_to_teach(domain: Domain, scorer, ev: Evidence, confirmed: Sequence[Constraint]
