@@ -367,3 +367,20 @@ def test_a_relation_word_with_no_ground_after_it_is_a_particle(kitchen):
     assert all(ev.function_scores[i][0] == 0.0 for i in above) and not ev.negated
     domain, ev = _evidence(kitchen, "bring the bottle over the bowl")
     assert all(ev.function_scores[i][0] == 1.0 for i in above)
+
+
+@pytest.mark.parametrize("text", [
+    "the cup was not above the bowl when it poured",
+    "it didn't stay over the bowl",
+])
+def test_a_negation_that_reports_what_the_motion_did_not_do_still_names_the_fix(kitchen, text):
+    domain, ev = _evidence(kitchen, text)
+    assert not ev.negated
+    above = [i for i, fn in enumerate(domain.functions) if fn.name == "above" and fn.params[0] == "objects"]
+    assert all(ev.function_scores[i][0] == 1.0 for i in above)
+
+
+def test_an_adjective_names_its_relation_with_the_ground_unsaid(kitchen):
+    domain, ev = _evidence(kitchen, "keep the cup low")
+    below = [i for i, fn in enumerate(domain.functions) if fn.name == "below"]
+    assert all(ev.function_scores[i][0] > 0.0 for i in below)

@@ -38,9 +38,9 @@ def _function_scores(state: DialogueState, tokens: Sequence[str], things_at: fro
     whose words all stand under a negation. ``things_at``: the token positions that name
     a thing (a value or a type of things).
 
-    A relation with no quantity relates its figure to a ground said after its word ("over
-    the bowl", "above it"); the same word with no ground after it is a verb's particle
-    ("bring the bottle over", "ease it over"), and names no relation.
+    A relation with no quantity relates its figure to a ground said after its preposition
+    ("over the bowl", "above it"); the same preposition with no ground after it is a verb's
+    particle ("bring the bottle over", "ease it over"), and names no relation.
 
     A relation with no quantity (above, below) said under a negation ("don't carry it
     over the laptop", "never above it", "around it rather than over it") names what the
@@ -57,7 +57,7 @@ def _function_scores(state: DialogueState, tokens: Sequence[str], things_at: fro
         relation = not any(domain.types[t].lifted for t in fn.params)
         for i, word in enumerate(tokens):
             v = _function_word_score(scorer, fn, word)
-            if v > 0.0 and relation and not _ground_follows(tokens, i, things_at):
+            if v > 0.0 and relation and word in PREPOSITIONS and not _ground_follows(tokens, i, things_at):
                 v = 0.0
             if v > 0.0:
                 hits.append(i)
@@ -76,17 +76,41 @@ NEGATION_REACH = 5
 CLAUSE_WORDS = frozenset({"and", "but", "or", "then", "so", "because", "while", "instead", "just", "only"})
 CONTRAST = (("rather", "than"), ("instead", "of"))  # "around it rather than over it"
 # "no" is left out: "no, keep it over the bowl" answers a question, it negates nothing
-# ("not"/"never"/"without"; the tokenizer reads "don't" as "do not").
-NEGATORS = frozenset({"not", "never", "without"})
+# ("not"/"never"; the tokenizer reads "don't" as "do not"). "without" is left out too:
+# "carry it without passing over the laptop" forbids, "it poured without being over the
+# bowl" reports what the failed motion lacked.
+NEGATORS = frozenset({"not", "never"})
+# A negation after a form of be, have or do reports what the failed motion did not do
+# ("the glass was not above the container", "it didn't stay over the bowl"), as does
+# "never" after its subject ("it never got over the bowl"): there the fix is the relation
+# itself. A negation that forbids is imperative or modal ("do not carry it over", "should
+# never be above", "never move drinks above", "... and not onto the table").
+REPORTING = frozenset({"was", "were", "is", "are", "am", "did", "does", "had", "has", "have"})
+PROHIBITING = frozenset({"do", "should", "must", "shall", "can", "could", "would", "will", "please", "to", "you"})
 
 
 GROUND_REACH = 4  # "over [Alex's laptop]", "above [the open laptop]"
 GROUND_PRONOUNS = frozenset({"it", "them", "him", "her", "me", "us", "this", "these", "those"})
+# English's spatial prepositions (a closed class): only these take a ground after them;
+# an adjective ("keep it low", "lower") names its relation with the ground unsaid.
+PREPOSITIONS = frozenset({"above", "over", "under", "below", "beneath", "underneath", "into", "onto", "on",
+                          "atop", "across", "past", "through", "around", "beside", "near", "inside", "outside",
+                          "between", "behind", "in", "upon", "within", "next"})
 
 
 def _ground_follows(tokens: Sequence[str], i: int, things_at: frozenset[int]) -> bool:
     return any(j in things_at or tokens[j] in GROUND_PRONOUNS
                for j in range(i + 1, min(len(tokens), i + 1 + GROUND_REACH)))
+
+
+def _prohibits(tokens: Sequence[str], j: int) -> bool:
+    """Does the negator at ``tokens[j]`` forbid (imperative, modal) rather than report?"""
+    before = tokens[j - 1] if j >= 1 else None
+    if before is None or before in PROHIBITING:
+        return True
+    if before in REPORTING:
+        return False
+    return tokens[j] == "not"  # "never" after a subject reports; "and not onto the table" forbids
 
 
 def negated_at(tokens: Sequence[str], i: int) -> bool:
@@ -95,7 +119,7 @@ def negated_at(tokens: Sequence[str], i: int) -> bool:
         if j >= 1 and (tokens[j - 1], tokens[j]) in CONTRAST:
             return True
         if tokens[j] in NEGATORS:
-            return True
+            return _prohibits(tokens, j)
         if tokens[j] in CLAUSE_WORDS:
             return False
     return False
