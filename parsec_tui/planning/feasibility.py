@@ -55,15 +55,20 @@ def mild_limit(constraint, domain, measured: float | None, worst: str) -> Any:
 
 
 def candidates(tree, grounding, domain) -> list:
-    """Leaves the failed plan may violate (checking the others would tell nothing), the
-    likeliest violations first: before an explanation, what the failed plan shows is all
-    the posterior has, so those are the verdicts the first dialogue most likely needs."""
-    scored = []
-    for leaf in tree.leaves:
-        p = violation_probability(grounding, domain, leaf.constraint)
-        if p is None or p > 0.0:
-            scored.append((-(0.5 if p is None else p), len(scored), leaf.constraint))
-    return [c for _, _, c in sorted(scored, key=lambda t: (t[0], t[1]))]
+    """Leaves the failed plan may violate (checking the others would tell nothing), in the
+    order the first dialogue most likely needs them: by the questioner's prior given the
+    failed plan, before any explanation (``sensible_instance_prior``: each kind of fix
+    alike, within a kind the instances the failed plan surely breaks first, a whole before
+    its parts). Ordering by the violation alone put the ~100 relations the plan breaks
+    outright (above, below: probability 1) before every distance and speed, whose
+    violation is a probability below 1 when no limit is known yet."""
+    from parsec_tui.core.methods.eig.model import LeafModel, sensible_instance_prior, violation_log_likelihood
+
+    model = LeafModel.of(tree)
+    verdicts = [violation_probability(grounding, domain, c) for c in model.constraints]
+    prior = sensible_instance_prior(model, violation_log_likelihood(verdicts))
+    order = sorted(range(len(verdicts)), key=lambda j: (-prior[j], j))
+    return [model.constraints[j] for j in order if verdicts[j] is None or verdicts[j] > 0.0]
 
 
 def check_one(problem, grounding, domain, c) -> Verdict | None:

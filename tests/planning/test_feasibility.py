@@ -229,3 +229,20 @@ def test_own_violations_count_the_clearance_only_when_it_is_worse_than_the_faile
     assert own_violations(Plan(clearance=0.007, constraint_violations=2), grazing) == 1  # its own bound broken
     clean = Plan(clearance=None, constraint_violations=0)
     assert own_violations(Plan(clearance=0.007, constraint_violations=1), clean) == 1  # the skill kept clear
+
+
+def test_candidates_come_in_the_order_the_first_dialogue_most_likely_needs():
+    """By the questioner's prior given the failed plan: each kind of fix alike, so the ~100
+    relations the plan breaks outright do not all come before a distance whose violation is
+    only probable; within a kind a whole before its parts. child_nearby's intended fix was
+    the 115th candidate when ordered by the violation alone."""
+    from parsec_tui.planning import PlanningProblem
+
+    scenario = load_scenario("child_nearby")
+    problem = PlanningProblem.from_scenario(scenario)
+    grounding = grounding_of(problem, problem.plan([]))
+    order = [c.key for c in feasibility.candidates(ParsecTree.build(scenario.domain), grounding, scenario.domain)]
+    assert order.index("min_distance(arm, child, distance)") < 20
+    assert order.index("max_speed(arm, speed)") < order.index("max_speed(elbow, speed)")
+    kinds = [key.split("(")[0] for key in order[:20]]
+    assert len(set(kinds)) >= 3  # no one kind of fix fills the start

@@ -297,6 +297,24 @@ def _order_factor(figure: int | None, ground: int | None, relation: int) -> floa
 # leaf whose value is still unknown is violated by the failed plan with the probability
 
 
+def violation_log_likelihood(verdicts: list[float | None]) -> np.ndarray:
+    """log P(G_l | l is the fix) / P(G_l | another leaf is), per leaf, from P(the failed plan
+    violates l) (None: no evidence, 0): the fix is violated up to ε, relative to how often
+    the plan violates a leaf at all (q)."""
+    out = np.zeros(len(verdicts))
+    judged = [p for p in verdicts if p is not None]
+    if not judged:
+        return out
+    q = min(max(sum(judged) / len(judged), 1e-3), 1 - 1e-3)
+    for j, p in enumerate(verdicts):
+        if p is None:
+            continue
+        fix = (1 - EPSILON_GROUNDING) * p + EPSILON_GROUNDING * (1 - p)  # P(G_l | l is the fix)
+        other = q * p + (1 - q) * (1 - p)  # P(G_l | some other leaf is)
+        out[j] = math.log(fix / other)
+    return out
+
+
 def grounding_log_likelihood(model: LeafModel, state: DialogueState, ev: Evidence,
                              values_for) -> tuple[np.ndarray, dict[str, float | None]]:
     """log P(G | l): if l is the fix, the failed plan violates it (up to ε); evidence on
@@ -309,17 +327,9 @@ def grounding_log_likelihood(model: LeafModel, state: DialogueState, ev: Evidenc
     valued = [values_for(c)[0] for c in model.constraints]  # with the sentence's values, once per leaf
     for c, v in zip(model.constraints, valued):
         verdicts[c.key] = violation_probability(state.grounding, state.domain, v)
-    judged = [v for v in verdicts.values() if v is not None]
-    if not judged:
+    if not any(p is not None for p in verdicts.values()):
         return out, verdicts
-    q = min(max(sum(judged) / len(judged), 1e-3), 1 - 1e-3)
-    for j, c in enumerate(model.constraints):
-        p = verdicts[c.key]
-        if p is None:
-            continue
-        fix = (1 - EPSILON_GROUNDING) * p + EPSILON_GROUNDING * (1 - p)  # P(G_l | l is the fix)
-        other = q * p + (1 - q) * (1 - p)  # P(G_l | some other leaf is)
-        out[j] = math.log(fix / other)
+    out = violation_log_likelihood([verdicts[c.key] for c in model.constraints])
     # Re-planned with each candidate (PlanGrounding.feasible): the fix is one the robot can
     # satisfy while doing its skill, up to ε (a person may ask for the impossible; the
     # planner then says so). Same form as above, with r = the share of feasible leaves.
