@@ -737,4 +737,5 @@ def record_of(plan: Plan, handle: PlanHandle | None) -> PlanRecord:
                       dict(plan.metrics), list(plan.violations), list(plan.constraints), fault=plan.fault,
                       samples={k: list(v) for k, v in plan.samples.items()}, solver_status=plan.solver_status,
                       constraint_violations=plan.constraint_violations, trajectory=handle,
-                      metric_views=dict(getattr(plan, "metric_views", None) or {}))
+                      metric_views=dict(getattr(plan, "metric_views", None) or {}),
+                      clearance=getattr(plan, "clearance", None))
