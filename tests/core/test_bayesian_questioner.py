@@ -384,3 +384,11 @@ def test_an_adjective_names_its_relation_with_the_ground_unsaid(kitchen):
     domain, ev = _evidence(kitchen, "keep the cup low")
     below = [i for i, fn in enumerate(domain.functions) if fn.name == "below"]
     assert all(ev.function_scores[i][0] > 0.0 for i in below)
+
+
+def test_multi_reads_a_forbidden_contrast_as_part_of_what_was_found(kitchen):
+    text = "keep the cup over the bowl when you pour, and not over the plate"
+    multi = run(kitchen, text, ["above(cup, bowl)"], method="eig-multi")
+    single = run(kitchen, text, ["above(cup, bowl)"], method="eig")
+    assert [c.key for c in multi.constraints] == ["above(cup, bowl)"]
+    assert multi.yes_no_questions == single.yes_no_questions

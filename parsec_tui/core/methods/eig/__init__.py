@@ -203,6 +203,12 @@ def asks_for_more(domain, ev: Evidence, found: Sequence[Constraint]) -> bool:
     split at its "and"; "...; go around further from him") offers nothing new."""
     names = {c.function.name for c in found} | {t for c in found for t in c.lifted_types(domain)}
     args = {a for c in found for a in c.args}
+    forbidden = {domain.functions[i].name for i in ev.negated}
+    named = {fn.name for fn, (v, _) in zip(domain.functions, ev.function_scores) if v >= 0.99}
+    if forbidden and forbidden <= names and not named and not ev.quantities:
+        # "into the bowl and not onto the table": the found relation, forbidden elsewhere,
+        # is the contrast that completes it, which the found constraint already holds
+        return False
     things = {e for e, v in ev.values.items() if v >= 0.99 and e in domain.values
               and not domain.types[domain.values[e].type].lifted}
     # a word that names a found argument and another thing alike ("arm": the robot's, or
