@@ -104,7 +104,14 @@ class Dialogue:
             raise AnswerError(f"That answer is too long for me ({len(text):,} characters); please "
                               "answer in a few words: yes, no, not sure, or what you meant.")
         if isinstance(answer, str):
-            answer = parse_answer(answer, self.question)
+            try:
+                answer = parse_answer(answer, self.question)
+            except AnswerError:
+                # "the cup tilted", "it spilled": the option whose constraint the words speak for
+                chosen = self._choice_by_meaning(answer) if self.question.kind == CHOICE else None
+                if chosen is None:
+                    raise
+                answer = Answer.of_choice(chosen, answer)
         if self.question.kind == CHOICE:
             if answer.kind not in ("choice", "unsure"):
                 raise AnswerError(f"Say a number from 1 to {len(self.question.options)}, or what you noticed.")
@@ -136,6 +143,24 @@ class Dialogue:
                 self._check_value(self.question.lifted_type, answer.value)
         self._advance(answer)
         return self.question
+
+    def _choice_by_meaning(self, text: str) -> int | None:
+        """The option (0-based) whose constraint the words of ``text`` support most, as the
+        explanation's scorer reads them (its things, and its kind through WordNet: "tilted"
+        speaks for an angle); None when no option, or more than one, is best."""
+        scorer = self.state.scorer
+        if scorer is None:
+            return None
+        values = scorer.score(text).values
+        support = []
+        for i, (_, c) in enumerate(self.question.options):
+            if c is not None:
+                elements = set(c.args) | set(c.function.params)
+                support.append((sum(values.get(e, 0.0) for e in elements), i))
+        support.sort(reverse=True)
+        if not support or support[0][0] <= 0 or (len(support) > 1 and support[1][0] >= support[0][0] - 0.5):
+            return None
+        return support[0][1]
 
     def _check_value(self, lifted_type: str | None, value: float) -> None:
         """A value no limit of its kind can mean (400°, a million miles) is asked back, in

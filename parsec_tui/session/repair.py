@@ -110,8 +110,11 @@ def took_back_message(dropped: Sequence[ActiveConstraint], domain, advice: bool 
     message = (f"I could not plan a motion that does its task and can {what}, so I took "
                f"{'them' if len(dropped) > 1 else 'it'} back; the last plan that worked is kept.")
     if advice:
-        message += " Say what went wrong in other words, or add it as a cost (mode: cost)."
+        message += f" {ADVICE}"
     return message
+
+
+ADVICE = "Say what went wrong in other words, or add it as a cost (mode: cost)."  # after a constraint was taken back
 
 
 @dataclass(frozen=True)
@@ -314,7 +317,13 @@ class RepairSession:
         return self._turn()
 
     def stop_dialogue(self) -> DialogueEnd:
-        """The person has no more to say: the dialogue ends with what it found (nothing)."""
+        """The person has no more to say: the dialogue ends with what it found (nothing).
+        The session's own offer (the nearest value) is declined the same way."""
+        if self.dialogue is None and self.offer is not None:
+            offer = self.offer
+            self.decline_offer()
+            return DialogueEnd(Outcome([], 0, 0, [], self.method, ""), (),
+                               {"explanation": None, "constraint": None, "note": f"set aside: {offer.text}"})
         if self.dialogue is None:
             raise AnswerError("There is no dialogue to stop.")
         outcome = self.dialogue.outcome or Outcome([], self.dialogue.state.yes_no_questions,
@@ -575,6 +584,11 @@ class RepairSession:
         parsed = parse_answer(answer, offer) if isinstance(answer, str) else answer
         text = answer if isinstance(answer, str) else answer.text
         lifted = offer.lifted_type
+        if parsed.kind == "correction" and isinstance(answer, str):
+            # "keep the cup upright": not a reply to the offer but a new explanation
+            self.log.write("answer", text=text, kind="correction", value=None, question=offer.text)
+            self._close_offer()
+            return self.explain(answer, mode=item.mode)
         if parsed.kind == "value" and parsed.value is not None:
             value, how = parsed.value, parsed.note or format_quantity(offer.unit or "", parsed.value)
         elif parsed.kind == "yes":
@@ -585,7 +599,7 @@ class RepairSession:
             outcome = Outcome([], 0, 0, [(offer, parsed)], self.method, text)
             entry = {"explanation": None, "constraint": None, "note": "the nearest value was declined"}
             return DialogueEnd(outcome, (), entry, message=(
-                f"Then I will not {item.constraint.render(self.domain)}; say what went wrong in other words."))
+                f"Then I will not {item.constraint.render(self.domain)}. {ADVICE}"))
         self.log.write("answer", text=text, kind="value", value=value, question=offer.text)
         why = self.domain.types[lifted].implausible(value)
         if why:

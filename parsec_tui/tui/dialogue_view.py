@@ -19,6 +19,8 @@ def prompt_for(question: Question) -> Prompt:
     if question.kind == "value":
         suggested = None if question.suggested is None else format_quantity(question.unit or "", question.suggested)
         return Prompt("value", question, unit=question.unit, suggested=suggested)
+    if question.kind == "choice":
+        return Prompt("choice", question, options=tuple(text for text, _ in question.options))
     return Prompt("yes_no", question)
 
 

@@ -147,3 +147,23 @@ def test_eval_counts_yes_no_and_all_questions_apart():
     assert table.all_questions.tolist() == [[4.0, 2.0]]
     assert MethodTable("nlp", questions, followups, np.ones_like(questions, dtype=bool)).all_questions.tolist() \
         == [[3.0, 1.0]]
+
+
+@pytest.mark.parametrize("said, key", [("the cup tilted", "upright(cup, angle)"), ("it spilled", "upright(cup, angle)"),
+                                       ("you came too close to me", "min_distance(arm, alex, distance)")])
+def test_a_choice_answered_in_words_of_its_meaning(kitchen, said, key):
+    """Words no option shares ("tilted", "spilled") choose through the explanation's scorer:
+    the option whose constraint they speak for."""
+    dialogue = start(kitchen, "that was bad")
+    q = dialogue.question
+    dialogue.answer(said)
+    question, answer = dialogue.state.turns[-1]
+    assert question is q and answer.kind == "choice" and q.options[answer.choice][1].key == key
+
+
+def test_words_that_speak_for_two_options_alike_are_asked_back(kitchen):
+    dialogue = start(kitchen, "that was bad")
+    q = dialogue.question
+    with pytest.raises(AnswerError):
+        dialogue.answer("the robot arm")  # the arm's speed or its distance from Alex
+    assert dialogue.question is q

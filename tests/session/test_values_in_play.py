@@ -197,3 +197,27 @@ def test_drive_answers_the_offer_with_the_simulated_user():
     outcome = drive(RepairSession(ClearancePlanner(), scenario, method="eig-multi"), responder)
     assert outcome.repaired
     assert [a.constraint.value("distance") for a in outcome.active] == [pytest.approx(0.36)]
+
+
+def test_a_refused_offer_says_what_to_try(session):
+    agree(session, session.explain("robot arm, stay 50 cm away from me"))
+    step = session.replan()
+    assert step.offer is not None and "Say what went wrong" not in step.message  # the offer comes first
+    end = session.answer("no")
+    assert end.message == ("Then I will not keep the robot arm at least 50 cm from Alex. Say what went wrong "
+                           "in other words, or add it as a cost (mode: cost).")
+
+
+def test_a_new_explanation_at_the_offer_starts_a_new_dialogue(session):
+    agree(session, session.explain("robot arm, stay 50 cm away from me"))
+    session.replan()
+    turn = session.answer("keep the cup upright")
+    assert session.offer is None and isinstance(turn, Question)
+    assert turn.proposed is not None and turn.proposed.key == "upright(cup, angle)"
+
+
+def test_stopping_at_the_offer_declines_it(session):
+    agree(session, session.explain("robot arm, stay 50 cm away from me"))
+    session.replan()
+    end = session.stop_dialogue()
+    assert isinstance(end, DialogueEnd) and not end.added and session.question is None and session.active == []

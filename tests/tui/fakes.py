@@ -21,8 +21,10 @@ LIMIT_DEG = 25.0
 
 class FakePlanner:
     def __init__(self, scenario, delay: float = 0.0, fail_always: bool = False,
-                 gate: threading.Event | None = None, raise_on_constraints: str | None = None):
+                 gate: threading.Event | None = None, raise_on_constraints: str | None = None,
+                 measured: dict[str, float] | None = None):
         self.scenario = scenario
+        self.measured = measured  # constraint key -> what every plan measures (None: no evidence)
         self.delay = delay
         self.fail_always = fail_always
         self.gate = gate
@@ -69,11 +71,11 @@ class FakePlanner:
                           samples={"t": times, "cup_tilt_deg": values}, trajectory=PlanHandle(len(self.calls), 0))
 
     def grounding(self, plan: PlanRecord) -> Grounding | None:
-        return None
+        return FakeGrounding(self.measured) if self.measured is not None and plan.trajectory is not None else None
 
     def with_feasibility(self, baseline: PlanRecord, *, compute: bool, live: bool = True,
                          on_compute: Callable[[], None] | None = None, running: bool = False) -> Grounding | None:
-        return None
+        return self.grounding(baseline)
 
     def limits(self) -> tuple[MetricLimit, ...]:
         return (MetricLimit("max_cup_tilt_deg", at_most=LIMIT_DEG),)
@@ -85,6 +87,28 @@ class FakePlanner:
         self.closed = True
         if self.gate is not None:
             self.gate.set()
+
+
+class FakeGrounding:
+    """Evidence of a failed plan that broke each listed constraint, with what it measured."""
+
+    def __init__(self, measured: dict[str, float]):
+        self.values = measured
+
+    def violated(self, c) -> bool | None:
+        return (c.key in self.values) if not c.lifted else None
+
+    def measured(self, c) -> float | None:
+        return self.values.get(c.key)
+
+    def preview(self, c) -> str | None:
+        return None
+
+    def quantity(self, c) -> str | None:
+        return {"upright": "largest tilt", "max_speed": "top speed"}.get(c.function.name, "closest distance")
+
+    def noticed(self, c) -> str | None:
+        return f"{self.quantity(c)} {self.values[c.key]:g}" if c.key in self.values else None
 
 
 def fake_planner_factory(**kwargs):

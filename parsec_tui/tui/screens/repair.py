@@ -386,16 +386,21 @@ class RepairScreen(Screen[None]):
         elif step.dropped:
             self.plan_pane.set_status("failed", f"that did not work: {self._why(step, summary)}")
             self.say("robot", f"{sentence(self._why(step, summary))} {step.message}")
+            if step.offer is not None and self.session is not None and self.session.question is step.offer:
+                # the nearest value the planner can do: the session's own yes/no question
+                self._show_question(step.offer)
+                return
         elif not step.kept:
             self.plan_pane.set_status("failed", f"no motion: {self._why(step, summary)}")
             self.say("error", f"I could not plan: {sentence(self._why(step, summary), capital=False)} "
                               "The plan shown is the last one that worked.")
         elif step.repaired:
             self.plan_pane.set_status("success", f"works now: {summary.headline}")
-            self.say("robot", f"Done: the skill works now. {sentence(summary.headline)}")
+            self.say("robot", f"{_then(step.message)}Done: the skill works now. {sentence(summary.headline)}")
         else:
             self.plan_pane.set_status("failed", f"still failing: {summary.headline}")
-            self.say("robot", f"It still fails: {sentence(summary.headline, capital=False)} What else went wrong?")
+            self.say("robot", f"{_then(step.message)}It still fails: {sentence(summary.headline, capital=False)} "
+                              "What else went wrong?")
         if self.phase in ("planning", "thinking", "explain", "done"):
             self.phase = "done" if self.session is not None and self.session.repaired else "explain"
 
@@ -503,23 +508,31 @@ class RepairScreen(Screen[None]):
         if message.said is None and message.recognised is False:
             self.say("note", "I did not recognise any of those words, so I will ask step by step.")
         if isinstance(turn, Question):
-            self.question = turn
-            self.tree_pane.tree_view.show_current(turn.node)
-            self.say("robot", turn.text)
-            self.session_log.write("question", text=turn.text, kind=turn.kind)
-            self.phase = "asking"
-            self._show_prompt()  # a new question in the same phase
+            self._show_question(turn)
             return
         self.question = None
         self.tree_pane.tree_view.show_current(None)
         if not turn.added:
-            self.say("robot", "I could not find a rule that fits. Could you say what went wrong in other words?")
+            # the session's own words when it has them (a declined offer says what to try)
+            self.say("robot", turn.message or "I could not find a rule that fits. Could you say what went wrong "
+                                              "in other words?")
             self.phase = "explain"
             return
         self.constraints_pane.show(self.active, self.scenario.domain)
-        self.say("robot", f"Got it: I will {' and '.join(self.words(i) for i in turn.added)}. Planning again…")
+        if turn.changed:  # a value changed: the session says from what to what
+            self.say("robot", f"{turn.message} Planning again…")
+        else:
+            self.say("robot", f"Got it: I will {' and '.join(self.words(i) for i in turn.added)}. Planning again…")
         self.phase = "planning"
         self._replan()
+
+    def _show_question(self, question: Question) -> None:
+        self.question = question
+        self.tree_pane.tree_view.show_current(question.node)
+        self.say("robot", question.text)
+        self.session_log.write("question", text=question.text, kind=question.kind)
+        self.phase = "asking"
+        self._show_prompt()  # a new question in the same phase
 
     def on_step_failed(self, message: StepFailed) -> None:
         self.show_notices()
@@ -723,6 +736,11 @@ def _turned(session: Session, turn: Question | DialogueEnd, said: str | None = N
         recognised = bool(state.scores.values)
     return Turned(turn, said, candidates=candidates(state) if state is not None else (), marks=tuple(marks),
                   recognised=recognised)
+
+
+def _then(message: str) -> str:
+    """The session's sentence on what a value change did, before the verdict ("" when none)."""
+    return f"{sentence(message)} " if message else ""
 
 
 def post_all(post: Callable[[Message], object], messages: list[Message]) -> None:

@@ -3,7 +3,8 @@ for push-to-talk.
 
 What it asks for is one ``Prompt``: ``explain`` (free text), ``yes_no`` (buttons focused
 so the y / n / u keys answer at once; ``i`` moves to the text box for typed words),
-``value`` (text box for "30 cm"), ``choice`` (numbered options: a digit key, or words),
+``value`` (text box for "30 cm"), ``choice`` (numbered options, focused: a digit key, Enter or a
+click on one, or words typed),
 ``busy`` (the robot is working) and ``done``. The text box takes typing in every mode:
 what is sent while the robot works is queued by the screen and shown here as pending.
 
@@ -22,7 +23,7 @@ from textual import on
 from textual.binding import Binding
 from textual.containers import Horizontal, Vertical
 from textual.message import Message
-from textual.widgets import Button, Input, Static
+from textual.widgets import Button, Input, OptionList, Static
 
 from .push_to_talk import PushToTalk
 
@@ -93,9 +94,11 @@ class AnswerBar(Vertical):
         return self.prompt.mode
 
     def compose(self):
-        yield Static("", id="choice-list")
+        yield OptionList(id="choice-list")
         with Horizontal(id="answer-row"):
-            yield Input(placeholder=PLACEHOLDERS["busy"], id="answer-input")
+            # no select-on-focus: the first key typed from another pane would be selected
+            # by the focus it gives the box, and the next key would replace it
+            yield Input(placeholder=PLACEHOLDERS["busy"], id="answer-input", select_on_focus=False)
             with Horizontal(id="speech-slot"):
                 yield PushToTalk()
         with Horizontal(id="choice-row"):
@@ -117,8 +120,11 @@ class AnswerBar(Vertical):
             # while busy the buttons stay, so a y typed ahead still answers the next question
             self.set_class(mode == "yes_no", "-yes-no")
             self.set_class(mode == "choice", "-choice")
-        choices = self.query_one("#choice-list", Static)
-        choices.update(Text("\n".join(f"{i}. {o}" for i, o in enumerate(prompt.options, start=1))))
+        if prompt.options != before.options or mode != before.mode:
+            choices = self.query_one("#choice-list", OptionList)
+            choices.clear_options()
+            choices.add_options([f"{i}. {o}" for i, o in enumerate(prompt.options, start=1)])
+            choices.highlighted = 0 if prompt.options else None
         box = self.input
         if mode == "value" and prompt.suggested:
             box.placeholder = f"Enter or “yes” keeps {prompt.suggested}; or type another value"
@@ -129,6 +135,8 @@ class AnswerBar(Vertical):
         # Focus after the class change has been laid out (a hidden widget cannot take focus).
         if mode == "yes_no" and not box.value:
             self.call_after_refresh(self.query_one("#btn-yes", Button).focus)
+        elif mode == "choice" and not box.value:  # digits choose; other keys go to the text box
+            self.call_after_refresh(self.query_one("#choice-list", OptionList).focus)
         elif mode in ("explain", "value", "choice", "done") or (mode == "busy" and before.mode != "yes_no"):
             self.call_after_refresh(box.focus)
         self.refresh_bindings()
@@ -164,7 +172,7 @@ class AnswerBar(Vertical):
         if action == "option":
             index = parameters[0] if parameters else 0
             return self.mode == "choice" and isinstance(index, int) and index <= len(self.prompt.options) \
-                and not self.input.value
+                and not self.input.has_focus
         if action == "to_buttons":  # otherwise escape goes on to the screen (cancel plan)
             return self._buttons_shown() and self.input.has_focus and not self.input.value
         return True
@@ -186,6 +194,12 @@ class AnswerBar(Vertical):
         event.stop()
         kind = {"btn-yes": "yes", "btn-no": "no", "btn-unsure": "unsure"}[event.button.id or ""]
         self.post_message(self.Chosen(kind))
+
+    @on(OptionList.OptionSelected, "#choice-list")
+    def _option(self, event: OptionList.OptionSelected) -> None:
+        event.stop()
+        if self.mode == "choice":
+            self.post_message(self.Chosen("option", event.option_index + 1))
 
     @on(Input.Submitted, "#answer-input")
     def _submitted(self, event: Input.Submitted) -> None:

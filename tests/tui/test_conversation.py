@@ -1,0 +1,190 @@
+"""Pilot tests of the TUI as a person talks to it: the "what I noticed" choice question
+answered three ways, the nearest-value offer after a failed plan (taken, refused),
+values changed in words, and typing ahead while a plan runs. A fake planner (no Drake)
+whose plans measure what a failed handoff measures; the real WordNet scorer. Order is
+checked, never time."""
+from __future__ import annotations
+
+import threading
+
+import pytest
+
+from parsec_tui.core.turns import CHOICE, YES_NO
+
+from .conftest import SIZE, make_app, ready, settle, type_text, wait_until
+from .fakes import FakePlanner
+
+# what the failed handoff measured (the fake planner's evidence for every plan)
+MEASURED = {"upright(cup, angle)": 62.0, "max_speed(cup, speed)": 0.97, "min_distance(arm, alex, distance)": 0.18}
+
+
+def texts(screen) -> list[str]:
+    return [t.text for t in screen.conversation.turns]
+
+
+def measuring(scenario, **kwargs):
+    return FakePlanner(scenario, measured=dict(MEASURED), **kwargs)
+
+
+def idle_phase(app) -> bool:
+    return app.repair.phase in ("asking", "explain", "done") and not app.repair.planning
+
+
+async def ask_noticed(app, pilot):
+    """Explain vaguely and wait for the choice question."""
+    await settle(app, pilot, until=ready)
+    await type_text(app, pilot, "that was bad")
+    await settle(app, pilot, until=lambda a: a.repair.phase == "asking")
+    s = app.repair
+    assert s.question.kind == CHOICE, texts(s)
+    assert s.answer_bar.mode == "choice"
+    return s
+
+
+def upright_option(question) -> int:
+    """The option (from 1) that points at the cup's tilt."""
+    return next(i for i, (_, c) in enumerate(question.options, 1) if c is not None and c.key == "upright(cup, angle)")
+
+
+async def test_the_choice_question_shows_its_options_and_a_digit_key_answers():
+    app = make_app("handoff", planner=measuring)
+    async with app.run_test(size=SIZE) as pilot:
+        s = await ask_noticed(app, pilot)
+        question = s.question
+        shown = [str(o.prompt) for o in s.answer_bar.query_one("#choice-list").options]
+        assert shown == [f"{i}. {text}" for i, (text, _) in enumerate(question.options, 1)]
+        assert shown[-1].endswith("something else")
+        await pilot.press(str(upright_option(question)))  # the key, with nothing typed
+        await settle(app, pilot, until=lambda a: a.repair.question is not question and idle_phase(a))
+        assert s.question.kind == YES_NO and s.question.proposed.key == "upright(cup, angle)"
+        assert s.session.dialogue.state.choice_questions == 1
+
+
+async def test_the_choice_question_takes_an_option_picked_in_the_list():
+    app = make_app("handoff", planner=measuring)
+    async with app.run_test(size=SIZE) as pilot:
+        s = await ask_noticed(app, pilot)
+        question = s.question
+        listing = s.answer_bar.query_one("#choice-list")
+        await wait_until(pilot, lambda: listing.has_focus)
+        assert listing.highlighted == 0
+        for _ in range(upright_option(question) - 1):
+            await pilot.press("down")
+        await pilot.press("enter")
+        await settle(app, pilot, until=lambda a: a.repair.question is not question and idle_phase(a))
+        assert s.question.proposed is not None and s.question.proposed.key == "upright(cup, angle)"
+
+
+async def test_the_choice_question_takes_words_typed_with_the_options_focused():
+    app = make_app("handoff", planner=measuring)
+    async with app.run_test(size=SIZE) as pilot:
+        s = await ask_noticed(app, pilot)
+        question = s.question
+        listing = s.answer_bar.query_one("#choice-list")
+        await wait_until(pilot, lambda: listing.has_focus)
+        await pilot.press(*"the cup tilted")  # typed keys go to the text box
+        assert s.answer_bar.input.value == "the cup tilted"
+        await pilot.press("enter")
+        await settle(app, pilot, until=lambda a: a.repair.question is not question and idle_phase(a))
+        assert "the cup tilted" in texts(s)
+        assert s.question.proposed is not None and s.question.proposed.key == "upright(cup, angle)"
+
+
+async def offered(app, pilot):
+    """Ask for a distance the fake planner cannot do (over 2 m) and wait for the offer."""
+    await settle(app, pilot, until=ready)
+    s = app.repair
+    await type_text(app, pilot, "robot arm, stay 3 m away from me")
+    await settle(app, pilot, until=idle_phase)
+    while s.phase == "asking" and s.session.offer is None:
+        await pilot.press("y")
+        await settle(app, pilot, until=idle_phase)
+    assert s.session.offer is not None, texts(s)
+    return s
+
+
+async def test_a_failed_plan_shows_the_nearest_value_offer_and_yes_takes_it():
+    app = make_app("handoff", planner=measuring)
+    async with app.run_test(size=SIZE) as pilot:
+        s = await offered(app, pilot)
+        offer = s.session.offer
+        assert s.question is offer and s.phase == "asking" and s.answer_bar.mode == "yes_no"
+        assert texts(s)[-1] == offer.text and offer.text.startswith("I can keep the robot arm at least")
+        assert "took it back" in texts(s)[-2]
+        await pilot.press("y")
+        await settle(app, pilot, until=lambda a: idle_phase(a) and a.repair.session.offer is None)
+        value = s.active[0].constraint.value("distance")
+        assert value == pytest.approx(offer.suggested) and 0.18 < value <= 2.0
+        said = "\n".join(texts(s))
+        assert "(3.00 m was more than I could plan)" in said and "Planning again" in said
+
+
+async def test_a_refused_offer_is_answered_with_advice():
+    app = make_app("handoff", planner=measuring)
+    async with app.run_test(size=SIZE) as pilot:
+        s = await offered(app, pilot)
+        await pilot.press("n")
+        await settle(app, pilot, until=lambda a: idle_phase(a) and a.repair.session.offer is None)
+        assert s.active == [] and s.phase == "explain"
+        assert texts(s)[-1].startswith("Then I will not keep the robot arm at least 3.00 m from Alex.")
+        assert "in other words" in texts(s)[-1]
+
+
+async def test_a_new_explanation_typed_to_the_offer_starts_a_new_dialogue():
+    app = make_app("handoff", planner=measuring)
+    async with app.run_test(size=SIZE) as pilot:
+        s = await offered(app, pilot)
+        offer = s.question
+        await type_text(app, pilot, "keep the cup upright")  # not a reply to the offer
+        await settle(app, pilot, until=lambda a: idle_phase(a) and a.repair.question is not offer)
+        assert s.session.offer is None and s.session.dialogue is not None
+        assert s.question.proposed is not None and s.question.proposed.key == "upright(cup, angle)"
+
+
+@pytest.mark.parametrize("said, expected", [("20 degrees is enough", 20.0), ("make it 15", 15.0),
+                                            ("a bit less", None), ("halve that", 15.0)])
+async def test_a_value_is_changed_in_words_after_a_plan(said, expected):
+    app = make_app("handoff", planner=measuring)
+    async with app.run_test(size=SIZE) as pilot:
+        await settle(app, pilot, until=ready)
+        s = app.repair
+        await type_text(app, pilot, "keep the cup upright, 30 degrees at most")
+        await settle(app, pilot, until=idle_phase)
+        while s.phase == "asking":
+            await pilot.press("y")
+            await settle(app, pilot, until=idle_phase)
+        assert s.active[0].constraint.value("angle") == pytest.approx(30.0)
+        calls = len(s.planner.calls)
+        await type_text(app, pilot, said)
+        await settle(app, pilot, until=lambda a: idle_phase(a) and len(a.repair.planner.calls) > calls)
+        value = s.active[0].constraint.value("angle")
+        assert len(s.active) == 1 and (value == pytest.approx(expected) if expected else value < 30.0)
+        said_back = "\n".join(texts(s)[-2:])
+        assert "(it was 30°)" in said_back and "Planning again" in said_back
+        assert s.session.dialogue is None  # no new search was started
+
+
+async def test_answers_typed_while_a_slow_plan_runs_are_queued_and_used_in_order():
+    gate = threading.Event()
+    app = make_app("cleaning", planner=lambda sc: FakePlanner(sc, gate=gate))
+    async with app.run_test(size=SIZE) as pilot:
+        try:
+            await settle(app, pilot, until=ready)
+            s = app.repair
+            await type_text(app, pilot, "keep the cup upright, 20 degrees at most")
+            await wait_until(pilot, lambda: s.phase == "asking")
+            while s.phase == "asking":
+                await pilot.press("y")
+                await wait_until(pilot, lambda: s.phase in ("asking", "planning") and
+                                 (s.phase == "asking" or s.planner.waiting.is_set()))
+            assert s.planning and s.planner.waiting.is_set()  # the plan is held
+            await type_text(app, pilot, "you came too close to me")
+            await type_text(app, pilot, "the cup too")
+            assert list(s.pending) == ["you came too close to me", "the cup too"]
+            assert "you came too close to me" in str(s.answer_bar.query_one("#pending").render())
+            gate.set()
+            await settle(app, pilot, until=lambda a: not a.repair.pending and idle_phase(a))
+            said = texts(s)
+            assert said.index("you came too close to me") < said.index("the cup too")
+        finally:
+            gate.set()
