@@ -12,6 +12,7 @@ import sys
 import time
 
 from parsec_tui.commands.common import description, fail, method_problem, note
+from parsec_tui.core.answers import asks_why
 from parsec_tui.core.dialogue import Dialogue
 from parsec_tui.core.feedback import FeedbackScorer
 from parsec_tui.core.methods import DEFAULT_METHOD
@@ -91,6 +92,9 @@ def run(args: argparse.Namespace) -> int:
             text = _prompt(question, talk)
         except EOFError:
             return fail("input ended before the dialogue finished")
+        if asks_why(text):  # not an answer: the reason, and the question stays open
+            print(f"robot: {dialogue.why()}", file=talk)
+            continue
         try:
             question = dialogue.answer(text)
         except AnswerError as exc:

@@ -262,6 +262,17 @@ def _quantity_value(quantity: Quantity, question) -> float | None:
     return quantity.relative.resolve(_proposed_value(question))
 
 
+# "why", "why?", "why do you ask", "why is that", "how come": a question about the question
+# (only a short text: "why did you tilt it" is an explanation)
+_WHY = re.compile(r"\s*(?:but\s+|and\s+)?(?:why(?:\s+(?:do|did|would)\s+you\s+(?:ask|want\s+to\s+know)(?:\s+(?:that|this))?"
+                  r"|\s+(?:is|was)\s+(?:that|this)|\s+(?:that|this)(?:\s+question)?|\s+not)?|how\s+come|what\s+for)"
+                  r"\s*[?!.]*\s*", re.I)
+
+def asks_why(text: str) -> bool:
+    """Is ``text`` a question about the question ("why?", "why do you ask")?"""
+    return bool(_WHY.fullmatch(text or ""))
+
+
 def parse_answer(text: str, question: Question | None = None) -> Answer:
     """Read ``text`` as the answer to ``question`` (an engine Question, or None for yes/no).
 
@@ -277,6 +288,8 @@ def parse_answer(text: str, question: Question | None = None) -> Answer:
         raise AnswerError(f"That answer is too long for me ({len(raw):,} characters); please "
                           "answer in a few words: yes, no, not sure, or what you meant.")
 
+    if asks_why(raw):  # a question about the question: not an answer, the question stays
+        return Answer("why", text=raw)
     if kind == "choice":
         return _choice_answer(raw, question)
 

@@ -27,6 +27,7 @@ from parsec_tui.core.text import MAX_ANSWER_CHARS, explanation_problem, quoted, 
 from parsec_tui.core.tree import ParsecTree
 from parsec_tui.core.turns import CHOICE, VALUE, Answer, Outcome, Question
 from parsec_tui.core.units import value_example
+from parsec_tui.core.why import why_asked
 
 
 def names_other_thing(text: str, constraint: Constraint, domain, scorer) -> bool:
@@ -112,6 +113,8 @@ class Dialogue:
                 if chosen is None:
                     raise
                 answer = Answer.of_choice(chosen, answer)
+        if answer.kind == "why":  # not an answer: the question stays open, nothing is recorded
+            return self.question
         if self.question.kind == CHOICE:
             if answer.kind not in ("choice", "unsure"):
                 raise AnswerError(f"Say a number from 1 to {len(self.question.options)}, or what you noticed.")
@@ -143,6 +146,12 @@ class Dialogue:
                 self._check_value(self.question.lifted_type, answer.value)
         self._advance(answer)
         return self.question
+
+    def why(self) -> str:
+        """Why the pending question is asked, in plain words (``core.why``)."""
+        if self.question is None:
+            return "There is no question open."
+        return why_asked(self.state, self.question, self.explanation)
 
     def _choice_by_meaning(self, text: str) -> int | None:
         """The option (0-based) whose constraint the words of ``text`` support most, as the

@@ -15,7 +15,7 @@ from collections.abc import Sequence
 from parsec_tui.core.domain import Constraint, Domain
 from parsec_tui.core.units import format_quantity
 from parsec_tui.core.turns import CHOICE, VALUE, Answer, Question
-from parsec_tui.core.tree import TYPE, Node
+from parsec_tui.core.tree import Node, covers
 
 
 class SimulatedUser:
@@ -34,11 +34,7 @@ class SimulatedUser:
         return any(self._part_of(node, c) for c in self.intended)
 
     def _part_of(self, node: Node, c: Constraint) -> bool:
-        if node.constraint is not None:
-            return node.constraint.key == c.key
-        if node.kind == TYPE:
-            return node.params[0] in c.function.params
-        return node.param_set <= c.parameters
+        return covers(node, c)
 
     def _value(self, question: Question, value: float) -> Answer:
         """A value said the way a person says it ("30 cm", not "0.3")."""

@@ -71,6 +71,16 @@ class Node:
         return f"Is it about {', '.join(names[:-1])} and {names[-1]}?"
 
 
+def covers(node: Node, constraint: Constraint) -> bool:
+    """Is ``node`` part of ``constraint`` (a truthful "yes" to the node when the constraint
+    is wanted): the constraint's own leaf, a type among its parameters, or a set of its values."""
+    if node.constraint is not None:
+        return node.constraint.key == constraint.key
+    if node.kind == TYPE:
+        return node.params[0] in constraint.function.params
+    return node.param_set <= constraint.parameters
+
+
 class ParsecTree:
     """All nodes of the PARSEC tree for one domain, built once."""
 

@@ -12,7 +12,7 @@ from parsec_tui.core.domain import Constraint, Domain
 from parsec_tui.core.tree import Node
 
 YES_NO, VALUE, CHOICE = "yes_no", "value", "choice"
-AnswerKind = Literal["yes", "no", "value", "unsure", "correction", "choice"]
+AnswerKind = Literal["yes", "no", "value", "unsure", "correction", "choice", "why"]  # "why": not an answer
 
 
 @dataclass(frozen=True)

@@ -41,7 +41,7 @@ from parsec_tui.core.grounding import Grounding
 from parsec_tui.core.methods import DEFAULT_METHOD
 from parsec_tui.core.state import Lexicon
 from parsec_tui.core.tree import ParsecTree
-from parsec_tui.core.answers import parse_answer, polarity
+from parsec_tui.core.answers import asks_why, parse_answer, polarity
 from parsec_tui.core.grounding import FAMILY_BOUND
 from parsec_tui.core.turns import CHOICE, YES_NO, Answer, Outcome, Question
 from parsec_tui.core.units import format_quantity
@@ -156,6 +156,15 @@ class DialogueEnd:
     message: str = ""  # one sentence for the person ("" when there is nothing to add)
 
 
+@dataclass(frozen=True)
+class Reason:
+    """The answer to a "why?": the reason for the open question (which stays open), or,
+    with no question open, what the last fix changed. Not an answer; no question counted."""
+
+    text: str
+    question: Question | None  # the question still open (None: none was)
+
+
 @dataclass
 class RepairSession:
     planner: Planner
@@ -184,6 +193,7 @@ class RepairSession:
     offer: Question | None = None  # the session's own question: the nearest value the planner can do
     _offer_for: ActiveConstraint | None = None
     _changes: list[ValueChanged] = field(default_factory=list)  # value changes since the last kept plan
+    _offer_why: str = ""  # how the offer's value was found, for a "why?"
     last_dropped: tuple[ActiveConstraint, ...] = ()  # what the last plan took back (the value in play)
 
     def __post_init__(self) -> None:
@@ -287,13 +297,17 @@ class RepairSession:
         self.record["iterations"].append(self._entry)
         return self._turn()
 
-    def answer(self, answer: Answer | str) -> Question | DialogueEnd:
-        """Answer the pending question. AnswerError (the answer cannot be read) leaves it standing.
+    def answer(self, answer: Answer | str) -> Question | DialogueEnd | Reason:
+        """Answer the pending question. AnswerError (the answer cannot be read) leaves it standing;
+        so does a "why?", which returns the Reason.
 
         The answer may change the value of the constraint in play instead: at the offer
         after a failed plan ("yes", "35 cm then"), or, at a question that proposes no
         constraint, for the constraint added last ("30 cm is enough"), which ends the
         dialogue the person has moved on from."""
+        if asks_why(answer if isinstance(answer, str) else "") or getattr(answer, "kind", None) == "why":
+            self.log.write("why", question=self.question.text if self.question is not None else None)
+            return Reason(self.why(), self.question)
         if self.offer is not None:
             return self._answer_offer(answer)
         if self.dialogue is None or self.dialogue.question is None:
@@ -315,6 +329,55 @@ class RepairSession:
                        kind=getattr(accepted, "kind", None), value=getattr(accepted, "value", None),
                        question=question.text)
         return self._turn()
+
+    # ------------------------------------------------------------------ why?
+    def why(self) -> str:
+        """Why the open question is asked (the dialogue's reasons, or how the offer's value
+        was found); with none open, what the last change did, with the measurements
+        before and now."""
+        if self.offer is not None:
+            return self._offer_why or "It is the nearest value I could plan."
+        if self.dialogue is not None and self.dialogue.question is not None:
+            return self.dialogue.why()
+        return self.what_changed()
+
+    def what_changed(self) -> str:
+        """"I added: keep the cup upright (tilt at most 20°). The largest tilt from vertical
+        was 62°, now 16°. The skill works now." From the trained skill's plan and the plan in force."""
+        if self.baseline is None:
+            return "I have not run the skill yet."
+        parts = []
+        if self.last is not None and self.last is not self.current and self.last_dropped:
+            what = " and ".join(a.constraint.render(self.domain) for a in self.last_dropped)
+            parts.append(f"The last plan failed ({self.last.fault or 'no motion'}), so I took back: {what}.")
+        if not self.active:
+            parts.append("Nothing is added yet: say what went wrong, and I will ask until I know what to add.")
+            return " ".join(parts)
+        parts.append("I added: " + "; ".join(a.constraint.render(self.domain) + ("" if a.mode == "bound" else
+                                                                                 " (as a cost)")
+                                             for a in self.active) + ".")
+        before_g = self.planner.grounding(self.baseline)
+        now_g = self._grounding_of(self.current) if self.current is not None else None
+        for item in self.active:
+            c = item.constraint
+            lifted = self._value_type(c)
+            unit = (self.domain.types[lifted].unit or "") if lifted else ""
+            try:
+                before = before_g.measured(c) if before_g is not None else None
+                now = now_g.measured(c) if now_g is not None else None
+                quantity = getattr(now_g or before_g, "quantity", lambda _: None)(c)
+            except Exception as exc:  # a planner fault: the change is said without its numbers
+                record(log, f"what changed: measured({c.key})", exc, logging.WARNING)
+                continue
+            if before is not None and now is not None and quantity and lifted:
+                parts.append(f"The {quantity} was {format_quantity(unit, before)}, now "
+                             f"{format_quantity(unit, now)}.")
+        if self.current is not None:
+            if self.current.success:
+                parts.append("The skill works now.")
+            elif self.current.violations:
+                parts.append(f"It still fails: {self.current.violations[0]}.")
+        return " ".join(parts)
 
     def stop_dialogue(self) -> DialogueEnd:
         """The person has no more to say: the dialogue ends with what it found (nothing).
@@ -572,6 +635,11 @@ class RepairSession:
             return None
         offered = c.with_value(lifted, best)
         self.log.write("nearest", constraint=c.key, asked=asked, found=best)
+        unit = self.domain.types[lifted].unit or ""
+        shown = lambda v: format_quantity(unit, v)  # noqa: E731
+        self._offer_why = (f"I could not plan a motion that can {c.render(self.domain)}. The plan in force has "
+                           f"{shown(measured)}; I planned {NEAREST_PROBES} values between that and {shown(asked)}: "
+                           f"{shown(good)} worked and {shown(bad)} did not, so {shown(best)} is the nearest I can do.")
         self._offer_for = item
         unit = self.domain.types[lifted].unit
         self.offer = Question(YES_NO, f"I can {offered.render(self.domain)} here; shall I?",
@@ -743,6 +811,28 @@ def _replan(session: RepairSession, turn: DialogueEnd, emit: EventCallback) -> P
     return step
 
 
+def _ask(session: RepairSession, responder: Responder, turn: Question | DialogueEnd, emit: EventCallback,
+         answer: Answer | None = None) -> DialogueEnd:
+    """Answer questions with ``responder`` until the turn ends (``answer``: the first one's,
+    already given); a "why?" is said and leaves its question open."""
+    while isinstance(turn, Question):
+        if answer is None:
+            answer = responder.answer(turn)
+        if answer is None:
+            return session.stop_dialogue()  # the person had nothing more to say
+        emit("question", {"question": turn, "answer": answer})
+        try:
+            step = session.answer(answer)
+        except AnswerError as exc:
+            raise responder.answer_error(turn, exc) from None
+        answer = None
+        if isinstance(step, Reason):
+            emit("said", {"message": step.text})
+            continue
+        turn = step
+    return turn
+
+
 def drive(session: RepairSession, responder: Responder, *, max_iterations: int = 3,
           on_event: EventCallback | None = None) -> RepairOutcome:
     """Algorithm 1 with a responder in the person's place; returns the record
@@ -768,16 +858,7 @@ def drive(session: RepairSession, responder: Responder, *, max_iterations: int =
             emit("plan", {"plan": session.replan().plan, "entry": None})  # as the TUI does after an undo
         turn = session.explain(explanation, mode=responder.mode(iteration))
         emit("explanation", {"text": explanation, "iteration": iteration})
-        while isinstance(turn, Question):
-            answer = responder.answer(turn)
-            if answer is None:
-                turn = session.stop_dialogue()  # the person had nothing more to say
-                break
-            emit("question", {"question": turn, "answer": answer})
-            try:
-                turn = session.answer(answer)
-            except AnswerError as exc:
-                raise responder.answer_error(turn, exc) from None
+        turn = _ask(session, responder, turn, emit)
         if not turn.added:
             emit("no_constraint", {"entry": turn.entry})
             continue
@@ -788,11 +869,7 @@ def drive(session: RepairSession, responder: Responder, *, max_iterations: int =
             if answer is None:
                 session.decline_offer()
                 break
-            emit("question", {"question": offer, "answer": answer})
-            try:
-                turn = session.answer(answer)
-            except AnswerError as exc:
-                raise responder.answer_error(offer, exc) from None
+            turn = _ask(session, responder, offer, emit, answer)  # a new explanation to it: its dialogue
             if not turn.added:
                 emit("said", {"message": turn.message})
                 break
@@ -810,6 +887,7 @@ def drive(session: RepairSession, responder: Responder, *, max_iterations: int =
     return RepairOutcome(record, session.baseline, session.current, list(session.active))
 
 
-__all__ = ["GOAL_UNREACHABLE", "DialogueEnd", "PlanStep", "Planner", "RepairOutcome", "RepairSession", "Responder",
+__all__ = ["GOAL_UNREACHABLE", "DialogueEnd", "PlanStep", "Planner", "Reason", "RepairOutcome", "RepairSession",
+           "Responder",
            "SimulatedResponder", "ValueChanged", "changed_back_message", "drive", "infeasible",
            "took_back_message"]

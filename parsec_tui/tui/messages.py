@@ -13,7 +13,7 @@ if TYPE_CHECKING:
     from parsec_tui.core.tree import Node, ParsecTree
     from parsec_tui.core.turns import Question
     from parsec_tui.scenario import Scenario
-    from parsec_tui.session.repair import DialogueEnd, PlanStep
+    from parsec_tui.session.repair import DialogueEnd, PlanStep, Reason
 
     from .ports import Planner, Session
 
@@ -61,7 +61,7 @@ class Planned(Message):
 class Turned(Message):
     """The dialogue moved: the next question, or its end (read in the step thread)."""
 
-    turn: Question | DialogueEnd
+    turn: Question | DialogueEnd | Reason  # Reason: a "why?" was answered, the question stays
     said: str | None = None  # the answer that led here (None: an explanation started it)
     candidates: tuple[str, ...] = ()  # the best-ranked open constraints, in words for the tree pane
     marks: tuple[tuple[Node, str], ...] = ()  # (asked node, "yes" | "no" | "unsure") to mark in the tree

@@ -24,7 +24,7 @@ if TYPE_CHECKING:
     from parsec_tui.core.turns import Answer, Question
     from parsec_tui.scenario import Scenario
     from parsec_tui.session.log import SessionLog
-    from parsec_tui.session.repair import DialogueEnd, PlanStep
+    from parsec_tui.session.repair import DialogueEnd, PlanStep, Reason
 
 Progress = Callable[[float, str], None]  # (fraction done 0..1, stage in words)
 Cancelled = Callable[[], bool]
@@ -134,8 +134,11 @@ class Session(Protocol):
     def explain(self, text: str, *, mode: str = "bound") -> Question | DialogueEnd:
         """A dialogue on the person's explanation: its first question, or its end."""
 
-    def answer(self, answer: Answer | str) -> Question | DialogueEnd:
-        """Answer the pending question (``AnswerError`` leaves it standing)."""
+    def answer(self, answer: Answer | str) -> Question | DialogueEnd | Reason:
+        """Answer the pending question (``AnswerError`` leaves it standing; a "why?" too, with its Reason)."""
+
+    def why(self) -> str:
+        """Why the open question is asked; with none open, what the last change did."""
 
     def stop_dialogue(self) -> DialogueEnd:
         """End the open dialogue with what it found (nothing, mid-way)."""

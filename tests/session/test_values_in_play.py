@@ -221,3 +221,46 @@ def test_stopping_at_the_offer_declines_it(session):
     session.replan()
     end = session.stop_dialogue()
     assert isinstance(end, DialogueEnd) and not end.added and session.question is None and session.active == []
+
+
+def test_why_at_a_question_is_the_dialogues_reason_and_the_question_stays(session):
+    from parsec_tui.session.repair import Reason
+
+    q = session.explain("you came too close to me")
+    reason = session.answer("why?")
+    assert isinstance(reason, Reason) and reason.question is q and session.question is q
+    assert "“close” (a distance)" in reason.text and "% of my belief" in reason.text
+    assert session.dialogue.state.turns == []  # not an answer, no question counted
+    assert [r["event"] for r in session.log.records][-1] == "why"
+
+
+def test_why_at_the_offer_says_how_its_value_was_found(session):
+    agree(session, session.explain("robot arm, stay 50 cm away from me"))
+    session.replan()
+    reason = session.answer("why do you ask?")
+    assert reason.question is session.offer
+    assert reason.text == ("I could not plan a motion that can keep the robot arm at least 50 cm from Alex. The plan "
+                           "in force has 9 cm; I planned 4 values between that and 50 cm: 36 cm worked and 40 cm did "
+                           "not, so 36 cm is the nearest I can do.")
+    assert session.answer("yes").changed  # the offer is still answerable
+
+
+def test_why_after_a_fix_says_what_changed_with_the_measurements(session):
+    agree(session, session.explain("robot arm, stay 30 cm away from me"))
+    assert session.replan().repaired
+    assert session.why() == ("I added: keep the robot arm at least 30 cm from Alex. The closest distance was 9 cm, "
+                             "now 31 cm. The skill works now.")
+
+
+def test_a_script_may_ask_why_and_run_says_the_reason(session):
+    from parsec_tui.session.script import ScriptResponder, parse_script
+
+    scenario = session.scenario
+    s = RepairSession(ClearancePlanner(), scenario, method="eig-multi", scorer=session.scorer)
+    script = parse_script("explain: robot arm, stay 30 cm away from me\nanswer: why?\nanswer: yes\nanswer: yes\n",
+                          "s.txt")
+    said = []
+    outcome = drive(s, ScriptResponder(script), on_event=lambda kind, data: said.append((kind, data)))
+    assert outcome.repaired
+    reasons = [d["message"] for k, d in said if k == "said" and "belief" in d["message"]]
+    assert len(reasons) == 1

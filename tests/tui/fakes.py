@@ -71,7 +71,9 @@ class FakePlanner:
                           samples={"t": times, "cup_tilt_deg": values}, trajectory=PlanHandle(len(self.calls), 0))
 
     def grounding(self, plan: PlanRecord) -> Grounding | None:
-        return FakeGrounding(self.measured) if self.measured is not None and plan.trajectory is not None else None
+        if self.measured is None or plan.trajectory is None:
+            return None
+        return FakeGrounding({**self.measured, "upright(cup, angle)": plan.metrics["max_cup_tilt_deg"]})
 
     def with_feasibility(self, baseline: PlanRecord, *, compute: bool, live: bool = True,
                          on_compute: Callable[[], None] | None = None, running: bool = False) -> Grounding | None:

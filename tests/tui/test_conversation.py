@@ -188,3 +188,39 @@ async def test_answers_typed_while_a_slow_plan_runs_are_queued_and_used_in_order
             assert said.index("you came too close to me") < said.index("the cup too")
         finally:
             gate.set()
+
+
+async def test_why_at_any_question_keeps_it_open_and_after_a_fix_says_what_changed():
+    app = make_app("handoff", planner=measuring)
+    async with app.run_test(size=SIZE) as pilot:
+        s = await ask_noticed(app, pilot)
+        choice = s.question
+        await type_text(app, pilot, "why?")  # typed, at the choice question
+        await settle(app, pilot, until=idle_phase)
+        assert s.question is choice and s.phase == "asking" and s.answer_bar.mode == "choice"
+        assert "names no relation or quantity" in texts(s)[-1]
+        await pilot.press(str(upright_option(choice)))
+        await settle(app, pilot, until=lambda a: a.repair.question is not choice and idle_phase(a))
+        proposal = s.question
+        assert proposal.kind == YES_NO
+        await wait_until(pilot, lambda: s.answer_bar.query_one("#btn-yes").has_focus)
+        await pilot.press("?")  # the key, at a yes/no question
+        await settle(app, pilot, until=idle_phase)
+        assert s.question is proposal and texts(s)[-2:] == ["why?", texts(s)[-1]]
+        assert "% of my belief" in texts(s)[-1] and "largest tilt 44" in texts(s)[-1]
+        await pilot.click("#btn-why")  # the button
+        await settle(app, pilot, until=idle_phase)
+        assert s.question is proposal and texts(s)[-2] == "why?"
+        assert s.session.dialogue.state.yes_no_questions == 0  # no question counted
+        while s.phase == "asking":
+            if s.question.kind == "value":
+                await type_text(app, pilot, "20 degrees")
+            else:
+                await pilot.press("y")
+            await settle(app, pilot, until=idle_phase)
+        assert s.phase == "done"
+        await type_text(app, pilot, "why?")  # no question open: what the fix changed
+        await settle(app, pilot, until=idle_phase)
+        assert texts(s)[-1] == ("I added: keep the cup upright (tilt at most 20°). The largest tilt was 44°, now 12°. "
+                                "The skill works now.")
+        assert s.phase == "done"

@@ -33,7 +33,8 @@ from parsec_tui.core.turns import Question
 from parsec_tui.errors import describe
 from parsec_tui.logs import record
 from parsec_tui.session.log import SessionLog
-from parsec_tui.session.repair import DialogueEnd, PlanStep, RepairSession
+from parsec_tui.core.answers import asks_why
+from parsec_tui.session.repair import DialogueEnd, PlanStep, Reason, RepairSession
 from parsec_tui.session.script import write_script
 
 from ..dialogue_view import candidates, prompt_for, sentence
@@ -81,7 +82,7 @@ COMMANDS = [
 ]
 
 PHASES = ("loading", "explain", "thinking", "asking", "planning", "done", "broken")
-ANSWER_WORDS = {"yes": "yes", "no": "no", "unsure": "not sure"}
+ANSWER_WORDS = {"yes": "yes", "no": "no", "unsure": "not sure", "why": "why?"}
 
 
 class RepairScreen(Screen[None]):
@@ -134,6 +135,7 @@ class RepairScreen(Screen[None]):
         self.current: PlanSummary | None = None  # the plan in force
         self.pending: deque[str] = deque()  # sent while the robot worked, used in order
         self.told_failure = False
+        self._why_back = "explain"  # the phase a "why?" with no question open returns to
         self.replan_when_open = False  # a constraint change came before the session was open
 
     @property
@@ -475,6 +477,17 @@ class RepairScreen(Screen[None]):
 
     def _explain(self, text: str) -> None:
         session = self.session
+        if asks_why(text) and session is not None and self.steps is not None:
+            # no question open: what the last change did (the session's words)
+            back = self.phase
+
+            def why(cancelled: Cancelled) -> Turned:
+                return Turned(Reason(session.why(), None), said=text)
+
+            self.phase = "thinking"
+            self._why_back = back
+            self.steps.submit("why", why)
+            return
         if self.scorer is None and self.scorer_error:
             self.say("error", f"I cannot read explanations: {sentence(self.scorer_error, capital=False)}")
             return
@@ -502,6 +515,15 @@ class RepairScreen(Screen[None]):
             return
         self.show_notices()
         turn = message.turn
+        if isinstance(turn, Reason):  # "why?": the reason, and the question (if any) stays open
+            self.say("robot", turn.text)
+            if turn.question is not None:
+                self.question = turn.question
+                self.phase = "asking"
+                self._show_prompt()
+            else:
+                self.phase = self._why_back if self._why_back in ("explain", "done") else "explain"
+            return
         self.tree_pane.show_candidates(list(message.candidates))
         for node, kind in message.marks:
             self.tree_pane.tree_view.mark(node, kind)
@@ -720,9 +742,11 @@ class RepairScreen(Screen[None]):
         self.notify(script.name, title="Saved", timeout=6)
 
 
-def _turned(session: Session, turn: Question | DialogueEnd, said: str | None = None) -> Turned:
+def _turned(session: Session, turn: Question | DialogueEnd | Reason, said: str | None = None) -> Turned:
     """What the screen needs of a dialogue step, read in the step thread (the dialogue's
     state belongs to that thread)."""
+    if isinstance(turn, Reason):
+        return Turned(turn, said)
     dialogue = session.dialogue
     state = dialogue.state if dialogue is not None else None
     marks = []

@@ -66,6 +66,7 @@ class AnswerBar(Vertical):
         Binding("n", "choose('no')", "No", id="answer.no", show=False),
         Binding("u", "choose('unsure')", "Not sure", id="answer.unsure", show=False),
         Binding("i", "type_answer", "Type", id="answer.type", show=False),
+        Binding("question_mark", "choose('why')", "Why?", id="answer.why", show=False),
         *[Binding(str(i), f"option({i})", f"Choice {i}", show=False, id=f"answer.option{i}") for i in range(1, 10)],
         Binding("escape", "to_buttons", "Back to buttons", show=False, id="answer.buttons"),
         Binding("f2", "talk", "Talk", priority=True, id="answer.talk", show=False),  # the Talk button shows it
@@ -79,7 +80,8 @@ class AnswerBar(Vertical):
 
     @dataclass
     class Chosen(Message):
-        """A button or key gave an answer: "yes", "no", "unsure", or option ``index`` (from 1)."""
+        """A button or key gave an answer: "yes", "no", "unsure", option ``index`` (from 1), or
+        "why" (not an answer: the reason for the question)."""
 
         kind: str
         index: int | None = None
@@ -105,6 +107,7 @@ class AnswerBar(Vertical):
             yield Button("Yes (y)", id="btn-yes", variant="success", classes="choice")
             yield Button("No (n)", id="btn-no", variant="error", classes="choice")
             yield Button("Not sure (u)", id="btn-unsure", classes="choice")
+            yield Button("Why (?)", id="btn-why", classes="choice")
         yield Static("", id="pending")
 
     @property
@@ -167,6 +170,8 @@ class AnswerBar(Vertical):
         return self.has_class("-yes-no") and self.mode in ("yes_no", "busy")
 
     def check_action(self, action: str, parameters: tuple[object, ...]) -> bool | None:
+        if action == "choose" and parameters and parameters[0] == "why":  # any open question, a key away
+            return self.mode in ("yes_no", "value", "choice") and not self.input.has_focus
         if action in ("choose", "type_answer"):
             return self._buttons_shown() and not self.input.has_focus
         if action == "option":
@@ -192,7 +197,7 @@ class AnswerBar(Vertical):
     @on(Button.Pressed, ".choice")
     def _button(self, event: Button.Pressed) -> None:
         event.stop()
-        kind = {"btn-yes": "yes", "btn-no": "no", "btn-unsure": "unsure"}[event.button.id or ""]
+        kind = {"btn-yes": "yes", "btn-no": "no", "btn-unsure": "unsure", "btn-why": "why"}[event.button.id or ""]
         self.post_message(self.Chosen(kind))
 
     @on(OptionList.OptionSelected, "#choice-list")
