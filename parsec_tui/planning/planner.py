@@ -71,6 +71,9 @@ class PlanResult:
     clearance: float | None = None
     # metric name -> how to show it: (label, shown unit, SI-to-shown factor, series key in samples or None)
     metric_views: dict[str, tuple[str, str, float, str | None]] = field(default_factory=dict)
+    # one per violation: seconds from the start at which it is worst (None: no one moment),
+    # already said in its words ("at 2.1 s the cup came within 1 cm of the laptop")
+    moments: list[float | None] = field(default_factory=list)
 
     def to_json(self) -> dict[str, Any]:
         return {
@@ -82,6 +85,7 @@ class PlanResult:
             "metrics": {k: round(v, 4) for k, v in self.metrics.items()},
             "metric_labels": {k: view[0] for k, view in self.metric_views.items()},
             "violations": self.violations,
+            "moments": [None if t is None else round(t, 3) for t in self.moments],
             "constraints": self.constraints,
             "fault": self.fault,
         }
@@ -360,9 +364,12 @@ class PlanningProblem:
             elif not plan.solver_success:
                 plan.fault = self._solver_fault(result, kto, active)
             elif plan.constraint_violations:
+                # advice that fits what is active: a cost can become a bound, a bound only stricter
+                costs = any(a.mode == "cost" for a in active)
                 plan.fault = ("The plan breaks a constraint between the points the planner checked: "
                               + "; ".join(plan.violations[:plan.constraint_violations])
-                              + ". Try a stricter value, more sample points, or a bound instead of a cost.")
+                              + (". Try a stricter value, or make it a bound instead of a cost." if costs
+                                 else ". Try a stricter value."))
             elif not plan.intent_ok:
                 plan.fault = (f"The plan does not do what is needed ({self.intent.summary}): "
                               + "; ".join(plan.violations) + ".")
@@ -473,17 +480,18 @@ class PlanningProblem:
         series = self.metric_series(qs, s_of)
         metrics = self.metrics_from(series, s_of)
         metrics["duration_s"] = float(duration)
-        violations = []
+        violations: list[str] = []
+        moments: list[float | None] = []
         clearance = None
         if self.skill.keep_clear:
             required = self.skill.clearance - 1e-6
-            near = [d for d in (self.world.nearest_within(self.mover, self.skill.clear_of, q, max(required, 0.0))
-                                for q in qs) if d is not None and d < required]
+            near = [(d, i) for i, d in enumerate(self.world.nearest_within(self.mover, self.skill.clear_of, q,
+                                                                            max(required, 0.0)) for q in qs)
+                    if d is not None and d < required]
             if near:
-                clearance = min(near)
-                violations.append(f"the robot comes within {clearance * 100:.1f} cm of the "
-                                  f"{' or '.join(self.skill.keep_clear)} (it must keep "
-                                  f"{self.skill.clearance * 100:.0f} cm clear)")
+                clearance, worst = min(near)
+                violations.append(self._clearance_words(qs[worst], clearance, times[worst] - times[0]))
+                moments.append(float(times[worst] - times[0]))
         for item in active:
             model = self.model(item.constraint)
             seg = model.segment()
@@ -497,8 +505,10 @@ class PlanningProblem:
                 if not model.holds_at(q, v):
                     ok = False
             if not ok:
-                violations.append(f"{self.render(item.constraint)} does not hold: {model.quantity} reaches "
-                                  f"{model.format(worst_value)} at t = {worst_time:.2f} s")
+                at = worst_time - times[0]
+                violations.append(f"{self.render(item.constraint)} does not hold: at {_at(at)} the "
+                                  f"{model.quantity} reaches {model.format(worst_value)}")
+                moments.append(float(at))
         constraint_violations = len(violations)
         intent_ok = True
         views = {name: view for name, view in self.legacy_views().items() if name in metrics}
@@ -513,14 +523,54 @@ class PlanningProblem:
                 ok = value is not None and check.holds(value)
             if not ok:
                 intent_ok = False
-                violations.append(self._intent_words(check, value))
+                at = self._worst_moment(check, series, times, s_of)
+                words = self._intent_words(check, value)
+                violations.append(words if at is None else _with_moment(words, at))
+                moments.append(at)
         verify_seconds = time.perf_counter() - start
         success = not violations
         samples = {"t": [float(t) for t in times]}
         samples.update({k: [float(x) for x in v] for k, v in series.items()})
         return PlanResult(success, True, intent_ok, 0.0, verify_seconds, metrics, violations, [],
                           samples=samples, trajectory=trajectory, constraint_violations=constraint_violations,
-                          metric_views=views, clearance=clearance)
+                          metric_views=views, clearance=clearance, moments=moments)
+
+    def _clearance_words(self, q, clearance: float, at: float) -> str:
+        """"at 2.1 s the cup came within 0.4 cm of the laptop (it must keep 1 cm clear)":
+        which moving part and which object, at the worst sample (a few queries, once)."""
+        movers = ["arm"] + ([self.spec.scene.held] if self.spec.scene.held else [])
+        limit = max(self.skill.clearance, 0.0) + 1e-3
+        pairs = [(d, m, o) for m in movers for o in self.skill.keep_clear
+                 if (d := self.world.nearest_within(m, o, q, limit)) is not None]
+        _, mover, obj = min(pairs) if pairs else (clearance, None, None)
+        who = self._label(mover) if mover else "the robot"
+        what = self._label(obj) if obj else " or ".join(self._label(o) for o in self.skill.keep_clear)
+        keep = f"it must keep {self.skill.clearance * 100:.0f} cm clear"
+        if clearance <= -OVERLAP_M:
+            return f"at {_at(at)} {who} went {-clearance * 100:.0f} cm into {what} ({keep})"
+        if clearance <= 0:
+            return f"at {_at(at)} {who} touched {what} ({keep})"
+        return f"at {_at(at)} {who} came within {clearance * 100:.1f} cm of {what} ({keep})"
+
+    def _worst_moment(self, check, series: dict[str, np.ndarray], times, s_of) -> float | None:
+        """Seconds from the start at which a failed bounded intent check is worst (None for a
+        share of the motion, or a metric with no series)."""
+        if check.never:
+            return None
+        key = check.metric if check.predicate else LEGACY_VIEWS.get(check.metric, (None,) * 4)[3]
+        values = series.get(key) if key else None
+        if values is None or len(values) != len(times):
+            return None
+        lo, hi = self.intent_segment(check) if check.predicate else (
+            tuple(self.skill.action_segment) if check.metric == "pour_offset_m" else (0.0, 1.0))
+        inside = np.flatnonzero((s_of >= lo - 1e-9) & (s_of <= hi + 1e-9))
+        if not inside.size:
+            return None
+        chosen = np.asarray(values, dtype=float)[inside]
+        smallest = check.at_least is not None or (
+            check.predicate and not check.bounded and self.model(check.constraint).worst == "min")
+        i = inside[int(np.argmin(chosen) if smallest else np.argmax(chosen))]
+        return float(times[i] - times[0])
 
     # --- intents stated with the domain's predicates ------------------------------------------
 
@@ -653,6 +703,17 @@ LEGACY_VIEWS: dict[str, tuple[str, str, float, str | None]] = {
     "closest_to_person_m": ("closest to the person", "cm", 100.0, "distance_to_person_m"),
     "pour_offset_m": ("pour off the target's centre", "cm", 100.0, "offset_from_target_m"),
 }
+
+
+def _with_moment(words: str, at: float) -> str:
+    """"the cup tilts up to 62° (at most 25° is acceptable)" -> "... 62° at 0.6 s (at most ...)"."""
+    head, sep, tail = words.partition(" (")
+    return f"{head} at {_at(at)}{sep}{tail}"
+
+
+def _at(seconds: float) -> str:
+    """A moment of the motion in plain words: "2.1 s"."""
+    return f"{seconds:.1f} s"
 
 
 def _shown(value: float, unit: str, factor: float) -> str:

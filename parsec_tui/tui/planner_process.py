@@ -738,4 +738,5 @@ def record_of(plan: Plan, handle: PlanHandle | None) -> PlanRecord:
                       samples={k: list(v) for k, v in plan.samples.items()}, solver_status=plan.solver_status,
                       constraint_violations=plan.constraint_violations, trajectory=handle,
                       metric_views=dict(getattr(plan, "metric_views", None) or {}),
-                      clearance=getattr(plan, "clearance", None))
+                      clearance=getattr(plan, "clearance", None),
+                      moments=list(getattr(plan, "moments", None) or []))

@@ -63,6 +63,7 @@ class PlanRecord:
     constraint_violations: int = 0
     trajectory: PlanHandle | None = None  # None when nothing was solved
     metric_views: dict[str, tuple[str, str, float, str | None]] = field(default_factory=dict)  # see plan_view
+    moments: list[float | None] = field(default_factory=list)  # see PlanResult.moments
     clearance: float | None = None  # see PlanResult.clearance
 
     @classmethod

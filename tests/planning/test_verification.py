@@ -185,7 +185,9 @@ def test_dense_check_reports_a_dip_into_the_table(problem):
     assert dipping.success  # nothing told it about the table
     checked = p.verify(dipping.trajectory, active)
     assert not checked.success and checked.constraint_violations == 1
-    assert "of the table or laptop" in checked.violations[0] and "cm clear" in checked.violations[0]
+    words = checked.violations[0]  # the arm and the table, when, in plain words (no negative distance)
+    assert words.startswith("at ") and "the robot arm" in words and "the table" in words and "cm clear" in words
+    assert "-" not in words and checked.moments[0] is not None
 
 
 def test_ctrl_c_inside_the_solver_is_an_interrupt_not_a_planner_fault(problem):
@@ -217,3 +219,28 @@ def test_time_out_advice_fits_the_constraints_modes(problem):
             assert "gave up after 5 s" in result.fault and advice in result.fault
     finally:
         p.timeout_s, p.clock = saved_timeout, saved_clock
+
+
+def test_a_fault_names_the_moment_the_thing_and_the_object(problem):
+    """Dense verification knows the worst sample: a clearance failure says when, which moving
+    part and which object ('at 0.4 s the cup came within 3.2 cm of the table'), a broken
+    bound and the intent say when, and ``moments`` carries the time, typed."""
+    p = problem("handoff")
+    baseline = p.plan([], seed_from_last=False, remember=False)
+    strict = dataclasses.replace(p.skill, clearance=0.3)  # farther than the skill can keep: it fails
+    saved, p.skill = p.skill, strict
+    try:
+        checked = p.verify(baseline.trajectory, [])
+    finally:
+        p.skill = saved
+    words = checked.violations[0]
+    assert words.startswith("at ") and " s " in words and "(it must keep 30 cm clear)" in words
+    assert any(f"of {label}" in words for label in ("the table", "the laptop"))
+    assert any(words.split(" s ", 1)[1].startswith(who) for who in ("the cup", "the robot arm"))
+    assert len(checked.moments) == len(checked.violations) and checked.moments[0] is not None
+    assert 0.0 <= checked.moments[0] <= checked.metrics["duration_s"]
+    # the intent: the worst tilt's moment, where the tilt series peaks
+    tilt, times = baseline.samples["cup_tilt_deg"], baseline.samples["t"]
+    peak = times[max(range(len(tilt)), key=tilt.__getitem__)] - times[0]
+    assert baseline.moments[-1] == pytest.approx(peak) and f"at {peak:.1f} s" in baseline.violations[-1]
+    assert "(skill" not in baseline.fault and "t = " not in baseline.fault
