@@ -366,12 +366,20 @@ class RepairSession:
                 before = before_g.measured(c) if before_g is not None else None
                 now = now_g.measured(c) if now_g is not None else None
                 quantity = getattr(now_g or before_g, "quantity", lambda _: None)(c)
+                if before is not None and now is not None and quantity and not lifted:
+                    # no value of its own ("keep the cup above the bowl"): the planner's words and unit
+                    words = [getattr(g, "noticed", lambda _: None)(c) for g in (before_g, now_g)]
+                    if all(w and w.startswith(quantity) for w in words):
+                        before, now = (w[len(quantity):].strip() for w in words)
             except Exception as exc:  # a planner fault: the change is said without its numbers
                 record(log, f"what changed: measured({c.key})", exc, logging.WARNING)
                 continue
-            if before is not None and now is not None and quantity and lifted:
-                parts.append(f"The {quantity} was {format_quantity(unit, before)}, now "
-                             f"{format_quantity(unit, now)}.")
+            if before is None or now is None or not quantity:
+                continue
+            if lifted:
+                before, now = format_quantity(unit, before), format_quantity(unit, now)
+            if isinstance(before, str):
+                parts.append(f"The {quantity} was {before}, now {now}.")
         if self.current is not None:
             if self.current.success:
                 parts.append("The skill works now.")

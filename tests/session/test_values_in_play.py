@@ -264,3 +264,46 @@ def test_a_script_may_ask_why_and_run_says_the_reason(session):
     assert outcome.repaired
     reasons = [d["message"] for k, d in said if k == "said" and "belief" in d["message"]]
     assert len(reasons) == 1
+
+
+class Offsets:
+    """The evidence of one plan: how far the cup pours from the bowl's centre."""
+
+    def __init__(self, offset):
+        self.offset = offset
+
+    def measured(self, c):
+        return self.offset if c.function.name == "above" else None
+
+    def violated(self, c):
+        return None
+
+    def preview(self, c):
+        return None
+
+    def quantity(self, c):
+        return "largest horizontal offset from the centre" if c.function.name == "above" else None
+
+    def noticed(self, c):
+        return f"largest horizontal offset from the centre {self.offset * 100:.0f} cm" if c.function.name == "above" \
+            else None
+
+
+class PouringPlanner(ClearancePlanner):
+    def plan(self, active, *, progress=None, cancelled=None, seed_from_last=True, remember=True):
+        above = any(a.constraint.function.name == "above" for a in active)
+        return Plan(above, 0.08 if above else 0.49)
+
+    def grounding(self, plan):
+        return Offsets(plan.closest)
+
+
+def test_why_after_a_fix_without_a_value_says_the_planners_measurements(scorer_for):
+    scenario = load_scenario("pouring")
+    s = RepairSession(PouringPlanner(), scenario, method="eig-multi", scorer=scorer_for(scenario))
+    s.start()
+    end = agree(s, s.explain("keep the cup above the bowl"))
+    assert end.added and end.added[0].constraint.function.name == "above"
+    assert s.replan().repaired
+    assert s.why() == (f"I added: {end.added[0].constraint.render(scenario.domain)}. The largest horizontal offset "
+                       "from the centre was 49 cm, now 8 cm. The skill works now.")
