@@ -218,13 +218,19 @@ class AnswerScore:
             decode: float) -> None:
         from parsec_tui.speech.answers import meaning
 
+        expected = item.expected
+        if expected == ("unsure",) and item.mode != "yes_no":
+            # "not sure" to a value question: the robot chooses a value and says so (core
+            # answers.unsure_value), so the reading is right when it gets that same value
+            expected = meaning("not sure", item.mode) or expected
+
         def right(reading: str) -> bool:
             got = meaning(reading, item.mode)
             if got is None:
                 return False
-            if got[0] == "value" and item.expected[0] == "value":
-                return abs(got[1] - item.expected[1]) <= 0.01 * abs(item.expected[1]) + 1e-9
-            return got == item.expected
+            if got[0] == "value" and expected[0] == "value":
+                return abs(got[1] - expected[1]) <= 0.01 * abs(expected[1]) + 1e-9
+            return got == expected
 
         ok = right(text)
         self.n += 1

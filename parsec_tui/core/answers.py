@@ -151,6 +151,13 @@ def polarity(text: str) -> str | None:
         elif token in COMPLETENESS and negated:
             signal = "unsure"
         elif token in INTENSIFIERS and negated:
+            # "not really" is no, but in "not really sure" the negation is of "sure": it
+            # reaches past the intensifier to a polarity word that follows it
+            nxt = tokens[i + 1] if i + 1 < len(tokens) else None
+            if nxt in EPISTEMIC | COMPLETENESS | AFFIRM | BELIEF:
+                pending_negation_at = i
+                i += 1
+                continue
             signal = "no"
         elif token in HEDGE:
             signal = "unsure"

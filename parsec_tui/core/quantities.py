@@ -245,9 +245,12 @@ _REWRITES = [
     (_AFTER_NUMBER, _spelling),
     (re.compile(r"\b(?:an?|one) ([a-z]+) and a half\b", re.I), r"1.5 \1"),
     (re.compile(r"\b(\d+) ([a-z]+) and a half\b", re.I), r"\1.5 \2"),
-    (re.compile(r"\bhalf (?:an?|one) ([a-z]+)\b", re.I), r"0.5 \1"),
+    (re.compile(r"\bhalf (?:of )?(?:an?|one) ([a-z]+)\b", re.I), r"0.5 \1"),
     (re.compile(r"(?<!and )\b(?:an?|one) half (?:an? |of an? )?([a-z]+)\b", re.I), r"0.5 \1"),
     (_FRACTION, _fraction),
+    # a fraction without its "a" ("quarter of a metre", "the quarter of a metre"): one part
+    (re.compile(r"(?<!and )(?<!and a )\b(third|quarter|fourth|fifth|sixth|eighth|tenth) of (?:an?|one) ([a-z]+)\b",
+                re.I), lambda m: f"{1 / _DENOMINATORS[m.group(1).lower()]:.6g} {m.group(2)}"),
     # "a couple of inches": two (a "few" is vague and stays unread)
     (re.compile(r"\ba couple (?:of )?([a-z]+)\b", re.I), r"2 \1"),
     (re.compile(r"\b(?:an?|one|per) (second|sec|minute|min|hour)\b", re.I), r"per \1"),

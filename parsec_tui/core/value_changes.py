@@ -197,8 +197,9 @@ def _absolute(text: str, lifted_type: str, current: float | None) -> Quantity | 
     for q in found:
         if q.relative is not None or _offset_sign(text, q) is not None:
             continue
-        if any(a < q.span[1] and q.span[0] < b for a, b in multiples) and not re.search(r"\d", q.text):
-            continue
+        if any(a < q.span[1] and q.span[0] < b and not (q.spoken_unit and q.span[0] <= a) for a, b in multiples) \
+                and not re.search(r"\d", q.text):
+            continue  # a multiple ("a quarter of that"), unless the fraction is a value with its unit ("a quarter of a metre")
         before = _normalise(text[:q.span[0]]).split()
         if before and before[-1] in _NEGATION and q.bound is None:
             continue  # "not 50, 40": 50 is the value being replaced

@@ -36,6 +36,9 @@ def test_no(text):
     "not sure", "I'm not sure", "I don't know", "dunno", "maybe", "perhaps", "partly",
     "no idea", "kind of", "sort of", "not quite", "not exactly", "hard to say", "I am not certain",
     "possibly", "hmm",
+    # a negation reaches past "really" to the word it negates (these were yes or no)
+    "not really sure", "I don't really know", "I can't really tell", "I'm not really certain",
+    "not particularly sure",
 ])
 def test_unsure_is_neutral(text):
     assert parse_answer(text, YES_NO).kind == "unsure"
@@ -83,6 +86,10 @@ def test_correction_with_value_is_a_correction():
 @pytest.mark.parametrize("text, value", [
     ("30", 0.30), ("30 cm", 0.30), ("a foot", 0.3048), ("half a metre", 0.5),
     ("fifteen centimetres please", 0.15), ("at least 1 m", 1.0),
+    # a fraction of a unit is a value, not a multiple of the value in play (these were refused,
+    # and "quarter of a metre" was 1 m)
+    ("a quarter of a metre", 0.25), ("about a quarter of a metre", 0.25), ("quarter of a metre", 0.25),
+    ("the quarter of a metre", 0.25), ("half of a metre", 0.5), ("a fifth of a metre", 0.2),
 ])
 def test_value_questions(text, value):
     answer = parse_answer(text, VALUE_DISTANCE)

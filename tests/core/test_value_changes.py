@@ -164,3 +164,13 @@ def test_not_sure_without_a_measurement_gets_a_middle_value_said_as_such(kitchen
     turn = dialogue.state.turns[-1][1]
     assert "middle value" in turn.note
     assert 5.0 < dialogue.outcome.constraint.value("angle") < 60.0
+
+
+@pytest.mark.parametrize("text, value, how", [
+    ("a quarter of that", 0.1, "multiple"), ("half of it", 0.2, "multiple"), ("a quarter less", 0.3, "multiple"),
+    ("make it a quarter of a metre", 0.25, "said"),  # was 0.1: read as a quarter of the 40 cm in play
+    ("a third of a foot", 0.3048 / 3, "said"),
+])
+def test_a_fraction_of_a_unit_is_a_value_a_fraction_of_that_a_multiple(text, value, how):
+    change = read_value_change(text, "distance", current=0.4)
+    assert change is not None and change.how == how and change.value == pytest.approx(value, abs=1e-4)
