@@ -122,8 +122,10 @@ class UserLexicon:
         else:
             dropped += 1
         if dropped:
-            self._notice(f"{dropped} entr{'y' if dropped == 1 else 'ies'} of {path} broke the lexicon's rules "
-                         "(a stop word, a word the domain knows, an unknown value or a bad count) and are ignored")
+            one = dropped == 1
+            self._notice(f"{dropped} entr{'y' if one else 'ies'} of {path} broke the lexicon's rules "
+                         "(a stop word, a word the domain knows, an unknown value or a bad count) and "
+                         f"{'is' if one else 'are'} ignored")
         return out
 
     @staticmethod
