@@ -3,52 +3,16 @@ failed plan measured as wrong, one option per relation, and "something else"; it
 question, answered by number, letter or words, and the simulated user answers it truthfully.
 Sentences and measurements here are written for the tests."""
 
-from pathlib import Path
-
 import numpy as np
 import pytest
 
 from parsec_tui.core.answers import parse_answer
 from parsec_tui.core.dialogue import Dialogue
-from parsec_tui.core.domain import load_domain
-from parsec_tui.core.feedback import FeedbackScorer
 from parsec_tui.core.simulated_user import SimulatedUser
-from parsec_tui.core.tree import ParsecTree
 from parsec_tui.core.turns import CHOICE, YES_NO
 from parsec_tui.errors import AnswerError
 from parsec_tui.evaluation.results import MethodTable
-
-ROOT = Path(__file__).resolve().parents[2]
-MEASURED = {"upright(cup, angle)": 62.0, "max_speed(cup, speed)": 0.9, "max_speed(arm, speed)": 1.0,
-            "min_distance(arm, alex, distance)": 0.09}
-
-
-class Measured:
-    """A failed plan that broke the listed constraints, with what it measured."""
-
-    def violated(self, c):
-        return c.key in MEASURED if not c.lifted else None
-
-    def measured(self, c):
-        return MEASURED.get(c.key)
-
-    def preview(self, c):
-        return None
-
-    def noticed(self, c):
-        words = {"upright": "largest tilt", "max_speed": "top speed", "min_distance": "closest distance"}
-        return f"{words[c.function.name]} {MEASURED[c.key]:g}" if c.key in MEASURED else None
-
-
-@pytest.fixture(scope="module")
-def kitchen():
-    domain = load_domain(ROOT / "scenarios/domains/kitchen.yaml")
-    return domain, ParsecTree.build(domain), FeedbackScorer(domain)
-
-
-def start(kitchen, text, method="eig-multi"):
-    domain, tree, scorer = kitchen
-    return Dialogue(tree, scorer, text, method, seed=0, grounding=Measured())
+from tests.core.conftest import measured_dialogue as start  # the failed plan both test files share
 
 
 def wanted(domain, key, value):

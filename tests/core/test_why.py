@@ -3,43 +3,11 @@ scored the question's things, the method's belief, what the failed run measured,
 answers so far); the question stays open and no question is counted. Sentences and
 measurements here are written for the tests."""
 
-from pathlib import Path
-
 import pytest
 
 from parsec_tui.core.answers import asks_why, parse_answer
-from parsec_tui.core.dialogue import Dialogue
-from parsec_tui.core.domain import load_domain
-from parsec_tui.core.feedback import FeedbackScorer
-from parsec_tui.core.tree import ParsecTree
 from parsec_tui.core.turns import CHOICE, YES_NO
-
-ROOT = Path(__file__).resolve().parents[2]
-MEASURED = {"upright(cup, angle)": 62.0, "max_speed(cup, speed)": 0.9, "max_speed(arm, speed)": 1.0,
-            "min_distance(arm, alex, distance)": 0.09}
-
-
-class Measured:
-    """A failed plan that broke the listed constraints, with what it measured."""
-
-    def violated(self, c):
-        return c.key in MEASURED if not c.lifted else None
-
-    def measured(self, c):
-        return MEASURED.get(c.key)
-
-    def preview(self, c):
-        return None
-
-    def noticed(self, c):
-        words = {"upright": "largest tilt", "max_speed": "top speed", "min_distance": "closest distance"}
-        return f"{words[c.function.name]} {MEASURED[c.key]:g}" if c.key in MEASURED else None
-
-
-@pytest.fixture(scope="module")
-def kitchen():
-    domain = load_domain(ROOT / "scenarios/domains/kitchen.yaml")
-    return domain, ParsecTree.build(domain), FeedbackScorer(domain)
+from tests.core.conftest import measured_dialogue as start  # the failed plan both test files share
 
 
 @pytest.mark.parametrize("text", ["why", "why?", "Why do you ask?", "why is that", "how come?", "but why?",
@@ -51,11 +19,6 @@ def test_a_question_about_the_question_is_recognised(text):
 @pytest.mark.parametrize("text", ["why did you tilt the cup", "yes", "no, why would it", "the cup"])
 def test_an_answer_or_an_explanation_is_no_why(text):
     assert not asks_why(text)
-
-
-def start(kitchen, text, method="eig-multi"):
-    domain, tree, scorer = kitchen
-    return Dialogue(tree, scorer, text, method, seed=0, grounding=Measured())
 
 
 def test_why_names_the_words_the_belief_and_the_measurement(kitchen):
