@@ -59,24 +59,32 @@ async def _to_value_question(app, pilot, ptt):
     return app.repair.question
 
 
+async def _at_the_value_question(app, pilot, heard: str, alternatives: list[str]):
+    """Explain "keep the cup upright", answer the yes/no questions by sure speech, and stop at
+    the value question, where speech will hear ``heard`` unsure, with ``alternatives``."""
+    from parsec_tui.tui.widgets.push_to_talk import PushToTalk
+
+    def reply(mode, question):
+        if mode == "yes_no":
+            return ("yes" if _upright_first(app.repair.question) else "no"), True, []
+        return heard, False, alternatives
+
+    speech = ScriptedSpeech(reply)
+    ptt = app.query_one(PushToTalk)
+    ptt.speech_factory = lambda domain: speech
+    ptt.source_factory = lambda: FakeAudioSource(np.zeros(8000, dtype=np.int16))
+    await type_text(app, pilot, "keep the cup upright")
+    await settle(app, pilot, until=lambda a: a.repair.phase == "asking")
+    return ptt, speech, await _to_value_question(app, pilot, ptt)
+
+
 async def test_a_sure_answer_is_used_and_a_doubtful_one_is_asked_back():
     app = make_app("handoff")
     async with app.run_test(size=SIZE) as pilot:
         await settle(app, pilot, until=ready)
-        from parsec_tui.tui.widgets.push_to_talk import CONFIRMING, PushToTalk
-
-        def reply(mode, question):
-            if mode == "yes_no":
-                return ("yes" if _upright_first(app.repair.question) else "no"), True, []
-            return "twenty degrees", False, ["twelve degrees", "seventy degrees"]
-
-        speech = ScriptedSpeech(reply)
-        ptt = app.query_one(PushToTalk)
-        ptt.speech_factory = lambda domain: speech
-        ptt.source_factory = lambda: FakeAudioSource(np.zeros(8000, dtype=np.int16))
-        await type_text(app, pilot, "keep the cup upright")
-        await settle(app, pilot, until=lambda a: a.repair.phase == "asking")
-        value_question = await _to_value_question(app, pilot, ptt)
+        from parsec_tui.tui.widgets.push_to_talk import CONFIRMING
+        ptt, speech, value_question = await _at_the_value_question(
+            app, pilot, "twenty degrees", ["twelve degrees", "seventy degrees"])
         assert ptt.confirmations == 0  # sure answers were not asked back
         assert all(q for q in speech.questions)  # the recogniser was told each question
 
@@ -97,19 +105,8 @@ async def test_an_alternative_can_be_chosen_and_no_asks_again():
     app = make_app("handoff")
     async with app.run_test(size=SIZE) as pilot:
         await settle(app, pilot, until=ready)
-        from parsec_tui.tui.widgets.push_to_talk import CONFIRMING, IDLE, PushToTalk
-
-        def reply(mode, question):
-            if mode == "yes_no":
-                return ("yes" if _upright_first(app.repair.question) else "no"), True, []
-            return "thirteen degrees", False, ["thirty degrees"]
-
-        ptt = app.query_one(PushToTalk)
-        ptt.speech_factory = lambda domain: ScriptedSpeech(reply)
-        ptt.source_factory = lambda: FakeAudioSource(np.zeros(8000, dtype=np.int16))
-        await type_text(app, pilot, "keep the cup upright")
-        await settle(app, pilot, until=lambda a: a.repair.phase == "asking")
-        value_question = await _to_value_question(app, pilot, ptt)
+        from parsec_tui.tui.widgets.push_to_talk import CONFIRMING, IDLE
+        ptt, _, value_question = await _at_the_value_question(app, pilot, "thirteen degrees", ["thirty degrees"])
 
         await pilot.press("f2")
         await wait_until(pilot, lambda: ptt.state == CONFIRMING)
@@ -130,19 +127,8 @@ async def test_typing_while_asked_back_drops_the_choices():
     app = make_app("handoff")
     async with app.run_test(size=SIZE) as pilot:
         await settle(app, pilot, until=ready)
-        from parsec_tui.tui.widgets.push_to_talk import CONFIRMING, PushToTalk
-
-        def reply(mode, question):
-            if mode == "yes_no":
-                return ("yes" if _upright_first(app.repair.question) else "no"), True, []
-            return "fifteen degrees", False, ["fifty degrees"]
-
-        ptt = app.query_one(PushToTalk)
-        ptt.speech_factory = lambda domain: ScriptedSpeech(reply)
-        ptt.source_factory = lambda: FakeAudioSource(np.zeros(8000, dtype=np.int16))
-        await type_text(app, pilot, "keep the cup upright")
-        await settle(app, pilot, until=lambda a: a.repair.phase == "asking")
-        await _to_value_question(app, pilot, ptt)
+        from parsec_tui.tui.widgets.push_to_talk import CONFIRMING
+        ptt, _, _ = await _at_the_value_question(app, pilot, "fifteen degrees", ["fifty degrees"])
         await pilot.press("f2")
         await wait_until(pilot, lambda: ptt.state == CONFIRMING)
         # the person reads the choices first (their first one takes the focus), then types
@@ -158,19 +144,8 @@ async def test_a_late_refresh_does_not_take_the_box_the_person_types_in():
     app = make_app("handoff")
     async with app.run_test(size=SIZE) as pilot:
         await settle(app, pilot, until=ready)
-        from parsec_tui.tui.widgets.push_to_talk import CONFIRMING, PushToTalk
-
-        def reply(mode, question):
-            if mode == "yes_no":
-                return ("yes" if _upright_first(app.repair.question) else "no"), True, []
-            return "fifteen degrees", False, ["fifty degrees"]
-
-        ptt = app.query_one(PushToTalk)
-        ptt.speech_factory = lambda domain: ScriptedSpeech(reply)
-        ptt.source_factory = lambda: FakeAudioSource(np.zeros(8000, dtype=np.int16))
-        await type_text(app, pilot, "keep the cup upright")
-        await settle(app, pilot, until=lambda a: a.repair.phase == "asking")
-        await _to_value_question(app, pilot, ptt)
+        from parsec_tui.tui.widgets.push_to_talk import CONFIRMING
+        ptt, _, _ = await _at_the_value_question(app, pilot, "fifteen degrees", ["fifty degrees"])
         await pilot.press("f2")
         await wait_until(pilot, lambda: ptt.state == CONFIRMING)
         box = app.repair.answer_bar.input
