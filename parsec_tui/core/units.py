@@ -9,6 +9,7 @@ the whole process: the quantity reader uses it too).
 
 from __future__ import annotations
 
+import math
 import re
 from functools import lru_cache
 
@@ -50,6 +51,21 @@ def format_quantity(unit: str, value: float) -> str:
             return f"{value * 100:.0f} cm/s"
         return f"{value:.2f} m/s"
     return f"{value:g} {unit}"
+
+
+def number_apart(shown: float, limit: float | None, decimals: int) -> str:
+    """``shown`` with ``decimals`` decimals, or more where it would print as ``limit`` (both
+    in the shown unit) without being it: a distance of 39.6 cm against "at least 40 cm" is
+    "39.6", not "40", so a broken bound never reads as met. Up to two more decimals, then
+    rounded away from the limit (39.996 -> "39.99")."""
+    if limit is None or shown == limit or not math.isfinite(shown) or not math.isfinite(limit):
+        return f"{shown:.{decimals}f}"
+    for places in range(decimals, decimals + 3):
+        if round(shown, places) != round(limit, places):
+            return f"{shown:.{places}f}"
+    scale = 10.0 ** places
+    apart = (math.floor if shown < limit else math.ceil)(shown * scale) / scale
+    return f"{apart:.{places}f}"
 
 
 def lifted_type_of(unit: str | None) -> str | None:

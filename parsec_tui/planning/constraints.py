@@ -24,6 +24,7 @@ from pydrake.multibody.inverse_kinematics import (
 from pydrake.autodiffutils import AutoDiffXd, ExtractGradient, ExtractValue, InitializeAutoDiff
 from pydrake.solvers import MathematicalProgram
 
+from parsec_tui.core.units import number_apart
 from parsec_tui.errors import EncodingError
 from parsec_tui.planning.world import PlanningWorld
 
@@ -84,14 +85,14 @@ class ConstraintModel:
         """Whether the robot's motion can change the predicate (else it is fixed by the scene)."""
         return any(self.world.moves(a) for a in self.args)
 
-    def format(self, value: float) -> str:
-        if self.unit == "deg":
-            return f"{value:.0f}°"
-        if self.unit == "m":
-            return f"{value * 100:.0f} cm"
-        if self.unit == "m/s":
-            return f"{value * 100:.0f} cm/s"
-        return f"{value:.3g}"
+    def format(self, value: float, beside: float | None = None) -> str:
+        """``value`` in the unit a person is shown; ``beside``: the limit it is said next to,
+        which it then never prints as unless it is it (core.units.number_apart)."""
+        if self.unit not in ("deg", "m", "m/s"):
+            return f"{value:.3g}"
+        factor, suffix = {"deg": (1.0, "°"), "m": (100.0, " cm"), "m/s": (100.0, " cm/s")}[self.unit]
+        limit = None if beside is None else beside * factor
+        return number_apart(value * factor, limit, 0) + suffix
 
     # --- optimisation face ---
     def terms(self, samples: list[float]) -> list[Term]:

@@ -251,14 +251,15 @@ class PlanGrounding:
                 return ("I could not find a motion that does this and still does the task, so adding it "
                         "would likely make planning fail.")
         if after is not None:
-            return (f"I re-planned with it: the {model.quantity} becomes {model.format(after)} "
-                    f"(it was {model.format(worst)}).")
+            limit = model.threshold()
+            return (f"I re-planned with it: the {model.quantity} becomes {model.format(after, beside=limit)} "
+                    f"(it was {model.format(worst, beside=limit)}).")
         return self._measured_words(model, worst, violated)
 
     def _measured_words(self, model, worst: float, violated: bool | None) -> str:
         where = "during the action" if model.segment() != (0.0, 1.0) else "on the failed run"
         words = {"max": "reaches", "min": "gets down to"}[model.worst]
-        sentence = f"{where.capitalize()}, the {model.quantity} {words} {model.format(worst)}"
+        sentence = f"{where.capitalize()}, the {model.quantity} {words} {model.format(worst, beside=model.threshold())}"
         if violated is None:
             return sentence + "."
         if violated:

@@ -29,6 +29,7 @@ from pydrake.planning import KinematicTrajectoryOptimization
 from pydrake.solvers import SnoptSolver, SolverOptions
 from pydrake.trajectories import BsplineTrajectory
 
+from parsec_tui.core.units import number_apart
 from parsec_tui.errors import PlanningFault
 from parsec_tui.core.domain import ActiveConstraint
 from parsec_tui.planning.constraints import (
@@ -507,7 +508,7 @@ class PlanningProblem:
             if not ok:
                 at = worst_time - times[0]
                 violations.append(f"{self.render(item.constraint)} does not hold: at {_at(at)} the "
-                                  f"{model.quantity} reaches {model.format(worst_value)}")
+                                  f"{model.quantity} reaches {model.format(worst_value, beside=model.threshold())}")
                 moments.append(float(at))
         constraint_violations = len(violations)
         intent_ok = True
@@ -654,16 +655,18 @@ class PlanningProblem:
                 return (f"{self.render(check.constraint)} does not hold "
                         f"({label} reaches {_shown(value, unit, factor)})")
             words = "at most" if check.at_most is not None else "at least"
-            return f"{label} is {_shown(value, unit, factor)} ({words} {_shown(limit, unit, factor)} is acceptable)"
+            return (f"{label} is {_shown(value, unit, factor, beside=limit)} "
+                    f"({words} {_shown(limit, unit, factor)} is acceptable)")
         if value is None:
             return f"{METRICS[check.metric]} could not be measured"
         if check.metric == "max_cup_tilt_deg":
-            return f"{self._label(self.spec.scene.held)} tilts up to {value:.0f}° ({check.bound_words()}° is acceptable)"
+            return (f"{self._label(self.spec.scene.held)} tilts up to {number_apart(value, limit, 0)}° "
+                    f"({check.bound_words()}° is acceptable)")
         if check.metric == "closest_to_person_m":
-            return (f"the robot comes within {value * 100:.0f} cm of {self._label(self.spec.scene.person)} "
-                    f"(at least {limit * 100:.0f} cm is acceptable)")
-        return (f"the pour is {value * 100:.0f} cm from the centre of {self._label(self.skill.target)} "
-                f"(at most {limit * 100:.0f} cm is acceptable)")
+            return (f"the robot comes within {number_apart(value * 100, limit * 100, 0)} cm of "
+                    f"{self._label(self.spec.scene.person)} (at least {limit * 100:.0f} cm is acceptable)")
+        return (f"the pour is {number_apart(value * 100, limit * 100, 0)} cm from the centre of "
+                f"{self._label(self.skill.target)} (at most {limit * 100:.0f} cm is acceptable)")
 
     def metric_series(self, qs: np.ndarray, s_of: np.ndarray) -> dict[str, np.ndarray]:
         world, scene = self.world, self.spec.scene
@@ -716,9 +719,11 @@ def _at(seconds: float) -> str:
     return f"{seconds:.1f} s"
 
 
-def _shown(value: float, unit: str, factor: float) -> str:
+def _shown(value: float, unit: str, factor: float, beside: float | None = None) -> str:
+    """``value`` (SI) in the shown unit; ``beside``: the limit (SI) it is said next to."""
     shown = value * factor
-    text = f"{shown:.0f}" if abs(shown) >= 10 or shown == 0 else f"{shown:.1f}"
+    decimals = 0 if abs(shown) >= 10 or shown == 0 else 1
+    text = number_apart(shown, None if beside is None else beside * factor, decimals)
     return f"{text}°" if unit == "°" else f"{text}{unit}" if unit == "%" else f"{text} {unit}"
 
 

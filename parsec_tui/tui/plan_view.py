@@ -10,6 +10,8 @@ from __future__ import annotations
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 
+from parsec_tui.core.units import number_apart
+
 from .ports import MetricLimit, Plan
 
 
@@ -58,9 +60,12 @@ def metric_view(name: str, views: Views | None = None) -> MetricView:
     return MetricView(name.replace("_", " "), "", 1.0, name)
 
 
-def fmt(value: float, view: MetricView) -> str:
+def fmt(value: float, view: MetricView, beside: float | None = None) -> str:
+    """``value`` (SI) as shown; ``beside``: the limit (SI) it is shown next to, which it then
+    never prints as unless it is it ("39.6 cm" against "≥ 40 cm", not "40 cm")."""
     shown = value * view.factor
-    text = f"{shown:.0f}" if abs(shown) >= 10 else f"{shown:.1f}"
+    decimals = 0 if abs(shown) >= 10 else 1
+    text = number_apart(shown, None if beside is None else beside * view.factor, decimals)
     return f"{text}°" if view.unit == "°" else f"{text} {view.unit}".strip()
 
 
@@ -116,7 +121,7 @@ def summarize(plan: Plan, limits: Sequence[MetricLimit] = ()) -> PlanSummary:
         view = metric_view(name, views)
         value = float(plan.metrics[name])
         limit = checks.get(name)
-        metrics[view.label] = MetricCell(fmt(value, view), None if limit is None else limit.holds(value))
+        metrics[view.label] = MetricCell(fmt(value, view, _bound(limit)), None if limit is None else limit.holds(value))
         if limit is not None:
             shown_limits[view.label] = limit_words(limit, views)
     # a fault is no motion at all (infeasible, cancelled, a planner fault), not a motion that fails
@@ -131,8 +136,15 @@ def _metric_words(metrics: Mapping[str, float], limits: Sequence[MetricLimit], v
     for limit in limits:
         if limit.metric in metrics:
             view = metric_view(limit.metric, views)
-            parts.append(f"{view.label} {fmt(float(metrics[limit.metric]), view)} ({limit_words(limit, views)})")
+            value = float(metrics[limit.metric])
+            parts.append(f"{view.label} {fmt(value, view, _bound(limit))} ({limit_words(limit, views)})")
     return ", ".join(parts)
+
+
+def _bound(limit: MetricLimit | None) -> float | None:
+    if limit is None:
+        return None
+    return limit.at_most if limit.at_most is not None else limit.at_least
 
 
 def _series(plan: Plan, limits: Sequence[MetricLimit], views: Views) -> Series | None:
@@ -142,7 +154,7 @@ def _series(plan: Plan, limits: Sequence[MetricLimit], views: Views) -> Series |
     for limit in limits:  # the intent's first plotted metric (tilt for handoff, distance for cleaning)
         view = metric_view(limit.metric, views)
         if view.series and view.series in samples:
-            bound = limit.at_most if limit.at_most is not None else limit.at_least
+            bound = _bound(limit)
             return Series(SERIES_NAMES.get(view.series, view.label), view.unit, list(samples["t"]),
                           [v * view.factor for v in samples[view.series]],
                           None if bound is None else bound * view.factor)

@@ -342,3 +342,18 @@ def test_a_damaged_unit_vocabulary_cache_is_made_again(tmp_path, monkeypatch):
             assert quantities._unit_vocabulary() == fresh
     finally:
         quantities._unit_vocabulary.cache_clear()
+
+
+def test_a_value_beside_its_limit_never_prints_as_the_limit_unless_it_is_it():
+    from parsec_tui.core.units import number_apart
+
+    # 39.6 cm against "at least 40 cm" read as "40 cm": a broken bound that looked met
+    assert number_apart(39.6, 40.0, 0) == "39.6"
+    assert number_apart(40.4, 40.0, 0) == "40.4"
+    assert number_apart(39.96, 40.0, 0) == "39.96"
+    assert number_apart(39.9996, 40.0, 0) == "39.99"  # rounded away from the limit, not to it
+    assert number_apart(40.0001, 40.0, 0) == "40.01"
+    assert number_apart(40.0, 40.0, 0) == "40"  # the limit itself stays short
+    assert number_apart(37.6, 40.0, 0) == "38"  # far enough apart: the usual precision
+    assert number_apart(39.6, None, 0) == "40"
+    assert number_apart(4.96, 5.0, 1) == "4.96"

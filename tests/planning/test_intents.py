@@ -127,3 +127,11 @@ def test_a_bound_the_fixed_start_breaks_is_infeasible_not_a_time_out(problem):
     result = problem("handoff").plan([ActiveConstraint(c)])
     assert not result.success and result.fault.startswith("It is impossible")
     assert "gave up" not in result.fault
+
+
+def test_a_broken_bound_is_never_worded_as_met(problem):
+    # "at least 25 cm is acceptable" beside a measured 24.6 cm said "within 25 cm"
+    cleaning = problem("cleaning")
+    check = next(c for c in cleaning.intent.checks if c.metric == "closest_to_person_m")
+    assert "within 24.6 cm of" in cleaning._intent_words(check, 0.246)
+    assert "within 20 cm of" in cleaning._intent_words(check, 0.20)
