@@ -45,7 +45,8 @@ def add_parser(subparsers) -> None:
                    help=f"trial t uses seed SEED+t (default {DEFAULT_SEED})")
     p.add_argument("--grounding", choices=("plan", "none"), default="plan",
                    help="plan: give every dialogue the failed plan's evidence, as the TUI does "
-                        "(default; the paper's methods ignore it); none: explanation and answers only")
+                        "(default; nlp and tree-nlp order equal scores by it, tree, nlp-paper and "
+                        "tree-nlp-paper ignore it); none: explanation and answers only")
     p.add_argument("--noise", type=float, default=0.0, metavar="P",
                    help="the simulated user answers wrongly with probability P (default 0)")
     p.add_argument("--jobs", type=int, default=None,
@@ -138,7 +139,7 @@ def run(args: argparse.Namespace) -> int:
     from parsec_tui.core.methods import uses_grounding
 
     # The failed plans and the feasibility check cost minutes per scenario: only when a
-    # chosen method reads them (nlp, tree and tree-nlp never do).
+    # chosen method reads them (tree, nlp-paper and tree-nlp-paper never do).
     grounded = args.grounding == "plan" and uses_grounding(methods)
     ensure_wordnet()  # fail here with the install hint, not inside a worker
     jobs = args.jobs or default_jobs()

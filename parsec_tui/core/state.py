@@ -11,6 +11,7 @@ from typing import Protocol
 
 from parsec_tui.core.answers import polarity
 from parsec_tui.core.domain import Constraint, Domain
+from parsec_tui.core.evidence_order import evidence_order
 from parsec_tui.core.feedback import ElementScores, FeedbackScorer
 from parsec_tui.core.grounding import FAMILY_BOUND, Grounding
 from parsec_tui.core.scoring import score_tree
@@ -66,6 +67,10 @@ class DialogueState:
         else:
             self.tiebreak = [self.rng.random() for _ in tree.nodes]
         self.grounding = grounding
+        self._evidence: tuple[float, ...] | None = None
+        # Set by a method that orders equal scores by the failed run (nlp, tree-nlp), so
+        # that what a display ranks (``by_score``) is what the method asks.
+        self.evidence_ties = False
         self.lexicon = lexicon
         self.answers: dict[int, str] = {}  # node id -> answer kind
         self.pruned = [False] * len(tree.nodes)
@@ -84,9 +89,24 @@ class DialogueState:
         self.choice_questions = 0
 
     # ---------------------------------------------------------------- ordering
-    def by_score(self, nodes: Iterable[Node]) -> list[Node]:
-        """Highest score first; ties in this dialogue's shuffled order."""
-        return sorted(nodes, key=lambda n: (-self.node_scores[n.id], self.tiebreak[n.id]))
+    def by_score(self, nodes: Iterable[Node], evidence_ties: bool | None = None) -> list[Node]:
+        """Highest score first; ties in this dialogue's shuffled order (the paper's), or,
+        with ``evidence_ties`` (default: the method's ``self.evidence_ties``) and a failed
+        run to read, by what that run measured (``evidence_order``), then shuffled."""
+        if evidence_ties is None:
+            evidence_ties = self.evidence_ties
+        evidence = self.evidence() if evidence_ties else None
+        if evidence is None:
+            return sorted(nodes, key=lambda n: (-self.node_scores[n.id], self.tiebreak[n.id]))
+        return sorted(nodes, key=lambda n: (-self.node_scores[n.id], -evidence[n.id], self.tiebreak[n.id]))
+
+    def evidence(self) -> tuple[float, ...] | None:
+        """Per node, the failed run's verdicts on the leaves under it; None without a run."""
+        if self.grounding is None:
+            return None
+        if self._evidence is None:
+            self._evidence = evidence_order(self.tree, self.grounding)
+        return self._evidence
 
     def shuffled(self, nodes: Iterable[Node]) -> list[Node]:
         return sorted(nodes, key=lambda n: self.tiebreak[n.id])

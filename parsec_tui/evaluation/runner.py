@@ -236,8 +236,8 @@ def run_study(tasks: Sequence[Task], methods: Sequence[str], trials: int, seed: 
               progress: Callable[[int], None] | None = None,
               grounding: bool = False, noise: float = 0.0) -> tuple[list[ScenarioResult], RunTiming]:
     """Run everything; ``progress(n)`` is called with the dialogues just finished. With
-    ``grounding`` every dialogue gets the failed plan's evidence, as in the TUI (the
-    paper's methods ignore it). ``noise``: the simulated user's chance of a wrong answer."""
+    ``grounding`` every dialogue gets the failed plan's evidence, as in the TUI (nlp and
+    tree-nlp order equal scores by it; tree and the -paper methods ignore it). ``noise``: the simulated user's chance of a wrong answer."""
     paths = list(dict.fromkeys(t.scenario_path for t in tasks))
     units = [(i, t, k) for i, t in enumerate(tasks) for k in range(len(t.explanations))]
     per_unit = len(methods) * trials

@@ -172,7 +172,7 @@ def test_a_scenario_with_nothing_to_plan_is_evaluated_without_grounding(tmp_path
 
 
 def test_eval_plans_nothing_when_no_chosen_method_reads_the_failed_plan(corpus, tmp_path, monkeypatch, capsys):
-    """The paper's methods never read the failed plan: with the default --grounding plan,
+    """The paper's methods as written never read the failed plan: with the default --grounding plan,
     eval neither plans the skill nor runs the feasibility check, and the numbers are those
     of --grounding none."""
     from parsec_tui.evaluation import runner
@@ -184,7 +184,7 @@ def test_eval_plans_nothing_when_no_chosen_method_reads_the_failed_plan(corpus, 
     monkeypatch.setattr(runner, "failed_plan_grounding", no_planning)
     monkeypatch.setattr(feasibility, "feasibility_for", no_planning)
     common = ["eval", "handoff", "--explanations", str(corpus), "--trials", "2", "--jobs", "1",
-              "--methods", "nlp,tree,tree-nlp"]
+              "--methods", "nlp-paper,tree,tree-nlp-paper"]
     assert main([*common, "--json", str(tmp_path / "default.json")]) == 0
     assert "reads the failed plan, so nothing is planned" in capsys.readouterr().err
     assert main([*common, "--grounding", "none", "--quiet", "--json", str(tmp_path / "none.json")]) == 0

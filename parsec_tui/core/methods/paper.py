@@ -4,6 +4,12 @@
 * ``tree``     depth-first from the root with shuffled child order, no ranking;
 * ``tree-nlp`` full PARSEC: every node ranked by score, each explored with
                Algorithm 2 (AskQuestion), children ranked by score.
+
+The paper orders equal scores by a shuffled child order (Sec. IV-B); ``nlp`` and
+``tree-nlp`` here order them by the failed run's evidence when the dialogue has it
+(``core.evidence_order``: ours), then shuffled. ``nlp-paper`` and ``tree-nlp-paper``
+are the paper's methods as written, ties shuffled. ``tree`` ranks nothing, so it stays
+shuffled by definition.
 """
 
 from __future__ import annotations
@@ -44,9 +50,12 @@ def _finish(state: DialogueState, leaf: Node | None) -> Run:
 
 class NLPMethod(QueryMethod):
     name = "nlp"
-    description = "rank the leaves by score and ask them in order"
+    description = "rank the leaves by score (ties by the failed run's evidence) and ask them in order"
+    uses_grounding = True
+    evidence_ties = True  # equal scores in the order of the failed run's evidence (ours)
 
     def run(self, state: DialogueState, explanation: str) -> Run:
+        state.evidence_ties = self.evidence_ties
         for leaf in state.by_score(state.tree.leaves):
             if not state.is_open(leaf):
                 continue
@@ -69,11 +78,14 @@ class TreeMethod(QueryMethod):
 
 class TreeNLPMethod(QueryMethod):
     name = "tree-nlp"
-    description = "full PARSEC: every node ranked by the explanation, explored with AskQuestion"
+    description = ("full PARSEC: every node ranked by the explanation (ties by the failed run's "
+                   "evidence), explored with AskQuestion")
+    uses_grounding = True
+    evidence_ties = True
 
     def run(self, state: DialogueState, explanation: str) -> Run:
-        ranked = state.by_score(n for n in state.tree.nodes if n.kind != ROOT)
-        for node in ranked:
+        state.evidence_ties = self.evidence_ties
+        for node in state.by_score(n for n in state.tree.nodes if n.kind != ROOT):
             if not state.is_open(node) or node.id in state.answers:
                 continue
             leaf = yield from ask_question(state, node, state.by_score)
@@ -82,4 +94,18 @@ class TreeNLPMethod(QueryMethod):
         return None
 
 
-METHODS = (NLPMethod, TreeMethod, TreeNLPMethod)
+class PaperNLPMethod(NLPMethod):
+    name = "nlp-paper"
+    description = "nlp as the paper writes it: equal scores in shuffled order"
+    uses_grounding = False
+    evidence_ties = False
+
+
+class PaperTreeNLPMethod(TreeNLPMethod):
+    name = "tree-nlp-paper"
+    description = "tree-nlp as the paper writes it: equal scores in shuffled order"
+    uses_grounding = False
+    evidence_ties = False
+
+
+METHODS = (NLPMethod, TreeMethod, TreeNLPMethod, PaperNLPMethod, PaperTreeNLPMethod)
