@@ -171,6 +171,27 @@ def write_report(results: list[ScenarioResult], directory: str | Path, info: Run
               f"{_verdict_cell(e.h2)} | {s.anova.describe()} | {_verdict_cell(s.h1)} | {_verdict_cell(s.h2)} |")
     w("")
 
+    if any(r.family("as-written") for r in results):
+        w("### tree against tree-nlp, with ties ordered by the failed run and as the paper writes it\n")
+        w("Tukey HSD p for tree − tree-nlp in each family of three: the paper's (nlp, tree, tree-nlp; "
+          "nlp and tree-nlp order equal scores by the failed run's evidence) and the paper's methods "
+          "as written (nlp-paper, tree, tree-nlp-paper; equal scores shuffled). Combined bin.\n")
+        w("| task | tree | tree-nlp | by explanation | by skill | tree-nlp-paper | by explanation | by skill |")
+        w("|---|---|---|---|---|---|---|---|")
+        for r in results:
+            if not r.family("as-written"):
+                continue
+            cells = [_cell(r.mean_questions("tree"), 2)]
+            for family, method in (("paper", "tree-nlp"), ("as-written", "tree-nlp-paper")):
+                cells.append(_cell(r.mean_questions(method), 2))
+                for averaging in AVERAGINGS:
+                    pair = next((p for p in r.analysis("combined", averaging, family).tukey
+                                 if {p.a, p.b} == {"tree", method}), None)
+                    cells.append("–" if pair is None else
+                                 f"{format_p(pair.p)}{' (separated)' if pair.significant() else ''}")
+            w(f"| {r.scenario} | " + " | ".join(cells) + " |")
+        w("")
+
     w("### Supplementary: paired tests of the same claims\n")
     w("Every method saw the same explanations and trial seeds, so the data are paired. Tukey's HSD "
       "ignores the pairing and pools one variance over all methods, so nlp's long tail can hide a "
@@ -218,6 +239,11 @@ def write_report(results: list[ScenarioResult], directory: str | Path, info: Run
         for averaging in AVERAGINGS:
             w(f"### Tukey HSD, {AVERAGING_TITLE[averaging]} (nlp, tree, tree-nlp)\n")
             _tukey_table(w, r, averaging, "paper")
+        if r.family("as-written"):
+            for averaging in AVERAGINGS:
+                w(f"### Tukey HSD, {AVERAGING_TITLE[averaging]}, the paper's methods as written "
+                  "(nlp-paper, tree, tree-nlp-paper: equal scores shuffled)\n")
+                _tukey_table(w, r, averaging, "as-written")
         if r.has_extra_methods:
             extra = [m for m in r.family("all") if m not in r.family("paper")]
             for averaging in AVERAGINGS:

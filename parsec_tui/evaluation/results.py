@@ -24,11 +24,15 @@ from parsec_tui.evaluation.stats import (Anova, PairedTest, TukeyPair, Verdict, 
 BINS = ("low", "high", "combined")  # the paper's Fig. 4 order
 AVERAGINGS = ("by_explanation", "by_skill")
 PAPER_METHODS = ("nlp", "tree", "tree-nlp")
+# The paper's methods as it writes them, equal scores shuffled (nlp and tree-nlp order
+# them by the failed run): the same family, for comparison.
+AS_WRITTEN_METHODS = ("nlp-paper", "tree", "tree-nlp-paper")
 PAIRED_CLAIMS = (("tree-nlp", "nlp"), ("tree-nlp", "tree"), ("tree", "nlp"))  # lower, higher
 # H1/H2 are about the paper's three methods, so they are tested in a family of exactly
 # those three (adding methods to a Tukey family changes its p-values); "all" compares
-# every method that was run.
-FAMILIES = ("paper", "all")
+# every method that was run; "as-written" is the paper's family with its methods as the
+# paper writes them (only when all three were run).
+FAMILIES = ("paper", "as-written", "all")
 
 
 @dataclass
@@ -115,6 +119,8 @@ class ScenarioResult:
     def family(self, name: str) -> list[str]:
         if name == "paper":
             return [m for m in PAPER_METHODS if m in self.methods]
+        if name == "as-written":
+            return list(AS_WRITTEN_METHODS) if all(m in self.methods for m in AS_WRITTEN_METHODS) else []
         return list(self.methods)
 
     @property
@@ -223,7 +229,7 @@ def scenario_record(result: ScenarioResult) -> dict[str, Any]:
     analyses = {
         family: {bin_name: {averaging: cell(bin_name, averaging, family) for averaging in AVERAGINGS}
                  for bin_name in BINS}
-        for family in FAMILIES
+        for family in FAMILIES if family != "as-written" or result.family(family)
     }
     return {
         "scenario": result.scenario,

@@ -143,3 +143,23 @@ def test_report_shows_why_a_count_is_high(tmp_path):
     write_json([result], doc)
     row = json.loads(doc.read_text())["scenarios"][0]["methods"]["tree-nlp"]["per_explanation"][0]
     assert row["ranking"]["target"] == "upright(cup, angle)"
+
+
+def test_the_paper_as_written_is_tested_as_its_own_family(tmp_path):
+    result = synthetic_result("pouring")
+    write_json([result], tmp_path / "three.json")
+    assert "as-written" not in json.loads((tmp_path / "three.json").read_text())["scenarios"][0]["analyses"]
+    rng = np.random.default_rng(7)
+    for method, mean in (("nlp-paper", 60.0), ("tree-nlp-paper", 12.0)):
+        questions = rng.poisson(mean, size=result.methods["tree"].questions.shape).astype(float)
+        result.methods[method] = MethodTable(method, questions, np.ones_like(questions),
+                                             np.ones_like(questions, dtype=bool))
+    write_json([result], tmp_path / "five.json")
+    record = json.loads((tmp_path / "five.json").read_text())["scenarios"][0]
+    written = record["analyses"]["as-written"]["combined"]["by_skill"]
+    assert written["methods"] == ["nlp-paper", "tree", "tree-nlp-paper"] and written["anova"]["df"] == [2, 21]
+    assert record["analyses"]["paper"]["combined"]["by_skill"]["methods"] == ["nlp", "tree", "tree-nlp"]
+    text = write_report([result], tmp_path / "r", RunInfo("eval", 8, 100, 2, "1 s", {})).read_text()
+    assert "the paper's methods as written (nlp-paper, tree, tree-nlp-paper" in text
+    row = next(line for line in text.splitlines() if line.startswith("| pouring | 1"))
+    assert row.count("(separated)") >= 2  # tree 15 vs tree-nlp 5 and vs tree-nlp-paper 12, 48 values each

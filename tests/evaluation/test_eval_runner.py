@@ -186,7 +186,7 @@ def test_eval_plans_nothing_when_no_chosen_method_reads_the_failed_plan(corpus, 
     common = ["eval", "handoff", "--explanations", str(corpus), "--trials", "2", "--jobs", "1",
               "--methods", "nlp-paper,tree,tree-nlp-paper"]
     assert main([*common, "--json", str(tmp_path / "default.json")]) == 0
-    assert "reads the failed plan, so nothing is planned" in capsys.readouterr().err
+    assert "reads the failed plan, so nothing is planned" in " ".join(capsys.readouterr().err.split())
     assert main([*common, "--grounding", "none", "--quiet", "--json", str(tmp_path / "none.json")]) == 0
     default = json.loads((tmp_path / "default.json").read_text())["scenarios"][0]["methods"]
     plain = json.loads((tmp_path / "none.json").read_text())["scenarios"][0]["methods"]
