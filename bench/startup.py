@@ -164,6 +164,10 @@ def main(argv: list[str] | None = None) -> int:
         tmp = Path(tmp)
         warm_cache, data = tmp / "cache", tmp / "data"
         time_ask("keep the cup upright", warm_cache, data)  # fills the caches the warm and cold runs use
+        if "tui" in what:  # and the TUI's start cache (its planner process writes it once prefetched)
+            time_tui(warm_cache, data)
+            if not any((warm_cache / "start").glob("*.json")):
+                print("warm-up: the TUI's start cache was not written (the warm runs wait for the planner)")
         for state in states:
             for label, explanation in (ASK_EXPLANATIONS.items() if "ask" in what else ()):
                 walls, cpus = [], []

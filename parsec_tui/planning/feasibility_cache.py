@@ -78,14 +78,22 @@ def _package_version() -> str:
         return "unknown"
 
 
-def cache_key(scenario) -> str:
-    import pydrake
+def _drake_version() -> str:
+    """The installed drake's version, from its package metadata: pydrake has no
+    ``__version__`` (the key said "drake ?" for every version), and importing it to ask
+    costs 0.4 s in a process that never plans (the TUI's, reading the caches)."""
+    try:
+        return metadata.version("drake")
+    except metadata.PackageNotFoundError:  # a drake built from source, or none
+        return "unknown"
 
-    from parsec_tui.planning.planner import PLANNER_VERSION
+
+def cache_key(scenario) -> str:
+    from parsec_tui.planning.versions import PLANNER_VERSION
 
     versions = (f"feasibility v{FEASIBILITY_VERSION} planner v{PLANNER_VERSION} "
                 f"violation model v{VIOLATION_MODEL_VERSION} parsec-tui {_package_version()} "
-                f"drake {getattr(pydrake, '__version__', '?')}")
+                f"drake {_drake_version()}")
     h = hashlib.sha256(versions.encode())
     h.update(repr((MILD, THRESHOLD_RANGE, FAMILY_BOUND)).encode())
     for path in _files_for(scenario):
@@ -106,8 +114,9 @@ def cache_dir() -> Path:
     return Path(user_cache_dir("parsec-tui")) / "feasibility"
 
 
-def cache_path(scenario) -> Path:
-    return cache_dir() / f"{scenario.name}-{cache_key(scenario)}.json"
+def cache_path(scenario, key: str | None = None) -> Path:
+    """``key``: the scenario's ``cache_key`` when known (it reads the domain files: ~0.1 s)."""
+    return cache_dir() / f"{scenario.name}-{key or cache_key(scenario)}.json"
 
 
 # What one verdict in a cache file must look like: field -> accepted JSON types.
@@ -165,11 +174,11 @@ def _verdicts_from(data) -> dict[str, Verdict]:
     return out
 
 
-def load_check(scenario) -> tuple[dict[str, Verdict], bool, frozenset[str]] | None:
+def load_check(scenario, key: str | None = None) -> tuple[dict[str, Verdict], bool, frozenset[str]] | None:
     """(verdicts, complete, keys checked without a verdict) of the scenario's cached check,
     partial or complete, or None. A file of the wrong shape, or whose content does not
     match its digest, is ignored (and computed again) with one notice."""
-    path = cache_path(scenario)
+    path = cache_path(scenario, key)
     try:
         data = json.loads(path.read_text())
         table = _verdicts_from(data)
@@ -186,6 +195,19 @@ def load_check(scenario) -> tuple[dict[str, Verdict], bool, frozenset[str]] | No
         notice(f"The feasibility check cached in {path} is unusable ({exc}); I ignore it and check again.",
                once_per=str(path))
         return None
+
+
+def check_state(scenario, key: str | None = None) -> str | None:
+    """What the scenario's cached check is, for a key built on it (``tui.start_cache``):
+    "none" (no usable check), the digest of a complete one, or None for a partial one (a
+    check being made, or interrupted: what it says still changes)."""
+    found = load_check(scenario, key)
+    if found is None:
+        return "none"
+    table, complete, skipped = found
+    if not complete:
+        return None
+    return digest({k: asdict(v) for k, v in table.items()}, True, skipped)
 
 
 def load_cached(scenario) -> dict[str, Verdict] | None:

@@ -42,14 +42,13 @@ from parsec_tui.planning.constraints import (
     sample_times,
 )
 from parsec_tui.planning.spec import METRICS, CupPose, PlanningSpec, load_planning_spec
+from parsec_tui.planning.versions import PLANNER_VERSION  # declared there, without Drake
 from parsec_tui.planning.world import PlanningWorld
 
 log = logging.getLogger(__name__)
 
 ProgressCallback = Callable[[float, str], None]  # (fraction done 0..1, stage in words)
 
-# Bump when a change moves what plan() computes (the feasibility cache is keyed on it).
-PLANNER_VERSION = 3  # 2: max_distance is the gap between geometries; 3: fault texts without the session's policy (cached previews kept the old wording)
 
 
 @dataclass
@@ -75,6 +74,7 @@ class PlanResult:
     # one per violation: seconds from the start at which it is worst (None: no one moment),
     # already said in its words ("at 2.1 s the cup came within 1 cm of the laptop")
     moments: list[float | None] = field(default_factory=list)
+    timed_out: bool = False  # the planner ran out of time (skill.timeout_s): says how busy the machine was
 
     def to_json(self) -> dict[str, Any]:
         return {
@@ -342,9 +342,11 @@ class PlanningProblem:
                 if stop_reason == ["timeout"]:
                     costs = any(a.mode == "cost" for a in active)
                     advice = "making a cost a bound" if costs else "removing one"
-                    return self._failed(keys, f"The planner gave up after {self.timeout_s:g} s. "
-                                              f"Try a looser value, or {advice}.",
-                                        time.perf_counter() - start)
+                    gave_up = self._failed(keys, f"The planner gave up after {self.timeout_s:g} s. "
+                                                 f"Try a looser value, or {advice}.",
+                                           time.perf_counter() - start)
+                    gave_up.timed_out = True
+                    return gave_up
                 raise
             solve_seconds = time.perf_counter() - start
             solve_cpu = self.clock() - cpu_start
@@ -360,6 +362,7 @@ class PlanningProblem:
             plan.success = plan.solver_success and plan.success
             if solve_cpu > self.timeout_s:
                 plan.success = False
+                plan.timed_out = True
                 plan.fault = (f"The planner took {solve_cpu:.1f} s, more than the {self.timeout_s:g} s "
                               f"allowed. Try fewer constraints, a looser value, or making one a cost.")
             elif not plan.solver_success:

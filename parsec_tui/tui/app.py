@@ -39,15 +39,25 @@ log = logging.getLogger(__name__)
 
 
 def real_scorer(scenario: Scenario) -> FeedbackScorer:
-    """The WordNet scorer, loaded now (in the loader thread), and the quantity reader warmed up
-    (pint and quantulum3 load on first use, seconds)."""
+    """The WordNet scorer, loaded now (in the loader thread)."""
     from parsec_tui.core.feedback import FeedbackScorer
-    from parsec_tui.core.quantities import parse_quantity
 
     scorer = FeedbackScorer(scenario.domain)
     scorer.score("the cup")
-    parse_quantity("30 cm", "distance")
     return scorer
+
+
+def warm_quantities() -> None:
+    """Load the quantity reader (pint and quantulum3 load on first use: ~1 CPU second) once
+    the first turn is on screen, while the person reads it: an explanation without a number
+    never needs it, and loading it before (it holds the GIL) made that first question wait
+    for it; one with a number loads it then."""
+    try:
+        from parsec_tui.core.quantities import parse_quantity
+
+        parse_quantity("30 cm", "distance")
+    except Exception as exc:  # only a warm-up: the first explanation with a number loads it then
+        log.warning("quantity reader warm-up failed: %s", exc)
 
 
 class ParsecApp(App[int]):
@@ -82,7 +92,8 @@ class ParsecApp(App[int]):
     def get_default_screen(self) -> RepairScreen:
         return RepairScreen(self.scenario_path, method=self.method, seed=self.seed,
                             planner_factory=self.planner_factory, scorer_factory=self.scorer_factory,
-                            data_dir=self.data_dir, lexicon=self.lexicon)
+                            data_dir=self.data_dir, lexicon=self.lexicon,
+                            after_first_turn=warm_quantities if self.scorer_factory is real_scorer else None)
 
     @property
     def repair(self) -> RepairScreen:

@@ -23,6 +23,11 @@ holds the trajectory), and the feasibility check. Plans come back as ``PlanRecor
   baseline) and gets it at once: the same calls with the same arguments, answered earlier,
   so the questions are the ones ``ask`` and ``run`` ask. ``EarlyPlanner`` starts the child
   with the app, before the scenario is even loaded in the TUI's process.
+- Start cache: the child keeps what it prefetched on disk (``start_cache``), and the next
+  start of the same scenario (same data, versions and feasibility check) answers those
+  first calls from that file in this process, before the child is even up: the first
+  question never waits for pydrake. The child still makes the plan, under the same
+  number (``PREFETCHED_PLAN``), for everything the file does not answer.
 
 Plans made by a child that was since restarted are gone with it: their evidence then
 answers "unknown" (None), which the dialogue treats as no evidence.
@@ -35,6 +40,7 @@ the TUI needs an ``if __name__ == "__main__":`` guard (the console script and
 
 from __future__ import annotations
 
+import dataclasses
 import logging
 import multiprocessing
 import os
@@ -63,6 +69,8 @@ if TYPE_CHECKING:
     from parsec_tui.planning.planner import PlanResult
     from parsec_tui.scenario import Scenario
 
+    from .start_cache import StartEvidence
+
     Plan = PlanResult | PlanRecord  # what a child's planner returns
 
 log = logging.getLogger(__name__)
@@ -82,6 +90,10 @@ HEARTBEAT_S = 0.5
 HANG_AFTER_S = 60.0  # no word from the child for this long (not even a heartbeat): it is stuck
 START_GRACE_S = 300.0  # the same while a new child starts (a python and pydrake on a loaded machine)
 CHILD_NICE = 5  # the person's keys come before the planner's sums (2 cores, shared)
+# Where a child keeps what it prefetched: its first plan and its first evidence (the start
+# cache's plan and evidence refer to them before the child has made them).
+PREFETCHED_PLAN = 1
+PREFETCHED_GROUNDING = 1
 
 
 def tracker_running() -> None:
@@ -162,6 +174,9 @@ class ProcessPlanner:
         self._requests = 0
         self._closed = False
         self._notices: list[str] = []  # what the child said the person should hear of, not handed out yet
+        self._start: StartEvidence | None = None  # the start cache's answers for the first child's first calls
+        self._start_looked = False
+        self._start_given = False  # its evidence was handed out (once; then the child answers)
         self._spawn()  # starts now: pydrake loads while the person reads the first screen
 
     @classmethod
@@ -312,9 +327,41 @@ class ProcessPlanner:
                 value.trajectory = PlanHandle(value.trajectory.plan_id, self._generation)
             return value
 
+    # ------------------------------------------------------------------ the start cache
+    def _started(self) -> StartEvidence | None:
+        """The start cache's plan and evidence for the first child's prefetch, looked up once
+        (at the session's first plan); None when there is none for the data as it is now, or
+        the child will not make the same (no prefetch, a restarted child, a check to be made)."""
+        if self._start_looked:
+            return self._start
+        self._start_looked = True
+        if not self.prefetch or self._generation != 1 or self._unavailable is not None or self._closed:
+            return None
+        if getattr(self.scenario, "doc", None) is None:  # only its path is known: no key without its data
+            return None
+        checks_on = self.checks is not None and not any(os.environ.get(name) for name in NO_FEASIBILITY_ENV)
+        try:
+            from . import start_cache
+
+            if checks_on and self.checks.running():
+                return None  # a check is being made: the evidence changes as it grows
+            self._start = start_cache.load(self.scenario, live=True, checks=checks_on)
+        except Exception as exc:  # the cache only saves time: without it the child answers
+            record(log, "start cache", exc, logging.WARNING)
+            self._start = None
+        return self._start
+
+    def _started_handle(self) -> PlanHandle:
+        return PlanHandle(PREFETCHED_PLAN, 1)
+
     # ------------------------------------------------------------------ ports.Planner
     def plan(self, active: Sequence[ActiveConstraint], *, progress: Progress | None = None,
              cancelled: Cancelled | None = None, seed_from_last: bool = True, remember: bool = True) -> PlanRecord:
+        if not active and not seed_from_last and remember and not self._start_looked:
+            started = self._started()  # the session's first plan: the trained skill, as prefetched
+            if started is not None:
+                return dataclasses.replace(started.plan, trajectory=self._started_handle())
+        self._start_looked = True  # another plan first: the child's prefetch is no longer what the file says
         value = self._ask("plan", list(active), seed_from_last, remember, cancelled=cancelled, progress=progress)
         if isinstance(value, PlanRecord):
             return value
@@ -336,6 +383,14 @@ class ProcessPlanner:
         if handle is None or handle.generation != self._generation:
             return None
         running = running or (self.checks is not None and self.checks.running())  # read as it grows
+        started = self._start
+        if (started is not None and not self._start_given and handle == self._started_handle()
+                and handle.generation == self._generation and not compute and live and not running):
+            self._start_given = True  # answered once, as the child would have (then it is the child's)
+            grounding = RemoteGrounding(self, PREFETCHED_GROUNDING, handle.generation, started.has_check)
+            grounding.know(started.answers)
+            grounding.settled = True
+            return grounding
         value = self._ask("feasibility", handle.plan_id, compute, live, running, on_event=on_compute)
         if not isinstance(value, tuple):
             return None
@@ -345,10 +400,17 @@ class ProcessPlanner:
         return grounding
 
     def limits(self) -> tuple[MetricLimit, ...]:
-        return self._ready.limits if self._ready is not None else ()
+        if self._ready is not None:
+            return self._ready.limits
+        return self._start.limits if self._start is not None else ()
 
     def take_notices(self) -> list[str]:
+        """The child's notices and this process's own (the caches it read: a damaged file)."""
         out, self._notices = self._notices, []
+        for name in ("parsec_tui.planning.feasibility_cache", "parsec_tui.tui.start_cache"):
+            module = sys.modules.get(name)  # not loaded here: nothing to say
+            if module is not None:
+                out += [text for text in module.take_notices() if text not in out]
         return out
 
     def close(self) -> None:
@@ -433,6 +495,7 @@ class RemoteGrounding:
         self._answers: dict[tuple[str, str, tuple[tuple[str, float], ...]], object] = {}
         self.asked = 0  # questions that went to the child (the rest were known)
         self.known_ahead = 0  # answers that came with the evidence
+        self.settled = False  # known to have no check being made (the start cache's): a focus tells nothing
 
     def know(self, answers: Sequence[Answered]) -> None:
         """Settled answers the child sent with the evidence (the prefetched table)."""
@@ -482,7 +545,8 @@ class RemoteGrounding:
 
     def focus(self, constraints: list[Constraint]) -> None:
         """The candidates the dialogue looks at, best first (a running check plans them next)."""
-        self.planner.tell_focus(self.generation, self.grounding_id, list(constraints))
+        if not self.settled:  # else no check reads it, and the child need not be asked (nor waited for)
+            self.planner.tell_focus(self.generation, self.grounding_id, list(constraints))
 
 
 # ---------------------------------------------------------------------- the child's side
@@ -508,12 +572,42 @@ class Planning(Protocol):
 # The planner, the intent's limits, is the check cached, and the candidates a dialogue asks
 # about (the scenario tree's leaves: what the prefetched table answers for).
 Built = tuple[Planning, tuple[MetricLimit, ...], bool, Sequence["Constraint"]]
+# What a prefetch made: the trained skill's plan, does its evidence carry the check, the
+# table of answers, are they settled (no check being made).
+Prefetched = tuple["Plan", bool, list[Answered], bool]
 
 
 def serve(conn: Connection, scenario_path: str, log_level: str = "info", prefetch: Prefetch | None = None) -> None:
     """The child's main: build the scenario's problem once, then answer requests until the pipe closes."""
     quiet_child(log_level)
-    Child(conn).run(lambda: build_real(scenario_path), prefetch)
+    Child(conn).run(lambda: build_real(scenario_path), prefetch, keep=keep_start)
+
+
+def keep_start(planner: Planning, limits: tuple[MetricLimit, ...], live: bool,
+               make: Callable[[], Prefetched | None]) -> None:
+    """Prefetch with ``make`` and keep what it made in the start cache, when it is what the
+    next start will ask for: settled (no check being made), a plan that did not run out of
+    time, and the key the same before and after (a check that completed meanwhile changes it)."""
+    from . import start_cache
+
+    scenario = getattr(planner, "scenario", None)
+    try:
+        before = start_cache.key(scenario, live) if scenario is not None else None
+    except Exception as exc:  # the cache only saves time
+        record(log, "start cache key", exc, logging.WARNING)
+        before = None
+    made = make()
+    if before is None or made is None:
+        return
+    baseline, has_check, answers, settled = made
+    if not settled or baseline.trajectory is None or getattr(baseline, "timed_out", False):
+        return
+    try:
+        if start_cache.key(scenario, live) == before:
+            start_cache.store(scenario, before, start_cache.StartEvidence(
+                record_of(baseline, None), tuple(limits), has_check, tuple(answers)))
+    except Exception as exc:  # the cache only saves time: the next start waits for the planner
+        record(log, "start cache", exc, logging.WARNING)
 
 
 def build_real(scenario_path: str) -> Built:
@@ -584,7 +678,11 @@ class Child:
         except (EOFError, OSError):
             self.requests.put(None)
 
-    def run(self, build: Callable[[], Built], prefetch: Prefetch | None = None) -> None:
+    def run(self, build: Callable[[], Built], prefetch: Prefetch | None = None,
+            keep: Callable[[Planning, tuple[MetricLimit, ...], bool, Callable[[], Prefetched | None]], None]
+            | None = None) -> None:
+        """``keep(planner, limits, live, make)``: prefetches with ``make`` and keeps what it made
+        (``keep_start``: the start cache; only the real planner's child keeps it)."""
         try:
             planner, limits, cached, candidates = build()
         except ImportError as exc:
@@ -598,8 +696,14 @@ class Child:
         self.send(("ready", ChildReady(limits, cached)))
         server = Server(planner, self)
         if prefetch is not None:
+            def make() -> Prefetched | None:
+                return server.prefetch(candidates, running=prefetch.checks and not cached, live=prefetch.live)
+
             try:
-                server.prefetch(candidates, running=prefetch.checks and not cached, live=prefetch.live)
+                if keep is not None:
+                    keep(planner, limits, prefetch.live, make)
+                else:
+                    make()
             except Exception as exc:  # nothing made ahead: each request is answered when it comes
                 record(log, "planner process prefetch", exc, logging.WARNING)
         server.loop()
@@ -617,21 +721,25 @@ class Server:
         # (plan id, compute, live, running) -> (grounding id, has a check, answers): prefetched evidence
         self.evidence: dict[tuple[int, bool, bool, bool], tuple[int, bool, list[Answered]]] = {}
 
-    def prefetch(self, candidates: Sequence[Constraint], *, running: bool, live: bool) -> None:
+    def prefetch(self, candidates: Sequence[Constraint], *, running: bool, live: bool) -> Prefetched | None:
         """Plan the trained skill and make its evidence as ``RepairSession`` will ask for them
-        (``start``: no constraint, from scratch; then ``with_feasibility(compute=False)``)."""
+        (``start``: no constraint, from scratch; then ``with_feasibility(compute=False)``),
+        kept as ``PREFETCHED_PLAN`` and ``PREFETCHED_GROUNDING``. What was made, or None."""
+        assert not self.plans and not self.groundings, "prefetch comes first"
         baseline = self.planner.plan([], seed_from_last=False)
         self.baseline = baseline
-        plan_id = len(self.plans) + 1
-        self.plans[plan_id] = baseline
+        self.plans[PREFETCHED_PLAN] = baseline
         if baseline.trajectory is None:
-            return
+            return None
         grounding = self.planner.with_feasibility(baseline, compute=False, live=live, running=running)
         grounding_id = self._keep(grounding)
         if grounding_id is None:
-            return
-        self.evidence[(plan_id, False, live, running)] = (grounding_id, bool(getattr(grounding, "feasibility", None)),
-                                                          table(grounding, candidates))
+            return None
+        assert grounding_id == PREFETCHED_GROUNDING
+        has_check = bool(getattr(grounding, "feasibility", None))
+        answers = table(grounding, candidates)
+        self.evidence[(PREFETCHED_PLAN, False, live, running)] = (grounding_id, has_check, answers)
+        return baseline, has_check, answers, getattr(grounding, "check", None) is None
 
     def loop(self) -> None:
         while True:
@@ -739,4 +847,5 @@ def record_of(plan: Plan, handle: PlanHandle | None) -> PlanRecord:
                       constraint_violations=plan.constraint_violations, trajectory=handle,
                       metric_views=dict(getattr(plan, "metric_views", None) or {}),
                       clearance=getattr(plan, "clearance", None),
-                      moments=list(getattr(plan, "moments", None) or []))
+                      moments=list(getattr(plan, "moments", None) or []),
+                      timed_out=bool(getattr(plan, "timed_out", False)))

@@ -65,6 +65,7 @@ class PlanRecord:
     metric_views: dict[str, tuple[str, str, float, str | None]] = field(default_factory=dict)  # see plan_view
     moments: list[float | None] = field(default_factory=list)  # see PlanResult.moments
     clearance: float | None = None  # see PlanResult.clearance
+    timed_out: bool = False  # see PlanResult.timed_out
 
     @classmethod
     def failed(cls, active: Sequence[ActiveConstraint], fault: str) -> PlanRecord:

@@ -225,10 +225,12 @@ def test_the_evidence_in_the_planner_process_answers_all_the_session_asks():
 
 
 @pytest.mark.slow
-def test_the_prefetched_plan_and_evidence_give_the_questions_run_asks():
+def test_the_prefetched_plan_and_evidence_give_the_questions_run_asks(tmp_path, monkeypatch):
     """The TUI's planner process plans the trained skill and makes its evidence before it is
     asked; the session's dialogues then ask exactly what ``run`` (the planner in its own
-    process, nothing made ahead) asks, and the prefetched answers spare most trips to the child."""
+    process, nothing made ahead) asks, and the prefetched answers spare most trips to the child.
+    The next start answers the same from the start cache the first one left (no check cached)."""
+    monkeypatch.setenv("PARSEC_CACHE_DIR", str(tmp_path / "cache"))  # the child inherits it
     from parsec_tui.planning.scenario_planner import ScenarioPlanner
     from parsec_tui.scenario import load_scenario
     from parsec_tui.session.repair import RepairSession, SimulatedResponder, drive
@@ -247,11 +249,14 @@ def test_the_prefetched_plan_and_evidence_give_the_questions_run_asks():
     for explanation in ("keep the cup within 20 degrees of upright", "that was bad"):  # a value; the choice question
         in_process.problem.forget_last_good()
         expected, _ = questions(in_process, explanation)
-        planner = ProcessPlanner(scenario, prefetch=True)
-        try:
-            asked, session = questions(planner, explanation)
-            evidence = session._evidence["feasibility"]
-        finally:
-            planner.close()
-        assert expected and asked == expected, explanation
-        assert evidence.known_ahead > 4 * evidence.asked, (evidence.known_ahead, evidence.asked)  # most came ahead
+        for start in ("first", "next"):
+            planner = ProcessPlanner(scenario, prefetch=True)
+            try:
+                asked, session = questions(planner, explanation)
+                evidence = session._evidence["feasibility"]
+            finally:
+                planner.close()
+            assert expected and asked == expected, (explanation, start)
+            assert evidence.known_ahead > 4 * evidence.asked, (evidence.known_ahead, evidence.asked)  # most came ahead
+            if start == "next":  # from the file the first start's child left
+                assert evidence.settled and planner._start_given, explanation

@@ -105,8 +105,12 @@ class RepairScreen(Screen[None]):
 
     def __init__(self, scenario_path: str | Path, *, method: str = DEFAULT_METHOD, seed: int | None = 0,
                  planner_factory: PlannerFactory, scorer_factory: ScorerFactory,
-                 data_dir: Path | None = None, lexicon: Lexicon | None = None) -> None:
+                 data_dir: Path | None = None, lexicon: Lexicon | None = None,
+                 after_first_turn: Callable[[], None] | None = None) -> None:
+        """``after_first_turn``: run on the loader thread once the first turn is shown (a
+        warm-up the first question should not wait for)."""
         super().__init__()
+        self.after_first_turn = after_first_turn
         self.scenario_path = Path(scenario_path)
         self.method = method
         self.seed = seed
@@ -513,6 +517,7 @@ class RepairScreen(Screen[None]):
     def on_turned(self, message: Turned) -> None:
         if self.session is None or self.scenario is None:
             return
+        self.call_after_refresh(self._warm_up)
         self.show_notices()
         turn = message.turn
         if isinstance(turn, Reason):  # "why?": the reason, and the question (if any) stays open
@@ -547,6 +552,11 @@ class RepairScreen(Screen[None]):
             self.say("robot", f"Got it: I will {' and '.join(self.words(i) for i in turn.added)}. Planning again…")
         self.phase = "planning"
         self._replan()
+
+    def _warm_up(self) -> None:
+        warm, self.after_first_turn = self.after_first_turn, None
+        if warm is not None and self.loader is not None:
+            self.loader.submit("warm-up", lambda cancelled: warm())
 
     def _show_question(self, question: Question) -> None:
         self.question = question
