@@ -1,9 +1,21 @@
-"""Feasibility-check benchmark: ``python -m bench.feasibility_bench [SCENARIO ...] [--jobs N] [--json FILE]``.
+"""Feasibility-check benchmark:
+``python -m bench.feasibility_bench [SCENARIO ...] [--jobs N] [--ways check,tui-alone,tui] [--json FILE]``.
 
-For each scenario, the check is run from nothing (an empty cache dir of its own) the way
-the TUI runs it when a scenario opens (``parsec-tui feasibility``: worker processes,
-likeliest candidates first, the partial table written as it grows), and this measures,
-from the start:
+For each scenario, the check is run from nothing (an empty cache dir of its own), in up
+to three ways, one after the other in the same run:
+
+- ``check``: ``feasibility.run_check`` in this process (what ``parsec-tui feasibility``
+  and eval do: worker processes, likeliest candidates first, the partial table written
+  as it grows);
+- ``tui-alone``: as the TUI opens a scenario: its planner process starts
+  (``ProcessPlanner``, prefetching) and, once it is up, starts ``parsec-tui
+  feasibility`` in a separate niced process; the planner process only waits (the TUI
+  before its planner process helped);
+- ``tui``: the same, and the TUI's planner process, loaded already, checks the likeliest
+  candidates between its requests (``feasibility.CheckHelper``; its verdicts are read
+  with the check's, and the check takes them instead of planning them).
+
+and this measures, from the start (the scenario opening, for the tui ways):
 
 - first verdict: the first verdict readable from the cache (what a dialogue can use);
 - first useful: every intended constraint's verdict readable (the one the person means,
@@ -11,7 +23,8 @@ from the start:
 - whole: every candidate checked;
 - idle estimate: the parent's CPU time plus the workers' CPU time spread over the cores
   (what "whole" would be on this machine idle; CPU seconds stretch less under load than
-  wall seconds, but do stretch: caches are shared).
+  wall seconds, but do stretch: caches are shared); for the tui ways, every process's CPU
+  time over the cores.
 
 Targets (issue 14.4): first useful <= 5 s, whole <= 30 s, on this machine idle. The load
 average is printed with every number: on a shared, loaded machine the times stretch.
@@ -80,29 +93,92 @@ def measure(name: str, jobs: int) -> dict:
             "load_before": round(load_before, 2), "load_after": round(os.getloadavg()[0], 2)}
 
 
+def measure_tui(name: str, help_check: bool) -> dict:
+    """The check as the TUI starts it (see the module docstring), with or without its
+    planner process helping."""
+    from parsec_tui.planning import feasibility_cache
+    from parsec_tui.tui.planner_process import ProcessPlanner
+    from parsec_tui.tui.planners import FeasibilityChecks
+
+    scenario = load_scenario(name)
+    intended = {c.key for c in scenario.intended}
+    folder = tempfile.mkdtemp(prefix="parsec-feasibility-bench-")
+    os.environ["PARSEC_CACHE_DIR"] = folder
+    os.environ.pop("PARSEC_NO_FEASIBILITY", None)
+    load_before = os.getloadavg()[0]
+    children_before = resource.getrusage(resource.RUSAGE_CHILDREN)
+    self_before = time.process_time()
+    seen: dict[str, float] = {}
+    checks = FeasibilityChecks()
+    started = time.perf_counter()
+    planner = ProcessPlanner(scenario, checks=checks, prefetch=True, help_check=help_check)
+    try:
+        planner.plan([], seed_from_last=False)  # the session's first plan: the check starts once the child is up
+        candidates = 0
+        while time.perf_counter() - started < 3600:
+            found = feasibility_cache.load_check(scenario)
+            table = {**feasibility_cache.load_helped(scenario), **(found[0] if found else {})}
+            now = time.perf_counter() - started
+            if table:
+                seen.setdefault("first verdict", now)
+                if intended and all(k in table for k in intended):
+                    seen.setdefault("first useful", now)
+            if found is not None and found[1]:
+                candidates = len(found[0])
+                seen["whole"] = now
+                break
+            if not checks.running() and found is None:
+                raise RuntimeError("the feasibility check process ended without a check")
+            time.sleep(0.05)
+    finally:
+        planner.close()
+        checks.stop()
+        for process in checks._processes:
+            process.wait()
+    children = resource.getrusage(resource.RUSAGE_CHILDREN)
+    cpu = (children.ru_utime - children_before.ru_utime) + (children.ru_stime - children_before.ru_stime)
+    cpu += time.process_time() - self_before
+    return {"scenario": name, "way": "tui" if help_check else "tui-alone", "candidates": candidates,
+            "first_verdict_s": seen.get("first verdict"), "first_useful_s": seen.get("first useful"),
+            "whole_s": seen.get("whole"), "cpu_s": round(cpu, 2),
+            "whole_idle_estimate_s": round(cpu / (os.cpu_count() or 1), 1),
+            "load_before": round(load_before, 2), "load_after": round(os.getloadavg()[0], 2)}
+
+
 def main(argv=None) -> int:
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     p.add_argument("scenarios", nargs="*", default=list(SCENARIOS))
     p.add_argument("--jobs", type=int, default=max(1, min(os.cpu_count() or 1, 4)))
+    p.add_argument("--ways", default="check",
+                   help="check, tui-alone, tui (comma-separated, run in this order; see above)")
     p.add_argument("--json", metavar="FILE")
     args = p.parse_args(argv)
+    ways = [w.strip() for w in args.ways.split(",") if w.strip()]
+    if not set(ways) <= {"check", "tui-alone", "tui"}:
+        p.error("--ways takes check, tui-alone and tui")
     rows = []
-    print(f"{'scenario':14} {'cands':>5} {'first':>7} {'useful':>7} {'whole':>7} {'idle est':>8}  load   "
-          f"({args.jobs} workers, {os.cpu_count()} cores)")
+    print(f"{'scenario':14} {'way':9} {'cands':>5} {'first':>7} {'useful':>7} {'whole':>7} {'idle est':>8}  load   "
+          f"({args.jobs} workers for check; the TUI's default for the tui ways; {os.cpu_count()} cores)")
     for name in args.scenarios:
-        row = measure(name, args.jobs)
-        rows.append(row)
-        fmt = lambda v: "   n/a" if v is None else f"{v:6.1f}s"  # noqa: E731
-        print(f"{name:14} {row['candidates']:5d} {fmt(row['first_verdict_s'])} {fmt(row['first_useful_s'])} "
-              f"{fmt(row['whole_s'])} {row['whole_idle_estimate_s']:7.1f}s  "
-              f"{row['load_before']:.1f}->{row['load_after']:.1f}", flush=True)
-    useful = [r["first_useful_s"] for r in rows if r["first_useful_s"] is not None]
-    wholes = [r["whole_s"] for r in rows]
-    if useful:
-        print(f"first useful: median {statistics.median(useful):.1f} s, worst {max(useful):.1f} s "
-              f"(target <= {TARGET_FIRST_USEFUL_S:g} s idle)")
-    print(f"whole check: median {statistics.median(wholes):.1f} s, worst {max(wholes):.1f} s "
-          f"(target <= {TARGET_WHOLE_S:g} s idle)")
+        for way in ways:
+            row = measure(name, args.jobs) if way == "check" else measure_tui(name, help_check=way == "tui")
+            row.setdefault("way", way)
+            rows.append(row)
+            fmt = lambda v: "   n/a" if v is None else f"{v:6.1f}s"  # noqa: E731
+            print(f"{name:14} {way:9} {row['candidates']:5d} {fmt(row['first_verdict_s'])} "
+                  f"{fmt(row['first_useful_s'])} {fmt(row['whole_s'])} {row['whole_idle_estimate_s']:7.1f}s  "
+                  f"{row['load_before']:.1f}->{row['load_after']:.1f}", flush=True)
+    for way in ways:
+        mine = [r for r in rows if r["way"] == way]
+        useful = [r["first_useful_s"] for r in mine if r["first_useful_s"] is not None]
+        wholes = [r["whole_s"] for r in mine if r["whole_s"] is not None]
+        if useful:
+            print(f"{way}: first useful median {statistics.median(useful):.1f} s, worst {max(useful):.1f} s "
+                  f"(target <= {TARGET_FIRST_USEFUL_S:g} s idle)")
+        if wholes:
+            print(f"{way}: whole check median {statistics.median(wholes):.1f} s, worst {max(wholes):.1f} s "
+                  f"(target <= {TARGET_WHOLE_S:g} s idle)")
+    print("Wall seconds stretch with the load shown; the targets are for this machine idle.")
     if args.json:
         with open(args.json, "w") as f:
             json.dump(rows, f, indent=1)

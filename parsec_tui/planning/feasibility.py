@@ -19,6 +19,7 @@ that it never blocks a UI.
 
 from __future__ import annotations
 
+import contextlib
 import logging
 import math
 import time
@@ -29,7 +30,7 @@ from parsec_tui.core.grounding import THRESHOLD_RANGE, violation_probability
 from parsec_tui.core.domain import ActiveConstraint
 from parsec_tui.planning.feasibility_cache import MILD, Verdict, load_cached, save
 from parsec_tui.logs import record
-from parsec_tui.planning.grounding import grounding_of, own_violations, planned_key
+from parsec_tui.planning.grounding import PlanGrounding, grounding_of, own_violations, planned_key
 
 log = logging.getLogger(__name__)
 
@@ -71,10 +72,10 @@ def candidates(tree, grounding, domain) -> list:
     return [model.constraints[j] for j in order if verdicts[j] is None or verdicts[j] > 0.0]
 
 
-def check_one(problem, grounding, domain, c) -> Verdict | None:
+def check_one(problem, grounding, domain, c, cancelled=None) -> Verdict | None:
     """Plan ``c`` alone from scratch (never from another candidate's plan, and never
     remembered as the problem's last good plan); None when it cannot be encoded or has
-    no limit to plan with."""
+    no limit to plan with, or when ``cancelled()`` stopped it (no verdict: planned again later)."""
     started = time.perf_counter()
     try:
         model = problem.model(c)
@@ -86,17 +87,23 @@ def check_one(problem, grounding, domain, c) -> Verdict | None:
     if planned is None:
         return None
     failed = getattr(grounding, "failed", None)
-    result = problem.plan([ActiveConstraint(planned)], seed_from_last=False, remember=False)
+    result = problem.plan([ActiveConstraint(planned)], seed_from_last=False, remember=False, cancelled=cancelled)
+    if cancelled is not None and cancelled():
+        return None
     if result.solver_success and own_violations(result, failed):
         # Solved, but the motion breaks a bound between the sampled times: the samples were
         # too sparse, which says nothing of the limit (a stricter one may well plan), so
         # plan once more with twice the samples before calling it infeasible.
         result = problem.plan([ActiveConstraint(planned)], samples=2 * problem.skill.constraint_samples,
-                              seed_from_last=False, remember=False)
+                              seed_from_last=False, remember=False, cancelled=cancelled)
+        if cancelled is not None and cancelled():
+            return None
     after = None
     if result.trajectory is not None and result.solver_success:
         try:
-            after = grounding_of(problem, result).measured(planned)
+            # one measurement: each distance queried, not every pair tabulated (the same
+            # numbers; the table cost half of each candidate's time)
+            after = PlanGrounding(problem, result, tabulate=False).measured(planned)
         except Exception as exc:  # noqa: BLE001 - no measurement after is no evidence either
             record(log, f"feasibility: {c.key} not measurable after planning", exc)
             after = None
@@ -118,6 +125,52 @@ def check(problem, baseline, tree, domain, progress=None, only: set[str] | None 
         if progress:
             progress(i + 1, len(todo))
     return out
+
+
+class CheckHelper:
+    """A planner that is loaded already (the TUI's planner process, with the trained plan
+    made) checks candidates of a check another process is making, one at a time between
+    its other work: the dialogue's focus first, then the likeliest. That check process
+    starts seconds later (a fresh interpreter, pydrake, the problem, the baseline, the
+    order), so the first verdicts the dialogue needs come from here. Each verdict is
+    ``check_one``'s, on the same problem and failed plan, so it is the one the check
+    would make; it goes to the helper file (``feasibility_cache.save_helped``), which the
+    check takes instead of planning it and the running check's readers merge."""
+
+    def __init__(self, problem, baseline, scenario):
+        self.problem = problem
+        self.scenario = scenario
+        self.grounding = grounding_of(problem, baseline)
+        self.table: dict[str, Verdict] = {}
+        self._order: list | None = None
+        self._tried: set[str] = set()
+
+    def step(self, cancelled=None) -> bool:
+        """Check one more candidate (unless ``cancelled()`` stops it: it is tried again);
+        False when none is left to check here (all done, or the check is complete)."""
+        from parsec_tui.planning.feasibility_cache import load_check, read_focus, save_helped
+
+        if self.grounding is None:
+            return False
+        if self._order is None:
+            self._order = candidates(_tree(self.scenario), self.grounding, self.scenario.domain)
+        found = load_check(self.scenario)
+        if found is not None and found[1]:
+            return False
+        done = set(found[0]) | set(found[2]) if found is not None else set()
+        by_key = {c.key: c for c in self._order}
+        key = next_candidate(list(by_key), read_focus(self.scenario), done | self._tried | set(self.table))
+        if key is None:
+            return False
+        self._tried.add(key)
+        verdict = check_one(self.problem, self.grounding, self.scenario.domain, by_key[key], cancelled=cancelled)
+        if cancelled is not None and cancelled():
+            self._tried.discard(key)  # stopped for other work: tried again later
+            return True
+        if verdict is not None:
+            self.table[key] = verdict
+            save_helped(self.scenario, self.table)
+        return True
 
 
 def _worker(path: str, conn) -> None:
@@ -177,7 +230,7 @@ def run_check(scenario, jobs: int = 2, problem=None, baseline=None, progress=Non
     import multiprocessing
     from multiprocessing.connection import wait
 
-    from parsec_tui.planning.feasibility_cache import load_check, read_focus, save
+    from parsec_tui.planning.feasibility_cache import helped_path, load_check, load_helped, read_focus, save
 
     from parsec_tui.planning.planner import PlanningProblem
 
@@ -205,7 +258,13 @@ def run_check(scenario, jobs: int = 2, problem=None, baseline=None, progress=Non
         alive = {conn: process for process, conn in workers}
         last_save = time.perf_counter()
 
+        wanted = set(order)
+
         def next_key():
+            for key, verdict in load_helped(scenario).items():  # a loaded planner checked these meanwhile
+                if key in wanted and key not in done:
+                    table[key] = verdict
+                    done.add(key)
             return next_candidate(order, read_focus(scenario), done | set(busy.values()))
 
         while alive:
@@ -239,9 +298,13 @@ def run_check(scenario, jobs: int = 2, problem=None, baseline=None, progress=Non
             if time.perf_counter() - last_save >= save_every_s:
                 save(scenario, _ordered(table, order), complete=False, skipped=skipped)
                 last_save = time.perf_counter()
+        next_key()  # the helper's last verdicts too
         complete = all(k in done for k in order)
         table = _ordered(table, order)
         save(scenario, table, complete=complete, skipped=skipped)
+        if complete:  # the check holds them now
+            with contextlib.suppress(OSError):
+                helped_path(scenario).unlink(missing_ok=True)
         return table
     finally:
         for process, conn in workers:

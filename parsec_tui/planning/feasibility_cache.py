@@ -241,6 +241,42 @@ def read_focus(scenario) -> tuple[str, ...]:
     return tuple(k for k in keys if isinstance(k, str)) if isinstance(keys, list) else ()
 
 
+def helped_path(scenario, key: str | None = None) -> Path:
+    return cache_path(scenario, key).with_suffix(".helped.json")
+
+
+def save_helped(scenario, table: dict[str, Verdict]) -> None:
+    """The verdicts a planner that is loaded already made for a check being made (the
+    TUI's planner process, while the person reads): the check takes them instead of
+    planning them. One writer (that process); best effort: a file that cannot be
+    written only leaves those candidates to the check."""
+    path = helped_path(scenario)
+    tmp = path.with_name(f"{path.stem}.{os.getpid()}.tmp")
+    verdicts = {k: asdict(v) for k, v in table.items()}
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        tmp.write_text(json.dumps({"version": FEASIBILITY_VERSION, "verdicts": verdicts,
+                                   "complete": False, "skipped": [], "digest": digest(verdicts, False, ())}))
+        tmp.replace(path)
+    except OSError as exc:
+        log.debug("feasibility helper verdicts %s not written: %s", path, exc)
+        with contextlib.suppress(OSError):
+            tmp.unlink(missing_ok=True)
+
+
+def load_helped(scenario, key: str | None = None) -> dict[str, Verdict]:
+    """The helper's verdicts ({} when there are none, or the file is unusable: the check
+    then plans those candidates itself)."""
+    path = helped_path(scenario, key)
+    try:
+        return _verdicts_from(json.loads(path.read_text()))
+    except FileNotFoundError:
+        return {}
+    except (OSError, ValueError, TypeError, UnicodeDecodeError, RecursionError) as exc:
+        log.warning("feasibility helper verdicts %s ignored (%s)", path, exc)
+        return {}
+
+
 def save(scenario, table: dict[str, Verdict], complete: bool = True, skipped=()) -> Path | None:
     """Write the check to the cache (``complete`` False: a check still running or
     interrupted; ``skipped``: keys checked that have no verdict); None when the cache

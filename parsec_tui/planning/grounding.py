@@ -32,13 +32,16 @@ class RunningCheck:
     def table(self) -> tuple[dict, bool]:
         import time
 
-        from parsec_tui.planning.feasibility_cache import load_check
+        from parsec_tui.planning.feasibility_cache import cache_key, load_check, load_helped
 
         if time.monotonic() - self._read_at >= REFRESH_S:
             self._read_at = time.monotonic()
-            found = load_check(self.scenario)
-            if found is not None:
-                self._last = (found[0], found[1])
+            key = cache_key(self.scenario)
+            found = load_check(self.scenario, key)
+            helped = load_helped(self.scenario, key) if found is None or not found[1] else {}
+            if found is not None or helped:  # the check's, and what a loaded planner made meanwhile
+                table, complete = (found[0], found[1]) if found is not None else ({}, False)
+                self._last = ({**helped, **table}, complete)
         return self._last
 
     def focus(self, keys) -> None:
@@ -93,12 +96,15 @@ class FailedPlanSamples:
 class PlanGrounding:
     def __init__(self, problem: PlanningProblem, failed: PlanResult, samples: int = GROUNDING_SAMPLES, *,
                  feasibility: dict | None = None, live: bool = False, sampled: FailedPlanSamples | None = None,
-                 check: "RunningCheck | None" = None):
+                 check: "RunningCheck | None" = None, tabulate: bool = True):
         """``feasibility``: key -> ``feasibility.Verdict`` (the check, for the plan with no
         constraint added); ``live``: a proposal with a value the check did not plan is
         re-planned for its preview (~0.1-0.3 s per question; off in eval, where nobody
         reads the question); ``check``: a check still running, whose verdicts are read
-        as they arrive (and told which candidates the dialogue looks at)."""
+        as they arrive (and told which candidates the dialogue looks at); ``tabulate``:
+        measure every geometry pair at each sample at once (what a dialogue asking about
+        hundreds of pairs needs; ~2 CPU s), else each distance is queried when asked (one
+        measurement, as the feasibility check takes after each candidate's plan)."""
         if failed.trajectory is None:
             raise ValueError("grounding needs a solved (if failed) trajectory")
         self.problem = problem
@@ -112,8 +118,9 @@ class PlanGrounding:
             times, qs, vs = problem.sample(failed.trajectory, samples)
             span = times[-1] - times[0]
             sampled = FailedPlanSamples((times - times[0]) / span if span > 0 else times * 0.0, qs, vs)
-            with problem.lock:  # the world's contexts are shared with the planner
-                problem.world.tabulate_distances(qs)
+            if tabulate:
+                with problem.lock:  # the world's contexts are shared with the planner
+                    problem.world.tabulate_distances(qs)
         self.sampled = sampled
         self._measured = sampled.measured
 
@@ -224,7 +231,7 @@ class PlanGrounding:
             result = self.problem.plan([ActiveConstraint(constraint)], seed_from_last=False, remember=False)
             after = None
             if result.solver_success and not own_violations(result, self.failed) and result.trajectory is not None:
-                after = PlanGrounding(self.problem, result).measured(constraint)
+                after = PlanGrounding(self.problem, result, tabulate=False).measured(constraint)  # one measurement
             self._replanned[key] = after
         return self._replanned[key]
 

@@ -6,7 +6,7 @@ from __future__ import annotations
 from collections.abc import Callable, Sequence
 
 from parsec_tui.core.domain import ActiveConstraint
-from parsec_tui.planning.feasibility import attach
+from parsec_tui.planning.feasibility import CheckHelper, attach
 from parsec_tui.planning.grounding import PlanGrounding, grounding_of
 from parsec_tui.planning.planner import PlanningProblem, PlanResult, ProgressCallback
 
@@ -36,3 +36,8 @@ class ScenarioPlanner:
         ``running``: a check is being made in another process (its verdicts are read as they come)."""
         return attach(self.problem, baseline, self.scenario, compute=compute, live=live, on_compute=on_compute,
                       running=running)
+
+    def check_helper(self, baseline: PlanResult) -> CheckHelper:
+        """Checks candidates of a check another process is making, here, one per call
+        (``feasibility.CheckHelper``: the TUI's planner process, between requests)."""
+        return CheckHelper(self.problem, baseline, self.scenario)

@@ -131,6 +131,7 @@ class Prefetch:
 
     checks: bool
     live: bool = True  # the TUI's session re-plans a proposal for its preview (RepairSession.live_previews)
+    help: bool = True  # while a check is being made, check its likeliest candidates here between requests
 
 
 # What a dialogue asks of every candidate on the trained skill's plan, answered in one
@@ -154,11 +155,14 @@ class ProcessPlanner:
 
     def __init__(self, scenario: Scenario | ScenarioPath, *, checks: FeasibilityChecks | None = None,
                  hang_after_s: float = HANG_AFTER_S, child: ChildMain | None = None,
-                 context: str = "spawn", prefetch: bool = False) -> None:
+                 context: str = "spawn", prefetch: bool = False, help_check: bool = True) -> None:
         """``child(conn, scenario_path, log_level, prefetch)`` is the child's main (default:
         ``serve``; tests give one that crashes or hangs on purpose). ``prefetch``: the child
         plans the trained skill and makes its evidence before it is asked (the TUI's
-        session asks for them first; another first plan would find them made, a waste)."""
+        session asks for them first; another first plan would find them made, a waste).
+        ``help_check``: while a feasibility check is being made, the child checks its
+        likeliest candidates between requests (``feasibility.CheckHelper``)."""
+        self.help_check = help_check
         self.scenario = scenario
         self.checks = checks
         self.prefetch = prefetch
@@ -195,7 +199,7 @@ class ProcessPlanner:
         prefetch = None
         if self.prefetch and self._generation == 0:  # a restarted child: the session has its baseline
             checks = self.checks is not None and not any(os.environ.get(name) for name in NO_FEASIBILITY_ENV)
-            prefetch = Prefetch(checks)
+            prefetch = Prefetch(checks, help=self.help_check)
         process = self._context.Process(target=self._child_main,
                                         args=(child, str(self.scenario.path), level, prefetch),
                                         name="parsec-planner", daemon=True)
@@ -572,6 +576,12 @@ class Planning(Protocol):
 # The planner, the intent's limits, is the check cached, and the candidates a dialogue asks
 # about (the scenario tree's leaves: what the prefetched table answers for).
 Built = tuple[Planning, tuple[MetricLimit, ...], bool, Sequence["Constraint"]]
+class Helper(Protocol):
+    """Checks one candidate of a check being made (``planning.feasibility.CheckHelper``)."""
+
+    def step(self, cancelled: Cancelled | None = None) -> bool: ...
+
+
 # What a prefetch made: the trained skill's plan, does its evidence carry the check, the
 # table of answers, are they settled (no check being made).
 Prefetched = tuple["Plan", bool, list[Answered], bool]
@@ -697,7 +707,8 @@ class Child:
         server = Server(planner, self)
         if prefetch is not None:
             def make() -> Prefetched | None:
-                return server.prefetch(candidates, running=prefetch.checks and not cached, live=prefetch.live)
+                return server.prefetch(candidates, running=prefetch.checks and not cached, live=prefetch.live,
+                                       help=prefetch.help)
 
             try:
                 if keep is not None:
@@ -720,8 +731,10 @@ class Server:
         self.baseline: Plan | None = None  # the prefetched plan of the trained skill, until asked for
         # (plan id, compute, live, running) -> (grounding id, has a check, answers): prefetched evidence
         self.evidence: dict[tuple[int, bool, bool, bool], tuple[int, bool, list[Answered]]] = {}
+        self.helper: Helper | None = None  # checks candidates of a check being made, between requests
 
-    def prefetch(self, candidates: Sequence[Constraint], *, running: bool, live: bool) -> Prefetched | None:
+    def prefetch(self, candidates: Sequence[Constraint], *, running: bool, live: bool,
+                 help: bool = False) -> Prefetched | None:
         """Plan the trained skill and make its evidence as ``RepairSession`` will ask for them
         (``start``: no constraint, from scratch; then ``with_feasibility(compute=False)``),
         kept as ``PREFETCHED_PLAN`` and ``PREFETCHED_GROUNDING``. What was made, or None."""
@@ -739,10 +752,17 @@ class Server:
         has_check = bool(getattr(grounding, "feasibility", None))
         answers = table(grounding, candidates)
         self.evidence[(PREFETCHED_PLAN, False, live, running)] = (grounding_id, has_check, answers)
-        return baseline, has_check, answers, getattr(grounding, "check", None) is None
+        settled = getattr(grounding, "check", None) is None
+        helper = getattr(self.planner, "check_helper", None)
+        if help and not settled and callable(helper):  # a check is being made: help it while idle
+            self.helper = helper(baseline)
+        return baseline, has_check, answers, settled
 
     def loop(self) -> None:
         while True:
+            if self.helper is not None and self.child.requests.empty():
+                self._help()
+                continue
             message = self.child.requests.get()
             if message is None:
                 return
@@ -756,6 +776,17 @@ class Server:
                 continue
             self.send_notices()  # before the result: the parent has them when the request ends
             self.child.send(("result", request, value))
+
+    def _help(self) -> None:
+        """One candidate of the check being made, stopped as soon as a request comes."""
+        assert self.helper is not None
+        try:
+            more = self.helper.step(cancelled=lambda: not self.child.requests.empty())
+        except Exception as exc:  # the check process checks it instead
+            record(log, "planner process check helper", exc, logging.WARNING)
+            more = False
+        if not more:
+            self.helper = None
 
     def send_notices(self) -> None:
         """The feasibility cache's notices (a damaged file, a folder it cannot write): they

@@ -246,3 +246,59 @@ def test_candidates_come_in_the_order_the_first_dialogue_most_likely_needs():
     assert order.index("max_speed(arm, speed)") < order.index("max_speed(elbow, speed)")
     kinds = [key.split("(")[0] for key in order[:20]]
     assert len(set(kinds)) >= 3  # no one kind of fix fills the start
+
+
+def _verdicts(table):
+    return {k: (v.feasible, v.planned, v.limit, v.worst) for k, v in table.items()}
+
+
+def test_a_loaded_planner_helps_a_check_being_made_and_the_verdicts_are_the_same(pouring_check, tmp_path,
+                                                                                 monkeypatch):
+    """The TUI's planner process (loaded already) checks the dialogue's focus first while the
+    check process starts; the check takes those verdicts instead of planning them, and the
+    verdicts are the ones made without the helper."""
+    scenario, problem, baseline, table = pouring_check
+    monkeypatch.setenv("PARSEC_CACHE_DIR", str(tmp_path))
+    helper = feasibility.CheckHelper(problem, baseline, scenario)
+    feasibility_cache.write_focus(scenario, ["above(cup, vase)", "upright(cup, angle)"])
+    assert helper.step() and helper.step()
+    assert set(helper.table) == {"above(cup, vase)", "upright(cup, angle)"}  # the focus first
+    assert set(feasibility_cache.load_helped(scenario)) == set(helper.table)
+    assert _verdicts(helper.table) == _verdicts({k: table[k] for k in helper.table})
+    for k, v in helper.table.items():
+        assert v.measured_before == pytest.approx(table[k].measured_before)
+    planned = []
+    checked = feasibility.run_check(scenario, jobs=1, problem=problem, baseline=baseline,
+                                    progress=lambda done, total: planned.append(done), only=KEYS)
+    assert _verdicts(checked) == _verdicts(table)  # with and without the helper
+    assert len(planned) == len(KEYS) - 2  # the check planned only what the helper had not
+    assert feasibility_cache.load_cached(scenario) == checked
+    assert not feasibility_cache.helped_path(scenario).exists()  # complete: the check holds them
+    assert helper.step() is False  # nothing left to help with
+
+
+def test_a_stopped_helper_makes_no_verdict_and_tries_again(pouring_check, tmp_path, monkeypatch):
+    scenario, problem, baseline, table = pouring_check
+    monkeypatch.setenv("PARSEC_CACHE_DIR", str(tmp_path))
+    helper = feasibility.CheckHelper(problem, baseline, scenario)
+    feasibility_cache.write_focus(scenario, ["above(cup, bowl)"])
+    assert helper.step(cancelled=lambda: True)  # a request came: stopped, no verdict
+    assert helper.table == {} and not feasibility_cache.helped_path(scenario).exists()
+    assert helper.step() and set(helper.table) == {"above(cup, bowl)"}  # tried again
+    assert _verdicts(helper.table) == _verdicts({"above(cup, bowl)": table["above(cup, bowl)"]})
+
+
+def test_a_running_checks_readers_see_the_helpers_verdicts(pouring_check, tmp_path, monkeypatch):
+    from parsec_tui.planning import grounding as grounding_module
+
+    scenario, problem, baseline, table = pouring_check
+    monkeypatch.setenv("PARSEC_CACHE_DIR", str(tmp_path))
+    monkeypatch.setattr(grounding_module, "REFRESH_S", 0.0)
+    bowl, vase = (scenario.domain.constraint(k) for k in ("above(cup, bowl)", "above(cup, vase)"))
+    feasibility_cache.save(scenario, {bowl.key: table[bowl.key]}, complete=False)
+    feasibility_cache.save_helped(scenario, {vase.key: table[vase.key]})
+    g = feasibility.attach(problem, baseline, scenario, running=True)
+    assert g.feasible(bowl) is True and g.feasible(vase) is False
+    feasibility_cache.helped_path(scenario).write_text("{ damaged")
+    assert feasibility_cache.load_helped(scenario) == {}  # the check plans those itself
+    assert g.feasible(vase) is None

@@ -260,3 +260,53 @@ def test_the_prefetched_plan_and_evidence_give_the_questions_run_asks(tmp_path, 
             assert evidence.known_ahead > 4 * evidence.asked, (evidence.known_ahead, evidence.asked)  # most came ahead
             if start == "next":  # from the file the first start's child left
                 assert evidence.settled and planner._start_given, explanation
+
+
+def test_the_planner_process_helps_a_check_between_requests_and_stops_for_one():
+    """While a check is being made, the child checks candidates when it has no request; a
+    request stops the candidate in progress (no verdict), is answered, and the help goes on."""
+    import queue
+    import threading
+
+    from parsec_tui.scenario import load_scenario
+    from parsec_tui.tui.planner_process import Server
+
+    from .fakes import FakePlanner
+
+    class Helper:
+        def __init__(self):
+            self.steps, self.stopped = 0, 0
+            self.inside = threading.Event()
+
+        def step(self, cancelled=None):
+            self.steps += 1
+            self.inside.set()
+            while not cancelled():  # a long solve, until a request comes
+                threading.Event().wait(0.001)
+            self.stopped += 1
+            self.inside.clear()
+            return self.steps < 3
+
+    class Child:
+        def __init__(self):
+            self.requests = queue.SimpleQueue()
+            self.cancel = threading.Event()
+            self.sent = []
+
+        def send(self, message):
+            self.sent.append(message)
+
+    child = Child()
+    server = Server(FakePlanner(load_scenario(scenario_file("handoff"))), child)
+    server.helper = helper = Helper()
+    loop = threading.Thread(target=server.loop, daemon=True)
+    loop.start()
+    for request in (1, 2):
+        assert helper.inside.wait(300)
+        child.requests.put(("plan", request, [], True))
+        while not any(m[0] == "result" and m[1] == request for m in child.sent):
+            threading.Event().wait(0.001)
+    assert helper.inside.wait(300)  # helping again after the second request
+    child.requests.put(None)
+    loop.join(300)
+    assert not loop.is_alive() and helper.stopped == helper.steps == 3 and server.helper is None
