@@ -419,3 +419,35 @@ async def test_a_value_is_answered_with_its_words():
         await type_text(app, pilot, say_value(s.question, 0.5))
         await settle(app, pilot, until=lambda a: a.repair.phase in ("explain", "done") and not a.repair.planning)
         assert s.active[0].constraint.value("distance") == pytest.approx(0.5)
+
+
+async def test_a_step_of_the_scenario_before_that_ends_after_ctrl_o_is_dropped():
+    """The first scenario's planner is still starting when the person opens another
+    (ctrl+o); what that step sends when it ends reaches the new screen late and is
+    dropped: the session shown is the new scenario's, and the old planner is closed."""
+    from .conftest import HANG, scenario_file
+
+    release = threading.Event()
+    asked: list[str] = []
+    made: dict[str, FakePlanner] = {}
+
+    def planner(scenario):
+        asked.append(scenario.name)
+        if len(asked) == 1:  # the first scenario's planner: held until the second scenario is open
+            release.wait(HANG)
+        made[scenario.name] = FakePlanner(scenario)
+        return made[scenario.name]
+
+    app = make_app("handoff", planner=planner)
+    async with app.run_test(size=SIZE) as pilot:
+        s = app.repair
+        await wait_until(pilot, lambda: asked == ["handoff"])
+        s.start_scenario(scenario_file("pouring"))
+        await settle(app, pilot, until=lambda a: ready(a) and a.repair.scenario.name == "pouring")
+        new_session = s.session
+        release.set()  # the old step ends now: its session and its plan are posted, late
+        await wait_until(pilot, lambda: "handoff" in made and made["handoff"].closed)
+        await settle(app, pilot)
+        assert s.session is new_session and s.session.scenario.name == "pouring"
+        assert s.planner is made["pouring"] and not made["pouring"].closed
+        assert s.baseline is not None and s.phase == "explain"

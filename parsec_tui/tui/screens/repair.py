@@ -123,6 +123,8 @@ class RepairScreen(Screen[None]):
         self._lexicon_notices = 0  # how many of the lexicon's notices were said
         self.steps: StepRunner | None = None
         self.loader: StepRunner | None = None
+        self.opened = 0  # scenarios opened on this screen (ctrl+o opens another)
+        self.post: Callable[[Message], object] = self.post_message
         self._early_log = SessionLog(path=None)
         self._reset()
 
@@ -256,8 +258,10 @@ class RepairScreen(Screen[None]):
         self.close()
         self._reset()
         self.scenario_path = Path(path)
-        self.steps = StepRunner(self.post_message, name="parsec-session")
-        self.loader = StepRunner(self.post_message, name="parsec-loader")
+        self.opened += 1  # what the steps of the scenario before post from now on is late
+        self.post = self._poster(self.opened)
+        self.steps = StepRunner(self.post, name="parsec-session")
+        self.loader = StepRunner(self.post, name="parsec-loader")
         self.conversation.clear_turns()
         self.constraints_pane.show([])
         self.plan_pane.reset()
@@ -268,6 +272,20 @@ class RepairScreen(Screen[None]):
         self.phase = "loading"
         self._show_prompt()
         self.steps.submit("scenario", self._load_step(self.scenario_path))
+
+    def _poster(self, opened: int) -> Callable[[Message], object]:
+        """How this scenario's steps post: each message carries the scenario's number, so
+        one a step of the scenario before sends after ctrl+o (it was running, and its
+        result was on its way) is recognised and dropped (``late``)."""
+        def post(message: Message) -> object:
+            message.opened = opened  # type: ignore[attr-defined]
+            return self.post_message(message)
+
+        return post
+
+    def late(self, message: Message) -> bool:
+        """Was ``message`` sent by a step of a scenario this screen has left?"""
+        return getattr(message, "opened", self.opened) != self.opened
 
     @staticmethod
     def _load_step(path: Path) -> Callable[[Cancelled], ScenarioLoaded]:
@@ -281,6 +299,8 @@ class RepairScreen(Screen[None]):
         return load
 
     def on_scenario_loaded(self, message: ScenarioLoaded) -> None:
+        if self.late(message):
+            return
         scenario = self.scenario = message.scenario
         self.parsec_tree = message.tree
         self.scenario_path = Path(scenario.path)  # "handoff" -> its file
@@ -312,7 +332,7 @@ class RepairScreen(Screen[None]):
         return load
 
     def on_scorer_ready(self, message: ScorerReady) -> None:
-        if self.scenario is None:
+        if self.scenario is None or self.late(message):
             return
         self.scorers[self.scenario.domain.name] = self.scorer = message.scorer
         scorer = message.scorer
@@ -330,7 +350,7 @@ class RepairScreen(Screen[None]):
         factory, data_dir = self.planner_factory, self.data_dir
         method, seed, lexicon = self.method, self.seed, self.lexicon
         scorer = self.scorers.get(scenario.domain.name)
-        post = self.post_message
+        post = self.post
 
         def open_session(cancelled: Cancelled) -> list[Message]:
             out: list[Message] = []
@@ -350,6 +370,9 @@ class RepairScreen(Screen[None]):
         return open_session
 
     def on_session_opened(self, message: SessionOpened) -> None:
+        if self.late(message):  # a session of the scenario before: its planner is nobody's now
+            message.planner.close()
+            return
         self.session, self.planner = message.session, message.planner
         if self.scorer is not None:
             message.session.scorer = self.scorer  # loaded before the session existed
@@ -363,6 +386,8 @@ class RepairScreen(Screen[None]):
 
     # ------------------------------------------------------------------ plans
     def on_plan_progress(self, message: PlanProgress) -> None:
+        if self.late(message):
+            return
         self.plan_pane.set_progress(message.fraction)
         if message.text and self.planning:
             self.plan_pane.set_status("planning", f"planning… {message.text} (esc cancels)")
@@ -372,6 +397,8 @@ class RepairScreen(Screen[None]):
         return summarize(step.plan, limits)
 
     def on_planned(self, message: Planned) -> None:
+        if self.late(message):
+            return
         self.show_notices()
         step = message.step
         self.planning = False
@@ -442,7 +469,7 @@ class RepairScreen(Screen[None]):
             return
         self.planning = True
         self.plan_pane.set_status("planning", "planning… (esc cancels)")
-        post = self.post_message
+        post = self.post
 
         def replan(cancelled: Cancelled) -> Planned:
             return Planned(session.replan(progress=lambda f, text: post(PlanProgress(f, text)), cancelled=cancelled))
@@ -515,7 +542,7 @@ class RepairScreen(Screen[None]):
         self.steps.submit("answer", answer)
 
     def on_turned(self, message: Turned) -> None:
-        if self.session is None or self.scenario is None:
+        if self.session is None or self.scenario is None or self.late(message):
             return
         self.call_after_refresh(self._warm_up)
         self.show_notices()
@@ -567,6 +594,8 @@ class RepairScreen(Screen[None]):
         self._show_prompt()  # a new question in the same phase
 
     def on_step_failed(self, message: StepFailed) -> None:
+        if self.late(message):
+            return
         self.show_notices()
         self.session_log.write("problem", what=message.what, text=message.text)
         if message.what == "answer" and self.question is not None:
@@ -650,7 +679,7 @@ class RepairScreen(Screen[None]):
         self.phase = "planning"
         self.planning = True
         self.plan_pane.set_status("planning", "planning… (esc cancels)")
-        post = self.post_message
+        post = self.post
 
         def step(cancelled: Cancelled) -> list[Message]:
             out: list[Message] = []
@@ -670,6 +699,8 @@ class RepairScreen(Screen[None]):
             self.tree_pane.tree_view.show_current(None)
 
     def on_constraints_changed(self, message: ConstraintsChanged) -> None:
+        if self.late(message):
+            return
         if self.scenario is not None:
             self.constraints_pane.show(self.active, self.scenario.domain)
         extra = " I set the open question aside." if message.closed_question else ""
