@@ -114,7 +114,7 @@ def took_back_message(dropped: Sequence[ActiveConstraint], domain, advice: bool 
     return message
 
 
-ADVICE = "Say what went wrong in other words, or add it as a cost (mode: cost)."  # after a constraint was taken back
+ADVICE = "Say what went wrong in other words."  # after a constraint was taken back (a bound is offered as a cost)
 
 
 @dataclass(frozen=True)
@@ -190,8 +190,9 @@ class RepairSession:
     _entry: dict[str, Any] | None = None
     _mode: str = "bound"
     _evidence: dict[str, Any] = field(default_factory=dict)
-    offer: Question | None = None  # the session's own question: the nearest value the planner can do
+    offer: Question | None = None  # the session's own question: the nearest value, or the fix as a cost
     _offer_for: ActiveConstraint | None = None
+    _offer_kind: str = ""  # "nearest" (a value the planner can do) or "cost" (the fix preferred, not promised)
     _changes: list[ValueChanged] = field(default_factory=list)  # value changes since the last kept plan
     _offer_why: str = ""  # how the offer's value was found, for a "why?"
     last_dropped: tuple[ActiveConstraint, ...] = ()  # what the last plan took back (the value in play)
@@ -336,6 +337,10 @@ class RepairSession:
         was found); with none open, what the last change did, with the measurements
         before and now."""
         if self.offer is not None:
+            if self._offer_kind == "cost":
+                return ("I could not plan a motion that does its task and can do this as a bound. As a cost, "
+                        "the planner keeps the task and gets as near to it as it can; I planned it that way once "
+                        "to see that it works.")
             return self._offer_why or "It is the nearest value I could plan."
         if self.dialogue is not None and self.dialogue.question is not None:
             return self.dialogue.why()
@@ -458,7 +463,12 @@ class RepairSession:
                     self._entry["dropped"] = True
             self._pending.clear()
             self.last_dropped = dropped
-            offer = self._nearest_offer(dropped, progress=progress, cancelled=cancelled) if dropped else None
+            offer = None
+            if dropped:
+                removed = [a for a in dropped if all(r.key != a.key for r in restored)]  # not back at a value before
+                offer = self._nearest_offer(dropped, progress=progress, cancelled=cancelled)
+                if offer is None and len(removed) == len(dropped):
+                    offer = self._cost_offer(removed, progress=progress, cancelled=cancelled)
             if dropped and changes:
                 message = changed_back_message(changes, self.domain)
             else:
@@ -648,34 +658,91 @@ class RepairSession:
         self._offer_why = (f"I could not plan a motion that can {c.render(self.domain)}. The plan in force has "
                            f"{shown(measured)}; I planned {NEAREST_PROBES} values between that and {shown(asked)}: "
                            f"{shown(good)} worked and {shown(bad)} did not, so {shown(best)} is the nearest I can do.")
-        self._offer_for = item
+        self._offer_for, self._offer_kind = item, "nearest"
         unit = self.domain.types[lifted].unit
         self.offer = Question(YES_NO, f"I can {offered.render(self.domain)} here; shall I?",
                               self.tree.leaf(c.key), proposed=offered, lifted_type=lifted, unit=unit,
                               suggested=best, measured=measured, bound=bound)
         return self.offer
 
+    def _cost_offer(self, dropped: Sequence[ActiveConstraint], lead: str = "", *,
+                    progress: Progress | None = None, cancelled: Cancelled | None = None) -> Question | None:
+        """After a bound was taken back (and no nearer value was taken): the same fix as a
+        cost, which the planner pursues as far as the task allows. Offered only when one
+        probe plan (never remembered) shows it plans and moves what it is about ("I can plan
+        it as a cost instead: preferred, not promised, and the closest distance becomes 36 cm.
+        Shall I add it that way?"). None for a cost, or when the probe does not help."""
+        if len(dropped) != 1 or dropped[0].mode != "bound" or (cancelled is not None and cancelled()):
+            return None
+        item = dropped[0]
+        c = item.constraint
+        if progress is not None:
+            progress(0.0, "planning it as a cost")
+        others = [a for a in self.active if a.key != c.key]
+        probe = self.planner.plan([*others, ActiveConstraint(c, "cost")], cancelled=cancelled, remember=False)
+        if infeasible(probe) or (cancelled is not None and cancelled()):
+            self.log.write("cost_offer", constraint=c.key, plans=False)
+            return None
+        effect = ""
+        lifted = self._value_type(c)
+        before, after = self._measured(c), self._measured_on(probe, c)
+        if lifted is not None and before is not None and after is not None:
+            bound = FAMILY_BOUND.get(c.function.name)
+            step = display_round(lifted, 1e-9)
+            moved = after - before if bound == "min" else before - after if bound == "max" else None
+            if moved is not None and moved < step:
+                self.log.write("cost_offer", constraint=c.key, plans=True, moves=False)
+                return None  # it plans, but changes nothing a person would see
+            quantity = getattr(self._grounding_of(probe), "quantity", lambda _: None)(c)
+            if quantity:
+                unit = self.domain.types[lifted].unit or ""
+                effect = f", and the {quantity} becomes {format_quantity(unit, after)}"
+        self._offer_for, self._offer_kind, self._offer_why = item, "cost", ""
+        self.offer = Question(YES_NO, f"{lead}I can plan it as a cost instead: preferred, not promised{effect}. "
+                                      "Shall I add it that way?", self.tree.leaf(c.key), proposed=c)
+        self.log.write("cost_offer", constraint=c.key, plans=True)
+        return self.offer
+
+    def _measured_on(self, plan: PlanResult, constraint) -> float | None:
+        """What ``plan`` measures of ``constraint`` (a probe's evidence; never the session's)."""
+        try:
+            grounding = self.planner.grounding(plan)
+            value = grounding.measured(constraint) if grounding is not None else None
+        except Exception as exc:  # a planner fault: the offer is made without its effect
+            record(log, f"measured({constraint.key}) on a probe", exc, logging.WARNING)
+            return None
+        return value if value is not None and math.isfinite(value) else None
+
     def _answer_offer(self, answer: Answer | str) -> Question | DialogueEnd:
-        offer, item = self.offer, self._offer_for
+        offer, item, kind = self.offer, self._offer_for, self._offer_kind
         parsed = parse_answer(answer, offer) if isinstance(answer, str) else answer
         text = answer if isinstance(answer, str) else answer.text
-        lifted = offer.lifted_type
+        lifted = offer.lifted_type or self._value_type(item.constraint)
         if parsed.kind == "correction" and isinstance(answer, str):
             # "keep the cup upright": not a reply to the offer but a new explanation
             self.log.write("answer", text=text, kind="correction", value=None, question=offer.text)
             self._close_offer()
             return self.explain(answer, mode=item.mode)
-        if parsed.kind == "value" and parsed.value is not None:
-            value, how = parsed.value, parsed.note or format_quantity(offer.unit or "", parsed.value)
+        if parsed.kind == "value" and parsed.value is not None and lifted is not None:
+            unit = offer.unit or self.domain.types[lifted].unit or ""
+            value, how = parsed.value, parsed.note or format_quantity(unit, parsed.value)
+        elif parsed.kind == "yes" and kind == "cost":
+            self.log.write("answer", text=text, kind="yes", value=None, question=offer.text)
+            self._close_offer()
+            return self._add_as_cost(item, text)
         elif parsed.kind == "yes":
             value, how = offer.suggested, "the nearest value I can do"
         else:  # no, not sure, or something else: the constraint stays taken back
             self.log.write("answer", text=text, kind=parsed.kind, value=None, question=offer.text)
             self._close_offer()
+            refused = f"Then I will not {item.constraint.render(self.domain)}. "
+            if kind == "nearest":
+                cost = self._cost_offer((item,), lead=refused)
+                if cost is not None:
+                    return cost
             outcome = Outcome([], 0, 0, [(offer, parsed)], self.method, text)
-            entry = {"explanation": None, "constraint": None, "note": "the nearest value was declined"}
-            return DialogueEnd(outcome, (), entry, message=(
-                f"Then I will not {item.constraint.render(self.domain)}. {ADVICE}"))
+            entry = {"explanation": None, "constraint": None, "note": f"the {kind} offer was declined"}
+            return DialogueEnd(outcome, (), entry, message=refused + ADVICE)
         self.log.write("answer", text=text, kind="value", value=value, question=offer.text)
         why = self.domain.types[lifted].implausible(value)
         if why:
@@ -683,9 +750,27 @@ class RepairSession:
         self._close_offer()
         return self._apply_change(item, value, how, text)
 
+    def _add_as_cost(self, item: ActiveConstraint, said: str) -> DialogueEnd:
+        """The fix the planner could not promise comes back as a cost (the driver re-plans)."""
+        new = ActiveConstraint(item.constraint, "cost")
+        self.active.append(new)
+        self._pending.append(new)
+        self.last_dropped = tuple(a for a in self.last_dropped if a.key != item.key)
+        rendered = new.constraint.render(self.domain)
+        self.log.write("constraint", constraint=new.key, text=rendered, mode="cost")
+        outcome = Outcome([new.constraint], 0, 0, [], self.method, said)
+        entry = {"explanation": said, "constraint": new.key, "rendered": rendered, "mode": "cost",
+                 "values": dict(new.constraint.lifted), "yes_no_questions": 0, "followups": 0, "plan": None,
+                 "note": "a bound the planner could not do, added as a cost"}
+        self.record["iterations"].append(entry)
+        self._entry = entry
+        return DialogueEnd(outcome, (new,), entry,
+                           message=f"I will try to {rendered} as far as the task allows (a cost, not promised).")
+
     def _close_offer(self) -> None:
         self.offer = None
         self._offer_for = None
+        self._offer_kind = ""
 
     def decline_offer(self) -> None:
         """The person has nothing to say to the offer: the constraint stays taken back."""

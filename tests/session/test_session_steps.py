@@ -38,7 +38,7 @@ class RulePlanner:
         self.intended = {c.key for c in scenario.intended}
         self.calls: list[list[str]] = []
 
-    def plan(self, active, *, progress=None, cancelled=None, seed_from_last=True):
+    def plan(self, active, *, progress=None, cancelled=None, seed_from_last=True, remember=True):
         keys = [a.key for a in active]
         self.calls.append(keys)
         if INFEASIBLE in keys:

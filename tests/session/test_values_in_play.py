@@ -63,10 +63,13 @@ class ClearancePlanner:
             self.plans += 1
         else:
             self.probes += 1
-        wanted = [a.constraint.value("distance") for a in active if a.key == KEY]
+        wanted = [a.constraint.value("distance") for a in active if a.key == KEY and a.mode == "bound"]
+        preferred = [a.constraint.value("distance") for a in active if a.key == KEY and a.mode == "cost"]
         if wanted and wanted[0] > LIMIT:
             return Plan(False, None, solver_success=False, fault="I could not find a motion.")
         closest = max(wanted[0] + 0.01, BASELINE_CLOSEST) if wanted else BASELINE_CLOSEST
+        if preferred:  # a cost: as near to it as the task allows, never infeasible
+            closest = max(min(preferred[0], LIMIT), closest)
         return Plan(closest >= 0.25, closest)
 
     def grounding(self, plan):
@@ -122,9 +125,39 @@ def test_the_offer_takes_another_value_or_a_no(session):
 def test_declining_the_offer_keeps_the_constraint_out(session):
     agree(session, session.explain("robot arm, stay 50 cm away from me"))
     session.replan()
+    cost = session.answer("no")  # then the same fix, as a cost
+    assert isinstance(cost, Question) and session.question is cost
     end = session.answer("no")
     assert isinstance(end, DialogueEnd) and not end.added and session.active == []
     assert "in other words" in end.message and session.question is None
+
+
+def test_a_refused_nearest_value_offers_the_fix_as_a_cost_and_yes_adds_it(session):
+    agree(session, session.explain("robot arm, stay 50 cm away from me"))
+    session.replan()
+    cost = session.answer("no")
+    assert cost.text == ("Then I will not keep the robot arm at least 50 cm from Alex. I can plan it as a cost "
+                         "instead: preferred, not promised, and the closest distance becomes 38 cm. Shall I add "
+                         "it that way?")
+    assert "gets as near to it as it can" in session.why()
+    assert session.planner.probes == 5  # the nearest value's four, and the cost once
+    end = session.answer("yes")
+    assert isinstance(end, DialogueEnd) and [(a.key, a.mode) for a in end.added] == [(KEY, "cost")]
+    assert end.message == ("I will try to keep the robot arm at least 50 cm from Alex as far as the task "
+                           "allows (a cost, not promised).")
+    step = session.replan()
+    assert step.kept and step.repaired and [(a.key, a.mode) for a in session.active] == [(KEY, "cost")]
+    assert session.record["iterations"][-1]["mode"] == "cost"
+
+
+def test_the_fix_is_offered_as_a_cost_only_when_it_plans_and_helps(session):
+    from parsec_tui.core.domain import ActiveConstraint
+
+    fix = session.scenario.domain.constraint(KEY)
+    assert session._cost_offer((ActiveConstraint(fix.with_value("distance", 0.5), "cost"),)) is None  # a cost
+    assert session._cost_offer((ActiveConstraint(fix.with_value("distance", 0.5), "bound"),)) is not None
+    # as a cost the plan moves nothing a person would see (the arm already keeps 9 cm): no offer
+    assert session._cost_offer((ActiveConstraint(fix.with_value("distance", 0.05), "bound"),)) is None
 
 
 @pytest.mark.parametrize("said, value", [
@@ -203,9 +236,10 @@ def test_a_refused_offer_says_what_to_try(session):
     agree(session, session.explain("robot arm, stay 50 cm away from me"))
     step = session.replan()
     assert step.offer is not None and "Say what went wrong" not in step.message  # the offer comes first
+    session.answer("no")  # the nearest value; then the fix as a cost
     end = session.answer("no")
     assert end.message == ("Then I will not keep the robot arm at least 50 cm from Alex. Say what went wrong "
-                           "in other words, or add it as a cost (mode: cost).")
+                           "in other words.")
 
 
 def test_a_new_explanation_at_the_offer_starts_a_new_dialogue(session):

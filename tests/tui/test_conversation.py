@@ -130,6 +130,39 @@ async def test_a_refused_offer_is_answered_with_advice():
         assert "in other words" in texts(s)[-1]
 
 
+
+class CostHelps(FakePlanner):
+    """As FakePlanner, but the distance as a cost plans: the arm then keeps 1.2 m from Alex."""
+
+    def plan(self, active, **kwargs):
+        record = super().plan([a for a in active if a.mode == "bound"], **kwargs)
+        self.cost_plan = record if any(a.mode == "cost" for a in active) else getattr(self, "cost_plan", None)
+        return record
+
+    def grounding(self, plan):
+        grounding = super().grounding(plan)
+        if grounding is not None and plan is getattr(self, "cost_plan", None):
+            grounding.values["min_distance(arm, alex, distance)"] = 1.2
+        return grounding
+
+
+async def test_after_a_refused_offer_the_fix_is_offered_as_a_cost_and_yes_adds_it():
+    app = make_app("handoff", planner=lambda scenario, **kw: CostHelps(scenario, measured=dict(MEASURED), **kw))
+    async with app.run_test(size=SIZE) as pilot:
+        s = await offered(app, pilot)
+        await pilot.press("n")
+        await settle(app, pilot, until=lambda a: idle_phase(a) and a.repair.question is not None
+                     and "as a cost" in a.repair.question.text)
+        assert texts(s)[-1] == ("Then I will not keep the robot arm at least 3.00 m from Alex. I can plan it as a "
+                                "cost instead: preferred, not promised, and the closest distance becomes 1.20 m. "
+                                "Shall I add it that way?")
+        assert s.answer_bar.mode == "yes_no"
+        await pilot.press("y")
+        await settle(app, pilot, until=lambda a: idle_phase(a) and a.repair.session.offer is None and a.repair.active)
+        assert [(a.key, a.mode) for a in s.active] == [("min_distance(arm, alex, distance)", "cost")]
+        assert any(t.startswith("I will try to keep the robot arm at least 3.00 m from Alex as far as the task "
+                                "allows (a cost, not promised). Planning again") for t in texts(s))
+
 async def test_a_new_explanation_typed_to_the_offer_starts_a_new_dialogue():
     app = make_app("handoff", planner=measuring)
     async with app.run_test(size=SIZE) as pilot:

@@ -573,7 +573,7 @@ class RepairScreen(Screen[None]):
             self.phase = "explain"
             return
         self.constraints_pane.show(self.active, self.scenario.domain)
-        if turn.changed:  # a value changed: the session says from what to what
+        if turn.message:  # the session's words: a value changed (from what to what), a fix taken as a cost
             self.say("robot", f"{turn.message} Planning again…")
         else:
             self.say("robot", f"Got it: I will {' and '.join(self.words(i) for i in turn.added)}. Planning again…")
