@@ -15,10 +15,22 @@ async def still(app, pilot) -> None:
     from .conftest import wait_until
 
     conversation = app.repair.conversation
+    tree = app.repair.tree_pane.tree_view
+
+    def revealed() -> bool:
+        """The tree shows the node in question (its reveal runs after a refresh, which on a
+        loaded machine came after the picture was taken, or before it)."""
+        height = tree.scrollable_content_region.height
+        if tree.current is None or not height:  # no question, or the tree not shown (80x24)
+            return True
+        node = tree.cursor_node
+        return (node is not None and node.data is tree.current
+                and tree.scroll_y <= tree.cursor_line < tree.scroll_y + height)
+
     for _ in range(3):
         await pilot.wait_for_scheduled_animations()
         await pilot.pause()
-        await wait_until(pilot, lambda: conversation.scroll_y == conversation.max_scroll_y)
+        await wait_until(pilot, lambda: conversation.scroll_y == conversation.max_scroll_y and revealed())
 
 
 def test_start_screen(snap_compare):
