@@ -53,7 +53,7 @@ ProgressCallback = Callable[[float, str], None]  # (fraction done 0..1, stage in
 
 @dataclass
 class PlanResult:
-    success: bool  # solver succeeded AND every active constraint and the intent hold densely
+    success: bool  # solver succeeded AND every active bound and the intent hold densely (costs: unmet_costs)
     solver_success: bool
     intent_ok: bool
     solve_seconds: float
@@ -75,6 +75,9 @@ class PlanResult:
     # already said in its words ("at 2.1 s the cup came within 1 cm of the laptop")
     moments: list[float | None] = field(default_factory=list)
     timed_out: bool = False  # the planner ran out of time (skill.timeout_s): says how busy the machine was
+    # a cost is preferred, not promised: one sentence per cost the motion does not fully meet
+    # (never a violation: the plan is judged on its bounds and the intent)
+    unmet_costs: list[str] = field(default_factory=list)
 
     def to_json(self) -> dict[str, Any]:
         return {
@@ -88,6 +91,7 @@ class PlanResult:
             "violations": self.violations,
             "moments": [None if t is None else round(t, 3) for t in self.moments],
             "constraints": self.constraints,
+            "unmet_costs": self.unmet_costs,
             "fault": self.fault,
         }
 
@@ -367,13 +371,10 @@ class PlanningProblem:
                               f"allowed. Try fewer constraints, a looser value, or making one a cost.")
             elif not plan.solver_success:
                 plan.fault = self._solver_fault(result, kto, active)
-            elif plan.constraint_violations:
-                # advice that fits what is active: a cost can become a bound, a bound only stricter
-                costs = any(a.mode == "cost" for a in active)
+            elif plan.constraint_violations:  # a bound (costs are never violations)
                 plan.fault = ("The plan breaks a constraint between the points the planner checked: "
                               + "; ".join(plan.violations[:plan.constraint_violations])
-                              + (". Try a stricter value, or make it a bound instead of a cost." if costs
-                                 else ". Try a stricter value."))
+                              + ". Try a stricter value.")
             elif not plan.intent_ok:
                 plan.fault = (f"The plan does not do what is needed ({self.intent.summary}): "
                               + "; ".join(plan.violations) + ".")
@@ -486,6 +487,7 @@ class PlanningProblem:
         metrics["duration_s"] = float(duration)
         violations: list[str] = []
         moments: list[float | None] = []
+        unmet_costs: list[str] = []
         clearance = None
         if self.skill.keep_clear:
             required = self.skill.clearance - 1e-6
@@ -510,8 +512,12 @@ class PlanningProblem:
                     ok = False
             if not ok:
                 at = worst_time - times[0]
-                violations.append(f"{self.render(item.constraint)} does not hold: at {_at(at)} the "
-                                  f"{model.quantity} reaches {model.format(worst_value, beside=model.threshold())}")
+                words = (f"at {_at(at)} the {model.quantity} reaches "
+                         f"{model.format(worst_value, beside=model.threshold())}")
+                if item.mode == "cost":  # preferred, not promised: said, never a violation
+                    unmet_costs.append(f"{self.render(item.constraint)} is a cost and not fully met: {words}")
+                    continue
+                violations.append(f"{self.render(item.constraint)} does not hold: {words}")
                 moments.append(float(at))
         constraint_violations = len(violations)
         intent_ok = True
@@ -537,7 +543,7 @@ class PlanningProblem:
         samples.update({k: [float(x) for x in v] for k, v in series.items()})
         return PlanResult(success, True, intent_ok, 0.0, verify_seconds, metrics, violations, [],
                           samples=samples, trajectory=trajectory, constraint_violations=constraint_violations,
-                          metric_views=views, clearance=clearance, moments=moments)
+                          metric_views=views, clearance=clearance, moments=moments, unmet_costs=unmet_costs)
 
     def _clearance_words(self, q, clearance: float, at: float) -> str:
         """"at 2.1 s the cup came within 0.4 cm of the laptop (it must keep 1 cm clear)":

@@ -879,4 +879,5 @@ def record_of(plan: Plan, handle: PlanHandle | None) -> PlanRecord:
                       metric_views=dict(getattr(plan, "metric_views", None) or {}),
                       clearance=getattr(plan, "clearance", None),
                       moments=list(getattr(plan, "moments", None) or []),
-                      timed_out=bool(getattr(plan, "timed_out", False)))
+                      timed_out=bool(getattr(plan, "timed_out", False)),
+                      unmet_costs=list(getattr(plan, "unmet_costs", None) or []))

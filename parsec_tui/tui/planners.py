@@ -66,6 +66,7 @@ class PlanRecord:
     moments: list[float | None] = field(default_factory=list)  # see PlanResult.moments
     clearance: float | None = None  # see PlanResult.clearance
     timed_out: bool = False  # see PlanResult.timed_out
+    unmet_costs: list[str] = field(default_factory=list)  # see PlanResult.unmet_costs
 
     @classmethod
     def failed(cls, active: Sequence[ActiveConstraint], fault: str) -> PlanRecord:
@@ -79,8 +80,11 @@ class PlanRecord:
             "solve_seconds": round(self.solve_seconds, 4),
             "verify_seconds": round(self.verify_seconds, 4),
             "metrics": {k: round(v, 4) for k, v in self.metrics.items()},
+            "metric_labels": {k: view[0] for k, view in self.metric_views.items()},
             "violations": self.violations,
+            "moments": [None if t is None else round(t, 3) for t in self.moments],
             "constraints": self.constraints,
+            "unmet_costs": self.unmet_costs,
             "fault": self.fault,
         }
 

@@ -108,7 +108,9 @@ def test_below_cost_pulls_the_cup_down_without_being_able_to_satisfy_it(problem)
     baseline = p.plan([], seed_from_last=False)
     result = p.plan([ActiveConstraint(c, "cost")], seed_from_last=False)
     assert result.solver_success  # a cost never makes the problem infeasible ...
-    assert not result.success and any("below the vase" in v for v in result.violations)  # ... nor a guarantee
+    # ... nor a guarantee: the shortfall is said, and it is no broken constraint
+    assert any("below the vase" in v for v in result.unmet_costs)
+    assert not any("below the vase" in v for v in result.violations)
     assert mean_height(result) < mean_height(baseline) - 0.02
 
 

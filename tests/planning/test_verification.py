@@ -244,3 +244,20 @@ def test_a_fault_names_the_moment_the_thing_and_the_object(problem):
     peak = times[max(range(len(tilt)), key=tilt.__getitem__)] - times[0]
     assert baseline.moments[-1] == pytest.approx(peak) and f"at {peak:.1f} s" in baseline.violations[-1]
     assert "(skill" not in baseline.fault and "t = " not in baseline.fault
+
+
+def test_a_cost_not_fully_met_is_said_but_is_no_violation(problem):
+    """A cost is preferred, not promised: the dense check says how far the motion got and
+    judges the plan on its bounds and the intent (it counted as a broken bound, so a cost the
+    motion could not fully meet was taken back like an infeasible one)."""
+    p = problem("handoff")
+    baseline = p.plan([], seed_from_last=False, remember=False)  # closest to Alex 18 cm
+    c = constraint("handoff", "min_distance(arm, alex, distance)", distance=0.30)
+    as_cost = p.verify(baseline.trajectory, [ActiveConstraint(c, "cost")])
+    assert as_cost.constraint_violations == 0 and not as_cost.intent_ok  # only the tilt fails
+    assert len(as_cost.violations) == 1 and "tilts" in as_cost.violations[0]
+    assert as_cost.unmet_costs == ["keep the robot arm at least 30 cm from Alex is a cost and not fully met: at "
+                                   "1.0 s the closest distance reaches 18 cm"]
+    assert as_cost.to_json()["unmet_costs"] == as_cost.unmet_costs
+    as_bound = p.verify(baseline.trajectory, [ActiveConstraint(c, "bound")])
+    assert as_bound.constraint_violations == 1 and not as_bound.unmet_costs
