@@ -60,9 +60,11 @@ def measure(name: str, jobs: int) -> dict:
     started = time.perf_counter()
     done = threading.Event()
 
+    key = feasibility_cache.cache_key(scenario)  # once: computing it reads the domain files (~0.04 CPU s)
+
     def watch() -> None:  # what a dialogue would read, as it would read it: the cache file
         while not done.is_set():
-            found = feasibility_cache.load_check(scenario)
+            found = feasibility_cache.load_check(scenario, key)
             if found is not None:
                 now = time.perf_counter() - started
                 seen.setdefault("first verdict", now)
@@ -115,9 +117,10 @@ def measure_tui(name: str, help_check: bool) -> dict:
     try:
         planner.plan([], seed_from_last=False)  # the session's first plan: the check starts once the child is up
         candidates = 0
+        key = feasibility_cache.cache_key(scenario)  # once: the watch loop must not take the CPU it measures
         while time.perf_counter() - started < 3600:
-            found = feasibility_cache.load_check(scenario)
-            table = {**feasibility_cache.load_helped(scenario), **(found[0] if found else {})}
+            found = feasibility_cache.load_check(scenario, key)
+            table = {**feasibility_cache.load_helped(scenario, key), **(found[0] if found else {})}
             now = time.perf_counter() - started
             if table:
                 seen.setdefault("first verdict", now)

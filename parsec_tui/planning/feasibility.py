@@ -142,24 +142,26 @@ class CheckHelper:
         self.scenario = scenario
         self.grounding = grounding_of(problem, baseline)
         self.table: dict[str, Verdict] = {}
+        self._key: str | None = None  # the check's cache key (reading the domain files for it costs ~0.04 s)
         self._order: list | None = None
         self._tried: set[str] = set()
 
     def step(self, cancelled=None) -> bool:
         """Check one more candidate (unless ``cancelled()`` stops it: it is tried again);
         False when none is left to check here (all done, or the check is complete)."""
-        from parsec_tui.planning.feasibility_cache import load_check, read_focus, save_helped
+        from parsec_tui.planning.feasibility_cache import cache_key, load_check, read_focus, save_helped
 
         if self.grounding is None:
             return False
         if self._order is None:
             self._order = candidates(_tree(self.scenario), self.grounding, self.scenario.domain)
-        found = load_check(self.scenario)
+            self._key = cache_key(self.scenario)
+        found = load_check(self.scenario, self._key)
         if found is not None and found[1]:
             return False
         done = set(found[0]) | set(found[2]) if found is not None else set()
         by_key = {c.key: c for c in self._order}
-        key = next_candidate(list(by_key), read_focus(self.scenario), done | self._tried | set(self.table))
+        key = next_candidate(list(by_key), read_focus(self.scenario, self._key), done | self._tried | set(self.table))
         if key is None:
             return False
         self._tried.add(key)
@@ -169,7 +171,7 @@ class CheckHelper:
             return True
         if verdict is not None:
             self.table[key] = verdict
-            save_helped(self.scenario, self.table)
+            save_helped(self.scenario, self.table, self._key)
         return True
 
 
@@ -230,7 +232,8 @@ def run_check(scenario, jobs: int = 2, problem=None, baseline=None, progress=Non
     import multiprocessing
     from multiprocessing.connection import wait
 
-    from parsec_tui.planning.feasibility_cache import helped_path, load_check, load_helped, read_focus, save
+    from parsec_tui.planning.feasibility_cache import (cache_key, helped_path, load_check, load_helped, read_focus,
+                                                       save)
 
     from parsec_tui.planning.planner import PlanningProblem
 
@@ -259,13 +262,14 @@ def run_check(scenario, jobs: int = 2, problem=None, baseline=None, progress=Non
         last_save = time.perf_counter()
 
         wanted = set(order)
+        files = cache_key(scenario)  # once: it reads the domain files (~0.04 s), and each dispatch reads twice
 
         def next_key():
-            for key, verdict in load_helped(scenario).items():  # a loaded planner checked these meanwhile
+            for key, verdict in load_helped(scenario, files).items():  # a loaded planner checked these meanwhile
                 if key in wanted and key not in done:
                     table[key] = verdict
                     done.add(key)
-            return next_candidate(order, read_focus(scenario), done | set(busy.values()))
+            return next_candidate(order, read_focus(scenario, files), done | set(busy.values()))
 
         while alive:
             for conn in wait(list(alive)):

@@ -216,8 +216,8 @@ def load_cached(scenario) -> dict[str, Verdict] | None:
     return found[0] if found is not None and found[1] else None
 
 
-def focus_path(scenario) -> Path:
-    return cache_path(scenario).with_suffix(".focus.json")
+def focus_path(scenario, key: str | None = None) -> Path:
+    return cache_path(scenario, key).with_suffix(".focus.json")
 
 
 def write_focus(scenario, keys) -> None:
@@ -233,9 +233,9 @@ def write_focus(scenario, keys) -> None:
         log.debug("feasibility focus %s not written: %s", path, exc)
 
 
-def read_focus(scenario) -> tuple[str, ...]:
+def read_focus(scenario, key: str | None = None) -> tuple[str, ...]:
     try:
-        keys = json.loads(focus_path(scenario).read_text())
+        keys = json.loads(focus_path(scenario, key).read_text())
     except (OSError, ValueError):
         return ()
     return tuple(k for k in keys if isinstance(k, str)) if isinstance(keys, list) else ()
@@ -245,12 +245,12 @@ def helped_path(scenario, key: str | None = None) -> Path:
     return cache_path(scenario, key).with_suffix(".helped.json")
 
 
-def save_helped(scenario, table: dict[str, Verdict]) -> None:
+def save_helped(scenario, table: dict[str, Verdict], key: str | None = None) -> None:
     """The verdicts a planner that is loaded already made for a check being made (the
     TUI's planner process, while the person reads): the check takes them instead of
     planning them. One writer (that process); best effort: a file that cannot be
     written only leaves those candidates to the check."""
-    path = helped_path(scenario)
+    path = helped_path(scenario, key)
     tmp = path.with_name(f"{path.stem}.{os.getpid()}.tmp")
     verdicts = {k: asdict(v) for k, v in table.items()}
     try:
