@@ -127,6 +127,7 @@ class _PosteriorMethod(QueryMethod):
         if first is None:
             return None
         found.append(first)
+        refused = search.refused
         if self.multi:
             clauses = []
             for clause in further_clauses(explanation):
@@ -151,8 +152,10 @@ class _PosteriorMethod(QueryMethod):
                               exclude={c.key for c in found} | set(state.excluded), found=list(found),
                               budget=CLAUSE_BUDGET, accept=self.accept, user_prior=np.array(self.user_prior),
                               max_asks=self.max_asks)
+                more.heard(refused)  # what the person already refused stays refused
                 state.leaf_ranking = ranking(more)
                 extra = yield from run_search(state, more, clause_values)
+                refused = more.refused
                 if extra is not None:
                     found.append(extra)
         resolved = []

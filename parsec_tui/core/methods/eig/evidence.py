@@ -4,14 +4,16 @@ quantities in it."""
 
 from __future__ import annotations
 
+import re
 from collections.abc import Sequence
+from functools import lru_cache
 from dataclasses import dataclass
 
 from parsec_tui.core.domain import Domain
 from parsec_tui.core.feedback import ElementScores, FeedbackScorer
 from parsec_tui.core.quantities import Quantity, find_quantities
 from parsec_tui.core.state import DialogueState
-from parsec_tui.core.text import PERSONAL_PRONOUNS, POSSESSIVES, words
+from parsec_tui.core.text import PERSONAL_PRONOUNS, POSSESSIVES, STOP_WORDS, words
 
 PRONOUN_WEIGHT, MODIFIER_WEIGHT = 0.8, 0.3  # a pronoun is a weaker mention; "my coffee" a modifier
 
@@ -31,7 +33,8 @@ class Evidence:
     negated: frozenset[int] = frozenset()
 
 
-def _function_scores(state: DialogueState, tokens: Sequence[str], things_at: frozenset[int] = frozenset()
+def _function_scores(state: DialogueState, tokens: Sequence[str], things_at: frozenset[int] = frozenset(),
+                     measures_end: frozenset[int] = frozenset(), complaint: frozenset[int] = frozenset()
                      ) -> tuple[list[tuple[float, int | None]], frozenset[int]]:
     """v for each function variant from its own exact/similar words (the domain's
     ``functions[].exact/similar``, meant for methods beyond the paper), and the variants
@@ -40,14 +43,22 @@ def _function_scores(state: DialogueState, tokens: Sequence[str], things_at: fro
 
     A relation with no quantity relates its figure to a ground said after its preposition
     ("over the bowl", "above it"); the same preposition with no ground after it is a verb's
-    particle ("bring the bottle over", "ease it over"), and names no relation.
+    particle ("bring the bottle over", "ease it over"), and names no relation, unless it is
+    one that still says where a thing is with its ground understood (``LOCATIVE``: "keep it
+    under", "come in from underneath").
 
     A relation with no quantity (above, below) said under a negation ("don't carry it
     over the laptop", "never above it", "around it rather than over it") names what the
     failed motion did and must not do: the domain has no leaf for "not above", so the
     relation's own leaves are the one thing the person ruled out, and its word is no
     mention of them (the things it relates still are). A predicate with a quantity keeps
-    its reading ("don't tilt the cup" still asks for upright(cup)): its leaf is the bound."""
+    its reading ("don't tilt the cup" still asks for upright(cup)): its leaf is the bound.
+    A question asking why the robot did it ("why did you fly the mug over the computer?",
+    positions in ``complaint``) objects to it the same way.
+
+    A preposition right after a measure ("15 cm above the table", "a few centimetres over
+    it"; ``measures_end``: the token positions that follow a quantity or a unit word) is
+    the measure's direction, not a relation of its own."""
     scorer = state.scorer
     domain = state.domain
     out, negated = [], set()
@@ -57,17 +68,36 @@ def _function_scores(state: DialogueState, tokens: Sequence[str], things_at: fro
         relation = not any(domain.types[t].lifted for t in fn.params)
         for i, word in enumerate(tokens):
             v = _function_word_score(scorer, fn, word)
-            if v > 0.0 and relation and word in PREPOSITIONS and not _ground_follows(tokens, i, things_at):
+            if v > 0.0 and relation and word in PREPOSITIONS and (
+                    i in measures_end or (word not in LOCATIVE and not _ground_follows(tokens, i, things_at))):
                 v = 0.0
             if v > 0.0:
                 hits.append(i)
             if v > best:
                 best, where = v, i
-        if relation and hits and all(negated_at(tokens, i) for i in hits):
+        if relation and hits and all(negated_at(tokens, i) or i in complaint for i in hits):
             negated.add(k)
             best, where = 0.0, None
         out.append((best, where))
     return out, frozenset(negated)
+
+
+def complaint_positions(text: str) -> frozenset[int]:
+    """Token positions inside a question that asks why the robot did something ("why did
+    you carry it over the laptop?", "why go up and over the shelf?"), from "why" to the
+    question mark: the person objects to what it did. A negation inside ("why didn't you
+    keep it over the bowl?") asks for what it did not do, so from there on nothing counts."""
+    out: set[int] = set()
+    for m in re.finditer(r"[^.!?;]*\?", text):
+        start = len(words(text[:m.start()]))
+        question = words(m.group(0))
+        if "why" not in question[:3]:
+            continue
+        for i in range(question.index("why") + 1, len(question)):
+            if question[i] in NEGATORS:
+                break
+            out.add(start + i)
+    return frozenset(out)
 
 
 # A negation reaches a few words forward ("do not carry the coffee over"), not past a
@@ -90,6 +120,10 @@ PROHIBITING = frozenset({"do", "should", "must", "shall", "can", "could", "would
 
 
 GROUND_REACH = 4  # "over [Alex's laptop]", "above [the open laptop]"
+# Prepositions that, said with no ground, still name where something is, the ground left
+# understood ("keep it under", "come in from underneath", "from above"); "over", "across",
+# "in" and the like are then a verb's particle instead ("bring it over", "hand it over").
+LOCATIVE = frozenset({"above", "below", "under", "beneath", "underneath"})
 GROUND_PRONOUNS = frozenset({"it", "them", "him", "her", "me", "us", "this", "these", "those"})
 # English's spatial prepositions (a closed class): only these take a ground after them;
 # an adjective ("keep it low", "lower") names its relation with the ground unsaid.
@@ -186,8 +220,46 @@ def evidence_from(state: DialogueState, text: str, scores: ElementScores | None 
     things_at = frozenset(positions[e] for e, v in values.items() if v > 0 and e in positions and (
         (e in domain.values and not domain.types[domain.values[e].type].lifted)
         or (e in domain.types and not domain.types[e].lifted)))
-    function_scores, negated = _function_scores(state, tokens, things_at)
+    function_scores, negated = _function_scores(
+        state, tokens, things_at, _after_measures(state, text, tokens, quantities), complaint_positions(text))
     return Evidence(text, values, positions, function_scores, quantities, tuple(scores.unknown), negated)
+
+
+def _after_measures(state: DialogueState, text: str, tokens: Sequence[str], quantities) -> frozenset[int]:
+    """Token positions right after a quantity ("15 cm") or a unit of one of the domain's
+    lifted types ("a few centimetres"): where a measure's direction goes."""
+    out = {len(words(text[:q.span[1]])) for q in quantities}
+    units = tuple(sorted({t.unit for t in state.domain.types.values() if t.lifted and t.unit}))
+    for i, token in enumerate(tokens):
+        if _is_unit(token, units):
+            out.add(i + 1)
+    return frozenset(out)
+
+
+@lru_cache(maxsize=4096)
+def _is_unit(token: str, units: tuple[str, ...]) -> bool:
+    """Is ``token`` a unit of one of ``units``' quantities ("centimetres", "inches")?
+    Short and function words are not ("in", "a", "s" are units to pint)."""
+    if len(token) < 2 or token in STOP_WORDS:
+        return False
+    from parsec_tui.core.units import pint_registry
+
+    registry = pint_registry()
+    try:
+        unit = registry.parse_units(token)
+    except Exception:  # noqa: BLE001 - not a unit pint knows
+        return False
+    for si in units:
+        try:
+            reference = registry.parse_units({"deg": "degree"}.get(si, si))
+        except Exception:  # noqa: BLE001
+            continue
+        if reference.dimensionality:
+            if unit.dimensionality == reference.dimensionality:
+                return True
+        elif unit == reference:  # an angle: pint's degree is dimensionless, so only the degree itself
+            return True
+    return False
 
 
 def _mention(scorer, v: float) -> float:

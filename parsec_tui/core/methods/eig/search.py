@@ -59,6 +59,7 @@ class Search:
     reask_only_contradicted: bool = False
     max_asks: int = MAX_ASKS
     user_prior: np.ndarray = field(default_factory=lambda: USER_PRIOR.copy())
+    refused: list[int] = field(default_factory=list)  # node ids answered "no", in order
 
     def __post_init__(self):
         self.etas = np.array([ETA_CAREFUL, ETA_CARELESS])
@@ -115,6 +116,14 @@ class Search:
         else:
             self.answer_log += np.where(rel, np.log(etas), np.log(1 - etas))
             self.none_answer_log += np.log(1 - etas[:, 0])
+            self.refused.append(node.id)
+
+    def heard(self, refused: Sequence[int]) -> None:
+        """The "no"s of an earlier search of this dialogue. A "no" says the node is part of
+        no constraint the person wants, so it holds for every later search too (a "yes"
+        may have been about the constraint found, and says nothing about the next)."""
+        for node_id in refused:
+            self.update(self.model.tree.nodes[node_id], "no")
 
     def add_evidence(self, ev: Evidence, weight: float = 1.0) -> None:
         self.log_post += weight * leaf_log_likelihood(self.model, self.state.domain, ev)
