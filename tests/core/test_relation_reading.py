@@ -115,3 +115,51 @@ def test_a_locative_preposition_with_its_ground_understood_names_its_relation(ki
     # "over" with nothing after it stays a particle ("bring it over")
     scores, ev = _relation_scores(kitchen, "bring the cup over", "above")
     assert max(scores) == 0.0
+
+
+@pytest.mark.parametrize("text, asks", [
+    ("stay below it", True),
+    ("just slide it across close to the table", True),
+    ("do not raise it so high", True),
+    ("it should remain beneath it", True),
+    ("nearly clipped it", False),
+    ("the trajectory goes over the shelf", False),
+    ("you came down over it", False),
+    ("that's asking for a spill", False),
+])
+def test_a_clause_asks_for_something_or_tells_what_happened(kitchen, text, asks):
+    from parsec_tui.core.methods.eig import is_request
+
+    assert is_request(text, kitchen[2].wn) is asks
+
+
+def test_multi_offers_no_clause_that_only_reports_what_happened_to_the_things_found(kitchen):
+    text = "You carried the mug above the bowl and nearly hit it; keep it away from the bowl."
+    multi = run(kitchen, text, ["min_distance(cup, bowl, distance)"], method="eig-multi")
+    single = run(kitchen, text, ["min_distance(cup, bowl, distance)"], method="eig")
+    assert [c.key for c in multi.constraints] == ["min_distance(cup, bowl, distance)"]
+    assert multi.yes_no_questions == single.yes_no_questions
+
+
+def test_multi_still_offers_a_reported_fault_of_another_thing(kitchen):
+    outcome = run(kitchen, "you spilled the coffee and came too close to my face",
+                  ["upright(cup, angle)", "min_distance(arm, alex_head, distance)"], method="eig-multi")
+    assert {c.key for c in outcome.constraints} == {"upright(cup, angle)", "min_distance(arm, alex_head, distance)"}
+
+
+def test_refusals_heard_leave_nothing_more_as_likely_as_before(kitchen):
+    # the "no"s say which leaves a further clause cannot mean, not whether it means one
+    from parsec_tui.core.methods.eig.model import LeafModel
+    from parsec_tui.core.methods.eig.search import Search
+
+    domain, tree, scorer = kitchen
+    state, ev = _evidence(kitchen, "keep the cup over the bowl")
+    model = LeafModel.of(tree)
+    log_post = np.zeros(len(model.constraints))
+    log_post[model.index[tree.by_key["above(cup, bowl)"].id]] = 3.0
+    more = Search(state, model, ev, log_post.copy(), none_log=float(np.logaddexp.reduce(log_post)))
+    _, none_before = more.posterior()
+    more.heard([tree.by_key["above(cup, bowl)"].id])
+    p, none_after = more.posterior()
+    assert none_after == pytest.approx(none_before)
+    assert p[model.index[tree.by_key["above(cup, bowl)"].id]] < 0.01

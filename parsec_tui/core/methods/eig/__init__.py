@@ -139,7 +139,13 @@ class _PosteriorMethod(QueryMethod):
                 explained = max(range(len(clauses)), key=lambda k: clauses[k][1][j_first] - clauses[k][1].max())
                 clauses = [c for k, c in enumerate(clauses) if k != explained]
             for clause_ev, clause_log in clauses:
-                if not _names_a_predicate(clause_ev) or not asks_for_more(state.domain, clause_ev, found):
+                wordnet = state.scorer.wn if state.scorer is not None else None
+                done = {c.key for c in found} | set(state.excluded)
+                likeliest = max((j for j, c in enumerate(model.constraints) if c.key not in done),
+                                key=lambda j: clause_log[j], default=None)
+                reading = model.constraints[likeliest] if likeliest is not None else None
+                if not _names_a_predicate(clause_ev) or not asks_for_more(state.domain, clause_ev, found, wordnet,
+                                                                          reading):
                     continue
                 clause_log = clause_log + prior
 
@@ -198,12 +204,18 @@ def _names_a_predicate(ev: Evidence) -> bool:
 
 
 
-def asks_for_more(domain, ev: Evidence, found: Sequence[Constraint]) -> bool:
+def asks_for_more(domain, ev: Evidence, found: Sequence[Constraint], wordnet=None,
+                  reading: Constraint | None = None) -> bool:
     """Does a further clause ask for something the constraints found so far do not hold?
     It does when it names a thing none of them is about, or only predicates none of them
     is ("keep it upright and stay away from my head": a distance, and my head). A clause
     that restates a part of what was found ("clearance between the arm and the child",
-    split at its "and"; "...; go around further from him") offers nothing new."""
+    split at its "and"; "...; go around further from him") offers nothing new, nor does
+    one that only tells what happened to the things found ("you lifted the cup above the
+    shelf and nearly clipped it": a report, not a request, ``is_request``, whose likeliest
+    reading, ``reading``, is about the found things only), which is the fault just
+    repaired seen another way. A report about another thing is offered: "you spilled the
+    tea and came too close to my face" are two faults."""
     names = {c.function.name for c in found} | {t for c in found for t in c.lifted_types(domain)}
     args = {a for c in found for a in c.args}
     forbidden = {domain.functions[i].name for i in ev.negated}
@@ -219,10 +231,62 @@ def asks_for_more(domain, ev: Evidence, found: Sequence[Constraint]) -> bool:
     said_for_found = {ev.positions.get(a) for a in args} - {None}
     if any(ev.positions.get(e) not in said_for_found for e in things - args):
         return True
+    if reading is not None and _about(domain, reading, args) and not is_request(ev.text, wordnet):
+        return False
     said = {fn.name for fn, (v, _) in zip(domain.functions, ev.function_scores) if v >= 0.99}
     said |= {q.lifted_type for q in ev.quantities}
     said |= {domain.functions[i].name for i in ev.negated}
     return bool(said) and not (said & names)
+
+
+def _about(domain, constraint: Constraint, things: set[str]) -> bool:
+    """Is ``constraint`` about ``things`` only (a part or the whole of one counts)?"""
+    related = set(things) | {v.part_of for a in things if (v := domain.values.get(a)) is not None and v.part_of}
+    related |= {name for name, v in domain.values.items() if v.part_of in things}
+    discrete = [a for a, t in zip(constraint.args, constraint.function.params) if not domain.types[t].lifted]
+    return all(a in related for a in discrete)
+
+
+# English's modal and desiderative words (a closed class): a clause with one asks for
+# something ("it should stay below", "you need to go around", "better to keep it low")
+MODALS = frozenset({"should", "must", "need", "needs", "ought", "better", "please", "shall", "want", "let"})
+MODAL_PAIRS = frozenset({("have", "to"), ("has", "to"), ("can", "you"), ("could", "you"), ("would", "you"),
+                         ("will", "you"), ("make", "sure"), ("try", "to")})
+# discourse words a request may open with before its verb ("just slide it", "then keep it")
+OPENERS = frozenset({"just", "then", "so", "also", "and", "now", "but", "ok", "okay", "hey", "oh", "well",
+                     "instead", "rather", "next", "time"})
+
+
+def is_request(text: str, wordnet=None) -> bool:
+    """Does the clause ask for something (an imperative, a prohibition, a modal) rather than
+    tell what happened ("nearly clipped it", "the trajectory goes over the shelf")? An
+    imperative opens with a verb in its base form, as WordNet knows it (a word whose verb
+    senses are used more than its noun senses: "stay", "keep", "slide", not "cup"). Without
+    WordNet every clause counts as a request (the reading before this rule)."""
+    tokens = words(text)
+    if any(t in MODALS for t in tokens) or any(pair in MODAL_PAIRS for pair in zip(tokens, tokens[1:])):
+        return True
+    rest = list(tokens)
+    while rest and rest[0] in OPENERS:
+        rest = rest[1:]
+    if not rest:
+        return False
+    if rest[0] in ("do", "never", "dont", "don"):  # "do not raise it", "never go over it"
+        return True
+    if wordnet is None:
+        return True
+    return _base_form_verb(wordnet, rest[0])
+
+
+def _base_form_verb(wordnet, word: str) -> bool:
+    try:
+        if not wordnet.synsets(word, "v") or wordnet.morphy(word, "v") != word:
+            return False
+        uses = {pos: sum(lemma.count() for s in wordnet.synsets(word, pos) for lemma in s.lemmas()
+                         if lemma.name().lower() == word) for pos in ("v", "n")}
+    except Exception:  # noqa: BLE001 - no WordNet answer: read it as a request, as before
+        return True
+    return uses["v"] > uses["n"] or (uses["v"] == uses["n"] == 0 and not wordnet.synsets(word, "n"))
 
 
 def words_to_teach(domain: Domain, scorer, ev: Evidence, confirmed: Sequence[Constraint]

@@ -121,9 +121,17 @@ class Search:
     def heard(self, refused: Sequence[int]) -> None:
         """The "no"s of an earlier search of this dialogue. A "no" says the node is part of
         no constraint the person wants, so it holds for every later search too (a "yes"
-        may have been about the constraint found, and says nothing about the next)."""
+        may have been about the constraint found, and says nothing about the next). They
+        say which leaves a further clause cannot mean, not whether it means one: "nothing
+        more" keeps the share it had before them."""
         for node_id in refused:
             self.update(self.model.tree.nodes[node_id], "no")
+        if self.none_log is not None and refused and (~self.excluded_mask).any():
+            # per reliability component, "nothing more" against the leaves as it stood
+            # against them before: its mass scales with theirs
+            leaves = self.log_post[None, ~self.excluded_mask] + self.answer_log[:, ~self.excluded_mask]
+            before = np.logaddexp.reduce(self.log_post[~self.excluded_mask])
+            self.none_answer_log = np.logaddexp.reduce(leaves, axis=1) - before
 
     def add_evidence(self, ev: Evidence, weight: float = 1.0) -> None:
         self.log_post += weight * leaf_log_likelihood(self.model, self.state.domain, ev)
