@@ -18,6 +18,28 @@ from pathlib import Path
 log = logging.getLogger(__name__)
 
 
+class Notices:
+    """Problems a person should hear about once (a damaged cache file, a folder that cannot
+    be written): each is logged every time, on ``log``, and handed out once by ``take``;
+    drivers say what they take."""
+
+    def __init__(self, log: logging.Logger) -> None:
+        self._log = log
+        self._pending: list[str] = []
+        self._said: set[str] = set()
+
+    def notice(self, message: str, once_per: str) -> None:
+        self._log.warning("%s", message)
+        if once_per not in self._said:
+            self._said.add(once_per)
+            self._pending.append(message)
+
+    def take(self) -> list[str]:
+        """The notices not handed out yet (each once)."""
+        out, self._pending = self._pending, []
+        return out
+
+
 def cache_dir(kind: str) -> Path:
     """``$PARSEC_CACHE_DIR/<kind>`` when set, else the user cache dir's (``resources.cache_root``)."""
     from parsec_tui.resources import cache_root

@@ -23,6 +23,7 @@ from dataclasses import asdict, dataclass
 from importlib import metadata
 from pathlib import Path
 
+from parsec_tui.core.disk_cache import Notices
 from parsec_tui.core.grounding import FAMILY_BOUND, THRESHOLD_RANGE, VIOLATION_MODEL_VERSION
 from parsec_tui.resources import models_dir
 
@@ -123,24 +124,10 @@ def cache_path(scenario, key: str | None = None) -> Path:
 _VERDICT_FIELDS = {"key": (str,), "feasible": (bool,), "planned": (str,), "measured_before": (float, int, type(None)),
                    "measured_after": (float, int, type(None)), "seconds": (float, int),
                    "limit": (float, int, type(None)), "worst": (str,)}
-_NOTICES: list[str] = []
-_NOTICED: set[str] = set()
-
-
-def notice(message: str, once_per: str) -> None:
-    """A problem the person should hear about once (a bad cache file, an unwritable cache
-    dir); drivers print ``take_notices()``; the log has it too."""
-    log.warning("%s", message)
-    if once_per not in _NOTICED:
-        _NOTICED.add(once_per)
-        _NOTICES.append(message)
-
-
-def take_notices() -> list[str]:
-    """The notices not shown yet (each is handed out once)."""
-    out = list(_NOTICES)
-    _NOTICES.clear()
-    return out
+# a problem the person should hear about once (a bad cache file, an unwritable cache dir);
+# drivers print ``take_notices()``; the log has it too
+_NOTICES = Notices(log)
+notice, take_notices = _NOTICES.notice, _NOTICES.take
 
 
 def digest(verdicts: dict, complete=True, skipped=()) -> str:

@@ -30,7 +30,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING
 
-from parsec_tui.core.disk_cache import cache_dir, write_json
+from parsec_tui.core.disk_cache import Notices, cache_dir, write_json
 
 from .planners import PlanRecord
 from .ports import MetricLimit
@@ -43,8 +43,8 @@ log = logging.getLogger(__name__)
 START_VERSION = 1  # bump when what the prefetched evidence table holds changes (planner_process.table)
 
 Answered = tuple[str, str, tuple[tuple[str, float], ...], object]  # (method, constraint key, its values, answer)
-_NOTICES: list[str] = []
-_NOTICED: set[str] = set()
+_NOTICES = Notices(log)  # a damaged start file, said once
+notice, take_notices = _NOTICES.notice, _NOTICES.take
 
 
 @dataclass(frozen=True)
@@ -74,20 +74,6 @@ def key(scenario: Scenario, live: bool, checks: bool = False) -> str | None:
 
 def path(scenario: Scenario) -> Path:
     return cache_dir("start") / f"{scenario.name}.json"
-
-
-def notice(message: str, once_per: str) -> None:
-    log.warning("%s", message)
-    if once_per not in _NOTICED:
-        _NOTICED.add(once_per)
-        _NOTICES.append(message)
-
-
-def take_notices() -> list[str]:
-    """The notices not handed out yet (each once)."""
-    out = list(_NOTICES)
-    _NOTICES.clear()
-    return out
 
 
 def _payload(evidence: StartEvidence) -> dict[str, object]:
