@@ -386,9 +386,14 @@ def test_an_adjective_names_its_relation_with_the_ground_unsaid(kitchen):
     assert all(ev.function_scores[i][0] > 0.0 for i in below)
 
 
-def test_multi_reads_a_forbidden_contrast_as_part_of_what_was_found(kitchen):
-    text = "keep the cup over the bowl when you pour, and not over the plate"
-    multi = run(kitchen, text, ["above(cup, bowl)"], method="eig-multi")
-    single = run(kitchen, text, ["above(cup, bowl)"], method="eig")
-    assert [c.key for c in multi.constraints] == ["above(cup, bowl)"]
+def assert_multi_finds_only(kitchen, text: str, key: str) -> None:
+    """eig-multi finds ``key`` alone, with no more yes/no questions than eig (no second fault offered)."""
+    multi = run(kitchen, text, [key], method="eig-multi")
+    single = run(kitchen, text, [key], method="eig")
+    assert [c.key for c in multi.constraints] == [key]
     assert multi.yes_no_questions == single.yes_no_questions
+
+
+def test_multi_reads_a_forbidden_contrast_as_part_of_what_was_found(kitchen):
+    assert_multi_finds_only(kitchen, "keep the cup over the bowl when you pour, and not over the plate",
+                            "above(cup, bowl)")

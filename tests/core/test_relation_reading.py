@@ -11,7 +11,7 @@ from parsec_tui.core.dialogue import Dialogue
 from parsec_tui.core.methods.eig.evidence import complaint_positions
 from parsec_tui.core.simulated_user import SimulatedUser
 
-from tests.core.test_bayesian_questioner import kitchen, run  # noqa: F401 - the fixture and the driver
+from tests.core.test_bayesian_questioner import assert_multi_finds_only, kitchen, run  # noqa: F401 - the fixture and the driver
 
 
 def _evidence(kitchen, text):
@@ -134,11 +134,8 @@ def test_a_clause_asks_for_something_or_tells_what_happened(kitchen, text, asks)
 
 
 def test_multi_offers_no_clause_that_only_reports_what_happened_to_the_things_found(kitchen):
-    text = "You carried the mug above the bowl and nearly hit it; keep it away from the bowl."
-    multi = run(kitchen, text, ["min_distance(cup, bowl, distance)"], method="eig-multi")
-    single = run(kitchen, text, ["min_distance(cup, bowl, distance)"], method="eig")
-    assert [c.key for c in multi.constraints] == ["min_distance(cup, bowl, distance)"]
-    assert multi.yes_no_questions == single.yes_no_questions
+    assert_multi_finds_only(kitchen, "You carried the mug above the bowl and nearly hit it; keep it away from the bowl.",
+                            "min_distance(cup, bowl, distance)")
 
 
 def test_multi_still_offers_a_reported_fault_of_another_thing(kitchen):

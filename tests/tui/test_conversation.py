@@ -60,13 +60,18 @@ async def test_the_choice_question_shows_its_options_and_a_digit_key_answers():
         assert s.session.dialogue.state.choice_questions == 1
 
 
+async def choices_focused(app, pilot):
+    """The choice question asked, and its option list holding the focus."""
+    s = await ask_noticed(app, pilot)
+    listing = s.answer_bar.query_one("#choice-list")
+    await wait_until(pilot, lambda: listing.has_focus)
+    return s, s.question, listing
+
+
 async def test_the_choice_question_takes_an_option_picked_in_the_list():
     app = make_app("handoff", planner=measuring)
     async with app.run_test(size=SIZE) as pilot:
-        s = await ask_noticed(app, pilot)
-        question = s.question
-        listing = s.answer_bar.query_one("#choice-list")
-        await wait_until(pilot, lambda: listing.has_focus)
+        s, question, listing = await choices_focused(app, pilot)
         assert listing.highlighted == 0
         for _ in range(upright_option(question) - 1):
             await pilot.press("down")
@@ -78,10 +83,7 @@ async def test_the_choice_question_takes_an_option_picked_in_the_list():
 async def test_the_choice_question_takes_words_typed_with_the_options_focused():
     app = make_app("handoff", planner=measuring)
     async with app.run_test(size=SIZE) as pilot:
-        s = await ask_noticed(app, pilot)
-        question = s.question
-        listing = s.answer_bar.query_one("#choice-list")
-        await wait_until(pilot, lambda: listing.has_focus)
+        s, question, _ = await choices_focused(app, pilot)
         await pilot.press(*"the cup tilted")  # typed keys go to the text box
         assert s.answer_bar.input.value == "the cup tilted"
         await pilot.press("enter")
