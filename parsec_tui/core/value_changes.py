@@ -263,10 +263,19 @@ _LESS_WORDS = {"less", "closer", "smaller", "shorter", "lower", "slower", "neare
 def _multiple(normal: str) -> tuple[float, str, tuple[int, int]] | None:
     """A factor said as a multiple (see the module docstring, 2), its words and span."""
     for m in _MULTIPLE.finditer(normal):
+        if _fraction_of_a_unit(normal[m.start():m.end()]):
+            continue  # "half a metre more", "a quarter of a metre": an amount, not a multiple
         found = _factor(m, normal)
         if found is not None:
             return found[0], found[1], m.span()
     return None
+
+
+def _fraction_of_a_unit(words: str) -> bool:
+    """Whether the fraction these words open is part of a quantity said with its unit
+    ("half a metre", "a quarter of a metre"): an amount (an offset or a value), not a
+    multiple of the value in force."""
+    return any(q.spoken_unit and q.span[0] == 0 for q in find_quantities(words))
 
 
 def _factor(m: re.Match, normal: str) -> tuple[float, str] | None:

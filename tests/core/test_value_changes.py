@@ -170,6 +170,9 @@ def test_not_sure_without_a_measurement_gets_a_middle_value_said_as_such(kitchen
     ("a quarter of that", 0.1, "multiple"), ("half of it", 0.2, "multiple"), ("a quarter less", 0.3, "multiple"),
     ("make it a quarter of a metre", 0.25, "said"),  # was 0.1: read as a quarter of the 40 cm in play
     ("a third of a foot", 0.3048 / 3, "said"),
+    # a fraction of a unit with "more"/"further" is an amount added, not a multiple of the value
+    ("a quarter of a metre more", 0.65, "offset"), ("half a metre more", 0.9, "offset"),
+    ("a quarter metre further", 0.65, "offset"), ("a quarter more", 0.5, "multiple"),
 ])
 def test_a_fraction_of_a_unit_is_a_value_a_fraction_of_that_a_multiple(text, value, how):
     change = read_value_change(text, "distance", current=0.4)
