@@ -81,6 +81,7 @@ class UserLexicon:
         self.scenario = scenario
         self.notices: list[str] = []  # said once each: a damaged or unwritable file
         self._said: set[str] = set()
+        self._broken: dict[Path, int] = {}  # per file: entries the last read ignored
 
     def _notice(self, message: str) -> None:
         log.warning("%s", message)
@@ -121,11 +122,13 @@ class UserLexicon:
                         out["scenarios"][name] = clean
         else:
             dropped += 1
+        self._broken[path] = dropped
         if dropped:
             one = dropped == 1
             self._notice(f"{dropped} entr{'y' if one else 'ies'} of {path} broke the lexicon's rules "
                          "(a stop word, a word the domain knows, an unknown value or a bad count) and "
-                         f"{'is' if one else 'are'} ignored")
+                         f"{'is' if one else 'are'} ignored; the file is written without "
+                         f"{'it' if one else 'them'} when you next teach or forget a word")
         return out
 
     @staticmethod
@@ -200,7 +203,7 @@ class UserLexicon:
             for w in [w for w in part if word is None or w == word]:
                 gone += len(part.pop(w))
         data["scenarios"] = {k: v for k, v in data["scenarios"].items() if v}
-        if gone:
+        if gone or self._broken.get(self.path(domain)):  # the entries the rules ignore go too
             self._write(domain, data)
         return gone
 

@@ -118,3 +118,16 @@ def test_an_unwritable_lexicon_is_said_once_and_leaves_nothing_behind(kitchen, t
     assert outcome.constraint and outcome2.constraint
     assert len(lexicon.notices) == 1 and "cannot save" in lexicon.notices[0]
     assert sorted(os.listdir(tmp_path)) == ["lexicon"]
+
+
+def test_entries_the_rules_ignore_leave_the_file_at_the_next_forget(kitchen, tmp_path):
+    domain = kitchen[0]
+    lexicon = UserLexicon("robin", tmp_path)
+    path = lexicon.path(domain)
+    path.write_text('{"keep": {"child": 1.0}, "blorp": {"cup": 1.0}}')  # "keep" is a stop word
+    assert lexicon.entries(domain) == [("domain", "blorp", "cup", 1.0)]
+    assert len(lexicon.notices) == 1 and "next teach or forget" in lexicon.notices[0]
+    assert lexicon.forget(domain, "nothing-taught") == 0
+    assert "keep" not in path.read_text() and "blorp" in path.read_text()  # the sound entry is kept
+    again = UserLexicon("robin", tmp_path)
+    assert again.entries(domain) == [("domain", "blorp", "cup", 1.0)] and not again.notices
