@@ -70,9 +70,7 @@ def node_evidence(tree: ParsecTree, weights: Sequence[float]) -> tuple[float, ..
 def evidence_order(tree: ParsecTree, grounding: Grounding) -> tuple[float, ...]:
     """``node_evidence`` for this tree and failed run, computed once and kept by the tree
     (eval asks it for every dialogue of a scenario)."""
-    key = ("evidence_order", id(grounding))
-    kept = tree.derived(key, lambda: (grounding, node_evidence(tree, leaf_weights(tree, grounding))))
-    if kept[0] is not grounding:  # an id reused by another grounding after the first was freed
-        kept = (grounding, node_evidence(tree, leaf_weights(tree, grounding)))
-        tree._derived[key] = kept
+    kept = tree.derived(("evidence_order", id(grounding)),
+                        lambda: (grounding, node_evidence(tree, leaf_weights(tree, grounding))),
+                        valid=lambda kept: kept[0] is grounding)  # the id of a freed grounding reused
     return kept[1]

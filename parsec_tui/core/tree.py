@@ -112,10 +112,13 @@ class ParsecTree:
         # and dies with it. Values are shared, so they are read-only.
         self._derived: dict[object, object] = {}
 
-    def derived(self, key: object, build):
-        """``build()`` once per hashable ``key`` for this tree, then the same object."""
+    def derived(self, key: object, build, valid=None):
+        """``build()`` once per hashable ``key`` for this tree, then the same object;
+        ``valid(kept)`` false builds it again (a key made from an ``id()`` that was reused)."""
         try:
-            return self._derived[key]
+            kept = self._derived[key]
+            if valid is None or valid(kept):
+                return kept
         except KeyError:
             pass
         if len(self._derived) > 1024:  # eval scores thousands of explanations: stay bounded

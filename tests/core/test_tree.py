@@ -91,3 +91,17 @@ def test_a_domain_past_the_size_limit_is_refused_in_one_line_before_building():
     message = refused.value.user_message
     assert "1,002,001 possible constraints (1001 objects)" in message and "\n" not in message
     assert refused.value.exit_code == 2
+
+
+def test_derived_is_built_once_per_key_and_again_when_no_longer_valid(tiny):
+    tree = ParsecTree.build(tiny)
+    built = []
+
+    def build():
+        built.append(1)
+        return len(built)
+
+    assert tree.derived("k", build) == 1 and tree.derived("k", build) == 1  # kept
+    assert tree.derived("k", build, valid=lambda kept: kept == 1) == 1
+    assert tree.derived("k", build, valid=lambda kept: False) == 2  # rebuilt and kept
+    assert tree.derived("k", build) == 2 and len(built) == 2
