@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import _thread
+import signal
 import subprocess
 import threading
 
@@ -48,7 +49,17 @@ def test_samples_over_the_cap_are_refused(speech):
         speech.transcribe_samples(np.zeros(16000 * 61, dtype=np.int16))
 
 
-def test_ctrl_c_stops_the_wait_while_the_decode_is_still_running():
+@pytest.fixture
+def ctrl_c_raises():
+    """Ctrl-C raises KeyboardInterrupt, as in a terminal: a suite started in the background
+    by a shell without job control (``make test &`` in a script, a CI runner) inherits
+    SIGINT ignored, and then ``interrupt_main`` does nothing."""
+    before = signal.signal(signal.SIGINT, signal.default_int_handler)
+    yield
+    signal.signal(signal.SIGINT, before)
+
+
+def test_ctrl_c_stops_the_wait_while_the_decode_is_still_running(ctrl_c_raises):
     release = threading.Event()
     started = threading.Event()
 
