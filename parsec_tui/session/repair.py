@@ -586,16 +586,14 @@ class RepairSession:
         return DialogueEnd(outcome, (new,), entry, changed=(change,), message=message + ".")
 
     def _changed_message(self, changes: Sequence[ValueChanged], plan: PlanResult) -> str:
-        """"I will keep the robot arm at least 30 cm from Alex (it was 50 cm): the closest
-        distance becomes 31 cm." for each change the kept plan made."""
+        """"With 30 cm, the closest distance becomes 31 cm." for each change the kept plan
+        made: what the change did. The change itself ("I will keep the robot arm at least
+        30 cm from Alex (it was 50 cm).") was said when it was made, before the plan."""
         grounding = self._grounding_of(plan)
         parts = []
         for change in changes:
             c = change.new.constraint
             unit = self.domain.types[self._value_type(c)].unit or ""
-            text = f"I will {c.render(self.domain)}"
-            if change.before is not None and change.old is not None:
-                text += f" (it was {format_quantity(unit, change.before)})"
             after = quantity = None
             if grounding is not None:
                 try:
@@ -604,8 +602,8 @@ class RepairSession:
                 except Exception as exc:  # a planner fault: the change is said without its effect
                     record(log, f"measured({c.key}) after a change", exc, logging.WARNING)
             if after is not None and quantity:
-                text += f": the {quantity} becomes {format_quantity(unit, after)}"
-            parts.append(text + ".")
+                parts.append(f"With {format_quantity(unit, change.after)}, the {quantity} becomes "
+                             f"{format_quantity(unit, after)}.")
         return " ".join(parts)
 
     # ------------------------------------------------------------------ the offer

@@ -110,7 +110,7 @@ def test_a_failed_plan_offers_the_nearest_value_and_yes_takes_it(session):
     assert isinstance(end, DialogueEnd) and end.changed and value_of(session) == pytest.approx(0.36)
     step = session.replan()
     assert step.kept and step.repaired and session.offer is None
-    assert step.message == "I will keep the robot arm at least 36 cm from Alex: the closest distance becomes 37 cm."
+    assert step.message == "With 36 cm, the closest distance becomes 37 cm."  # the change was said at the answer
 
 
 def test_the_offer_takes_another_value_or_a_no(session):
@@ -172,7 +172,7 @@ def test_after_a_plan_a_value_change_re_plans_instead_of_a_new_search(session, s
     assert turn.changed and value_of(session) == pytest.approx(value)
     assert "(it was 36 cm)" in turn.message
     step = session.replan()
-    assert step.kept and "(it was 36 cm)" in step.message and "closest distance becomes" in step.message
+    assert step.kept and step.message.startswith(f"With {round(value * 100)} cm, the closest distance becomes ")
 
 
 def test_asking_more_of_what_could_not_be_planned_is_a_new_explanation(session):
