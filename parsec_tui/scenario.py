@@ -5,7 +5,7 @@ The fields every driver needs are read here (no Drake):
     name: handoff                       # short id
     title: Hand the cup to Alex         # one line shown to the user
     description: ...                    # what the robot does and how it fails
-    domain: domains/kitchen.yaml        # the vocabulary (path relative to this file)
+    domain: domains/kitchen.yaml        # the vocabulary (relative to this file, else to the shipped scenarios/)
     intended:                           # the fix a truthful simulated user asks for
       - constraint: upright(cup, angle)
         values: {angle: 20 deg}         # lifted values, with units (deg, cm, m, m/s, ...)
@@ -92,8 +92,13 @@ def load_scenario(path: str | Path) -> Scenario:
     if isinstance(domain_field, str):
         domain_path = path.parent / domain_field
         if not domain_path.is_file():
-            raise doc.error("domain", f"no domain file at '{domain_field}' (looked for {domain_path}; "
-                                      "the path is relative to this scenario file)")
+            # a scenario kept anywhere may name a shipped domain as the shipped ones do
+            shipped = scenarios_dir() / domain_field
+            if not shipped.is_file():
+                raise doc.error("domain", f"no domain file at '{domain_field}' (looked for {domain_path}, "
+                                          f"relative to this scenario file, and for {shipped}, the shipped "
+                                          "domains)")
+            domain_path = shipped
         domain = load_domain(domain_path, families=PREDICATE_FAMILIES)
     elif isinstance(domain_field, dict):
         domain = domain_from_doc(doc, "domain", families=PREDICATE_FAMILIES)

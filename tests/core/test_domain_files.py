@@ -121,6 +121,19 @@ def test_yaml_tags_and_a_missing_domain_file_name_their_line(tmp_path):
         load_scenario(_write(tmp_path, "name: x\ntitle: t\ndomain: domains/kitchn.yaml\n"))
 
 
+def test_a_scenario_kept_anywhere_names_a_shipped_domain_as_the_shipped_ones_do(tmp_path):
+    # no domains/ beside it: 'domains/kitchen.yaml' is the shipped kitchen domain
+    path = tmp_path / "mine.yaml"
+    path.write_text("name: mine\ntitle: t\ndomain: domains/kitchen.yaml\nintended:\n"
+                    "  - constraint: upright(cup, angle)\n    values: {angle: 20 deg}\n")
+    assert load_scenario(path).domain.name == load_scenario(ROOT / "scenarios/handoff.yaml").domain.name
+    # one beside it comes first
+    _write(tmp_path, "")
+    (tmp_path / "domains/kitchen.yaml").write_text(
+        (ROOT / "scenarios/domains/kitchen.yaml").read_text().replace("name: kitchen-table", "name: my-kitchen", 1))
+    assert load_scenario(path).domain.name == "my-kitchen"
+
+
 @pytest.mark.parametrize("replacement, words", [
     ("part_of: alex_hands", "'alex_hands' is itself a part of 'alex'"),
     ("part_of: cup", "part_of must name another value of the same type"),
