@@ -110,6 +110,7 @@ async def main():
         while not (screen.phase == "explain" and screen.conversation.turns):
             await asyncio.sleep(0.005)
         out["screen"] = time.time() - launched
+        out["cpu_screen"] = time.process_time()
         box = screen.answer_bar.input
         box.focus()
         box.value = sys.argv[3]
@@ -121,14 +122,17 @@ async def main():
                 raise SystemExit("the TUI broke")
             await asyncio.sleep(0.005)
         out["question"] = time.time() - entered
+        out["cpu"] = time.process_time()  # this process's own CPU seconds by then (all its threads)
         out["text"] = screen.question.text
     print(json.dumps(out))
 asyncio.run(main())
 """
 
 
-def time_tui(cache: Path, data: Path) -> tuple[float, float, float]:
-    """(seconds to the first screen, seconds from Enter to the first question, CPU seconds)."""
+def time_tui(cache: Path, data: Path) -> tuple[float, float, float, float, float]:
+    """(seconds to the first screen, seconds from Enter to the first question, CPU seconds of
+    the whole run with its planner process, the TUI process's own CPU seconds at its first
+    screen and at its first question)."""
     env = _env(cache)
     env["TEXTUAL_ANIMATIONS"] = "none"
     cpu0 = _children_cpu()
@@ -138,7 +142,8 @@ def time_tui(cache: Path, data: Path) -> tuple[float, float, float]:
     if out.returncode != 0:
         raise RuntimeError(f"TUI bench child failed: {out.stderr[-400:]}")
     result = json.loads(out.stdout.strip().splitlines()[-1])
-    return result["screen"], result["question"], _children_cpu() - cpu0
+    return (result["screen"], result["question"], _children_cpu() - cpu0, result["cpu_screen"],
+            result["cpu"])
 
 
 def _summary(values: list[float]) -> str:
@@ -185,21 +190,26 @@ def main(argv: list[str] | None = None) -> int:
                                        "wall_s": walls, "cpu_s": cpus})
             if "tui" not in what:
                 continue
-            screens, questions, cpus = [], [], []
+            screens, questions, cpus, own_screen, own_question = [], [], [], [], []
             for i in range(args.repeats):
                 cache = tmp / f"first-tui-{i}" if state == "first" else warm_cache
                 if state == "cold":
                     drop_page_cache()
-                screen, question, cpu = time_tui(cache, data)
+                screen, question, cpu, cpu_screen, cpu_question = time_tui(cache, data)
                 screens.append(screen)
                 questions.append(question)
                 cpus.append(cpu)
+                own_screen.append(cpu_screen)
+                own_question.append(cpu_question)
             met_s = "met" if statistics.median(screens) <= TARGETS["tui_screen"] else "missed"
             met_q = "met" if statistics.median(questions) <= TARGETS["tui_question"] else "missed"
             print(f"TUI, {state:5}: first screen {_summary(screens)} [target {TARGETS['tui_screen']:g} s: {met_s}]; "
                   f"first question {_summary(questions)} after Enter [target {TARGETS['tui_question']:g} s: {met_q}]")
+            print(f"TUI, {state:5}: CPU of the TUI process {statistics.median(own_screen):4.2f} s at its first screen, "
+                  f"{statistics.median(own_question):4.2f} s at its first question; the whole run with its planner "
+                  f"process {statistics.median(cpus):4.2f} s")
             report["rows"].append({"what": "tui", "state": state, "screen_s": screens, "question_s": questions,
-                                   "cpu_s": cpus})
+                                   "cpu_s": cpus, "tui_cpu_screen_s": own_screen, "tui_cpu_question_s": own_question})
     report["load_after"] = os.getloadavg()[0]
     print(f"load average after: {report['load_after']:.1f}")
     if args.json:

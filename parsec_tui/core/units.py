@@ -90,6 +90,70 @@ def pint_registry():
     return UnitRegistry()
 
 
+def may_be_unit_of(token: str, units: tuple[str, ...]) -> bool:
+    """Could pint read the word ``token`` as a unit of one of the SI ``units`` ("m", "deg",
+    "m/s")? False only when it cannot: no prefix + unit name + suffix split of it (pint's
+    own rule) names a unit whose dimension is one of theirs (or none: an angle). Read from
+    pint's unit names cached on disk (``_unit_names``), so a word that names no length,
+    angle or speed ("spilled", "cup") is told apart without loading pint (~1 CPU second);
+    True means: ask pint (``registry.parse_units``), which decides."""
+    if not token.isascii() or not token.isalpha():
+        return True  # pint's expression parser reads more than a name: let it decide
+    table = _unit_names()
+    if table is None:
+        return True
+    names, wanted = table["names"], {table["references"].get(si) for si in units}
+    for prefix in table["prefixes"]:
+        if not token.startswith(prefix):
+            continue
+        for suffix in table["suffixes"]:
+            if not token.endswith(suffix) or len(token) < len(prefix) + len(suffix):
+                continue
+            name = token[len(prefix):len(token) - len(suffix)] if suffix else token[len(prefix):]
+            dims = names.get(name)
+            if dims is not None and (dims in wanted or dims == "dimensionless" or None in wanted):
+                return True
+    return False
+
+
+@lru_cache(maxsize=1)
+def _unit_names() -> dict | None:
+    """pint's unit names (symbols and aliases too) with their dimension, its prefixes and
+    suffixes, and the dimension of each SI unit here: cached on disk per pint version
+    (``disk_cache``; made with pint loaded the first time). None when pint cannot say."""
+    from importlib.metadata import version
+
+    from parsec_tui.core.disk_cache import cache_dir, read_json, write_json
+
+    key = f"pint {version('pint')} unit names v1"
+    path = cache_dir("quantities") / "pint_units.json"
+    cached = read_json(path, key)
+    if isinstance(cached, dict) and isinstance(cached.get("names"), dict) \
+            and all(isinstance(k, str) and isinstance(v, str) for k, v in cached["names"].items()) \
+            and all(isinstance(cached.get(f), list) and all(isinstance(x, str) for x in cached[f])
+                    for f in ("prefixes", "suffixes")) \
+            and isinstance(cached.get("references"), dict) \
+            and all(isinstance(v, str) for v in cached["references"].values()):
+        return cached
+    registry = pint_registry()
+    names = {}
+    for name in list(registry._units):  # noqa: SLF001 - what parse_unit_name looks names up in
+        try:
+            names[name] = str(registry.get_dimensionality(name))
+        except Exception:  # noqa: BLE001 - a name pint cannot resolve on its own: never matched
+            continue
+    references = {}
+    for si in SI_UNITS.values():
+        try:
+            references[si] = str(registry.parse_units({"deg": "degree"}.get(si, si)).dimensionality)
+        except Exception:  # noqa: BLE001 - no reference: may_be_unit_of asks pint
+            continue
+    table = {"names": names, "prefixes": sorted(registry._prefixes), "suffixes": sorted(registry._suffixes),  # noqa: SLF001
+             "references": references}
+    write_json(path, key, table)
+    return table
+
+
 # pint's name of each SI unit, and the units files are usually written in (read without pint)
 _PINT_NAMES = {"m": "m", "deg": "degree", "m/s": "m/s"}
 _FILE_UNITS = {"m": ("m", 1.0), "cm": ("m", 0.01), "mm": ("m", 0.001), "deg": ("deg", 1.0),

@@ -242,6 +242,15 @@ def _is_unit(token: str, units: tuple[str, ...]) -> bool:
     Short and function words are not ("in", "a", "s" are units to pint)."""
     if len(token) < 2 or token in STOP_WORDS:
         return False
+    from parsec_tui.core.units import may_be_unit_of
+
+    if not may_be_unit_of(token, units):  # told without loading pint
+        return False
+    return _pint_reads_unit(token, units)
+
+
+def _pint_reads_unit(token: str, units: tuple[str, ...]) -> bool:
+    """pint's own answer to ``_is_unit`` (loads pint)."""
     from parsec_tui.core.units import pint_registry
 
     registry = pint_registry()
