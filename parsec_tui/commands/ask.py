@@ -68,6 +68,10 @@ def run(args: argparse.Namespace) -> int:
     t0 = time.perf_counter()
     scorer.wn  # load WordNet first, so score_seconds is the scoring alone
     wordnet_seconds = time.perf_counter() - t0
+    from parsec_tui.core.wordnet_store import take_notices as wordnet_notices
+
+    for message in wordnet_notices():  # a damaged word store: said once (WordNet is read the slower way)
+        note(message)
     t0 = time.perf_counter()
     scores = scorer.score(explanation)
     score_seconds = time.perf_counter() - t0
@@ -100,12 +104,12 @@ def run(args: argparse.Namespace) -> int:
         except AnswerError as exc:
             print(f"robot: {exc}", file=talk)
             continue
-        note = dialogue.state.turns[-1][1].note if dialogue.state.turns else ""
-        if note:  # a value the robot chose ("not sure") or worked out ("a bit less")
-            print(f"robot: {note}", file=talk)
+        said = dialogue.state.turns[-1][1].note if dialogue.state.turns else ""
+        if said:  # a value the robot chose ("not sure") or worked out ("a bit less")
+            print(f"robot: {said}", file=talk)
 
     outcome = dialogue.outcome
-    for message in (lexicon.notices if lexicon is not None else ()):
+    for message in [*(lexicon.notices if lexicon is not None else ()), *wordnet_notices()]:
         note(message)
     if args.json:
         record = outcome.to_json(scenario.domain)

@@ -135,9 +135,10 @@ def run(args: argparse.Namespace) -> int:
                             on_feasibility=lambda: on_event("feasibility", {}))  # the first time: 20-60 s
     outcome = drive(session, responder, max_iterations=args.max_iterations, on_event=on_event)
     record = outcome.record
+    from parsec_tui.core.wordnet_store import take_notices as wordnet_notices
     from parsec_tui.planning.feasibility_cache import take_notices
 
-    for message in take_notices():  # a damaged cache file, an unwritable cache dir: said once
+    for message in [*take_notices(), *wordnet_notices()]:  # a damaged cache file, an unwritable cache dir: said once
         note(message)
     if session.goal_unreachable:  # the scenario's own skill cannot be done: bad input, no dialogue ran
         from parsec_tui.errors import FileError

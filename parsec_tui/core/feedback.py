@@ -107,10 +107,12 @@ class FeedbackScorer:
     # ------------------------------------------------------------ WordNet plumbing
     @property
     def wn(self):
+        """WordNet as the scorer reads it: ``wordnet_store``'s file, read lazily (NLTK's reader
+        when there is no store to read)."""
         if self._wn is None:
-            from parsec_tui.core.wordnet_data import load_wordnet
+            from parsec_tui.core.wordnet_store import load_words
 
-            self._wn = load_wordnet()
+            self._wn = load_words()
         return self._wn
 
     def lemmas(self, word: str, pos: str = "nvar") -> set[str]:

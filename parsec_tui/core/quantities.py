@@ -371,9 +371,9 @@ def _english_base(word: str) -> str | None:
     """The WordNet base form of ``word`` ("tiles" -> "tile", "inchs" -> "inch"), or None
     when it is no English word or WordNet is unavailable."""
     try:
-        from parsec_tui.core.wordnet_data import load_wordnet
+        from parsec_tui.core.wordnet_store import load_words
 
-        return load_wordnet().morphy(word)
+        return load_words().morphy(word)
     except Exception as exc:  # no WordNet: a typo is then not told from an English word
         record(log, f"WordNet base form of {word!r}", exc, logging.DEBUG)
         return None

@@ -411,7 +411,8 @@ class ProcessPlanner:
     def take_notices(self) -> list[str]:
         """The child's notices and this process's own (the caches it read: a damaged file)."""
         out, self._notices = self._notices, []
-        for name in ("parsec_tui.planning.feasibility_cache", "parsec_tui.tui.start_cache"):
+        for name in ("parsec_tui.planning.feasibility_cache", "parsec_tui.tui.start_cache",
+                     "parsec_tui.core.wordnet_store"):
             module = sys.modules.get(name)  # not loaded here: nothing to say
             if module is not None:
                 out += [text for text in module.take_notices() if text not in out]

@@ -26,7 +26,7 @@ from textual.message import Message
 from textual.containers import Horizontal, Vertical
 from textual.reactive import reactive
 from textual.screen import Screen
-from textual.widgets import Footer, Header, Input
+from textual.widgets import Header, Input
 
 from parsec_tui.core.methods import DEFAULT_METHOD
 from parsec_tui.core.turns import Question
@@ -53,6 +53,7 @@ from ..planners import UnavailablePlanner
 from ..steps import StepRunner
 from ..widgets.answer_bar import AnswerBar, Prompt
 from ..widgets.constraints import ConstraintsPane, ConstraintTable
+from ..widgets.footer import KeyFooter
 from ..widgets.conversation import ConversationPane
 from ..widgets.parsec_tree import ParsecTreePane
 from ..widgets.plan import PlanPane
@@ -69,6 +70,8 @@ if TYPE_CHECKING:
     from ..ports import Cancelled, Planner, PlannerFactory, ScorerFactory, Session
 
 log = logging.getLogger(__name__)
+
+WARM_UP_AFTER_S = 1.0  # how long after the first turn is shown the warm-up (after_first_turn) starts
 
 # (action, title, help) for the command palette and the help screen; keys come from BINDINGS.
 COMMANDS = [
@@ -107,7 +110,7 @@ class RepairScreen(Screen[None]):
                  planner_factory: PlannerFactory, scorer_factory: ScorerFactory,
                  data_dir: Path | None = None, lexicon: Lexicon | None = None,
                  after_first_turn: Callable[[], None] | None = None) -> None:
-        """``after_first_turn``: run on the loader thread once the first turn is shown (a
+        """``after_first_turn``: run on the loader thread a second after the first turn is shown (a
         warm-up the first question should not wait for)."""
         super().__init__()
         self.after_first_turn = after_first_turn
@@ -173,7 +176,7 @@ class RepairScreen(Screen[None]):
                     yield self.constraints_pane
                     yield self.plan_pane
                 yield self.tree_pane
-        yield Footer(compact=True)
+        yield KeyFooter(compact=True)
 
     def on_mount(self) -> None:
         if self.app.is_headless:  # a blinking cursor makes snapshots flaky
@@ -544,7 +547,10 @@ class RepairScreen(Screen[None]):
     def on_turned(self, message: Turned) -> None:
         if self.session is None or self.scenario is None or self.late(message):
             return
-        self.call_after_refresh(self._warm_up)
+        if self.after_first_turn is not None:
+            # while the person reads the first turn, not at once: the warm-up's imports hold the
+            # GIL for about a second, and drawing that very turn waited for them
+            self.set_timer(WARM_UP_AFTER_S, self._warm_up)
         self.show_notices()
         turn = message.turn
         if isinstance(turn, Reason):  # "why?": the reason, and the question (if any) stays open
