@@ -22,6 +22,7 @@ from __future__ import annotations
 import contextlib
 import logging
 import math
+import os
 import time
 from dataclasses import asdict
 from typing import Any
@@ -87,7 +88,9 @@ def check_one(problem, grounding, domain, c, cancelled=None) -> Verdict | None:
     if planned is None:
         return None
     failed = getattr(grounding, "failed", None)
-    result = problem.plan([ActiveConstraint(planned)], seed_from_last=False, remember=False, cancelled=cancelled)
+    # the verdict reads the constraints and the clearance, never the intent or the metrics
+    result = problem.plan([ActiveConstraint(planned)], seed_from_last=False, remember=False, cancelled=cancelled,
+                          intent=False)
     if cancelled is not None and cancelled():
         return None
     if result.solver_success and own_violations(result, failed):
@@ -95,7 +98,7 @@ def check_one(problem, grounding, domain, c, cancelled=None) -> Verdict | None:
         # too sparse, which says nothing of the limit (a stricter one may well plan), so
         # plan once more with twice the samples before calling it infeasible.
         result = problem.plan([ActiveConstraint(planned)], samples=2 * problem.skill.constraint_samples,
-                              seed_from_last=False, remember=False, cancelled=cancelled)
+                              seed_from_last=False, remember=False, cancelled=cancelled, intent=False)
         if cancelled is not None and cancelled():
             return None
     after = None
@@ -175,12 +178,29 @@ class CheckHelper:
         return True
 
 
-def _worker(path: str, conn) -> None:
+def _end_with_parent(parent: int) -> None:
+    """A worker ends when the check that started it ends, even killed (Linux: the kernel's
+    parent-death signal; elsewhere it ends at its next request, on the closed pipe)."""
+    import signal
+
+    try:
+        import ctypes
+
+        ctypes.CDLL(None, use_errno=True).prctl(1, signal.SIGTERM)  # PR_SET_PDEATHSIG
+    except (OSError, AttributeError, TypeError):
+        pass
+    if os.getppid() != parent:  # it ended before that was set
+        os._exit(0)
+
+
+def _worker(path: str, conn, parent: int | None = None) -> None:
     """A checking process: its own plant and failed plan, then one candidate per request
     (the parent decides the order, so a dialogue's focus re-orders what is left)."""
     import signal
 
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # the parent stops the workers
+    if parent is not None:
+        _end_with_parent(parent)
     try:
         from parsec_tui.planning.planner import PlanningProblem
         from parsec_tui.scenario import load_scenario
@@ -241,7 +261,7 @@ def run_check(scenario, jobs: int = 2, problem=None, baseline=None, progress=Non
     workers = []
     for _ in range(max(1, jobs)):  # started first: they load Drake while this process ranks the candidates
         parent_end, child_end = ctx.Pipe()
-        process = ctx.Process(target=_worker, args=(str(scenario.path), child_end), daemon=True)
+        process = ctx.Process(target=_worker, args=(str(scenario.path), child_end, os.getpid()), daemon=True)
         process.start()
         child_end.close()
         workers.append((process, parent_end))

@@ -28,6 +28,7 @@ class RunningCheck:
         self.scenario = scenario
         self._read_at = -1e9
         self._last: tuple[dict, bool] = ({}, False)
+        self._key: str | None = None  # the check's cache key: read once (it reads the data files, ~0.04 s)
 
     def table(self) -> tuple[dict, bool]:
         import time
@@ -36,7 +37,9 @@ class RunningCheck:
 
         if time.monotonic() - self._read_at >= REFRESH_S:
             self._read_at = time.monotonic()
-            key = cache_key(self.scenario)
+            if self._key is None:
+                self._key = cache_key(self.scenario)
+            key = self._key
             found = load_check(self.scenario, key)
             helped = load_helped(self.scenario, key) if found is None or not found[1] else {}
             if found is not None or helped:  # the check's, and what a loaded planner made meanwhile

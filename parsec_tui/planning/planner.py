@@ -302,20 +302,24 @@ class PlanningProblem:
 
     def plan(self, active: Sequence[ActiveConstraint] = (), *, samples: int | None = None,
              progress: ProgressCallback | None = None, cancelled: Callable[[], bool] | None = None,
-             seed_from_last: bool = True, remember: bool = True) -> PlanResult:
+             seed_from_last: bool = True, remember: bool = True, intent: bool = True) -> PlanResult:
         """Plan with ``active`` constraints, verify densely; never raises for planning problems.
 
         ``cancelled()`` is polled between stages and at every SNOPT evaluation, and so is
         skill.timeout_s. ``seed_from_last``: start from the last good plan (else from the
         demonstration); ``remember``: a successful plan becomes the last good one (the
         feasibility check and previews plan without moving the skill). One plan at a
-        time per problem.
+        time per problem. ``intent=False``: the verification checks the active constraints and
+        the skill's clearance only, not the intent nor the metrics (``PlanResult.metrics`` holds
+        the duration alone, ``intent_ok`` is not judged): what a feasibility verdict reads, for
+        about a fifth of a candidate's time.
         """
         with self.lock:
-            return self._plan(list(active), samples, progress, cancelled, seed_from_last, remember)
+            return self._plan(list(active), samples, progress, cancelled, seed_from_last, remember, intent)
 
     def _plan(self, active: list[ActiveConstraint], samples: int | None, progress: ProgressCallback | None,
-              cancelled: Callable[[], bool] | None, seed_from_last: bool, remember: bool) -> PlanResult:
+              cancelled: Callable[[], bool] | None, seed_from_last: bool, remember: bool,
+              intent: bool = True) -> PlanResult:
         keys = [f"{a.key} [{a.mode}]" for a in active]
         report = progress or (lambda fraction, stage: None)
         is_cancelled = cancelled or (lambda: False)
@@ -358,7 +362,7 @@ class PlanningProblem:
                 raise Cancelled()
             report(0.8, "verifying")
             trajectory = kto.ReconstructTrajectory(result)
-            plan = self.verify(trajectory, active)
+            plan = self.verify(trajectory, active, intent=intent)
             plan.solve_seconds = solve_seconds
             plan.solver_success = result.is_success()
             plan.constraints = keys
@@ -475,15 +479,17 @@ class PlanningProblem:
         vs = trajectory.MakeDerivative(1).vector_values(times).T
         return times, qs, vs
 
-    def verify(self, trajectory, active: list[ActiveConstraint], n: int | None = None) -> PlanResult:
-        """Evaluate every active predicate and the intent on >= 100 samples of ``trajectory``."""
+    def verify(self, trajectory, active: list[ActiveConstraint], n: int | None = None, *,
+               intent: bool = True) -> PlanResult:
+        """Evaluate every active predicate and the intent on >= 100 samples of ``trajectory``
+        (``intent=False``: the active predicates and the clearance only; see ``plan``)."""
         start = time.perf_counter()
         self.world.forget_distances()  # the memo only serves repeated queries within this check
         times, qs, vs = self.sample(trajectory, n)
         duration = times[-1] - times[0]
         s_of = (times - times[0]) / duration if duration > 0 else np.zeros_like(times)
-        series = self.metric_series(qs, s_of)
-        metrics = self.metrics_from(series, s_of)
+        series = self.metric_series(qs, s_of) if intent else {}
+        metrics = self.metrics_from(series, s_of) if intent else {}
         metrics["duration_s"] = float(duration)
         violations: list[str] = []
         moments: list[float | None] = []
@@ -522,7 +528,7 @@ class PlanningProblem:
         constraint_violations = len(violations)
         intent_ok = True
         views = {name: view for name, view in self.legacy_views().items() if name in metrics}
-        for check in self.intent.checks:
+        for check in self.intent.checks if intent else ():
             if check.predicate:
                 value, ok, values = self._predicate_intent(check, s_of, qs, vs)
                 metrics[check.metric] = value

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import logging
 import os
+import signal
 import subprocess
 import sys
 from collections.abc import Callable, Sequence
@@ -184,23 +185,63 @@ class FeasibilityChecks:
             cached = load_cached(scenario) is not None
         if cached:
             return False
+        output = _log_file()  # what it prints (an error, a notice) goes to the log, never the TUI's terminal
         try:
+            # its own process group: stop() ends it with its worker processes
             process = subprocess.Popen(
                 [sys.executable, "-m", "parsec_tui.cli", "feasibility", str(scenario.path), "--quiet"],
-                stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
-                preexec_fn=lambda: os.nice(10))  # the app's own plans and keys come first
+                stdin=subprocess.DEVNULL, stdout=output, stderr=output, start_new_session=True,
+                preexec_fn=lambda: os.nice(CHECK_NICE))  # the app's own plans and keys come first
         except OSError as exc:  # no check: the dialogue works without it, with more questions
             log.warning("cannot start the feasibility check: %s", exc)
             return False
+        finally:
+            if output is not subprocess.DEVNULL:
+                output.close()
         self._processes.append(process)
         return True
 
     def running(self) -> bool:
         return any(process.poll() is None for process in self._processes)
 
+    @property
+    def pids(self) -> list[int]:
+        """The checks' own process ids (each leads the process group of its workers)."""
+        return [process.pid for process in self._processes]
+
     def stop(self) -> None:
+        """End every check with its workers (their process group), and wait for them."""
         for process in self._processes:
-            if process.poll() is None:
-                process.terminate()
+            _signal_group(process, signal.SIGTERM)
+        for process in self._processes:
+            try:
+                process.wait(timeout=STOP_GRACE_S)
+            except subprocess.TimeoutExpired:
+                _signal_group(process, signal.SIGKILL)
+                process.wait()
+            _signal_group(process, signal.SIGKILL)  # a worker that outlived its check
         self._processes.clear()
+
+
+CHECK_NICE = 10  # the feasibility check's niceness (the TUI's planner process: planner_process.CHILD_NICE)
+STOP_GRACE_S = 5.0  # a stopped check that has not ended by then is killed
+
+
+def _signal_group(process: subprocess.Popen[bytes], sig: int) -> None:
+    try:
+        os.killpg(process.pid, sig)
+    except (ProcessLookupError, PermissionError):
+        pass
+
+
+def _log_file():
+    """The log file, opened for appending (the check's output goes there), or DEVNULL."""
+    from parsec_tui import logs
+
+    try:
+        path = logs.log_dir() / "parsec-tui.log"
+        path.parent.mkdir(parents=True, exist_ok=True)
+        return open(path, "ab")  # noqa: SIM115 - handed to the child, closed once it has it
+    except OSError:
+        return subprocess.DEVNULL
 

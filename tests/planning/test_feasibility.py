@@ -302,3 +302,43 @@ def test_a_running_checks_readers_see_the_helpers_verdicts(pouring_check, tmp_pa
     feasibility_cache.helped_path(scenario).write_text("{ damaged")
     assert feasibility_cache.load_helped(scenario) == {}  # the check plans those itself
     assert g.feasible(vase) is None
+
+
+def test_a_running_checks_reader_reads_the_cache_key_once(pouring_check, tmp_path, monkeypatch):
+    from parsec_tui.planning import grounding as grounding_module
+
+    scenario, problem, baseline, table = pouring_check
+    monkeypatch.setenv("PARSEC_CACHE_DIR", str(tmp_path))
+    monkeypatch.setattr(grounding_module, "REFRESH_S", 0.0)  # every read refreshes
+    bowl, vase = (scenario.domain.constraint(k) for k in ("above(cup, bowl)", "above(cup, vase)"))
+    feasibility_cache.save(scenario, {bowl.key: table[bowl.key]}, complete=False)
+    g = feasibility.attach(problem, baseline, scenario, running=True)
+    calls = []
+    real_key = feasibility_cache.cache_key
+    monkeypatch.setattr(feasibility_cache, "cache_key", lambda s: calls.append(s) or real_key(s))
+    assert g.feasible(bowl) is True and g.feasible(vase) is None
+    read = len(calls)
+    feasibility_cache.save(scenario, table, complete=True)  # (saving reads the key itself)
+    del calls[read:]
+    assert g.feasible(vase) is False  # read again, with the key it read first
+    assert len(calls) <= 1
+
+
+def test_a_verdict_is_the_same_with_the_intent_left_unjudged(pouring_check, monkeypatch):
+    """check_one plans each candidate with intent=False (the verdict reads only the
+    constraint and the clearance): every verdict is the one a full verification gives."""
+    scenario, problem, baseline, table = pouring_check
+    g = grounding_of(problem, baseline)
+    full_plan = problem.plan
+    tree = ParsecTree.build(scenario.domain)
+    keys = [c.key for c in feasibility.candidates(tree, g, scenario.domain)][::7]
+    assert len(keys) >= 4
+    light = feasibility.check(problem, baseline, tree, scenario.domain, only=set(keys))
+    monkeypatch.setattr(problem, "plan", lambda *a, **k: full_plan(*a, **{**k, "intent": True}))
+    full = feasibility.check(problem, baseline, tree, scenario.domain, only=set(keys))
+
+    def fields(t):
+        return {k: (v.feasible, v.planned, v.measured_before, v.measured_after, v.limit, v.worst) for k, v in t.items()}
+
+    assert fields(light) == fields(full) and set(full) == set(keys) & set(full)
+    assert any(v.feasible for v in full.values()) and not all(v.feasible for v in full.values())
