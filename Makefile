@@ -15,7 +15,9 @@ $(STAMP): pyproject.toml scripts/bootstrap.sh
 
 setup: $(STAMP)
 
+# (compileall: the package's bytecode, kept fresh; see scripts/bootstrap.sh)
 run: $(STAMP)
+	@$(VENV)/bin/python -m compileall -q parsec_tui > /dev/null
 	$(VENV)/bin/parsec-tui
 
 test: $(STAMP)
@@ -24,6 +26,7 @@ test: $(STAMP)
 # Benchmarks (numbers, not pass/fail): start-up to the first question, cost by domain size,
 # planning re-plan + verification, speech, eval speed.
 bench: $(STAMP)
+	@$(VENV)/bin/python -m compileall -q parsec_tui > /dev/null
 	$(VENV)/bin/python -m bench.startup
 	$(VENV)/bin/python -m bench.tui_latency
 	$(VENV)/bin/python -m bench.domain_scaling

@@ -146,6 +146,26 @@ def time_tui(cache: Path, data: Path) -> tuple[float, float, float, float, float
             result["cpu"])
 
 
+def compiled_package() -> str:
+    """Make sure the package's bytecode is written, as an installed wheel has it (pip compiles
+    at install; ``make setup`` does for a checkout): under PYTHONDONTWRITEBYTECODE=1 an
+    editable install's first import writes none, and every start compiles the package
+    again. What was found is said with the numbers."""
+    import compileall
+    import importlib.util
+
+    import parsec_tui
+
+    package = Path(parsec_tui.__file__).parent
+    sources = list(package.rglob("*.py"))
+    stale = [p for p in sources if not Path(importlib.util.cache_from_source(str(p))).exists()
+             or Path(importlib.util.cache_from_source(str(p))).stat().st_mtime < p.stat().st_mtime]
+    if not stale:
+        return "the package's bytecode was up to date"
+    compileall.compile_dir(str(package), quiet=1)
+    return f"compiled the package's bytecode first ({len(stale)} of {len(sources)} modules had none or a stale one)"
+
+
 def _summary(values: list[float]) -> str:
     return f"median {statistics.median(values):5.2f} s (worst {max(values):5.2f})"
 
@@ -160,7 +180,8 @@ def main(argv: list[str] | None = None) -> int:
     what = {w.strip() for w in args.what.split(",") if w.strip()}
     states = [s.strip() for s in args.states.split(",") if s.strip()]
     report: dict = {"load_before": os.getloadavg()[0], "cores": os.cpu_count(), "rows": []}
-    print(f"start-up, median of {args.repeats}; load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores")
+    print(f"start-up, median of {args.repeats}; load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores; "
+          f"{compiled_package()}")
     can_drop = "cold" not in states or drop_page_cache()
     if not can_drop:
         print("cold: cannot drop the page cache here (needs root); cold runs are skipped")

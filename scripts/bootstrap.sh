@@ -61,4 +61,9 @@ fi
 
 # WordNet for NLTK, in the venv's own nltk_data (on NLTK's default search path).
 .venv/bin/python -m parsec_tui.core.wordnet_data --install
+
+# The package's bytecode, as pip writes it for an installed wheel: an editable install leaves
+# it to the first import, which writes nothing under PYTHONDONTWRITEBYTECODE=1, and then every
+# start compiles the whole package again (~0.3 CPU s before the TUI's first screen).
+.venv/bin/python -m compileall -q parsec_tui > /dev/null
 echo "bootstrap: ready"
