@@ -25,13 +25,36 @@ class SimulatedUser:
         self.intended = [intended] if isinstance(intended, Constraint) else list(intended)
         if not self.intended:
             raise ValueError("a simulated user needs at least one intended constraint")
+        self._in_force: list[Constraint] = []  # what a re-plan fixed (``still_missing``)
         self.noise = noise
         self.unsure = unsure
         self.rng = random.Random(seed)
 
+    def fulfils(self, found: Constraint, wanted: Constraint) -> bool:
+        """Does ``found`` give the person the intended constraint ``wanted``? The one
+        predicate that decides "found" (the eval's yardstick and the simulated person's
+        wish to go on): the same leaf; its value may be the one the sentence said."""
+        return found.key == wanted.key
+
+    def missing(self, found: Sequence[Constraint]) -> list[Constraint]:
+        """The intended constraints none of ``found`` fulfils (empty: all found)."""
+        return [c for c in self.intended if not any(self.fulfils(f, c) for f in found)]
+
+    def still_missing(self, in_force: Sequence[Constraint]) -> list[Constraint]:
+        """The skill was re-planned with ``in_force`` and the person explains again: from now
+        on they answer about what is still missing (what they see still going wrong), not
+        about what is fixed. Returns it (empty: nothing more is wanted)."""
+        self._in_force = list(in_force)
+        return self.missing(in_force)
+
+    @property
+    def wanted(self) -> list[Constraint]:
+        """What the person asks for now: what is not yet in force (all of it at first)."""
+        return self.missing(self._in_force) or list(self.intended)
+
     def wants(self, node: Node) -> bool:
-        """The truthful answer: is ``node`` part of some intended constraint?"""
-        return any(self._part_of(node, c) for c in self.intended)
+        """The truthful answer: is ``node`` part of some constraint the person still wants?"""
+        return any(self._part_of(node, c) for c in self.wanted)
 
     def _part_of(self, node: Node, c: Constraint) -> bool:
         return covers(node, c)
@@ -44,7 +67,7 @@ class SimulatedUser:
     def _choose(self, question: Question) -> Answer:
         """What I noticed: the option that is an intended constraint, else "something
         else"; a noisy user picks another option with probability ``noise``."""
-        keys = {c.key for c in self.intended}
+        keys = {c.key for c in self.wanted}
         truth = next((i for i, (_, c) in enumerate(question.options) if c is not None and c.key in keys), None)
         if truth is None:
             truth = next((i for i, (_, c) in enumerate(question.options) if c is None), 0)

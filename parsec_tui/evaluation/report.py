@@ -8,6 +8,7 @@ from pathlib import Path
 from parsec_tui.evaluation.plots import plot_by_explanation, plot_by_skill
 from parsec_tui.evaluation.results import AVERAGINGS, BINS, PAIRED_CLAIMS, ScenarioResult
 from parsec_tui.evaluation.stats import ALPHA, H1_TEXT, H2_TEXT, Verdict, format_p
+from parsec_tui.session.repair import ROUNDS
 
 AVERAGING_TITLE = {"by_explanation": "by explanation", "by_skill": "by skill"}
 
@@ -87,6 +88,11 @@ def _tukey_table(w, r: ScenarioResult, averaging: str, family: str, only: set[st
     w("")
 
 
+def _first_cell(r: ScenarioResult, method: str) -> str:
+    questions, found = r.first_round(method)
+    return "–" if questions is None or found is None else f"{questions:.1f}, {found:.0%}"
+
+
 def _recognised_cell(r: ScenarioResult, index: int, top: int = 4) -> str:
     rec = r.recognised(index)
     if not rec:
@@ -134,7 +140,7 @@ def write_report(results: list[ScenarioResult], directory: str | Path, info: Run
     methods = list(dict.fromkeys(m for r in results for m in r.methods))
     out: list[str] = []
     w = out.append
-    w("# PARSEC evaluation: questions until the intended constraint is found\n")
+    w("# PARSEC evaluation: questions until every intended constraint is found\n")
     w(f"Command: `{info.command}`\n")
     w(
         f"{info.trials} trials per explanation (trial t uses seed {info.seed}+t, so the child order "
@@ -142,8 +148,12 @@ def write_report(results: list[ScenarioResult], directory: str | Path, info: Run
         f"answering for the scenario's intended constraint"
         f"{f' (wrong with probability {info.noise:g})' if info.noise else ' (always truthfully)'}, "
         f"{'with' if info.grounding else 'without'} the failed plan's evidence (grounding; nlp and tree-nlp "
-        f"order equal scores by it, tree, nlp-paper and tree-nlp-paper ignore it). Metric: yes/no questions asked until the "
-        f"dialogue ends (follow-up value questions counted separately). Statistics: one-way ANOVA and "
+        f"order equal scores by it, tree, nlp-paper and tree-nlp-paper ignore it). Metric: yes/no questions asked until "
+        f"every intended constraint is found (follow-up value questions counted separately): while one is missing "
+        f"the simulated person gives the same explanation again and another dialogue runs, excluding what is in "
+        f"force{', on the evidence of the plan re-planned with it' if info.grounding else ''}, at most "
+        f"{ROUNDS} rounds; *found* = all of them found, *rounds* = explanations given; *round 1* = the first "
+        f"dialogue alone (its questions, and found = its first constraint is intended: the yardstick before rounds). Statistics: one-way ANOVA and "
         f"Tukey HSD, α = {ALPHA}. The same seed is used for every method and explanation within a "
         f"trial, so the tree method, which ignores the explanation, gives every explanation the "
         f"same numbers. Speed: {info.timing}.\n"
@@ -214,16 +224,17 @@ def write_report(results: list[ScenarioResult], directory: str | Path, info: Run
     w("")
 
     w("## Mean yes/no questions\n")
-    w("| task | method | combined | high | low | sd by explanation | sd by skill | found | follow-ups "
-      "| all questions | all, low |")
-    w("|---|---|---|---|---|---|---|---|---|---|---|")
+    w("| task | method | combined | high | low | sd by explanation | sd by skill | found (all) | rounds "
+      "| round 1: questions, found | follow-ups | all questions | all, low |")
+    w("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for r in results:
         for m in r.methods:
             by_e, by_s = r.by_explanation(m), r.by_skill(m)
             w(f"| {r.scenario} | {m} | {_cell(r.mean_questions(m))} | {_cell(r.mean_questions(m, 'high'))} | "
               f"{_cell(r.mean_questions(m, 'low'))} | {_cell(float(by_e.std(ddof=1)) if by_e.size > 1 else None)} | "
               f"{_cell(float(by_s.std(ddof=1)) if by_s.size > 1 else None, 2)} | "
-              f"{r.found_rate(m):.0%} | {_cell(r.mean_followups(m), 2)} | "
+              f"{r.found_rate(m):.0%} | {_cell(r.mean_rounds(m), 2)} | {_first_cell(r, m)} | "
+              f"{_cell(r.mean_followups(m), 2)} | "
               f"{_cell(r.mean_all_questions(m))} | {_cell(r.mean_all_questions(m, 'low'))} |")
     w("")
     w(f"![Fig. 4 style: by explanation, per quality bin]({fig4.name})\n")
@@ -235,7 +246,7 @@ def write_report(results: list[ScenarioResult], directory: str | Path, info: Run
 
     for r in results:
         w(f"## {r.title or r.scenario} (`{r.scenario}`)\n")
-        w(f"Intended constraint: `{' and '.join(r.target)}`.\n")
+        w(f"Intended constraint{'s' if len(r.target) > 1 else ''}: `{' and '.join(r.target)}`.\n")
         for averaging in AVERAGINGS:
             w(f"### Tukey HSD, {AVERAGING_TITLE[averaging]} (nlp, tree, tree-nlp)\n")
             _tukey_table(w, r, averaging, "paper")
@@ -251,7 +262,7 @@ def write_report(results: list[ScenarioResult], directory: str | Path, info: Run
                   f"Tukey pairs with {', '.join(extra)}\n")
                 _tukey_table(w, r, averaging, "all", only=set(extra))
         w(_misleading(r))
-        w("### Per explanation (mean yes/no questions over trials; found rate if below 100%)\n")
+        w("### Per explanation (mean yes/no questions over trials; rounds if more than one, found rate if below 100%)\n")
         w("*recognised*: the dictionary elements the explanation scored (v, III-C), best first. "
           "*best nodes*: the tree nodes with the highest III-D score, and how many nodes score "
           "above and level with the intended leaf (tree-nlp and nlp ask those first; level "
@@ -263,6 +274,8 @@ def write_report(results: list[ScenarioResult], directory: str | Path, info: Run
             for m, table in r.methods.items():
                 cell = f"{table.questions[i].mean():.1f}"
                 found = table.found[i].mean()
+                rounds = table.rounds[i].mean() if table.rounds is not None else 1.0
+                cell += "" if rounds == 1.0 else f" ({rounds:.1f} rounds)"
                 cells.append(cell if found == 1.0 else f"{cell} ({found:.0%} found)")
             w(f"| {i + 1} | {e.quality or '–'} | {_escape(e.text)} | {_recognised_cell(r, i)} | "
               f"{_escape(_ranking_cell(r, i))} | " + " | ".join(cells) + " |")

@@ -1,8 +1,11 @@
 """The study's tables and what is computed from them.
 
 For each scenario and method the runner fills an explanations x trials table of yes/no
-questions (the paper's metric; follow-up value questions are kept apart), follow-ups and
-whether the intended constraint was found. ``ScenarioResult`` averages it the paper's
+questions until every intended constraint was found, over every round the simulated
+person explained (the paper's metric; follow-up value questions are kept apart),
+follow-ups, whether every intended constraint was found, the rounds, and the first
+round alone (the yardstick before rounds: its questions and whether its first
+constraint was intended). ``ScenarioResult`` averages it the paper's
 two ways and runs the statistics per quality bin; ``scenario_record`` is its JSON form.
 """
 
@@ -40,10 +43,13 @@ class MethodTable:
     """One method on one scenario: rows are explanations, columns are trials."""
 
     method: str
-    questions: np.ndarray  # yes/no questions until the dialogue ended
+    questions: np.ndarray  # yes/no questions until every intended constraint was found (all rounds)
     followups: np.ndarray  # value questions (e.g. "how far?") on the way
-    found: np.ndarray  # bool: the dialogue ended on the intended constraint
+    found: np.ndarray  # bool: every intended constraint was found (within the rounds allowed)
     choices: np.ndarray | None = None  # "what I noticed" questions (each one question; None: none asked)
+    rounds: np.ndarray | None = None  # explanations the simulated person gave (None: one each)
+    first_questions: np.ndarray | None = None  # the first round's yes/no questions (the yardstick before)
+    first_found: np.ndarray | None = None  # bool: the first round's first constraint was intended (the same)
 
     @property
     def all_questions(self) -> np.ndarray:
@@ -115,6 +121,27 @@ class ScenarioResult:
 
     def mean_followups(self, method: str) -> float:
         return float(self.methods[method].followups.mean())
+
+    def mean_rounds(self, method: str) -> float:
+        rounds = self.methods[method].rounds
+        return float(rounds.mean()) if rounds is not None and rounds.size else 1.0
+
+    def rounds_share(self, method: str) -> dict[str, float]:
+        """The share of dialogues that took 1, 2, ... explanations."""
+        rounds = self.methods[method].rounds
+        if rounds is None or not rounds.size:
+            return {"1": 1.0}
+        return {str(int(n)): float((rounds == n).mean()) for n in np.unique(rounds)}
+
+    def first_round(self, method: str, bin_name: str = "combined") -> tuple[float | None, float | None]:
+        """(mean yes/no questions, found rate) of the first round alone, found meaning its
+        first constraint is an intended one: the eval's yardstick before rounds."""
+        table = self.methods[method]
+        if table.first_questions is None or table.first_found is None:
+            return None, None
+        rows = self.rows(bin_name)
+        questions, found = table.first_questions[rows], table.first_found[rows]
+        return (float(questions.mean()) if questions.size else None, float(found.mean()) if found.size else None)
 
     def family(self, name: str) -> list[str]:
         if name == "paper":
@@ -201,6 +228,12 @@ def scenario_record(result: ScenarioResult) -> dict[str, Any]:
                 "found_rate": _num(float(table.found[i].mean())),
                 "mean_followups": _num(float(table.followups[i].mean())),
                 "mean_all_questions": _num(float(table.all_questions[i].mean())),
+                "mean_rounds": _num(float(table.rounds[i].mean()) if table.rounds is not None else 1.0),
+                "first_round": {
+                    "mean_questions": _num(float(table.first_questions[i].mean()))
+                    if table.first_questions is not None else None,
+                    "found_rate": _num(float(table.first_found[i].mean())) if table.first_found is not None else None,
+                },
                 "scores": result.recognised(i),
                 "ranking": result.rankings[i] if i < len(result.rankings) else {},
             }
@@ -208,7 +241,13 @@ def scenario_record(result: ScenarioResult) -> dict[str, Any]:
         ]
         methods[name] = {
             "mean_questions": _num(result.mean_questions(name)),
-            "found_rate": _num(result.found_rate(name)),
+            "found_rate": _num(result.found_rate(name)),  # every intended constraint found
+            "all_found_rate": _num(result.found_rate(name)),
+            "mean_rounds": _num(result.mean_rounds(name)),
+            "rounds": {n: _num(v) for n, v in result.rounds_share(name).items()},
+            "first_round": {"mean_questions": _num(result.first_round(name)[0]),
+                            "found_rate": _num(result.first_round(name)[1]),
+                            "by_quality": {q: _num(result.first_round(name, q)[0]) for q in ("high", "low")}},
             "mean_followups": _num(result.mean_followups(name)),
             "mean_choice_questions": _num(result.mean_choices(name)),
             "mean_all_questions": _num(result.mean_all_questions(name)),

@@ -24,6 +24,7 @@ import numpy as np
 
 from parsec_tui.evaluation.corpus import Explanation
 from parsec_tui.evaluation.results import MethodTable, ScenarioResult
+from parsec_tui.evaluation.rounds import TrialError  # noqa: F401 - the runner's error, raised in rounds
 from parsec_tui.logs import record
 
 log = logging.getLogger(__name__)
@@ -45,19 +46,21 @@ class Task:
 class UnitResult:
     task: int
     explanation: int
-    questions: dict[str, list[int]]  # method -> per trial
+    questions: dict[str, list[int]]  # method -> per trial: yes/no questions over every round
     followups: dict[str, list[int]]
-    found: dict[str, list[bool]]
+    found: dict[str, list[bool]]  # every intended constraint found
     choices: dict[str, list[int]]  # "what I noticed" questions (each one question)
+    rounds: dict[str, list[int]]  # explanations the simulated person gave
+    first_questions: dict[str, list[int]]  # the first round's yes/no questions (the yardstick before)
+    first_found: dict[str, list[bool]]  # the first round's first constraint is intended (the yardstick before)
     scores: dict[str, float]  # the explanation's non-zero element scores v (III-C)
     ranking: dict  # the best-scored tree nodes (III-D) and where the intended leaf ranks
     seconds: float  # wall time inside the unit
     cpu_seconds: float  # CPU time inside the unit (the machine may be shared)
     cpu_by_method: dict[str, float]  # CPU time of each method's dialogues
+    plans: int = 0  # re-plans made for later rounds in this unit (the rest came from the cache)
+    plan_cpu_s: float = 0.0  # their CPU time
 
-
-class TrialError(RuntimeError):
-    """A dialogue misbehaved (a core bug, not bad input); the message says which."""
 
 
 # --- worker side ----------------------------------------------------------------------
@@ -69,6 +72,28 @@ def has_planning(scenario) -> bool:
     """Does the scenario describe a robot skill to plan (its ``scene`` and ``skill``)?"""
     data = getattr(scenario.doc, "data", None)
     return isinstance(data, dict) and "scene" in data and "skill" in data
+
+
+def eval_planner(scenario, grounding: bool):
+    """What every trial's session plans with: with ``grounding``, the scenario's planner
+    with its plans kept per constraint set (``rounds.PlanCache``), its failed run planned
+    and its evidence made now; otherwise (or with nothing to plan, or no trajectory) a
+    planner that plans nothing (``rounds.Unplanned``). Imports Drake only with grounding."""
+    from parsec_tui.evaluation.rounds import PlanCache, Unplanned
+
+    if not grounding or not has_planning(scenario):
+        return Unplanned()
+    from parsec_tui.planning.scenario_planner import ScenarioPlanner
+
+    cache = PlanCache(ScenarioPlanner.from_scenario(scenario))
+    plans = cache.for_session()
+    baseline = plans.plan([], seed_from_last=False)
+    if baseline.trajectory is None:
+        return Unplanned()
+    # live_previews off (nobody reads the questions' previews here); made once, here, as a session would
+    plans.with_feasibility(baseline, compute=True, live=False)
+    cache.plans, cache.seconds = 0, 0.0  # the set-up's plans are not the later rounds' cost
+    return cache
 
 
 def failed_plan_grounding(scenario, tree=None, scorer=None):
@@ -100,7 +125,8 @@ def without_feasibility(scenario_paths: Sequence[str]) -> list[str]:
 
 def init_worker(scenario_paths: Sequence[str], load_wordnet: bool = True, grounding: bool = False) -> None:
     """Per process: load the scenarios, build each domain's tree and scorer once, and,
-    with ``grounding``, plan each failed skill once (its evidence is cached per leaf)."""
+    with ``grounding``, plan each failed skill once (its evidence is cached per leaf; the
+    later rounds' re-plans are kept per constraint set)."""
     from parsec_tui.core.feedback import FeedbackScorer
     from parsec_tui.core.tree import ParsecTree
     from parsec_tui.scenario import load_scenario
@@ -118,8 +144,7 @@ def init_worker(scenario_paths: Sequence[str], load_wordnet: bool = True, ground
             if load_wordnet:
                 scorer.wn  # noqa: B018 - load now, not inside the first timed unit
             tree = ParsecTree.build(scenario.domain)
-            evidence = failed_plan_grounding(scenario, tree, scorer) if grounding else None
-            contexts[path] = (scenario, tree, scorer, evidence)
+            contexts[path] = (scenario, tree, scorer, eval_planner(scenario, grounding))
     except Exception as exc:  # noqa: BLE001
         # An initializer that raises breaks the pool with a worker traceback; keep the
         # error and hand it to the parent from the first task instead.
@@ -137,45 +162,37 @@ def _worker_context(path: str):
 
 def run_unit(task_index: int, task: Task, explanation_index: int, methods: Sequence[str],
              trials: int, seed: int, noise: float = 0.0) -> UnitResult:
-    from parsec_tui.core.dialogue import Dialogue
-    from parsec_tui.core.simulated_user import SimulatedUser
+    """Every method and trial on one explanation: each trial is one simulated person's
+    repair session (``rounds.run_trial``), explaining again while an intended constraint
+    is missing."""
+    from parsec_tui.evaluation.rounds import run_trial
 
     started, cpu_started = time.perf_counter(), time.process_time()
-    scenario, tree, scorer, grounding = _worker_context(task.scenario_path)
+    scenario, tree, scorer, planner = _worker_context(task.scenario_path)
+    plans_before, plan_s_before = planner.plans, planner.seconds
     explanation = task.explanations[explanation_index].text
-    scores = scorer.score(explanation)  # once per explanation, for all methods and trials
-    targets = set(task.target)
+    scores = scorer.score(explanation)  # once per explanation (the scorer keeps it), for all methods and trials
     limit = len(tree.nodes) + 16  # a method may ask each node at most once, plus follow-ups
-    questions: dict[str, list[int]] = {}
-    followups: dict[str, list[int]] = {}
-    found: dict[str, list[bool]] = {}
-    choices: dict[str, list[int]] = {}
+    rows: dict[str, dict[str, list]] = {}
     cpu_by_method: dict[str, float] = {}
     for method in methods:
         method_started = time.process_time()
-        q_row, f_row, found_row, c_row = [], [], [], []
+        row: dict[str, list] = {k: [] for k in ("questions", "followups", "found", "choices", "rounds",
+                                                "first_questions", "first_found")}
         for trial in range(trials):
-            user = SimulatedUser(scenario.domain, scenario.intended, noise=noise, seed=seed + trial)
-            dialogue = Dialogue(tree, scorer, explanation, method, seed=seed + trial, scores=scores,
-                                grounding=grounding)
-            question, asked = dialogue.question, 0
-            while question is not None:
-                asked += 1
-                if asked > limit:
-                    raise TrialError(f"method '{method}' asked more than {limit} questions on "
-                                     f"{task.name}: {explanation!r} (seed {seed + trial})")
-                question = dialogue.answer(user.respond(question))
-            outcome = dialogue.outcome
-            q_row.append(outcome.yes_no_questions)
-            f_row.append(outcome.followups)
-            c_row.append(outcome.choice_questions)
-            found_row.append(outcome.constraint is not None and outcome.constraint.key in targets)
-        questions[method], followups[method], found[method], choices[method] = q_row, f_row, found_row, c_row
+            outcome = run_trial(scenario, tree, scorer, planner, explanation, method, seed=seed + trial, noise=noise,
+                                limit=limit, where=f"method '{method}' on {task.name}")
+            for k in row:
+                row[k].append(getattr(outcome, k))
+        rows[method] = row
         cpu_by_method[method] = time.process_time() - method_started
     recognised = {name: round(v, 3) for name, v in scores.values.items() if v > 0}
-    return UnitResult(task_index, explanation_index, questions, followups, found, choices, recognised,
-                      node_ranking(tree, scores.values, task.target),
-                      time.perf_counter() - started, time.process_time() - cpu_started, cpu_by_method)
+    column = lambda k: {m: rows[m][k] for m in methods}  # noqa: E731
+    return UnitResult(task_index, explanation_index, column("questions"), column("followups"), column("found"),
+                      column("choices"), column("rounds"), column("first_questions"), column("first_found"),
+                      recognised, node_ranking(tree, scores.values, task.target),
+                      time.perf_counter() - started, time.process_time() - cpu_started, cpu_by_method,
+                      planner.plans - plans_before, planner.seconds - plan_s_before)
 
 
 def node_ranking(tree, values, targets: Sequence[str], top: int = 3) -> dict:
@@ -211,6 +228,8 @@ class RunTiming:
     cpu_s: float  # the sum of the work units' CPU time, all workers
     dialogues: int
     ms_per_dialogue: dict[str, float]  # CPU milliseconds per dialogue, by method
+    plans: int = 0  # re-plans for later rounds (each constraint set once per worker)
+    plan_cpu_s: float = 0.0
 
     @property
     def trials_s(self) -> float:
@@ -222,7 +241,9 @@ class RunTiming:
         return (f"{self.dialogues} dialogues in {self.trials_s:.1f} s wall on {jobs} process(es), after "
                 f"{self.setup_s:.1f} s setup (WordNet, trees, the failed plans when grounded); {self.cpu_s:.1f} CPU-s in the trials "
                 f"({per:.2f} ms per dialogue, so {self.cpu_s / jobs:.1f} s on {jobs} idle core(s)); "
-                "CPU ms per dialogue: " + ", ".join(f"{m} {v:.2f}" for m, v in self.ms_per_dialogue.items()))
+                "CPU ms per dialogue: " + ", ".join(f"{m} {v:.2f}" for m, v in self.ms_per_dialogue.items())
+                + (f"; {self.plans} re-plans for later rounds ({self.plan_cpu_s:.1f} CPU-s, in the trials)"
+                   if self.plans else ""))
 
 
 def _setup_probe(_: int) -> float:
@@ -282,7 +303,8 @@ def run_study(tasks: Sequence[Task], methods: Sequence[str], trials: int, seed: 
     per_method = {m: 1000 * sum(r.cpu_by_method[m] for r in results) / max(len(units) * trials, 1)
                   for m in methods}
     timing = RunTiming(time.perf_counter() - started, setup_s, sum(r.seconds for r in results),
-                       sum(r.cpu_seconds for r in results), len(units) * per_unit, per_method)
+                       sum(r.cpu_seconds for r in results), len(units) * per_unit, per_method,
+                       sum(r.plans for r in results), sum(r.plan_cpu_s for r in results))
     return assemble(tasks, methods, trials, seed, results), timing
 
 
@@ -292,16 +314,15 @@ def assemble(tasks: Sequence[Task], methods: Sequence[str], trials: int, seed: i
     for i, task in enumerate(tasks):
         n = len(task.explanations)
         shape = (n, trials)
-        arrays = {m: (np.zeros(shape), np.zeros(shape), np.zeros(shape, dtype=bool), np.zeros(shape))
+        fields = ("questions", "followups", "found", "choices", "rounds", "first_questions", "first_found")
+        arrays = {m: {k: np.zeros(shape, dtype=bool if k.endswith("found") else float) for k in fields}
                   for m in methods}
         for unit in units:
             if unit.task != i:
                 continue
             for m in methods:
-                arrays[m][0][unit.explanation] = unit.questions[m]
-                arrays[m][1][unit.explanation] = unit.followups[m]
-                arrays[m][2][unit.explanation] = unit.found[m]
-                arrays[m][3][unit.explanation] = unit.choices[m]
+                for k in fields:
+                    arrays[m][k][unit.explanation] = getattr(unit, k)[m]
         result = ScenarioResult(task.name, task.title, list(task.target), list(task.explanations), trials, seed)
         result.scores = [{} for _ in range(n)]
         result.rankings = [{} for _ in range(n)]
@@ -310,7 +331,7 @@ def assemble(tasks: Sequence[Task], methods: Sequence[str], trials: int, seed: i
                 result.scores[unit.explanation] = unit.scores
                 result.rankings[unit.explanation] = unit.ranking
         for m in methods:
-            result.methods[m] = MethodTable(m, *arrays[m])
+            result.methods[m] = MethodTable(m, **arrays[m])
         out.append(result)
     return out
 

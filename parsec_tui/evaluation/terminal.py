@@ -47,9 +47,10 @@ def _status(text: str) -> str:
 
 
 def results_table(results: list[ScenarioResult]) -> Table:
-    table = Table(title="Mean yes/no questions until the intended constraint is found", box=box.SIMPLE_HEAD)
+    table = Table(title="Mean yes/no questions until every intended constraint is found (all rounds)",
+                  box=box.SIMPLE_HEAD)
     for column, justify in (("task", "left"), ("method", "left"), ("combined", "right"),
-                            ("high", "right"), ("low", "right"), ("found", "right"),
+                            ("high", "right"), ("low", "right"), ("found", "right"), ("rounds", "right"),
                             ("follow-ups", "right"), ("all questions", "right"), ("all, low", "right")):
         table.add_column(column, justify=justify)
     for k, r in enumerate(results):
@@ -61,7 +62,7 @@ def results_table(results: list[ScenarioResult]) -> Table:
             table.add_row(r.scenario if i == 0 else "", f"[bold]{m}[/]" if m == best else m,
                           f"[bold]{combined}[/]" if m == best else combined,
                           cell(r.mean_questions(m, "high")), cell(r.mean_questions(m, "low")),
-                          f"{r.found_rate(m):.0%}", f"{r.mean_followups(m):.2f}",
+                          f"{r.found_rate(m):.0%}", f"{r.mean_rounds(m):.2f}", f"{r.mean_followups(m):.2f}",
                           cell(r.mean_all_questions(m)), cell(r.mean_all_questions(m, "low")),
                           end_section=i == len(r.methods) - 1 and k < len(results) - 1)
     return table

@@ -167,6 +167,11 @@ class PlanningProblem:
         """Plan the next time from the demonstration again (a new session on the same problem)."""
         self._last_good = None
 
+    def start_from(self, plan: PlanResult | None) -> None:
+        """Re-plans start from ``plan`` (None: the demonstration): for a caller that keeps
+        each session's last good plan itself (eval's plan cache, many sessions on one problem)."""
+        self._last_good = plan
+
     # --- set-up -------------------------------------------------------------------------
 
     def _check_nothing_overlaps(self, doc) -> None:

@@ -522,6 +522,11 @@ class RepairSession:
                 return None
             if change.value is None or not change.value > 0:
                 return None
+            current = c.value(lifted)
+            if current is not None and display_round(lifted, change.value) == display_round(lifted, current):
+                # the value in force, asked again ("back off to at least 30 cm" while 30 cm is
+                # kept): no change, so the person is saying what still goes wrong, a new explanation
+                return None
             if item in self.last_dropped and self._tightens(c, lifted, change.value):
                 # The planner could not do this constraint even at its value: asking for
                 # more of it ("you came too close to me" after 3 m failed) cannot be a
@@ -924,9 +929,18 @@ def _ask(session: RepairSession, responder: Responder, turn: Question | Dialogue
     return turn
 
 
-def drive(session: RepairSession, responder: Responder, *, max_iterations: int = 3,
-          on_event: EventCallback | None = None) -> RepairOutcome:
-    """Algorithm 1 with a responder in the person's place; returns the record
+ROUNDS = 3  # explanations a responder gives at most: a person whose skill still fails explains again
+
+
+def drive(session: RepairSession, responder: Responder, *, max_iterations: int = ROUNDS,
+          on_event: EventCallback | None = None,
+          until: Callable[[RepairSession], bool] | None = None) -> RepairOutcome:
+    """Algorithm 1 with a responder in the person's place: explain, answer, re-plan, and
+    explain again while the skill still fails (the next dialogue excludes what is active
+    and reads the evidence of the plan in force), at most ``max_iterations`` times.
+    ``until``: the person's own reason to stop instead of a repaired plan (eval's: every
+    constraint they want is in force), asked after each dialogue, so the plan that would
+    only be shown is not made. Returns the record
 
     ``{"scenario", "method", "baseline": {"success", "metrics", ...}, "iterations": [{"explanation",
     "constraint", "rendered", "mode", "yes_no_questions", "followups", "questions", "plan": {...}}],
@@ -950,6 +964,8 @@ def drive(session: RepairSession, responder: Responder, *, max_iterations: int =
         turn = session.explain(explanation, mode=responder.mode(iteration))
         emit("explanation", {"text": explanation, "iteration": iteration})
         turn = _ask(session, responder, turn, emit)
+        if until is not None and until(session):
+            break
         if not turn.added:
             emit("no_constraint", {"entry": turn.entry})
             continue
@@ -965,7 +981,7 @@ def drive(session: RepairSession, responder: Responder, *, max_iterations: int =
                 emit("said", {"message": turn.message})
                 break
             step = _replan(session, turn, emit)
-        if step.repaired:
+        if step.repaired if until is None else until(session):  # an offer taken may have done it
             break
     trailing = min(responder.trailing_undo(), len(session.active))
     if trailing:
@@ -978,7 +994,7 @@ def drive(session: RepairSession, responder: Responder, *, max_iterations: int =
     return RepairOutcome(record, session.baseline, session.current, list(session.active))
 
 
-__all__ = ["GOAL_UNREACHABLE", "DialogueEnd", "PlanStep", "Planner", "Reason", "RepairOutcome", "RepairSession",
+__all__ = ["GOAL_UNREACHABLE", "ROUNDS", "DialogueEnd", "PlanStep", "Planner", "Reason", "RepairOutcome", "RepairSession",
            "Responder",
            "SimulatedResponder", "ValueChanged", "changed_back_message", "drive", "infeasible",
            "took_back_message"]

@@ -341,3 +341,12 @@ def test_why_after_a_fix_without_a_value_says_the_planners_measurements(scorer_f
     assert s.replan().repaired
     assert s.why() == (f"I added: {end.added[0].constraint.render(scenario.domain)}. The largest horizontal offset "
                        "from the centre was 49 cm, now 8 cm. The skill works now.")
+
+
+def test_the_value_in_force_said_again_is_a_new_explanation(session):
+    # after "stay 36 cm away", the same sentence (or the same value) again says what still
+    # goes wrong: it changes nothing, so it is read as a new explanation, not a value change
+    agree(session, session.explain("robot arm, stay 36 cm away from me"))
+    assert session.replan().kept
+    turn = session.explain("keep 36 cm from me")
+    assert isinstance(turn, Question) and value_of(session) == pytest.approx(0.36)

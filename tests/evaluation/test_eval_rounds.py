@@ -1,0 +1,182 @@
+"""The eval's yardstick: every intended constraint found, over as many rounds as a person
+whose skill still fails would explain (``evaluation.rounds``, through ``session.repair.drive``)."""
+
+from dataclasses import dataclass, field
+
+import pytest
+
+from parsec_tui.core.dialogue import Dialogue
+from parsec_tui.core.feedback import FeedbackScorer
+from parsec_tui.core.methods import METHODS, QueryMethod, register_method
+from parsec_tui.core.simulated_user import SimulatedUser
+from parsec_tui.core.state import DialogueState
+from parsec_tui.core.tree import ParsecTree
+from parsec_tui.evaluation.rounds import PlanCache, Unplanned, run_trial
+from parsec_tui.scenario import load_scenario
+from parsec_tui.session.repair import ROUNDS
+
+EXPLANATIONS = ("Keep the cup upright so it does not spill.", "that was bad", "stay away from Alex")
+
+
+@pytest.fixture(scope="module")
+def handoff():
+    scenario = load_scenario("handoff")
+    scorer = FeedbackScorer(scenario.domain)
+    return scenario, ParsecTree.build(scenario.domain), scorer
+
+
+def one_dialogue(scenario, tree, scorer, grounding, text, method, seed):
+    """The eval before rounds: one dialogue, found = its first constraint is intended."""
+    user = SimulatedUser(scenario.domain, scenario.intended, seed=seed)
+    dialogue = Dialogue(tree, scorer, text, method, seed=seed, scores=scorer.score(text), grounding=grounding)
+    question = dialogue.question
+    while question is not None:
+        question = dialogue.answer(user.respond(question))
+    outcome = dialogue.outcome
+    found = outcome.constraint is not None and outcome.constraint.key in {c.key for c in scenario.intended}
+    return outcome.yes_no_questions, outcome.followups, outcome.choice_questions, found
+
+
+@pytest.mark.parametrize("grounded", [False, True], ids=["no grounding", "failed plan"])
+def test_a_one_fault_scenario_gives_exactly_the_numbers_of_one_dialogue(handoff, grounded, monkeypatch):
+    scenario, tree, scorer = handoff
+    if grounded:  # the failed plan, with an empty feasibility check (the real one re-plans ~160 candidates)
+        from parsec_tui.evaluation.runner import eval_planner
+        from parsec_tui.planning import feasibility, feasibility_cache
+
+        for module in (feasibility, feasibility_cache):
+            monkeypatch.setattr(module, "load_cached", lambda scenario: {})
+        planner = eval_planner(scenario, grounding=True)
+        assert isinstance(planner, PlanCache)
+        session_plans = planner.for_session()
+        baseline = session_plans.plan([], seed_from_last=False)
+        grounding = session_plans.with_feasibility(baseline, compute=True, live=False)
+        assert grounding is not None
+    else:
+        planner, grounding = Unplanned(), None
+    for text in EXPLANATIONS:
+        for method in ("tree-nlp", "eig", "eig-multi"):
+            for seed in (0, 1):
+                before = one_dialogue(scenario, tree, scorer, grounding, text, method, seed)
+                now = run_trial(scenario, tree, scorer, planner, text, method, seed=seed, noise=0.0, limit=500)
+                assert before[3], (text, method)  # a truthful person always gets the one fault fixed
+                assert (now.questions, now.followups, now.choices, now.found) == before, (text, method, seed)
+                assert now.rounds == 1 and now.first_questions == now.questions and now.first_found
+    assert planner.plans == 0  # nothing missing after round 1: nothing re-planned
+
+
+@pytest.fixture
+def leaf_order():
+    """A method that proposes the open leaves in tree order: it finds one intended constraint per round."""
+
+    @register_method("test-leaf-order-rounds", "the open leaves in tree order (a test plug-in)")
+    class LeafOrder(QueryMethod):
+        seen: list = []
+
+        def run(self, state: DialogueState, explanation: str):
+            LeafOrder.seen.append((set(state.excluded), state.grounding))
+            for leaf in state.tree.leaves:
+                if leaf.constraint.key in state.excluded:
+                    continue
+                if (yield from state.ask(leaf)) == "yes":
+                    return (yield from state.resolve(leaf.constraint))
+            return None
+
+    yield "test-leaf-order-rounds", LeafOrder.seen
+    del METHODS["test-leaf-order-rounds"]
+
+
+def test_a_second_fault_is_found_in_a_second_round(leaf_order):
+    method, seen = leaf_order
+    scenario = load_scenario("tea_and_face")
+    tree, scorer = ParsecTree.build(scenario.domain), FeedbackScorer(scenario.domain)
+    text = "You spilled the tea and got way too close to Alex's face."
+    outcome = run_trial(scenario, tree, scorer, Unplanned(), text, method, seed=0, noise=0.0, limit=2000)
+    intended = {c.key for c in scenario.intended}
+    assert outcome.found and outcome.rounds == 2 and outcome.first_found
+    assert outcome.first_questions < outcome.questions  # counted over both rounds
+    first_round, second_round = (excluded for excluded, _ in seen[-2:])
+    assert first_round == set() and len(second_round & intended) == 1  # round 2 excludes what round 1 found
+    assert sorted(outcome.found_after) == [1, 2]
+
+
+def test_a_person_who_gets_nothing_explains_at_most_the_stated_rounds():
+    @register_method("test-finds-nothing", "asks nothing, finds nothing (a test plug-in)")
+    class Nothing(QueryMethod):
+        def run(self, state, explanation):
+            return None
+            yield  # noqa: unreachable - a generator
+
+    try:
+        scenario = load_scenario("tea_and_face")
+        tree, scorer = ParsecTree.build(scenario.domain), FeedbackScorer(scenario.domain)
+        outcome = run_trial(scenario, tree, scorer, Unplanned(), "that was bad", "test-finds-nothing", seed=0,
+                            noise=0.0, limit=10)
+        assert outcome.rounds == ROUNDS and not outcome.found and outcome.questions == 0
+        assert outcome.found_after == (0, 0)
+    finally:
+        del METHODS["test-finds-nothing"]
+
+
+@dataclass
+class FakePlan:
+    constraints: tuple
+    success: bool = False
+    solver_success: bool = True
+    intent_ok: bool = False
+    trajectory: object = "a motion"
+    constraint_violations: int = 0
+    metrics: dict = field(default_factory=dict)
+    violations: list = field(default_factory=list)
+    fault: str | None = None
+
+    def to_json(self):
+        return {"constraints": list(self.constraints)}
+
+
+class FakePlanner:
+    """Plans by name only; the evidence of a plan says which plan it is."""
+
+    def __init__(self):
+        self.planned = []
+
+    def plan(self, active, *, progress=None, cancelled=None, seed_from_last=True, remember=True):
+        self.planned.append(tuple(a.key for a in active))
+        return FakePlan(tuple(a.key for a in active))
+
+    def grounding(self, plan):
+        return ("evidence of", plan.constraints)
+
+    def with_feasibility(self, baseline, *, compute, live=True, on_compute=None, running=False):
+        return ("failed run and check", baseline.constraints)
+
+
+def test_later_rounds_read_the_plan_replanned_with_what_was_found_once_per_constraint_set(leaf_order):
+    method, seen = leaf_order
+    scenario = load_scenario("tea_and_face")
+    tree, scorer = ParsecTree.build(scenario.domain), FeedbackScorer(scenario.domain)
+    fake = FakePlanner()
+    cache = PlanCache(fake)
+    for seed in (0, 1):  # two people with the same sentence find the same first constraint
+        outcome = run_trial(scenario, tree, scorer, cache, "You spilled the tea.", method, seed=seed, noise=0.0,
+                            limit=2000)
+        assert outcome.found and outcome.rounds == 2
+    (excluded_1, evidence_1), (excluded_2, evidence_2) = seen[-2:]
+    assert evidence_1 == ("failed run and check", ())  # round 1: the failed run and its feasibility check
+    assert evidence_2 == ("evidence of", tuple(excluded_2))  # round 2: the plan with round 1's constraint
+    assert fake.planned == [(), tuple(excluded_2)]  # each constraint set planned once for both people
+    assert cache.plans == 2
+
+
+def test_found_is_decided_by_one_predicate():
+    scenario = load_scenario("tea_and_face")
+    user = SimulatedUser(scenario.domain, scenario.intended)
+    upright, face = scenario.intended
+    assert user.missing([]) == [upright, face]
+    assert user.missing([upright.with_value("angle", 15.0)]) == [face]  # a value the sentence said still counts
+    assert user.missing([face, upright]) == []
+    # re-planned with the tilt fixed, the person answers about what still goes wrong
+    tree = ParsecTree.build(scenario.domain)
+    assert user.wants(tree.leaf(upright.key)) and user.wants(tree.leaf(face.key))
+    assert user.still_missing([upright]) == [face]
+    assert not user.wants(tree.leaf(upright.key)) and user.wants(tree.leaf(face.key))
