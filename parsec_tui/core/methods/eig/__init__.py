@@ -72,7 +72,7 @@ import numpy as np
 
 from parsec_tui.core.domain import Constraint, Domain
 from parsec_tui.core.methods.base import QueryMethod, Run
-from parsec_tui.core.methods.eig.evidence import Evidence, evidence_from
+from parsec_tui.core.methods.eig.evidence import Evidence, evidence_from, explained_by
 from parsec_tui.core.methods.eig.model import LeafModel, grounding_log_likelihood, leaf_log_likelihood, \
     sensible_instance_prior
 from parsec_tui.core.methods.eig.noticed import apply_choice, noticed_question
@@ -102,7 +102,9 @@ class _PosteriorMethod(QueryMethod):
     def run(self, state: DialogueState, explanation: str) -> Run:
         model = LeafModel.of(state.tree)
         learned = state.lexicon.learned(state.domain) if state.lexicon is not None else {}
-        ev = evidence_from(state, explanation, state.scores, learned)
+        # a later round (constraints in force): what is in force explains the words that named it
+        in_force = [state.tree.by_key[k].constraint for k in sorted(state.excluded) if k in state.tree.by_key]
+        ev = explained_by(evidence_from(state, explanation, state.scores, learned), state.domain, in_force)
 
         def values_for(constraint: Constraint):
             return value_from_sentence(state, ev, constraint)
@@ -131,7 +133,7 @@ class _PosteriorMethod(QueryMethod):
         if self.multi:
             clauses = []
             for clause in further_clauses(explanation):
-                clause_ev = evidence_from(state, clause, None, learned)
+                clause_ev = explained_by(evidence_from(state, clause, None, learned), state.domain, in_force)
                 clauses.append((clause_ev, leaf_log_likelihood(model, state.domain, clause_ev)))
             if clauses:
                 # the clause that best explains the constraint just found is done

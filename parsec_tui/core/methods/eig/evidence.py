@@ -7,9 +7,9 @@ from __future__ import annotations
 import re
 from collections.abc import Sequence
 from functools import lru_cache
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
-from parsec_tui.core.domain import Domain
+from parsec_tui.core.domain import Constraint, Domain
 from parsec_tui.core.feedback import ElementScores, FeedbackScorer
 from parsec_tui.core.quantities import Quantity, find_quantities
 from parsec_tui.core.state import DialogueState
@@ -31,6 +31,32 @@ class Evidence:
     # function variants whose relation word the text negates ("don't carry it over the
     # laptop") and that have no quantity to bound: what went wrong, not the fix
     negated: frozenset[int] = frozenset()
+
+
+def explained_by(ev: Evidence, domain, in_force: Sequence[Constraint]) -> Evidence:
+    """The text heard again once what it named is in force: a person explains again because
+    something still goes wrong, and the words that named a constraint in force (its
+    predicate, its lifted types and their quantities, its things and their parts or wholes)
+    are explained by it, so they speak for no other leaf: they count as unsaid. A word for
+    anything else keeps its weight ("... and got way too close to Alex's face" after the
+    tilt was fixed)."""
+    if not in_force:
+        return ev
+    names = {c.function.name for c in in_force}
+    lifted = {t for c in in_force for t in c.lifted_types(domain)}
+    things = {a for c in in_force for a, t in zip(c.args, c.function.params) if not domain.types[t].lifted}
+    things |= {v.part_of for a in list(things) if (v := domain.values.get(a)) is not None and v.part_of}
+    things |= {name for name, v in domain.values.items() if v.part_of in things}
+    fixed = things | lifted
+    variants = {i for i, fn in enumerate(domain.functions) if fn.name in names}
+    return replace(
+        ev,
+        values={e: (0.0 if e in fixed else v) for e, v in ev.values.items()},
+        positions={e: p for e, p in ev.positions.items() if e not in fixed},
+        function_scores=[(0.0, None) if i in variants else score for i, score in enumerate(ev.function_scores)],
+        quantities=[q for q in ev.quantities if q.lifted_type not in lifted],
+        negated=frozenset(ev.negated - variants),
+    )
 
 
 def _function_scores(state: DialogueState, tokens: Sequence[str], things_at: frozenset[int] = frozenset(),
