@@ -107,3 +107,65 @@ def optional_feasible(grounding: Grounding, constraint: Constraint) -> bool | No
     except Exception as exc:  # no evidence, not an error
         record(log, f"feasible({constraint.key})", exc, logging.WARNING)
         return None
+
+
+# The predicate families whose quantity is the motion of one argument's reference point
+# (its top speed), not its shape or place: on points the motion carries rigidly together
+# (a held thing and the hand holding it) they constrain one quantity, up to the hand's
+# turn over the few centimetres between the points.
+POINT_MOTION_FAMILIES = frozenset({"max_speed"})
+
+
+def carried_with(grounding: Grounding | None, value: str) -> frozenset[str]:
+    """Optional ``grounding.carried_with(value)``: the values the motion carries rigidly
+    with ``value`` (the scene's held thing and the hand holding it); empty when unknown."""
+    method = getattr(grounding, "carried_with", None)
+    if not callable(method):
+        return frozenset()
+    try:
+        return frozenset(method(value) or ())
+    except Exception as exc:  # no evidence, not an error
+        record(log, f"carried_with({value})", exc, logging.WARNING)
+        return frozenset()
+
+
+def one_fix(grounding: Grounding | None, domain: Domain, a: Constraint, b: Constraint) -> bool:
+    """Are ``a`` and ``b`` one fix: the same constraint, or the same point-motion predicate
+    with each argument carried rigidly with the other's ("move the bottle more slowly" and
+    "the arm more slowly" while the hand holds the bottle)? The equivalence comes from the
+    scene (what the robot holds, what is welded to what), never from the values' names."""
+    if a.key == b.key:
+        return True
+    if a.function.name != b.function.name or a.function.name not in POINT_MOTION_FAMILIES:
+        return False
+    lifted_a, lifted_b = a.lifted_types(domain), b.lifted_types(domain)
+    if lifted_a != lifted_b:
+        return False
+    args_a = [x for x, t in zip(a.args, a.function.params) if not domain.types[t].lifted]
+    args_b = [x for x, t in zip(b.args, b.function.params) if not domain.types[t].lifted]
+    return len(args_a) == len(args_b) and all(
+        x == y or y in carried_with(grounding, x) for x, y in zip(args_a, args_b))
+
+
+def fix_classes(grounding: Grounding | None, domain: Domain, constraints: list[Constraint]) -> list[int]:
+    """For each constraint, the index of the first one that is one fix with it (itself
+    when none is): the leaves a person cannot tell apart as repairs."""
+    out = list(range(len(constraints)))
+    if grounding is None or not callable(getattr(grounding, "carried_with", None)):
+        return out
+    firsts: list[int] = []
+    for j, c in enumerate(constraints):
+        if c.function.name not in POINT_MOTION_FAMILIES:
+            continue
+        rep = next((k for k in firsts if one_fix(grounding, domain, constraints[k], c)), None)
+        if rep is None:
+            firsts.append(j)
+        else:
+            out[j] = rep
+    return out
+
+
+def same_fix(grounding: Grounding | None, domain: Domain, intended: Constraint,
+             candidates: list[Constraint]) -> list[Constraint]:
+    """The candidates that are one fix with ``intended`` (``one_fix``), itself excluded."""
+    return [c for c in candidates if c.key != intended.key and one_fix(grounding, domain, intended, c)]

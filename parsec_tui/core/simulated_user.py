@@ -2,7 +2,11 @@
 
 A type node is relevant when the intended constraint has a parameter of that type; a
 combination when it is a subset of the intended constraint's parameters; a leaf when it
-is the intended constraint. Follow-ups get the intended lifted value. With ``noise`` > 0
+is the intended constraint. ``same_fix``: leaves that are one repair with an intended
+constraint in this scene (``core.grounding.same_fix``: "move the bottle more slowly" when
+the fix is the arm's speed and the hand holds the bottle); the user wants them as the
+intended one, as a person would, who asked "Should I move the bottle more slowly?" while the
+robot carries it in its hand says yes. Follow-ups get the intended lifted value. With ``noise`` > 0
 each yes/no answer is flipped with that probability, and with ``unsure`` > 0 the user
 says "not sure" with that probability (for robustness studies).
 """
@@ -20,12 +24,14 @@ from parsec_tui.core.tree import Node, covers
 
 class SimulatedUser:
     def __init__(self, domain: Domain, intended: Constraint | Sequence[Constraint], *,
-                 noise: float = 0.0, unsure: float = 0.0, seed: int | None = None):
+                 noise: float = 0.0, unsure: float = 0.0, seed: int | None = None,
+                 same_fix: dict[str, Sequence[Constraint]] | None = None):
         self.domain = domain
         self.intended = [intended] if isinstance(intended, Constraint) else list(intended)
         if not self.intended:
             raise ValueError("a simulated user needs at least one intended constraint")
         self._in_force: list[Constraint] = []  # what a re-plan fixed (``still_missing``)
+        self.same_fix = dict(same_fix or {})  # intended key -> the leaves that are one fix with it
         self.noise = noise
         self.unsure = unsure
         self.rng = random.Random(seed)
@@ -33,8 +39,13 @@ class SimulatedUser:
     def fulfils(self, found: Constraint, wanted: Constraint) -> bool:
         """Does ``found`` give the person the intended constraint ``wanted``? The one
         predicate that decides "found" (the eval's yardstick and the simulated person's
-        wish to go on): the same leaf; its value may be the one the sentence said."""
-        return found.key == wanted.key
+        wish to go on): the same leaf, or one the scene makes one fix with it; its value may
+        be the one the sentence said."""
+        return any(found.key == leaf.key for leaf in self.leaves(wanted))
+
+    def leaves(self, wanted: Constraint) -> list[Constraint]:
+        """The leaves that give the person ``wanted``: itself, then those one fix with it."""
+        return [wanted] + list(self.same_fix.get(wanted.key, ()))
 
     def missing(self, found: Sequence[Constraint]) -> list[Constraint]:
         """The intended constraints none of ``found`` fulfils (empty: all found)."""
@@ -54,7 +65,7 @@ class SimulatedUser:
 
     def wants(self, node: Node) -> bool:
         """The truthful answer: is ``node`` part of some constraint the person still wants?"""
-        return any(self._part_of(node, c) for c in self.wanted)
+        return any(self._part_of(node, leaf) for c in self.wanted for leaf in self.leaves(c))
 
     def _part_of(self, node: Node, c: Constraint) -> bool:
         return covers(node, c)
@@ -67,7 +78,7 @@ class SimulatedUser:
     def _choose(self, question: Question) -> Answer:
         """What I noticed: the option that is an intended constraint, else "something
         else"; a noisy user picks another option with probability ``noise``."""
-        keys = {c.key for c in self.wanted}
+        keys = {leaf.key for c in self.wanted for leaf in self.leaves(c)}
         truth = next((i for i, (_, c) in enumerate(question.options) if c is not None and c.key in keys), None)
         if truth is None:
             truth = next((i for i, (_, c) in enumerate(question.options) if c is None), 0)
@@ -80,7 +91,7 @@ class SimulatedUser:
     def respond(self, question: Question) -> Answer:
         if question.kind == VALUE:
             for c in self.intended:
-                if question.proposed is not None and c.key == question.proposed.key:
+                if question.proposed is not None and self.fulfils(question.proposed, c):
                     value = c.value(question.lifted_type)
                     if value is None:
                         raise ValueError(f"the intended {c.key} has no {question.lifted_type} value")

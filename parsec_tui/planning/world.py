@@ -124,6 +124,20 @@ class PlanningWorld:
         body = plant.get_body(plant.GetBodyIndices(self.instances[person])[0])
         return body.body_frame(), np.array([0.0, 0.0, 1.0])
 
+    def carried_with(self, value: str) -> frozenset[str]:
+        """The values whose reference point the motion carries rigidly with ``value``'s:
+        points on one body or on bodies welded together (the held thing and the robot's
+        hand that holds it, the arm and the gripper measured at that hand). Their speeds
+        are one quantity up to the turn of the hand over the few centimetres between them;
+        a point on another link (the elbow) moves otherwise. Empty for a value the motion
+        does not move, or one without a reference point (a "a+b" group)."""
+        if "+" in value or not self.moves(value):
+            return frozenset()
+        plant = self.plant
+        welded = {body.index() for body in plant.GetBodiesWeldedTo(self.reference(value)[0].body())}
+        candidates = list(ROBOT_PART_FRAMES) + ([self.scene.held] if self.scene.held else [])
+        return frozenset(v for v in candidates if self.reference(v)[0].body().index() in welded)
+
     def _person_of(self, value: str) -> str:
         if value in self.scene.humans:
             return value

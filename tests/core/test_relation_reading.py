@@ -108,6 +108,29 @@ def test_a_search_hears_the_refusals_of_an_earlier_one(kitchen):
     assert later.refused == [node.id]
 
 
+def test_a_refusal_heard_from_an_earlier_search_is_not_asked_again(kitchen):
+    # the person said no to it once in this dialogue; a further clause that speaks for it
+    # again ("...; keep it just above the table") does not ask it a second time
+    from parsec_tui.core.methods.eig.model import LeafModel
+    from parsec_tui.core.methods.eig.search import MAX_ASKS, Search
+
+    domain, tree, scorer = kitchen
+    state, ev = _evidence(kitchen, "keep it just above the table")
+    model = LeafModel.of(tree)
+    node = tree.by_key["above(bowl, table)"]
+    first = Search(state, model, ev, np.zeros(len(model.constraints)))
+    first.update(node, "no")
+    boost = np.zeros(len(model.constraints))
+    boost[model.index[node.id]] = 10.0  # the clause's words speak for it strongly
+    later = Search(state, model, ev, boost, max_asks=1)
+    assert later.may_ask(node, 0.9)
+    later.heard(first.refused)
+    assert not later.may_ask(node, 0.9)
+    robust = Search(state, model, ev, boost, max_asks=MAX_ASKS)  # re-asking is how a slip is undone
+    robust.heard(first.refused)
+    assert robust.may_ask(node, 0.9)
+
+
 @pytest.mark.parametrize("text", ["keep the cup under", "bring the cup in from underneath"])
 def test_a_locative_preposition_with_its_ground_understood_names_its_relation(kitchen, text):
     scores, ev = _relation_scores(kitchen, text, "below")
@@ -138,6 +161,13 @@ def test_multi_offers_no_clause_that_only_reports_what_happened_to_the_things_fo
                             "min_distance(cup, bowl, distance)")
 
 
+def test_multi_offers_no_report_that_names_no_other_thing(kitchen):
+    # "you" is the robot every motion is done by and "it" the thing found: the report names
+    # nothing the constraint found is not about
+    assert_multi_finds_only(kitchen, "Keep the mug low, the bowl is right there and you came down over it.",
+                            "below(cup, bowl)")
+
+
 def test_multi_still_offers_a_reported_fault_of_another_thing(kitchen):
     outcome = run(kitchen, "you spilled the coffee and came too close to my face",
                   ["upright(cup, angle)", "min_distance(arm, alex_head, distance)"], method="eig-multi")
@@ -160,3 +190,55 @@ def test_refusals_heard_leave_nothing_more_as_likely_as_before(kitchen):
     p, none_after = more.posterior()
     assert none_after == pytest.approx(none_before)
     assert p[model.index[tree.by_key["above(cup, bowl)"].id]] < 0.01
+
+
+@pytest.mark.parametrize("text, described", [
+    ("carry it near the table, it was up around half a metre", [True]),
+    ("you came within 10 cm of me", [True]),
+    ("the arm went 1.5 m/s and that is too fast, stay under 30 cm/s", [True, False]),
+    ("keep it within 10 cm of the table", [False]),
+    ("20 cm above the table is enough", [False]),
+    ("it should have stayed under 15 cm", [False]),
+    ("you came too close, farther was what I needed", [False]),  # relative: a change asked for
+])
+def test_a_value_that_tells_what_the_failed_run_did_is_not_the_limit(kitchen, text, described):
+    from parsec_tui.core.methods.eig.evidence import described_quantities
+    from parsec_tui.core.quantities import find_quantities
+
+    quantities = find_quantities(text)
+    assert len(quantities) == len(described)
+    told = described_quantities(text, quantities, kitchen[2].wn)
+    assert [i in told for i in range(len(quantities))] == described
+    assert described_quantities(text, quantities, None) == frozenset()  # without WordNet: as before
+
+
+def test_a_described_value_is_asked_for_not_proposed(kitchen):
+    # the failed run lifted the bowl 45 cm: "within 50 cm" would already hold
+    from tests.core.test_bayesian_questioner import FakeGrounding
+
+    key = "max_distance(bowl, table, distance)"
+    grounding = FakeGrounding({key}, measured={key: 0.45})
+    domain, tree, scorer = kitchen
+    dialogue = Dialogue(tree, scorer, "keep the bowl near the table, it was up around half a metre", "eig",
+                        grounding=grounding)
+    q = dialogue.question
+    assert q.proposed is None or q.proposed.value("distance") is None, q.text
+
+
+def test_what_a_when_clause_names_is_the_situation_not_the_fix(kitchen):
+    from parsec_tui.core.methods.eig.evidence import CIRCUMSTANCE_MENTION, circumstance_positions
+    from parsec_tui.core.text import words
+
+    text = "slow down when you hand the mug to Alex, you were too fast"
+    told = [w for i, w in enumerate(words(text)) if i in circumstance_positions(text)]
+    assert told == ["you", "hand", "the", "mug", "to", "alex"]
+    state, ev = _evidence(kitchen, text)
+    assert ev.values["alex"] == CIRCUMSTANCE_MENTION and ev.values["cup"] == CIRCUMSTANCE_MENTION
+    assert ev.values["arm"] > CIRCUMSTANCE_MENTION  # "you" is said outside it too
+    # a relation word inside it is neutral, not a mention of its predicate
+    scores, ev = _relation_scores(kitchen, "move slowly while a person is that close to you", "min_distance")
+    assert max(scores) <= CIRCUMSTANCE_MENTION
+    scores, ev = _relation_scores(kitchen, "stay close to the bowl while you pour", "max_distance")
+    assert max(scores) == 1.0  # the request itself still names it
+    lik = _likelihood(kitchen, "move the arm slower when you are near Alex")
+    assert lik["max_speed(arm, speed)"] > lik["min_distance(arm, alex, distance)"]

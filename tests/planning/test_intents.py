@@ -135,3 +135,24 @@ def test_a_broken_bound_is_never_worded_as_met(problem):
     check = next(c for c in cleaning.intent.checks if c.metric == "closest_to_person_m")
     assert "within 24.6 cm of" in cleaning._intent_words(check, 0.246)
     assert "within 20 cm of" in cleaning._intent_words(check, 0.20)
+
+
+def test_the_held_thing_and_the_hand_are_carried_together_and_either_speed_repairs(problem):
+    """bottle_to_sam: the bottle is welded to the hand, so the arm (measured at the hand),
+    the gripper and the bottle move as one; the elbow is another link. Slowing the bottle
+    or the gripper meets the intent (the arm at most 30 cm/s) as slowing the arm does;
+    slowing the elbow does not."""
+    from parsec_tui.planning.grounding import grounding_of
+
+    scenario = load_scenario("bottle_to_sam")
+    p = problem("bottle_to_sam")
+    assert p.world.carried_with("bottle") == {"arm", "gripper", "bottle"}
+    assert p.world.carried_with("arm") == {"arm", "gripper", "bottle"}
+    assert p.world.carried_with("elbow") == {"elbow"}
+    assert p.world.carried_with("table") == frozenset() and p.world.carried_with("sam") == frozenset()
+    baseline = p.plan([], seed_from_last=False, remember=False)
+    assert grounding_of(p, baseline).carried_with("bottle") == {"arm", "gripper", "bottle"}
+    for part, repairs in (("bottle", True), ("gripper", True), ("elbow", False)):
+        c = scenario.domain.constraint(f"max_speed({part}, speed)").with_value("speed", 0.25)
+        result = p.plan([ActiveConstraint(c)], seed_from_last=False, remember=False)
+        assert result.intent_ok is repairs, (part, result.violations)

@@ -41,7 +41,9 @@ Hypotheses are the leaves l (fully parameterised constraints). The posterior is
   can (1-ε_f)/r. This evidence chooses among the instances of each kind of fix rather
   than shrinking the kind (``sensible_instance_prior``).
 * Answers A. The user answers truthfully with probability 1-η (yes iff the node is part
-  of l, as the simulated user and Algorithm 2 define relevance); "not sure" has the same
+  of l, as the simulated user and Algorithm 2 define relevance); leaves the scene makes one
+  fix (``core.grounding.one_fix``: the held thing's speed and the hand's) keep their own
+  answers but are proposed and accepted as one (their mass together); "not sure" has the same
   likelihood under every leaf, so it changes nothing; a correction is a "no" to the node
   plus a new explanation weighed like E.
 
@@ -73,11 +75,13 @@ import numpy as np
 from parsec_tui.core.domain import Constraint, Domain
 from parsec_tui.core.methods.base import QueryMethod, Run
 from parsec_tui.core.methods.eig.evidence import Evidence, evidence_from, explained_by
+from parsec_tui.core.grounding import fix_classes
 from parsec_tui.core.methods.eig.model import LeafModel, grounding_log_likelihood, leaf_log_likelihood, \
-    sensible_instance_prior
+    one_fix_prior, sensible_instance_prior, with_fixes
 from parsec_tui.core.methods.eig.noticed import apply_choice, noticed_question
 from parsec_tui.core.methods.eig.search import ACCEPT, MAX_ASKS, USER_PRIOR, Search, ranking, run_search
 from parsec_tui.core.methods.eig.values import value_from_sentence
+from parsec_tui.core.methods.eig.clauses import MODALS, OPENERS, is_request  # noqa: F401 - re-exported
 from parsec_tui.core.state import DialogueState
 from parsec_tui.core.text import OBJECT_PRONOUNS, STOP_WORDS, words
 from parsec_tui.logs import record
@@ -101,6 +105,9 @@ class _PosteriorMethod(QueryMethod):
 
     def run(self, state: DialogueState, explanation: str) -> Run:
         model = LeafModel.of(state.tree)
+        # leaves that are one repair in this scene (the held thing's speed and the hand's)
+        # are proposed and accepted together, and weigh as one in the prior
+        model = with_fixes(model, fix_classes(state.grounding, state.domain, model.constraints))
         learned = state.lexicon.learned(state.domain) if state.lexicon is not None else {}
         # a later round (constraints in force): what is in force explains the words that named it
         in_force = [state.tree.by_key[k].constraint for k in sorted(state.excluded) if k in state.tree.by_key]
@@ -110,7 +117,7 @@ class _PosteriorMethod(QueryMethod):
             return value_from_sentence(state, ev, constraint)
 
         ground, verdicts = grounding_log_likelihood(model, state, ev, values_for)
-        prior = sensible_instance_prior(model, ground)
+        prior = one_fix_prior(model, sensible_instance_prior(model, ground))
         log_post = prior + leaf_log_likelihood(model, state.domain, ev)
         search = Search(state, model, ev, log_post, exclude=set(state.excluded),
                         accept=self.accept, user_prior=np.array(self.user_prior),
@@ -142,7 +149,7 @@ class _PosteriorMethod(QueryMethod):
                 clauses = [c for k, c in enumerate(clauses) if k != explained]
             for clause_ev, clause_log in clauses:
                 wordnet = state.scorer.wn if state.scorer is not None else None
-                done = {c.key for c in found} | set(state.excluded)
+                done = _one_fix_with(model, found) | set(state.excluded)
                 likeliest = max((j for j, c in enumerate(model.constraints) if c.key not in done),
                                 key=lambda j: clause_log[j], default=None)
                 reading = model.constraints[likeliest] if likeliest is not None else None
@@ -157,7 +164,7 @@ class _PosteriorMethod(QueryMethod):
                 # "nothing more" starts as likely as all the clause's leaves together, and
                 # a clause gets a few questions at most: it is an offer, not a new search
                 more = Search(state, model, clause_ev, clause_log, none_log=float(np.logaddexp.reduce(clause_log)),
-                              exclude={c.key for c in found} | set(state.excluded), found=list(found),
+                              exclude=done, found=list(found),
                               budget=CLAUSE_BUDGET, accept=self.accept, user_prior=np.array(self.user_prior),
                               max_asks=self.max_asks)
                 more.heard(refused)  # what the person already refused stays refused
@@ -176,6 +183,15 @@ class _PosteriorMethod(QueryMethod):
                 state.lexicon.teach(state.domain, [word], [element], scene_specific=scene_specific)
         return resolved
 
+
+
+def _one_fix_with(model: LeafModel, found: Sequence[Constraint]) -> set[str]:
+    """The keys of the leaves that are one fix with a constraint found (``with_fixes``)."""
+    keys = {c.key for c in found}
+    if model.classes is None:
+        return keys
+    reps = {int(model.classes[j]) for j, c in enumerate(model.constraints) if c.key in keys}
+    return keys | {c.key for j, c in enumerate(model.constraints) if int(model.classes[j]) in reps}
 
 
 FOCUS = 24  # the leaves a running feasibility check is asked to plan next
@@ -233,7 +249,7 @@ def asks_for_more(domain, ev: Evidence, found: Sequence[Constraint], wordnet=Non
     said_for_found = {ev.positions.get(a) for a in args} - {None}
     if any(ev.positions.get(e) not in said_for_found for e in things - args):
         return True
-    if reading is not None and _about(domain, reading, args) and not is_request(ev.text, wordnet):
+    if reading is not None and _about(domain, reading, args, said=things) and not is_request(ev.text, wordnet):
         return False
     said = {fn.name for fn, (v, _) in zip(domain.functions, ev.function_scores) if v >= 0.99}
     said |= {q.lifted_type for q in ev.quantities}
@@ -241,54 +257,17 @@ def asks_for_more(domain, ev: Evidence, found: Sequence[Constraint], wordnet=Non
     return bool(said) and not (said & names)
 
 
-def _about(domain, constraint: Constraint, things: set[str]) -> bool:
-    """Is ``constraint`` about ``things`` only (a part or the whole of one counts)?"""
+def _about(domain, constraint: Constraint, things: set[str], said: set[str] | None = None) -> bool:
+    """Is ``constraint`` about ``things`` only (a part or the whole of one counts)? With
+    ``said``, only its arguments the clause names count: the others are the questioner's
+    filling in ("you came down over it" names no thing: "you" is the robot every motion is
+    done by, "it" the thing found)."""
     related = set(things) | {v.part_of for a in things if (v := domain.values.get(a)) is not None and v.part_of}
     related |= {name for name, v in domain.values.items() if v.part_of in things}
     discrete = [a for a, t in zip(constraint.args, constraint.function.params) if not domain.types[t].lifted]
+    if said is not None:
+        discrete = [a for a in discrete if a in said]
     return all(a in related for a in discrete)
-
-
-# English's modal and desiderative words (a closed class): a clause with one asks for
-# something ("it should stay below", "you need to go around", "better to keep it low")
-MODALS = frozenset({"should", "must", "need", "needs", "ought", "better", "please", "shall", "want", "let"})
-MODAL_PAIRS = frozenset({("have", "to"), ("has", "to"), ("can", "you"), ("could", "you"), ("would", "you"),
-                         ("will", "you"), ("make", "sure"), ("try", "to")})
-# discourse words a request may open with before its verb ("just slide it", "then keep it")
-OPENERS = frozenset({"just", "then", "so", "also", "and", "now", "but", "ok", "okay", "hey", "oh", "well",
-                     "instead", "rather", "next", "time"})
-
-
-def is_request(text: str, wordnet=None) -> bool:
-    """Does the clause ask for something (an imperative, a prohibition, a modal) rather than
-    tell what happened ("nearly clipped it", "the trajectory goes over the shelf")? An
-    imperative opens with a verb in its base form, as WordNet knows it (a word whose verb
-    senses are used more than its noun senses: "stay", "keep", "slide", not "cup"). Without
-    WordNet every clause counts as a request (the reading before this rule)."""
-    tokens = words(text)
-    if any(t in MODALS for t in tokens) or any(pair in MODAL_PAIRS for pair in zip(tokens, tokens[1:])):
-        return True
-    rest = list(tokens)
-    while rest and rest[0] in OPENERS:
-        rest = rest[1:]
-    if not rest:
-        return False
-    if rest[0] in ("do", "never", "dont", "don"):  # "do not raise it", "never go over it"
-        return True
-    if wordnet is None:
-        return True
-    return _base_form_verb(wordnet, rest[0])
-
-
-def _base_form_verb(wordnet, word: str) -> bool:
-    try:
-        if not wordnet.synsets(word, "v") or wordnet.morphy(word, "v") != word:
-            return False
-        uses = {pos: sum(lemma.count() for s in wordnet.synsets(word, pos) for lemma in s.lemmas()
-                         if lemma.name().lower() == word) for pos in ("v", "n")}
-    except Exception:  # noqa: BLE001 - no WordNet answer: read it as a request, as before
-        return True
-    return uses["v"] > uses["n"] or (uses["v"] == uses["n"] == 0 and not wordnet.synsets(word, "n"))
 
 
 def words_to_teach(domain: Domain, scorer, ev: Evidence, confirmed: Sequence[Constraint]

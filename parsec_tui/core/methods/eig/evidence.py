@@ -11,6 +11,7 @@ from dataclasses import dataclass, replace
 
 from parsec_tui.core.domain import Constraint, Domain
 from parsec_tui.core.feedback import ElementScores, FeedbackScorer
+from parsec_tui.core.methods.eig.clauses import is_request
 from parsec_tui.core.quantities import Quantity, find_quantities
 from parsec_tui.core.state import DialogueState
 from parsec_tui.core.text import PERSONAL_PRONOUNS, POSSESSIVES, STOP_WORDS, words
@@ -31,6 +32,13 @@ class Evidence:
     # function variants whose relation word the text negates ("don't carry it over the
     # laptop") and that have no quantity to bound: what went wrong, not the fix
     negated: frozenset[int] = frozenset()
+    # indices into ``quantities`` of the ones that tell what the failed run did ("it was up
+    # around half a metre"): a mention of their quantity, not the limit (``described_quantities``)
+    described: frozenset[int] = frozenset()
+
+    def limits(self) -> list[Quantity]:
+        """The quantities that may be the limit asked for (not those that describe the failure)."""
+        return [q for i, q in enumerate(self.quantities) if i not in self.described]
 
 
 def explained_by(ev: Evidence, domain, in_force: Sequence[Constraint]) -> Evidence:
@@ -60,7 +68,8 @@ def explained_by(ev: Evidence, domain, in_force: Sequence[Constraint]) -> Eviden
 
 
 def _function_scores(state: DialogueState, tokens: Sequence[str], things_at: frozenset[int] = frozenset(),
-                     measures_end: frozenset[int] = frozenset(), complaint: frozenset[int] = frozenset()
+                     measures_end: frozenset[int] = frozenset(), complaint: frozenset[int] = frozenset(),
+                     circumstance: frozenset[int] = frozenset()
                      ) -> tuple[list[tuple[float, int | None]], frozenset[int]]:
     """v for each function variant from its own exact/similar words (the domain's
     ``functions[].exact/similar``, meant for methods beyond the paper), and the variants
@@ -84,7 +93,10 @@ def _function_scores(state: DialogueState, tokens: Sequence[str], things_at: fro
 
     A preposition right after a measure ("15 cm above the table", "a few centimetres over
     it"; ``measures_end``: the token positions that follow a quantity or a unit word) is
-    the measure's direction, not a relation of its own."""
+    the measure's direction, not a relation of its own.
+
+    A word said in a clause that tells when ("when someone is that close to you",
+    ``circumstance``) is the situation, not the change asked for: at most a neutral mention."""
     scorer = state.scorer
     domain = state.domain
     out, negated = [], set()
@@ -97,6 +109,8 @@ def _function_scores(state: DialogueState, tokens: Sequence[str], things_at: fro
             if v > 0.0 and relation and word in PREPOSITIONS and (
                     i in measures_end or (word not in LOCATIVE and not _ground_follows(tokens, i, things_at))):
                 v = 0.0
+            if i in circumstance:
+                v = min(v, CIRCUMSTANCE_MENTION)
             if v > 0.0:
                 hits.append(i)
             if v > best:
@@ -106,6 +120,28 @@ def _function_scores(state: DialogueState, tokens: Sequence[str], things_at: fro
             best, where = 0.0, None
         out.append((best, where))
     return out, frozenset(negated)
+
+
+# A mention inside a clause that says when the change applies is no evidence either way:
+# the mention probability at which r(v) = 1 (θv + (1-θ)(1-v) = φv + (1-φ)(1-v) at v = 1/2).
+CIRCUMSTANCE_MENTION = 0.5
+# English's subordinators of time (a closed class): "when you hand it to Sam", "while
+# someone is that close"; "as", "if" and "since" also compare, suppose or give reasons.
+CIRCUMSTANCE = re.compile(r"\b(?:when|whenever|while)\b[^,;:.!?\u2013\u2014]*", re.I)
+CIRCUMSTANCE_END = re.compile(r"\b(?:and|but|so|because|then)\b", re.I)
+
+
+def circumstance_positions(text: str) -> frozenset[int]:
+    """Token positions of the clauses that say when ("slow down when you hand the bottle to
+    Sam", "move slowly while a person is that close"): from after the subordinator to the
+    next punctuation or coordinating conjunction. What they name is the situation the
+    change is for ("to Sam", "that close"), not the thing or relation to change."""
+    out: set[int] = set()
+    for m in CIRCUMSTANCE.finditer(text):
+        clause = CIRCUMSTANCE_END.split(m.group(0))[0]
+        start = len(words(text[:m.start()]))
+        out.update(range(start + 1, start + len(words(clause))))
+    return frozenset(out)
 
 
 def complaint_positions(text: str) -> frozenset[int]:
@@ -214,6 +250,7 @@ def evidence_from(state: DialogueState, text: str, scores: ElementScores | None 
     outside_words = set(words(outside))
     values: dict[str, float] = {}
     positions: dict[str, int] = {}
+    circumstance = circumstance_positions(text)
     # a phrase that scored an element ("drinking glass", "keep clear") spans these tokens
     spans = {" ".join(p): (a, b) for a, b, p in state.scorer.find_phrases(tokens)} \
         if state.scorer is not None and scores.phrases else {}
@@ -232,6 +269,10 @@ def evidence_from(state: DialogueState, text: str, scores: ElementScores | None 
             matched_next = following is not None and any(
                 w == following for e, w in scores.evidence.items() if e != element)
             v *= MODIFIER_WEIGHT if (word in POSSESSIVES and matched_next) else PRONOUN_WEIGHT
+        if v > CIRCUMSTANCE_MENTION and circumstance and word is not None:
+            at = list(range(*span)) if span else [i for i, t in enumerate(tokens) if t == word]
+            if at and all(i in circumstance for i in at):
+                v = CIRCUMSTANCE_MENTION  # named only as the situation: neither for nor against
         values[element] = v
         if index is not None:
             positions[element] = index
@@ -247,8 +288,59 @@ def evidence_from(state: DialogueState, text: str, scores: ElementScores | None 
         (e in domain.values and not domain.types[domain.values[e].type].lifted)
         or (e in domain.types and not domain.types[e].lifted)))
     function_scores, negated = _function_scores(
-        state, tokens, things_at, _after_measures(state, text, tokens, quantities), complaint_positions(text))
-    return Evidence(text, values, positions, function_scores, quantities, tuple(scores.unknown), negated)
+        state, tokens, things_at, _after_measures(state, text, tokens, quantities), complaint_positions(text),
+        circumstance)
+    wordnet = state.scorer.wn if state.scorer is not None else None
+    return Evidence(text, values, positions, function_scores, quantities, tuple(scores.unknown), negated,
+                    described_quantities(text, quantities, wordnet))
+
+
+# What ends a clause around a quantity: punctuation, or a conjunction that starts another
+# ("carry it low, it was up around half a metre and that's asking for a spill").
+CLAUSE_BREAK = re.compile(r"[,;:.!?\u2013\u2014]|\b(?:and|but|so|because|while|when|whenever|if)\b", re.I)
+# The past forms of be, have and do (a closed class; "was" also names a US state in WordNet).
+PAST_AUXILIARIES = frozenset({"was", "were", "had", "did", "been"})
+
+
+def described_quantities(text: str, quantities: Sequence[Quantity], wordnet=None) -> frozenset[int]:
+    """The quantities that describe what the failed run did rather than ask for a limit:
+    said in a clause that is no request (``clauses.is_request``: no modal, no imperative) and
+    tells of the past ("it was up around half a metre", "you came within 10 cm of me").
+    Such a value is what the robot did, not what the person wants: read as the limit it
+    would be one the failed run already keeps ("within 50 cm" of a run that reached 45 cm).
+    A relative quantity ("half that speed") always asks for a change. Without WordNet
+    nothing is read as a description (the reading before this rule)."""
+    if wordnet is None or not quantities:
+        return frozenset()
+    out = set()
+    for i, q in enumerate(quantities):
+        if q.relative is not None:
+            continue
+        start = max((m.end() for m in CLAUSE_BREAK.finditer(text, 0, q.span[0])), default=0)
+        after = CLAUSE_BREAK.search(text, q.span[1])
+        clause = text[start:after.start() if after else len(text)]
+        if not is_request(clause, wordnet) and any(_past_form(wordnet, t) for t in words(clause)):
+            out.add(i)
+    return frozenset(out)
+
+
+@lru_cache(maxsize=4096)
+def _past_form_cached(wordnet, token: str) -> bool:
+    if token in PAST_AUXILIARIES:
+        return True
+    if token.endswith(("s", "ing")):
+        return False  # present and progressive forms ("is", "moves", "going")
+    try:
+        base = wordnet.morphy(token, "v")
+        # an inflected verb form with no other reading ("went", "lifted", "held"; not
+        # "left", "rose" or "ground", which also name things)
+        return base is not None and base != token and all(s.pos() == "v" for s in wordnet.synsets(token))
+    except Exception:  # noqa: BLE001 - no WordNet answer: not a past form
+        return False
+
+
+def _past_form(wordnet, token: str) -> bool:
+    return _past_form_cached(wordnet, token)
 
 
 def _after_measures(state: DialogueState, text: str, tokens: Sequence[str], quantities) -> frozenset[int]:

@@ -81,6 +81,7 @@ class LeafModel:
     single: dict[str, Node] = field(default_factory=dict)  # element -> its one-parameter node
     same_as: np.ndarray | None = None  # node id -> the first node asking the same thing
     leaf_ids: np.ndarray | None = None  # node id of each hypothesis
+    classes: np.ndarray | None = None  # hypothesis -> its one-fix class representative (``with_fixes``)
 
     @classmethod
     def of(cls, tree: ParsecTree) -> "LeafModel":
@@ -133,6 +134,44 @@ class LeafModel:
         # the node that asks about one value or type alone ("Is it about the bowl?")
         model.single = {n.params[0]: n for n in tree.nodes if n.kind in (COMBO, TYPE) and len(n.params) == 1}
         return model
+
+
+def with_fixes(model: LeafModel, classes: list[int]) -> LeafModel:
+    """The model with the leaves that are one fix in the scene (``core.grounding.fix_classes``:
+    the index of each leaf's class representative). The members stay separate leaves with
+    their own answers (a "no" to "move the bottle more slowly?" says nothing of the arm: a
+    person may mean the arm and answer by the words), so the explanation still says which
+    one the person named; the search proposes and accepts a class by its members' mass
+    together (``Search.fix_mass``), and the prior weighs it as one (``one_fix_prior``).
+    Cached per tree and classes."""
+    if all(k == j for j, k in enumerate(classes)):
+        return model
+    key = "eig.LeafModel.fixes:" + ",".join(map(str, classes))
+
+    def build() -> LeafModel:
+        merged = LeafModel(model.tree, model.leaves, model.constraints, model.relevant, model.askable,
+                           index=model.index, single=model.single, same_as=model.same_as,
+                           leaf_ids=model.leaf_ids)
+        merged.classes = np.array(classes, dtype=np.int64)
+        return merged
+
+    return model.tree.derived(key, build)
+
+
+def one_fix_prior(model: LeafModel, prior: np.ndarray) -> np.ndarray:
+    """The prior with each one-fix class (``with_fixes``) weighing as one hypothesis, not as
+    the sum of its members: its members share the prior of the likeliest of them, in
+    proportion to their own (so the class's mass is that prior times the members' mixture
+    of likelihoods: the person means one fix and says it as one member or another)."""
+    classes = model.classes
+    if classes is None:
+        return prior
+    out = prior.copy()
+    for k in np.unique(classes):
+        members = np.flatnonzero(classes == k)
+        if len(members) > 1:
+            out[members] += prior[members].max() - np.logaddexp.reduce(prior[members])
+    return out
 
 
 def _ratio(v: float) -> float:
@@ -257,11 +296,13 @@ def leaf_log_likelihood(model: LeafModel, domain: Domain, ev: Evidence) -> np.nd
         # were (θ), the mention ratio turned round
         base.append(math.log(_ratio(v_pred)) + (math.log(PHI / THETA) if i in ev.negated else 0.0))
         positions_of_relation.append(fn_pos)
-        # the bound the sentence put on a quantity agrees with the predicate's bound?
+        # the bound the sentence put on a quantity agrees with the predicate's bound? (not
+        # for a quantity that tells what the failed run did: "you came within 10 cm of me")
         family_bound = FAMILY_BOUND.get(fn.name)
         bound_terms.append([(math.log(BOUND_AGREEMENT if q.bound == family_bound else 1 / BOUND_AGREEMENT)
-                             if q.lifted_type in lifted and q.bound and family_bound else None)
-                            for q in ev.quantities])
+                             if q.lifted_type in lifted and q.bound and family_bound and n not in ev.described
+                             else None)
+                            for n, q in enumerate(ev.quantities)])
     out = np.array(base)[index.variant]
     arg_logs = np.array([math.log(_ratio(max(ev.values.get(arg, 0.0), 0.5 * ev.values.get(tname, 0.0))))
                          for arg, tname in index.pairs] + [0.0])

@@ -88,6 +88,14 @@ class Search:
         p, p_none = self.joint()
         return p.sum(axis=0), float(p_none.sum())
 
+    def fix_mass(self, p: np.ndarray) -> np.ndarray:
+        """[leaf] the mass of the leaf's one-fix class (``model.with_fixes``): leaves that
+        are one repair are proposed and accepted together, not as rivals."""
+        classes = self.model.classes
+        if classes is None:
+            return p
+        return np.bincount(classes, weights=p, minlength=len(p))[classes]
+
     def key(self, node: Node) -> int:
         return int(self.model.same_as[node.id])
 
@@ -125,7 +133,13 @@ class Search:
         say which leaves a further clause cannot mean, not whether it means one: "nothing
         more" keeps the share it had before them."""
         for node_id in refused:
-            self.update(self.model.tree.nodes[node_id], "no")
+            node = self.model.tree.nodes[node_id]
+            self.update(node, "no")
+            # asked and answered: not asked again in this dialogue (the engine's promise),
+            # unless this search re-asks contradicted answers (eig-robust)
+            key = self.key(node)
+            self.asks[key] = self.asks.get(key, 0) + 1
+            self.said[key] = "no"
         if self.none_log is not None and refused and (~self.excluded_mask).any():
             # per reliability component, "nothing more" against the leaves as it stood
             # against them before: its mass scales with theirs
@@ -147,9 +161,10 @@ class Search:
         follow in closed form from two matrix-vector products.)
         """
         p = p_joint.sum(axis=0)
+        mass = self.fix_mass(p)  # a "yes" to a member accepts its one-fix class
         p_none = float(p_none_joint.sum())
-        mass = p_joint.sum(axis=1) + p_none_joint
-        eta = float((mass * self.etas).sum() / max(mass.sum(), 1e-300))
+        reliability = p_joint.sum(axis=1) + p_none_joint
+        eta = float((reliability * self.etas).sum() / max(reliability.sum(), 1e-300))
         rel = self.model.relevant
         plogp = np.where(p > 0, p * np.log2(np.where(p > 0, p, 1.0)), 0.0)
         total_plogp = plogp.sum() + (p_none * math.log2(p_none) if p_none > 0 else 0.0)
@@ -169,7 +184,7 @@ class Search:
         p_no, h_no = entropy_after(eta, 1 - eta)
         # a "yes" to a leaf that would be accepted leaves nothing to ask
         leaf_ids = self.model.leaf_ids
-        accepted = p * (1 - eta) / np.maximum(p_yes[leaf_ids], 1e-300) >= self.accept
+        accepted = mass * (1 - eta) / np.maximum(p_yes[leaf_ids], 1e-300) >= self.accept
         h_yes[leaf_ids[accepted]] = 0.0
         costs = 1.0 + p_yes * h_yes + p_no * h_no
         return costs, in_mass, out_mass, -total_plogp
@@ -214,9 +229,10 @@ def run_search(state: DialogueState, search: Search, values_for: ValuesFor
             break
         if p_none >= search.accept:
             return None
-        top = int(np.argmax(p))
+        mass = search.fix_mass(p)
+        top = int(np.lexsort((p, mass))[-1])  # the likeliest fix, said as its likeliest member
         leaf = model.leaves[top]
-        propose = p[top] >= PROPOSE and search.may_ask(leaf, float(p[top]))
+        propose = mass[top] >= PROPOSE and search.may_ask(leaf, float(mass[top]))
         node = leaf if propose else search.best_question()
         if node is None:
             # nothing left to ask that could change the posterior: settle for the top
@@ -268,7 +284,7 @@ def run_search(state: DialogueState, search: Search, values_for: ValuesFor
             search.said[key] = kind
         if kind == "yes" and node.constraint is not None:
             p, _ = search.posterior()
-            if p[model.index[node.id]] >= search.accept or search.asks[key] >= search.max_asks:
+            if search.fix_mass(p)[model.index[node.id]] >= search.accept or search.asks[key] >= search.max_asks:
                 return question.proposed
     return None
 

@@ -40,7 +40,9 @@ def value_from_sentence(state: DialogueState, ev: Evidence, constraint: Constrai
     for lifted_type in constraint.lifted_types(state.domain):
         if constraint.value(lifted_type) is not None:
             continue
-        candidates = [q for q in ev.quantities if q.lifted_type == lifted_type]
+        # a value that only tells what the failed run did ("it was up around half a metre")
+        # is no limit: the value is asked instead
+        candidates = [q for q in ev.limits() if q.lifted_type == lifted_type]
         if not candidates:
             continue
         anchors = [_char_position(ev.text, state, arg) for arg in constraint.args]
