@@ -147,8 +147,9 @@ class CountingResponder(SimulatedResponder):
     questions they answer by kind (the dialogue's own counting: yes/no, choice, value),
     the session's offers included. More than ``limit`` in one round is a bug."""
 
-    def __init__(self, scenario, explanation: str, *, noise: float, seed: int, limit: int, where: str):
-        super().__init__(scenario, explanation, noise=noise, seed=seed)
+    def __init__(self, scenario, explanation: str, *, noise: float, seed: int, limit: int, where: str,
+                 same_fix: dict | None = None):
+        super().__init__(scenario, explanation, noise=noise, seed=seed, same_fix=same_fix)
         self.text = explanation  # as the corpus has it (SimulatedResponder strips)
         self.limit, self.where, self.seed = limit, where, seed
         self.counts: Counter[str] = Counter()
@@ -184,11 +185,28 @@ class TrialOutcome:
     found_after: tuple[int, ...]  # per intended constraint: the round it was first in force (0: never)
 
 
+def same_fix_leaves(scenario, tree, planner) -> dict[str, list]:
+    """Intended key -> the leaves the scene makes one fix with it on the failed run
+    (``core.grounding.same_fix``: the held bottle's top speed when the fix is the arm's,
+    measured at the hand that holds it). The simulated person wants them as the intended
+    one ("Should I move the bottle more slowly?" is a yes) and "found" counts them. Empty
+    without a plan (``Unplanned``): only the intended leaf itself."""
+    from parsec_tui.core.grounding import same_fix
+
+    plans = planner.for_session()
+    grounding = plans.grounding(plans.plan([], seed_from_last=False))  # the session's own failed run
+    if grounding is None:
+        return {}
+    leaves = [n.constraint for n in tree.leaves if n.constraint is not None]
+    return {c.key: same_fix(grounding, scenario.domain, c, leaves) for c in scenario.intended}
+
+
 def run_trial(scenario, tree, scorer, planner, explanation: str, method: str, *, seed: int, noise: float,
-              limit: int, rounds: int = ROUNDS, where: str = "") -> TrialOutcome:
-    """One simulated person's repair session with ``method``, through ``session.repair.drive``."""
+              limit: int, rounds: int = ROUNDS, where: str = "", same_fix: dict | None = None) -> TrialOutcome:
+    """One simulated person's repair session with ``method``, through ``session.repair.drive``;
+    ``same_fix``: ``same_fix_leaves`` of the scenario (the strict intended leaves when None)."""
     responder = CountingResponder(scenario, explanation, noise=noise, seed=seed, limit=limit,
-                                  where=where or f"method '{method}' on {scenario.name}")
+                                  where=where or f"method '{method}' on {scenario.name}", same_fix=same_fix)
     user = responder.user
     found_after = [0] * len(user.intended)
     first: list = []  # the first round's first constraint (None: it found nothing)

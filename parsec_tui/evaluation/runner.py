@@ -165,7 +165,7 @@ def run_unit(task_index: int, task: Task, explanation_index: int, methods: Seque
     """Every method and trial on one explanation: each trial is one simulated person's
     repair session (``rounds.run_trial``), explaining again while an intended constraint
     is missing."""
-    from parsec_tui.evaluation.rounds import run_trial
+    from parsec_tui.evaluation.rounds import run_trial, same_fix_leaves
 
     started, cpu_started = time.perf_counter(), time.process_time()
     scenario, tree, scorer, planner = _worker_context(task.scenario_path)
@@ -173,6 +173,7 @@ def run_unit(task_index: int, task: Task, explanation_index: int, methods: Seque
     explanation = task.explanations[explanation_index].text
     scores = scorer.score(explanation)  # once per explanation (the scorer keeps it), for all methods and trials
     limit = len(tree.nodes) + 16  # a method may ask each node at most once, plus follow-ups
+    same_fix = same_fix_leaves(scenario, tree, planner)  # the failed run is planned once per worker
     rows: dict[str, dict[str, list]] = {}
     cpu_by_method: dict[str, float] = {}
     for method in methods:
@@ -181,7 +182,7 @@ def run_unit(task_index: int, task: Task, explanation_index: int, methods: Seque
                                                 "first_questions", "first_found")}
         for trial in range(trials):
             outcome = run_trial(scenario, tree, scorer, planner, explanation, method, seed=seed + trial, noise=noise,
-                                limit=limit, where=f"method '{method}' on {task.name}")
+                                limit=limit, where=f"method '{method}' on {task.name}", same_fix=same_fix)
             for k in row:
                 row[k].append(getattr(outcome, k))
         rows[method] = row

@@ -852,12 +852,12 @@ class SimulatedResponder:
     """A truthful simulated user who wants the scenario's intended constraints."""
 
     def __init__(self, scenario: Scenario, explanation: str | None = None, *, mode: str = "bound",
-                 noise: float = 0.0, seed: int | None = 0):
+                 noise: float = 0.0, seed: int | None = 0, same_fix: dict | None = None):
         from parsec_tui.core.simulated_user import SimulatedUser
 
         if not scenario.intended:
             raise FileError(scenario.path, "the scenario names no intended fix for the simulated user")
-        self.user = SimulatedUser(scenario.domain, scenario.intended, noise=noise, seed=seed)
+        self.user = SimulatedUser(scenario.domain, scenario.intended, noise=noise, seed=seed, same_fix=same_fix)
         self.text = (explanation or scenario.example_explanation or "").strip()
         if not self.text:
             raise FileError(scenario.path, "no explanation given and the scenario has no example_explanation")

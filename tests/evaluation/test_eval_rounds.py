@@ -180,3 +180,46 @@ def test_found_is_decided_by_one_predicate():
     assert user.wants(tree.leaf(upright.key)) and user.wants(tree.leaf(face.key))
     assert user.still_missing([upright]) == [face]
     assert not user.wants(tree.leaf(upright.key)) and user.wants(tree.leaf(face.key))
+
+
+class _CarriedBottle:
+    """The failed run's evidence where the hand holds the bottle (``carried_with``)."""
+
+    HAND = frozenset({"arm", "gripper", "bottle"})
+
+    def carried_with(self, value):
+        return self.HAND if value in self.HAND else frozenset({value})
+
+
+class _OnePlan(Unplanned):
+    def grounding(self, plan):
+        return _CarriedBottle()
+
+
+def test_the_held_thing_s_speed_is_found_as_the_arm_s_when_the_hand_holds_it():
+    @register_method("test-bottle-speed", "proposes the bottle's top speed only (a test plug-in)")
+    class BottleSpeed(QueryMethod):
+        def run(self, state, explanation):
+            leaf = state.tree.leaf("max_speed(bottle, speed)")
+            if (yield from state.ask(leaf)) == "yes":
+                return (yield from state.resolve(leaf.constraint))
+            return None
+
+    try:
+        scenario = load_scenario("bottle_to_sam")
+        assert [c.key for c in scenario.intended] == ["max_speed(arm, speed)"]
+        tree, scorer = ParsecTree.build(scenario.domain), FeedbackScorer(scenario.domain)
+        from parsec_tui.evaluation.rounds import same_fix_leaves
+
+        assert same_fix_leaves(scenario, tree, Unplanned()) == {}  # no plan: the strict leaf only
+        same = same_fix_leaves(scenario, tree, _OnePlan())
+        assert {c.key for c in same["max_speed(arm, speed)"]} == {"max_speed(gripper, speed)",
+                                                                   "max_speed(bottle, speed)"}
+        text = "you moved the bottle far too fast"
+        strict = run_trial(scenario, tree, scorer, Unplanned(), text, "test-bottle-speed", seed=0, noise=0.0,
+                           limit=50, rounds=1)
+        held = run_trial(scenario, tree, scorer, Unplanned(), text, "test-bottle-speed", seed=0, noise=0.0,
+                         limit=50, rounds=1, same_fix=same)
+        assert not strict.found and held.found and held.first_found
+    finally:
+        del METHODS["test-bottle-speed"]
