@@ -40,6 +40,19 @@ class Notices:
         return out
 
 
+def files_key(head: str, root: Path, names) -> str:
+    """A cache key for what is made from the files ``names`` in ``root``: ``head`` (the
+    format and versions), then each file's name, size and modification time."""
+    h = hashlib.sha256(head.encode())
+    for name in names:
+        try:
+            st = (root / name).stat()
+            h.update(f"{name} {st.st_size} {st.st_mtime_ns}\n".encode())
+        except OSError:
+            h.update(f"{name} missing\n".encode())
+    return h.hexdigest()[:24]
+
+
 def cache_dir(kind: str) -> Path:
     """``$PARSEC_CACHE_DIR/<kind>`` when set, else the user cache dir's (``resources.cache_root``)."""
     from parsec_tui.resources import cache_root

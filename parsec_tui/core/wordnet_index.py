@@ -67,14 +67,9 @@ def source_key(root: Path) -> str:
     NLTK version and this module's format."""
     import nltk
 
-    h = hashlib.sha256(f"format {FORMAT} nltk {nltk.__version__} root {root}".encode())
-    for name in _SOURCES:
-        try:
-            st = (root / name).stat()
-            h.update(f"{name} {st.st_size} {st.st_mtime_ns}\n".encode())
-        except OSError:
-            h.update(f"{name} missing\n".encode())
-    return h.hexdigest()[:24]
+    from parsec_tui.core.disk_cache import files_key
+
+    return files_key(f"format {FORMAT} nltk {nltk.__version__} root {root}", root, _SOURCES)
 
 
 def _valid(payload, every: int = 50) -> bool:

@@ -25,7 +25,6 @@ from then on in this process (the file is deleted, so the next start makes it ag
 
 from __future__ import annotations
 
-import hashlib
 import json
 import logging
 import os
@@ -94,14 +93,9 @@ def corpus_root() -> Path | None:
 def source_key(root: Path) -> str:
     """What the file is made from: the corpus folder, each source file's size and
     modification time, and ``FORMAT``."""
-    h = hashlib.sha256(f"wordnet store format {FORMAT} root {root}".encode())
-    for name in _SOURCES:
-        try:
-            st = (root / name).stat()
-            h.update(f"{name} {st.st_size} {st.st_mtime_ns}\n".encode())
-        except OSError:
-            h.update(f"{name} missing\n".encode())
-    return h.hexdigest()[:24]
+    from parsec_tui.core.disk_cache import files_key
+
+    return files_key(f"wordnet store format {FORMAT} root {root}", root, _SOURCES)
 
 
 def store_path(key: str) -> Path:
