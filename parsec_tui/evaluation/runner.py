@@ -88,7 +88,12 @@ def eval_planner(scenario, grounding: bool):
     cache = PlanCache(ScenarioPlanner.from_scenario(scenario))
     plans = cache.for_session()
     baseline = plans.plan([], seed_from_last=False)
-    if baseline.trajectory is None:
+    if baseline.trajectory is None or not baseline.solver_success:
+        # the skill cannot be done as written (the session would stop before any dialogue,
+        # and every trial would count 0 questions and nothing found): measure the dialogues
+        # without plan evidence, and say so (`parsec-tui check` tells the author why)
+        log.warning("%s: the trained skill cannot be planned (%s); its dialogues get no failed-plan evidence",
+                    scenario.name, getattr(baseline, "fault", None) or "no motion")
         return Unplanned()
     # live_previews off (nobody reads the questions' previews here); made once, here, as a session would
     plans.with_feasibility(baseline, compute=True, live=False)

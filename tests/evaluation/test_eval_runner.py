@@ -212,3 +212,27 @@ def test_sets_run_every_scenario_on_every_folder(tmp_path):
     with pytest.raises(FileError):
         build_tasks(["handoff"], None, [str(first), str(second)])
     assert main(["eval", "handoff", "--sets", str(first), "--explanations", str(first / "handoff.txt")]) == 2
+
+
+def test_a_skill_that_cannot_be_planned_is_evaluated_without_plan_evidence(monkeypatch):
+    """A scenario whose trained skill the solver cannot do stops a repair session before any
+    dialogue; eval measures its dialogues without plan evidence instead of 0 questions, 0 found."""
+    from parsec_tui.evaluation.rounds import Unplanned
+    from parsec_tui.evaluation.runner import eval_planner
+    from parsec_tui.planning import scenario_planner
+    from parsec_tui.scenario import load_scenario
+
+    class NoMotion:
+        trajectory, solver_success, success, fault = "a trajectory", False, False, "no motion does the task"
+
+    class Planner:
+        def plan(self, active, **_):
+            return NoMotion()
+
+    from parsec_tui.evaluation import runner
+
+    said = []
+    monkeypatch.setattr(scenario_planner.ScenarioPlanner, "from_scenario", classmethod(lambda cls, sc: Planner()))
+    monkeypatch.setattr(runner.log, "warning", lambda message, *args: said.append(message % args))
+    assert isinstance(eval_planner(load_scenario("handoff"), grounding=True), Unplanned)
+    assert len(said) == 1 and "cannot be planned" in said[0] and "no motion does the task" in said[0]
