@@ -9,6 +9,7 @@ import signal
 import subprocess
 import sys
 import textwrap
+import time
 from pathlib import Path
 
 import pytest
@@ -16,7 +17,7 @@ import pytest
 from parsec_tui.tui.planner_process import ProcessPlanner
 from parsec_tui.tui.planners import PlanRecord
 
-from .conftest import SIZE, make_app, ready, scenario_file, settle, wait_until
+from .conftest import HANG, SIZE, make_app, ready, scenario_file, settle, wait_until
 from .fakes import HOLD_ENV, NOTICE, SILENT_ENV, STUCK_ENV, evidence_child, fake_child
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -304,7 +305,9 @@ def test_the_planner_process_helps_a_check_between_requests_and_stops_for_one():
     for request in (1, 2):
         assert helper.inside.wait(300)
         child.requests.put(("plan", request, [], True))
+        end = time.monotonic() + HANG  # a hang detector, not a speed check
         while not any(m[0] == "result" and m[1] == request for m in child.sent):
+            assert time.monotonic() < end, f"no result for request {request}"
             threading.Event().wait(0.001)
     assert helper.inside.wait(300)  # helping again after the second request
     child.requests.put(None)
