@@ -56,6 +56,23 @@ def run(args: argparse.Namespace) -> int:
         record["problems"].append(f"the trained skill cannot be planned: {baseline.fault}")
         return _finish(args, record, say)
     say(f"trained skill: {describe_metrics(baseline.metrics, baseline.metric_views)}")
+    if not baseline.solver_success:
+        # what `run` and the TUI refuse before any dialogue (session.repair goal_unreachable): no
+        # constraint a person adds can repair a skill the solver cannot do alone, so the
+        # intended fix and the candidates are not planned (each would fail the same way)
+        from parsec_tui.session.repair import GOAL_UNREACHABLE
+
+        broken = baseline.constraint_violations
+        for words in baseline.violations[:broken]:
+            say(f"  - {words}")
+        record["problems"].append(f"line {scenario.doc.line('skill.goal')}, field 'skill.goal': "
+                                  f"{GOAL_UNREACHABLE} ({baseline.fault})")
+        if any(t == 0.0 for t in baseline.moments[:broken]):
+            # every motion begins at skill.start: a bound it already breaks there, no motion meets
+            record["problems"].append(f"line {scenario.doc.line('skill.start')}, field 'skill.start': the motion "
+                                      "breaks the skill's own constraint at its first moment (0.0 s, above), "
+                                      "so the start itself may be the cause: move it clear")
+        return _finish(args, record, say)
     if baseline.intent_ok:
         record["problems"].append("the trained skill already does what the intent asks: there is nothing to "
                                   "repair (make the demonstration break the intent, or tighten the intent)")

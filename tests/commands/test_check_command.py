@@ -49,3 +49,16 @@ def test_a_bad_intent_is_one_line_naming_the_field_exit_2(tmp_path, capsys, old,
     err = capsys.readouterr().err
     assert rc == 2 and "Traceback" not in err
     assert str(path) in err and field in err
+
+
+def test_a_skill_the_solver_cannot_do_alone_is_not_ready_naming_skill_goal(tmp_path, capsys):
+    """check says what `run` and the TUI refuse before any dialogue: a trained skill whose goal
+    is out of reach is not ready (skill.goal, its line), not a skill that 'fails its intent,
+    as it should' with only its intended fix blamed."""
+    path = _copy(tmp_path, "handoff", "    cup: [0.97, 0.0, 0.95]\n", "    cup: [3.0, 3.0, 3.0]\n")
+    line = next(i for i, l in enumerate(path.read_text().splitlines(), 1) if l.strip().startswith("goal:"))
+    rc = main(["check", str(path), "--no-fixes"])
+    out = capsys.readouterr().out
+    assert rc == 1
+    assert f"NOT READY: line {line}, field 'skill.goal': the trained skill cannot reach its goal" in out
+    assert "as it should" not in out and "intended fix" not in out
