@@ -62,3 +62,15 @@ def test_a_skill_the_solver_cannot_do_alone_is_not_ready_naming_skill_goal(tmp_p
     assert rc == 1
     assert f"NOT READY: line {line}, field 'skill.goal': the trained skill cannot reach its goal" in out
     assert "as it should" not in out and "intended fix" not in out
+
+
+def test_a_start_inside_the_table_is_named_as_the_likely_cause(tmp_path, capsys):
+    """Every motion begins at skill.start: when the skill's own clearance is broken at 0.0 s,
+    check names skill.start (its line) beside skill.goal."""
+    path = _copy(tmp_path, "handoff", "start: {cup: [0.6, 0.35, 0.82]}", "start: {cup: [0.6, 0.35, 0.78]}")
+    line = next(i for i, l in enumerate(path.read_text().splitlines(), 1) if l.strip().startswith("start:"))
+    rc = main(["check", str(path), "--no-fixes"])
+    out = capsys.readouterr().out
+    assert rc == 1
+    assert "at 0.0 s the cup went" in out and "into the table" in out
+    assert f"NOT READY: line {line}, field 'skill.start'" in out
