@@ -344,7 +344,9 @@ class WordStore:
         _OPEN.add(self)
 
     def _connect(self) -> sqlite3.Connection:
-        return sqlite3.connect(f"file:{self.path}?mode=ro", uri=True, check_same_thread=False)
+        # as_uri() percent-escapes the path: a cache dir with '?', '#' or '%' in its name is a path, not a query
+        uri = Path(self.path).resolve().as_uri()
+        return sqlite3.connect(f"{uri}?mode=ro", uri=True, check_same_thread=False)
 
     def _after_fork(self) -> None:  # a forked child (eval's workers) opens its own connection
         self._lock = threading.RLock()

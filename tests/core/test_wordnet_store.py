@@ -166,3 +166,12 @@ def test_the_scorer_reads_the_store(monkeypatch, tmp_path):
     scorer = feedback.FeedbackScorer(load_scenario("handoff").domain)
     assert isinstance(scorer.wn, wordnet_store.WordStore)
     assert scorer.wn.path.parent == tmp_path / "wordnet"
+
+
+def test_a_store_in_a_folder_whose_name_looks_like_a_uri_query_is_read(tmp_path, store):
+    folder = tmp_path / "cache? #1 100%"
+    folder.mkdir()
+    path = folder / "store.sqlite"
+    path.write_bytes(store.path.read_bytes())
+    copy = wordnet_store.WordStore(path, wordnet_store.source_key(wordnet_store.corpus_root()))
+    assert copy.synsets("cup")[0].name() == "cup.n.01"
