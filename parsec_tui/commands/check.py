@@ -86,6 +86,8 @@ def run(args: argparse.Namespace) -> int:
         record["intended"] = {"constraints": [c.key for c in scenario.intended], "plan": fix.to_json()}
         if fix.success:
             say(f"intended fix ({names}): repairs it: {describe_metrics(fix.metrics, fix.metric_views)}")
+            if len(scenario.intended) > 1:
+                _each_needed(problem, scenario, record, say)
         else:
             why = fix.fault or "; ".join(fix.violations)
             record["problems"].append(f"the intended fix ({names}) does not repair it: {why}")
@@ -121,6 +123,25 @@ def run(args: argparse.Namespace) -> int:
         note(message)
     record["ready"] = not record["problems"]
     return _finish(args, record, say)
+
+
+def _each_needed(problem, scenario, record: dict, say) -> None:
+    """Two or more intended fixes mean as many faults: each must be needed, or the repair
+    session stops once the others repaired the skill and eval's "found" (every intended
+    constraint) can never be met. One plan per entry, with the others alone."""
+    from parsec_tui.core.domain import ActiveConstraint
+
+    needed = record["intended"]["each_needed"] = {}
+    for i, c in enumerate(scenario.intended):
+        others = [ActiveConstraint(o) for j, o in enumerate(scenario.intended) if j != i]
+        without = problem.plan(others, seed_from_last=False, remember=False)
+        needed[c.key] = not without.success
+        if without.success:
+            record["problems"].append(f"the intended fix to {problem.render(c)} is not needed: the others alone "
+                                      "repair the skill (drop it, or make the intent need it)")
+        else:
+            why = "; ".join(without.violations[without.constraint_violations:]) or without.fault or "it fails"
+            say(f"  each fault needs its fix: without {problem.render(c)}, {why}")
 
 
 def _finish(args, record: dict, say) -> int:

@@ -74,3 +74,23 @@ def test_a_start_inside_the_table_is_named_as_the_likely_cause(tmp_path, capsys)
     assert rc == 1
     assert "at 0.0 s the cup went" in out and "into the table" in out
     assert f"NOT READY: line {line}, field 'skill.start'" in out
+
+
+def test_two_intended_fixes_are_each_needed(capsys):
+    rc = main(["check", "tea_and_face", "--no-fixes", "--json"])
+    record = json.loads(capsys.readouterr().out)
+    assert rc == 0 and record["ready"] is True
+    assert record["intended"]["each_needed"] == {"upright(cup, angle)": True,
+                                                 "min_distance(arm, alex_head, distance)": True}
+
+
+def test_an_intended_fix_the_others_make_needless_is_not_ready(tmp_path, capsys):
+    """Upright alone keeps the arm 27 cm from Alex's head: an intent asking 20 cm needs no
+    distance fix, so the scenario's second fault is not one (the session would stop after
+    the first round, and eval could never find both)."""
+    path = _copy(tmp_path, "tea_and_face", '{holds: "min_distance(arm, alex_head)", at_least: 28 cm}',
+                 '{holds: "min_distance(arm, alex_head)", at_least: 20 cm}')
+    rc = main(["check", str(path), "--no-fixes"])
+    out = capsys.readouterr().out
+    assert rc == 1
+    assert "NOT READY: the intended fix to keep the robot arm at least 30 cm from Alex's head is not needed" in out
