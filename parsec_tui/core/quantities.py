@@ -498,6 +498,18 @@ def _words_before(text: str, index: int, count: int = 6) -> list[str]:
     return words[-count:]
 
 
+# Punctuation that ends a clause or a phrase: a bound word is said with its quantity, in
+# the same phrase ("no more than 30 cm"), not across it ("bring the bottle over, a
+# quarter metre a second is plenty": "over" is the verb's particle, no minimum).
+_PHRASE_BREAK = re.compile(r"[,;:.!?()\u2013\u2014]")
+
+
+def _bound_words_before(text: str, index: int) -> list[str]:
+    """The words before a quantity that may bound it: those of its own phrase."""
+    start = max((m.end() for m in _PHRASE_BREAK.finditer(text, 0, index)), default=0)
+    return _words_before(text[start:index], index - start)
+
+
 def _words_after(text: str, index: int, count: int = 4) -> list[str]:
     return _WORD.findall(text[index:].lower())[:count]
 
@@ -667,9 +679,8 @@ def find_quantities(text: str, default_unit: str | None = None) -> list[Quantity
         if classified is None:
             continue
         kind, si = classified
-        before = _words_before(text, ostart)
         after = _words_after(text, oend)
-        bound = _bound_before(before) or _bound_after(after)
+        bound = _bound_before(_bound_words_before(text, ostart)) or _bound_after(after)
         relative = None
         comparative = _comparative_after(after)
         if comparative is not None and bound is None:
@@ -689,7 +700,7 @@ def find_quantities(text: str, default_unit: str | None = None) -> list[Quantity
     results = _join_compounds(text, results, unit_sizes)
     for pattern, metres in _APPROXIMATE_LENGTHS.items():
         for match in re.finditer(pattern, text, re.I):
-            bound = _bound_before(_words_before(text, match.start())) or _bound_after(_words_after(text, match.end()))
+            bound = _bound_before(_bound_words_before(text, match.start())) or _bound_after(_words_after(text, match.end()))
             results.append(Quantity(
                 value=metres, lifted_type="distance", unit="m", span=match.span(),
                 text=match.group(), bound=bound, approximate=True, spoken_unit=match.group(),

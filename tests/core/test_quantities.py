@@ -52,6 +52,9 @@ def test_absolute_values_in_si(text, kind, si):
     ("up to 8 degrees", "angle", "max"),
     ("slower, 5 cm/s", "speed", "max"),
     ("30 cm", "distance", None),
+    # a bound word is said with its quantity, not across a comma ("over" is the particle here)
+    ("bring the cup over, ten centimetres a second is enough", "speed", None),
+    ("a foot per second, tops", "speed", "max"),
 ])
 def test_bounds(text, kind, bound):
     assert parse_quantity(text, kind).bound == bound

@@ -242,3 +242,14 @@ def test_what_a_when_clause_names_is_the_situation_not_the_fix(kitchen):
     assert max(scores) == 1.0  # the request itself still names it
     lik = _likelihood(kitchen, "move the arm slower when you are near Alex")
     assert lik["max_speed(arm, speed)"] > lik["min_distance(arm, alex, distance)"]
+
+
+def test_a_unit_inside_a_measure_of_another_kind_names_that_kind_only(kitchen):
+    # "metre" names a distance, but "ten metres a minute" is a speed
+    state, ev = _evidence(kitchen, "carry the mug over, ten metres a minute is fast enough")
+    assert [q.lifted_type for q in ev.quantities] == ["speed"]
+    assert ev.values.get("distance", 0.0) == 0.0
+    state, ev = _evidence(kitchen, "stay a metre away from me")  # a distance's own unit still names it
+    assert [q.lifted_type for q in ev.quantities] == ["distance"]
+    lik = _likelihood(kitchen, "carry the mug over, ten metres a minute is fast enough")
+    assert lik["max_speed(cup, speed)"] > max(v for k, v in lik.items() if k.startswith("min_distance(cup"))

@@ -248,6 +248,7 @@ def evidence_from(state: DialogueState, text: str, scores: ElementScores | None 
     for q in quantities:
         outside = outside[:q.span[0]] + " " * (q.span[1] - q.span[0]) + outside[q.span[1]:]
     outside_words = set(words(outside))
+    measured_types = {q.lifted_type for q in quantities}
     values: dict[str, float] = {}
     positions: dict[str, int] = {}
     circumstance = circumstance_positions(text)
@@ -263,6 +264,12 @@ def evidence_from(state: DialogueState, text: str, scores: ElementScores | None 
         if word is not None and not all(w in outside_words for w in said) \
                 and element in state.domain.values \
                 and not state.domain.types[state.domain.values[element].type].lifted:
+            v = 0.0
+        elif word is not None and not any(w in outside_words for w in said) \
+                and element in state.domain.types and state.domain.types[element].lifted \
+                and element not in measured_types:
+            # a unit said inside a measure of another kind ("a quarter metre a second" is a
+            # speed): the measure names its own kind, not the unit's
             v = 0.0
         if word in PERSONAL_PRONOUNS:
             following = tokens[index + 1] if index is not None and index + 1 < len(tokens) else None
