@@ -253,3 +253,25 @@ def test_a_unit_inside_a_measure_of_another_kind_names_that_kind_only(kitchen):
     assert [q.lifted_type for q in ev.quantities] == ["distance"]
     lik = _likelihood(kitchen, "carry the mug over, ten metres a minute is fast enough")
     assert lik["max_speed(cup, speed)"] > max(v for k, v in lik.items() if k.startswith("min_distance(cup"))
+
+
+@pytest.mark.parametrize("text, at", [
+    ("Robot, take your time", 0), ("Robot you lifted it too high", 0), ("hey robot, slow down", 1),
+    ("Robot arm, stay away", None), ("Sawyer should keep its distance", None), ("Slow down, you are too fast", None),
+])
+def test_a_sentence_that_calls_its_listener(text, at):
+    from parsec_tui.core.methods.eig.evidence import vocative_position
+
+    assert vocative_position(text) == at
+
+
+def test_calling_the_robot_names_it_no_more_than_you_does(kitchen):
+    from parsec_tui.core.methods.eig.evidence import PRONOUN_WEIGHT
+
+    state, called = _evidence(kitchen, "Robot, you lifted the mug way too high")
+    state, said = _evidence(kitchen, "you lifted the mug way too high")
+    assert called.values["arm"] == pytest.approx(said.values["arm"]) == pytest.approx(PRONOUN_WEIGHT)
+    state, named = _evidence(kitchen, "Robot, keep the robot away from me")  # named again as the thing moved
+    assert named.values["arm"] == 1.0
+    state, alex = _evidence(kitchen, "Alex, you were too fast")  # a call to someone else names them
+    assert alex.values.get("alex", 0.0) == 1.0

@@ -122,6 +122,19 @@ def _function_scores(state: DialogueState, tokens: Sequence[str], things_at: fro
     return out, frozenset(negated)
 
 
+def vocative_position(text: str) -> int | None:
+    """The token position of a single word that opens the sentence calling its listener
+    ("Robot, take your time", "Robot you lifted it", "hey robot, ..."): a word followed by
+    a comma or by "you"/"your". It names the one spoken to, as "you" does (the domain's
+    value whose words include "you"), which every request is made to: no stronger a
+    mention of it than "you" is."""
+    m = re.match(r"\s*(?:(?:hey|ok|okay|oh|so|now|well|listen)[\s,]+)?([A-Za-z]+)(\s*,|\s+(?=you\b|your\b))",
+                 text, re.I)
+    if not m:
+        return None
+    return len(words(text[:m.start(1)]))
+
+
 # A mention inside a clause that says when the change applies is no evidence either way:
 # the mention probability at which r(v) = 1 (θv + (1-θ)(1-v) = φv + (1-φ)(1-v) at v = 1/2).
 CIRCUMSTANCE_MENTION = 0.5
@@ -252,6 +265,7 @@ def evidence_from(state: DialogueState, text: str, scores: ElementScores | None 
     values: dict[str, float] = {}
     positions: dict[str, int] = {}
     circumstance = circumstance_positions(text)
+    addressed = vocative_position(text)
     # a phrase that scored an element ("drinking glass", "keep clear") spans these tokens
     spans = {" ".join(p): (a, b) for a, b, p in state.scorer.find_phrases(tokens)} \
         if state.scorer is not None and scores.phrases else {}
@@ -276,6 +290,9 @@ def evidence_from(state: DialogueState, text: str, scores: ElementScores | None 
             matched_next = following is not None and any(
                 w == following for e, w in scores.evidence.items() if e != element)
             v *= MODIFIER_WEIGHT if (word in POSSESSIVES and matched_next) else PRONOUN_WEIGHT
+        elif addressed is not None and word == tokens[addressed] and tokens.count(word) == 1 \
+                and "you" in getattr(state.domain.values.get(element), "exact", ()):
+            v *= PRONOUN_WEIGHT  # "Robot, ..." calls the one every request is made to, as "you" does
         if v > CIRCUMSTANCE_MENTION and circumstance and word is not None:
             at = list(range(*span)) if span else [i for i, t in enumerate(tokens) if t == word]
             if at and all(i in circumstance for i in at):
