@@ -6,7 +6,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from parsec_tui.evaluation.plots import plot_by_explanation, plot_by_skill
-from parsec_tui.evaluation.results import AVERAGINGS, BINS, PAIRED_CLAIMS, ScenarioResult
+from parsec_tui.evaluation.results import AVERAGINGS, BINS, PAIRED_CLAIMS, PAPER_METHODS, ScenarioResult
 from parsec_tui.evaluation.stats import ALPHA, H1_TEXT, H2_TEXT, Verdict, format_p
 from parsec_tui.session.repair import ROUNDS
 
@@ -132,37 +132,8 @@ def _misleading(r: ScenarioResult) -> str:
     return "\n".join(lines) + "\n"
 
 
-def write_report(results: list[ScenarioResult], directory: str | Path, info: RunInfo) -> Path:
-    directory = Path(directory)
-    directory.mkdir(parents=True, exist_ok=True)
-    fig4 = plot_by_explanation(results, directory / "fig4_by_explanation.png")
-    fig5 = plot_by_skill(results, directory / "fig5_by_skill.png")
-    methods = list(dict.fromkeys(m for r in results for m in r.methods))
-    out: list[str] = []
-    w = out.append
-    w("# PARSEC evaluation: questions until every intended constraint is found\n")
-    w(f"Command: `{info.command}`\n")
-    w(
-        f"{info.trials} trials per explanation (trial t uses seed {info.seed}+t, so the child order "
-        f"is shuffled differently in each trial), methods {', '.join(methods)}, simulated user "
-        f"answering for the scenario's intended constraint"
-        f"{f' (wrong with probability {info.noise:g})' if info.noise else ' (always truthfully)'}, "
-        f"{'with' if info.grounding else 'without'} the failed plan's evidence (grounding; nlp and tree-nlp "
-        f"order equal scores by it, tree, nlp-paper and tree-nlp-paper ignore it). Metric: yes/no questions asked until "
-        f"every intended constraint is found (follow-up value questions counted separately): while one is missing "
-        f"the simulated person gives the same explanation again and another dialogue runs, excluding what is in "
-        f"force{', on the evidence of the plan re-planned with it' if info.grounding else ''}, at most "
-        f"{ROUNDS} rounds; *found* = all of them found, *rounds* = explanations given; *round 1* = the first "
-        f"dialogue alone (its questions, and found = its first constraint is intended: the yardstick before rounds). Statistics: one-way ANOVA and "
-        f"Tukey HSD, α = {ALPHA}. The same seed is used for every method and explanation within a "
-        f"trial, so the tree method, which ignores the explanation, gives every explanation the "
-        f"same numbers. Speed: {info.timing}.\n"
-    )
-    w("Explanations: " + ", ".join(f"{r.scenario}: `{_shown_path(info.corpora.get(r.scenario, '?'))}` "
-                                    f"({len(r.explanations)}: {len(r.rows('high'))} high, "
-                                    f"{len(r.rows('low'))} low)" for r in results) + "\n")
-
-    w("## Verdicts\n")
+def _verdicts(w, results: list[ScenarioResult]) -> None:
+    """H1/H2 per task and bin, tree against tree-nlp as the paper writes it, and the paired tests."""
     w(f"H1: {H1_TEXT}. H2: {H2_TEXT}. *holds* = every claimed difference is in the claimed "
       "direction and significant in Tukey's HSD; *not significant* = right direction, not "
       "significant; *does not hold* = some difference goes the other way; *contradicted* = some "
@@ -223,6 +194,46 @@ def write_report(results: list[ScenarioResult], directory: str | Path, info: Run
                 w(f"| {r.scenario} | {bin_name} | {AVERAGING_TITLE[averaging]} | " + " | ".join(cells) + " |")
     w("")
 
+
+
+def write_report(results: list[ScenarioResult], directory: str | Path, info: RunInfo) -> Path:
+    directory = Path(directory)
+    directory.mkdir(parents=True, exist_ok=True)
+    fig4 = plot_by_explanation(results, directory / "fig4_by_explanation.png")
+    fig5 = plot_by_skill(results, directory / "fig5_by_skill.png")
+    methods = list(dict.fromkeys(m for r in results for m in r.methods))
+    out: list[str] = []
+    w = out.append
+    w("# PARSEC evaluation: questions until every intended constraint is found\n")
+    w(f"Command: `{info.command}`\n")
+    w(
+        f"{info.trials} trials per explanation (trial t uses seed {info.seed}+t, so the child order "
+        f"is shuffled differently in each trial), methods {', '.join(methods)}, simulated user "
+        f"answering for the scenario's intended constraint"
+        f"{f' (wrong with probability {info.noise:g})' if info.noise else ' (always truthfully)'}, "
+        f"{'with' if info.grounding else 'without'} the failed plan's evidence (grounding; nlp and tree-nlp "
+        f"order equal scores by it, tree, nlp-paper and tree-nlp-paper ignore it). Metric: yes/no questions asked until "
+        f"every intended constraint is found (follow-up value questions counted separately): while one is missing "
+        f"the simulated person gives the same explanation again and another dialogue runs, excluding what is in "
+        f"force{', on the evidence of the plan re-planned with it' if info.grounding else ''}, at most "
+        f"{ROUNDS} rounds; *found* = all of them found, *rounds* = explanations given; *round 1* = the first "
+        f"dialogue alone (its questions, and found = its first constraint is intended: the yardstick before rounds). Statistics: one-way ANOVA and "
+        f"Tukey HSD, α = {ALPHA}. The same seed is used for every method and explanation within a "
+        f"trial, so the tree method, which ignores the explanation, gives every explanation the "
+        f"same numbers. Speed: {info.timing}.\n"
+    )
+    w("Explanations: " + ", ".join(f"{r.scenario}: `{_shown_path(info.corpora.get(r.scenario, '?'))}` "
+                                    f"({len(r.explanations)}: {len(r.rows('high'))} high, "
+                                    f"{len(r.rows('low'))} low)" for r in results) + "\n")
+
+    w("## Verdicts\n")
+    if not any(set(PAPER_METHODS) <= set(r.methods) for r in results):
+        # H1 and H2 compare the paper's three: a run without them has nothing to test, and a
+        # table of "cannot be tested" in every cell hid the numbers below
+        w(f"H1 ({H1_TEXT}) and H2 ({H2_TEXT}) compare {', '.join(PAPER_METHODS)}; this run has "
+          f"{', '.join(methods)}, so neither is tested (add `--methods {','.join(PAPER_METHODS)}`).\n")
+    else:
+        _verdicts(w, results)
     w("## Mean yes/no questions\n")
     w("| task | method | combined | high | low | sd by explanation | sd by skill | found (all) | rounds "
       "| round 1: questions, found | follow-ups | all questions | all, low |")
@@ -230,12 +241,12 @@ def write_report(results: list[ScenarioResult], directory: str | Path, info: Run
     for r in results:
         for m in r.methods:
             by_e, by_s = r.by_explanation(m), r.by_skill(m)
-            w(f"| {r.scenario} | {m} | {_cell(r.mean_questions(m))} | {_cell(r.mean_questions(m, 'high'))} | "
-              f"{_cell(r.mean_questions(m, 'low'))} | {_cell(float(by_e.std(ddof=1)) if by_e.size > 1 else None)} | "
+            w(f"| {r.scenario} | {m} | {_cell(r.mean_questions(m), 2)} | {_cell(r.mean_questions(m, 'high'), 2)} | "
+              f"{_cell(r.mean_questions(m, 'low'), 2)} | {_cell(float(by_e.std(ddof=1)) if by_e.size > 1 else None)} | "
               f"{_cell(float(by_s.std(ddof=1)) if by_s.size > 1 else None, 2)} | "
               f"{r.found_rate(m):.0%} | {_cell(r.mean_rounds(m), 2)} | {_first_cell(r, m)} | "
               f"{_cell(r.mean_followups(m), 2)} | "
-              f"{_cell(r.mean_all_questions(m))} | {_cell(r.mean_all_questions(m, 'low'))} |")
+              f"{_cell(r.mean_all_questions(m), 2)} | {_cell(r.mean_all_questions(m, 'low'), 2)} |")
     w("")
     w(f"![Fig. 4 style: by explanation, per quality bin]({fig4.name})\n")
     w("*By explanation* (cf. the paper's Fig. 4): each explanation's mean over trials, averaged per "

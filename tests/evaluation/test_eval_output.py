@@ -163,3 +163,17 @@ def test_the_paper_as_written_is_tested_as_its_own_family(tmp_path):
     assert "the paper's methods as written (nlp-paper, tree, tree-nlp-paper" in text
     row = next(line for line in text.splitlines() if line.startswith("| pouring | 1"))
     assert row.count("(separated)") >= 2  # tree 15 vs tree-nlp 5 and vs tree-nlp-paper 12, 48 values each
+
+
+def test_a_run_without_the_papers_three_methods_says_so_once(tmp_path):
+    """H1/H2 compare nlp, tree and tree-nlp: without them the report says so in one line
+    instead of a table of 'cannot be tested' in every cell, and the means follow."""
+    result = synthetic_result("pouring")
+    del result.methods["nlp"], result.methods["tree"]
+    text = write_report([result], tmp_path / "r", RunInfo("eval", 8, 100, 2, "1 s", {})).read_text()
+    assert "so neither is tested (add `--methods nlp,tree,tree-nlp`)" in text
+    assert "cannot be tested" not in text and "| task | bin | ANOVA by explanation" not in text
+    row = next(line for line in text.splitlines() if line.startswith("| pouring | tree-nlp |"))
+    assert row.split(" | ")[2].count(".") == 1 and len(row.split(" | ")[2].split(".")[1]) == 2  # 2 decimals
+    full = write_report([synthetic_result("pouring")], tmp_path / "f", RunInfo("eval", 8, 100, 2, "1 s", {}))
+    assert "| task | bin | ANOVA by explanation" in full.read_text()
