@@ -316,8 +316,8 @@ class PlanningProblem:
         feasibility check and previews plan without moving the skill). One plan at a
         time per problem. ``intent=False``: the verification checks the active constraints and
         the skill's clearance only, not the intent nor the metrics (``PlanResult.metrics`` holds
-        the duration alone, ``intent_ok`` is not judged): what a feasibility verdict reads, for
-        about a fifth of a candidate's time.
+        the duration alone; ``intent_ok`` and ``success`` are False, as not judged): what a
+        feasibility verdict reads, for about a fifth of a candidate's time.
         """
         with self.lock:
             return self._plan(list(active), samples, progress, cancelled, seed_from_last, remember, intent)
@@ -549,7 +549,9 @@ class PlanningProblem:
                 violations.append(words if at is None else _with_moment(words, at))
                 moments.append(at)
         verify_seconds = time.perf_counter() - start
-        success = not violations
+        # success is "the skill is repaired": unjudged without the intent, so never claimed then
+        success = not violations and intent
+        intent_ok = intent_ok and intent
         samples = {"t": [float(t) for t in times]}
         samples.update({k: [float(x) for x in v] for k, v in series.items()})
         return PlanResult(success, True, intent_ok, 0.0, verify_seconds, metrics, violations, [],

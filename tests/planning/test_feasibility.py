@@ -342,3 +342,12 @@ def test_a_verdict_is_the_same_with_the_intent_left_unjudged(pouring_check, monk
 
     assert fields(light) == fields(full) and set(full) == set(keys) & set(full)
     assert any(v.feasible for v in full.values()) and not all(v.feasible for v in full.values())
+
+
+def test_a_plan_with_the_intent_unjudged_claims_no_success(pouring_check):
+    """intent=False verifies the constraints and the clearance only: it cannot say the skill
+    is repaired, so neither success nor intent_ok is claimed (they were True)."""
+    _, problem, _, _ = pouring_check
+    light = problem.plan([], seed_from_last=False, remember=False, intent=False)
+    assert light.solver_success and light.trajectory is not None
+    assert light.success is False and light.intent_ok is False
