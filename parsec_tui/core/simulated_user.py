@@ -18,7 +18,7 @@ from collections.abc import Sequence
 
 from parsec_tui.core.domain import Constraint, Domain
 from parsec_tui.core.units import format_quantity
-from parsec_tui.core.turns import CHOICE, VALUE, Answer, Question
+from parsec_tui.core.turns import CHOICE, VALUE, YES_NO, Answer, Question
 from parsec_tui.core.tree import Node, covers
 
 
@@ -88,6 +88,26 @@ class SimulatedUser:
             truth = self.rng.choice([i for i in range(len(question.options)) if i != truth])
         return Answer.of_choice(truth, question.options[truth][0])
 
+    def _kept_already(self, question: Question) -> float | None:
+        """The value the person gives instead of a yes: asked to add the constraint they
+        want with a limit the failed run already keeps ("If I keep the bowl within 50 cm of
+        the table: ... the gap reaches 45 cm; this already holds"), a person who watched
+        knows it would change nothing and says the limit they want ("no, 15 cm"), as the
+        protocol's "no, 40 cm" allows. None: answer yes or no as usual."""
+        proposed, lifted = question.proposed, question.lifted_type
+        if question.kind != YES_NO or proposed is None or lifted is None or question.measured is None:
+            return None
+        value = proposed.value(lifted)
+        if value is None or question.bound not in ("min", "max"):
+            return None
+        kept = question.measured >= value if question.bound == "min" else question.measured <= value
+        if not kept:
+            return None
+        for c in self.wanted:
+            if self.fulfils(proposed, c) and c.value(lifted) is not None and c.value(lifted) != value:
+                return c.value(lifted)
+        return None
+
     def respond(self, question: Question) -> Answer:
         if question.kind == VALUE:
             for c in self.intended:
@@ -107,6 +127,9 @@ class SimulatedUser:
             return self._choose(question)
         if self.unsure and self.rng.random() < self.unsure:
             return Answer.unsure()
+        kept = self._kept_already(question)
+        if kept is not None and not (self.noise and self.rng.random() < self.noise):
+            return self._value(question, kept)
         truth = self.wants(question.node)
         if self.noise and self.rng.random() < self.noise:
             truth = not truth
