@@ -212,9 +212,13 @@ def run_trial(scenario, tree, scorer, planner, explanation: str, method: str, *,
     first: list = []  # the first round's first constraint (None: it found nothing)
 
     def satisfied(session: RepairSession) -> bool:
+        # asked after the round's re-plan: found is what the plan keeps in force (a
+        # constraint it takes back as infeasible is not found), the old yardstick's first
+        # constraint is what the first dialogue found
         active = [a.constraint for a in session.active]
         if not first:
-            first.append(active[0] if active else None)
+            key = session.record["iterations"][0].get("constraint") if session.record["iterations"] else None
+            first.append(tree.by_key[key].constraint if key in tree.by_key else None)
         for i, wanted in enumerate(user.intended):
             if not found_after[i] and any(user.fulfils(c, wanted) for c in active):
                 found_after[i] = responder.rounds

@@ -939,8 +939,9 @@ def drive(session: RepairSession, responder: Responder, *, max_iterations: int =
     explain again while the skill still fails (the next dialogue excludes what is active
     and reads the evidence of the plan in force), at most ``max_iterations`` times.
     ``until``: the person's own reason to stop instead of a repaired plan (eval's: every
-    constraint they want is in force), asked after each dialogue, so the plan that would
-    only be shown is not made. Returns the record
+    constraint they want is in force), asked after each dialogue's re-plan (and its offers):
+    what is in force is what the plan kept, not what the dialogue found (a constraint the
+    re-plan takes back as infeasible is not in force). Returns the record
 
     ``{"scenario", "method", "baseline": {"success", "metrics", ...}, "iterations": [{"explanation",
     "constraint", "rendered", "mode", "yes_no_questions", "followups", "questions", "plan": {...}}],
@@ -964,9 +965,9 @@ def drive(session: RepairSession, responder: Responder, *, max_iterations: int =
         turn = session.explain(explanation, mode=responder.mode(iteration))
         emit("explanation", {"text": explanation, "iteration": iteration})
         turn = _ask(session, responder, turn, emit)
-        if until is not None and until(session):
-            break
         if not turn.added:
+            if until is not None and until(session):
+                break
             emit("no_constraint", {"entry": turn.entry})
             continue
         step = _replan(session, turn, emit)

@@ -31,11 +31,50 @@ def test_the_words_of_a_fix_in_force_are_explained_by_it(kitchen):
     ev = evidence_from(state, text, state.scores, {})
     upright = domain.constraint("upright(cup, angle)")
     assert ev.values.get("cup", 0) >= 0.99 and ev.values.get("alex_head", 0) >= 0.99
-    heard_again = explained_by(ev, domain, [upright])
+    heard_again = explained_by(state, text, ev, [upright])
     assert heard_again.values.get("cup", 0) == 0 and heard_again.values.get("angle", 0) == 0
     assert all(v == 0 for (v, _), fn in zip(heard_again.function_scores, domain.functions) if fn.name == "upright")
     assert heard_again.values["alex_head"] == ev.values["alex_head"]  # the other fault keeps its words
-    assert explained_by(ev, domain, []) is ev  # a first round hears everything
+    assert heard_again.text == text
+    assert explained_by(state, text, ev, []) is ev  # a first round hears everything
+
+
+def _heard_again(kitchen, text, in_force):
+    domain, tree, scorer = kitchen
+    state = DialogueState(tree, scorer.score(text), 0, (), None, scorer, None)
+    ev = evidence_from(state, text, state.scores, {})
+    return ev, explained_by(state, text, ev, [tree.by_key[k].constraint for k in in_force])
+
+
+def _names(domain, ev, family):
+    return max(v for (v, _), fn in zip(ev.function_scores, domain.functions) if fn.name == family)
+
+
+@pytest.mark.parametrize("text, thing", [
+    ("now keep 10 cm from the vase", "vase"),
+    ("keep the arm 10 cm from the vase too", "vase"),
+    ("and stay 10 cm away from Alex's face", "alex_head"),
+])
+def test_a_second_fault_of_the_same_kind_keeps_its_words(kitchen, text, thing):
+    # a distance from the laptop is in force: a distance from another thing is another fault,
+    # and its relation, its quantity and its things all still speak for it
+    domain = kitchen[0]
+    ev, heard_again = _heard_again(kitchen, text, ["min_distance(arm, laptop, distance)"])
+    assert heard_again.values[thing] == ev.values[thing] >= 0.99
+    assert [q.lifted_type for q in heard_again.quantities] == ["distance"]
+    assert _names(domain, heard_again, "min_distance") == _names(domain, ev, "min_distance")
+
+
+def test_only_the_clause_that_named_the_fix_in_force_is_explained(kitchen):
+    domain = kitchen[0]
+    text = "You kept well away from the laptop, but now stay 10 cm away from the vase"
+    ev, heard_again = _heard_again(kitchen, text, ["min_distance(arm, laptop, distance)"])
+    assert ev.values["laptop"] >= 0.99 and heard_again.values.get("laptop", 0) == 0
+    assert heard_again.values["vase"] >= 0.99 and _names(domain, heard_again, "min_distance") > 0.5
+    assert [q.lifted_type for q in heard_again.quantities] == ["distance"]
+    # a clause about the thing in force with another predicate is no restatement of the fix
+    ev, heard_again = _heard_again(kitchen, "keep the cup away from Alex", ["upright(cup, angle)"])
+    assert heard_again.values["cup"] == ev.values["cup"] >= 0.99
 
 
 def test_a_second_round_on_the_same_sentence_asks_for_the_other_fault_first(kitchen):
@@ -52,3 +91,18 @@ def test_a_sentence_about_another_kind_of_thing_is_no_value_change(kitchen):
     upright = domain.constraint("upright(cup, angle)").with_value("angle", 20.0)
     assert names_other_thing("please be more careful with people", upright, domain, scorer)
     assert not names_other_thing("please be more careful with the mug", upright, domain, scorer)
+
+
+def test_the_pairing_of_a_fix_in_force_is_explained_and_the_rest_of_its_clause_kept(kitchen):
+    # one clause names the fix in force (the mug, tipped) beside another thing: the mug and
+    # its tilt are explained, Alex is not
+    domain = kitchen[0]
+    text = "carry the mug close past Alex without tipping it"
+    ev, heard_again = _heard_again(kitchen, text, ["upright(cup, angle)"])
+    assert ev.values["cup"] >= 0.99 and ev.values["angle"] > 0.5  # "tipping": a tilt
+    assert heard_again.values.get("cup", 0) == 0 and heard_again.values.get("angle", 0) == 0
+    assert heard_again.values["alex"] == ev.values["alex"] >= 0.99
+    assert _names(domain, heard_again, "min_distance") == _names(domain, ev, "min_distance") > 0.5
+    # without the whole pairing (the thing it relates unsaid) the clause keeps its words
+    ev, heard_again = _heard_again(kitchen, "you tipped it right next to Alex", ["upright(cup, angle)"])
+    assert heard_again.values["angle"] == ev.values["angle"] > 0.5

@@ -275,3 +275,19 @@ def test_calling_the_robot_names_it_no_more_than_you_does(kitchen):
     assert named.values["arm"] == 1.0
     state, alex = _evidence(kitchen, "Alex, you were too fast")  # a call to someone else names them
     assert alex.values.get("alex", 0.0) == 1.0
+
+
+@pytest.mark.parametrize("clause, found, reading, offered", [
+    # a report that names no thing but another predicate is another fault
+    ("came way too close", "upright(cup, angle)", "min_distance(arm, alex, distance)", True),
+    ("and you went far too fast", "upright(cup, angle)", "max_speed(arm, speed)", True),
+    # one that refers back to the thing found ("it") tells what happened to it
+    ("you came down over it", "below(cup, bowl)", "above(arm, bowl)", False),
+])
+def test_a_report_that_names_no_thing_is_offered_unless_it_refers_back(kitchen, clause, found, reading, offered):
+    from parsec_tui.core.methods.eig import asks_for_more
+
+    domain, tree, scorer = kitchen
+    _, ev = _evidence(kitchen, clause)
+    found_c, reading_c = tree.by_key[found].constraint, tree.by_key[reading].constraint
+    assert asks_for_more(domain, ev, [found_c], scorer.wn, reading_c) is offered

@@ -62,7 +62,10 @@ def test_a_one_fault_scenario_gives_exactly_the_numbers_of_one_dialogue(handoff,
                 assert before[3], (text, method)  # a truthful person always gets the one fault fixed
                 assert (now.questions, now.followups, now.choices, now.found) == before, (text, method, seed)
                 assert now.rounds == 1 and now.first_questions == now.questions and now.first_found
-    assert planner.plans == 0  # nothing missing after round 1: nothing re-planned
+    if grounded:
+        # found is what the re-plan keeps in force: each constraint set found is planned once
+        # (the failed run, planned at set-up, is the one plan more)
+        assert 1 <= planner.plans == len(planner._plans) - 1
 
 
 @pytest.fixture
@@ -164,8 +167,10 @@ def test_later_rounds_read_the_plan_replanned_with_what_was_found_once_per_const
     (excluded_1, evidence_1), (excluded_2, evidence_2) = seen[-2:]
     assert evidence_1 == ("failed run and check", ())  # round 1: the failed run and its feasibility check
     assert evidence_2 == ("evidence of", tuple(excluded_2))  # round 2: the plan with round 1's constraint
-    assert fake.planned == [(), tuple(excluded_2)]  # each constraint set planned once for both people
-    assert cache.plans == 2
+    # each constraint set planned once for both people: the failed run, round 1's, and both
+    # (what is in force at the end is what the last re-plan keeps)
+    assert fake.planned == [(), tuple(excluded_2), fake.planned[-1]] and len(fake.planned[-1]) == 2
+    assert cache.plans == 3
 
 
 def test_found_is_decided_by_one_predicate():
@@ -223,3 +228,27 @@ def test_the_held_thing_s_speed_is_found_as_the_arm_s_when_the_hand_holds_it():
         assert not strict.found and held.found and held.first_found
     finally:
         del METHODS["test-bottle-speed"]
+
+
+class RefusingPlanner(FakePlanner):
+    """Finds no motion with any constraint added: the session takes back what a dialogue found."""
+
+    def plan(self, active, *, progress=None, cancelled=None, seed_from_last=True, remember=True):
+        plan = super().plan(active, progress=progress, cancelled=cancelled, seed_from_last=seed_from_last,
+                            remember=remember)
+        plan.solver_success = not active
+        return plan
+
+
+def test_a_constraint_the_replan_takes_back_is_not_found(leaf_order):
+    method, _ = leaf_order
+    scenario = load_scenario("handoff")
+    tree, scorer = ParsecTree.build(scenario.domain), FeedbackScorer(scenario.domain)
+    fake = RefusingPlanner()
+    outcome = run_trial(scenario, tree, scorer, PlanCache(fake), "Keep the cup upright so it does not spill.",
+                        method, seed=0, noise=0.0, limit=2000)
+    # the dialogue finds the intended constraint every round, and every re-plan takes it back:
+    # it was never in force, so it is not found, and the person explains again each round
+    assert not outcome.found and outcome.found_after == (0,) and outcome.rounds == ROUNDS
+    assert outcome.first_found  # the old yardstick (the first dialogue's first constraint) still counts it
+    assert any(planned for planned in fake.planned)  # it was planned with, and taken back

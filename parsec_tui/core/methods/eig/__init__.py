@@ -111,7 +111,8 @@ class _PosteriorMethod(QueryMethod):
         learned = state.lexicon.learned(state.domain) if state.lexicon is not None else {}
         # a later round (constraints in force): what is in force explains the words that named it
         in_force = [state.tree.by_key[k].constraint for k in sorted(state.excluded) if k in state.tree.by_key]
-        ev = explained_by(evidence_from(state, explanation, state.scores, learned), state.domain, in_force)
+        ev = explained_by(state, explanation, evidence_from(state, explanation, state.scores, learned), in_force,
+                          learned)
 
         def values_for(constraint: Constraint):
             return value_from_sentence(state, ev, constraint)
@@ -140,7 +141,9 @@ class _PosteriorMethod(QueryMethod):
         if self.multi:
             clauses = []
             for clause in further_clauses(explanation):
-                clause_ev = explained_by(evidence_from(state, clause, None, learned), state.domain, in_force)
+                clause_ev = explained_by(state, clause, evidence_from(state, clause, None, learned), in_force, learned)
+                if in_force and not _says_anything(clause_ev):
+                    continue  # the clause named a fix in force and nothing more: it is heard
                 clauses.append((clause_ev, leaf_log_likelihood(model, state.domain, clause_ev)))
             if clauses:
                 # the clause that best explains the constraint just found is done
@@ -216,6 +219,12 @@ def further_clauses(explanation: str) -> list[str]:
     return parts if len(parts) >= 2 else []
 
 
+def _says_anything(ev: Evidence) -> bool:
+    """Does ``ev`` mention any element, predicate or quantity at all?"""
+    return any(v > 0 for v in ev.values.values()) or any(v > 0 for v, _ in ev.function_scores) \
+        or bool(ev.quantities) or bool(ev.negated)
+
+
 def _names_a_predicate(ev: Evidence) -> bool:
     """A clause asks for its own constraint only if it names a relation or a quantity."""
     return any(v >= 0.99 for v, _ in ev.function_scores) or bool(ev.quantities) or bool(ev.negated)
@@ -249,7 +258,8 @@ def asks_for_more(domain, ev: Evidence, found: Sequence[Constraint], wordnet=Non
     said_for_found = {ev.positions.get(a) for a in args} - {None}
     if any(ev.positions.get(e) not in said_for_found for e in things - args):
         return True
-    if reading is not None and _about(domain, reading, args, said=things) and not is_request(ev.text, wordnet):
+    if reading is not None and _about(domain, reading, args, said=things, text=ev.text) \
+            and not is_request(ev.text, wordnet):
         return False
     said = {fn.name for fn, (v, _) in zip(domain.functions, ev.function_scores) if v >= 0.99}
     said |= {q.lifted_type for q in ev.quantities}
@@ -257,16 +267,27 @@ def asks_for_more(domain, ev: Evidence, found: Sequence[Constraint], wordnet=Non
     return bool(said) and not (said & names)
 
 
-def _about(domain, constraint: Constraint, things: set[str], said: set[str] | None = None) -> bool:
+# Pronouns that refer back to a thing already said ("you came down over it"): a clause that
+# names no thing but one of these is about the things found. "you" is the robot, every
+# motion's agent, and refers to no thing.
+REFERRING_BACK = frozenset({"it", "its", "itself", "them"})
+
+
+def _about(domain, constraint: Constraint, things: set[str], said: set[str] | None = None,
+           text: str = "") -> bool:
     """Is ``constraint`` about ``things`` only (a part or the whole of one counts)? With
     ``said``, only its arguments the clause names count: the others are the questioner's
-    filling in ("you came down over it" names no thing: "you" is the robot every motion is
-    done by, "it" the thing found)."""
+    filling in. A clause that names none of its arguments is about ``things`` only when it
+    refers back to them ("you came down over it": "you" is the robot every motion is done
+    by, "it" the thing found); one that names no thing and refers to none ("... and came
+    way too close") is not known to be about them."""
     related = set(things) | {v.part_of for a in things if (v := domain.values.get(a)) is not None and v.part_of}
     related |= {name for name, v in domain.values.items() if v.part_of in things}
     discrete = [a for a, t in zip(constraint.args, constraint.function.params) if not domain.types[t].lifted]
     if said is not None:
         discrete = [a for a in discrete if a in said]
+        if not discrete:
+            return any(w in REFERRING_BACK for w in words(text))
     return all(a in related for a in discrete)
 
 

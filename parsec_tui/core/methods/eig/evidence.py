@@ -14,7 +14,7 @@ from parsec_tui.core.feedback import ElementScores, FeedbackScorer
 from parsec_tui.core.methods.eig.clauses import is_request
 from parsec_tui.core.quantities import Quantity, find_quantities
 from parsec_tui.core.state import DialogueState
-from parsec_tui.core.text import PERSONAL_PRONOUNS, POSSESSIVES, STOP_WORDS, words
+from parsec_tui.core.text import PERSONAL_PRONOUNS, POSSESSIVES, STOP_WORDS, expand_contractions, words
 
 PRONOUN_WEIGHT, MODIFIER_WEIGHT = 0.8, 0.3  # a pronoun is a weaker mention; "my coffee" a modifier
 
@@ -41,30 +41,147 @@ class Evidence:
         return [q for i, q in enumerate(self.quantities) if i not in self.described]
 
 
-def explained_by(ev: Evidence, domain, in_force: Sequence[Constraint]) -> Evidence:
-    """The text heard again once what it named is in force: a person explains again because
-    something still goes wrong, and the words that named a constraint in force (its
-    predicate, its lifted types and their quantities, its things and their parts or wholes)
-    are explained by it, so they speak for no other leaf: they count as unsaid. A word for
-    anything else keeps its weight ("... and got way too close to Alex's face" after the
-    tilt was fixed)."""
+# What ends a clause for ``explained_by``: punctuation, a dash between words, or a
+# coordinating conjunction ("you spilled the tea and got way too close to Alex's face").
+EXPLAINED_CLAUSE_BREAK = re.compile(r"[,;:.!?\u2013\u2014]|\s-\s|\b(?:and|but|so|then|also|plus)\b", re.I)
+
+
+def explained_by(state: DialogueState, text: str, ev: Evidence, in_force: Sequence[Constraint],
+                 learned: dict[str, dict[str, float]] | None = None) -> Evidence:
+    """``ev``, the evidence of ``text``, heard again once a fix is in force: a person explains
+    again because something still goes wrong, and the words that named a constraint in force
+    are explained by it, so they speak for no other leaf. Which words those are is read per
+    clause (``EXPLAINED_CLAUSE_BREAK``):
+
+    * a clause that names a constraint in force (its thing, its predicate or a quantity of
+      its kind) and nothing else (no other thing, predicate or kind of quantity) is explained
+      by it, all but its pronouns (they named none of the fix, and the next clause may share
+      them: "you tipped the mug and came way too close to Alex's face": you came);
+    * in a clause that names the whole pairing of one (every thing it relates, and its
+      predicate or kind of quantity: "hand the tea over without tipping it") beside other
+      words, the words of that pairing are explained, the others kept;
+    * every other clause keeps all its words, those of the fix's kind too: "now keep 10 cm
+      from the vase" with a distance from the laptop in force names another distance, and
+      "keep the cup away from Alex" with the cup's tilt fixed is about the cup again."""
     if not in_force:
         return ev
-    names = {c.function.name for c in in_force}
-    lifted = {t for c in in_force for t in c.lifted_types(domain)}
-    things = {a for c in in_force for a, t in zip(c.args, c.function.params) if not domain.types[t].lifted}
-    things |= {v.part_of for a in list(things) if (v := domain.values.get(a)) is not None and v.part_of}
-    things |= {name for name, v in domain.values.items() if v.part_of in things}
-    fixed = things | lifted
-    variants = {i for i, fn in enumerate(domain.functions) if fn.name in names}
-    return replace(
-        ev,
-        values={e: (0.0 if e in fixed else v) for e, v in ev.values.items()},
-        positions={e: p for e, p in ev.positions.items() if e not in fixed},
-        function_scores=[(0.0, None) if i in variants else score for i, score in enumerate(ev.function_scores)],
-        quantities=[q for q in ev.quantities if q.lifted_type not in lifted],
-        negated=frozenset(ev.negated - variants),
-    )
+    domain = state.domain
+    spans, at = [], 0
+    for m in list(EXPLAINED_CLAUSE_BREAK.finditer(text)) + [None]:
+        end = m.start() if m is not None else len(text)
+        if words(text[at:end]):
+            spans.append((at, end))
+        at = m.end() if m is not None else at
+    heard, changed = [], False
+    at = 0
+    for a, b in spans:
+        heard.append(text[at:a])
+        at = b
+        clause = text[a:b]
+        cev = evidence_from(state, clause, None, learned)
+        if any(_explains(domain, c, cev) for c in in_force):
+            heard.append(re.sub(r"[^\W\d_]+(?:'[^\W\d_]+)?|\S", lambda m: m.group(0) if m.group(0).lower()
+                                in PERSONAL_PRONOUNS else " " * len(m.group(0)), clause))
+            changed = True
+            continue
+        plain = expand_contractions(clause)  # the tokens evidence_from reads, in place
+        pev = evidence_from(state, plain, None, learned)
+        pairing = next((w for c in in_force if (w := _pairing_words(domain, c, pev)) is not None), None)
+        if pairing is None:
+            heard.append(clause)
+            continue
+        tokens, quantities = pairing
+        chars = list(plain)
+        for i, m in enumerate(re.finditer(r"[a-z]+", plain)):
+            if i in tokens:
+                chars[m.start():m.end()] = " " * (m.end() - m.start())
+        for q in quantities:
+            chars[q.span[0]:q.span[1]] = " " * (q.span[1] - q.span[0])
+        lead, trail = clause[:len(clause) - len(clause.lstrip())], clause[len(clause.rstrip()):]
+        heard.append(lead + "".join(chars) + trail)
+        changed = True
+    heard.append(text[at:])
+    if not changed:
+        return ev
+    heard_text = "".join(heard)
+    if not words(heard_text):  # every clause named the fix in force: the text says nothing more
+        return replace(ev, values={}, positions={}, function_scores=[(0.0, None)] * len(ev.function_scores),
+                       quantities=[], unknown=(), negated=frozenset(), described=frozenset())
+    return replace(evidence_from(state, heard_text, None, learned), text=text)
+
+
+def _own_things(domain, constraint: Constraint) -> list[set[str]]:
+    """Per thing ``constraint`` relates: the thing, its parts and its whole."""
+    out = []
+    for a, t in zip(constraint.args, constraint.function.params):
+        if domain.types[t].lifted:
+            continue
+        own = {a} | {name for name, v in domain.values.items() if v.part_of == a}
+        value = domain.values.get(a)
+        if value is not None and value.part_of:
+            own.add(value.part_of)
+        out.append(own)
+    return out
+
+
+def _pairing_words(domain, constraint: Constraint, ev: Evidence):
+    """(token positions, quantities) that name ``constraint``'s whole pairing in the text of
+    ``ev``: a word for every thing it relates and one for its predicate or its kind of
+    quantity; None when the text does not name all of it."""
+    own_lifted = set(constraint.lifted_types(domain))
+    tokens: set[int] = set()
+    for own in _own_things(domain, constraint):
+        named = [e for e in own if ev.values.get(e, 0.0) >= 0.99 and e in ev.positions]
+        if not named:
+            return None
+        tokens |= {ev.positions[e] for e in named}
+    said = {where for fn, (v, where) in zip(domain.functions, ev.function_scores)
+            if fn.name == constraint.function.name and v > CIRCUMSTANCE_MENTION and where is not None}
+    said |= {ev.positions[e] for e in own_lifted if ev.values.get(e, 0.0) > CIRCUMSTANCE_MENTION
+             and e in ev.positions}
+    quantities = [q for q in ev.quantities if q.lifted_type in own_lifted]
+    if not said and not quantities:
+        return None
+    return tokens | said, quantities
+
+
+def _explains(domain, constraint: Constraint, ev: Evidence) -> bool:
+    """Does the clause with evidence ``ev`` name ``constraint`` and nothing else (see
+    ``explained_by``)? A thing is named by a word for it (an exact mention: "you" is the
+    robot every motion is done by, a pronoun names nothing new); the constraint's own
+    things are its arguments, their parts and wholes, and the kinds they are (a person, the
+    robot). A predicate or a kind of quantity is named by a mention that speaks for it (v
+    above ``CIRCUMSTANCE_MENTION``, where the mention ratio passes 1), and one word names one
+    thing: another predicate said only by the word that names the constraint's ("keep it
+    level": upright, and below by the same word; "20 degrees": the angle, and below by
+    "degrees") is not named besides it."""
+    own = {a for a, t in zip(constraint.args, constraint.function.params) if not domain.types[t].lifted}
+    own |= {v.part_of for a in list(own) if (v := domain.values.get(a)) is not None and v.part_of}
+    own |= {name for name, v in domain.values.items() if v.part_of in own}
+    own |= {t for t in constraint.function.params if not domain.types[t].lifted}
+    own_lifted = set(constraint.lifted_types(domain))
+    things, lifted = set(), {q.lifted_type for q in ev.quantities}
+    for e, v in ev.values.items():
+        kind = domain.types[domain.values[e].type] if e in domain.values else domain.types.get(e)
+        if kind is None:
+            continue
+        if kind.lifted and v > CIRCUMSTANCE_MENTION:
+            lifted.add(e)
+        elif not kind.lifted and v >= 0.99:
+            things.add(e)
+    name = constraint.function.name
+    said_at = {where for fn, (v, where) in zip(domain.functions, ev.function_scores)
+               if fn.name == name and v > CIRCUMSTANCE_MENTION}
+    # the words that name it: its predicate's, its kind of quantity's ("degrees", "20 cm")
+    its_words = said_at | {ev.positions[e] for e in lifted & own_lifted if e in ev.positions}
+    for q in ev.quantities:
+        if q.lifted_type in own_lifted:
+            its_words |= set(range(len(words(ev.text[:q.span[0]])), len(words(ev.text[:q.span[1]]))))
+    others = {fn.name for fn, (v, where) in zip(domain.functions, ev.function_scores)
+              if fn.name != name and v > CIRCUMSTANCE_MENTION and where not in its_words}
+    negated = {domain.functions[i].name for i in ev.negated}
+    names_it = bool(things & own) or bool(said_at) or bool(lifted & own_lifted) or name in negated
+    return names_it and things <= own and not others and not (negated - {name}) and lifted <= own_lifted
 
 
 def _function_scores(state: DialogueState, tokens: Sequence[str], things_at: frozenset[int] = frozenset(),
