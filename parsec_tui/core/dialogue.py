@@ -14,7 +14,7 @@ Answers, so the engine holds no driver-specific logic.
 
 from __future__ import annotations
 
-from collections.abc import Iterable
+from collections.abc import Iterable, Sequence
 
 from parsec_tui.core.answers import AnswerError, parse_answer, polarity, unsure_value
 from parsec_tui.errors import ExplanationError
@@ -59,9 +59,10 @@ class Dialogue:
     def __init__(self, tree: ParsecTree, scorer: FeedbackScorer | None, explanation: str,
                  method: str = "tree-nlp", *, seed: int | None = 0, exclude: Iterable[str] = (),
                  grounding: Grounding | None = None, scores: ElementScores | None = None,
-                 lexicon: Lexicon | None = None):
+                 lexicon: Lexicon | None = None, heard: Sequence[tuple[int, str]] = ()):
         """``lexicon``: words this person taught before (read, and taught what this
-        dialogue confirms); None learns nothing. An explanation longer than a few
+        dialogue confirms); None learns nothing. ``heard``: the person's yes/no answers in
+        the session's earlier dialogues (``DialogueState.heard_answers``). An explanation longer than a few
         sentences raises ExplanationError (``check_explanation``)."""
         check_explanation(explanation)
         self.explanation = explanation
@@ -71,7 +72,7 @@ class Dialogue:
             if scorer is None:
                 raise ValueError("Dialogue needs a FeedbackScorer or precomputed scores")
             scores = scorer.score(explanation)
-        self.state = DialogueState(tree, scores, seed, exclude, grounding, scorer, lexicon)
+        self.state = DialogueState(tree, scores, seed, exclude, grounding, scorer, lexicon, heard)
         self.question: Question | None = None
         self.outcome: Outcome | None = None
         self._run = self.method.run(self.state, explanation)

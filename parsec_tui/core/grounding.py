@@ -109,6 +109,24 @@ def optional_feasible(grounding: Grounding, constraint: Constraint) -> bool | No
         return None
 
 
+class CheckedAlone:
+    """The evidence of the plan in force after a fix (a later round), with the feasibility
+    check's verdicts on the trained skill: each candidate was re-planned alone there, and one
+    the robot cannot satisfy alone it cannot satisfy with more constraints either, while one
+    it can is, as before, one a person may ask for. The verdict says the same of a leaf
+    whichever round asks: the check need not be made again for the plan in force. Everything
+    else (violated, measured, previews) is the plan in force's."""
+
+    def __init__(self, plan, check):
+        self._plan, self._check = plan, check
+
+    def __getattr__(self, name):
+        return getattr(self._plan, name)
+
+    def feasible(self, constraint: Constraint) -> bool | None:
+        return optional_feasible(self._check, constraint)
+
+
 # The predicate families whose quantity is the motion of one argument's reference point
 # (its top speed), not its shape or place: on points the motion carries rigidly together
 # (a held thing and the hand holding it) they constrain one quantity, up to the hand's

@@ -53,7 +53,8 @@ class DialogueState:
 
     def __init__(self, tree: ParsecTree, scores: ElementScores, seed: int | None,
                  exclude: Iterable[str] = (), grounding: Grounding | None = None,
-                 scorer: FeedbackScorer | None = None, lexicon: Lexicon | None = None):
+                 scorer: FeedbackScorer | None = None, lexicon: Lexicon | None = None,
+                 heard: Sequence[tuple[int, str]] = ()):
         self.tree = tree
         self.domain = tree.domain
         self.scores = scores
@@ -75,6 +76,9 @@ class DialogueState:
         self.answers: dict[int, str] = {}  # node id -> answer kind
         self.pruned = [False] * len(tree.nodes)
         self.excluded = set(exclude)
+        # (node id, "yes"/"no") the person answered in the session's earlier dialogues
+        # (``heard_answers``); a method may read them (the Bayesian ones do), none must
+        self.heard = tuple(heard)
         for key in self.excluded:
             if key in tree.by_key:
                 self.pruned[tree.by_key[key].id] = True
@@ -123,6 +127,26 @@ class DialogueState:
             self.choice_questions += 1
         else:
             self.followups += 1
+
+    def heard_answers(self) -> list[tuple[int, str]]:
+        """This dialogue's yes/no answers as (node id, "yes"/"no"), for the session's next
+        dialogue: a correction is a "no" to its node, a "what I noticed" choice a "yes" to
+        the option chosen or, for "something else", a "no" to each option listed."""
+        out: list[tuple[int, str]] = []
+        for question, answer in self.turns:
+            if question.kind == CHOICE:
+                if answer.kind != "choice" or answer.choice is None or not 0 <= answer.choice < len(question.options):
+                    continue
+                chosen = question.options[answer.choice][1]
+                for _, c in question.options:
+                    node = self.tree.by_key.get(c.key) if c is not None else None
+                    if node is not None and (chosen is None or c.key == chosen.key):
+                        out.append((node.id, "no" if chosen is None else "yes"))
+            elif question.kind == YES_NO and question.node is not None:
+                kind = "no" if answer.kind == "correction" else answer.kind
+                if kind in ("yes", "no"):
+                    out.append((question.node.id, kind))
+        return out
 
     def pose(self, question: Question) -> Generator[Question, Answer, Answer]:
         """Ask ``question`` as it is and record the answer (``ask`` words it from the node)."""

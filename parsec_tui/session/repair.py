@@ -22,7 +22,9 @@ says so in one sentence (``PlanStep.message``), the same in every driver.
 
 The evidence a dialogue gets: with no constraint added, the trained skill's failed plan
 and (for the session's first dialogue, and then consistently) the feasibility check;
-otherwise the latest plan that was kept. This layer imports no Drake: it talks to the
+otherwise the latest plan that was kept, with the check's verdicts on each candidate
+alone when the first dialogue used it (``core.grounding.CheckedAlone``: what the robot
+cannot do alone it cannot do with more constraints). This layer imports no Drake: it talks to the
 planner through the ``Planner`` protocol (``planning.ScenarioPlanner`` implements it).
 """
 
@@ -37,7 +39,7 @@ from typing import TYPE_CHECKING, Any, Protocol
 from parsec_tui.core.dialogue import Dialogue, check_explanation, names_other_thing
 from parsec_tui.core.domain import MODES, ActiveConstraint
 from parsec_tui.core.feedback import FeedbackScorer
-from parsec_tui.core.grounding import Grounding
+from parsec_tui.core.grounding import CheckedAlone, Grounding
 from parsec_tui.core.methods import DEFAULT_METHOD
 from parsec_tui.core.state import Lexicon
 from parsec_tui.core.tree import ParsecTree
@@ -196,6 +198,7 @@ class RepairSession:
     _changes: list[ValueChanged] = field(default_factory=list)  # value changes since the last kept plan
     _offer_why: str = ""  # how the offer's value was found, for a "why?"
     last_dropped: tuple[ActiveConstraint, ...] = ()  # what the last plan took back (the value in play)
+    _heard: list[tuple[int, str]] = field(default_factory=list)  # the person's yes/no answers so far (node id, kind)
 
     def __post_init__(self) -> None:
         self.tree = self.tree or ParsecTree.build(self.scenario.domain)
@@ -265,7 +268,12 @@ class RepairSession:
                     self.baseline, compute=bool(self.feasibility), live=self.live_previews,
                 on_compute=self.on_feasibility)
             return self._evidence["feasibility"]
-        return self._grounding_of(self.current or self.baseline)
+        grounding = self._grounding_of(self.current or self.baseline)
+        check = self._evidence.get("feasibility") if self.feasibility_used else None
+        if grounding is None or check is None:
+            return grounding
+        # a later round: the plan in force, and what the check found of each candidate alone
+        return CheckedAlone(grounding, check)
 
     def _grounding_of(self, plan: PlanResult) -> Grounding | None:
         cached = self._evidence.get("plan")
@@ -292,7 +300,8 @@ class RepairSession:
             self.log.write("feasibility", used=self.feasibility_used)
         self._mode = mode
         self.dialogue = Dialogue(self.tree, self.scorer, text, self.method, seed=self.seed,
-                                 exclude=[a.key for a in self.active], grounding=evidence, lexicon=self.lexicon)
+                                 exclude=[a.key for a in self.active], grounding=evidence, lexicon=self.lexicon,
+                                 heard=self._heard)
         self._entry = {"explanation": text, "constraint": None, "mode": None, "yes_no_questions": 0,
                        "followups": 0, "plan": None}
         self.record["iterations"].append(self._entry)
@@ -416,6 +425,8 @@ class RepairSession:
     def _finish(self, outcome: Outcome) -> DialogueEnd:
         entry = self._entry if self._entry is not None else {}
         state = self.dialogue.state if self.dialogue is not None else None
+        if state is not None:
+            self._heard.extend(state.heard_answers())  # what the person said holds for the next dialogue
         entry["yes_no_questions"] = state.yes_no_questions if state else outcome.yes_no_questions
         entry["followups"] = state.followups if state else outcome.followups
         self.dialogue = None

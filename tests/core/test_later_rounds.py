@@ -106,3 +106,55 @@ def test_the_pairing_of_a_fix_in_force_is_explained_and_the_rest_of_its_clause_k
     # without the whole pairing (the thing it relates unsaid) the clause keeps its words
     ev, heard_again = _heard_again(kitchen, "you tipped it right next to Alex", ["upright(cup, angle)"])
     assert heard_again.values["angle"] == ev.values["angle"] > 0.5
+
+
+def _asked(kitchen, text, exclude, heard, answers=None):
+    from parsec_tui.core.simulated_user import SimulatedUser
+
+    domain, tree, scorer = kitchen
+    user = SimulatedUser(domain, [tree.by_key["upright(cup, angle)"].constraint.with_value("angle", 20.0),
+                                  tree.by_key["min_distance(arm, alex_head, distance)"].constraint.with_value(
+                                      "distance", 0.3)])
+    user.still_missing([tree.by_key[k].constraint for k in exclude])
+    dialogue = Dialogue(tree, scorer, text, "eig", seed=0, exclude=exclude, heard=heard)
+    asked, question = [], dialogue.question
+    while question is not None:
+        asked.append(question.node.id)
+        answer = user.respond(question)
+        if answers is not None:
+            answers.append(answer.kind)
+        question = dialogue.answer(answer)
+    return asked, dialogue.outcome
+
+
+def test_what_the_person_answered_in_an_earlier_dialogue_still_holds(kitchen):
+    domain, tree, scorer = kitchen
+    text = "Please be more careful with people and drinks."
+    exclude = ["upright(cup, angle)"]
+    kinds: list[str] = []
+    asked, outcome = _asked(kitchen, text, exclude, (), kinds)
+    # what this round's person refuses first, they refused in the round before too
+    refused = next(node for node, kind in zip(asked, kinds) if kind == "no")
+    again, outcome_again = _asked(kitchen, text, exclude, [(refused, "no")])
+    assert refused not in again and len(again) < len(asked)
+    assert outcome_again.constraint.key == outcome.constraint.key == "min_distance(arm, alex_head, distance)"
+    # a "yes" that no fix in force is under says where the missing one is
+    head = next(n for n in tree.nodes if n.constraint is None and n.param_set == frozenset({"alex_head"}))
+    told, _ = _asked(kitchen, text, exclude, [(head.id, "yes")])
+    assert head.id not in told and len(told) < len(asked)
+    # one that the fix in force explains says nothing of what is left
+    cup = next(n for n in tree.nodes if n.constraint is None and n.param_set == frozenset({"cup"}))
+    assert _asked(kitchen, text, exclude, [(cup.id, "yes")])[0] == asked
+
+
+def test_a_dialogue_s_answers_are_heard_by_the_next(kitchen):
+    from parsec_tui.core.turns import CHOICE, YES_NO, Answer, Question
+
+    domain, tree, scorer = kitchen
+    state = DialogueState(tree, scorer.score("that was bad"), 0, (), None, scorer, None)
+    leaf_a, leaf_b = tree.by_key["upright(cup, angle)"], tree.by_key["max_speed(arm, speed)"]
+    options = (("the cup", leaf_a.constraint), ("the arm", leaf_b.constraint), ("something else", None))
+    state.record(Question(CHOICE, "which?", tree.root, options=options), Answer.of_choice(2, "something else"))
+    state.record(Question(YES_NO, "cup?", leaf_a), Answer.yes())
+    state.record(Question(YES_NO, "not the cup, the bowl", leaf_b), Answer.correction("not the arm"))
+    assert state.heard_answers() == [(leaf_a.id, "no"), (leaf_b.id, "no"), (leaf_a.id, "yes"), (leaf_b.id, "no")]

@@ -252,3 +252,43 @@ def test_a_constraint_the_replan_takes_back_is_not_found(leaf_order):
     assert not outcome.found and outcome.found_after == (0,) and outcome.rounds == ROUNDS
     assert outcome.first_found  # the old yardstick (the first dialogue's first constraint) still counts it
     assert any(planned for planned in fake.planned)  # it was planned with, and taken back
+
+
+class _Evidence:
+    """A plan's evidence: what it measured, and (for the failed run) the check's verdicts."""
+
+    def __init__(self, plan, verdicts=None):
+        self.plan, self.verdicts = plan, verdicts
+
+    def measured(self, constraint):
+        return len(self.plan.constraints)
+
+    def feasible(self, constraint):
+        return None if self.verdicts is None else self.verdicts.get(constraint.key)
+
+
+class CheckingPlanner(FakePlanner):
+    VERDICTS = {"upright(arm, angle)": False, "max_speed(arm, speed)": True}
+
+    def grounding(self, plan):
+        return _Evidence(plan)
+
+    def with_feasibility(self, baseline, *, compute, live=True, on_compute=None, running=False):
+        self.checked = _Evidence(baseline, self.VERDICTS)
+        self.checked.feasibility = self.VERDICTS
+        return self.checked
+
+
+def test_a_later_round_reads_the_plan_in_force_with_the_check_of_each_candidate_alone(leaf_order):
+    method, seen = leaf_order
+    scenario = load_scenario("tea_and_face")
+    tree, scorer = ParsecTree.build(scenario.domain), FeedbackScorer(scenario.domain)
+    outcome = run_trial(scenario, tree, scorer, PlanCache(CheckingPlanner()), "You spilled the tea.", method, seed=0,
+                        noise=0.0, limit=2000)
+    assert outcome.rounds == 2
+    (_, first), (excluded, later) = seen[-2:]
+    upright_arm, speed, other = (tree.by_key[k].constraint for k in
+                                 ("upright(arm, angle)", "max_speed(arm, speed)", "max_speed(cup, speed)"))
+    assert first.feasible(upright_arm) is False and later.feasible(upright_arm) is False  # not possible alone
+    assert later.feasible(speed) is True and later.feasible(other) is None
+    assert later.measured(other) == len(excluded) == 1  # measured on the plan in force, not the failed run

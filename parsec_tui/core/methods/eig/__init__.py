@@ -84,6 +84,7 @@ from parsec_tui.core.methods.eig.values import value_from_sentence
 from parsec_tui.core.methods.eig.clauses import MODALS, OPENERS, is_request  # noqa: F401 - re-exported
 from parsec_tui.core.state import DialogueState
 from parsec_tui.core.text import OBJECT_PRONOUNS, STOP_WORDS, words
+from parsec_tui.core.tree import covers
 from parsec_tui.logs import record
 
 log = logging.getLogger(__name__)
@@ -123,6 +124,7 @@ class _PosteriorMethod(QueryMethod):
         search = Search(state, model, ev, log_post, exclude=set(state.excluded),
                         accept=self.accept, user_prior=np.array(self.user_prior),
                         reask_only_contradicted=self.reask_only_contradicted, max_asks=self.max_asks)
+        _hear_earlier_answers(state, search, in_force)
         state.leaf_ranking = ranking(search)
         _focus(state)
         if not _names_a_predicate(ev):
@@ -186,6 +188,28 @@ class _PosteriorMethod(QueryMethod):
                 state.lexicon.teach(state.domain, [word], [element], scene_specific=scene_specific)
         return resolved
 
+
+
+def _hear_earlier_answers(state: DialogueState, search: Search, in_force: Sequence[Constraint]) -> None:
+    """What the person answered in the session's earlier dialogues still holds (a later
+    round: ``state.heard``). A "no" says the node is part of no constraint they want, so it
+    is not asked again (``Search.heard``). A "yes" to a node that no constraint in force is
+    under says a constraint they want is still missing there ("is it about a person?" yes,
+    and then the cup's tilt was found); a "yes" that a fix in force explains says nothing
+    of what is left."""
+    if not state.heard:
+        return
+    search.heard([node_id for node_id, kind in state.heard if kind == "no"])
+    done = _one_fix_with(search.model, in_force)  # a leaf one fix with one in force is explained too
+    for node_id, kind in state.heard:
+        node = state.tree.nodes[node_id]
+        if kind != "yes" or any(covers(node, c) for c in in_force) or \
+                (node.constraint is not None and node.constraint.key in done):
+            continue
+        search.update(node, "yes")
+        key = search.key(node)
+        search.asks[key] = search.asks.get(key, 0) + 1
+        search.said[key] = "yes"
 
 
 def _one_fix_with(model: LeafModel, found: Sequence[Constraint]) -> set[str]:
