@@ -283,6 +283,7 @@ def test_calling_the_robot_names_it_no_more_than_you_does(kitchen):
     ("and you went far too fast", "upright(cup, angle)", "max_speed(arm, speed)", True),
     # one that refers back to the thing found ("it") tells what happened to it
     ("you came down over it", "below(cup, bowl)", "above(arm, bowl)", False),
+    ("that's asking for a spill", "max_distance(cup, table, distance)", "upright(cup, angle)", False),
 ])
 def test_a_report_that_names_no_thing_is_offered_unless_it_refers_back(kitchen, clause, found, reading, offered):
     from parsec_tui.core.methods.eig import asks_for_more

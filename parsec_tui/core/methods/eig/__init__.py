@@ -291,10 +291,10 @@ def asks_for_more(domain, ev: Evidence, found: Sequence[Constraint], wordnet=Non
     return bool(said) and not (said & names)
 
 
-# Pronouns that refer back to a thing already said ("you came down over it"): a clause that
-# names no thing but one of these is about the things found. "you" is the robot, every
-# motion's agent, and refers to no thing.
-REFERRING_BACK = frozenset({"it", "its", "itself", "them"})
+# Pronouns that refer back to what was already said ("you came down over it", "that's asking
+# for a spill"): a clause that names no thing but one of these is about the things found.
+# "you" is the robot, every motion's agent, and refers to no thing.
+REFERRING_BACK = frozenset({"it", "its", "itself", "them", "this", "that", "these", "those"})
 
 
 def _about(domain, constraint: Constraint, things: set[str], said: set[str] | None = None,
