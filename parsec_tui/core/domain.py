@@ -223,14 +223,26 @@ class Domain:
         for arg in args:
             if arg not in self.values:
                 raise ValueError(f"'{arg}' in '{spec}' is not a value of the domain")
-        types = tuple(self.values[a].type for a in args)
-        for fn in self.functions:
-            if fn.name == name and fn.params == types:
-                return Constraint(fn, args)
+        fn = self._variant(name, args)
+        if fn is not None and fn.symmetric:
+            # one leaf per unordered pair: the tree keeps the arguments in the domain's value
+            # order, so "max_distance(sponge, table, d)" is its leaf "max_distance(table, sponge, d)"
+            # (written the other way, an intended fix matched no leaf and was never found)
+            index = {v: i for i, v in enumerate(self.values)}
+            ordered = tuple(sorted(args, key=index.__getitem__))
+            same = self._variant(name, ordered)
+            if same is not None and same.symmetric:
+                fn, args = same, ordered
+        if fn is not None:
+            return Constraint(fn, args)
         names = sorted({fn.variant for fn in self.functions if fn.name == name})
         if not names:
             raise ValueError(f"'{name}' is not a constraint function of the domain")
         raise ValueError(f"'{spec}' matches no variant of {name}: {', '.join(names)}")
+
+    def _variant(self, name: str, args: tuple[str, ...]) -> ConstraintFunction | None:
+        types = tuple(self.values[a].type for a in args)
+        return next((fn for fn in self.functions if fn.name == name and fn.params == types), None)
 
     def vocabulary(self) -> set[str]:
         """Every word the domain knows (E words, labels, synset lemmas): for speech LMs."""

@@ -244,3 +244,19 @@ def test_templates_may_name_the_action_but_no_other_field(tmp_path):
     path.write_text(text.replace("question: Should I keep {0} upright?", "question: Should I keep {0} upright {when}?", 1))
     with pytest.raises(FileError, match=r"functions\[0\]\.question.*\{action\}"):
         load_domain(path)
+
+
+def test_a_symmetric_constraint_written_in_either_order_is_the_trees_one_leaf(tmp_path):
+    """max_distance is symmetric: the tree keeps one leaf per pair, in the domain's value
+    order. An intended fix written the other way round matched no leaf, so check called it
+    'no candidate', the simulated user refused the leaf it meant, and eval never found it."""
+    path = tmp_path / "wipe.yaml"
+    path.write_text("name: wipe\ntitle: t\ndomain: domains/kitchen.yaml\nintended:\n"
+                    "  - constraint: max_distance(sponge, table, distance)\n    values: {distance: 11 cm}\n")
+    scenario = load_scenario(path)
+    leaves = {leaf.constraint.key for leaf in ParsecTree.build(scenario.domain).leaves}
+    (intended,) = scenario.intended
+    assert intended.key == "max_distance(table, sponge, distance)" and intended.key in leaves
+    assert scenario.domain.constraint("max_distance(table, sponge, distance)").key == intended.key
+    # an asymmetric one keeps its order
+    assert scenario.domain.constraint("min_distance(arm, sam, distance)").args == ("arm", "sam", "distance")
