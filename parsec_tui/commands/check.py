@@ -65,8 +65,10 @@ def run(args: argparse.Namespace) -> int:
         broken = baseline.constraint_violations
         for words in baseline.violations[:broken]:
             say(f"  - {words}")
-        record["problems"].append(f"line {scenario.doc.line('skill.goal')}, field 'skill.goal': "
-                                  f"{GOAL_UNREACHABLE} ({baseline.fault})")
+        # the goal is the usual cause, but a start that only just clears the table can leave no
+        # way out too: both lines, so an author does not move the goal three times in vain
+        record["problems"].append(f"line {scenario.doc.line('skill.goal')}, field 'skill.goal' (or skill.start, "
+                                  f"line {scenario.doc.line('skill.start')}): {GOAL_UNREACHABLE} ({baseline.fault})")
         if any(t == 0.0 for t in baseline.moments[:broken]):
             # every motion begins at skill.start: a bound it already breaks there, no motion meets
             record["problems"].append(f"line {scenario.doc.line('skill.start')}, field 'skill.start': the motion "
@@ -85,7 +87,8 @@ def run(args: argparse.Namespace) -> int:
         names = "; ".join(problem.render(c) for c in scenario.intended)
         record["intended"] = {"constraints": [c.key for c in scenario.intended], "plan": fix.to_json()}
         if fix.success:
-            say(f"intended fix ({names}): repairs it: {describe_metrics(fix.metrics, fix.metric_views)}")
+            say(f"intended fix ({names}): repairs it: "
+                f"{describe_metrics(fix.metrics, fix.metric_views, before=baseline.metrics)}")
             if len(scenario.intended) > 1:
                 _each_needed(problem, scenario, record, say)
         else:

@@ -749,16 +749,21 @@ def _shown(value: float, unit: str, factor: float, beside: float | None = None) 
     return f"{text}°" if unit == "°" else f"{text}{unit}" if unit == "%" else f"{text} {unit}"
 
 
-def describe_metrics(metrics: dict[str, float], views: dict | None = None) -> str:
+def describe_metrics(metrics: dict[str, float], views: dict | None = None,
+                     before: dict[str, float] | None = None) -> str:
     """Metrics in words, each by its label: 'largest tilt of the cup 63°, closest to Alex 12 cm,
     top speed of the robot arm 23 cm/s' (``views``: a plan's ``metric_views``, which name the
-    scene's things; without them the first scenarios' metrics get generic labels)."""
+    scene's things; without them the first scenarios' metrics get generic labels). ``before``:
+    another plan's metrics, said as 'was -> now' where it differs (what a fix changed, its
+    side effects too)."""
     views = views or {}
     names = [n for n in LEGACY_VIEWS if n in metrics] + [n for n in views if n not in LEGACY_VIEWS and n in metrics]
     parts = []
     for name in names:
         label, unit, factor, _ = views.get(name) or LEGACY_VIEWS[name]
-        part = f"{label} {_shown(metrics[name], unit, factor)}"
+        now = _shown(metrics[name], unit, factor)
+        was = _shown(before[name], unit, factor) if before and math.isfinite(before.get(name, math.nan)) else now
+        part = f"{label} {now}" if was == now else f"{label} {was} -> {now}"
         if math.isfinite(metrics[name]) and part not in parts:  # an intent on the held thing's tilt is that metric
             parts.append(part)
     return ", ".join(parts)

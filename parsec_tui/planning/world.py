@@ -95,10 +95,35 @@ class PlanningWorld:
             self.diagram = builder.Build()
             self.diagram_context = self.diagram.CreateDefaultContext()
             self.plant_context = plant.GetMyMutableContextFromRoot(self.diagram_context)
-        self.footprints = {
-            name: Footprint(np.array(p.position[:2]), p.position[2], p.position[2] + p.height, p.radius)
-            for name, p in scene.objects.items()
-        }
+        # a footprint stands on its model's lowest point, not on its origin: every shipped model
+        # has its origin at its base except cup.sdf (centred: a held cup's poses are its centre),
+        # so a cup on the table at z 0.8 is 0.75-0.85, not 0.8-0.9
+        self.footprints = {}
+        for name, p in scene.objects.items():
+            bottom = self._lowest_point(name, p)
+            self.footprints[name] = Footprint(np.array(p.position[:2]), bottom, bottom + p.height, p.radius)
+
+    def _lowest_point(self, name: str, placement) -> float:
+        """The world height of the lowest corner of the object's collision geometry (its
+        placement's z when it has none)."""
+        from pydrake.geometry import CalcObb
+
+        inspector = self.scene_graph.model_inspector()
+        X_WB = RigidTransform(RollPitchYaw(0, 0, math.radians(placement.yaw_deg)), list(placement.position))
+        lowest = None
+        for body_index in self.plant.GetBodyIndices(self.instances[name]):
+            for gid in self.plant.GetCollisionGeometriesForBody(self.plant.get_body(body_index)):
+                box = CalcObb(inspector.GetShape(gid))
+                if box is None:
+                    continue
+                X_WO = X_WB @ inspector.GetPoseInFrame(gid) @ box.pose()
+                corners = np.array([[sx, sy, sz] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)])
+                z = min(float((X_WO @ (c * box.half_width()))[2]) for c in corners)
+                lowest = z if lowest is None else min(lowest, z)
+        z = float(placement.position[2])
+        # a model standing on its origin keeps the placement's height exactly: the corner sums'
+        # 1e-17 noise alone moved SNOPT to another result on a shipped scenario
+        return z if lowest is None or abs(lowest - z) < 1e-9 else lowest
 
     # --- what a value name stands for ---------------------------------------------------
 
@@ -119,7 +144,11 @@ class PlanningWorld:
             return plant.get_body(plant.GetBodyIndices(self.instances[value])[0]).body_frame(), np.zeros(3)
         if value in self.scene.objects:
             body = plant.get_body(plant.GetBodyIndices(self.instances[value])[0])
-            return body.body_frame(), np.array([0.0, 0.0, self.scene.objects[value].height / 2])
+            placement = self.scene.objects[value]
+            # half way up from the footprint's bottom, in the body's frame (its origin is at
+            # the placement; the model may stand below it, see footprints)
+            up = self.footprints[value].bottom - placement.position[2] + placement.height / 2
+            return body.body_frame(), np.array([0.0, 0.0, up])
         person = self._person_of(value)
         body = plant.get_body(plant.GetBodyIndices(self.instances[person])[0])
         return body.body_frame(), np.array([0.0, 0.0, 1.0])

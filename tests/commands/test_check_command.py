@@ -60,7 +60,7 @@ def test_a_skill_the_solver_cannot_do_alone_is_not_ready_naming_skill_goal(tmp_p
     rc = main(["check", str(path), "--no-fixes"])
     out = capsys.readouterr().out
     assert rc == 1
-    assert f"NOT READY: line {line}, field 'skill.goal': the trained skill cannot reach its goal" in out
+    assert f"NOT READY: line {line}, field 'skill.goal' (or skill.start, line {line - 1}): the trained skill cannot reach its goal" in out
     assert "as it should" not in out and "intended fix" not in out
 
 

@@ -121,6 +121,16 @@ def test_the_first_metrics_name_the_scene_s_held_thing_and_person(problem):
     assert "top speed of the robot arm" in words
 
 
+def test_metrics_against_another_plan_say_what_changed():
+    """check's intended-fix line: each metric before -> after, so a side effect shows."""
+    views = {"max_cup_tilt_deg": ("largest tilt of the mug", "°", 1.0, None),
+             "closest_to_person_m": ("closest to Sam", "cm", 100.0, None)}
+    words = describe_metrics({"max_cup_tilt_deg": 68.0, "closest_to_person_m": 0.21}, views,
+                             before={"max_cup_tilt_deg": 5.0, "closest_to_person_m": 0.21})
+    assert "largest tilt of the mug 5.0° -> 68°" in words
+    assert "closest to Sam 21 cm" in words and "closest to Sam 21 cm ->" not in words
+
+
 def test_a_bound_the_fixed_start_breaks_is_infeasible_not_a_time_out(problem):
     scenario = load_scenario("handoff")
     c = scenario.domain.constraint("min_distance(arm, table, distance)").with_value("distance", 1.0)

@@ -65,6 +65,18 @@ def test_below_compares_with_the_other_objects_base(problem):
     assert cup_below_vase.measure(p.q_start) == pytest.approx(p.world.point("cup", p.q_start)[2] - 0.75)
 
 
+def test_a_footprint_stands_on_its_models_lowest_point(problem):
+    """cup.sdf is centred on its origin (a held cup's poses are its centre), every other
+    model stands on its origin: bottle_to_sam's spare cup at z 0.8 occupies 0.75-0.85, so
+    above(x, cup) is over its rim at 0.85 and its centre point is at 0.8 (they were read
+    from its origin up: 0.8-0.9 and 0.85)."""
+    p = problem("bottle_to_sam")
+    cup, bowl = p.world.footprints["cup"], p.world.footprints["bowl"]
+    assert (cup.bottom, cup.top) == pytest.approx((0.75, 0.85))
+    assert p.world.point("cup", p.q_start)[2] == pytest.approx(0.80)
+    assert (bowl.bottom, bowl.top) == pytest.approx((0.75, 0.82))  # origin at its base: as written
+
+
 def test_min_distance_matches_an_independent_pair_by_pair_query(problem):
     p = problem("cleaning")
     w = p.world
