@@ -292,3 +292,21 @@ def test_a_report_that_names_no_thing_is_offered_unless_it_refers_back(kitchen, 
     _, ev = _evidence(kitchen, clause)
     found_c, reading_c = tree.by_key[found].constraint, tree.by_key[reading].constraint
     assert asks_for_more(domain, ev, [found_c], scorer.wn, reading_c) is offered
+
+
+def test_where_a_relation_s_other_thing_is_names_no_argument(kitchen):
+    from parsec_tui.core.methods.eig.evidence import CIRCUMSTANCE_MENTION, locator_positions
+    from parsec_tui.core.text import words
+
+    wordnet = kitchen[2].wn
+    text = "keep away from the small boy playing beside the plate"
+    tokens = words(text)
+    assert [tokens[i] for i in sorted(locator_positions(tokens, wordnet))] == ["beside", "the", "plate"]
+    state, ev = _evidence(kitchen, text)
+    assert ev.values["plate"] <= CIRCUMSTANCE_MENTION  # where the boy is, not the thing to keep away from
+    assert ev.values["child"] == 1.0
+    # a participle after the verb's object is its complement: "over the bowl" is the relation
+    for complement in ("keep the cup hovering over the bowl", "stop the arm swinging near my face"):
+        assert not locator_positions(words(complement), wordnet)
+    state, ev = _evidence(kitchen, "keep the cup hovering over the bowl")
+    assert ev.values["bowl"] == 1.0

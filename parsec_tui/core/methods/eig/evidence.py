@@ -274,6 +274,56 @@ def circumstance_positions(text: str) -> frozenset[int]:
     return frozenset(out)
 
 
+# Prepositions a noun phrase follows when it is a relation's other thing ("away from the child
+# standing by the table", "hand it to the person sitting there"): English's closed class.
+LOCATOR_AFTER = frozenset({"from", "to", "toward", "towards", "near", "past", "by", "beside", "with", "of"})
+DETERMINERS = frozenset({"the", "a", "an", "that", "this", "those", "these", "my", "your", "his", "her", "our",
+                         "their"})
+LOCATOR_REACH = 4  # "from [the little one] standing", "to [that tall guy] sitting"
+
+
+def locator_positions(tokens: Sequence[str], wordnet=None) -> frozenset[int]:
+    """Token positions of the phrase that says where a relation's other thing is ("stay away
+    from the little one standing by the table", "hand it to the man sitting near the
+    window"): after a verb's -ing form right after a noun phrase that follows a preposition,
+    its own locating phrase (up to GROUND_REACH words after its preposition, not past a
+    conjunction). What that names (the table) locates the thing; it is not the constraint,
+    so it counts as a clause that says when does (at most a neutral mention). The participle
+    itself still describes who is meant ("the person sitting there"). A participle after a verb's object ("keep the cup hovering over the
+    bowl", "stop the arm swinging near my face") is that verb's complement and is read as
+    usual. Without WordNet nothing is read this way."""
+    if wordnet is None:
+        return frozenset()
+    out: set[int] = set()
+    for i, token in enumerate(tokens):
+        if not token.endswith("ing") or i < 2 or not _verb_form(wordnet, token):
+            continue
+        start = next((j for j in range(i - 1, max(-1, i - 2 - LOCATOR_REACH), -1)
+                      if tokens[j] in DETERMINERS), None)
+        if start is None or start < 1 or tokens[start - 1] not in LOCATOR_AFTER:
+            continue
+        if i == start + 1 or any(t in STOP_WORDS for t in tokens[start + 1:i]):
+            continue  # the noun phrase's own words only ("the little one", "the person")
+        # the locating phrase after the participle ("by the table", "next to the window");
+        # the participle itself still says who it is ("the person sitting ...": the seated one)
+        end = next((k for k in range(i + 1, len(tokens)) if tokens[k] in CLAUSE_WORDS), len(tokens))
+        out.update(range(i + 1, min(end, i + 2 + GROUND_REACH)))
+    return frozenset(out)
+
+
+@lru_cache(maxsize=4096)
+def _verb_form_cached(wordnet, token: str) -> bool:
+    try:
+        base = wordnet.morphy(token, "v")
+    except Exception:  # noqa: BLE001 - no WordNet answer: not a verb form
+        return False
+    return base is not None and base != token
+
+
+def _verb_form(wordnet, token: str) -> bool:
+    return _verb_form_cached(wordnet, token)
+
+
 def complaint_positions(text: str) -> frozenset[int]:
     """Token positions inside a question that asks why the robot did something ("why did
     you carry it over the laptop?", "why go up and over the shelf?"), from "why" to the
@@ -381,7 +431,8 @@ def evidence_from(state: DialogueState, text: str, scores: ElementScores | None 
     measured_types = {q.lifted_type for q in quantities}
     values: dict[str, float] = {}
     positions: dict[str, int] = {}
-    circumstance = circumstance_positions(text)
+    circumstance = circumstance_positions(text) | locator_positions(
+        words(text), state.scorer.wn if state.scorer is not None else None)
     addressed = vocative_position(text)
     # a phrase that scored an element ("drinking glass", "keep clear") spans these tokens
     spans = {" ".join(p): (a, b) for a, b, p in state.scorer.find_phrases(tokens)} \
