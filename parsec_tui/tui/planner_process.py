@@ -138,8 +138,12 @@ class Prefetch:
 # message with the evidence (RemoteGrounding keeps them). ``violated``, ``measured``,
 # ``quantity`` and ``noticed`` only matter for candidates the motion can change (the
 # questioner asks ``movable`` first); ``preview`` may re-plan and is asked when needed.
+# ``carried_with`` is asked of the candidates' values, not of a constraint: what the motion
+# carries rigidly with each (the scene's, the same for every plan; the questioner weighs the
+# leaves it makes one fix as one hypothesis, as ``run``'s does).
 TABLE_METHODS = ("movable", "feasible")
 TABLE_MOVABLE = ("violated", "measured", "quantity", "noticed")
+CARRIED = "carried_with"
 
 
 @dataclass(frozen=True)
@@ -181,6 +185,7 @@ class ProcessPlanner:
         self._start: StartEvidence | None = None  # the start cache's answers for the first child's first calls
         self._start_looked = False
         self._start_given = False  # its evidence was handed out (once; then the child answers)
+        self.carried: dict[str, frozenset[str]] = {}  # value -> what the motion carries with it (the scene's)
         self._spawn()  # starts now: pydrake loads while the person reads the first screen
 
     @classmethod
@@ -424,7 +429,7 @@ class ProcessPlanner:
         self._kill()
 
     def ask_evidence(self, generation: int, grounding_id: int, method: str,
-                     constraint: Constraint) -> tuple[object, bool]:
+                     constraint: Constraint | str) -> tuple[object, bool]:
         """One question to a grounding in the child: (the answer, is it settled). None, not
         settled: unknown for now (its child is gone, or it failed)."""
         if generation != self._generation or self._closed or self._process is None:
@@ -506,7 +511,10 @@ class RemoteGrounding:
         """Settled answers the child sent with the evidence (the prefetched table)."""
         self.known_ahead = len(answers)
         for method, key, lifted, value in answers:
-            self._answers[(method, key, lifted)] = value
+            if method == CARRIED:  # the scene's: every grounding of this planner reads it
+                self.planner.carried[key] = frozenset(value or ())
+            else:
+                self._answers[(method, key, tuple(lifted))] = value
 
     def _ask(self, method: str, constraint: Constraint) -> object:
         key = (method, constraint.key, constraint.lifted)
@@ -548,6 +556,20 @@ class RemoteGrounding:
         value = self._ask("noticed", constraint)
         return value if isinstance(value, str) else None
 
+    def carried_with(self, value: str) -> frozenset[str]:
+        """The values the motion carries rigidly with ``value`` (the held thing, the hand
+        holding it: ``PlanningWorld.carried_with``). The scene's, so known once for all the
+        planner's groundings: from the prefetched table or the start cache, else asked."""
+        known = self.planner.carried.get(value)
+        if known is not None:
+            return known
+        self.asked += 1
+        answer, settled = self.planner.ask_evidence(self.generation, self.grounding_id, CARRIED, value)
+        carried = frozenset(answer) if isinstance(answer, (list, tuple, set, frozenset)) else frozenset()
+        if settled:
+            self.planner.carried[value] = carried
+        return carried
+
     def focus(self, constraints: list[Constraint]) -> None:
         """The candidates the dialogue looks at, best first (a running check plans them next)."""
         if not self.settled:  # else no check reads it, and the child need not be asked (nor waited for)
@@ -557,7 +579,7 @@ class RemoteGrounding:
 # ---------------------------------------------------------------------- the child's side
 
 # What a child's grounding answers about one constraint (RemoteGrounding's methods, focus apart).
-EVIDENCE_METHODS = ("violated", "measured", "preview", "movable", "feasible", "quantity", "noticed")
+EVIDENCE_METHODS = ("violated", "measured", "preview", "movable", "feasible", "quantity", "noticed", CARRIED)
 CHANGING = ("feasible", "preview")  # answers that change while a feasibility check is being made
 
 
@@ -828,13 +850,17 @@ class Server:
         kept = self._keep(grounding)
         return None if kept is None else (kept, bool(getattr(grounding, "feasibility", None)), [])
 
-    def do_ask(self, request: int, grounding_id: int, method: str, constraint: Constraint) -> tuple[object, bool]:
-        """(the answer, is it settled); an optional method the grounding lacks answers None."""
+    def do_ask(self, request: int, grounding_id: int, method: str,
+               constraint: Constraint | str) -> tuple[object, bool]:
+        """(the answer, is it settled); an optional method the grounding lacks answers None.
+        ``constraint``: a value's name for ``carried_with``."""
         grounding = self.groundings.get(grounding_id)
         answer = getattr(grounding, method, None) if method in EVIDENCE_METHODS else None
         if not callable(answer):
             return None, True
         value = answer(constraint)  # may read the check's latest verdicts, and find it complete
+        if method == CARRIED:
+            value = sorted(value or ())
         return value, method not in CHANGING or getattr(grounding, "check", None) is None
 
     def do_focus(self, request: int, grounding_id: int, constraints: list[Constraint]) -> None:
@@ -868,6 +894,10 @@ def table(grounding: Grounding, candidates: Sequence[Constraint]) -> list[Answer
             answer = getattr(grounding, method, None)
             if callable(answer):
                 out.append((method, c.key, c.lifted, answer(c)))
+    carried = getattr(grounding, CARRIED, None)
+    if callable(carried):
+        for value in dict.fromkeys(v for c in candidates for v in c.args):  # each value once, in order
+            out.append((CARRIED, value, (), sorted(carried(value))))
     return out
 
 

@@ -202,6 +202,10 @@ class FakeEvidence:
     def focus(self, constraints):
         self.focused = [c.key for c in constraints]
 
+    def carried_with(self, value):
+        self.carried_asked = getattr(self, "carried_asked", 0) + 1
+        return frozenset({"arm", "gripper", "cup"}) if value in ("arm", "gripper", "cup") else frozenset()
+
 
 NOTICE = "The feasibility check cached in /x/handoff-1.json is unusable (bad JSON); I ignore it and check again."
 

@@ -219,8 +219,15 @@ def test_the_evidence_in_the_planner_process_answers_all_the_session_asks():
         assert evidence.feasible(cup) is True  # the check completed meanwhile
         assert evidence.preview(cup) == "adding upright(cup, angle) would change the tilt"  # asked again too
         assert planner.take_notices() == [NOTICE] and planner.take_notices() == []  # the child's, handed out once
+        # what the motion carries with a value: the scene's, so asked once for all the groundings
+        assert evidence.carried_with("cup") == {"arm", "gripper", "cup"} and evidence.carried_with("alex") == set()
+        asked = evidence.asked
+        later = planner.with_feasibility(planner.plan([]), compute=False)  # another plan's evidence
+        assert later.carried_with("cup") == {"arm", "gripper", "cup"} and later.asked == 0
+        assert evidence.carried_with("cup") == {"arm", "gripper", "cup"} and evidence.asked == asked
         planner.close()  # settled answers are kept: no child needed for them
         assert evidence.feasible(cup) is True and evidence.measured(cup) == 0.25
+        assert evidence.carried_with("alex") == set()
     finally:
         planner.close()
 
@@ -230,16 +237,15 @@ def test_the_prefetched_plan_and_evidence_give_the_questions_run_asks(tmp_path, 
     """The TUI's planner process plans the trained skill and makes its evidence before it is
     asked; the session's dialogues then ask exactly what ``run`` (the planner in its own
     process, nothing made ahead) asks, and the prefetched answers spare most trips to the child.
-    The next start answers the same from the start cache the first one left (no check cached)."""
+    The next start answers the same from the start cache the first one left (no check cached).
+    On a scene where the hand holds the thing whose speed is at fault (bottle_to_sam), the
+    same questions need what the motion carries with each value (``carried_with``)."""
     monkeypatch.setenv("PARSEC_CACHE_DIR", str(tmp_path / "cache"))  # the child inherits it
     from parsec_tui.planning.scenario_planner import ScenarioPlanner
     from parsec_tui.scenario import load_scenario
     from parsec_tui.session.repair import RepairSession, SimulatedResponder, drive
 
-    scenario = load_scenario("handoff")
-    in_process = ScenarioPlanner.from_scenario(scenario)
-
-    def questions(planner, explanation):
+    def questions(scenario, planner, explanation):
         asked = []
         session = RepairSession(planner, scenario, method="eig-multi")
         responder = SimulatedResponder(scenario, explanation)
@@ -247,20 +253,30 @@ def test_the_prefetched_plan_and_evidence_give_the_questions_run_asks(tmp_path, 
               on_event=lambda kind, data: asked.append(data["question"].text) if kind == "question" else None)
         return asked, session
 
-    for explanation in ("keep the cup within 20 degrees of upright", "that was bad"):  # a value; the choice question
-        in_process.problem.forget_last_good()
-        expected, _ = questions(in_process, explanation)
-        for start in ("first", "next"):
-            planner = ProcessPlanner(scenario, prefetch=True)
-            try:
-                asked, session = questions(planner, explanation)
-                evidence = session._evidence["feasibility"]
-            finally:
-                planner.close()
-            assert expected and asked == expected, (explanation, start)
-            assert evidence.known_ahead > 4 * evidence.asked, (evidence.known_ahead, evidence.asked)  # most came ahead
-            if start == "next":  # from the file the first start's child left
-                assert evidence.settled and planner._start_given, explanation
+    # handoff: a value; the choice question. bottle_to_sam: the hand holds the bottle, so
+    # the bottle's, the gripper's and the arm's top speeds are one fix (carried_with), which
+    # the questioner weighs as one hypothesis: a vague explanation asks otherwise without it.
+    cases = {"handoff": ("keep the cup within 20 degrees of upright", "that was bad"),
+             "bottle_to_sam": ("that was bad",)}
+    for name, explanations in cases.items():
+        scenario = load_scenario(name)
+        in_process = ScenarioPlanner.from_scenario(scenario)
+        for explanation in explanations:
+            in_process.problem.forget_last_good()
+            expected, _ = questions(scenario, in_process, explanation)
+            for start in ("first", "next"):
+                planner = ProcessPlanner(scenario, prefetch=True)
+                try:
+                    asked, session = questions(scenario, planner, explanation)
+                    evidence = session._evidence["feasibility"]
+                finally:
+                    planner.close()
+                assert expected and asked == expected, (name, explanation, start)
+                assert evidence.known_ahead > 4 * evidence.asked, (evidence.known_ahead, evidence.asked)  # ahead
+                if start == "next":  # from the file the first start's child left
+                    assert evidence.settled and planner._start_given, explanation
+        if name == "bottle_to_sam":  # what made the questions the same: the one-fix leaves, from the table
+            assert planner.carried["bottle"] == {"arm", "gripper", "bottle"} and planner.carried["elbow"] == {"elbow"}
 
 
 def test_the_planner_process_helps_a_check_between_requests_and_stops_for_one():
