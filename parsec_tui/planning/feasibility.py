@@ -140,10 +140,17 @@ class CheckHelper:
     would make; it goes to the helper file (``feasibility_cache.save_helped``), which the
     check takes instead of planning it and the running check's readers merge."""
 
-    def __init__(self, problem, baseline, scenario):
+    def __init__(self, problem, baseline, scenario, evidence=None):
+        """``evidence``: a grounding of ``baseline`` made already (the prefetch's): its samples
+        and measurements are shared (the same numbers, not measured again: ~0.25 CPU s
+        before the first verdict)."""
         self.problem = problem
         self.scenario = scenario
-        self.grounding = grounding_of(problem, baseline)
+        sampled = getattr(evidence, "sampled", None)
+        if sampled is not None and getattr(evidence, "failed", None) is baseline:
+            self.grounding = PlanGrounding(problem, baseline, sampled=sampled)
+        else:
+            self.grounding = grounding_of(problem, baseline)
         self.table: dict[str, Verdict] = {}
         self._key: str | None = None  # the check's cache key (reading the domain files for it costs ~0.04 s)
         self._order: list | None = None

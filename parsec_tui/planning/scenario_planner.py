@@ -37,7 +37,8 @@ class ScenarioPlanner:
         return attach(self.problem, baseline, self.scenario, compute=compute, live=live, on_compute=on_compute,
                       running=running)
 
-    def check_helper(self, baseline: PlanResult) -> CheckHelper:
+    def check_helper(self, baseline: PlanResult, evidence: PlanGrounding | None = None) -> CheckHelper:
         """Checks candidates of a check another process is making, here, one per call
-        (``feasibility.CheckHelper``: the TUI's planner process, between requests)."""
-        return CheckHelper(self.problem, baseline, self.scenario)
+        (``feasibility.CheckHelper``: the TUI's planner process, between requests);
+        ``evidence``: the baseline's grounding made already (its measurements are shared)."""
+        return CheckHelper(self.problem, baseline, self.scenario, evidence)

@@ -186,6 +186,7 @@ class ProcessPlanner:
         self._start_looked = False
         self._start_given = False  # its evidence was handed out (once; then the child answers)
         self.carried: dict[str, frozenset[str]] = {}  # value -> what the motion carries with it (the scene's)
+        self._check_started = False  # the feasibility check was started (by this planner, once)
         self._spawn()  # starts now: pydrake loads while the person reads the first screen
 
     @classmethod
@@ -240,9 +241,16 @@ class ProcessPlanner:
                 return None
             assert isinstance(reply, ChildReady)
             self._ready = reply
-            if self.checks is not None and not reply.feasibility_cached:
-                self.checks.start(self.scenario, cached=False)
+            if not reply.feasibility_cached:
+                self._check_needed()
         return self._ready
+
+    def _check_needed(self) -> None:
+        """No complete feasibility check is cached: start one (once), as soon as that is
+        known (the start cache's look-up reads it before the child is up, ~1.5 s sooner)."""
+        if self.checks is not None and not self._check_started:
+            self._check_started = True
+            self.checks.start(self.scenario, cached=False)
 
     def _wait(self, request: int | None, *, cancelled: Cancelled | None = None, progress: Progress | None = None,
               on_event: Callable[[], None] | None = None, starting: bool = False) -> object:
@@ -354,10 +362,13 @@ class ProcessPlanner:
 
             if checks_on and self.checks.running():
                 return None  # a check is being made: the evidence changes as it grows
-            self._start = start_cache.load(self.scenario, live=True, checks=checks_on)
+            self._start, complete = start_cache.lookup(self.scenario, live=True, checks=checks_on)
         except Exception as exc:  # the cache only saves time: without it the child answers
             record(log, "start cache", exc, logging.WARNING)
             self._start = None
+            return None
+        if checks_on and not complete:  # its verdicts come sooner the sooner it starts
+            self._check_needed()
         return self._start
 
     def _started_handle(self) -> PlanHandle:
@@ -778,7 +789,7 @@ class Server:
         settled = getattr(grounding, "check", None) is None
         helper = getattr(self.planner, "check_helper", None)
         if help and not settled and callable(helper):  # a check is being made: help it while idle
-            self.helper = helper(baseline)
+            self.helper = helper(baseline, grounding)  # the evidence's measurements, shared
         return baseline, has_check, answers, settled
 
     def loop(self) -> None:

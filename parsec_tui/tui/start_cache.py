@@ -61,15 +61,21 @@ def key(scenario: Scenario, live: bool, checks: bool = False) -> str | None:
     """The key of the scenario's start evidence now; None when it would not be settled
     (a partial feasibility check in the cache: one is being made, or was interrupted; or
     none at all with ``checks``: the TUI starts one then)."""
+    return _key_and_check(scenario, live, checks)[0]
+
+
+def _key_and_check(scenario: Scenario, live: bool, checks: bool) -> tuple[str | None, bool]:
+    """(``key``, is a complete feasibility check cached), read together (the same files)."""
     from parsec_tui.planning import feasibility_cache  # no Drake (planning loads lazily)
 
     data = feasibility_cache.cache_key(scenario)  # the files and versions (read once: ~0.1 s)
     state = feasibility_cache.check_state(scenario, data)
+    complete = state not in (None, "none")
     if state is None or (checks and state == "none"):
-        return None
+        return None, complete
     h = hashlib.sha256(f"start v{START_VERSION} live {bool(live)} check {state} ".encode())
     h.update(data.encode())
-    return h.hexdigest()[:20]
+    return h.hexdigest()[:20], complete
 
 
 def path(scenario: Scenario) -> Path:
@@ -108,9 +114,17 @@ def load(scenario: Scenario, live: bool = True, checks: bool = False) -> StartEv
     """The scenario's start evidence for the data as it is now, or None (none kept, another
     key, not settled, or a file that cannot be read: said once, and made again).
     ``checks``: a feasibility check is started when none is cached (the evidence would change)."""
-    wanted = key(scenario, live, checks)
-    if wanted is None:
-        return None
+    return lookup(scenario, live, checks)[0]
+
+
+def lookup(scenario: Scenario, live: bool = True, checks: bool = False) -> tuple[StartEvidence | None, bool]:
+    """(``load``, is a complete feasibility check cached): what the start needs to know
+    at once, from one reading of the files (a check to be made starts then)."""
+    wanted, complete = _key_and_check(scenario, live, checks)
+    return (_load(scenario, wanted) if wanted is not None else None), complete
+
+
+def _load(scenario: Scenario, wanted: str) -> StartEvidence | None:
     where = path(scenario)
     try:
         record = json.loads(where.read_text(encoding="utf-8"))

@@ -280,7 +280,11 @@ def test_a_loaded_planner_helps_a_check_being_made_and_the_verdicts_are_the_same
 def test_a_stopped_helper_makes_no_verdict_and_tries_again(pouring_check, tmp_path, monkeypatch):
     scenario, problem, baseline, table = pouring_check
     monkeypatch.setenv("PARSEC_CACHE_DIR", str(tmp_path))
-    helper = feasibility.CheckHelper(problem, baseline, scenario)
+    # made as the TUI's planner process makes it: beside the evidence its prefetch made,
+    # whose measurements it shares (the verdicts are the same, below)
+    evidence = feasibility.attach(problem, baseline, scenario, running=True)
+    helper = feasibility.CheckHelper(problem, baseline, scenario, evidence)
+    assert helper.grounding.sampled is evidence.sampled
     feasibility_cache.write_focus(scenario, ["above(cup, bowl)"])
     assert helper.step(cancelled=lambda: True)  # a request came: stopped, no verdict
     assert helper.table == {} and not feasibility_cache.helped_path(scenario).exists()

@@ -208,3 +208,38 @@ def test_the_tui_process_answers_the_first_question_from_the_start_cache_without
     assert not first_settled and not first_cached  # nothing kept yet: the child answered
     assert next_settled and next_cached and next_q == first_q  # from the file, the same question
     assert drake == "False" and versioned == "True"
+
+
+def test_a_check_to_be_made_starts_before_the_planner_process_is_up(cache, scenario, monkeypatch):
+    """No complete feasibility check cached: the start cache's look-up (the session's first
+    plan) reads that, and the check starts then, not once pydrake has loaded in the child.
+    Ordering, not timing: the child here never becomes ready."""
+    import threading
+
+    monkeypatch.delenv("PARSEC_NO_FEASIBILITY", raising=False)
+    monkeypatch.delenv("PARSEC_NO_SCREEN", raising=False)
+
+    class Checks:  # FeasibilityChecks' side the planner uses: what was started
+        def __init__(self):
+            self.started = threading.Event()
+            self.calls = []
+
+        def start(self, scenario, *, cached=None):
+            self.calls.append(cached)
+            self.started.set()
+            return True
+
+        def running(self):
+            return bool(self.calls)
+
+    checks = Checks()
+    planner = ProcessPlanner(scenario, child=never_ready, checks=checks, prefetch=True)
+    first = threading.Thread(target=lambda: planner.plan([], seed_from_last=False), daemon=True)
+    try:
+        first.start()
+        assert checks.started.wait(300)  # a hang detector only
+        assert planner._ready is None and checks.calls == [False]  # started once, before the child was up
+    finally:
+        planner.close()
+        first.join(300)
+    assert not first.is_alive() and checks.calls == [False]
