@@ -56,6 +56,9 @@ class ConstraintModel:
     unit = ""
     worst = "max"  # how the per-state measure aggregates over a path: max or min
     quantity = ""  # plain words for the measured quantity
+    # the same quantity with its things named ({0}, {1}: their labels), where it is said beside
+    # another measure (the plan's own verdict: "the pour is 49 cm from the centre of the bowl")
+    named = "the {q} of {0}"
 
     def __init__(self, world: PlanningWorld, skill, constraint):
         self.world = world
@@ -85,6 +88,11 @@ class ConstraintModel:
         """Whether the robot's motion can change the predicate (else it is fixed by the scene)."""
         return any(self.world.moves(a) for a in self.args)
 
+    def named_quantity(self, label) -> str:
+        """The quantity with the things it is measured on ("the robot arm's horizontal offset
+        from the centre of the bowl"); ``label(value)``: a value's words."""
+        return self.named.format(*(label(a) for a in self.args), q=self.quantity)
+
     def format(self, value: float, beside: float | None = None) -> str:
         """``value`` in the unit a person is shown; ``beside``: the limit it is said next to,
         which it then never prints as unless it is it (core.units.number_apart)."""
@@ -106,6 +114,7 @@ class Upright(ConstraintModel):
     """
 
     family, unit, worst, quantity = "upright", "deg", "max", "tilt from vertical"
+    named = "the tilt of {0} from vertical"
 
     def _reference(self) -> np.ndarray:
         return np.array([0.0, 0.0, -1.0]) if self.args[0] in ("arm", "gripper", "elbow") else np.array([0, 0, 1.0])
@@ -166,6 +175,7 @@ class Above(_Footprint, ConstraintModel):
     """
 
     family, unit, worst, quantity = "above", "m", "max", "horizontal offset from the centre"
+    named = "the horizontal offset of {0} from the centre of {1}"
 
     def measure(self, q, v=None):
         centre, _, _, _ = self.footprint_of(self.args[1], q)
@@ -195,6 +205,7 @@ class Below(_Footprint, ConstraintModel):
     """below(a, b): a's point stays lower than b's bottom; measure is the height above that bottom (m)."""
 
     family, unit, worst, quantity = "below", "m", "max", "height above the other's base"
+    named = "the height of {0} above the base of {1}"
 
     def measure(self, q, v=None):
         _, bottom, _, _ = self.footprint_of(self.args[1], q)
@@ -214,6 +225,7 @@ class MinDistance(ConstraintModel):
     """min_distance(a, b, distance): the signed distance between their geometries is at least distance."""
 
     family, unit, worst, quantity = "min_distance", "m", "min", "closest distance"
+    named = "the closest distance between {0} and {1}"
 
     def measure(self, q, v=None):
         if self.args[0] == self.args[1]:
@@ -242,6 +254,7 @@ class MaxDistance(ConstraintModel):
     along a 1.4 m table is never within 15 cm of its centre)."""
 
     family, unit, worst, quantity = "max_distance", "m", "max", "gap between them"
+    named = "the gap between {0} and {1}"
 
     def measure(self, q, v=None):
         if self.args[0] == self.args[1]:

@@ -271,14 +271,20 @@ class PlanGrounding:
                         "would likely make planning fail.")
         if after is not None:
             limit = model.threshold()
-            return (f"I re-planned with it: the {model.quantity} becomes {model.format(after, beside=limit)} "
+            return (f"I re-planned with it: {self._named(model)} becomes {model.format(after, beside=limit)} "
                     f"(it was {model.format(worst, beside=limit)}).")
         return self._measured_words(model, worst, violated)
+
+    def _named(self, model) -> str:
+        """The quantity with its things named: a preview is read beside the plan's verdict,
+        which measures something else ("the pour", not the arm's offset)."""
+        label = getattr(self.problem, "label", None)
+        return model.named_quantity(label) if callable(label) else f"the {model.quantity}"
 
     def _measured_words(self, model, worst: float, violated: bool | None) -> str:
         where = "during the action" if model.segment() != (0.0, 1.0) else "on the failed run"
         words = {"max": "reaches", "min": "gets down to"}[model.worst]
-        sentence = f"{where.capitalize()}, the {model.quantity} {words} {model.format(worst, beside=model.threshold())}"
+        sentence = f"{where.capitalize()}, {self._named(model)} {words} {model.format(worst, beside=model.threshold())}"
         if violated is None:
             return sentence + "."
         if violated:

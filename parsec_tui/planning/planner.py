@@ -665,6 +665,10 @@ class PlanningProblem:
             return self.domain.values[value].label
         return value
 
+    def label(self, value: str) -> str:
+        """A value's words ("the robot arm", "Alex"), as the plan's verdicts say it."""
+        return self._label(value)
+
     def _intent_words(self, check, value: float | None) -> str:
         limit = check.at_most if check.at_most is not None else check.at_least
         if check.predicate:

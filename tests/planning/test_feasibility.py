@@ -53,6 +53,12 @@ def test_the_dialogue_reads_the_check_and_shows_the_replanned_consequence(pourin
     assert screened.feasible(vase) is False and screened.feasible(bowl) is True
     assert "becomes 8 cm (it was 49 cm)" in screened.preview(bowl)
     assert "could not find a motion" in screened.preview(vase)
+    # the preview names what it measures: it is read beside the plan's verdict ("the pour is
+    # 49 cm from the centre of the bowl"), which is the cup's offset, not the arm's
+    assert "the horizontal offset of the cup from the centre of the bowl becomes" in screened.preview(bowl)
+    arm = scenario.domain.constraint("above(arm, bowl)")
+    assert "the horizontal offset of the robot arm from the centre of the bowl" in plain.preview(arm)
+    assert baseline.violations[0].startswith("the pour is 49 cm from the centre of the bowl")
 
 
 def test_feasibility_evidence_shortens_a_vague_dialogue(pouring_check):
