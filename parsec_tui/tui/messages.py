@@ -66,6 +66,7 @@ class Turned(Message):
     candidates: tuple[str, ...] = ()  # the best-ranked open constraints, in words for the tree pane
     marks: tuple[tuple[Node, str], ...] = ()  # (asked node, "yes" | "no" | "unsure") to mark in the tree
     recognised: bool | None = None  # did the explanation's words score anything (None: not an explanation)
+    note: str = ""  # how the answer was read when the person did not say it ("I will use 42°, a middle value…")
 
 
 @dataclass

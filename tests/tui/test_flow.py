@@ -391,6 +391,22 @@ def test_an_unknown_method_is_one_line_and_exit_code_2(capsys):
     assert err.startswith("parsec-tui: unknown method 'bogus' (choose from: ") and "Traceback" not in err
 
 
+async def test_a_value_the_person_did_not_say_is_said_with_how_to_change_it():
+    """"not sure" to a value question: the robot chooses the value and says which, as ask does."""
+    app = make_app("handoff")
+    async with app.run_test(size=SIZE) as pilot:
+        await explain_until_asked(app, pilot, "keep the cup upright")
+        s = app.repair
+        while s.question.kind != "value":
+            await pilot.press("y" if _upright(s.question) else "n")
+            await settle(app, pilot, until=lambda a: a.repair.phase == "asking")
+        await type_text(app, pilot, "no idea really")
+        await settle(app, pilot, until=lambda a: a.repair.phase in ("done", "explain") and not a.repair.planning)
+        chosen = s.active[0].constraint.value("angle")
+        said = [t for t in texts(s) if t.startswith("I will use ")]
+        assert len(said) == 1 and f"{chosen:.0f}°" in said[0] and "say another value to change it" in said[0]
+
+
 async def test_an_explanation_with_no_known_word_is_said_and_asked_step_by_step(data_dir):
     from .conftest import asking_or_idle
 

@@ -540,7 +540,8 @@ class RepairScreen(Screen[None]):
         self.phase = "thinking"
 
         def answer(cancelled: Cancelled) -> Turned:
-            return _turned(session, session.answer(text), said=text)
+            before = _answered(session)
+            return _turned(session, session.answer(text), said=text, answered_before=before)
 
         self.steps.submit("answer", answer)
 
@@ -565,6 +566,8 @@ class RepairScreen(Screen[None]):
         self.tree_pane.show_candidates(list(message.candidates))
         for node, kind in message.marks:
             self.tree_pane.tree_view.mark(node, kind)
+        if message.note:  # the person did not say this value: which one the robot took, and how to change it
+            self.say("robot", message.note)
         if message.said is None and message.recognised is False:
             self.say("note", "I did not recognise any of those words, so I will ask step by step.")
         if isinstance(turn, Question):
@@ -789,24 +792,35 @@ class RepairScreen(Screen[None]):
         self.notify(script.name, title="Saved", timeout=6)
 
 
-def _turned(session: Session, turn: Question | DialogueEnd | Reason, said: str | None = None) -> Turned:
+def _answered(session: Session) -> int:
+    """How many answers the session's dialogue holds (its own state, read in the step thread)."""
+    dialogue = session.dialogue
+    return len(dialogue.state.turns) if dialogue is not None and dialogue.state is not None else 0
+
+
+def _turned(session: Session, turn: Question | DialogueEnd | Reason, said: str | None = None,
+            answered_before: int | None = None) -> Turned:
     """What the screen needs of a dialogue step, read in the step thread (the dialogue's
-    state belongs to that thread)."""
+    state belongs to that thread). ``answered_before``: the dialogue's answers before this
+    one (its note is said only when this answer went to the dialogue, not to an offer)."""
     if isinstance(turn, Reason):
         return Turned(turn, said)
     dialogue = session.dialogue
     state = dialogue.state if dialogue is not None else None
     marks = []
     turns = state.turns if state is not None else (turn.outcome.turns if isinstance(turn, DialogueEnd) else [])
+    note = ""
     if said is not None and turns:
         question, answer = turns[-1]
         if question.kind == "yes_no":
             marks.append((question.node, answer.kind))
+        if answered_before is not None and len(turns) > answered_before:
+            note = getattr(answer, "note", "") or ""  # a value the robot chose ("not sure") or worked out, as ask says
     recognised = None
     if state is not None and said is None:
         recognised = bool(state.scores.values)
     return Turned(turn, said, candidates=candidates(state) if state is not None else (), marks=tuple(marks),
-                  recognised=recognised)
+                  recognised=recognised, note=note)
 
 
 def _then(message: str) -> str:

@@ -213,6 +213,7 @@ class AnswerBar(Vertical):
         if not text and self.mode == "value" and self.prompt.suggested:
             text = "yes"  # Enter on an empty box keeps the suggested value, as the placeholder says
         if not text:
+            event.input.value = ""  # only spaces: the box shows its hint again
             return
         event.input.value = ""
         self.query_one(PushToTalk).clear_confirmation()  # typed instead of choosing
