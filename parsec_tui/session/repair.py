@@ -598,7 +598,9 @@ class RepairSession:
         message = f"I will {new.constraint.render(self.domain)}"
         if before is not None:
             shown = format_quantity(self.domain.types[lifted].unit or '', before)
-            message += f" (it was {shown})" if old is not None else f" ({shown} was more than I could plan)"
+            was = f"it was {shown}" if old is not None else f"{shown} was more than I could plan"
+            # inside the rendering's own brackets when it ends with some: "(tilt at most 20°; it was 42°)"
+            message = f"{message[:-1]}; {was})" if message.endswith(")") else f"{message} ({was})"
         return DialogueEnd(outcome, (new,), entry, changed=(change,), message=message + ".")
 
     def _changed_message(self, changes: Sequence[ValueChanged], plan: PlanResult) -> str:

@@ -195,7 +195,7 @@ async def test_a_value_is_changed_in_words_after_a_plan(said, expected):
         value = s.active[0].constraint.value("angle")
         assert len(s.active) == 1 and (value == pytest.approx(expected) if expected else value < 30.0)
         said_back = "\n".join(texts(s)[-2:])
-        assert "(it was 30°)" in said_back and "Planning again" in said_back
+        assert "; it was 30°)" in said_back and "Planning again" in said_back and ") (" not in said_back
         assert s.session.dialogue is None  # no new search was started
 
 
