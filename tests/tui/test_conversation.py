@@ -60,6 +60,20 @@ async def test_the_choice_question_shows_its_options_and_a_digit_key_answers():
         assert s.session.dialogue.state.choice_questions == 1
 
 
+async def test_a_digit_key_and_the_enter_after_it_answer_the_choice_question_once():
+    """A person types the option's number and Enter: the digit answers at once, and the
+    Enter (the list's highlighted option again) must not answer the next question with it."""
+    app = make_app("handoff", planner=measuring)
+    async with app.run_test(size=SIZE) as pilot:
+        s, question, _ = await choices_focused(app, pilot)
+        await pilot.press(str(upright_option(question)), "enter")
+        await settle(app, pilot, until=lambda a: a.repair.question is not question and idle_phase(a))
+        nxt = s.question
+        assert nxt.kind == YES_NO and nxt.proposed.key == "upright(cup, angle)" and s.phase == "asking"
+        assert texts(s).count(str(upright_option(question))) == 1 and not s.pending
+        assert s.session.question is nxt and not s.active  # still open: nothing answered it
+
+
 async def choices_focused(app, pilot):
     """The choice question asked, and its option list holding the focus."""
     s = await ask_noticed(app, pilot)

@@ -29,7 +29,7 @@ from textual.screen import Screen
 from textual.widgets import Header, Input
 
 from parsec_tui.core.methods import DEFAULT_METHOD
-from parsec_tui.core.turns import Question
+from parsec_tui.core.turns import CHOICE, Question
 from parsec_tui.errors import describe
 from parsec_tui.logs import record
 from parsec_tui.session.log import SessionLog
@@ -489,7 +489,11 @@ class RepairScreen(Screen[None]):
         if message.kind in ANSWER_WORDS:
             self._take(ANSWER_WORDS[message.kind])
         elif message.kind == "option" and message.index is not None:
-            self._take(str(message.index))
+            # an option answers the choice question open now, never the next one: a digit key
+            # answers at once, and the Enter a person types after it selected the list's
+            # highlighted option again, which was queued and read as "1" (1 cm/s) by the next
+            if self.phase == "asking" and self.question is not None and self.question.kind == CHOICE:
+                self._take(str(message.index))
 
     def _take(self, text: str) -> None:
         """Use the text now if the robot is ready for it, else queue it (never drop it)."""

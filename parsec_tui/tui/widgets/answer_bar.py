@@ -70,6 +70,8 @@ class AnswerBar(Vertical):
         *[Binding(str(i), f"option({i})", f"Choice {i}", show=False, id=f"answer.option{i}") for i in range(1, 10)],
         Binding("escape", "to_buttons", "Back to buttons", show=False, id="answer.buttons"),
         Binding("f2", "talk", "Talk", priority=True, id="answer.talk", show=False),  # the Talk button shows it
+        # before the focused list or button: the Enter a person types after an option's digit
+        Binding("enter", "absorb_enter", show=False, priority=True, id="answer.absorb_enter"),
     ]
 
     @dataclass
@@ -90,6 +92,9 @@ class AnswerBar(Vertical):
         super().__init__(**kwargs)
         self.prompt = Prompt()
         self.domain: Domain | None = None  # the scenario's (speech adapts to its words)
+        # an option's digit answered: the Enter typed after it (as after a number anywhere)
+        # belongs to that answer, not to the next question's focused button or list
+        self._digit_answered = False
 
     @property
     def mode(self) -> str:
@@ -178,15 +183,22 @@ class AnswerBar(Vertical):
             index = parameters[0] if parameters else 0
             return self.mode == "choice" and isinstance(index, int) and index <= len(self.prompt.options) \
                 and not self.input.has_focus
+        if action == "absorb_enter":  # else Enter goes on to the focused widget
+            return self._digit_answered and not (self.input.has_focus and self.input.value)
         if action == "to_buttons":  # otherwise escape goes on to the screen (cancel plan)
             return self._buttons_shown() and self.input.has_focus and not self.input.value
         return True
 
     def action_choose(self, kind: str) -> None:
+        self._digit_answered = False
         self.post_message(self.Chosen(kind))
 
     def action_option(self, index: int) -> None:
+        self._digit_answered = True
         self.post_message(self.Chosen("option", index))
+
+    def action_absorb_enter(self) -> None:
+        self._digit_answered = False  # one Enter: the next one is the person's again
 
     def action_type_answer(self) -> None:
         self.input.focus()
@@ -198,12 +210,14 @@ class AnswerBar(Vertical):
     def _button(self, event: Button.Pressed) -> None:
         event.stop()
         kind = {"btn-yes": "yes", "btn-no": "no", "btn-unsure": "unsure", "btn-why": "why"}[event.button.id or ""]
+        self._digit_answered = False
         self.post_message(self.Chosen(kind))
 
     @on(OptionList.OptionSelected, "#choice-list")
     def _option(self, event: OptionList.OptionSelected) -> None:
         event.stop()
         if self.mode == "choice":
+            self._digit_answered = False
             self.post_message(self.Chosen("option", event.option_index + 1))
 
     @on(Input.Submitted, "#answer-input")
@@ -216,5 +230,6 @@ class AnswerBar(Vertical):
             event.input.value = ""  # only spaces: the box shows its hint again
             return
         event.input.value = ""
+        self._digit_answered = False
         self.query_one(PushToTalk).clear_confirmation()  # typed instead of choosing
         self.post_message(self.Submitted(text))
