@@ -19,10 +19,14 @@ async def still(app, pilot) -> None:
 
     def revealed() -> bool:
         """The tree shows the node in question (its reveal runs after a refresh, which on a
-        loaded machine came after the picture was taken, or before it)."""
-        height = tree.scrollable_content_region.height
-        if tree.current is None or not height:  # no question, or the tree not shown (80x24)
+        loaded machine came after the picture was taken, or before it). A state, not a
+        size: a tree the layout hides (80x24) has nothing to show, but one shown whose
+        height is not laid out yet is not ready (a height of 0 passed it before)."""
+        if tree.current is None or not app.repair.tree_pane.display:  # no question, or no tree (80x24)
             return True
+        height = tree.scrollable_content_region.height
+        if not height:
+            return False
         node = tree.cursor_node
         return (node is not None and node.data is tree.current
                 and tree.scroll_y <= tree.cursor_line < tree.scroll_y + height)
