@@ -669,6 +669,19 @@ class PlanningProblem:
         """A value's words ("the robot arm", "Alex"), as the plan's verdicts say it."""
         return self._label(value)
 
+    def _measured_sentence(self, check, shown: str, label: str) -> str:
+        """A predicate intent's measure as a sentence ("the top speed of the robot arm is 147
+        cm/s", "the robot arm comes within 12 cm of the child"): the plan's verdict, read first
+        in the conversation, where the metric's table label ("top speed of the robot arm is")
+        lacked its article or its verb."""
+        constraint = check.constraint
+        names = [self._label(a) for a, p in zip(constraint.args, constraint.function.params)
+                 if not (self.domain is not None and self.domain.types[p].lifted)]
+        form = MEASURED_SENTENCES.get(constraint.function.name)
+        if form is None or form.count("{") - 1 > len(names):
+            return f"{label} is {shown}"
+        return form.format(*names, v=shown)
+
     def _intent_words(self, check, value: float | None) -> str:
         limit = check.at_most if check.at_most is not None else check.at_least
         if check.predicate:
@@ -681,7 +694,7 @@ class PlanningProblem:
                 return (f"{self.render(check.constraint)} does not hold "
                         f"({label} reaches {_shown(value, unit, factor)})")
             words = "at most" if check.at_most is not None else "at least"
-            return (f"{label} is {_shown(value, unit, factor, beside=limit)} "
+            return (f"{self._measured_sentence(check, _shown(value, unit, factor, beside=limit), label)} "
                     f"({words} {_shown(limit, unit, factor)} is acceptable)")
         if value is None:
             return f"{METRICS[check.metric]} could not be measured"
@@ -725,6 +738,16 @@ def _interrupted(exc: RuntimeError) -> bool:
     carrying its traceback text; Ctrl-C there must stay an interrupt."""
     return "KeyboardInterrupt" in str(exc)
 
+
+# A bounded predicate intent's measure said as a sentence ({0}, {1}: its things; {v}: the value).
+MEASURED_SENTENCES = {
+    "upright": "the largest tilt of {0} is {v}",
+    "above": "{0} is {v} off the centre of {1}",
+    "below": "{0} is {v} above the underside of {1}",
+    "min_distance": "{0} comes within {v} of {1}",
+    "max_distance": "{0} gets {v} from {1}",
+    "max_speed": "the top speed of {0} is {v}",
+}
 
 # How the named metrics of the first scenarios are shown: (label, unit, factor, series key).
 LEGACY_VIEWS: dict[str, tuple[str, str, float, str | None]] = {

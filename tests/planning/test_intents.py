@@ -119,6 +119,8 @@ def test_the_first_metrics_name_the_scene_s_held_thing_and_person(problem):
     words = describe_metrics(result.metrics, result.metric_views)
     assert words.startswith("largest tilt of the bottle ") and "closest to Sam " in words
     assert "top speed of the robot arm" in words
+    # the verdict, read first in the conversation, is a sentence ("top speed of the robot arm is ...")
+    assert result.violations[0].startswith("the top speed of the robot arm is ")
 
 
 def test_metrics_against_another_plan_say_what_changed():
