@@ -159,7 +159,8 @@ class CheckHelper:
     def step(self, cancelled=None) -> bool:
         """Check one more candidate (unless ``cancelled()`` stops it: it is tried again);
         False when none is left to check here (all done, or the check is complete)."""
-        from parsec_tui.planning.feasibility_cache import cache_key, load_check, read_focus, save_helped
+        from parsec_tui.planning.feasibility_cache import (cache_key, load_check, read_focus, read_planning,
+                                                           save_helped, write_planning)
 
         if self.grounding is None:
             return False
@@ -171,11 +172,19 @@ class CheckHelper:
             return False
         done = set(found[0]) | set(found[2]) if found is not None else set()
         by_key = {c.key: c for c in self._order}
-        key = next_candidate(list(by_key), read_focus(self.scenario, self._key), done | self._tried | set(self.table))
+        # not what the check's workers are planning now: one candidate planned twice is one
+        # verdict fewer before the dialogue needs it (at the end, the check plans those)
+        planning = read_planning(self.scenario, "check", self._key)
+        key = next_candidate(list(by_key), read_focus(self.scenario, self._key),
+                             done | self._tried | set(self.table) | planning)
         if key is None:
             return False
         self._tried.add(key)
-        verdict = check_one(self.problem, self.grounding, self.scenario.domain, by_key[key], cancelled=cancelled)
+        write_planning(self.scenario, "helper", [key], self._key)
+        try:
+            verdict = check_one(self.problem, self.grounding, self.scenario.domain, by_key[key], cancelled=cancelled)
+        finally:
+            write_planning(self.scenario, "helper", [], self._key)
         if cancelled is not None and cancelled():
             self._tried.discard(key)  # stopped for other work: tried again later
             return True
@@ -240,13 +249,15 @@ def _tree(scenario):
     return ParsecTree.build(scenario.domain)
 
 
-def next_candidate(order: list[str], focus, taken: set[str]) -> str | None:
+def next_candidate(order: list[str], focus, taken: set[str], elsewhere=frozenset()) -> str | None:
     """The next candidate to check: the dialogue's focus first (best first), then the
-    likeliest violations; None when every one is checked or being checked."""
+    likeliest violations; None when every one is checked or being checked. ``elsewhere``:
+    being planned by another process (the TUI's helper), taken only when nothing else is
+    left (that process may stop before its verdict)."""
     for key in [k for k in focus if k in set(order)] + list(order):
-        if key not in taken:
+        if key not in taken and key not in elsewhere:
             return key
-    return None
+    return next_candidate(order, focus, taken) if elsewhere else None
 
 
 def run_check(scenario, jobs: int = 2, problem=None, baseline=None, progress=None,
@@ -259,8 +270,8 @@ def run_check(scenario, jobs: int = 2, problem=None, baseline=None, progress=Non
     import multiprocessing
     from multiprocessing.connection import wait
 
-    from parsec_tui.planning.feasibility_cache import (cache_key, helped_path, load_check, load_helped, read_focus,
-                                                       save)
+    from parsec_tui.planning.feasibility_cache import (cache_key, helped_path, load_check, load_helped, planning_path,
+                                                       read_focus, read_planning, save, write_planning)
 
     from parsec_tui.planning.planner import PlanningProblem
 
@@ -290,13 +301,15 @@ def run_check(scenario, jobs: int = 2, problem=None, baseline=None, progress=Non
 
         wanted = set(order)
         files = cache_key(scenario)  # once: it reads the domain files (~0.04 s), and each dispatch reads twice
+        write_planning(scenario, "check", (), files)  # an interrupted check's last word is void
 
         def next_key():
             for key, verdict in load_helped(scenario, files).items():  # a loaded planner checked these meanwhile
                 if key in wanted and key not in done:
                     table[key] = verdict
                     done.add(key)
-            return next_candidate(order, read_focus(scenario, files), done | set(busy.values()))
+            return next_candidate(order, read_focus(scenario, files), done | set(busy.values()),
+                                  read_planning(scenario, "helper", files))
 
         while alive:
             for conn in wait(list(alive)):
@@ -326,6 +339,7 @@ def run_check(scenario, jobs: int = 2, problem=None, baseline=None, progress=Non
                 else:
                     busy[conn] = key
                     conn.send(key)
+                write_planning(scenario, "check", busy.values(), files)  # the helper plans others
             if time.perf_counter() - last_save >= save_every_s:
                 save(scenario, _ordered(table, order), complete=False, skipped=skipped)
                 last_save = time.perf_counter()
@@ -336,6 +350,8 @@ def run_check(scenario, jobs: int = 2, problem=None, baseline=None, progress=Non
         if complete:  # the check holds them now
             with contextlib.suppress(OSError):
                 helped_path(scenario).unlink(missing_ok=True)
+                for who in ("check", "helper"):
+                    planning_path(scenario, who, files).unlink(missing_ok=True)
         return table
     finally:
         for process, conn in workers:

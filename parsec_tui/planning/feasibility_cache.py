@@ -228,6 +228,32 @@ def read_focus(scenario, key: str | None = None) -> tuple[str, ...]:
     return tuple(k for k in keys if isinstance(k, str)) if isinstance(keys, list) else ()
 
 
+def planning_path(scenario, who: str, key: str | None = None) -> Path:
+    """Where ``who`` ("check": the check process, "helper": the TUI's planner process) says
+    which candidates it is planning now, so the other plans another (one writer each)."""
+    return cache_path(scenario, key).with_suffix(f".{who}-planning.json")
+
+
+def write_planning(scenario, who: str, keys, key: str | None = None) -> None:
+    """Best effort, as the focus: a file that cannot be written only lets both plan one."""
+    path = planning_path(scenario, who, key)
+    tmp = path.with_name(f"{path.stem}.{os.getpid()}.tmp")
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        tmp.write_text(json.dumps([str(k) for k in keys]))
+        tmp.replace(path)
+    except OSError as exc:
+        log.debug("feasibility planning %s not written: %s", path, exc)
+
+
+def read_planning(scenario, who: str, key: str | None = None) -> frozenset[str]:
+    try:
+        keys = json.loads(planning_path(scenario, who, key).read_text())
+    except (OSError, ValueError):
+        return frozenset()
+    return frozenset(k for k in keys if isinstance(k, str)) if isinstance(keys, list) else frozenset()
+
+
 def helped_path(scenario, key: str | None = None) -> Path:
     return cache_path(scenario, key).with_suffix(".helped.json")
 

@@ -184,6 +184,10 @@ def test_the_dialogues_focus_is_checked_first():
     assert feasibility.next_candidate(order, ("c", "zzz"), set()) == "c"
     assert feasibility.next_candidate(order, ("c",), {"c"}) == "a"
     assert feasibility.next_candidate(order, (), set(order)) is None
+    # what another process is planning now comes last, not never (it may stop before its verdict)
+    assert feasibility.next_candidate(order, ("c",), {"a"}, {"b", "c"}) == "d"
+    assert feasibility.next_candidate(order, (), {"a", "d"}, {"b", "c"}) == "b"
+    assert feasibility.next_candidate(order, (), set(order), {"b"}) is None
 
 
 def test_a_partial_check_says_what_it_has_not_checked_yet(pouring_check, tmp_path, monkeypatch):
@@ -296,6 +300,25 @@ def test_a_stopped_helper_makes_no_verdict_and_tries_again(pouring_check, tmp_pa
     assert helper.table == {} and not feasibility_cache.helped_path(scenario).exists()
     assert helper.step() and set(helper.table) == {"above(cup, bowl)"}  # tried again
     assert _verdicts(helper.table) == _verdicts({"above(cup, bowl)": table["above(cup, bowl)"]})
+    assert feasibility_cache.read_planning(scenario, "helper") == set()  # nothing in progress now
+
+
+def test_the_helper_and_the_check_plan_different_candidates_at_once(pouring_check, tmp_path, monkeypatch):
+    """What one is planning now the other leaves (the same candidate twice was one verdict
+    fewer before the dialogue needs it), and the check still ends complete."""
+    scenario, problem, baseline, table = pouring_check
+    monkeypatch.setenv("PARSEC_CACHE_DIR", str(tmp_path))
+    helper = feasibility.CheckHelper(problem, baseline, scenario)
+    feasibility_cache.write_focus(scenario, ["above(cup, bowl)", "above(cup, vase)"])
+    feasibility_cache.write_planning(scenario, "check", ["above(cup, bowl)"])  # a worker's, now
+    assert helper.step() and set(helper.table) == {"above(cup, vase)"}
+    feasibility_cache.write_planning(scenario, "check", [])
+    feasibility_cache.write_planning(scenario, "helper", ["above(cup, bowl)"])  # the helper's, now (or it stopped)
+    planned = []
+    checked = feasibility.run_check(scenario, jobs=1, problem=problem, baseline=baseline,
+                                    progress=lambda done, total: planned.append(done), only=KEYS)
+    assert _verdicts(checked) == _verdicts(table)  # complete: the one left to the helper was planned last
+    assert not feasibility_cache.planning_path(scenario, "helper").exists()
 
 
 def test_a_running_checks_readers_see_the_helpers_verdicts(pouring_check, tmp_path, monkeypatch):
