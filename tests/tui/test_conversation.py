@@ -273,3 +273,23 @@ async def test_why_at_any_question_keeps_it_open_and_after_a_fix_says_what_chang
         assert texts(s)[-1] == ("I added: keep the cup upright (tilt at most 20°). The largest tilt was 44°, now 12°. "
                                 "The skill works now.")
         assert s.phase == "done"
+
+
+async def test_a_digit_and_enter_read_at_once_at_the_choice_question_are_one_answer():
+    """The digit chose; the Enter that came with it (on the option list the digit left
+    focused, before the screen had taken the answer) chose again, was queued, and answered
+    the next yes/no question as '1': 'move the bottle no faster than 1 cm/s' (seen through
+    tmux, where both keys arrive in one read). One key answer per shown question."""
+    from textual import events
+
+    app = make_app("handoff", planner=measuring)
+    async with app.run_test(size=SIZE) as pilot:
+        s = await ask_noticed(app, pilot)
+        question = s.question
+        digit = str(upright_option(question))
+        app.post_message(events.Key(digit, digit))  # as a driver posts two keys read at once
+        app.post_message(events.Key("enter", "\r"))
+        await settle(app, pilot, until=lambda a: a.repair.question is not question and idle_phase(a))
+        assert s.question.kind == YES_NO and s.question.proposed.key == "upright(cup, angle)"
+        assert not s.pending and s.session.dialogue.state.choice_questions == 1
+        assert texts(s).count(digit) == 1
