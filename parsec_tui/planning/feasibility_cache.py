@@ -210,14 +210,18 @@ def focus_path(scenario, key: str | None = None) -> Path:
 def write_focus(scenario, keys) -> None:
     """Say which candidates a dialogue is looking at, best first: a running check plans
     those next. Best effort: a focus that cannot be written only leaves the order as it was."""
-    path = focus_path(scenario)
+    _write_keys(focus_path(scenario), keys, "focus")
+
+
+def _write_keys(path: Path, keys, what: str) -> None:
+    """A list of keys, replaced whole (a reader never sees half a file); best effort."""
     tmp = path.with_name(f"{path.stem}.{os.getpid()}.tmp")
     try:
         path.parent.mkdir(parents=True, exist_ok=True)
         tmp.write_text(json.dumps([str(k) for k in keys]))
         tmp.replace(path)
     except OSError as exc:
-        log.debug("feasibility focus %s not written: %s", path, exc)
+        log.debug("feasibility %s %s not written: %s", what, path, exc)
 
 
 def read_focus(scenario, key: str | None = None) -> tuple[str, ...]:
@@ -236,14 +240,7 @@ def planning_path(scenario, who: str, key: str | None = None) -> Path:
 
 def write_planning(scenario, who: str, keys, key: str | None = None) -> None:
     """Best effort, as the focus: a file that cannot be written only lets both plan one."""
-    path = planning_path(scenario, who, key)
-    tmp = path.with_name(f"{path.stem}.{os.getpid()}.tmp")
-    try:
-        path.parent.mkdir(parents=True, exist_ok=True)
-        tmp.write_text(json.dumps([str(k) for k in keys]))
-        tmp.replace(path)
-    except OSError as exc:
-        log.debug("feasibility planning %s not written: %s", path, exc)
+    _write_keys(planning_path(scenario, who, key), keys, "planning")
 
 
 def read_planning(scenario, who: str, key: str | None = None) -> frozenset[str]:

@@ -124,14 +124,20 @@ def _upright(question) -> bool:
     return question.node.constraint is None or question.node.constraint.key == "upright(cup, angle)"
 
 
+async def ask_until_the_value_question(app, pilot):
+    """Explain the tilt and say yes to what leads to it, until its value is asked."""
+    await explain_until_asked(app, pilot, "keep the cup upright")
+    s = app.repair
+    while s.question.kind != "value":
+        await pilot.press("y" if _upright(s.question) else "n")
+        await settle(app, pilot, until=lambda a: a.repair.phase == "asking")
+    return s
+
+
 async def test_a_bad_answer_gets_a_friendly_line_and_the_question_stays():
     app = make_app("handoff")
     async with app.run_test(size=SIZE) as pilot:
-        await explain_until_asked(app, pilot, "keep the cup upright")
-        s = app.repair
-        while s.question.kind != "value":
-            await pilot.press("y" if _upright(s.question) else "n")
-            await settle(app, pilot, until=lambda a: a.repair.phase == "asking")
+        s = await ask_until_the_value_question(app, pilot)
         value_question = s.question
         await type_text(app, pilot, "banana")
         await settle(app, pilot, until=lambda a: a.repair.phase == "asking")
@@ -395,11 +401,7 @@ async def test_a_value_the_person_did_not_say_is_said_with_how_to_change_it():
     """"not sure" to a value question: the robot chooses the value and says which, as ask does."""
     app = make_app("handoff")
     async with app.run_test(size=SIZE) as pilot:
-        await explain_until_asked(app, pilot, "keep the cup upright")
-        s = app.repair
-        while s.question.kind != "value":
-            await pilot.press("y" if _upright(s.question) else "n")
-            await settle(app, pilot, until=lambda a: a.repair.phase == "asking")
+        s = await ask_until_the_value_question(app, pilot)
         await type_text(app, pilot, "no idea really")
         await settle(app, pilot, until=lambda a: a.repair.phase in ("done", "explain") and not a.repair.planning)
         chosen = s.active[0].constraint.value("angle")
