@@ -228,8 +228,7 @@ class Domain:
             # one leaf per unordered pair: the tree keeps the arguments in the domain's value
             # order, so "max_distance(sponge, table, d)" is its leaf "max_distance(table, sponge, d)"
             # (written the other way, an intended fix matched no leaf and was never found)
-            index = {v: i for i, v in enumerate(self.values)}
-            ordered = tuple(sorted(args, key=index.__getitem__))
+            ordered = tuple(sorted(args, key=self.value_order()))
             same = self._variant(name, ordered)
             if same is not None and same.symmetric:
                 fn, args = same, ordered
@@ -239,6 +238,11 @@ class Domain:
         if not names:
             raise ValueError(f"'{name}' is not a constraint function of the domain")
         raise ValueError(f"'{spec}' matches no variant of {name}: {', '.join(names)}")
+
+    def value_order(self):
+        """Sort key of values in domain order (the order a person wrote them), not alphabetically."""
+        index = {name: i for i, name in enumerate(self.values)}
+        return lambda name: index[name]
 
     def _variant(self, name: str, args: tuple[str, ...]) -> ConstraintFunction | None:
         types = tuple(self.values[a].type for a in args)

@@ -159,7 +159,7 @@ class ParsecTree:
             prev_level.append(node)
 
         max_args = max((len(fn.params) for fn in domain.functions), default=0)
-        order = _order(domain)
+        order = domain.value_order()
         type_node = {n.params[0]: n for n in prev_level}
         for i in range(1, max_args + 1):  # lines 14-27
             combos: dict[frozenset[str], Node] = {}
@@ -233,8 +233,3 @@ class DomainTooLarge(ParsecError, ValueError):
             "domain's functions). Leave out the values no scene of this domain uses, or split it "
             "into one domain per kind of task.")
 
-
-def _order(domain: Domain):
-    """Sort values in domain order (the order a person wrote them), not alphabetically."""
-    index = {name: i for i, name in enumerate(domain.values)}
-    return lambda name: index[name]

@@ -101,23 +101,6 @@ def eval_planner(scenario, grounding: bool):
     return cache
 
 
-def failed_plan_grounding(scenario, tree=None, scorer=None):
-    """The product's evidence for a first dialogue, as a repair session gives it: the
-    scenario's skill planned once with no added constraint (the run that failed) and the
-    feasibility check; None when the scenario has no skill or the planner gives no
-    trajectory. Imports Drake, so only on request."""
-    if not has_planning(scenario):
-        return None
-    from parsec_tui.planning.scenario_planner import ScenarioPlanner
-    from parsec_tui.session.repair import RepairSession
-
-    # live_previews off: nobody reads the questions' previews here, so none is re-planned
-    session = RepairSession(ScenarioPlanner.from_scenario(scenario), scenario, feasibility=True,
-                            live_previews=False, tree=tree, scorer=scorer)
-    session.start()
-    return session.evidence()
-
-
 def without_feasibility(scenario_paths: Sequence[str]) -> list[str]:
     """Scenarios whose feasibility check is not cached yet (the first grounded run plans
     every candidate once: 20-60 s per scenario)."""

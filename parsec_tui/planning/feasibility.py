@@ -359,6 +359,10 @@ def run_check(scenario, jobs: int = 2, problem=None, baseline=None, progress=Non
                 process.terminate()
             process.join(timeout=5)
             conn.close()
+        # a check that stopped plans nothing now: its last word would keep the TUI's helper
+        # off those candidates in the next session
+        with contextlib.suppress(OSError):
+            planning_path(scenario, "check").unlink(missing_ok=True)
 
 
 def _ordered(table: dict, order: list[str]) -> dict:

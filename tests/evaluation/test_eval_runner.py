@@ -182,7 +182,6 @@ def test_eval_plans_nothing_when_no_chosen_method_reads_the_failed_plan(corpus, 
     def no_planning(*args, **kwargs):
         raise AssertionError("planned for methods that do not read the plan")
 
-    monkeypatch.setattr(runner, "failed_plan_grounding", no_planning)
     monkeypatch.setattr(ScenarioPlanner, "from_scenario", no_planning)  # the rounds' planner too
     monkeypatch.setattr(feasibility, "feasibility_for", no_planning)
     common = ["eval", "handoff", "--explanations", str(corpus), "--trials", "2", "--jobs", "1",

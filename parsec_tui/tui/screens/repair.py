@@ -114,6 +114,7 @@ class RepairScreen(Screen[None]):
         warm-up the first question should not wait for)."""
         super().__init__()
         self.after_first_turn = after_first_turn
+        self._warm_up_timed = False
         self.scenario_path = Path(scenario_path)
         self.method = method
         self.seed = seed
@@ -552,9 +553,10 @@ class RepairScreen(Screen[None]):
     def on_turned(self, message: Turned) -> None:
         if self.session is None or self.scenario is None or self.late(message):
             return
-        if self.after_first_turn is not None:
+        if self.after_first_turn is not None and not self._warm_up_timed:
             # while the person reads the first turn, not at once: the warm-up's imports hold the
-            # GIL for about a second, and drawing that very turn waited for them
+            # GIL for about a second, and drawing that very turn waited for them (one timer)
+            self._warm_up_timed = True
             self.set_timer(WARM_UP_AFTER_S, self._warm_up)
         self.show_notices()
         turn = message.turn

@@ -4,6 +4,8 @@ eig-multi's further clauses and by the evidence, for a value that only describes
 
 from __future__ import annotations
 
+from functools import lru_cache
+
 from parsec_tui.core.text import words
 
 
@@ -38,6 +40,7 @@ def is_request(text: str, wordnet=None) -> bool:
     return _base_form_verb(wordnet, rest[0])
 
 
+@lru_cache(maxsize=4096)  # asked of every quantity's clause in every evidence_from
 def _base_form_verb(wordnet, word: str) -> bool:
     try:
         if not wordnet.synsets(word, "v") or wordnet.morphy(word, "v") != word:

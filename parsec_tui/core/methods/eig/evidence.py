@@ -312,16 +312,12 @@ def locator_positions(tokens: Sequence[str], wordnet=None) -> frozenset[int]:
 
 
 @lru_cache(maxsize=4096)
-def _verb_form_cached(wordnet, token: str) -> bool:
+def _verb_form(wordnet, token: str) -> bool:
     try:
         base = wordnet.morphy(token, "v")
     except Exception:  # noqa: BLE001 - no WordNet answer: not a verb form
         return False
     return base is not None and base != token
-
-
-def _verb_form(wordnet, token: str) -> bool:
-    return _verb_form_cached(wordnet, token)
 
 
 def complaint_positions(text: str) -> frozenset[int]:
@@ -432,7 +428,7 @@ def evidence_from(state: DialogueState, text: str, scores: ElementScores | None 
     values: dict[str, float] = {}
     positions: dict[str, int] = {}
     circumstance = circumstance_positions(text) | locator_positions(
-        words(text), state.scorer.wn if state.scorer is not None else None)
+        tokens, state.scorer.wn if state.scorer is not None else None)
     addressed = vocative_position(text)
     # a phrase that scored an element ("drinking glass", "keep clear") spans these tokens
     spans = {" ".join(p): (a, b) for a, b, p in state.scorer.find_phrases(tokens)} \
@@ -517,7 +513,7 @@ def described_quantities(text: str, quantities: Sequence[Quantity], wordnet=None
 
 
 @lru_cache(maxsize=4096)
-def _past_form_cached(wordnet, token: str) -> bool:
+def _past_form(wordnet, token: str) -> bool:
     if token in PAST_AUXILIARIES:
         return True
     if token.endswith(("s", "ing")):
@@ -530,9 +526,6 @@ def _past_form_cached(wordnet, token: str) -> bool:
     except Exception:  # noqa: BLE001 - no WordNet answer: not a past form
         return False
 
-
-def _past_form(wordnet, token: str) -> bool:
-    return _past_form_cached(wordnet, token)
 
 
 def _after_measures(state: DialogueState, text: str, tokens: Sequence[str], quantities) -> frozenset[int]:
