@@ -175,7 +175,6 @@ def test_eval_plans_nothing_when_no_chosen_method_reads_the_failed_plan(corpus, 
     """The paper's methods as written never read the failed plan: with the default --grounding plan,
     eval neither plans the skill nor runs the feasibility check, and the numbers are those
     of --grounding none."""
-    from parsec_tui.evaluation import runner
     from parsec_tui.planning import feasibility
     from parsec_tui.planning.scenario_planner import ScenarioPlanner
 
