@@ -34,9 +34,7 @@ def names_other_thing(text: str, constraint: Constraint, domain, scorer) -> bool
     """Does ``text`` name a thing (exactly) that is none of ``constraint``'s arguments,
     nor a part or the whole of one, or a kind of thing none of them is? ("30 cm from the
     child", "be more careful with people" about the cup's tilt: a new wish.)"""
-    args = set(constraint.args)
-    related = args | {v.part_of for a in args if (v := domain.values.get(a)) is not None and v.part_of}
-    related |= {name for name, v in domain.values.items() if v.part_of in args}
+    related = domain.related_things(constraint.args)
     kinds = set(constraint.function.params)
     for element, v in scorer.score(text).values.items():
         kind = domain.types.get(element)

@@ -78,6 +78,11 @@ class ConstraintFunction:
     render_template: str
     followup: str | None = None
     symmetric: bool = False
+    # Its quantity is the motion of one argument's reference point (top speed), not that
+    # thing's shape or place: on points the motion carries rigidly together (a held thing
+    # and the hand holding it) it is one quantity, up to the hand's turn over the few
+    # centimetres between them, so one fix (core.grounding.one_fix).
+    point_motion: bool = False
     exact: frozenset[str] = frozenset()
     similar: tuple[str, ...] = ()
 
@@ -238,6 +243,19 @@ class Domain:
         if not names:
             raise ValueError(f"'{name}' is not a constraint function of the domain")
         raise ValueError(f"'{spec}' matches no variant of {name}: {', '.join(names)}")
+
+    def related_things(self, names) -> set[str]:
+        """``names``, their parts and their wholes (one level of parts: alex, alex_head,
+        alex_hands; the arm and its gripper): what a mention of one of them is about. A
+        name the domain does not hold stays itself."""
+        names = set(names)
+        out = set(names)
+        for name, value in self.values.items():
+            if value.part_of in names:
+                out.add(name)
+            if name in names and value.part_of:
+                out.add(value.part_of)
+        return out
 
     def value_order(self):
         """Sort key of values in domain order (the order a person wrote them), not alphabetically."""
@@ -424,8 +442,8 @@ def domain_from_doc(doc: Doc, prefix: str = "", families: tuple[str, ...] | None
         where = at(f"functions[{i}]")
         if not isinstance(f, dict):
             raise doc.error(where, "expected a mapping with name, params, question, render")
-        _check_keys(doc, where, f, {"name", "params", "symmetric", "question", "followup", "render",
-                                    "exact", "similar"})
+        _check_keys(doc, where, f, {"name", "params", "symmetric", "point_motion", "question", "followup",
+                                    "render", "exact", "similar"})
         name = _text(doc, where, f, "name")
         if families is not None and name not in families:
             raise doc.error(f"{where}.name", f"the planner has no predicate '{name}'; the families it can "
@@ -449,6 +467,7 @@ def domain_from_doc(doc: Doc, prefix: str = "", families: tuple[str, ...] | None
             render_template=_template(doc, f"{where}.render", _text(doc, where, f, "render"), arity),
             followup=_template(doc, f"{where}.followup", followup, arity) if followup else None,
             symmetric=_flag(doc, f"{where}.symmetric", f.get("symmetric", False)),
+            point_motion=_flag(doc, f"{where}.point_motion", f.get("point_motion", False)),
             exact=_words(doc, f"{where}.exact", f.get("exact")),
             similar=_similar(doc, f"{where}.similar", f.get("similar")),
         )

@@ -127,13 +127,6 @@ class CheckedAlone:
         return optional_feasible(self._check, constraint)
 
 
-# The predicate families whose quantity is the motion of one argument's reference point
-# (its top speed), not its shape or place: on points the motion carries rigidly together
-# (a held thing and the hand holding it) they constrain one quantity, up to the hand's
-# turn over the few centimetres between the points.
-POINT_MOTION_FAMILIES = frozenset({"max_speed"})
-
-
 def carried_with(grounding: Grounding | None, value: str) -> frozenset[str]:
     """Optional ``grounding.carried_with(value)``: the values the motion carries rigidly
     with ``value`` (the scene's held thing and the hand holding it); empty when unknown."""
@@ -149,12 +142,12 @@ def carried_with(grounding: Grounding | None, value: str) -> frozenset[str]:
 
 def one_fix(grounding: Grounding | None, domain: Domain, a: Constraint, b: Constraint) -> bool:
     """Are ``a`` and ``b`` one fix: the same constraint, or the same point-motion predicate
-    with each argument carried rigidly with the other's ("move the bottle more slowly" and
+    (``ConstraintFunction.point_motion``, declared in the domain file) with each argument carried rigidly with the other's ("move the bottle more slowly" and
     "the arm more slowly" while the hand holds the bottle)? The equivalence comes from the
     scene (what the robot holds, what is welded to what), never from the values' names."""
     if a.key == b.key:
         return True
-    if a.function.name != b.function.name or a.function.name not in POINT_MOTION_FAMILIES:
+    if a.function.name != b.function.name or not (a.function.point_motion and b.function.point_motion):
         return False
     lifted_a, lifted_b = a.lifted_types(domain), b.lifted_types(domain)
     if lifted_a != lifted_b:
@@ -173,7 +166,7 @@ def fix_classes(grounding: Grounding | None, domain: Domain, constraints: list[C
         return out
     firsts: list[int] = []
     for j, c in enumerate(constraints):
-        if c.function.name not in POINT_MOTION_FAMILIES:
+        if not c.function.point_motion:
             continue
         rep = next((k for k in firsts if one_fix(grounding, domain, constraints[k], c)), None)
         if rep is None:

@@ -23,6 +23,9 @@
 #              min_distance, max_distance, max_speed)
 #   params:    parameter types, in the predicate's argument order
 #   symmetric: true when f(a, b, ...) means the same as f(b, a, ...)
+#   point_motion: true when what it bounds is the motion of its one thing's reference point
+#              (a top speed), not the thing's shape or place: on things the motion carries
+#              rigidly together (the held thing, the hand holding it) it is one fix
 #   question:  the yes/no question for the leaf, {0}, {1}, ... are the arguments; {action} is
 #              the scenario's name for its main motion ("the pour": skill.action_name, or
 #              one derived from skill.kind)
@@ -593,6 +596,7 @@ functions:
     params: [objects, speed]
     question: Should I move {0} more slowly?
     followup: How fast may {0} move, at most?
+    point_motion: true
     render: move {0} no faster than {1}
     exact: [slow, slower, slowly, fast, speed, quick, gently, careful]
     similar: [slow.a.01, speed.n.01, fast.a.01]
@@ -600,6 +604,7 @@ functions:
     params: [robots, speed]
     question: Should {0} move more slowly?
     followup: How fast may {0} move, at most?
+    point_motion: true
     render: move {0} no faster than {1}
     exact: [slow, slower, slowly, fast, speed, quick, gently, careful]
     similar: [slow.a.01, speed.n.01, fast.a.01]

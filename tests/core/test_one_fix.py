@@ -5,9 +5,12 @@ eval finds them. The equivalence comes from the grounding (the scene), never fro
 
 Sentences here are written for the tests, not taken from any corpus."""
 
+from pathlib import Path
+
 import pytest
 
 from parsec_tui.core.dialogue import Dialogue
+from parsec_tui.core.domain import load_domain
 from parsec_tui.core.grounding import fix_classes, one_fix, same_fix
 from parsec_tui.core.simulated_user import SimulatedUser
 
@@ -155,3 +158,27 @@ def test_a_class_weighs_as_its_likeliest_member_not_as_their_sum(kitchen):
     assert np.allclose(np.diff(out[members]), np.diff(prior[members]))  # shared in proportion
     others = np.setdiff1d(np.arange(len(prior)), members)
     assert (out[others] == prior[others]).all()
+
+
+def test_which_predicates_are_point_motion_is_the_domain_file_s_word(kitchen, tmp_path):
+    """``point_motion`` is declared beside ``symmetric`` in the domain file: without it, top
+    speed on the held cup and on the hand are two fixes; on another predicate it makes one."""
+    domain, _, _ = kitchen
+    assert [fn.variant for fn in domain.functions if fn.point_motion] == [
+        "max_speed(objects, speed)", "max_speed(robots, speed)"]
+    text = (Path(domain.path)).read_text()
+    undeclared = tmp_path / "undeclared.yaml"
+    undeclared.write_text(text.replace("    point_motion: true\n", ""))
+    plain = load_domain(undeclared)
+    assert not one_fix(CarriedCup(), plain, _speed(plain, "cup"), _speed(plain, "arm"))
+    assert fix_classes(CarriedCup(), plain, [_speed(plain, p) for p in ("arm", "cup")]) == [0, 1]
+    upright = "  - name: upright\n    params: [objects, angle]\n"
+    assert text.count(upright) == 1
+    declared = tmp_path / "declared.yaml"
+    declared.write_text(text.replace(upright, upright + "    point_motion: true\n"))
+    tilted = load_domain(declared)
+    tilt = [tilted.constraint(f"upright({p}, angle)") for p in ("cup", "bottle")]
+    hand = CarriedCup()
+    hand.carried_with = lambda value: frozenset({"cup", "bottle"})
+    assert one_fix(hand, tilted, *tilt) and not one_fix(hand, plain, *[
+        plain.constraint(f"upright({p}, angle)") for p in ("cup", "bottle")])

@@ -305,8 +305,7 @@ def _about(domain, constraint: Constraint, things: set[str], said: set[str] | No
     refers back to them ("you came down over it": "you" is the robot every motion is done
     by, "it" the thing found); one that names no thing and refers to none ("... and came
     way too close") is not known to be about them."""
-    related = set(things) | {v.part_of for a in things if (v := domain.values.get(a)) is not None and v.part_of}
-    related |= {name for name, v in domain.values.items() if v.part_of in things}
+    related = domain.related_things(things)
     discrete = [a for a, t in zip(constraint.args, constraint.function.params) if not domain.types[t].lifted]
     if said is not None:
         discrete = [a for a in discrete if a in said]

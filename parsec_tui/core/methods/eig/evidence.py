@@ -14,7 +14,7 @@ from parsec_tui.core.feedback import ElementScores, FeedbackScorer
 from parsec_tui.core.methods.eig.clauses import is_request
 from parsec_tui.core.quantities import Quantity, find_quantities
 from parsec_tui.core.state import DialogueState
-from parsec_tui.core.text import PERSONAL_PRONOUNS, POSSESSIVES, STOP_WORDS, expand_contractions, words
+from parsec_tui.core.text import DETERMINERS, PERSONAL_PRONOUNS, POSSESSIVES, STOP_WORDS, expand_contractions, words
 
 PRONOUN_WEIGHT, MODIFIER_WEIGHT = 0.8, 0.3  # a pronoun is a weaker mention; "my coffee" a modifier
 
@@ -112,16 +112,8 @@ def explained_by(state: DialogueState, text: str, ev: Evidence, in_force: Sequen
 
 def _own_things(domain, constraint: Constraint) -> list[set[str]]:
     """Per thing ``constraint`` relates: the thing, its parts and its whole."""
-    out = []
-    for a, t in zip(constraint.args, constraint.function.params):
-        if domain.types[t].lifted:
-            continue
-        own = {a} | {name for name, v in domain.values.items() if v.part_of == a}
-        value = domain.values.get(a)
-        if value is not None and value.part_of:
-            own.add(value.part_of)
-        out.append(own)
-    return out
+    return [domain.related_things({a}) for a, t in zip(constraint.args, constraint.function.params)
+            if not domain.types[t].lifted]
 
 
 def _pairing_words(domain, constraint: Constraint, ev: Evidence):
@@ -156,8 +148,8 @@ def _explains(domain, constraint: Constraint, ev: Evidence) -> bool:
     level": upright, and below by the same word; "20 degrees": the angle, and below by
     "degrees") is not named besides it."""
     own = {a for a, t in zip(constraint.args, constraint.function.params) if not domain.types[t].lifted}
-    own |= {v.part_of for a in list(own) if (v := domain.values.get(a)) is not None and v.part_of}
-    own |= {name for name, v in domain.values.items() if v.part_of in own}
+    # twice: a part's whole's other parts count too (the hands' Alex's head)
+    own = domain.related_things(domain.related_things(own))
     own |= {t for t in constraint.function.params if not domain.types[t].lifted}
     own_lifted = set(constraint.lifted_types(domain))
     things, lifted = set(), {q.lifted_type for q in ev.quantities}
@@ -277,8 +269,6 @@ def circumstance_positions(text: str) -> frozenset[int]:
 # Prepositions a noun phrase follows when it is a relation's other thing ("away from the child
 # standing by the table", "hand it to the person sitting there"): English's closed class.
 LOCATOR_AFTER = frozenset({"from", "to", "toward", "towards", "near", "past", "by", "beside", "with", "of"})
-DETERMINERS = frozenset({"the", "a", "an", "that", "this", "those", "these", "my", "your", "his", "her", "our",
-                         "their"})
 LOCATOR_REACH = 4  # "from [the little one] standing", "to [that tall guy] sitting"
 
 
