@@ -320,7 +320,13 @@ def parse_answer(text: str, question: Question | None = None) -> Answer:
         raise AnswerError(
             f"I need {_noun(lifted)}: say it like {spoken_example(lifted)}, or 'not sure'.")
 
-    # yes/no question. A value for the proposal's own lifted parameter ("20 degrees",
+    # yes/no question. A bare 1 or 0 is the answer as a truth value, the first button
+    # (Yes) or false, never a value in the shown unit: nobody asks a speed of 1 cm/s by
+    # typing "1" at "Should the arm move more slowly?" (a unit makes it a value: "1 cm/s").
+    truth = BARE_TRUTH.fullmatch(raw)
+    if truth:
+        return _make("yes" if truth.group(1) == "1" else "no", raw)
+    # A value for the proposal's own lifted parameter ("20 degrees",
     # "yes, but 40 cm", "a bit farther", "30 cm is enough") confirms it with that value;
     # the dialogue turns it into a correction when it also names something else.
     said = polarity(raw)
@@ -338,6 +344,8 @@ def parse_answer(text: str, question: Question | None = None) -> Answer:
         f"I didn't catch a yes or a no in \"{quoted(raw)}\". Please answer yes, no or not sure, "
         "or say what you meant, like \"no, the bowl\".")
 
+
+BARE_TRUTH = re.compile(r"\s*([01])\s*[.!]?\s*")
 
 _ORDINALS = {"one": 1, "first": 1, "1st": 1, "two": 2, "second": 2, "2nd": 2, "three": 3, "third": 3, "3rd": 3,
              "four": 4, "fourth": 4, "4th": 4, "five": 5, "fifth": 5, "5th": 5}
@@ -409,13 +417,20 @@ def unsure_value(question, step: float = PLAIN_STEP, text: str = "not sure") -> 
     measured, bound = _question_attr(question, "measured"), _question_attr(question, "bound")
     unit = SI_UNITS[lifted]
     chosen = default_value(lifted, measured, bound, step, text)
+    low, high = THRESHOLD_RANGE[lifted]
     if chosen is not None:
         way = "more" if bound == "min" else "less"
-        note = (f"I will use {format_quantity(unit, chosen.value)}, {'a little ' if step < PLAIN_STEP else ''}"
+        value, beyond = chosen.value, ""
+        if step == PLAIN_STEP and not low <= value <= high:
+            # "not sure" leaves the limit to the robot: one people plausibly ask for (the
+            # prior's range, where the feasibility check checks an unknown limit), not the
+            # failed run's 1.5 m/s less a third, 1 m/s, which is no slowing anyone asks for
+            value = display_round(lifted, min(max(value, low), high))
+            beyond = f" (the {'smallest' if value == low else 'largest'} limit people usually ask for)"
+        note = (f"I will use {format_quantity(unit, value)}{beyond}, {'a little ' if step < PLAIN_STEP else ''}"
                 f"{way} than the {format_quantity(unit, measured)} the failed run measured; "
                 "say another value to change it.")
-        return Answer("value", chosen.value, text, note=note)
-    low, high = THRESHOLD_RANGE[lifted]
+        return Answer("value", value, text, note=note)
     middle = display_round(lifted, math.sqrt(low * high))
     note = (f"I will use {format_quantity(unit, middle)}, a middle value for {_noun(lifted)} limit; "
             "say another value to change it.")

@@ -177,3 +177,32 @@ def test_not_sure_without_a_measurement_gets_a_middle_value_said_as_such(kitchen
 def test_a_fraction_of_a_unit_is_a_value_a_fraction_of_that_a_multiple(text, value, how):
     change = read_value_change(text, "distance", current=0.4)
     assert change is not None and change.how == how and change.value == pytest.approx(value, abs=1e-4)
+
+
+@pytest.mark.parametrize("measured, reply, value, note", [
+    # bottle_to_sam's failed run: 1.51 m/s; 1.51 / 1.5 = 1.0 m/s is no limit anyone asks for
+    (1.51, "not sure", 0.5, "largest limit people usually ask for"),
+    (0.3, "not sure", 0.2, "less than the 30 cm/s"),  # inside the range: as before
+    (1.51, "just a little", 1.21, "a little less than the 1.51 m/s"),  # a degree says how much
+])
+def test_not_sure_to_a_speed_leaves_a_limit_people_ask_for(kitchen, measured, reply, value, note):
+    domain, tree, _ = kitchen
+    q = proposal(domain, tree, "max_speed(arm, speed)")
+    q = Question(VALUE, "How fast?", q.node, proposed=q.proposed, lifted_type="speed", unit="m/s",
+                 measured=measured, bound="max")
+    answer = parse_answer(reply, q)
+    assert answer.kind == "value" and answer.value == pytest.approx(value, abs=0.006)
+    assert note in answer.note
+
+
+@pytest.mark.parametrize("reply, kind, value", [
+    ("1", "yes", None), ("1.", "yes", None), (" 0 ", "no", None),
+    ("1 cm/s", "value", 0.01), ("10", "value", 0.10),  # a unit, or another number: a value as before
+])
+def test_a_bare_one_at_a_yes_no_question_is_yes(kitchen, reply, kind, value):
+    domain, tree, _ = kitchen
+    q = proposal(domain, tree, "max_speed(arm, speed)")
+    answer = parse_answer(reply, q)
+    assert answer.kind == kind
+    if value is not None:
+        assert answer.value == pytest.approx(value)
