@@ -48,7 +48,8 @@ def run(args: argparse.Namespace) -> int:
     say(f"intent: {intent.summary}")
     for check in intent.checks:
         say(f"  - {_check_words(check, scenario.domain)}")
-    record: dict = {"scenario": scenario.name, "path": str(scenario.path), "ready": False, "problems": []}
+    record: dict = {"scenario": scenario.name, "path": str(scenario.path), "ready": False, "problems": [],
+                    "warnings": []}
 
     baseline = problem.plan([])
     record["baseline"] = baseline.to_json()
@@ -56,6 +57,17 @@ def run(args: argparse.Namespace) -> int:
         record["problems"].append(f"the trained skill cannot be planned: {baseline.fault}")
         return _finish(args, record, say)
     say(f"trained skill: {describe_metrics(baseline.metrics, baseline.metric_views)}")
+    aside = _aside_measures(problem, scenario, baseline)
+    record["also_measured"] = {key: value for key, (_, value) in aside.items()}
+    if aside:
+        say("  also measured (no check judges these): "
+            + ", ".join(_aside_words(problem, c, value) for c, value in aside.values()))
+    for key, (constraint, value) in aside.items():
+        if value < 0 and key.startswith("min_distance") and not any(key == c.constraint.key for c in intent.checks
+                                                                      if c.predicate):
+            record["warnings"].append(f"{_aside_words(problem, constraint, value)}: the trained motion passes through it (a thing in the arm's way "
+                                      "would be knocked over, a fault no check judges); move it out of the way, "
+                                      "or make avoiding it part of the intent")
     if not baseline.solver_success:
         # what `run` and the TUI refuse before any dialogue (session.repair goal_unreachable): no
         # constraint a person adds can repair a skill the solver cannot do alone, so the
@@ -89,6 +101,11 @@ def run(args: argparse.Namespace) -> int:
         if fix.success:
             say(f"intended fix ({names}): repairs it: "
                 f"{describe_metrics(fix.metrics, fix.metric_views, before=baseline.metrics)}")
+            after = _aside_measures(problem, scenario, fix, keys=list(aside))
+            changed = [_aside_words(problem, c, after[k][1], was=was) for k, (c, was) in aside.items()
+                       if k in after and problem.model(c).format(after[k][1]) != problem.model(c).format(was)]
+            if changed:
+                say("  also changed: " + ", ".join(changed))
             if len(scenario.intended) > 1:
                 _each_needed(problem, scenario, record, say)
         else:
@@ -128,6 +145,57 @@ def run(args: argparse.Namespace) -> int:
     return _finish(args, record, say)
 
 
+def _aside_measures(problem, scenario, plan, keys: list[str] | None = None) -> dict[str, tuple]:
+    """What an author needs to see a second fault they did not mean, beyond the intent's checks:
+    the held thing's top speed (a duration cost with no speed limit makes the arm rush) and how
+    close the arm passes to the scene's things, nearest first (where the arm's links sweep is
+    hard to guess; a thing placed in their way is hit). Constraint key -> (constraint,
+    value in SI); ``keys``: measure these (another plan's choice) instead of choosing."""
+    from parsec_tui.planning.grounding import PlanGrounding
+
+    if plan.trajectory is None:
+        return {}
+    domain, scene = scenario.domain, problem.spec.scene
+    if keys is None:
+        speeds = [f"max_speed({scene.held}, speed)"] if scene.held is not None else []
+        things = sorted(t for t in set(scene.objects) | set(scene.humans) if t != scene.held and t in domain.values)
+        distances = [f"min_distance(arm, {t}, distance)" for t in things]
+    else:
+        speeds, distances = [], keys
+    grounding = PlanGrounding(problem, plan, tabulate=False)
+    measured = {}
+    for key in speeds + distances:
+        try:
+            constraint = domain.constraint(key)
+            value = grounding.measured(constraint)
+        except (KeyError, ValueError):  # a domain without the predicate or the thing
+            continue
+        if value is not None:
+            measured[key] = (constraint, value)
+    if keys is None:
+        nearest = sorted((k for k in measured if k not in speeds), key=lambda k: measured[k][1])[:ASIDE_NEAREST]
+        measured = {k: measured[k] for k in speeds + nearest if k in measured}
+    return measured
+
+
+def _aside_words(problem, constraint, value: float, was: float | None = None) -> str:
+    """'top speed of the cup 97 cm/s', 'the robot arm passes 14 cm from the bowl', 'the robot
+    arm goes 5 cm into the vase'; with ``was``, the change: 'passes 14 cm -> 1 cm from'."""
+    first, second = (problem.label(a) for a in constraint.args[:2])
+    model = problem.model(constraint)
+    shown = model.format(abs(value))
+    if was is not None:
+        shown = f"{model.format(abs(was))}{' into it' if was < 0 <= value else ''} -> {shown}"
+    if constraint.function.name == "max_speed":
+        return f"top speed of {first} {shown}"
+    if value < 0:
+        return f"{first} goes {shown} into {second}"
+    return f"{first} passes {shown} from {second}"
+
+
+ASIDE_NEAREST = 4  # the things the arm passes nearest: enough to see what is in its way, few enough to read
+
+
 def _each_needed(problem, scenario, record: dict, say) -> None:
     """Two or more intended fixes mean as many faults: each must be needed, or the repair
     session stops once the others repaired the skill and eval's "found" (every intended
@@ -151,6 +219,8 @@ def _finish(args, record: dict, say) -> int:
     if args.json:
         print(json.dumps(record, indent=1))
     else:
+        for warning in record["warnings"]:
+            say(f"WARNING: {warning}")
         for problem in record["problems"]:
             say(f"NOT READY: {problem}")
         if record["ready"]:

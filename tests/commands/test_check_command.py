@@ -94,3 +94,31 @@ def test_an_intended_fix_the_others_make_needless_is_not_ready(tmp_path, capsys)
     out = capsys.readouterr().out
     assert rc == 1
     assert "NOT READY: the intended fix to keep the robot arm at least 30 cm from Alex's head is not needed" in out
+
+
+def test_check_shows_the_held_things_speed_and_what_the_arm_passes_nearest(capsys):
+    """A second fault nobody meant is visible: the held thing's top speed (a rush no metric
+    shows) and the arm's nearest things, with what the intended fix changed."""
+    rc = main(["check", "soup_low", "--no-fixes", "--json"])
+    record = json.loads(capsys.readouterr().out)
+    assert rc == 0
+    measured = record["also_measured"]
+    assert "max_speed(bowl, speed)" in measured and measured["max_speed(bowl, speed)"] > 0.3
+    distances = [k for k in measured if k.startswith("min_distance(arm, ")]
+    assert 1 <= len(distances) <= 4
+    assert [measured[k] for k in distances] == sorted(measured[k] for k in distances)
+    main(["check", "soup_low", "--no-fixes"])
+    out = capsys.readouterr().out
+    assert "also measured (no check judges these): top speed of the bowl" in out
+    assert "the robot arm passes" in out
+
+
+def test_a_thing_the_trained_arm_passes_through_is_a_warning_not_a_refusal(tmp_path, capsys):
+    """A vase standing where the forearm sweeps is knocked over by the trained motion: check
+    says so (WARNING, the thing named), and the scenario stays ready (it may be meant)."""
+    path = _copy(tmp_path, "under_shelf", "vase:   {model: vase.sdf,   position: [0.5, 0.62, 0.75]",
+                 "vase:   {model: vase.sdf,   position: [0.5, 0.5, 0.75]")
+    rc = main(["check", str(path), "--no-fixes"])
+    out = capsys.readouterr().out
+    assert rc == 0
+    assert "WARNING: the robot arm goes" in out and "into the vase" in out
