@@ -13,7 +13,7 @@ intended:
 example_explanation: Slow down when you hand the bottle to Sam, you came at him way too fast.
 
 # Planning sections; every field is documented in handoff.yaml. The held object is the
-# bottle (the skill fields still call the held thing "cup": its centre, its tilt).
+# bottle (the skill fields still call the held thing "cup": its origin, its tilt).
 scene:
   robot: sawyer.urdf
   held: {object: bottle, model: bottle.sdf}
@@ -38,7 +38,7 @@ scene:
 
 skill:
   kind: handoff
-  start: {cup: [0.65, 0.35, 0.85]}          # the bottle standing on the table (its centre)
+  start: {cup: [0.65, 0.35, 0.85]}          # the bottle's origin (its base, bottle.sdf): 10 cm over the table
   goal:                                     # into Sam's hands, right beside the robot
     cup: [0.35, -0.62, 1.0]
     tolerance: [0.04, 0.04, 0.04]
