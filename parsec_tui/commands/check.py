@@ -62,12 +62,14 @@ def run(args: argparse.Namespace) -> int:
     if aside:
         say("  also measured (no check judges these): "
             + ", ".join(_aside_words(problem, c, value) for c, value in aside.values()))
-    for key, (constraint, value) in aside.items():
-        if value < 0 and key.startswith("min_distance") and not any(key == c.constraint.key for c in intent.checks
-                                                                      if c.predicate):
-            record["warnings"].append(f"{_aside_words(problem, constraint, value)}: the trained motion passes through it (a thing in the arm's way "
-                                      "would be knocked over, a fault no check judges); move it out of the way, "
-                                      "or make avoiding it part of the intent")
+    # a thing the intent names is what the scenario is about (over_laptop's arm dips into the
+    # laptop the cup must keep away from); any other thing the arm passes through is knocked over
+    about = {a for c in intent.checks if c.predicate for a in c.constraint.args}
+    for constraint, value in aside.values():
+        if value < 0 and constraint.function.name == "min_distance" and constraint.args[1] not in about:
+            record["warnings"].append(f"{_aside_words(problem, constraint, value)}: the trained motion passes "
+                                      "through it (a thing in the arm's way would be knocked over, a fault no "
+                                      "check judges); move it out of the way, or make avoiding it part of the intent")
     if not baseline.solver_success:
         # what `run` and the TUI refuse before any dialogue (session.repair goal_unreachable): no
         # constraint a person adds can repair a skill the solver cannot do alone, so the
@@ -180,17 +182,21 @@ def _aside_measures(problem, scenario, plan, keys: list[str] | None = None) -> d
 
 def _aside_words(problem, constraint, value: float, was: float | None = None) -> str:
     """'top speed of the cup 97 cm/s', 'the robot arm passes 14 cm from the bowl', 'the robot
-    arm goes 5 cm into the vase'; with ``was``, the change: 'passes 14 cm -> 1 cm from'."""
+    arm goes 5 cm into the vase'; with ``was``, the change from it: 'the robot arm passes 14 cm
+    from the bowl -> 1 cm', 'the robot arm goes 1 cm into the laptop -> passes 12 cm from it'."""
     first, second = (problem.label(a) for a in constraint.args[:2])
-    model = problem.model(constraint)
-    shown = model.format(abs(value))
+    shown = problem.model(constraint).format
     if was is not None:
-        shown = f"{model.format(abs(was))}{' into it' if was < 0 <= value else ''} -> {shown}"
+        if constraint.function.name == "max_speed" or (was < 0) == (value < 0):
+            after = shown(abs(value))
+        else:
+            after = f"goes {shown(-value)} into it" if value < 0 else f"passes {shown(value)} from it"
+        return f"{_aside_words(problem, constraint, was)} -> {after}"
     if constraint.function.name == "max_speed":
-        return f"top speed of {first} {shown}"
+        return f"top speed of {first} {shown(value)}"
     if value < 0:
-        return f"{first} goes {shown} into {second}"
-    return f"{first} passes {shown} from {second}"
+        return f"{first} goes {shown(-value)} into {second}"
+    return f"{first} passes {shown(value)} from {second}"
 
 
 ASIDE_NEAREST = 4  # the things the arm passes nearest: enough to see what is in its way, few enough to read

@@ -122,3 +122,12 @@ def test_a_thing_the_trained_arm_passes_through_is_a_warning_not_a_refusal(tmp_p
     out = capsys.readouterr().out
     assert rc == 0
     assert "WARNING: the robot arm goes" in out and "into the vase" in out
+
+
+def test_a_thing_the_intent_names_is_no_warning_when_the_arm_touches_it(capsys):
+    """over_laptop's arm dips into the laptop its cup must keep away from: that is the fault
+    the scenario is about, not a thing knocked over by accident."""
+    rc = main(["check", "over_laptop", "--no-fixes", "--json"])
+    record = json.loads(capsys.readouterr().out)
+    assert rc == 0 and record["also_measured"]["min_distance(arm, laptop, distance)"] < 0
+    assert not [w for w in record["warnings"] if "laptop" in w]
