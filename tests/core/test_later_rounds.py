@@ -31,19 +31,34 @@ def test_the_words_of_a_fix_in_force_are_explained_by_it(kitchen):
     ev = evidence_from(state, text, state.scores, {})
     upright = domain.constraint("upright(cup, angle)")
     assert ev.values.get("cup", 0) >= 0.99 and ev.values.get("alex_head", 0) >= 0.99
-    heard_again = explained_by(state, text, ev, [upright])
+    heard_again = explained_by(state, text, [upright], {}, scores=state.scores)
     assert heard_again.values.get("cup", 0) == 0 and heard_again.values.get("angle", 0) == 0
     assert all(v == 0 for (v, _), fn in zip(heard_again.function_scores, domain.functions) if fn.name == "upright")
     assert heard_again.values["alex_head"] == ev.values["alex_head"]  # the other fault keeps its words
     assert heard_again.text == text
-    assert explained_by(state, text, ev, []) is ev  # a first round hears everything
+    assert explained_by(state, text, [], {}, scores=state.scores) == ev  # a first round hears everything
+
+
+def test_each_clause_is_read_once_when_a_fix_is_in_force(kitchen, monkeypatch):
+    """Later rounds read a clause's evidence once (it was read two or three times) and
+    the text's once, as heard."""
+    from parsec_tui.core.methods.eig import evidence
+    domain, tree, scorer = kitchen
+    text = "You tipped the mug, and came way too close to Alex's face; don't do that."
+    state = DialogueState(tree, scorer.score(text), 0, (), None, scorer, None)
+    read = []
+    real = evidence.evidence_from
+    monkeypatch.setattr(evidence, "evidence_from", lambda state, t, *a, **k: read.append(t) or real(state, t, *a, **k))
+    heard = evidence.explained_by(state, text, [domain.constraint("upright(cup, angle)")], {}, scores=state.scores)
+    assert len(read) == 4 and len(set(read)) == 4  # three clauses, then the text as heard
+    assert heard.text == text and heard.values.get("cup", 0) == 0
 
 
 def _heard_again(kitchen, text, in_force):
     domain, tree, scorer = kitchen
     state = DialogueState(tree, scorer.score(text), 0, (), None, scorer, None)
     ev = evidence_from(state, text, state.scores, {})
-    return ev, explained_by(state, text, ev, [tree.by_key[k].constraint for k in in_force])
+    return ev, explained_by(state, text, [tree.by_key[k].constraint for k in in_force], {}, scores=state.scores)
 
 
 def _names(domain, ev, family):

@@ -74,7 +74,7 @@ import numpy as np
 
 from parsec_tui.core.domain import Constraint, Domain
 from parsec_tui.core.methods.base import QueryMethod, Run
-from parsec_tui.core.methods.eig.evidence import Evidence, evidence_from, explained_by
+from parsec_tui.core.methods.eig.evidence import Evidence, explained_by
 from parsec_tui.core.grounding import fix_classes
 from parsec_tui.core.methods.eig.model import LeafModel, grounding_log_likelihood, leaf_log_likelihood, \
     one_fix_prior, sensible_instance_prior, with_fixes
@@ -112,8 +112,7 @@ class _PosteriorMethod(QueryMethod):
         learned = state.lexicon.learned(state.domain) if state.lexicon is not None else {}
         # a later round (constraints in force): what is in force explains the words that named it
         in_force = [state.tree.by_key[k].constraint for k in sorted(state.excluded) if k in state.tree.by_key]
-        ev = explained_by(state, explanation, evidence_from(state, explanation, state.scores, learned), in_force,
-                          learned)
+        ev = explained_by(state, explanation, in_force, learned, scores=state.scores)
 
         def values_for(constraint: Constraint):
             return value_from_sentence(state, ev, constraint)
@@ -143,7 +142,7 @@ class _PosteriorMethod(QueryMethod):
         if self.multi:
             clauses = []
             for clause in further_clauses(explanation):
-                clause_ev = explained_by(state, clause, evidence_from(state, clause, None, learned), in_force, learned)
+                clause_ev = explained_by(state, clause, in_force, learned)
                 if in_force and not _says_anything(clause_ev):
                     continue  # the clause named a fix in force and nothing more: it is heard
                 clauses.append((clause_ev, leaf_log_likelihood(model, state.domain, clause_ev)))

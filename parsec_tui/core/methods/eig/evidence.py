@@ -46,9 +46,11 @@ class Evidence:
 EXPLAINED_CLAUSE_BREAK = re.compile(r"[,;:.!?\u2013\u2014]|\s-\s|\b(?:and|but|so|then|also|plus)\b", re.I)
 
 
-def explained_by(state: DialogueState, text: str, ev: Evidence, in_force: Sequence[Constraint],
-                 learned: dict[str, dict[str, float]] | None = None) -> Evidence:
-    """``ev``, the evidence of ``text``, heard again once a fix is in force: a person explains
+def explained_by(state: DialogueState, text: str, in_force: Sequence[Constraint],
+                 learned: dict[str, dict[str, float]] | None = None,
+                 scores: ElementScores | None = None) -> Evidence:
+    """The evidence of ``text`` (``evidence_from(state, text, scores, learned)``) heard again
+    once a fix is in force: a person explains
     again because something still goes wrong, and the words that named a constraint in force
     are explained by it, so they speak for no other leaf. Which words those are is read per
     clause (``EXPLAINED_CLAUSE_BREAK``):
@@ -62,9 +64,12 @@ def explained_by(state: DialogueState, text: str, ev: Evidence, in_force: Sequen
       words, the words of that pairing are explained, the others kept;
     * every other clause keeps all its words, those of the fix's kind too: "now keep 10 cm
       from the vase" with a distance from the laptop in force names another distance, and
-      "keep the cup away from Alex" with the cup's tilt fixed is about the cup again."""
+      "keep the cup away from Alex" with the cup's tilt fixed is about the cup again.
+
+    Each clause's evidence is read once, from its plain form (the tokens and character
+    spans the masking below works on); the whole text's once, as it is heard."""
     if not in_force:
-        return ev
+        return evidence_from(state, text, scores, learned)
     domain = state.domain
     spans, at = [], 0
     for m in list(EXPLAINED_CLAUSE_BREAK.finditer(text)) + [None]:
@@ -78,14 +83,13 @@ def explained_by(state: DialogueState, text: str, ev: Evidence, in_force: Sequen
         heard.append(text[at:a])
         at = b
         clause = text[a:b]
-        cev = evidence_from(state, clause, None, learned)
-        if any(_explains(domain, c, cev) for c in in_force):
+        plain = expand_contractions(clause)  # the tokens evidence_from reads, in place
+        pev = evidence_from(state, plain, None, learned)
+        if any(_explains(domain, c, pev) for c in in_force):
             heard.append(re.sub(r"[^\W\d_]+(?:'[^\W\d_]+)?|\S", lambda m: m.group(0) if m.group(0).lower()
                                 in PERSONAL_PRONOUNS else " " * len(m.group(0)), clause))
             changed = True
             continue
-        plain = expand_contractions(clause)  # the tokens evidence_from reads, in place
-        pev = evidence_from(state, plain, None, learned)
         pairing = next((w for c in in_force if (w := _pairing_words(domain, c, pev)) is not None), None)
         if pairing is None:
             heard.append(clause)
@@ -102,11 +106,10 @@ def explained_by(state: DialogueState, text: str, ev: Evidence, in_force: Sequen
         changed = True
     heard.append(text[at:])
     if not changed:
-        return ev
+        return evidence_from(state, text, scores, learned)
     heard_text = "".join(heard)
     if not words(heard_text):  # every clause named the fix in force: the text says nothing more
-        return replace(ev, values={}, positions={}, function_scores=[(0.0, None)] * len(ev.function_scores),
-                       quantities=[], unknown=(), negated=frozenset(), described=frozenset())
+        return Evidence(text, {}, {}, [(0.0, None)] * len(domain.functions), [])
     return replace(evidence_from(state, heard_text, None, learned), text=text)
 
 
