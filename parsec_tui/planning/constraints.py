@@ -55,10 +55,14 @@ class ConstraintModel:
     family = ""
     unit = ""
     worst = "max"  # how the per-state measure aggregates over a path: max or min
-    quantity = ""  # plain words for the measured quantity
-    # the same quantity with its things named ({0}, {1}: their labels), where it is said beside
-    # another measure (the plan's own verdict: "the pour is 49 cm from the centre of the bowl")
+    # How the measured quantity is said, every wording of a family in one place ({0}, {1}:
+    # its things' labels; {v}: the value shown):
+    quantity = ""  # plain words for the quantity alone ("closest distance")
+    # with its things named, where it is said beside another measure (the plan's own
+    # verdict: "the pour is 49 cm from the centre of the bowl")
     named = "the {q} of {0}"
+    label = ""  # the plan table's label of an intent's metric ("closest {0} comes to {1}")
+    measured = ""  # a bounded intent's measure as a sentence ("{0} comes within {v} of {1}")
 
     def __init__(self, world: PlanningWorld, skill, constraint):
         self.world = world
@@ -115,6 +119,7 @@ class Upright(ConstraintModel):
 
     family, unit, worst, quantity = "upright", "deg", "max", "tilt from vertical"
     named = "the tilt of {0} from vertical"
+    label, measured = "largest tilt of {0}", "the largest tilt of {0} is {v}"
 
     def _reference(self) -> np.ndarray:
         return np.array([0.0, 0.0, -1.0]) if self.args[0] in ("arm", "gripper", "elbow") else np.array([0, 0, 1.0])
@@ -176,6 +181,7 @@ class Above(_Footprint, ConstraintModel):
 
     family, unit, worst, quantity = "above", "m", "max", "horizontal offset from the centre"
     named = "the horizontal offset of {0} from the centre of {1}"
+    label, measured = "{0} off the centre of {1}", "{0} is {v} off the centre of {1}"
 
     def measure(self, q, v=None):
         centre, _, _, _ = self.footprint_of(self.args[1], q)
@@ -206,6 +212,7 @@ class Below(_Footprint, ConstraintModel):
 
     family, unit, worst, quantity = "below", "m", "max", "height above the other's base"
     named = "the height of {0} above the base of {1}"
+    label, measured = "{0} above the underside of {1}", "{0} is {v} above the underside of {1}"
 
     def measure(self, q, v=None):
         _, bottom, _, _ = self.footprint_of(self.args[1], q)
@@ -226,6 +233,7 @@ class MinDistance(ConstraintModel):
 
     family, unit, worst, quantity = "min_distance", "m", "min", "closest distance"
     named = "the closest distance between {0} and {1}"
+    label, measured = "closest {0} comes to {1}", "{0} comes within {v} of {1}"
 
     def measure(self, q, v=None):
         if self.args[0] == self.args[1]:
@@ -255,6 +263,7 @@ class MaxDistance(ConstraintModel):
 
     family, unit, worst, quantity = "max_distance", "m", "max", "gap between them"
     named = "the gap between {0} and {1}"
+    label, measured = "farthest {0} gets from {1}", "{0} gets {v} from {1}"
 
     def measure(self, q, v=None):
         if self.args[0] == self.args[1]:
@@ -284,6 +293,7 @@ class MaxSpeed(ConstraintModel):
     """max_speed(a, speed): the speed of a's reference point is at most speed (m/s)."""
 
     family, unit, worst, quantity = "max_speed", "m/s", "max", "top speed"
+    label, measured = "top speed of {0}", "the top speed of {0} is {v}"
 
     def measure(self, q, v=None):
         if v is None or not self.world.moves(self.args[0]):

@@ -648,17 +648,9 @@ class PlanningProblem:
         family = constraint.function.name
         if check.never:
             return (f"share of the motion with {names[0]} {family} {names[1]}", "%", 100.0, check.metric)
-        words = {
-            "upright": "largest tilt of {0}",
-            "above": "{0} off the centre of {1}",
-            "below": "{0} above the underside of {1}",
-            "min_distance": "closest {0} comes to {1}",
-            "max_distance": "farthest {0} gets from {1}",
-            "max_speed": "top speed of {0}",
-        }.get(family, check.metric)
-        unit, factor = {"deg": ("°", 1.0), "m": ("cm", 100.0), "m/s": ("cm/s", 100.0)}[
-            self.model(constraint).unit or "m"]
-        return (words.format(*names), unit, factor, check.metric)
+        model = self.model(constraint)
+        unit, factor = {"deg": ("°", 1.0), "m": ("cm", 100.0), "m/s": ("cm/s", 100.0)}[model.unit or "m"]
+        return ((model.label or check.metric).format(*names), unit, factor, check.metric)
 
     def _label(self, value: str) -> str:
         if self.domain is not None and value in self.domain.values:
@@ -677,8 +669,8 @@ class PlanningProblem:
         constraint = check.constraint
         names = [self._label(a) for a, p in zip(constraint.args, constraint.function.params)
                  if not (self.domain is not None and self.domain.types[p].lifted)]
-        form = MEASURED_SENTENCES.get(constraint.function.name)
-        if form is None or form.count("{") - 1 > len(names):
+        form = self.model(constraint).measured
+        if not form or form.count("{") - 1 > len(names):
             return f"{label} is {shown}"
         return form.format(*names, v=shown)
 
@@ -738,16 +730,6 @@ def _interrupted(exc: RuntimeError) -> bool:
     carrying its traceback text; Ctrl-C there must stay an interrupt."""
     return "KeyboardInterrupt" in str(exc)
 
-
-# A bounded predicate intent's measure said as a sentence ({0}, {1}: its things; {v}: the value).
-MEASURED_SENTENCES = {
-    "upright": "the largest tilt of {0} is {v}",
-    "above": "{0} is {v} off the centre of {1}",
-    "below": "{0} is {v} above the underside of {1}",
-    "min_distance": "{0} comes within {v} of {1}",
-    "max_distance": "{0} gets {v} from {1}",
-    "max_speed": "the top speed of {0} is {v}",
-}
 
 # How the named metrics of the first scenarios are shown: (label, unit, factor, series key).
 LEGACY_VIEWS: dict[str, tuple[str, str, float, str | None]] = {
