@@ -117,7 +117,6 @@ class PlanGrounding:
         self.checking = feasibility is not None or check is not None  # a check is (being) made
         self.live = live
         self._replanned: dict[str, float | None] = {}
-        self._carried: dict[str, frozenset[str]] = {}
         if sampled is None:
             times, qs, vs = problem.sample(failed.trajectory, samples)
             span = times[-1] - times[0]
@@ -197,11 +196,14 @@ class PlanGrounding:
 
     def carried_with(self, value: str) -> frozenset[str]:
         """The values the motion carries rigidly with ``value`` (``PlanningWorld.carried_with``:
-        the held thing, the hand holding it, the arm measured at that hand)."""
-        if value not in self._carried:
-            with self.problem.lock:
-                self._carried[value] = self.problem.world.carried_with(value)
-        return self._carried[value]
+        the held thing, the hand holding it, the arm measured at that hand): the world's,
+        found once for all the problem's plans."""
+        world = self.problem.world
+        known = world.carried.get(value)
+        if known is not None:
+            return known
+        with self.problem.lock:  # the plant's context is the planner's while it plans
+            return world.carried_with(value)
 
     def feasible(self, constraint: Any) -> bool | None:
         """Could the robot still do its skill with ``constraint`` added (from the

@@ -61,6 +61,7 @@ class PlanningWorld:
     def __init__(self, scene: SceneSpec, builder: DiagramBuilder | None = None):
         """Build the world; with ``builder`` the caller adds more systems (a visualiser) and builds."""
         self.scene = scene
+        self.carried: dict[str, frozenset[str]] = {}  # carried_with's answers: the scene's, each found once
         own_builder = builder is None
         builder = builder or DiagramBuilder()
         plant, scene_graph = AddMultibodyPlantSceneGraph(builder, time_step=0.0)
@@ -159,7 +160,14 @@ class PlanningWorld:
         hand that holds it, the arm and the gripper measured at that hand). Their speeds
         are one quantity up to the turn of the hand over the few centimetres between them;
         a point on another link (the elbow) moves otherwise. Empty for a value the motion
-        does not move, or one without a reference point (a "a+b" group)."""
+        does not move, or one without a reference point (a "a+b" group). Found once per
+        value (``carried``): every plan and grounding of this world reads the same."""
+        known = self.carried.get(value)
+        if known is None:
+            known = self.carried[value] = self._welded_with(value)
+        return known
+
+    def _welded_with(self, value: str) -> frozenset[str]:
         if "+" in value or not self.moves(value):
             return frozenset()
         plant = self.plant

@@ -149,7 +149,7 @@ def test_a_broken_bound_is_never_worded_as_met(problem):
     assert "within 20 cm of" in cleaning._intent_words(check, 0.20)
 
 
-def test_the_held_thing_and_the_hand_are_carried_together_and_either_speed_repairs(problem):
+def test_the_held_thing_and_the_hand_are_carried_together_and_either_speed_repairs(problem, monkeypatch):
     """bottle_to_sam: the bottle is welded to the hand, so the arm (measured at the hand),
     the gripper and the bottle move as one; the elbow is another link. Slowing the bottle
     or the gripper meets the intent (the arm at most 30 cm/s) as slowing the arm does;
@@ -164,6 +164,10 @@ def test_the_held_thing_and_the_hand_are_carried_together_and_either_speed_repai
     assert p.world.carried_with("table") == frozenset() and p.world.carried_with("sam") == frozenset()
     baseline = p.plan([], seed_from_last=False, remember=False)
     assert grounding_of(p, baseline).carried_with("bottle") == {"arm", "gripper", "bottle"}
+    # the scene's: every later grounding reads what the world found, without the plant
+    found, welded = [], p.world._welded_with
+    monkeypatch.setattr(p.world, "_welded_with", lambda value: found.append(value) or welded(value))
+    assert grounding_of(p, baseline).carried_with("arm") == {"arm", "gripper", "bottle"} and "arm" not in found
     for part, repairs in (("bottle", True), ("gripper", True), ("elbow", False)):
         c = scenario.domain.constraint(f"max_speed({part}, speed)").with_value("speed", 0.25)
         result = p.plan([ActiveConstraint(c)], seed_from_last=False, remember=False)
