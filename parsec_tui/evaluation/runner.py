@@ -139,6 +139,7 @@ def init_worker(scenario_paths: Sequence[str], load_wordnet: bool = True, ground
         record(log, "eval worker set-up", exc, logging.WARNING)
         _WORKER["error"] = exc
     _WORKER["contexts"] = contexts
+    _WORKER["same_fix"] = {}  # per scenario, with these contexts' planners (run_unit)
     _WORKER["setup_s"] = time.perf_counter() - started
 
 
@@ -161,7 +162,10 @@ def run_unit(task_index: int, task: Task, explanation_index: int, methods: Seque
     explanation = task.explanations[explanation_index].text
     scores = scorer.score(explanation)  # once per explanation (the scorer keeps it), for all methods and trials
     limit = len(tree.nodes) + 16  # a method may ask each node at most once, plus follow-ups
-    same_fix = same_fix_leaves(scenario, tree, planner)  # the failed run is planned once per worker
+    same_fixes = _WORKER.setdefault("same_fix", {})  # the scene's: once per worker and scenario
+    if task.scenario_path not in same_fixes:
+        same_fixes[task.scenario_path] = same_fix_leaves(scenario, tree, planner)
+    same_fix = same_fixes[task.scenario_path]
     rows: dict[str, dict[str, list]] = {}
     cpu_by_method: dict[str, float] = {}
     for method in methods:
