@@ -242,7 +242,6 @@ def scenario_record(result: ScenarioResult) -> dict[str, Any]:
         methods[name] = {
             "mean_questions": _num(result.mean_questions(name)),
             "found_rate": _num(result.found_rate(name)),  # every intended constraint found
-            "all_found_rate": _num(result.found_rate(name)),
             "mean_rounds": _num(result.mean_rounds(name)),
             "rounds": {n: _num(v) for n, v in result.rounds_share(name).items()},
             "first_round": {"mean_questions": _num(result.first_round(name)[0]),
