@@ -26,6 +26,12 @@ _root = logging.getLogger("parsec_tui")  # parsec_tui/__init__ gives it a NullHa
 _root.propagate = False  # the root logger is the program's, not ours
 
 
+def log_path(directory: Path | None = None) -> Path:
+    """The log file in ``directory`` (default: the user log dir): where ``setup`` logs, and
+    where a child process's output is appended."""
+    return (directory or log_dir()) / "parsec-tui.log"
+
+
 def log_dir() -> Path:
     override = os.environ.get(DIR_ENV)
     if override:
@@ -51,7 +57,7 @@ def setup(level: str | None = None, directory: Path | None = None) -> Path | Non
         if isinstance(handler, logging.FileHandler):
             _root.removeHandler(handler)
             handler.close()
-    path = (directory or log_dir()) / "parsec-tui.log"
+    path = log_path(directory)
     try:
         path.parent.mkdir(parents=True, exist_ok=True)
         if path.exists() and path.stat().st_size > MAX_BYTES:

@@ -239,7 +239,7 @@ def _log_file():
     from parsec_tui import logs
 
     try:
-        path = logs.log_dir() / "parsec-tui.log"
+        path = logs.log_path()
         path.parent.mkdir(parents=True, exist_ok=True)
         return open(path, "ab")  # noqa: SIM115 - handed to the child, closed once it has it
     except OSError:
