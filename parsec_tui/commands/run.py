@@ -75,7 +75,7 @@ def run(args: argparse.Namespace) -> int:
     _say(args, f"{scenario.title}: loading the robot and the scene…")
     from parsec_tui.planning.planner import describe_metrics
     from parsec_tui.planning.scenario_planner import ScenarioPlanner
-    from parsec_tui.session.repair import RepairSession, SimulatedResponder, drive
+    from parsec_tui.session.repair import RepairSession, SimulatedResponder, drive, not_planned
     from parsec_tui.session.script import ScriptResponder
 
     planner = ScenarioPlanner.from_scenario(scenario)
@@ -101,7 +101,7 @@ def run(args: argparse.Namespace) -> int:
             print(f"trained skill {state}: {describe_metrics(plan.metrics, plan.metric_views)}")
             for v in plan.violations:
                 print(f"  - {v}")
-            if plan.trajectory is None and plan.fault:
+            if not_planned(plan):
                 print(f"  {plan.fault}")
         elif kind == "feasibility":
             print("re-planning every candidate constraint once, to learn which ones the robot can do "

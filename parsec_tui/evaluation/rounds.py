@@ -105,7 +105,7 @@ class NotPlanned:
     success: bool = False
     solver_success: bool = True
     intent_ok: bool = False
-    trajectory: Any = "not planned"  # not None: the session has a skill to repair
+    trajectory: None = None  # nothing was planned; no fault, so the session has a skill to repair
     constraint_violations: int = 0
     metrics: dict[str, float] = field(default_factory=dict)
     violations: list[str] = field(default_factory=list)

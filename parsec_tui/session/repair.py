@@ -86,6 +86,13 @@ class Planner(Protocol):
 GOAL_UNREACHABLE = "the trained skill cannot reach its goal"
 
 
+def not_planned(plan: PlanResult) -> bool:
+    """The planner returned no motion and says why (``fault``): there is no run to repair.
+    A plan without a fault and without a motion (eval's ``rounds.NotPlanned``: nothing is
+    planned at all) still has a skill to repair."""
+    return plan.trajectory is None and bool(plan.fault)
+
+
 def infeasible(plan: PlanResult) -> bool:
     """No motion with these constraints: the solver failed, or the motion breaks one of
     them between the points the planner checked."""
@@ -228,7 +235,7 @@ class RepairSession:
     @property
     def can_plan(self) -> bool:
         """Was there a trained skill to start from (its own plan was found)?"""
-        return self.baseline is not None and self.baseline.trajectory is not None and not self.goal_unreachable
+        return self.baseline is not None and not not_planned(self.baseline) and not self.goal_unreachable
 
     @property
     def goal_unreachable(self) -> bool:
@@ -249,7 +256,7 @@ class RepairSession:
         if plan.success:
             self.record["repaired"] = True
             message = self.record["note"] = "the trained skill already does what is needed; nothing to repair"
-        elif plan.trajectory is None:
+        elif not_planned(plan):
             message = self.record["note"] = f"the trained skill could not be planned: {plan.fault}"
         elif self.goal_unreachable:
             self.record["goal_unreachable"] = True

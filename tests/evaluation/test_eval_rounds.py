@@ -292,3 +292,16 @@ def test_a_later_round_reads_the_plan_in_force_with_the_check_of_each_candidate_
     assert first.feasible(upright_arm) is False and later.feasible(upright_arm) is False  # not possible alone
     assert later.feasible(speed) is True and later.feasible(other) is None
     assert later.measured(other) == len(excluded) == 1  # measured on the plan in force, not the failed run
+
+
+def test_nothing_planned_is_a_skill_to_repair_a_planning_fault_is_not():
+    """eval's NotPlanned has no motion (None, not a placeholder) and no fault: the session
+    repairs it; a plan the planner could not make says why, and there is nothing to repair."""
+    from types import SimpleNamespace
+
+    from parsec_tui.evaluation.rounds import NotPlanned
+    from parsec_tui.session.repair import not_planned
+
+    assert NotPlanned().trajectory is None and not not_planned(NotPlanned())
+    assert not_planned(SimpleNamespace(trajectory=None, fault="The planner failed (no solver)."))
+    assert not not_planned(SimpleNamespace(trajectory=object(), fault=None))
