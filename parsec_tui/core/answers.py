@@ -35,7 +35,8 @@ from parsec_tui.core.grounding import THRESHOLD_RANGE
 from parsec_tui.core.quantities import Quantity, find_quantities, parse_quantity
 from parsec_tui.core.value_changes import (PLAIN_STEP, ValueChange, default_value, degree_only, display_round,
                                            read_value_change, value_words)
-from parsec_tui.core.text import FUNCTION_WORDS, MAX_ANSWER_CHARS, NEGATORS, expand_contractions, quoted
+from parsec_tui.core.text import (ANSWER_SCOPE_BREAK, FUNCTION_WORDS, MAX_ANSWER_CHARS, NEGATORS, expand_contractions,
+                                  quoted)
 from parsec_tui.core.turns import Answer, Question
 from parsec_tui.core.units import DISPLAY_UNITS, SI_UNITS, format_quantity, spoken_example
 from parsec_tui.errors import AnswerError
@@ -74,7 +75,6 @@ HEDGE_PHRASES = ("sort of", "kind of", "in part", "to some extent",
 # Not a contraction: "not at all" is one negative-polarity intensifier.
 _PHRASES = [(re.compile(r"\bat all\b"), "at_all")]
 _TOKEN = re.compile(r"[a-z_]+(?:[-'][a-z]+)*|[0-9]+(?:\.[0-9]+)?|[,;.!?]")
-_CLAUSE_BREAK = {",", ";", ".", "!", "?", "but", "rather", "instead"}
 
 
 def _normalise(text: str) -> str:
@@ -107,7 +107,7 @@ def polarity(text: str) -> str | None:
     pending_negation_at: int | None = None
     while i < len(tokens):
         token = tokens[i]
-        if token in _CLAUSE_BREAK:
+        if token in ANSWER_SCOPE_BREAK:
             if pending_negation_at is not None:
                 signals.append((offsets[pending_negation_at], "no"))
             pending_negation_at = None
@@ -184,7 +184,7 @@ def polarity(text: str) -> str | None:
 
 def _only_function_words_around(tokens: list[str], i: int) -> bool:
     """'do', 'go', 'please' affirm only in 'yes do it', 'go ahead', 'please': not before content."""
-    others = [t for j, t in enumerate(tokens) if j != i and t not in _CLAUSE_BREAK]
+    others = [t for j, t in enumerate(tokens) if j != i and t not in ANSWER_SCOPE_BREAK]
     return all(t in FUNCTION_WORDS or t in AFFIRM for t in others)
 
 
@@ -192,7 +192,7 @@ def content_words(text: str) -> list[str]:
     """Words that are neither polarity nor function words: what a correction names."""
     words = []
     for token in _tokens(_normalise(text)):
-        if token in _CLAUSE_BREAK or token in FUNCTION_WORDS or token in NEGATORS:
+        if token in ANSWER_SCOPE_BREAK or token in FUNCTION_WORDS or token in NEGATORS:
             continue
         if token in AFFIRM | DENY | HEDGE | EPISTEMIC | INTENSIFIERS | COMPLETENESS | BELIEF:
             continue

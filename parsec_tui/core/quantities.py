@@ -29,7 +29,7 @@ import warnings
 from dataclasses import dataclass, field, replace
 from functools import lru_cache
 
-from parsec_tui.core.text import DETERMINERS, NEGATORS, OBJECT_PRONOUNS
+from parsec_tui.core.text import DETERMINERS, NEGATORS, OBJECT_PRONOUNS, PHRASE_BREAK
 from parsec_tui.core.units import LIFTED_TYPES, SI_UNITS, pint_registry
 from parsec_tui.logs import record
 
@@ -498,15 +498,9 @@ def _words_before(text: str, index: int, count: int = 6) -> list[str]:
     return words[-count:]
 
 
-# Punctuation that ends a clause or a phrase: a bound word is said with its quantity, in
-# the same phrase ("no more than 30 cm"), not across it ("bring the bottle over, a
-# quarter metre a second is plenty": "over" is the verb's particle, no minimum).
-_PHRASE_BREAK = re.compile(r"[,;:.!?()\u2013\u2014]")
-
-
 def _bound_words_before(text: str, index: int) -> list[str]:
     """The words before a quantity that may bound it: those of its own phrase."""
-    start = max((m.end() for m in _PHRASE_BREAK.finditer(text, 0, index)), default=0)
+    start = max((m.end() for m in PHRASE_BREAK.finditer(text, 0, index)), default=0)
     return _words_before(text[start:index], index - start)
 
 

@@ -90,6 +90,48 @@ def quoted(text: str, limit: int = 60) -> str:
     return flat if len(flat) <= limit else flat[:limit - 1].rstrip() + "…"
 
 
+# Where a text breaks, in one place: which punctuation and conjunctions end what. Each
+# reader cuts at its own grain, so each has its own set, built from these:
+CLAUSE_PUNCTUATION = ",;:.!?\u2013\u2014"  # ends every clause below (and a phrase)
+COORDINATORS = ("and", "but", "so")  # join two clauses: every clause reader below ends at them
+
+
+def _any_word(conjunctions) -> str:
+    return r"\b(?:" + "|".join(conjunctions) + r")\b"
+
+
+# The clauses whose words a fix in force explains (eig.evidence.explained_by): coordinated
+# ones ("you tipped the mug and came way too close"), also after "then", "also", "plus" or
+# a spaced dash; a when-clause stays with the clause it belongs to.
+EXPLAINED_CLAUSE_BREAK = re.compile(
+    f"[{CLAUSE_PUNCTUATION}]|\\s-\\s|" + _any_word(COORDINATORS + ("then", "also", "plus")), re.I)
+# A quantity's clause (eig.evidence.described_quantities: does it tell what happened or ask):
+# a subordinate clause is one of its own too ("... because it was up around half a metre").
+QUANTITY_CLAUSE_BREAK = re.compile(
+    f"[{CLAUSE_PUNCTUATION}]|" + _any_word(COORDINATORS + ("because", "while", "when", "whenever", "if")), re.I)
+# A clause that says when (eig.evidence.circumstance_positions): from one of English's
+# subordinators of time (a closed class: "when you hand it to Sam", "while someone is that
+# close"; "as", "if" and "since" also compare, suppose or give reasons) to punctuation or
+# to a coordinator, "because" or "then".
+CIRCUMSTANCE = re.compile(_any_word(("when", "whenever", "while")) + f"[^{CLAUSE_PUNCTUATION}]*", re.I)
+CIRCUMSTANCE_END = re.compile(_any_word(COORDINATORS + ("because", "then")), re.I)
+# A further request after the first (eig.further_clauses): only "and" (with or without a
+# comma before it), "and also", "as well as", "also", "plus" and ";" start one; "but", "so"
+# and a comma join a reason or a contrast to the same request.
+FURTHER_REQUEST_BREAK = re.compile(
+    r"\s*(?:;|\band also\b|\bas well as\b|\balso\b|\bplus\b|,?\s*\band\b)\s*", re.I)
+# The words that may bound a quantity are in its own phrase (quantities: "no more than 30
+# cm"), not across it ("bring the bottle over, a quarter metre a second is plenty": "over"
+# is the verb's particle, no minimum): punctuation and brackets end it, a conjunction does not.
+PHRASE_BREAK = re.compile(f"[{CLAUSE_PUNCTUATION}()]")
+# Tokens a negation's reach and a locating phrase end at (eig.evidence: "don't rush, and
+# keep it over the bowl"; "the child standing by the table and ..."): the coordinators,
+# "or", "then", "because", "while", and the words that start a contrast or a restriction.
+CLAUSE_WORDS = frozenset(COORDINATORS + ("or", "then", "because", "while", "instead", "just", "only"))
+# Tokens an answer's polarity scope ends at (answers: "no, but ...", "yes, rather than ..."):
+# punctuation and the words of a contrast.
+ANSWER_SCOPE_BREAK = frozenset({",", ";", ".", "!", "?", "but", "rather", "instead"})
+
 # Longer than this, an explanation is no account of one failure but a document: it is
 # refused with a message rather than scored and questioned for minutes.
 MAX_EXPLANATION_CHARS = 600

@@ -83,7 +83,7 @@ from parsec_tui.core.methods.eig.search import ACCEPT, MAX_ASKS, USER_PRIOR, Sea
 from parsec_tui.core.methods.eig.values import value_from_sentence
 from parsec_tui.core.methods.eig.clauses import MODALS, OPENERS, is_request  # noqa: F401 - re-exported
 from parsec_tui.core.state import DialogueState
-from parsec_tui.core.text import OBJECT_PRONOUNS, STOP_WORDS, words
+from parsec_tui.core.text import FURTHER_REQUEST_BREAK, OBJECT_PRONOUNS, STOP_WORDS, words
 from parsec_tui.core.tree import covers
 from parsec_tui.logs import record
 
@@ -236,8 +236,7 @@ def _focus(state: DialogueState) -> None:
 
 def further_clauses(explanation: str) -> list[str]:
     """The coordinated clauses after the first ("keep it upright and stay away from me")."""
-    parts = re.split(r"\s*(?:;|\band also\b|\bas well as\b|\balso\b|\bplus\b|,?\s*\band\b)\s*",
-                     explanation, flags=re.I)
+    parts = FURTHER_REQUEST_BREAK.split(explanation)
     parts = [p.strip(" ,.!") for p in parts if p and len(p.split()) >= 2]
     return parts if len(parts) >= 2 else []
 

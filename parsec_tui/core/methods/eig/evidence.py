@@ -14,7 +14,9 @@ from parsec_tui.core.feedback import ElementScores, FeedbackScorer
 from parsec_tui.core.methods.eig.clauses import is_request
 from parsec_tui.core.quantities import Quantity, find_quantities
 from parsec_tui.core.state import DialogueState
-from parsec_tui.core.text import DETERMINERS, PERSONAL_PRONOUNS, POSSESSIVES, STOP_WORDS, expand_contractions, words
+from parsec_tui.core.text import (CIRCUMSTANCE, CIRCUMSTANCE_END, CLAUSE_WORDS, DETERMINERS, EXPLAINED_CLAUSE_BREAK,
+                                  PERSONAL_PRONOUNS, POSSESSIVES, QUANTITY_CLAUSE_BREAK, STOP_WORDS,
+                                  expand_contractions, words)
 
 PRONOUN_WEIGHT, MODIFIER_WEIGHT = 0.8, 0.3  # a pronoun is a weaker mention; "my coffee" a modifier
 
@@ -39,11 +41,6 @@ class Evidence:
     def limits(self) -> list[Quantity]:
         """The quantities that may be the limit asked for (not those that describe the failure)."""
         return [q for i, q in enumerate(self.quantities) if i not in self.described]
-
-
-# What ends a clause for ``explained_by``: punctuation, a dash between words, or a
-# coordinating conjunction ("you spilled the tea and got way too close to Alex's face").
-EXPLAINED_CLAUSE_BREAK = re.compile(r"[,;:.!?\u2013\u2014]|\s-\s|\b(?:and|but|so|then|also|plus)\b", re.I)
 
 
 def explained_by(state: DialogueState, text: str, in_force: Sequence[Constraint],
@@ -250,10 +247,6 @@ def vocative_position(text: str) -> int | None:
 # A mention inside a clause that says when the change applies is no evidence either way:
 # the mention probability at which r(v) = 1 (θv + (1-θ)(1-v) = φv + (1-φ)(1-v) at v = 1/2).
 CIRCUMSTANCE_MENTION = 0.5
-# English's subordinators of time (a closed class): "when you hand it to Sam", "while
-# someone is that close"; "as", "if" and "since" also compare, suppose or give reasons.
-CIRCUMSTANCE = re.compile(r"\b(?:when|whenever|while)\b[^,;:.!?\u2013\u2014]*", re.I)
-CIRCUMSTANCE_END = re.compile(r"\b(?:and|but|so|because|then)\b", re.I)
 
 
 def circumstance_positions(text: str) -> frozenset[int]:
@@ -334,7 +327,6 @@ def complaint_positions(text: str) -> frozenset[int]:
 # A negation reaches a few words forward ("do not carry the coffee over"), not past a
 # conjunction that starts another clause ("don't rush, and keep it over the bowl").
 NEGATION_REACH = 5
-CLAUSE_WORDS = frozenset({"and", "but", "or", "then", "so", "because", "while", "instead", "just", "only"})
 CONTRAST = (("rather", "than"), ("instead", "of"))  # "around it rather than over it"
 # "no" is left out: "no, keep it over the bowl" answers a question, it negates nothing
 # ("not"/"never"; the tokenizer reads "don't" as "do not"). "without" is left out too:
@@ -476,9 +468,8 @@ def evidence_from(state: DialogueState, text: str, scores: ElementScores | None 
                     described_quantities(text, quantities, wordnet))
 
 
-# What ends a clause around a quantity: punctuation, or a conjunction that starts another
-# ("carry it low, it was up around half a metre and that's asking for a spill").
-CLAUSE_BREAK = re.compile(r"[,;:.!?\u2013\u2014]|\b(?:and|but|so|because|while|when|whenever|if)\b", re.I)
+# A quantity's clause ends at punctuation or a conjunction that starts another (core.text
+# QUANTITY_CLAUSE_BREAK: "carry it low, it was up around half a metre and that's asking for a spill").
 # The past forms of be, have and do (a closed class; "was" also names a US state in WordNet).
 PAST_AUXILIARIES = frozenset({"was", "were", "had", "did", "been"})
 
@@ -497,8 +488,8 @@ def described_quantities(text: str, quantities: Sequence[Quantity], wordnet=None
     for i, q in enumerate(quantities):
         if q.relative is not None:
             continue
-        start = max((m.end() for m in CLAUSE_BREAK.finditer(text, 0, q.span[0])), default=0)
-        after = CLAUSE_BREAK.search(text, q.span[1])
+        start = max((m.end() for m in QUANTITY_CLAUSE_BREAK.finditer(text, 0, q.span[0])), default=0)
+        after = QUANTITY_CLAUSE_BREAK.search(text, q.span[1])
         clause = text[start:after.start() if after else len(text)]
         if not is_request(clause, wordnet) and any(_past_form(wordnet, t) for t in words(clause)):
             out.add(i)
@@ -518,7 +509,6 @@ def _past_form(wordnet, token: str) -> bool:
         return base is not None and base != token and all(s.pos() == "v" for s in wordnet.synsets(token))
     except Exception:  # noqa: BLE001 - no WordNet answer: not a past form
         return False
-
 
 
 def _after_measures(state: DialogueState, text: str, tokens: Sequence[str], quantities) -> frozenset[int]:
