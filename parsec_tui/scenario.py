@@ -115,6 +115,13 @@ def load_scenario(path: str | Path) -> Scenario:
             item = {"constraint": item}
         if not isinstance(item, dict) or "constraint" not in item:
             raise doc.error(where, "expected {constraint: name(arg, ...), values: {type: value}}")
+        unknown = sorted(set(item) - {"constraint", "values"})
+        if unknown:
+            # e.g. `during:`, which an intent check takes but a constraint does not: it holds
+            # over its predicate's own segment (above: the action; the others: the whole motion)
+            raise doc.error(f"{where}.{unknown[0]}", f"unknown field '{unknown[0]}' (an intended entry has "
+                                                     "'constraint' and 'values'; it holds over its predicate's "
+                                                     "own segment)")
         try:
             constraint = domain.constraint(str(item["constraint"]))
         except ValueError as exc:

@@ -57,7 +57,10 @@ def run(args: argparse.Namespace) -> int:
         record["problems"].append(f"the trained skill cannot be planned: {baseline.fault}")
         return _finish(args, record, say)
     say(f"trained skill: {describe_metrics(baseline.metrics, baseline.metric_views)}")
-    aside = _aside_measures(problem, scenario, baseline)
+    # what an intent check measures is said in its own line above, not again as an aside
+    judged = {(c.constraint.function.name, c.constraint.args) for c in intent.checks if c.predicate}
+    aside = {k: (c, v) for k, (c, v) in _aside_measures(problem, scenario, baseline).items()
+             if (c.function.name, c.args) not in judged}
     record["also_measured"] = {key: value for key, (_, value) in aside.items()}
     if aside:
         say("  also measured (no check judges these): "

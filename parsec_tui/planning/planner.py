@@ -176,9 +176,13 @@ class PlanningProblem:
 
     def _check_nothing_overlaps(self, doc) -> None:
         """Scene objects may touch (a bowl on the table) but not sit inside each other (a bowl
-        at z 0.3 under the table top): no motion could then keep clear of them."""
-        names = list(self.spec.scene.objects)
+        at z 0.3 under the table top): no motion could then keep clear of them. Every
+        overlapping pair is said at once, so a crowded scene is mended in one edit, not one
+        run per pair; the error's line is the first pair's."""
+        objects = self.spec.scene.objects
+        names = list(objects)
         q = np.zeros(self.world.nq)
+        overlaps = []  # (misplaced, other, depth)
         for i, a in enumerate(names):
             for b in names[i + 1:]:
                 try:
@@ -187,14 +191,17 @@ class PlanningProblem:
                     continue
                 if depth < -OVERLAP_M:
                     # blame the one standing on the other (the higher base): that is the one misplaced
-                    objects = self.spec.scene.objects
-                    if objects[b].position[2] > objects[a].position[2]:
-                        a, b = b, a
-                    message = (f"'{a}' and '{b}' overlap by {-depth * 100:.0f} cm; place '{a}' on or beside "
-                               f"'{b}', not inside it")
-                    if doc is not None:
-                        raise doc.error(f"scene.objects.{a}.position", message)
-                    raise PlanningFault(message)
+                    overlaps.append((b, a, depth) if objects[b].position[2] > objects[a].position[2] else (a, b, depth))
+        if not overlaps:
+            return
+        said = [f"'{a}' and '{b}' overlap by {-depth * 100:.0f} cm" for a, b, depth in overlaps]
+        a, b, _ = overlaps[0]
+        message = f"{said[0]}; place '{a}' on or beside '{b}', not inside it"
+        if len(said) > 1:
+            message += "; also " + ", ".join(said[1:])
+        if doc is not None:
+            raise doc.error(f"scene.objects.{a}.position", message)
+        raise PlanningFault(message)
 
     def _ik(self, pose: CupPose, seed: np.ndarray, doc, where: str) -> np.ndarray:
         """Joint angles that put the held cup at ``pose``; a clear file error if unreachable."""

@@ -131,3 +131,14 @@ def test_a_thing_the_intent_names_is_no_warning_when_the_arm_touches_it(capsys):
     record = json.loads(capsys.readouterr().out)
     assert rc == 0 and record["also_measured"]["min_distance(arm, laptop, distance)"] < 0
     assert not [w for w in record["warnings"] if "laptop" in w]
+
+
+def test_what_an_intent_check_measures_is_not_measured_again_aside(tmp_path, capsys):
+    """With the held bowl's top speed an intent check, its line says it; the 'also measured'
+    line keeps to what no check judges (it printed the speed twice)."""
+    path = _copy(tmp_path, "soup_low", '{holds: "max_distance(bowl, table)", at_most: 20 cm}',
+                 '{holds: "max_distance(bowl, table)", at_most: 20 cm}\n    - {holds: "max_speed(bowl)", at_most: 900 cm/s}')
+    main(["check", str(path), "--no-fixes", "--json"])
+    record = json.loads(capsys.readouterr().out)
+    assert "max_speed(bowl, speed)" not in record["also_measured"]
+    assert any(k.startswith("min_distance(arm, ") for k in record["also_measured"])

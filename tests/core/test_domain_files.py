@@ -112,6 +112,14 @@ def test_intended_value_must_be_positive(tmp_path, value):
         load_scenario(path)
 
 
+def test_an_intended_entry_with_a_field_it_does_not_take_is_refused_at_its_line(tmp_path):
+    # `during:` belongs to an intent check; on an intended entry it was silently ignored
+    path = _write(tmp_path, "name: x\ntitle: t\ndomain: domains/kitchen.yaml\nintended:\n"
+                            "  - constraint: upright(cup, angle)\n    values: {angle: 20 deg}\n    during: action\n")
+    with pytest.raises(FileError, match=r"line 7, field 'intended\[0\]\.during': unknown field 'during'"):
+        load_scenario(path)
+
+
 def test_yaml_tags_and_a_missing_domain_file_name_their_line(tmp_path):
     # a tag safe loading refuses was a yaml ConstructorError traceback
     with pytest.raises(FileError, match=r"line 2, field 'title': the YAML tag '!!python/object:os.system'"):

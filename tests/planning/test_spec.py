@@ -62,6 +62,18 @@ def test_objects_placed_inside_each_other_are_refused_at_their_line(tmp_path):
     assert "'bowl' and 'table' overlap" in str(err.value)
 
 
+def test_every_overlapping_pair_is_said_at_once(tmp_path):
+    """A crowded scene is mended in one edit: the error names each pair, not the first alone."""
+    scenario, line = edited(tmp_path, "bowl:   {model: bowl.sdf,   position: [0.75, -0.45, 0.75]",
+                            "bowl:   {model: bowl.sdf,   position: [0.75, -0.45, 0.72]")
+    path = Path(scenario.doc.path)
+    path.write_text(path.read_text().replace("position: [1.08, -0.5, 0.75]", "position: [1.08, -0.5, 0.70]"))
+    with pytest.raises(FileError) as err:
+        PlanningProblem.from_scenario(load_scenario(path))
+    message = str(err.value)
+    assert "'bowl' and 'table' overlap" in message and "'book' and 'table' overlap" in message
+
+
 def test_unreachable_waypoint_is_reported_at_its_line(tmp_path):
     scenario, line = edited(tmp_path, "      - {s: 0.35, cup: [0.72, 0.25, 1.02], tilt_deg: 45}",
                             "      - {s: 0.35, cup: [2.5, 0.25, 1.02], tilt_deg: 45}")
