@@ -25,7 +25,7 @@ scene:
     laptop: {model: laptop.sdf, position: [1.1, 0.45, 0.75], yaw_deg: -30, radius: 0.16, height: 0.2}
     plate:  {model: plate.sdf,  position: [1.0, -0.3, 0.75], radius: 0.11, height: 0.015}
     book:   {model: book.sdf,   position: [1.15, 0.05, 0.75], yaw_deg: 20, radius: 0.12, height: 0.03}
-    vase:   {model: vase.sdf,   position: [0.5, 0.62, 0.75], radius: 0.05, height: 0.3}
+    vase:   {model: vase.sdf,   position: [1.2, 0.66, 0.75], radius: 0.05, height: 0.3}
     phone:  {model: phone.sdf,  position: [0.85, 0.2, 0.75], radius: 0.08, height: 0.01}
     sponge: {model: sponge.sdf, position: [0.55, -0.1, 0.75], radius: 0.06, height: 0.03}
   humans:

@@ -24,7 +24,7 @@ scene:
     plate:  {model: plate.sdf,  position: [0.9, 0.5, 0.75], radius: 0.11, height: 0.015}
     book:   {model: book.sdf,   position: [1.1, 0.45, 0.75], radius: 0.12, height: 0.03}
     bottle: {model: bottle.sdf, position: [0.5, -0.62, 0.75], radius: 0.035, height: 0.25}
-    vase:   {model: vase.sdf,   position: [0.5, 0.62, 0.75], radius: 0.05, height: 0.3}
+    vase:   {model: vase.sdf,   position: [1.2, 0.66, 0.75], radius: 0.05, height: 0.3}
     phone:  {model: phone.sdf,  position: [1.15, -0.42, 0.75], radius: 0.08, height: 0.01}
     sponge: {model: sponge.sdf, position: [0.5, -0.25, 0.75], radius: 0.06, height: 0.03}
   humans:
