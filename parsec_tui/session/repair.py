@@ -46,6 +46,7 @@ from parsec_tui.core.tree import ParsecTree
 from parsec_tui.core.answers import asks_why, parse_answer, polarity
 from parsec_tui.core.grounding import FAMILY_BOUND
 from parsec_tui.core.turns import CHOICE, YES_NO, Answer, Outcome, Question
+from parsec_tui.core.text import words
 from parsec_tui.core.units import format_quantity
 from parsec_tui.core.value_changes import display_round, read_value_change
 from parsec_tui.errors import AnswerError, FileError
@@ -298,6 +299,8 @@ class RepairSession:
         self.log.write("explanation", text=text)
         self._close_offer()
         in_play = self.value_change_in_play(text)
+        if in_play is not None and self._found_by(text, in_play[0]):
+            in_play = None  # its words were heard: they found the constraint; said again, something else is wrong
         if in_play is not None:  # "ok, keep 30 cm from me then": the value, not a new search
             item, change = in_play
             return self._apply_change(item, change.value, change.describe(), text)
@@ -552,6 +555,20 @@ class RepairSession:
                 return None
             return item, change
         return None
+
+    def _found_by(self, text: str, item: ActiveConstraint) -> bool:
+        """Was ``text`` (word for word) the explanation of an earlier dialogue of this session
+        that found ``item``? Then its words were read once, as what found the constraint,
+        and they are not a change of its value: a person who says the same sentence again
+        after the re-plan says that something still goes wrong ("Tip it less." with the tilt
+        kept at 20° and the arm still in Alex's face is not "less than 20°", and read so
+        every later round it tightens the tilt and never looks for the arm)."""
+        said = words(text)
+        for entry in self.record["iterations"]:
+            found = {entry.get("constraint")} | set(entry.get("constraints") or ())
+            if item.key in found and words(entry.get("explanation") or "") == said:
+                return True
+        return False
 
     @staticmethod
     def _tightens(constraint, lifted: str, value: float) -> bool:

@@ -350,3 +350,18 @@ def test_the_value_in_force_said_again_is_a_new_explanation(session):
     assert session.replan().kept
     turn = session.explain("keep 36 cm from me")
     assert isinstance(turn, Question) and value_of(session) == pytest.approx(0.36)
+
+
+def test_the_sentence_that_found_the_constraint_said_again_is_a_new_explanation(session):
+    # eval's person (and a person who was not understood) says the same sentence after the
+    # re-plan: its words found the constraint, so they are not read again as "farther still",
+    # which every later round would tighten instead of looking for what still goes wrong
+    said = "robot arm, stay a bit farther away from me"
+    end = agree(session, session.explain(said))
+    assert [a.key for a in end.added] == [KEY]
+    before = value_of(session)
+    assert session.replan().kept and not session.current.success
+    assert isinstance(session.explain(said), Question) and value_of(session) == pytest.approx(before)
+    session.stop_dialogue()
+    assert isinstance(session.explain("a bit farther"), DialogueEnd)  # other words: a change of its value
+    assert value_of(session) > before
