@@ -15,6 +15,7 @@ questioner uses them as evidence.
 
 from __future__ import annotations
 
+import itertools
 import logging
 import math
 from typing import Protocol, runtime_checkable
@@ -53,6 +54,48 @@ class Grounding(Protocol):
 
 # Which way each predicate family bounds its lifted value (the planner's predicates).
 FAMILY_BOUND = {"min_distance": "min", "max_distance": "max", "max_speed": "max", "upright": "max"}
+
+# The families whose bound on a whole bounds each of its parts the same way: the distance
+# between two shapes is the least over their parts (a person's body holds their head, the
+# arm its gripper), so "at least 30 cm from Alex" keeps 30 cm from Alex's head too. A gap
+# that must stay small (max_distance), a point's speed or tilt, a relation of one point
+# (above, below) say nothing of the parts from the whole.
+WHOLE_BOUNDS_PARTS = frozenset({"min_distance"})
+
+
+def giving_keys(domain: Domain, wanted: Constraint) -> list[str]:
+    """The keys of the other constraints that give ``wanted``: the same predicate with one or
+    more of its things replaced by the whole it is a part of (``part_of``), for a family in
+    ``WHOLE_BOUNDS_PARTS`` ("keep the robot arm away from Alex" gives "... from Alex's head";
+    both argument orders of a symmetric one)."""
+    fn = wanted.function
+    if fn.name not in WHOLE_BOUNDS_PARTS:
+        return []
+    options = []
+    for a, t in zip(wanted.args, fn.params):
+        whole = getattr(domain.values.get(a), "part_of", None) if not domain.types[t].lifted else None
+        options.append((a, whole) if whole else (a,))
+    out = []
+    for args in itertools.product(*options):
+        if args == wanted.args:
+            continue
+        out.append(f"{fn.name}({', '.join(args)})")
+        if fn.symmetric:
+            discrete = [i for i, t in enumerate(fn.params) if not domain.types[t].lifted]
+            swapped = list(args)
+            for i, j in zip(discrete, reversed(discrete)):
+                swapped[i] = args[j]
+            out.append(f"{fn.name}({', '.join(swapped)})")
+    return list(dict.fromkeys(out))
+
+
+def gives(domain: Domain, asked: Constraint, wanted: Constraint) -> bool:
+    """Does doing ``asked`` give a person who wants ``wanted`` what they want (the same leaf,
+    or one that bounds it through a whole, ``giving_keys``)? What a truthful person answers
+    to "Should the robot arm stay away from Alex?" when they want it away from Alex's head:
+    yes, that keeps it from the head."""
+    return asked.key == wanted.key or asked.key in giving_keys(domain, wanted)
+
 
 # Plausible limits a person might ask for, a priori (log-uniform between the two): a
 # leaf whose value is still unknown is violated by the failed plan with the probability

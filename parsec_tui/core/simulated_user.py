@@ -17,6 +17,7 @@ import random
 from collections.abc import Sequence
 
 from parsec_tui.core.domain import Constraint, Domain
+from parsec_tui.core.grounding import gives
 from parsec_tui.core.units import format_quantity
 from parsec_tui.core.turns import CHOICE, VALUE, YES_NO, Answer, Question
 from parsec_tui.core.tree import Node, covers
@@ -40,8 +41,10 @@ class SimulatedUser:
         """Does ``found`` give the person the intended constraint ``wanted``? The one
         predicate that decides "found" (the eval's yardstick and the simulated person's
         wish to go on): the same leaf, or one the scene makes one fix with it; its value may
-        be the one the sentence said."""
-        return any(found.key == leaf.key for leaf in self.leaves(wanted))
+        be the one the sentence said. A constraint that gives it through a whole
+        (``core.grounding.gives``: the arm at least 30 cm from Alex keeps it from Alex's
+        head) gives the person what they want, so it fulfils it too."""
+        return any(gives(self.domain, found, leaf) for leaf in self.leaves(wanted))
 
     def leaves(self, wanted: Constraint) -> list[Constraint]:
         """The leaves that give the person ``wanted``: itself, then those one fix with it."""
@@ -68,6 +71,10 @@ class SimulatedUser:
         return any(self._part_of(node, leaf) for c in self.wanted for leaf in self.leaves(c))
 
     def _part_of(self, node: Node, c: Constraint) -> bool:
+        # a leaf that gives the wanted one through a whole is a yes: asked "Should the robot
+        # arm stay away from Alex?", a person who wants it away from Alex's head says yes
+        if node.constraint is not None:
+            return gives(self.domain, node.constraint, c)
         return covers(node, c)
 
     def _value(self, question: Question, value: float) -> Answer:
@@ -78,8 +85,9 @@ class SimulatedUser:
     def _choose(self, question: Question) -> Answer:
         """What I noticed: the option that is an intended constraint, else "something
         else"; a noisy user picks another option with probability ``noise``."""
-        keys = {leaf.key for c in self.wanted for leaf in self.leaves(c)}
-        truth = next((i for i, (_, c) in enumerate(question.options) if c is not None and c.key in keys), None)
+        leaves = [leaf for c in self.wanted for leaf in self.leaves(c)]
+        truth = next((i for i, (_, c) in enumerate(question.options)
+                      if c is not None and any(gives(self.domain, c, leaf) for leaf in leaves)), None)
         if truth is None:
             truth = next((i for i, (_, c) in enumerate(question.options) if c is None), 0)
         if self.unsure and self.rng.random() < self.unsure:

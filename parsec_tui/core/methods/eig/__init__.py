@@ -75,7 +75,7 @@ import numpy as np
 from parsec_tui.core.domain import Constraint, Domain
 from parsec_tui.core.methods.base import QueryMethod, Run
 from parsec_tui.core.methods.eig.evidence import Evidence, explained_by
-from parsec_tui.core.grounding import fix_classes
+from parsec_tui.core.grounding import fix_classes, gives
 from parsec_tui.core.methods.eig.model import LeafModel, grounding_log_likelihood, leaf_log_likelihood, \
     one_fix_prior, sensible_instance_prior, with_fixes
 from parsec_tui.core.methods.eig.noticed import apply_choice, noticed_question
@@ -202,13 +202,21 @@ def _hear_earlier_answers(state: DialogueState, search: Search, in_force: Sequen
     done = _one_fix_with(search.model, in_force)  # a leaf one fix with one in force is explained too
     for node_id, kind in state.heard:
         node = state.tree.nodes[node_id]
-        if kind != "yes" or any(covers(node, c) for c in in_force) or \
+        if kind != "yes" or any(_under(state.domain, node, c) for c in in_force) or \
                 (node.constraint is not None and node.constraint.key in done):
             continue
         search.update(node, "yes")
         key = search.key(node)
         search.asks[key] = search.asks.get(key, 0) + 1
         search.said[key] = "yes"
+
+
+def _under(domain, node, constraint: Constraint) -> bool:
+    """Is a "yes" to ``node`` true when ``constraint`` is wanted (the model's relevance)? A
+    leaf that gives it through a whole (``core.grounding.gives``) is."""
+    if node.constraint is not None:
+        return gives(domain, node.constraint, constraint)
+    return covers(node, constraint)
 
 
 def _one_fix_with(model: LeafModel, found: Sequence[Constraint]) -> set[str]:

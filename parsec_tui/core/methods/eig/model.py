@@ -12,7 +12,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from parsec_tui.core.domain import Constraint, Domain
-from parsec_tui.core.grounding import FAMILY_BOUND, optional_feasible, violation_probability
+from parsec_tui.core.grounding import FAMILY_BOUND, giving_keys, optional_feasible, violation_probability
 from parsec_tui.core.methods.eig.evidence import Evidence
 from parsec_tui.core.state import DialogueState
 from parsec_tui.core.tree import COMBO, ROOT, TYPE, Node, ParsecTree
@@ -112,6 +112,10 @@ class LeafModel:
         leaf_of: list[int] = []
         for j, c in enumerate(constraints):
             hits = list(by_key.get(c.key, ()))
+            # a yes to a leaf that gives this one through a whole ("Should the robot arm stay
+            # away from Alex?" when the arm is wanted away from Alex's head) is true for it too
+            for key in giving_keys(tree.domain, c):
+                hits.extend(by_key.get(key, ()))
             for tname in set(c.function.params):
                 hits.extend(by_type.get(tname, ()))
             params = sorted(c.parameters)

@@ -1,0 +1,82 @@
+"""A whole's minimum distance gives its parts' (``core.grounding.gives``): asked "Should the
+robot arm stay away from Alex?", a person who wants it away from Alex's head says yes, the
+questioner reads that yes as true of the head's leaf too, and the whole in force gives the
+person what they want. Sentences here are written for the tests, not taken from any corpus."""
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from parsec_tui.core.domain import load_domain
+from parsec_tui.core.feedback import FeedbackScorer
+from parsec_tui.core.grounding import giving_keys, gives
+from parsec_tui.core.simulated_user import SimulatedUser
+from parsec_tui.core.tree import ParsecTree
+from parsec_tui.core.turns import YES_NO, Question
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+@pytest.fixture(scope="module")
+def kitchen():
+    domain = load_domain(ROOT / "scenarios/domains/kitchen.yaml")
+    return domain, ParsecTree.build(domain), FeedbackScorer(domain)
+
+
+def _c(domain, key):
+    return domain.constraint(key)
+
+
+def test_a_whole_s_minimum_distance_gives_its_parts(kitchen):
+    domain = kitchen[0]
+    head = _c(domain, "min_distance(arm, alex_head, distance)")
+    assert gives(domain, _c(domain, "min_distance(arm, alex, distance)"), head)
+    assert gives(domain, head, head)
+    assert gives(domain, _c(domain, "min_distance(arm, alex, distance)"),
+                 _c(domain, "min_distance(gripper, alex_head, distance)"))  # both things through their wholes
+    # a part gives no whole, another part nothing, and a gap that must stay small nothing either
+    assert not gives(domain, head, _c(domain, "min_distance(arm, alex, distance)"))
+    assert not gives(domain, _c(domain, "min_distance(arm, alex_hands, distance)"), head)
+    assert not gives(domain, _c(domain, "min_distance(gripper, alex, distance)"), head)
+    assert giving_keys(domain, _c(domain, "max_speed(gripper, speed)")) == []
+    assert set(giving_keys(domain, _c(domain, "min_distance(elbow, alex_head, distance)"))) == {
+        "min_distance(arm, alex_head, distance)", "min_distance(elbow, alex, distance)",
+        "min_distance(arm, alex, distance)"}
+
+
+def test_the_person_says_yes_to_the_whole_and_has_what_they_want_with_it(kitchen):
+    domain, tree = kitchen[:2]
+    head = _c(domain, "min_distance(arm, alex_head, distance)")
+    user = SimulatedUser(domain, head)
+
+    def answer(key):
+        node = tree.by_key[key]
+        return user.respond(Question(YES_NO, node.question(domain), node, proposed=node.constraint)).kind
+
+    assert answer("min_distance(arm, alex, distance)") == "yes"  # it keeps the arm from the head too
+    assert answer("min_distance(arm, alex_head, distance)") == "yes"
+    assert answer("min_distance(arm, alex_hands, distance)") == "no"
+    assert answer("min_distance(gripper, alex_head, distance)") == "no"  # the rest of the arm may still come close
+    whole = _c(domain, "min_distance(arm, alex, distance)").with_value("distance", 0.3)
+    assert user.fulfils(whole, head) and user.missing([whole]) == []
+    assert user.missing([_c(domain, "min_distance(arm, alex_hands, distance)")]) == [head]
+
+
+def test_the_questioner_reads_a_yes_to_the_whole_as_true_of_its_parts(kitchen):
+    from parsec_tui.core.methods.eig.model import LeafModel
+    from parsec_tui.core.methods.eig.search import Search
+    from parsec_tui.core.state import DialogueState
+
+    domain, tree, scorer = kitchen
+    model = LeafModel.of(tree)
+    index = {c.key: j for j, c in enumerate(model.constraints)}
+    state = DialogueState(tree, scorer.score("that was bad"), 0, scorer=scorer)
+    search = Search(state, model, None, np.zeros(len(model.constraints)))
+    before, _ = search.posterior()
+    search.update(tree.by_key["min_distance(arm, alex, distance)"], "yes")
+    after, _ = search.posterior()
+    for key in ("min_distance(arm, alex, distance)", "min_distance(arm, alex_head, distance)",
+                "min_distance(gripper, alex_hands, distance)"):
+        assert after[index[key]] > 10 * before[index[key]]
+    assert after[index["min_distance(cup, alex_head, distance)"]] < before[index["min_distance(cup, alex_head, distance)"]]
