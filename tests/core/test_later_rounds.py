@@ -13,6 +13,7 @@ from parsec_tui.core.domain import load_domain
 from parsec_tui.core.feedback import FeedbackScorer
 from parsec_tui.core.methods.eig.evidence import evidence_from, explained_by
 from parsec_tui.core.state import DialogueState
+from parsec_tui.core.grounding import gives
 from parsec_tui.core.tree import ParsecTree
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -96,9 +97,11 @@ def test_a_second_round_on_the_same_sentence_asks_for_the_other_fault_first(kitc
     domain, tree, scorer = kitchen
     text = "You tipped the mug and came way too close to Alex's face."
     again = Dialogue(tree, scorer, text, "eig", seed=0, exclude=["upright(cup, angle)"]).question
-    # the mug and its tilt are explained by the fix in force: the face is what is left
-    assert again.proposed is not None and again.proposed.function.name == "min_distance", again.text
-    assert {"alex", "alex_head"} & set(again.proposed.args) and "cup" not in again.proposed.args
+    # the mug and its tilt are explained by the fix in force: the face is what is left (asked
+    # as Alex's or his head's: the arm kept from Alex keeps it from his head, grounding.gives)
+    asked = set(again.proposed.args) if again.proposed is not None else set(again.node.params)
+    assert again.proposed is None or again.proposed.function.name == "min_distance", again.text
+    assert {"alex", "alex_head"} & asked and "cup" not in asked, again.text
 
 
 def test_a_sentence_about_another_kind_of_thing_is_no_value_change(kitchen):
@@ -152,7 +155,9 @@ def test_what_the_person_answered_in_an_earlier_dialogue_still_holds(kitchen):
     refused = next(node for node, kind in zip(asked, kinds) if kind == "no")
     again, outcome_again = _asked(kitchen, text, exclude, [(refused, "no")])
     assert refused not in again and len(again) < len(asked)
-    assert outcome_again.constraint.key == outcome.constraint.key == "min_distance(arm, alex_head, distance)"
+    assert outcome_again.constraint.key == outcome.constraint.key
+    head = tree.by_key["min_distance(arm, alex_head, distance)"].constraint
+    assert gives(domain, outcome.constraint, head)  # the arm kept from Alex keeps it from his head
     # a "yes" that no fix in force is under says where the missing one is
     head = next(n for n in tree.nodes if n.constraint is None and n.param_set == frozenset({"alex_head"}))
     told, _ = _asked(kitchen, text, exclude, [(head.id, "yes")])

@@ -80,3 +80,14 @@ def test_the_questioner_reads_a_yes_to_the_whole_as_true_of_its_parts(kitchen):
                 "min_distance(gripper, alex_hands, distance)"):
         assert after[index[key]] > 10 * before[index[key]]
     assert after[index["min_distance(cup, alex_head, distance)"]] < before[index["min_distance(cup, alex_head, distance)"]]
+
+
+def test_what_a_whole_in_force_gives_is_not_asked_for_again(kitchen):
+    from parsec_tui.core.dialogue import Dialogue
+
+    domain, tree, scorer = kitchen
+    dialogue = Dialogue(tree, scorer, "stay away from Alex's face", "eig-multi", seed=0,
+                        exclude=["min_distance(arm, alex, distance)"])
+    p = {leaf.constraint.key: v for leaf, v in dialogue.state.leaf_ranking()}
+    assert p["min_distance(arm, alex_head, distance)"] == 0.0  # the arm kept from Alex is kept from his face
+    assert p["min_distance(cup, alex_head, distance)"] > 0.0

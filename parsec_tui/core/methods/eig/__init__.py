@@ -75,7 +75,7 @@ import numpy as np
 from parsec_tui.core.domain import Constraint, Domain
 from parsec_tui.core.methods.base import QueryMethod, Run
 from parsec_tui.core.methods.eig.evidence import Evidence, explained_by
-from parsec_tui.core.grounding import fix_classes, gives
+from parsec_tui.core.grounding import fix_classes, gives, giving_keys
 from parsec_tui.core.methods.eig.model import LeafModel, grounding_log_likelihood, leaf_log_likelihood, \
     one_fix_prior, sensible_instance_prior, with_fixes
 from parsec_tui.core.methods.eig.noticed import apply_choice, noticed_question
@@ -120,7 +120,10 @@ class _PosteriorMethod(QueryMethod):
         ground, verdicts = grounding_log_likelihood(model, state, ev, values_for)
         prior = one_fix_prior(model, sensible_instance_prior(model, ground))
         log_post = prior + leaf_log_likelihood(model, state.domain, ev)
-        search = Search(state, model, ev, log_post, exclude=set(state.excluded),
+        # what is in force, and what it gives through a whole (the arm kept from Alex keeps it
+        # from his head), is not asked for again
+        given = _given_by(state.domain, model, in_force)
+        search = Search(state, model, ev, log_post, exclude=set(state.excluded) | given,
                         accept=self.accept, user_prior=np.array(self.user_prior),
                         reask_only_contradicted=self.reask_only_contradicted, max_asks=self.max_asks)
         _hear_earlier_answers(state, search, in_force)
@@ -153,7 +156,7 @@ class _PosteriorMethod(QueryMethod):
                 clauses = [c for k, c in enumerate(clauses) if k != explained]
             for clause_ev, clause_log in clauses:
                 wordnet = state.scorer.wn if state.scorer is not None else None
-                done = _one_fix_with(model, found) | set(state.excluded)
+                done = _one_fix_with(model, found) | set(state.excluded) | _given_by(state.domain, model, found)
                 likeliest = max((j for j, c in enumerate(model.constraints) if c.key not in done),
                                 key=lambda j: clause_log[j], default=None)
                 reading = model.constraints[likeliest] if likeliest is not None else None
@@ -217,6 +220,13 @@ def _under(domain, node, constraint: Constraint) -> bool:
     if node.constraint is not None:
         return gives(domain, node.constraint, constraint)
     return covers(node, constraint)
+
+
+def _given_by(domain, model: LeafModel, found: Sequence[Constraint]) -> set[str]:
+    """The keys of the leaves ``found`` gives through a whole (``core.grounding.gives``): a
+    person who has the arm kept from Alex has it kept from his head, so that is no further fix."""
+    keys = {c.key for c in found}
+    return {c.key for c in model.constraints if keys & set(giving_keys(domain, c))} if keys else set()
 
 
 def _one_fix_with(model: LeafModel, found: Sequence[Constraint]) -> set[str]:
