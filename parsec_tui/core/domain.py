@@ -83,6 +83,10 @@ class ConstraintFunction:
     # and the hand holding it) it is one quantity, up to the hand's turn over the few
     # centimetres between them, so one fix (core.grounding.one_fix).
     point_motion: bool = False
+    # A bound on a whole holds for each of its parts the same way (``part_of``): the distance
+    # between two shapes is the least over their parts, so a minimum from Alex is one from
+    # Alex's head too (core.grounding.gives).
+    whole_bounds_parts: bool = False
     exact: frozenset[str] = frozenset()
     similar: tuple[str, ...] = ()
 
@@ -442,8 +446,8 @@ def domain_from_doc(doc: Doc, prefix: str = "", families: tuple[str, ...] | None
         where = at(f"functions[{i}]")
         if not isinstance(f, dict):
             raise doc.error(where, "expected a mapping with name, params, question, render")
-        _check_keys(doc, where, f, {"name", "params", "symmetric", "point_motion", "question", "followup",
-                                    "render", "exact", "similar"})
+        _check_keys(doc, where, f, {"name", "params", "symmetric", "point_motion", "whole_bounds_parts", "question",
+                                    "followup", "render", "exact", "similar"})
         name = _text(doc, where, f, "name")
         if families is not None and name not in families:
             raise doc.error(f"{where}.name", f"the planner has no predicate '{name}'; the families it can "
@@ -468,6 +472,7 @@ def domain_from_doc(doc: Doc, prefix: str = "", families: tuple[str, ...] | None
             followup=_template(doc, f"{where}.followup", followup, arity) if followup else None,
             symmetric=_flag(doc, f"{where}.symmetric", f.get("symmetric", False)),
             point_motion=_flag(doc, f"{where}.point_motion", f.get("point_motion", False)),
+            whole_bounds_parts=_flag(doc, f"{where}.whole_bounds_parts", f.get("whole_bounds_parts", False)),
             exact=_words(doc, f"{where}.exact", f.get("exact")),
             similar=_similar(doc, f"{where}.similar", f.get("similar")),
         )

@@ -55,21 +55,15 @@ class Grounding(Protocol):
 # Which way each predicate family bounds its lifted value (the planner's predicates).
 FAMILY_BOUND = {"min_distance": "min", "max_distance": "max", "max_speed": "max", "upright": "max"}
 
-# The families whose bound on a whole bounds each of its parts the same way: the distance
-# between two shapes is the least over their parts (a person's body holds their head, the
-# arm its gripper), so "at least 30 cm from Alex" keeps 30 cm from Alex's head too. A gap
-# that must stay small (max_distance), a point's speed or tilt, a relation of one point
-# (above, below) say nothing of the parts from the whole.
-WHOLE_BOUNDS_PARTS = frozenset({"min_distance"})
-
-
 def giving_keys(domain: Domain, wanted: Constraint) -> list[str]:
     """The keys of the other constraints that give ``wanted``: the same predicate with one or
-    more of its things replaced by the whole it is a part of (``part_of``), for a family in
-    ``WHOLE_BOUNDS_PARTS`` ("keep the robot arm away from Alex" gives "... from Alex's head";
-    both argument orders of a symmetric one)."""
+    more of its things replaced by the whole it is a part of (``part_of``), for a predicate
+    whose bound on a whole holds for its parts (``ConstraintFunction.whole_bounds_parts``,
+    declared in the domain file: a minimum distance; "keep the robot arm away from Alex" gives
+    "... from Alex's head"; both argument orders of a symmetric one). A small gap, a point's
+    speed or tilt, a relation of one point (above, below) say nothing of a part from its whole."""
     fn = wanted.function
-    if fn.name not in WHOLE_BOUNDS_PARTS:
+    if not fn.whole_bounds_parts:
         return []
     options = []
     for a, t in zip(wanted.args, fn.params):

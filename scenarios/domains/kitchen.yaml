@@ -26,6 +26,10 @@
 #   point_motion: true when what it bounds is the motion of its one thing's reference point
 #              (a top speed), not the thing's shape or place: on things the motion carries
 #              rigidly together (the held thing, the hand holding it) it is one fix
+#   whole_bounds_parts: true when its bound on a whole holds for each of the whole's parts
+#              (part_of): a minimum distance from Alex is one from Alex's head, since the
+#              distance between shapes is the least over their parts; a person who wants the
+#              arm away from Alex's head says yes to keeping it away from Alex
 #   question:  the yes/no question for the leaf, {0}, {1}, ... are the arguments; {action} is
 #              the scenario's name for its main motion ("the pour": skill.action_name, or
 #              one derived from skill.kind)
@@ -557,6 +561,7 @@ functions:
     similar: [below.r.01, under.r.07, low.a.01]
   - name: min_distance
     params: [objects, humans, distance]
+    whole_bounds_parts: true
     question: Should I keep {0} away from {1}?
     followup: How far should {0} stay from {1}, at least?
     render: keep {0} at least {2} from {1}
@@ -564,6 +569,7 @@ functions:
     similar: [distance.n.01, far.a.01, near.a.01]
   - name: min_distance
     params: [robots, humans, distance]
+    whole_bounds_parts: true
     question: Should {0} stay away from {1}?
     followup: How far should {0} stay from {1}, at least?
     render: keep {0} at least {2} from {1}
@@ -572,6 +578,7 @@ functions:
   - name: min_distance
     params: [objects, objects, distance]
     symmetric: true
+    whole_bounds_parts: true
     question: Should I keep {0} away from {1}?
     followup: How far apart should {0} and {1} stay, at least?
     render: keep {0} at least {2} from {1}
@@ -579,6 +586,7 @@ functions:
     similar: [distance.n.01, far.a.01, near.a.01, collide.v.01]
   - name: min_distance
     params: [robots, objects, distance]
+    whole_bounds_parts: true
     question: Should {0} stay away from {1}?
     followup: How far should {0} stay from {1}, at least?
     render: keep {0} at least {2} from {1}

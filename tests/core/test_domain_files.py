@@ -200,6 +200,8 @@ def _domain_edit(tmp_path, old, new):
     ("    unit: deg\n", "    unit: deg\n    max: -5\n", "types.angle.max", "expected a positive number in deg"),
     ("    point_motion: true\n", "    point_motion: fast\n", "functions[11].point_motion",
      "expected true or false, got 'fast'"),
+    ("    whole_bounds_parts: true\n", "    whole_bounds_parts: 1\n", "functions[6].whole_bounds_parts",
+     "expected true or false"),
 ])
 def test_domain_functions_and_types_are_checked_at_load(tmp_path, old, new, field, words):
     with pytest.raises(FileError) as err:

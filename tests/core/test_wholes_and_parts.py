@@ -91,3 +91,14 @@ def test_what_a_whole_in_force_gives_is_not_asked_for_again(kitchen):
     p = {leaf.constraint.key: v for leaf, v in dialogue.state.leaf_ranking()}
     assert p["min_distance(arm, alex_head, distance)"] == 0.0  # the arm kept from Alex is kept from his face
     assert p["min_distance(cup, alex_head, distance)"] > 0.0
+
+
+def test_which_predicates_bound_parts_through_wholes_is_the_domain_file_s_word(kitchen, tmp_path):
+    domain = kitchen[0]
+    assert [fn.variant for fn in domain.functions if fn.whole_bounds_parts] == [
+        "min_distance(objects, humans, distance)", "min_distance(robots, humans, distance)",
+        "min_distance(objects, objects, distance)", "min_distance(robots, objects, distance)"]
+    undeclared = tmp_path / "undeclared.yaml"
+    undeclared.write_text(Path(domain.path).read_text().replace("    whole_bounds_parts: true\n", ""))
+    plain = load_domain(undeclared)
+    assert not gives(plain, _c(plain, "min_distance(arm, alex, distance)"), _c(plain, "min_distance(arm, alex_head, distance)"))

@@ -41,7 +41,9 @@ Hypotheses are the leaves l (fully parameterised constraints). The posterior is
   can (1-ε_f)/r. This evidence chooses among the instances of each kind of fix rather
   than shrinking the kind (``sensible_instance_prior``).
 * Answers A. The user answers truthfully with probability 1-η (yes iff the node is part
-  of l, as the simulated user and Algorithm 2 define relevance); leaves the scene makes one
+  of l, as the simulated user and Algorithm 2 define relevance, or a leaf that gives l through
+  a whole, ``core.grounding.gives``: "Should the robot arm stay away from Alex?" is a yes when
+  l keeps it from Alex's head); leaves the scene makes one
   fix (``core.grounding.one_fix``: the held thing's speed and the hand's) keep their own
   answers but are proposed and accepted as one (their mass together); "not sure" has the same
   likelihood under every leaf, so it changes nothing; a correction is a "no" to the node
