@@ -202,9 +202,13 @@ class RepairSession:
     _evidence: dict[str, Any] = field(default_factory=dict)
     offer: Question | None = None  # the session's own question: the nearest value, or the fix as a cost
     _offer_for: ActiveConstraint | None = None
-    _offer_kind: str = ""  # "nearest" (a value the planner can do) or "cost" (the fix preferred, not promised)
+    _offer_kind: str = ""  # "nearest" (a value the planner can do), "cost" (the fix preferred, not promised),
+    # or "repeat" (the sentence that found the constraint in play said again: more of it?)
     _changes: list[ValueChanged] = field(default_factory=list)  # value changes since the last kept plan
     _offer_why: str = ""  # how the offer's value was found, for a "why?"
+    _offer_said: str = ""  # "repeat": the sentence said again, and its mode and value change
+    _offer_mode: str = "bound"
+    _offer_how: str = ""
     last_dropped: tuple[ActiveConstraint, ...] = ()  # what the last plan took back (the value in play)
     _heard: list[tuple[int, str]] = field(default_factory=list)  # the person's yes/no answers so far (node id, kind)
 
@@ -300,10 +304,13 @@ class RepairSession:
         self._close_offer()
         in_play = self.value_change_in_play(text)
         if in_play is not None and self._found_by(text, in_play[0]):
-            in_play = None  # its words were heard: they found the constraint; said again, something else is wrong
+            return self._repeat_offer(*in_play, text, mode)  # more of it, or something else? asked
         if in_play is not None:  # "ok, keep 30 cm from me then": the value, not a new search
             item, change = in_play
             return self._apply_change(item, change.value, change.describe(), text)
+        return self._start_dialogue(text, mode)
+
+    def _start_dialogue(self, text: str, mode: str, note: str | None = None) -> Question | DialogueEnd:
         evidence = self.evidence()
         if not self.active and self.feasibility_used is None:
             self.feasibility_used = bool(getattr(evidence, "feasibility", None))
@@ -314,6 +321,8 @@ class RepairSession:
                                  heard=self._heard)
         self._entry = {"explanation": text, "constraint": None, "mode": None, "yes_no_questions": 0,
                        "followups": 0, "plan": None}
+        if note:
+            self._entry["note"] = note
         self.record["iterations"].append(self._entry)
         return self._turn()
 
@@ -558,11 +567,8 @@ class RepairSession:
 
     def _found_by(self, text: str, item: ActiveConstraint) -> bool:
         """Was ``text`` (word for word) the explanation of an earlier dialogue of this session
-        that found ``item``? Then its words were read once, as what found the constraint,
-        and they are not a change of its value: a person who says the same sentence again
-        after the re-plan says that something still goes wrong ("Tip it less." with the tilt
-        kept at 20° and the arm still in Alex's face is not "less than 20°", and read so
-        every later round it tightens the tilt and never looks for the arm)."""
+        that found ``item``? Then the same sentence said again after the re-plan is
+        ambiguous (``_repeat_offer``)."""
         said = words(text)
         for entry in self.record["iterations"]:
             found = {entry.get("constraint")} | set(entry.get("constraints") or ())
@@ -743,6 +749,33 @@ class RepairSession:
         self.log.write("cost_offer", constraint=c.key, plans=True)
         return self.offer
 
+    def _repeat_offer(self, item: ActiveConstraint, change, said: str, mode: str) -> Question:
+        """The sentence that found ``item`` said again after the re-plan: it may ask for more
+        of it ("Tip it less." with the tilt kept at 20°: less still) or say that something
+        else still goes wrong (the arm still in Alex's face), and only the person knows, so
+        one question asks ("More of the same: shall I keep the cup upright (tilt at most 14°;
+        now 20°)?"). A yes (or a value) changes the value; a no starts the dialogue on the
+        sentence, which excludes what is in force. Read either way without asking, one of
+        the two people is served wrong every round."""
+        c = item.constraint
+        lifted = self._value_type(c)
+        unit = self.domain.types[lifted].unit or ""
+        offered = c.with_value(lifted, change.value)
+        shown = offered.render(self.domain)
+        now = f"now {format_quantity(unit, c.value(lifted))}" if c.value(lifted) is not None else ""
+        if now:
+            shown = f"{shown[:-1]}; {now})" if shown.endswith(")") else f"{shown} ({now})"
+        self._offer_for, self._offer_kind = item, "repeat"
+        self._offer_said, self._offer_mode, self._offer_how = said, mode, change.describe()
+        self._offer_why = (f"You said this before, and I added: {c.render(self.domain)}. Said again, it may ask "
+                           "for more of that, or say that something else still goes wrong; a no and I ask about "
+                           "the rest.")
+        self.log.write("repeat_offer", constraint=c.key, value=change.value, text=said)
+        self.dialogue = None  # the last one ended; a no starts the next
+        self.offer = Question(YES_NO, f"More of the same: shall I {shown}?", self.tree.leaf(c.key),
+                              proposed=offered, lifted_type=lifted, unit=unit, suggested=change.value)
+        return self.offer
+
     def _measured_on(self, plan: PlanResult, constraint) -> float | None:
         """What ``plan`` measures of ``constraint`` (a probe's evidence; never the session's)."""
         try:
@@ -771,7 +804,12 @@ class RepairSession:
             self._close_offer()
             return self._add_as_cost(item, text)
         elif parsed.kind == "yes":
-            value, how = offer.suggested, "the nearest value I can do"
+            value, how = offer.suggested, self._offer_how if kind == "repeat" else "the nearest value I can do"
+        elif kind == "repeat":  # no (or not sure): the sentence says what else still goes wrong
+            self.log.write("answer", text=text, kind=parsed.kind, value=None, question=offer.text)
+            said, mode = self._offer_said, self._offer_mode
+            self._close_offer()
+            return self._start_dialogue(said, mode, note=f"said again; asked '{offer.text}': {parsed.kind}")
         else:  # no, not sure, or something else: the constraint stays taken back
             self.log.write("answer", text=text, kind=parsed.kind, value=None, question=offer.text)
             self._close_offer()

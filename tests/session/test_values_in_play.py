@@ -352,16 +352,36 @@ def test_the_value_in_force_said_again_is_a_new_explanation(session):
     assert isinstance(turn, Question) and value_of(session) == pytest.approx(0.36)
 
 
-def test_the_sentence_that_found_the_constraint_said_again_is_a_new_explanation(session):
-    # eval's person (and a person who was not understood) says the same sentence after the
-    # re-plan: its words found the constraint, so they are not read again as "farther still",
-    # which every later round would tighten instead of looking for what still goes wrong
+def _said_again(session):
     said = "robot arm, stay a bit farther away from me"
     end = agree(session, session.explain(said))
     assert [a.key for a in end.added] == [KEY]
     before = value_of(session)
     assert session.replan().kept and not session.current.success
-    assert isinstance(session.explain(said), Question) and value_of(session) == pytest.approx(before)
+    offer = session.explain(said)  # the sentence that found it, said again after the re-plan
+    assert isinstance(offer, Question) and session.question is offer and offer.proposed.key == KEY
+    assert offer.text.startswith("More of the same: shall I keep the robot arm at least ")
+    assert offer.proposed.value("distance") > before and value_of(session) == pytest.approx(before)
+    return said, before, offer
+
+
+def test_the_sentence_that_found_the_constraint_said_again_asks_whether_more_of_it_and_yes_is_more(session):
+    # a person who says "stay a bit farther away" again after seeing the re-plan may want
+    # farther still, or be saying that something else still goes wrong: one question asks
+    _, before, offer = _said_again(session)
+    assert "you said this before" in session.why().lower()
+    end = session.answer("yes")
+    assert isinstance(end, DialogueEnd) and end.changed and session.offer is None
+    assert value_of(session) == pytest.approx(offer.proposed.value("distance")) and value_of(session) > before
+
+
+def test_no_to_more_of_the_same_starts_the_dialogue_on_the_sentence(session):
+    said, before, _ = _said_again(session)
+    turn = session.answer("no")
+    assert isinstance(turn, Question) and session.offer is None and session.dialogue is not None
+    assert session.dialogue.explanation == said and value_of(session) == pytest.approx(before)
+    entry = session.record["iterations"][-1]
+    assert entry["explanation"] == said and entry["note"].startswith("said again; asked 'More of the same")
     session.stop_dialogue()
     assert isinstance(session.explain("a bit farther"), DialogueEnd)  # other words: a change of its value
     assert value_of(session) > before
