@@ -102,3 +102,47 @@ def test_which_predicates_bound_parts_through_wholes_is_the_domain_file_s_word(k
     undeclared.write_text(Path(domain.path).read_text().replace("    whole_bounds_parts: true\n", ""))
     plain = load_domain(undeclared)
     assert not gives(plain, _c(plain, "min_distance(arm, alex, distance)"), _c(plain, "min_distance(arm, alex_head, distance)"))
+
+
+def _search_with(kitchen, masses):
+    from parsec_tui.core.methods.eig.model import LeafModel
+    from parsec_tui.core.methods.eig.search import Search
+    from parsec_tui.core.state import DialogueState
+
+    domain, tree, scorer = kitchen
+    model = LeafModel.of(tree)
+    index = {c.key: j for j, c in enumerate(model.constraints)}
+    log_post = np.full(len(model.constraints), -30.0)
+    for key, mass in masses.items():
+        log_post[index[key]] = np.log(mass)
+    state = DialogueState(tree, scorer.score("that was bad"), 0, scorer=scorer)
+    return Search(state, model, None, log_post), model, index
+
+
+WHOLE, HEAD = "min_distance(arm, alex, distance)", "min_distance(arm, alex_head, distance)"
+
+
+def test_a_yes_to_the_whole_s_proposal_is_accepted_on_the_mass_of_the_parts_it_gives(kitchen):
+    # "Should the robot arm stay away from Alex?" yes: whether the person wants the arm from
+    # all of Alex or from his head, the yes gives it, so it is accepted on both masses (not
+    # followed by "... from Alex's head?", which a person who said "away from me" finds odd)
+    search, model, index = _search_with(kitchen, {WHOLE: 0.1, HEAD: 0.8})
+    p, _ = search.posterior()
+    fix, satisfied = search.fix_mass(p), search.satisfied(p)
+    whole, head = index[WHOLE], index[HEAD]
+    given = [j for j, c in enumerate(model.constraints) if WHOLE in giving_keys(kitchen[0], c)]
+    assert head in given and whole not in given
+    assert satisfied[whole] == pytest.approx(fix[whole] + p[given].sum())
+    assert fix[whole] < search.accept <= satisfied[whole]
+    assert satisfied[head] == pytest.approx(fix[head])  # a part gives nothing through a whole
+
+
+def test_a_yes_to_the_whole_is_not_taken_as_the_whole_when_a_part_it_gives_is_likelier(kitchen):
+    # the words named the head: a yes to the whole is true of it, so the head is asked next
+    # rather than the stronger whole added (in a handoff the arm must come near Alex's hands)
+    search, _, index = _search_with(kitchen, {WHOLE: 0.1, HEAD: 0.8})
+    p, _ = search.posterior()
+    assert not search.as_itself(p)[index[WHOLE]] and search.as_itself(p)[index[HEAD]]
+    search, _, index = _search_with(kitchen, {WHOLE: 0.8, HEAD: 0.1})  # "stay away from me"
+    p, _ = search.posterior()
+    assert search.as_itself(p)[index[WHOLE]] and search.satisfied(p)[index[WHOLE]] >= search.accept

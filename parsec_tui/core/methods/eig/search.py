@@ -60,6 +60,7 @@ class Search:
     max_asks: int = MAX_ASKS
     user_prior: np.ndarray = field(default_factory=lambda: USER_PRIOR.copy())
     refused: list[int] = field(default_factory=list)  # node ids answered "no", in order
+    _gives_cache: list | None = field(default=None, init=False, repr=False)  # ``_given``, made once
 
     def __post_init__(self):
         self.etas = np.array([ETA_CAREFUL, ETA_CARELESS])
@@ -95,6 +96,41 @@ class Search:
         if classes is None:
             return p
         return np.bincount(classes, weights=p, minlength=len(p))[classes]
+
+    def satisfied(self, p: np.ndarray, in_mass: np.ndarray | None = None) -> np.ndarray:
+        """[leaf] the mass a "yes" to the leaf's proposal gives the person what they want: its
+        one-fix class's (``fix_mass``) and that of the leaves it gives through a whole
+        (``core.grounding.gives``: keeping the arm from Alex keeps it from his head), which
+        its relevance holds beside itself. ``in_mass``: ``relevant.node_sums(p)``, if made."""
+        in_mass = self.model.relevant.node_sums(p) if in_mass is None else in_mass
+        return self.fix_mass(p) + in_mass[self.model.leaf_ids] - p
+
+    def _given(self) -> list[tuple[int, np.ndarray]]:
+        """(leaf, the other leaves it gives through a whole) for each leaf that gives some:
+        a yes to its proposal is true of them (``LeafModel`` relevance). Made once."""
+        if self._gives_cache is None:
+            out = []
+            for j, node_id in enumerate(self.model.leaf_ids):
+                given = self.model.relevant.leaves_of(int(node_id))
+                given = given[given != j]
+                if given.size:
+                    out.append((j, given))
+            self._gives_cache = out
+        return self._gives_cache
+
+    def as_itself(self, p: np.ndarray) -> np.ndarray:
+        """[leaf] may a yes to the leaf's proposal be accepted as that leaf: no leaf it gives
+        through a whole is likelier than its one-fix class. After "you came too close to my
+        face", a yes to "Should the robot arm stay away from Alex?" is true of the head, which
+        the words name: the head is asked next, and the whole body, a stronger fix than said
+        (in a handoff the arm must come near Alex's hands), is not added. A yes only changes
+        the ratio of leaves it is not true of, so this holds before and after it."""
+        ok = np.ones(len(p), dtype=bool)
+        fix = None
+        for j, given in self._given():
+            fix = self.fix_mass(p) if fix is None else fix
+            ok[j] = p[given].max() <= fix[j]
+        return ok
 
     def key(self, node: Node) -> int:
         return int(self.model.same_as[node.id])
@@ -161,14 +197,14 @@ class Search:
         follow in closed form from two matrix-vector products.)
         """
         p = p_joint.sum(axis=0)
-        mass = self.fix_mass(p)  # a "yes" to a member accepts its one-fix class
+        in_mass = self.model.relevant.node_sums(p)  # P(node relevant)
+        mass = self.satisfied(p, in_mass)  # what a "yes" to a leaf gives the person
         p_none = float(p_none_joint.sum())
         reliability = p_joint.sum(axis=1) + p_none_joint
         eta = float((reliability * self.etas).sum() / max(reliability.sum(), 1e-300))
         rel = self.model.relevant
         plogp = np.where(p > 0, p * np.log2(np.where(p > 0, p, 1.0)), 0.0)
         total_plogp = plogp.sum() + (p_none * math.log2(p_none) if p_none > 0 else 0.0)
-        in_mass = rel.node_sums(p)  # P(node relevant)
         in_plogp = rel.node_sums(plogp)
         out_mass = 1.0 - in_mass  # includes "none"
         out_plogp = total_plogp - in_plogp
@@ -184,7 +220,7 @@ class Search:
         p_no, h_no = entropy_after(eta, 1 - eta)
         # a "yes" to a leaf that would be accepted leaves nothing to ask
         leaf_ids = self.model.leaf_ids
-        accepted = mass * (1 - eta) / np.maximum(p_yes[leaf_ids], 1e-300) >= self.accept
+        accepted = (mass * (1 - eta) / np.maximum(p_yes[leaf_ids], 1e-300) >= self.accept) & self.as_itself(p)
         h_yes[leaf_ids[accepted]] = 0.0
         costs = 1.0 + p_yes * h_yes + p_no * h_no
         return costs, in_mass, out_mass, -total_plogp
@@ -284,7 +320,8 @@ def run_search(state: DialogueState, search: Search, values_for: ValuesFor
             search.said[key] = kind
         if kind == "yes" and node.constraint is not None:
             p, _ = search.posterior()
-            if search.fix_mass(p)[model.index[node.id]] >= search.accept or search.asks[key] >= search.max_asks:
+            j = model.index[node.id]
+            if (search.satisfied(p)[j] >= search.accept and search.as_itself(p)[j]) or search.asks[key] >= search.max_asks:
                 return question.proposed
     return None
 
