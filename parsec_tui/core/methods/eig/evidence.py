@@ -449,6 +449,7 @@ def evidence_from(state: DialogueState, text: str, scores: ElementScores | None 
         values[element] = v
         if index is not None:
             positions[element] = index
+    _modify_genitives(text, tokens, values, positions, state.domain)
     # Words this user taught in earlier sessions.
     for word in scores.unknown:
         for element, weight in (learned or {}).get(word, {}).items():
@@ -466,6 +467,33 @@ def evidence_from(state: DialogueState, text: str, scores: ElementScores | None 
     wordnet = state.scorer.wn if state.scorer is not None else None
     return Evidence(text, values, positions, function_scores, quantities, tuple(scores.unknown), negated,
                     described_quantities(text, quantities, wordnet))
+
+
+GENITIVE = re.compile(r"\b([^\W\d_]+)['\u2019]s\b")  # "Alex's", "the kid’s"
+
+
+def _modify_genitives(text: str, tokens: Sequence[str], values: dict[str, float], positions: dict[str, int],
+                      domain: Domain) -> None:
+    """A genitive before a word that names another thing ("Alex's face", "Sam's cup") is
+    a modifier of that thing, as a possessive pronoun is ("my coffee"): the face is meant,
+    the genitive says whose (MODIFIER_WEIGHT). When that word names a part of another
+    whole ("the kid's head" where the only head the domain knows is Alex's), the genitive
+    says it is not that whole's part: the part is the weaker reading, the genitive's own
+    thing stays. The tokens drop the "'s", so it is read from the text."""
+    things = {e: at for e, at in positions.items() if e in domain.values and values.get(e, 0.0) >= 0.99
+              and not domain.types[domain.values[e].type].lifted}
+    for m in GENITIVE.finditer(text):
+        at = len(words(text[:m.start()]))
+        if at >= len(tokens) or tokens[at] != m.group(1).lower():
+            continue
+        heads = [e for e, where in things.items() if where == at + 1]
+        owners = [e for e, where in things.items() if where == at and e not in heads]
+        if not heads or not owners:
+            continue
+        related = domain.related_things(owners)
+        others = [e for e in heads if domain.values[e].part_of and domain.values[e].part_of not in related]
+        for e in others or owners:
+            values[e] *= MODIFIER_WEIGHT
 
 
 # A quantity's clause ends at punctuation or a conjunction that starts another (core.text
