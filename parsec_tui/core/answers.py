@@ -326,6 +326,11 @@ def parse_answer(text: str, question: Question | None = None) -> Answer:
     truth = BARE_TRUTH.fullmatch(raw)
     if truth:
         return _make("yes" if truth.group(1) == "1" else "no", raw)
+    parts = _question_attr(question, "parts", ()) or ()
+    if parts:
+        whole = _whole_answer(raw, parts)
+        if whole is not None:
+            return whole
     # A value for the proposal's own lifted parameter ("20 degrees",
     # "yes, but 40 cm", "a bit farther", "30 cm is enough") confirms it with that value;
     # the dialogue turns it into a correction when it also names something else.
@@ -347,9 +352,56 @@ def parse_answer(text: str, question: Question | None = None) -> Answer:
 
 BARE_TRUTH = re.compile(r"\s*([01])\s*[.!]?\s*")
 
+_ONLY = re.compile(r"\b(?:only|just)\b")
+
+
+def _whole_answer(raw: str, parts) -> Answer | None:
+    """An answer to a whole reading (``Question.parts``: "So: keep the cup upright, and
+    keep the arm 30 cm from Alex's head. Both right?") that says more than yes or no: which
+    parts are meant, by their place ("no, not the second", "only the first one"), or a
+    value for the part of its kind ("yes, but 40 cm": both, that one with 40 cm; "20
+    degrees and 40 cm"). None: read it as any yes/no answer (a plain no says one at least
+    is wrong, not which)."""
+    said = polarity(raw)
+    if said == "unsure":
+        return None
+    places = raw  # a place word inside a quantity is none ("20 cm a second", "a third of a metre")
+    for q in find_quantities(raw):
+        places = places[:q.span[0]] + " " * (q.span[1] - q.span[0]) + places[q.span[1]:]
+    if any(w in _PART_PLACES for w in _tokens(_normalise(places))):
+        rejected = {_PART_PLACES[w] for w in _tokens(_normalise(rejected_text(places))) if w in _PART_PLACES}
+        kept = {_PART_PLACES[w] for w in _tokens(_normalise(correction_text(places))) if w in _PART_PLACES}
+        if (rejected or kept) and max(rejected | kept) < len(parts) and not rejected & kept:
+            if kept and not rejected and said == "yes" and not _ONLY.search(_normalise(raw)):
+                others = ""  # "yes, the first": the others are not said
+            else:
+                others = "no" if kept else "yes"  # "only the first" / "no, not the second": the rest stand
+            verdicts = tuple("no" if i in rejected else "yes" if i in kept else others for i in range(len(parts)))
+            if all(v == "yes" for v in verdicts):
+                return _make("yes", raw)
+            return Answer("no", text=raw, verdicts=verdicts)
+        raise AnswerError(f"I asked about {len(parts)} fixes at once; say which you mean, like \"no, not the "
+                          "second\", or say no and I will ask them one at a time.")
+    changes = {i: change for i, part in enumerate(parts) if _question_attr(part, "lifted_type")
+               and (change := _value_change(raw, part)) is not None}
+    if not changes or said == "no" and _other_content(raw):
+        return None
+    kinds = [_question_attr(parts[i], "lifted_type") for i in changes]
+    if len(set(kinds)) < len(kinds):
+        raise AnswerError(f"\"{quoted(raw)}\" could be for either fix. Say no, and I will ask them one at a time.")
+    answers = {i: _from_change(change, raw) for i, change in changes.items()}
+    first = answers[min(answers)]
+    return Answer("value", first.value, raw, note=" ".join(a.note for a in answers.values() if a.note),
+                  part_values=tuple(answers[i].value if i in answers else None for i in range(len(parts))))
+
+
 _ORDINALS = {"one": 1, "first": 1, "1st": 1, "two": 2, "second": 2, "2nd": 2, "three": 3, "third": 3, "3rd": 3,
              "four": 4, "fourth": 4, "4th": 4, "five": 5, "fifth": 5, "5th": 5}
 _ELSE = re.compile(r"\b(?:something else|anything else|none|neither|nothing|other|another thing|none of (?:them|those|these))\b")
+# the parts of a whole reading by their place ("not the second", "only the first one"): the
+# ordinals, not the numbers ("one of them is wrong" names no part)
+_PART_PLACES = {w: n - 1 for w, n in _ORDINALS.items() if w not in ("one", "two", "three", "four", "five")} \
+    | {"former": 0, "latter": 1}
 
 
 def _choice_answer(raw: str, question) -> Answer:

@@ -138,6 +138,16 @@ class Dialogue:
                     f"I didn't catch a yes or a no in \"{quoted(answer.text)}\". Please answer yes, no or "
                     "not sure, or say what you meant, like \"no, the bowl\".")
             answer = Answer.no(answer.text)
+        elif answer.kind == "value" and self.question.parts:
+            # the whole reading takes a value for the part of its kind ("yes, but 40 cm");
+            # one that names something else too corrects the proposal instead
+            said = [(part, v) for part, v in zip(self.question.parts, answer.part_values) if v is not None]
+            if not said:
+                raise AnswerError("Please answer yes or no.")
+            if any(self._names_other(answer.text, part.proposed) for part, _ in said):
+                answer = Answer.correction(answer.text)
+            for part, v in said if answer.kind == "value" else ():
+                self._check_value(part.lifted_type, v, part.unit)
         elif answer.kind == "value":
             # A leaf question with a value type also takes a value: "20 degrees", "no, 40
             # cm", "30 cm is enough". One that names something else too ("40 cm from
@@ -175,16 +185,16 @@ class Dialogue:
             return None
         return support[0][1]
 
-    def _check_value(self, lifted_type: str | None, value: float) -> None:
+    def _check_value(self, lifted_type: str | None, value: float, unit: str | None = None) -> None:
         """A value no limit of its kind can mean (400°, a million miles) is asked back, in
-        words, never planned with."""
+        words, never planned with (``unit``: the one to give an example in, the question's)."""
         if not value > 0 or value != value:
             raise AnswerError("The value has to be greater than zero.")
         kind = self.domain.types.get(lifted_type) if lifted_type else None
         why = kind.implausible(value) if kind is not None else None
         if why:
             raise AnswerError(f"{why[:1].upper()}{why[1:]}; what value should I use, e.g. "
-                              f"{value_example(self.question.unit)}?")
+                              f"{value_example(unit or self.question.unit)}?")
 
     def _names_other(self, text: str, proposed: Constraint | None) -> bool:
         scorer = self.state.scorer

@@ -19,7 +19,7 @@ from collections.abc import Sequence
 from parsec_tui.core.domain import Constraint, Domain
 from parsec_tui.core.grounding import gives
 from parsec_tui.core.units import format_quantity
-from parsec_tui.core.turns import CHOICE, VALUE, YES_NO, Answer, Question
+from parsec_tui.core.turns import CHOICE, VALUE, Answer, Question
 from parsec_tui.core.tree import Node, covers
 
 
@@ -102,15 +102,10 @@ class SimulatedUser:
         the table: ... the gap reaches 45 cm; this already holds"), a person who watched
         knows it would change nothing and says the limit they want ("no, 15 cm"), as the
         protocol's "no, 40 cm" allows. None: answer yes or no as usual."""
+        if not question.keeps_limit_already:
+            return None
         proposed, lifted = question.proposed, question.lifted_type
-        if question.kind != YES_NO or proposed is None or lifted is None or question.measured is None:
-            return None
         value = proposed.value(lifted)
-        if value is None or question.bound not in ("min", "max"):
-            return None
-        kept = question.measured >= value if question.bound == "min" else question.measured <= value
-        if not kept:
-            return None
         for c in self.wanted:
             if self.fulfils(proposed, c) and c.value(lifted) is not None and c.value(lifted) != value:
                 return c.value(lifted)
@@ -135,6 +130,15 @@ class SimulatedUser:
             return self._choose(question)
         if self.unsure and self.rng.random() < self.unsure:
             return Answer.unsure()
+        if question.parts:
+            # the whole reading ("So: keep the cup upright, and ... Both right?"): yes only when
+            # the person would say yes to every part alone (each a constraint they want, with
+            # no value they would correct); otherwise a plain no, which does not say which
+            # (a yardstick addition of session 9: no earlier question proposed two at once)
+            truth = all(self._kept_already(part) is None and self.wants(part.node) for part in question.parts)
+            if self.noise and self.rng.random() < self.noise:
+                truth = not truth
+            return Answer.yes() if truth else Answer.no()
         kept = self._kept_already(question)
         if kept is not None and not (self.noise and self.rng.random() < self.noise):
             return self._value(question, kept)

@@ -142,6 +142,11 @@ class DialogueState:
                     node = self.tree.by_key.get(c.key) if c is not None else None
                     if node is not None and (chosen is None or c.key == chosen.key):
                         out.append((node.id, "no" if chosen is None else "yes"))
+            elif question.kind == YES_NO and question.parts:
+                # the whole reading: what the answer says of each part ("no, not the second");
+                # a plain no says one at least is wrong, not which (the parts asked alone after it say)
+                out.extend((part.node.id, verdict) for part, verdict in zip(question.parts, question.verdicts(answer))
+                           if verdict and part.node is not None)
             elif question.kind == YES_NO and question.node is not None:
                 kind = "no" if answer.kind == "correction" else answer.kind
                 if kind in ("yes", "no"):
@@ -152,7 +157,8 @@ class DialogueState:
         """Ask ``question`` as it is and record the answer (``ask`` words it from the node)."""
         answer = yield question
         self.record(question, answer)
-        self.answers[question.node.id] = answer.kind
+        if not question.parts:  # a no to the whole reading is no answer to its first part
+            self.answers[question.node.id] = answer.kind
         return answer
 
     def ask(self, node: Node, text: str | None = None) -> Generator[Question, Answer, str]:

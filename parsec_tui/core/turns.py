@@ -29,6 +29,43 @@ class Question:
     # CHOICE questions ("what I noticed"): each option's words and the constraint it
     # points to (None: "something else", always last); answered by number or words
     options: tuple[tuple[str, Constraint | None], ...] = ()
+    # YES_NO questions that propose the sentence's whole reading at once ("So: keep the cup
+    # upright, and keep the arm 30 cm from Alex's head. Both right?"): each constraint's own
+    # proposal, as it would be asked alone. A yes is a yes to every one; a plain no says
+    # that one at least is wrong, not which (``verdicts``). ``node`` is the first part's,
+    # ``proposed`` None (a yes adds ``proposes``)
+    parts: tuple["Question", ...] = ()
+
+    @property
+    def proposes(self) -> tuple[Constraint, ...]:
+        """The constraints a yes adds: every part's, or the one proposed."""
+        if self.parts:
+            return tuple(p.proposed for p in self.parts if p.proposed is not None)
+        return (self.proposed,) if self.proposed is not None else ()
+
+    @property
+    def keeps_limit_already(self) -> bool:
+        """Does the proposed limit hold on the failed run already ("within 50 cm" of a run
+        that reached 45 cm: a constraint that changes nothing)?"""
+        proposed, lifted = self.proposed, self.lifted_type
+        if self.kind != YES_NO or proposed is None or lifted is None or self.measured is None \
+                or self.bound not in ("min", "max"):
+            return False
+        value = proposed.value(lifted)
+        if value is None:
+            return False
+        return self.measured >= value if self.bound == "min" else self.measured <= value
+
+    def verdicts(self, answer: "Answer") -> tuple[str, ...]:
+        """What ``answer`` to a whole reading says of each part: "yes", "no" or "" (not
+        said). A yes, or a value for one part ("yes, but 40 cm"), is a yes to each; a no
+        that says which ("no, not the second") says it of each; a plain no, of none."""
+        n = len(self.parts)
+        if answer.kind in ("yes", "value"):
+            return ("yes",) * n
+        if len(answer.verdicts) == n:
+            return answer.verdicts
+        return ("",) * n
 
     def to_json(self) -> dict[str, Any]:
         out: dict[str, Any] = {"kind": self.kind, "text": self.text, "node": self.node.id}
@@ -37,6 +74,8 @@ class Question:
         if self.lifted_type:
             out["lifted_type"] = self.lifted_type
             out["unit"] = self.unit
+        if self.parts:
+            out["parts"] = [p.to_json() for p in self.parts]
         if self.options:
             out["options"] = [{"text": text, "constraint": c.key if c is not None else None}
                               for text, c in self.options]
@@ -50,6 +89,11 @@ class Answer:
     text: str = ""
     note: str = ""  # how a value the person did not say was chosen, to tell them
     choice: int | None = None  # CHOICE questions: the option chosen (0-based)
+    # a whole reading's answer (``Question.parts``): the value for each part, None where
+    # none was said ("yes, but 40 cm"), and what a no says of each part ("no, not the
+    # second": "yes", "no", or "" for not said)
+    part_values: tuple[float | None, ...] = ()
+    verdicts: tuple[str, ...] = ()
 
     @classmethod
     def yes(cls, text: str = "yes") -> "Answer":

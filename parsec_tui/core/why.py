@@ -146,6 +146,17 @@ def why_asked(state: DialogueState, question: Question, explanation: str = "") -
         if question.measured is not None:
             parts.append(f"On the failed run it was {format_quantity(question.unit or '', question.measured)}.")
         return " ".join(parts)
+    if question.parts:  # the whole reading: what named each part, and what a no leads to
+        named = []
+        for part in question.parts:
+            words = _words(state, part.node)
+            fix = part.proposed.render(domain) if part.proposed is not None else _node_words(state, part.node)
+            named.append(f"{', '.join(words)} for “{fix}”" if words else f"“{fix}”")
+        parts = [f"I read your sentence as asking for two fixes: {'; and '.join(named)}.",
+                 "A yes adds both. If one is wrong, say which (\u201cno, not the second\u201d); a value "
+                 "changes the fix of its kind (\u201cyes, but 40 cm\u201d); after a plain no I ask them one at a time."]
+        parts += [_measured(state, part) for part in question.parts]
+        return " ".join(p for p in parts + [_answers(state)] if p)
     words = _words(state, question.node)
     if words:
         opening = f"You said {', '.join(words)}."

@@ -342,7 +342,7 @@ class RepairSession:
         if self.dialogue is None or self.dialogue.question is None:
             raise AnswerError("There is no question to answer; say what went wrong first.")
         question = self.dialogue.question
-        if isinstance(answer, str) and question.proposed is None and question.kind != CHOICE:
+        if isinstance(answer, str) and question.proposed is None and question.kind != CHOICE and not question.parts:
             in_play = self.value_change_in_play(answer, polar=False)
             if in_play is not None:
                 item, change = in_play

@@ -818,7 +818,12 @@ def _turned(session: Session, turn: Question | DialogueEnd | Reason, said: str |
     note = ""
     if said is not None and turns:
         question, answer = turns[-1]
-        if question.kind == "yes_no":
+        if question.kind == "yes_no" and question.parts:
+            # the whole reading marks each part the answer says something of ("no, not the
+            # second"); a plain no says one of them is wrong, not which
+            marks.extend((part.node, verdict) for part, verdict in zip(question.parts, question.verdicts(answer))
+                         if verdict)
+        elif question.kind == "yes_no":
             marks.append((question.node, answer.kind))
         if answered_before is not None and len(turns) > answered_before:
             note = getattr(answer, "note", "") or ""  # a value the robot chose ("not sure") or worked out, as ask says

@@ -9,7 +9,9 @@ Registered methods
 * ``eig-robust`` ``eig`` that accepts a proposal only at posterior ≥ 0.97 (noisy users).
 * ``eig-multi``  ``eig``, then each further clause of the explanation ("... and stay away
                  from my head") is searched for its own constraint, with a "nothing more"
-                 hypothesis that ends the search after one "no".
+                 hypothesis that ends the search after one "no"; a sentence more likely
+                 than not naming two fixes is first asked as one question
+                 (``_whole_reading``: "So: ..., and .... Both right?").
 
 The model (documented here because the numbers depend on it)
 ------------------------------------------------------------
@@ -69,6 +71,7 @@ from __future__ import annotations
 from __future__ import annotations
 
 import logging
+import math
 import re
 from collections.abc import Sequence
 
@@ -76,17 +79,19 @@ import numpy as np
 
 from parsec_tui.core.domain import Constraint, Domain
 from parsec_tui.core.methods.base import QueryMethod, Run
-from parsec_tui.core.methods.eig.evidence import Evidence, explained_by
+from parsec_tui.core.methods.eig.evidence import Evidence, clause_spans, evidence_from, explained_by
 from parsec_tui.core.grounding import fix_classes, gives, giving_keys
 from parsec_tui.core.methods.eig.model import LeafModel, grounding_log_likelihood, leaf_log_likelihood, \
     one_fix_prior, sensible_instance_prior, with_fixes
 from parsec_tui.core.methods.eig.noticed import apply_choice, noticed_question
-from parsec_tui.core.methods.eig.search import ACCEPT, MAX_ASKS, USER_PRIOR, Search, ranking, run_search
-from parsec_tui.core.methods.eig.values import value_from_sentence
+from parsec_tui.core.methods.eig.search import ACCEPT, MAX_ASKS, USER_PRIOR, Search, correct, ranking, \
+    run_search
+from parsec_tui.core.methods.eig.values import leaf_question, value_from_sentence
 from parsec_tui.core.methods.eig.clauses import MODALS, OPENERS, is_request  # noqa: F401 - re-exported
 from parsec_tui.core.state import DialogueState
 from parsec_tui.core.text import FURTHER_REQUEST_BREAK, OBJECT_PRONOUNS, STOP_WORDS, words
 from parsec_tui.core.tree import covers
+from parsec_tui.core.turns import YES_NO, Question
 from parsec_tui.logs import record
 
 log = logging.getLogger(__name__)
@@ -94,6 +99,7 @@ log = logging.getLogger(__name__)
 USER_PRIOR_ROBUST = np.array([0.8, 0.2])  # eig-robust expects more careless answers
 ACCEPT_ROBUST = 0.97  # eig-robust: for users whose answers may be wrong
 CLAUSE_BUDGET = 2  # questions at most for each further clause of eig-multi
+WHOLE_CANDIDATES = 40  # the likeliest leaves whose pairs may be the sentence's whole reading
 
 
 class _PosteriorMethod(QueryMethod):
@@ -138,45 +144,78 @@ class _PosteriorMethod(QueryMethod):
             if noticed is not None:
                 answer = yield from state.pose(noticed)
                 apply_choice(state, search, noticed, answer)
+        clauses = self._clauses(state, model, explanation, in_force, learned) if self.multi else []
+        wordnet = state.scorer.wn if state.scorer is not None else None
+
+        def clause_search(clause_ev: Evidence, clause_log: np.ndarray, found: Sequence[Constraint],
+                          refused: Sequence[int]) -> Search | None:
+            """The search for a further clause's own constraint once ``found`` are agreed
+            on, or None when the clause asks for nothing more."""
+            done = _one_fix_with(model, found) | set(state.excluded) | _given_by(state.domain, model, found)
+            likeliest = max((j for j, c in enumerate(model.constraints) if c.key not in done),
+                            key=lambda j: clause_log[j], default=None)
+            reading = model.constraints[likeliest] if likeliest is not None else None
+            if not _names_a_predicate(clause_ev) or not asks_for_more(state.domain, clause_ev, found, wordnet,
+                                                                      reading):
+                return None
+            clause_log = clause_log + prior
+            # "nothing more" starts as likely as all the clause's leaves together, and
+            # a clause gets a few questions at most: it is an offer, not a new search
+            more = Search(state, model, clause_ev, clause_log, none_log=float(np.logaddexp.reduce(clause_log)),
+                          exclude=done, found=list(found),
+                          budget=CLAUSE_BUDGET, accept=self.accept, user_prior=np.array(self.user_prior),
+                          max_asks=self.max_asks)
+            more.heard(refused)  # what the person already refused stays refused
+            return more
+
+        def further(first: Constraint):
+            """The clauses after the one that best explains ``first`` (that one is done), by index."""
+            if not clauses:
+                return []
+            j_first = next(j for j, c in enumerate(model.constraints) if c.key == first.key)
+            explained = max(range(len(clauses)), key=lambda k: clauses[k][1][j_first] - clauses[k][1].max())
+            return [(k, *c) for k, c in enumerate(clauses) if k != explained]
+
         found: list[Constraint] = []
-        first = yield from run_search(state, search, values_for)
-        if first is None:
-            return None
-        found.append(first)
+        order = self._whole_reading(state, model, explanation, search, clauses, wordnet, learned) \
+            if clauses and not in_force and not state.heard else None
+        if order is not None:
+            parts = tuple(leaf_question(state, model.leaves[j], *values_for(model.constraints[j])) for j in order)
+            # a part whose limit the failed run keeps is one a person would correct: asked alone
+            if not any(q.keeps_limit_already for q in parts):
+                question = whole_question(state, parts)
+                answer = yield from state.pose(question)
+                values = answer.part_values or (None,) * len(parts)
+                for j, part, verdict, value in zip(order, parts, question.verdicts(answer), values):
+                    if verdict:  # what the answer says of this part, as if it were asked alone
+                        node = model.leaves[j]
+                        search.update(node, verdict)
+                        key = search.key(node)
+                        search.asks[key] = search.asks.get(key, 0) + 1
+                        search.said[key] = verdict
+                    if verdict == "yes":
+                        found.append(part.proposed if value is None else
+                                     part.proposed.with_value(part.lifted_type, value))
+                if answer.kind == "correction":  # its words are heard; which part they reject is not known
+                    correct(state, search, model.leaves[order[0]], answer, refuse=False)
+                # a plain no says one at least is wrong, not which: the search goes on as if
+                # it had not been asked (the parts may be proposed one at a time)
+        if not found:
+            first = yield from run_search(state, search, values_for)
+            if first is None:
+                return None
+            found.append(first)
+        first = found[0]
         refused = search.refused
         if self.multi:
-            clauses = []
-            for clause in further_clauses(explanation):
-                clause_ev = explained_by(state, clause, in_force, learned)
-                if in_force and not _says_anything(clause_ev):
-                    continue  # the clause named a fix in force and nothing more: it is heard
-                clauses.append((clause_ev, leaf_log_likelihood(model, state.domain, clause_ev)))
-            if clauses:
-                # the clause that best explains the constraint just found is done
-                j_first = next(j for j, c in enumerate(model.constraints) if c.key == first.key)
-                explained = max(range(len(clauses)), key=lambda k: clauses[k][1][j_first] - clauses[k][1].max())
-                clauses = [c for k, c in enumerate(clauses) if k != explained]
-            for clause_ev, clause_log in clauses:
-                wordnet = state.scorer.wn if state.scorer is not None else None
-                done = _one_fix_with(model, found) | set(state.excluded) | _given_by(state.domain, model, found)
-                likeliest = max((j for j, c in enumerate(model.constraints) if c.key not in done),
-                                key=lambda j: clause_log[j], default=None)
-                reading = model.constraints[likeliest] if likeliest is not None else None
-                if not _names_a_predicate(clause_ev) or not asks_for_more(state.domain, clause_ev, found, wordnet,
-                                                                          reading):
+            for _, clause_ev, clause_log in further(first):
+                more = clause_search(clause_ev, clause_log, found, refused)
+                if more is None:
                     continue
-                clause_log = clause_log + prior
 
                 def clause_values(constraint: Constraint, _ev=clause_ev):
                     return value_from_sentence(state, _ev, constraint)
 
-                # "nothing more" starts as likely as all the clause's leaves together, and
-                # a clause gets a few questions at most: it is an offer, not a new search
-                more = Search(state, model, clause_ev, clause_log, none_log=float(np.logaddexp.reduce(clause_log)),
-                              exclude=done, found=list(found),
-                              budget=CLAUSE_BUDGET, accept=self.accept, user_prior=np.array(self.user_prior),
-                              max_asks=self.max_asks)
-                more.heard(refused)  # what the person already refused stays refused
                 state.leaf_ranking = ranking(more)
                 extra = yield from run_search(state, more, clause_values)
                 refused = more.refused
@@ -192,6 +231,124 @@ class _PosteriorMethod(QueryMethod):
                 state.lexicon.teach(state.domain, [word], [element], scene_specific=scene_specific)
         return resolved
 
+
+
+    def _whole_reading(self, state: DialogueState, model: LeafModel, explanation: str, search: Search,
+                       clauses, wordnet, learned) -> tuple[int, int] | None:
+        """The sentence read as asking for two fixes at once, when that reading is more
+        likely than not: the two leaves (hypothesis indices, in the order the sentence says
+        them), or None.
+
+        The hypotheses are the leaves (one fix, the sentence's words gathered for it) and
+        the pairs of leaves that are different fixes (two), half the prior mass each: a
+        sentence with a further clause says as often that one more thing is wrong as that
+        nothing more is (the further clauses' "nothing more", ``clause_search``). A pair's
+        prior is its two leaves' (normalised over the pairs); its likelihood is that of the
+        sentence said in pieces (its clauses, ``pieces_of``), some asking for one fix and
+        the rest for the other (every such sharing out alike): the words of a
+        piece speak for its own fix, so "keep the cup upright and keep the arm away from
+        Alex" reads the cup with the tilt, not with the distance. A pair is a reading only
+        when each of its leaves is what a further clause asks for beside the other
+        (``asks_for_more``, as eig-multi would search it)."""
+        log_post = search.log_post.copy()
+        log_post[search.excluded_mask] = -np.inf
+        prior = log_post - leaf_log_likelihood(model, state.domain, search.ev)
+        finite = np.isfinite(prior)
+        if not finite.any():
+            return None
+        norm = np.logaddexp.reduce(prior[finite])
+        prior = prior - norm
+        pairs_norm = math.log(max((1.0 - float((np.exp(prior[finite]) ** 2).sum())) / 2.0, 1e-300))
+        single = log_post - norm  # log P(l) P(E | l), the prior normalised
+        classes = model.classes if model.classes is not None else np.arange(len(prior))
+        pieces = [evidence_from(state, explanation[a:b], None, learned) for a, b in pieces_of(explanation)]
+        offsets = [len(words(explanation[:a])) for a, _ in pieces_of(explanation)]
+        if len(pieces) < 2:
+            return None
+        # the pieces the first-said fix is given (the first piece always): with the pair's
+        # other order, every way of sharing the pieces out between the two, each alike
+        groups = [g for g in piece_groups(len(pieces)) if 0 in g]
+        best: dict[tuple[int, int], float] = {}
+        giving: dict[int, set[str]] = {}  # leaf -> the keys that give it through a whole (giving_keys)
+
+        def given(a: int, b: int) -> bool:
+            if a not in giving:
+                giving[a] = set(giving_keys(state.domain, model.constraints[a]))
+            return model.constraints[b].key in giving[a]
+        for first_group in groups:
+            rest_group = tuple(k for k in range(len(pieces)) if k not in first_group)
+            first = prior + leaf_log_likelihood(model, state.domain, joined_evidence(pieces, offsets, first_group))
+            rest = prior + leaf_log_likelihood(model, state.domain, joined_evidence(pieces, offsets, rest_group))
+            a = [int(j) for j in np.argsort(-first)[:WHOLE_CANDIDATES] if np.isfinite(first[j])]
+            b = [int(j) for j in np.argsort(-rest)[:WHOLE_CANDIDATES] if np.isfinite(rest[j])]
+            for i in a:
+                for j in b:
+                    if classes[i] == classes[j] or given(i, j) or given(j, i):
+                        continue  # one fix, or one that gives the other through a whole
+                    score = first[i] + rest[j] - pairs_norm - math.log(2 * len(groups))
+                    key = (i, j)
+                    best[key] = float(np.logaddexp(best[key], score)) if key in best else score
+        if not best:
+            return None
+        pair_scores: dict[tuple[int, int], float] = {}
+        order_of: dict[tuple[int, int], tuple[int, int]] = {}
+        for (i, j), score in best.items():
+            key = (min(i, j), max(i, j))
+            if key in pair_scores:
+                if score > best.get(order_of[key], -np.inf):
+                    order_of[key] = (i, j)
+                pair_scores[key] = float(np.logaddexp(pair_scores[key], score))
+            else:
+                pair_scores[key], order_of[key] = score, (i, j)
+        keys = sorted(pair_scores, key=lambda k: -pair_scores[k])
+        total = np.logaddexp(np.logaddexp.reduce(single[np.isfinite(single)]),
+                             np.logaddexp.reduce(np.array(list(pair_scores.values()))))
+        # a pair no clause asks for is no reading: not a hypothesis
+        keys = [k for k in keys[:WHOLE_CANDIDATES] if self._asks_for_both(state, model, clauses, *k, wordnet)]
+        if not keys:
+            return None
+        total = np.logaddexp(np.logaddexp.reduce(single[np.isfinite(single)]),
+                             np.logaddexp.reduce(np.array([pair_scores[k] for k in keys])))
+        # asked when both parts are more likely right than not: a yes saves a question at
+        # least, a no costs one (the search then goes on as if it had not been asked)
+        top = keys[0]
+        if pair_scores[top] - total <= math.log(0.5):
+            return None
+        return order_of[top]
+
+    @staticmethod
+    def _asks_for_both(state: DialogueState, model: LeafModel, clauses, i: int, j: int, wordnet) -> bool:
+        """Is each of the two asked for beside the other, by a further clause than the one
+        that best explains the other? ("the trajectory goes over the shelf; keep the cup
+        below it": the report asks for nothing beside the request, so "above" and "below"
+        are no two fixes)"""
+        def asks(a: int, b: int) -> bool:
+            first = model.constraints[a]
+            explained = max(range(len(clauses)), key=lambda k: clauses[k][1][a] - clauses[k][1].max())
+            return any(k != explained and _names_a_predicate(clause_ev) and
+                       asks_for_more(state.domain, clause_ev, [first], wordnet, model.constraints[b])
+                       for k, (clause_ev, _) in enumerate(clauses))
+        return asks(i, j) and asks(j, i)
+
+    @staticmethod
+    def _clauses(state: DialogueState, model: LeafModel, explanation: str, in_force: Sequence[Constraint],
+                 learned) -> list[tuple[Evidence, np.ndarray]]:
+        """eig-multi's further clauses of the explanation, each with its evidence and
+        log P(clause | leaf); in a later round a clause that names only a fix in force is heard."""
+        out = []
+        for clause in further_clauses(explanation):
+            clause_ev = explained_by(state, clause, in_force, learned)
+            if in_force and not _says_anything(clause_ev):
+                continue  # the clause named a fix in force and nothing more: it is heard
+            out.append((clause_ev, leaf_log_likelihood(model, state.domain, clause_ev)))
+        return out
+
+
+def whole_question(state: DialogueState, parts: Sequence[Question]) -> Question:
+    """One yes/no question proposing each part's constraint, with the values read."""
+    said = ", and ".join(q.proposed.render(state.domain) for q in parts)
+    first = parts[0]
+    return Question(YES_NO, f"So: {said}. Both right?", first.node, parts=tuple(parts))
 
 
 def _hear_earlier_answers(state: DialogueState, search: Search, in_force: Sequence[Constraint]) -> None:
@@ -252,6 +409,52 @@ def _focus(state: DialogueState) -> None:
             focus([node.constraint for node, _ in state.leaf_ranking()[:FOCUS]])
         except Exception as exc:  # noqa: BLE001 - a focus that fails only leaves the check's order
             record(log, "grounding focus", exc)
+
+
+MAX_PIECES = 6  # a longer sentence is shared out between two fixes at its first pieces only
+
+
+def pieces_of(explanation: str) -> list[tuple[int, int]]:
+    """The character spans of the pieces a sentence's words are shared out in between two
+    fixes: its clauses (``evidence.clause_spans``), at most MAX_PIECES."""
+    spans = clause_spans(explanation)
+    if len(spans) > MAX_PIECES:
+        spans = spans[:MAX_PIECES - 1] + [(spans[MAX_PIECES - 1][0], spans[-1][1])]
+    return spans
+
+
+def piece_groups(n: int) -> list[tuple[int, ...]]:
+    """Every way to give some of ``n`` pieces to one fix and the rest to the other: the
+    pieces the first fix's words are said in (each non-empty subset but all)."""
+    return [tuple(k for k in range(n) if mask >> k & 1) for mask in range(1, 2 ** n - 1)]
+
+
+def joined_evidence(pieces: Sequence[Evidence], offsets: Sequence[int], group: Sequence[int]) -> Evidence:
+    """What the pieces in ``group`` say together: each element and predicate as strongly as
+    the strongest of them says it (token positions in the whole sentence), their
+    quantities, and a relation negated where it is said."""
+    values: dict[str, float] = {}
+    positions: dict[str, int] = {}
+    n_fn = len(pieces[group[0]].function_scores)
+    fn = [(0.0, None)] * n_fn
+    quantities, described, negated, said = [], set(), set(), set()
+    for k in group:
+        ev, off = pieces[k], offsets[k]
+        for e, v in ev.values.items():
+            if v > values.get(e, -1.0):
+                values[e] = v
+                if e in ev.positions:
+                    positions[e] = ev.positions[e] + off
+        for i, (v, where) in enumerate(ev.function_scores):
+            if v > fn[i][0]:
+                fn[i] = (v, where + off if where is not None else None)
+            if v > 0:
+                said.add(i)
+        described |= {len(quantities) + n for n in ev.described}
+        quantities.extend(ev.quantities)
+        negated |= set(ev.negated)
+    return Evidence(" ".join(pieces[k].text for k in group), values, positions, fn, quantities,
+                    negated=frozenset(negated - said), described=frozenset(described))
 
 
 def further_clauses(explanation: str) -> list[str]:

@@ -43,6 +43,17 @@ class Evidence:
         return [q for i, q in enumerate(self.quantities) if i not in self.described]
 
 
+def clause_spans(text: str) -> list[tuple[int, int]]:
+    """The character spans of ``text``'s clauses (``EXPLAINED_CLAUSE_BREAK``), those with words."""
+    spans, at = [], 0
+    for m in list(EXPLAINED_CLAUSE_BREAK.finditer(text)) + [None]:
+        end = m.start() if m is not None else len(text)
+        if words(text[at:end]):
+            spans.append((at, end))
+        at = m.end() if m is not None else at
+    return spans
+
+
 def explained_by(state: DialogueState, text: str, in_force: Sequence[Constraint],
                  learned: dict[str, dict[str, float]] | None = None,
                  scores: ElementScores | None = None) -> Evidence:
@@ -68,12 +79,7 @@ def explained_by(state: DialogueState, text: str, in_force: Sequence[Constraint]
     if not in_force:
         return evidence_from(state, text, scores, learned)
     domain = state.domain
-    spans, at = [], 0
-    for m in list(EXPLAINED_CLAUSE_BREAK.finditer(text)) + [None]:
-        end = m.start() if m is not None else len(text)
-        if words(text[at:end]):
-            spans.append((at, end))
-        at = m.end() if m is not None else at
+    spans = clause_spans(text)
     heard, changed = [], False
     at = 0
     for a, b in spans:

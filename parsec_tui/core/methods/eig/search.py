@@ -296,22 +296,7 @@ def run_search(state: DialogueState, search: Search, values_for: ValuesFor
                 return question.proposed.with_value(lifted, answer.value)
             kind = "yes"
         if kind == "correction":
-            # "not the plate, the bowl": a no to this question, a yes to "is it about the
-            # bowl?" and a no to "is it about the plate?" (asked or not), plus the words
-            # as new explanation. The posterior then jumps to the leaves with the bowl.
-            search.update(node, "no")
-            correction = evidence_from(state, correction_text(answer.text) or answer.text)
-            for element, v in correction.values.items():
-                single = model.single.get(element)
-                if single is not None and v >= 0.8:
-                    search.update(single, "yes")
-            rejected = rejected_text(answer.text)
-            if rejected:
-                for element, v in evidence_from(state, rejected).values.items():
-                    single = model.single.get(element)
-                    if single is not None and v >= 0.8:
-                        search.update(single, "no")
-            search.add_evidence(correction)
+            correct(state, search, node, answer)
             continue
         if kind == "unsure":
             search.asks[key] -= 1  # not answered, so it may come back (not right away)
@@ -324,6 +309,27 @@ def run_search(state: DialogueState, search: Search, values_for: ValuesFor
             if (search.satisfied(p)[j] >= search.accept and search.as_itself(p)[j]) or search.asks[key] >= search.max_asks:
                 return question.proposed
     return None
+
+
+def correct(state: DialogueState, search: Search, node: Node, answer: Answer, refuse: bool = True) -> None:
+    """"not the plate, the bowl": a no to this question (``refuse``), a yes to "is it about
+    the bowl?" and a no to "is it about the plate?" (asked or not), plus the words as new
+    explanation. The posterior then jumps to the leaves with the bowl."""
+    model = search.model
+    if refuse:
+        search.update(node, "no")
+    correction = evidence_from(state, correction_text(answer.text) or answer.text)
+    for element, v in correction.values.items():
+        single = model.single.get(element)
+        if single is not None and v >= 0.8:
+            search.update(single, "yes")
+    rejected = rejected_text(answer.text)
+    if rejected:
+        for element, v in evidence_from(state, rejected).values.items():
+            single = model.single.get(element)
+            if single is not None and v >= 0.8:
+                search.update(single, "no")
+    search.add_evidence(correction)
 
 
 def ranking(search: Search) -> Callable[[], list[tuple[Node, float]]]:
