@@ -565,16 +565,17 @@ functions:
     question: Should I keep {0} away from {1}?
     followup: How far should {0} stay from {1}, at least?
     render: keep {0} at least {2} from {1}
-    exact: [away, far, distance, close, near, clearance]
-    similar: [distance.n.01, far.a.01, near.a.01]
+    # a thing or the arm that hits a person came too close, as one that hits an object
+    exact: [away, far, distance, close, near, clearance, hit, bump, knock]
+    similar: [distance.n.01, far.a.01, near.a.01, collide.v.01]
   - name: min_distance
     params: [robots, humans, distance]
     whole_bounds_parts: true
     question: Should {0} stay away from {1}?
     followup: How far should {0} stay from {1}, at least?
     render: keep {0} at least {2} from {1}
-    exact: [away, far, distance, close, near, clearance]
-    similar: [distance.n.01, far.a.01, near.a.01]
+    exact: [away, far, distance, close, near, clearance, hit, bump, knock]
+    similar: [distance.n.01, far.a.01, near.a.01, collide.v.01]
   - name: min_distance
     params: [objects, objects, distance]
     symmetric: true
