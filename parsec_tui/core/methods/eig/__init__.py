@@ -261,48 +261,54 @@ class _PosteriorMethod(QueryMethod):
         pairs_norm = math.log(max((1.0 - float((np.exp(prior[finite]) ** 2).sum())) / 2.0, 1e-300))
         single = log_post - norm  # log P(l) P(E | l), the prior normalised
         classes = model.classes if model.classes is not None else np.arange(len(prior))
-        pieces = [evidence_from(state, explanation[a:b], None, learned) for a, b in pieces_of(explanation)]
-        offsets = [len(words(explanation[:a])) for a, _ in pieces_of(explanation)]
-        if len(pieces) < 2:
+        spans = pieces_of(explanation)
+        if len(spans) < 2:
             return None
+        pieces = [evidence_from(state, explanation[a:b], None, learned) for a, b in spans]
+        offsets = [len(words(explanation[:a])) for a, _ in spans]
         # the pieces the first-said fix is given (the first piece always): with the pair's
         # other order, every way of sharing the pieces out between the two, each alike
         groups = [g for g in piece_groups(len(pieces)) if 0 in g]
-        best: dict[tuple[int, int], float] = {}
-        giving: dict[int, set[str]] = {}  # leaf -> the keys that give it through a whole (giving_keys)
-
-        def given(a: int, b: int) -> bool:
-            if a not in giving:
-                giving[a] = set(giving_keys(state.domain, model.constraints[a]))
-            return model.constraints[b].key in giving[a]
+        readings = []  # per sharing out: (the first fix's candidates, the other's, their log scores)
         for first_group in groups:
             rest_group = tuple(k for k in range(len(pieces)) if k not in first_group)
             first = prior + leaf_log_likelihood(model, state.domain, joined_evidence(pieces, offsets, first_group))
             rest = prior + leaf_log_likelihood(model, state.domain, joined_evidence(pieces, offsets, rest_group))
-            a = [int(j) for j in np.argsort(-first)[:WHOLE_CANDIDATES] if np.isfinite(first[j])]
-            b = [int(j) for j in np.argsort(-rest)[:WHOLE_CANDIDATES] if np.isfinite(rest[j])]
-            for i in a:
-                for j in b:
-                    if classes[i] == classes[j] or given(i, j) or given(j, i):
-                        continue  # one fix, or one that gives the other through a whole
-                    score = first[i] + rest[j] - pairs_norm - math.log(2 * len(groups))
-                    key = (i, j)
-                    best[key] = float(np.logaddexp(best[key], score)) if key in best else score
-        if not best:
+            a = np.array([j for j in np.argsort(-first)[:WHOLE_CANDIDATES] if np.isfinite(first[j])], dtype=np.int64)
+            b = np.array([j for j in np.argsort(-rest)[:WHOLE_CANDIDATES] if np.isfinite(rest[j])], dtype=np.int64)
+            readings.append((a, b, first[a][:, None] + rest[b][None, :] - pairs_norm - math.log(2 * len(groups))))
+        # every candidate pair's score summed over the sharings out, as one matrix over the
+        # candidates (first-said fix by row): the pairs that are one fix, or where one gives the
+        # other through a whole, are no two fixes
+        cand = np.unique(np.concatenate([np.concatenate([a, b]) for a, b, _ in readings]))
+        at = {int(j): n for n, j in enumerate(cand)}
+        gives_other = np.zeros((len(cand), len(cand)), dtype=bool)
+        by_key = state.tree.by_key
+        for n, j in enumerate(cand):
+            for key in giving_keys(state.domain, model.constraints[int(j)]):
+                node = by_key.get(key)
+                m = at.get(model.index.get(node.id, -1)) if node is not None else None
+                if m is not None:
+                    gives_other[n, m] = gives_other[m, n] = True
+        no_pair = (classes[cand][:, None] == classes[cand][None, :]) | gives_other
+        score = np.full((len(cand), len(cand)), -np.inf)
+        for a, b, pair_score in readings:
+            rows, cols = np.array([at[int(j)] for j in a], dtype=np.int64), np.array([at[int(j)] for j in b], dtype=np.int64)
+            block = np.where(no_pair[np.ix_(rows, cols)], -np.inf, pair_score)
+            score[np.ix_(rows, cols)] = np.logaddexp(score[np.ix_(rows, cols)], block)
+        # a pair either way round is one reading; said in the order of its likelier sharing out
+        both = np.logaddexp(score, score.T)
+        i_idx, j_idx = np.nonzero(np.triu(np.isfinite(both), 1))
+        if not len(i_idx):
             return None
         pair_scores: dict[tuple[int, int], float] = {}
         order_of: dict[tuple[int, int], tuple[int, int]] = {}
-        for (i, j), score in best.items():
+        for m, n in zip(i_idx, j_idx):
+            i, j = int(cand[m]), int(cand[n])
             key = (min(i, j), max(i, j))
-            if key in pair_scores:
-                if score > best.get(order_of[key], -np.inf):
-                    order_of[key] = (i, j)
-                pair_scores[key] = float(np.logaddexp(pair_scores[key], score))
-            else:
-                pair_scores[key], order_of[key] = score, (i, j)
+            pair_scores[key] = float(both[m, n])
+            order_of[key] = (i, j) if score[m, n] >= score[n, m] else (j, i)
         keys = sorted(pair_scores, key=lambda k: -pair_scores[k])
-        total = np.logaddexp(np.logaddexp.reduce(single[np.isfinite(single)]),
-                             np.logaddexp.reduce(np.array(list(pair_scores.values()))))
         # a pair no clause asks for is no reading: not a hypothesis
         keys = [k for k in keys[:WHOLE_CANDIDATES] if self._asks_for_both(state, model, clauses, *k, wordnet)]
         if not keys:
