@@ -24,7 +24,13 @@ and this measures, from the start (the scenario opening, for the tui ways):
 - idle estimate: the parent's CPU time plus the workers' CPU time spread over the cores
   (what "whole" would be on this machine idle; CPU seconds stretch less under load than
   wall seconds, but do stretch: caches are shared); for the tui ways, every process's CPU
-  time over the cores.
+  time over the cores;
+- useful idle estimate: the same for "first useful" (Linux: read from /proc at that
+  moment): every process's CPU seconds until then spread over the cores, and never less
+  than the busiest single process's own (one process cannot go faster than one core).
+
+The watcher reads the cache only when its file changed (a stat per poll: parsing the
+growing table 20 times a second cost the parent ~4 ms each time, counted in its CPU).
 
 Targets (issue 14.4): first useful <= 5 s, whole <= 30 s, on this machine idle. The load
 average is printed with every number: on a shared, loaded machine the times stretch.
@@ -49,6 +55,77 @@ SCENARIOS = ("handoff", "pouring", "cleaning", "bottle_to_sam", "soup_low", "und
 TARGET_FIRST_USEFUL_S, TARGET_WHOLE_S = 5.0, 30.0
 
 
+def _proc_cpu(pid: int) -> tuple[float, float, int] | None:
+    """(own CPU s, CPU s of its children that ended and were waited for, parent pid) from /proc."""
+    try:
+        with open(f"/proc/{pid}/stat") as f:
+            fields = f.read().rsplit(")", 1)[1].split()
+    except (OSError, IndexError):
+        return None
+    tick = os.sysconf("SC_CLK_TCK")
+    return (int(fields[11]) + int(fields[12])) / tick, (int(fields[13]) + int(fields[14])) / tick, int(fields[1])
+
+
+def tree_cpu(self_before: float, children_before: float) -> tuple[float, float] | None:
+    """(CPU s of this process and all its descendants since the measure began, the busiest
+    single process's own CPU s), or None without /proc."""
+    if not os.path.isdir("/proc/self"):
+        return None
+    procs = {}
+    for entry in os.listdir("/proc"):
+        if entry.isdigit():
+            found = _proc_cpu(int(entry))
+            if found is not None:
+                procs[int(entry)] = found
+    me = os.getpid()
+    kids: dict[int, list[int]] = {}
+    for pid, (_, _, parent) in procs.items():
+        kids.setdefault(parent, []).append(pid)
+    own = resource.getrusage(resource.RUSAGE_SELF)
+    ended = resource.getrusage(resource.RUSAGE_CHILDREN)
+    total = (own.ru_utime + own.ru_stime - self_before) + (ended.ru_utime + ended.ru_stime - children_before)
+    busiest = own.ru_utime + own.ru_stime - self_before
+    todo = list(kids.get(me, []))
+    while todo:
+        pid = todo.pop()
+        mine, waited, _ = procs[pid]
+        total += mine + waited
+        busiest = max(busiest, mine)
+        todo += kids.get(pid, [])
+    return total, busiest
+
+
+def _cpu_now() -> tuple[float, float]:
+    own = resource.getrusage(resource.RUSAGE_SELF)
+    ended = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return own.ru_utime + own.ru_stime, ended.ru_utime + ended.ru_stime
+
+
+def useful_estimate(cpu_before: tuple[float, float]) -> float | None:
+    found = tree_cpu(*cpu_before)
+    if found is None:
+        return None
+    total, busiest = found
+    return round(max(total / (os.cpu_count() or 1), busiest), 1)
+
+
+class Changed:
+    """Is a file different from when last asked (its size and modification time)?"""
+
+    def __init__(self) -> None:
+        self.seen: dict[str, tuple[int, int] | None] = {}
+
+    def __call__(self, path) -> bool:
+        try:
+            st = os.stat(path)
+            now = (st.st_mtime_ns, st.st_size)
+        except OSError:
+            now = None
+        changed = self.seen.get(str(path), ()) != now
+        self.seen[str(path)] = now
+        return changed
+
+
 def measure(name: str, jobs: int) -> dict:
     from parsec_tui.planning import feasibility, feasibility_cache
 
@@ -61,15 +138,19 @@ def measure(name: str, jobs: int) -> dict:
     done = threading.Event()
 
     key = feasibility_cache.cache_key(scenario)  # once: computing it reads the domain files (~0.04 CPU s)
+    path = feasibility_cache.cache_path(scenario, key)
+    changed = Changed()
+    cpu_before = _cpu_now()
 
     def watch() -> None:  # what a dialogue would read, as it would read it: the cache file
         while not done.is_set():
-            found = feasibility_cache.load_check(scenario, key)
+            found = feasibility_cache.load_check(scenario, key) if changed(path) else None
             if found is not None:
                 now = time.perf_counter() - started
                 seen.setdefault("first verdict", now)
-                if intended and all(k in found[0] for k in intended):
-                    seen.setdefault("first useful", now)
+                if intended and all(k in found[0] for k in intended) and "first useful" not in seen:
+                    seen["first useful"] = now
+                    seen["useful idle estimate"] = useful_estimate(cpu_before)
             time.sleep(0.05)
 
     watcher = threading.Thread(target=watch, daemon=True)
@@ -89,6 +170,7 @@ def measure(name: str, jobs: int) -> dict:
             "first_verdict_s": seen.get("first verdict"),
             "first_useful_s": seen.get("first useful") if intended_checked else None,
             "intended_checked": intended_checked, "whole_s": whole,
+            "useful_idle_estimate_s": seen.get("useful idle estimate") if intended_checked else None,
             "worker_cpu_s": round(worker_cpu, 2), "parent_cpu_s": round(parent_cpu, 2),
             # what the whole check would take with the workers' CPU time spread over idle cores
             "whole_idle_estimate_s": round(parent_cpu + worker_cpu / min(jobs, os.cpu_count() or 1), 1),
@@ -112,20 +194,28 @@ def measure_tui(name: str, help_check: bool) -> dict:
     self_before = time.process_time()
     seen: dict[str, float] = {}
     checks = FeasibilityChecks()
+    cpu_before = _cpu_now()
     started = time.perf_counter()
     planner = ProcessPlanner(scenario, checks=checks, prefetch=True, help_check=help_check)
     try:
         planner.plan([], seed_from_last=False)  # the session's first plan: the check starts once the child is up
         candidates = 0
         key = feasibility_cache.cache_key(scenario)  # once: the watch loop must not take the CPU it measures
+        paths = feasibility_cache.cache_path(scenario, key), feasibility_cache.helped_path(scenario, key)
+        changed = Changed()
+        found, helped = None, {}
         while time.perf_counter() - started < 3600:
-            found = feasibility_cache.load_check(scenario, key)
-            table = {**feasibility_cache.load_helped(scenario, key), **(found[0] if found else {})}
+            if changed(paths[0]):
+                found = feasibility_cache.load_check(scenario, key)
+            if changed(paths[1]):
+                helped = feasibility_cache.load_helped(scenario, key)
+            table = {**helped, **(found[0] if found else {})}
             now = time.perf_counter() - started
             if table:
                 seen.setdefault("first verdict", now)
-                if intended and all(k in table for k in intended):
-                    seen.setdefault("first useful", now)
+                if intended and all(k in table for k in intended) and "first useful" not in seen:
+                    seen["first useful"] = now
+                    seen["useful idle estimate"] = useful_estimate(cpu_before)
             if found is not None and found[1]:
                 candidates = len(found[0])
                 seen["whole"] = now
@@ -144,6 +234,7 @@ def measure_tui(name: str, help_check: bool) -> dict:
     return {"scenario": name, "way": "tui" if help_check else "tui-alone", "candidates": candidates,
             "first_verdict_s": seen.get("first verdict"), "first_useful_s": seen.get("first useful"),
             "whole_s": seen.get("whole"), "cpu_s": round(cpu, 2),
+            "useful_idle_estimate_s": seen.get("useful idle estimate"),
             "whole_idle_estimate_s": round(cpu / (os.cpu_count() or 1), 1),
             "load_before": round(load_before, 2), "load_after": round(os.getloadavg()[0], 2)}
 
@@ -160,7 +251,7 @@ def main(argv=None) -> int:
     if not set(ways) <= {"check", "tui-alone", "tui"}:
         p.error("--ways takes check, tui-alone and tui")
     rows = []
-    print(f"{'scenario':14} {'way':9} {'cands':>5} {'first':>7} {'useful':>7} {'whole':>7} {'idle est':>8}  load   "
+    print(f"{'scenario':14} {'way':9} {'cands':>5} {'first':>7} {'useful':>7} {'(idle)':>7} {'whole':>7} {'(idle)':>8}  load   "
           f"({args.jobs} workers for check; the TUI's default for the tui ways; {os.cpu_count()} cores)")
     for name in args.scenarios:
         for way in ways:
@@ -169,18 +260,23 @@ def main(argv=None) -> int:
             rows.append(row)
             fmt = lambda v: "   n/a" if v is None else f"{v:6.1f}s"  # noqa: E731
             print(f"{name:14} {way:9} {row['candidates']:5d} {fmt(row['first_verdict_s'])} "
-                  f"{fmt(row['first_useful_s'])} {fmt(row['whole_s'])} {row['whole_idle_estimate_s']:7.1f}s  "
+                  f"{fmt(row['first_useful_s'])} {fmt(row.get('useful_idle_estimate_s'))} {fmt(row['whole_s'])} "
+                  f"{row['whole_idle_estimate_s']:7.1f}s  "
                   f"{row['load_before']:.1f}->{row['load_after']:.1f}", flush=True)
     for way in ways:
         mine = [r for r in rows if r["way"] == way]
         useful = [r["first_useful_s"] for r in mine if r["first_useful_s"] is not None]
         wholes = [r["whole_s"] for r in mine if r["whole_s"] is not None]
+        useful_idle = [r["useful_idle_estimate_s"] for r in mine if r.get("useful_idle_estimate_s") is not None]
+        wholes_idle = [r["whole_idle_estimate_s"] for r in mine if r["whole_s"] is not None]
         if useful:
             print(f"{way}: first useful median {statistics.median(useful):.1f} s, worst {max(useful):.1f} s "
-                  f"(target <= {TARGET_FIRST_USEFUL_S:g} s idle)")
+                  f"(idle estimate median {statistics.median(useful_idle or [float('nan')]):.1f} s, worst "
+                  f"{max(useful_idle or [float('nan')]):.1f} s; target <= {TARGET_FIRST_USEFUL_S:g} s idle)")
         if wholes:
             print(f"{way}: whole check median {statistics.median(wholes):.1f} s, worst {max(wholes):.1f} s "
-                  f"(target <= {TARGET_WHOLE_S:g} s idle)")
+                  f"(idle estimate median {statistics.median(wholes_idle):.1f} s, worst {max(wholes_idle):.1f} s; "
+                  f"target <= {TARGET_WHOLE_S:g} s idle)")
     print("Wall seconds stretch with the load shown; the targets are for this machine idle.")
     if args.json:
         with open(args.json, "w") as f:
