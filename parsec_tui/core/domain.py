@@ -496,14 +496,37 @@ def domain_files(path: str | Path) -> list[Path]:
     files, path = [], Path(path)
     while len(files) <= EXTENDS_DEPTH:
         files.append(path)
-        try:
-            data = load_yaml(path).data
-        except FileError:
+        extends = _extends(path)
+        if extends is None:
             break
-        if not (isinstance(data, dict) and isinstance(data.get("extends"), str)):
-            break
-        path = path.parent / data["extends"]
+        path = path.parent / extends
     return files
+
+
+# (file, modification time, size) -> the file it extends: the caches' keys ask at every
+# look-up, and parsing the kitchen domain to find that costs ~80 ms each time
+_EXTENDS: dict[tuple[str, int, int], str | None] = {}
+
+
+def _extends(path: Path) -> str | None:
+    """The file a domain file extends (None: none, or it cannot be read), parsed once per
+    version of the file."""
+    try:
+        st = path.stat()
+        stamp: tuple[str, int, int] | None = (str(path.resolve()), st.st_mtime_ns, st.st_size)
+    except OSError:
+        stamp = None
+    if stamp is not None and stamp in _EXTENDS:
+        return _EXTENDS[stamp]
+    try:
+        data = load_yaml(path).data
+    except FileError:
+        extends = None
+    else:
+        extends = data["extends"] if isinstance(data, dict) and isinstance(data.get("extends"), str) else None
+    if stamp is not None:
+        _EXTENDS[stamp] = extends
+    return extends
 
 
 def extended_doc(doc: Doc, path: Path, families: tuple[str, ...] | None = None, depth: int = 0) -> Doc:

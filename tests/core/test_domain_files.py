@@ -272,3 +272,28 @@ def test_a_symmetric_constraint_written_in_either_order_is_the_trees_one_leaf(tm
     assert scenario.domain.constraint("max_distance(table, sponge, distance)").key == intended.key
     # an asymmetric one keeps its order
     assert scenario.domain.constraint("min_distance(arm, sam, distance)").args == ("arm", "sam", "distance")
+
+
+def test_the_files_a_domain_extends_are_read_once_per_version_of_each(tmp_path, monkeypatch):
+    """The caches' keys ask which files decide a domain at every look-up; the kitchen
+    domain took ~80 ms to parse for its ``extends`` each time. A file is parsed again only
+    once it changed, and then its new ``extends`` is followed."""
+    import os
+
+    from parsec_tui.core import domain as domain_module
+
+    base, other, child = tmp_path / "base.yaml", tmp_path / "other.yaml", tmp_path / "child.yaml"
+    base.write_text("name: base\n")
+    other.write_text("name: other\n")
+    child.write_text("extends: base.yaml\n")
+    parsed = []
+    real = domain_module.load_yaml
+    monkeypatch.setattr(domain_module, "load_yaml", lambda path: parsed.append(Path(path).name) or real(path))
+    assert domain_module.domain_files(child) == [child, base]
+    assert domain_module.domain_files(child) == [child, base]
+    assert parsed == ["child.yaml", "base.yaml"]  # the second time from memory
+    child.write_text("extends: other.yaml\n")
+    stat = child.stat()
+    os.utime(child, ns=(stat.st_atime_ns, stat.st_mtime_ns + 1_000_000))  # a new version, whatever the clock
+    assert domain_module.domain_files(child) == [child, other]
+    assert parsed == ["child.yaml", "base.yaml", "child.yaml", "other.yaml"]
