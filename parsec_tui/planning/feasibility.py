@@ -14,7 +14,8 @@ plan breaks: if even that is impossible, every stricter one is too.
 Checking a scenario plans ~100-170 candidates (20-60 s on one core), so the result is
 cached on disk (``feasibility_cache``, keyed by the data and the declared versions that
 decide it) and computed in a separate process (``parsec-tui feasibility SCENARIO``) so
-that it never blocks a UI.
+that it never blocks a UI. Its workers build the plant and the failed plan once: one
+builds them and forks the others (``_worker``), and that process itself needs no Drake.
 """
 
 from __future__ import annotations
@@ -31,7 +32,6 @@ from parsec_tui.core.grounding import THRESHOLD_RANGE, violation_probability
 from parsec_tui.core.domain import ActiveConstraint
 from parsec_tui.planning.feasibility_cache import MILD, Verdict, load_cached, save
 from parsec_tui.logs import record
-from parsec_tui.planning.grounding import PlanGrounding, grounding_of, own_violations, planned_key
 
 log = logging.getLogger(__name__)
 
@@ -77,6 +77,8 @@ def check_one(problem, grounding, domain, c, cancelled=None) -> Verdict | None:
     """Plan ``c`` alone from scratch (never from another candidate's plan, and never
     remembered as the problem's last good plan); None when it cannot be encoded or has
     no limit to plan with, or when ``cancelled()`` stopped it (no verdict: planned again later)."""
+    from parsec_tui.planning.grounding import PlanGrounding, own_violations, planned_key
+
     started = time.perf_counter()
     try:
         model = problem.model(c)
@@ -118,6 +120,8 @@ def check_one(problem, grounding, domain, c, cancelled=None) -> Verdict | None:
 
 def check(problem, baseline, tree, domain, progress=None, only: set[str] | None = None) -> dict[str, Verdict]:
     """Plan each candidate alone, in this process; ``only``: the keys to check."""
+    from parsec_tui.planning.grounding import grounding_of
+
     grounding = grounding_of(problem, baseline)
     todo = [c for c in candidates(tree, grounding, domain) if only is None or c.key in only]
     out: dict[str, Verdict] = {}
@@ -144,6 +148,8 @@ class CheckHelper:
         """``evidence``: a grounding of ``baseline`` made already (the prefetch's): its samples
         and measurements are shared (the same numbers, not measured again: ~0.25 CPU s
         before the first verdict)."""
+        from parsec_tui.planning.grounding import PlanGrounding, grounding_of
+
         self.problem = problem
         self.scenario = scenario
         sampled = getattr(evidence, "sampled", None)
@@ -194,8 +200,11 @@ class CheckHelper:
         return True
 
 
+ORDER = "\x00order"  # a request to a worker: the candidates' keys, in checking order (no key looks like it)
+
+
 def _end_with_parent(parent: int) -> None:
-    """A worker ends when the check that started it ends, even killed (Linux: the kernel's
+    """A worker ends when the process that started it ends, even killed (Linux: the kernel's
     parent-death signal; elsewhere it ends at its next request, on the closed pipe)."""
     import signal
 
@@ -209,38 +218,102 @@ def _end_with_parent(parent: int) -> None:
         os._exit(0)
 
 
-def _worker(path: str, conn, parent: int | None = None) -> None:
-    """A checking process: its own plant and failed plan, then one candidate per request
-    (the parent decides the order, so a dialogue's focus re-orders what is left)."""
+def _worker(path: str, conns: list, parent: int | None = None) -> None:
+    """Checking processes: this one builds the plant and the failed plan once, then forks a
+    copy of itself for each pipe after the first (a warm worker: no interpreter, pydrake
+    import, plant or failed plan made again, ~2 CPU s each on a 2-core machine where the
+    check starts beside the TUI's planner) and serves the first itself (``_serve``). Where
+    a process cannot fork, ``run_check`` starts one of these per pipe."""
     import signal
 
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # the parent stops the workers
     if parent is not None:
         _end_with_parent(parent)
     try:
+        from parsec_tui.planning.grounding import grounding_of
         from parsec_tui.planning.planner import PlanningProblem
         from parsec_tui.scenario import load_scenario
 
         scenario = load_scenario(path)
         problem = PlanningProblem.from_scenario(scenario)
-        baseline = problem.plan([])
-        grounding = grounding_of(problem, baseline)
-        constraints = {leaf.constraint.key: leaf.constraint for leaf in _tree(scenario).leaves}
+        grounding = grounding_of(problem, problem.plan([]))
+        tree = _tree(scenario)
+    except Exception as exc:  # noqa: BLE001 - a worker that fails leaves its share to the others
+        record(log, "feasibility worker failed", exc)
+        for conn in conns:
+            _say_failed(conn, str(exc))
+        return
+
+    def serve(conn) -> None:
+        _serve(conn, scenario, problem, grounding, tree)
+
+    copies = [pid for pid in (_fork_serving(conn, conns, serve) for conn in conns[1:]) if pid is not None]
+    serve(conns[0])
+    for pid in copies:  # a copy ends with this process (its parent-death signal): not before its last answer
+        with contextlib.suppress(OSError):
+            os.waitpid(pid, 0)
+
+
+def _fork_serving(conn, conns: list, serve) -> int | None:
+    """A copy of this process, built already, serving ``conn``: its pid (None when it could
+    not be made: said on ``conn``, and the other workers share its candidates)."""
+    import warnings
+
+    builder = os.getpid()
+    try:
+        with warnings.catch_warnings():
+            # numpy's BLAS keeps an idle thread; it stops it around a fork itself (pthread_atfork)
+            warnings.simplefilter("ignore", DeprecationWarning)
+            pid = os.fork()
+    except OSError as exc:
+        record(log, "feasibility worker copy failed", exc)
+        _say_failed(conn, str(exc))
+        conn.close()
+        return None
+    if pid == 0:  # the copy: it serves its pipe and ends there, never returning into the builder's work
+        code = 0
+        try:
+            for other in conns:
+                if other is not conn:
+                    other.close()
+            _end_with_parent(builder)
+            serve(conn)
+        except BaseException:  # noqa: BLE001 - said by _serve; the copy just ends
+            code = 1
+        finally:
+            os._exit(code)
+    conn.close()  # this process's copy of it: the check sees the pipe end with the copy
+    return pid
+
+
+def _serve(conn, scenario, problem, grounding, tree) -> None:
+    """One worker's requests: a candidate's key (its verdict), ``ORDER`` (the candidates in
+    checking order, ``candidates``; None when the failed plan has no motion), or None (done)."""
+    try:
+        constraints = {leaf.constraint.key: leaf.constraint for leaf in tree.leaves}
         conn.send(("ready", None, None))
         while True:
             key = conn.recv()
             if key is None:
                 break
+            if key == ORDER:
+                order = None if grounding is None else [c.key for c in candidates(tree, grounding, scenario.domain)]
+                conn.send(("order", None, order))
+                continue
             verdict = check_one(problem, grounding, scenario.domain, constraints[key]) if grounding else None
             conn.send(("verdict", key, None if verdict is None else asdict(verdict)))
     except (EOFError, BrokenPipeError, KeyboardInterrupt):
         pass
     except Exception as exc:  # noqa: BLE001 - a worker that fails leaves its share to the others
         record(log, "feasibility worker failed", exc)
-        try:
-            conn.send(("failed", None, str(exc)))
-        except OSError:
-            pass
+        _say_failed(conn, str(exc))
+
+
+def _say_failed(conn, why: str) -> None:
+    try:
+        conn.send(("failed", None, why))
+    except OSError:
+        pass
 
 
 def _tree(scenario):
@@ -266,37 +339,48 @@ def run_check(scenario, jobs: int = 2, problem=None, baseline=None, progress=Non
     partial table to the cache as verdicts arrive (a dialogue reads it while it grows;
     ``feasibility_cache.load_check``), and re-ordering what is left whenever a dialogue
     says what it is looking at (``feasibility_cache.write_focus``). A partial table left
-    by an interrupted check is resumed, not redone."""
+    by an interrupted check is resumed, not redone.
+
+    The plant and the failed plan are built once, in one worker, and the others are forked
+    from it (``_worker``); the first worker ready says the order, so this process imports
+    no Drake and builds nothing (unless ``problem`` and ``baseline`` are given: the order
+    is then read from them here)."""
     import multiprocessing
     from multiprocessing.connection import wait
 
     from parsec_tui.planning.feasibility_cache import (cache_key, helped_path, load_check, load_helped, planning_path,
                                                        read_focus, read_planning, save, write_planning)
 
-    from parsec_tui.planning.planner import PlanningProblem
-
-    ctx = multiprocessing.get_context("spawn")  # Drake and threads: a fresh interpreter per worker
-    workers = []
-    for _ in range(max(1, jobs)):  # started first: they load Drake while this process ranks the candidates
-        parent_end, child_end = ctx.Pipe()
-        process = ctx.Process(target=_worker, args=(str(scenario.path), child_end, os.getpid()), daemon=True)
+    ctx = multiprocessing.get_context("spawn")  # Drake and threads: a fresh interpreter builds the workers
+    pipes = [ctx.Pipe() for _ in range(max(1, jobs))]
+    ends = [child for _, child in pipes]
+    groups = [ends] if hasattr(os, "fork") else [[end] for end in ends]  # no fork: each worker builds its own
+    processes = []
+    for group in groups:  # started first: they load Drake while this process reads the cache
+        process = ctx.Process(target=_worker, args=(str(scenario.path), group, os.getpid()), daemon=True)
         process.start()
-        child_end.close()
-        workers.append((process, parent_end))
+        processes.append(process)
+    for end in ends:
+        end.close()
     try:
-        problem = problem or PlanningProblem.from_scenario(scenario)
-        baseline = baseline or problem.plan([])
-        if baseline.trajectory is None:
-            return {}
-        grounding = grounding_of(problem, baseline)
-        order = [c.key for c in candidates(_tree(scenario), grounding, scenario.domain)
-                 if only is None or c.key in only]
+        order: list[str] = []
+        known = False  # is the order known (from a worker, or from ``baseline`` here)
+        if problem is not None and baseline is not None:
+            from parsec_tui.planning.grounding import grounding_of
+
+            grounding = grounding_of(problem, baseline)
+            if grounding is None:
+                return {}
+            order, known = [c.key for c in candidates(_tree(scenario), grounding, scenario.domain)
+                            if only is None or c.key in only], True
         previous = load_check(scenario)
         table: dict[str, Verdict] = dict(previous[0]) if previous else {}
-        done: set[str] = set(table) | {k for k in order if previous and k in previous[2]}
         skipped: set[str] = set(previous[2]) if previous else set()
+        done: set[str] = set(table) | {k for k in order if k in skipped}
         busy: dict = {}
-        alive = {conn: process for process, conn in workers}
+        alive = {parent for parent, _ in pipes}
+        idle: list = []  # ready before the order is known
+        asked = None  # the worker asked for the order
         last_save = time.perf_counter()
 
         wanted = set(order)
@@ -311,6 +395,21 @@ def run_check(scenario, jobs: int = 2, problem=None, baseline=None, progress=Non
             return next_candidate(order, read_focus(scenario, files), done | set(busy.values()),
                                   read_planning(scenario, "helper", files))
 
+        def send(conn, message) -> None:
+            try:
+                conn.send(message)
+            except OSError:  # it ended: its recv says so
+                pass
+
+        def dispatch(conn) -> None:
+            key = next_key()
+            if key is None:
+                send(conn, None)
+                alive.discard(conn)
+            else:
+                busy[conn] = key
+                send(conn, key)
+
         while alive:
             for conn in wait(list(alive)):
                 try:
@@ -318,35 +417,53 @@ def run_check(scenario, jobs: int = 2, problem=None, baseline=None, progress=Non
                 except (EOFError, OSError):
                     kind, key, payload = "failed", None, "ended"
                 if kind == "failed":
-                    alive.pop(conn).join(timeout=1)
-                    lost = busy.pop(conn, None)
-                    if lost is not None and not alive:
-                        break
+                    alive.discard(conn)
+                    busy.pop(conn, None)  # its candidate goes to another worker
+                    if conn in idle:
+                        idle.remove(conn)
+                    if conn is asked:  # another one says the order
+                        asked = idle.pop(0) if idle else None
+                        if asked is not None:
+                            send(asked, ORDER)
                     continue
-                if kind == "verdict":
-                    busy.pop(conn, None)
-                    done.add(key)
-                    if payload is None:
-                        skipped.add(key)
+                if kind == "order":
+                    if payload is None:  # the failed plan has no motion: nothing to check
+                        return {}
+                    order, known = [k for k in payload if only is None or k in only], True
+                    wanted.update(order)
+                    done.update(k for k in order if k in skipped)
+                    for waiting in [conn, *idle]:
+                        dispatch(waiting)
+                    idle.clear()
+                elif not known:  # ready, and the order not known yet
+                    if asked is None:
+                        asked = conn
+                        send(conn, ORDER)
                     else:
-                        table[key] = Verdict(**payload)
-                    if progress:
-                        progress(len(done), len(order))
-                key = next_key()
-                if key is None:
-                    conn.send(None)
-                    alive.pop(conn).join(timeout=5)
+                        idle.append(conn)
+                    continue
                 else:
-                    busy[conn] = key
-                    conn.send(key)
+                    if kind == "verdict":
+                        busy.pop(conn, None)
+                        done.add(key)
+                        if payload is None:
+                            skipped.add(key)
+                        else:
+                            table[key] = Verdict(**payload)
+                        if progress:
+                            progress(len(done), len(order))
+                    dispatch(conn)
                 write_planning(scenario, "check", busy.values(), files)  # the helper plans others
             if time.perf_counter() - last_save >= save_every_s:
-                save(scenario, _ordered(table, order), complete=False, skipped=skipped)
+                save(scenario, _ordered(table, order), complete=False, skipped=skipped, key=files)
                 last_save = time.perf_counter()
-        next_key()  # the helper's last verdicts too
-        complete = all(k in done for k in order)
-        table = _ordered(table, order)
-        save(scenario, table, complete=complete, skipped=skipped)
+        for process in processes:
+            process.join(timeout=5)
+        if known:
+            next_key()  # the helper's last verdicts too
+        complete = known and all(k in done for k in order)
+        table = _ordered(table, order) if known else table
+        save(scenario, table, complete=complete, skipped=skipped, key=files)
         if complete:  # the check holds them now
             with contextlib.suppress(OSError):
                 helped_path(scenario).unlink(missing_ok=True)
@@ -354,10 +471,11 @@ def run_check(scenario, jobs: int = 2, problem=None, baseline=None, progress=Non
                     planning_path(scenario, who, files).unlink(missing_ok=True)
         return table
     finally:
-        for process, conn in workers:
+        for process in processes:
             if process.is_alive():
                 process.terminate()
             process.join(timeout=5)
+        for conn, _ in pipes:
             conn.close()
         # a check that stopped plans nothing now: its last word would keep the TUI's helper
         # off those candidates in the next session
@@ -398,6 +516,8 @@ def attach(problem, baseline, scenario, *, compute: bool = False, live: bool = F
     constraint added."""
     from parsec_tui.planning.feasibility_cache import load_check
     from parsec_tui.planning.grounding import RunningCheck
+
+    from parsec_tui.planning.grounding import grounding_of
 
     grounding = grounding_of(problem, baseline) if baseline is not None else None
     if grounding is None:

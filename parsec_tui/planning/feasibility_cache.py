@@ -287,12 +287,14 @@ def load_helped(scenario, key: str | None = None) -> dict[str, Verdict]:
         return {}
 
 
-def save(scenario, table: dict[str, Verdict], complete: bool = True, skipped=()) -> Path | None:
+def save(scenario, table: dict[str, Verdict], complete: bool = True, skipped=(), key: str | None = None
+         ) -> Path | None:
     """Write the check to the cache (``complete`` False: a check still running or
     interrupted; ``skipped``: keys checked that have no verdict); None when the cache
     cannot be written (the check is then used from memory this time and computed again
-    next time)."""
-    path = cache_path(scenario)
+    next time). ``key``: the scenario's ``cache_key`` when known (a running check saves
+    twice a second, and the key reads every model file: ~0.07 CPU s each time)."""
+    path = cache_path(scenario, key)
     tmp = path.with_name(f"{path.stem}.{os.getpid()}.tmp")  # one per process: two writers never mix
     try:
         path.parent.mkdir(parents=True, exist_ok=True)

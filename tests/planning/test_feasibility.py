@@ -178,6 +178,59 @@ def test_the_check_in_worker_processes_gives_the_same_verdicts_and_writes_as_it_
     assert feasibility_cache.load_cached(scenario) == parallel
 
 
+_BUILDS_ONCE = """
+import json, os, sys
+from parsec_tui.planning import feasibility
+from parsec_tui.scenario import load_scenario
+
+def children(pid):
+    out = []
+    for entry in os.listdir("/proc"):
+        try:
+            with open(f"/proc/{entry}/stat") as f:
+                stat = f.read()
+            with open(f"/proc/{entry}/cmdline", "rb") as f:
+                command = f.read()
+        except (OSError, ValueError):
+            continue
+        if int(stat.rsplit(")", 1)[1].split()[1]) == pid and b"resource_tracker" not in command:
+            out.append(int(entry))
+    return out
+
+tree = []
+def progress(done, total):  # at the first verdict every worker is up
+    if not tree:
+        tree.extend(len(children(worker)) for worker in children(os.getpid()))
+
+table = feasibility.run_check(load_scenario("pouring"), jobs=2, progress=progress, only=set(json.loads(sys.argv[1])))
+print(json.dumps({"drake": "pydrake" in sys.modules, "tree": tree,
+                  "verdicts": {k: [v.feasible, v.planned, v.limit, v.worst] for k, v in table.items()}}))
+"""
+
+
+@pytest.mark.skipif(not (hasattr(os, "fork") and os.path.isdir("/proc/self")), reason="forks; reads /proc")
+def test_the_check_builds_the_plant_once_and_its_own_process_needs_no_drake(pouring_check, tmp_path):
+    """One worker builds the plant and the failed plan, and the others are copies forked
+    from it, built already; a worker says the order, so the check's own process (``parsec-tui
+    feasibility``, started beside the TUI's planner on the same two cores) imports no Drake.
+    Before, that process and each worker built their own: three builds of ~2 CPU s before
+    the workers' first verdicts. The verdicts are the ones planned in one process."""
+    import json
+    import subprocess
+    import sys
+
+    scenario, problem, baseline, table = pouring_check
+    env = {**os.environ, "PARSEC_CACHE_DIR": str(tmp_path)}
+    out = subprocess.run([sys.executable, "-c", _BUILDS_ONCE, json.dumps(sorted(KEYS))], env=env, check=True,
+                         capture_output=True, text=True).stdout
+    found = json.loads(out.strip().splitlines()[-1])
+    assert found["drake"] is False
+    assert found["tree"] == [1]  # one worker started, and one copy of it
+    assert {k: tuple(v) for k, v in found["verdicts"].items()} == _verdicts(table)
+    order = feasibility.candidates(ParsecTree.build(scenario.domain), grounding_of(problem, baseline), scenario.domain)
+    assert list(found["verdicts"]) == [c.key for c in order if c.key in KEYS]  # the worker's order is the check's
+
+
 def test_the_dialogues_focus_is_checked_first():
     order = ["a", "b", "c", "d"]
     assert feasibility.next_candidate(order, (), set()) == "a"
@@ -384,3 +437,19 @@ def test_a_plan_with_the_intent_unjudged_claims_no_success(pouring_check):
     light = problem.plan([], seed_from_last=False, remember=False, intent=False)
     assert light.solver_success and light.trajectory is not None
     assert light.success is False and light.intent_ok is False
+
+
+def test_a_check_saves_under_the_key_it_read_once(pouring_check, tmp_path, monkeypatch):
+    """A running check saves its table twice a second; the key reads every model file
+    (~0.07 CPU s), so a check passes the one it read at its start."""
+    scenario, problem, baseline, table = pouring_check
+    monkeypatch.setenv("PARSEC_CACHE_DIR", str(tmp_path))
+    key = feasibility_cache.cache_key(scenario)
+
+    def no_key(_scenario):
+        raise AssertionError("the key was read again")
+
+    monkeypatch.setattr(feasibility_cache, "cache_key", no_key)
+    path = feasibility_cache.save(scenario, table, complete=False, key=key)
+    assert path == feasibility_cache.cache_path(scenario, key)
+    assert feasibility_cache.load_check(scenario, key)[0] == table
