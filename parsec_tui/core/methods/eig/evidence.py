@@ -455,6 +455,7 @@ def evidence_from(state: DialogueState, text: str, scores: ElementScores | None 
         values[element] = v
         if index is not None:
             positions[element] = index
+    _read_possessors(text, tokens, values, positions, state.domain, state.scorer, circumstance)
     _modify_genitives(text, tokens, values, positions, state.domain)
     # Words this user taught in earlier sessions.
     for word in scores.unknown:
@@ -476,6 +477,137 @@ def evidence_from(state: DialogueState, text: str, scores: ElementScores | None 
 
 
 GENITIVE = re.compile(r"\b([^\W\d_]+)['\u2019]s\b")  # "Alex's", "the kid’s"
+
+# The prepositions of English's possessor-raising construction, where a body part's owner is
+# the verb's object said right before it and the part takes "the": "hit Alex in the face",
+# "bumped me on the arm", "grabbed him by the hand", "slapped him across the face" (a closed class).
+RAISED_POSSESSOR = frozenset({"in", "on", "by", "across"})
+MODIFIER_REACH = 2  # words between a determiner and its noun ("the robot's big arm", "my left hand")
+
+
+def _read_possessors(text: str, tokens: Sequence[str], values: dict[str, float], positions: dict[str, int],
+                     domain: Domain, scorer, circumstance: frozenset[int] = frozenset()) -> None:
+    """Whose part a word for a part names. A word that exactly names parts of different
+    wholes ("arm": the robot arm, Alex's arms; "hand": the robot's gripper, Alex's hands)
+    names the part of the whole its possessor says: a genitive ("Alex's arm"), a possessive
+    pronoun ("my hand": the speaker, the value whose words include "my"; "your arm": the one
+    spoken to, whose words include "you"; "his"/"her"/"their": a third, not the one spoken
+    to, nor the speaker when another has the part), or, in English's possessor raising
+    ("hit Alex in the face", "bumped me on the arm"), the verb's object before the
+    preposition. Said with a determiner and no possessor ("the arm", "keep the hand away")
+    it is the one spoken to's: English names a person's body part with its owner, and the
+    robot is the one every request is made to and the doer of every motion, as "you" is
+    ("its arm" and a bare verb, "you hand it to me", decide nothing). The other wholes' parts
+    lose that word's mention (one word names one thing) unless another word of the sentence
+    names them; the possessor's part keeps it even where the sentence's other words took it
+    as a tie ("you bumped my arm": "you" is the robot's, the arm Alex's). A raised possessor
+    is a modifier of the part, as a genitive is (``_modify_genitives``): in "hit Alex in the
+    face" the face is meant. A domain's wholes and parts are its values and their
+    ``part_of``; a domain whose robot has no "you" among its words reads only the said
+    possessors."""
+    things = {name: v for name, v in domain.values.items() if not domain.types[v.type].lifted}
+    if not any(v.part_of for v in things.values()):
+        return
+
+    def forms(token: str) -> set[str]:
+        return scorer.lemmas(token) if scorer is not None else {token}
+
+    def root(name: str) -> str:
+        return things[name].part_of or name
+
+    hits = [[n for n, v in things.items() if forms(t) & v.exact] for t in tokens]
+    addressee = {root(n) for n, v in things.items() if "you" in v.exact}
+    speaker = {root(n) for n, v in things.items() if {"my", "me"} & set(v.exact)}
+    genitive_at = {}
+    for m in GENITIVE.finditer(text):
+        at = len(words(text[:m.start()]))
+        if at < len(tokens) and tokens[at] == m.group(1).lower():
+            genitive_at[at] = {root(n) for n in hits[at]}
+
+    def third(wholes: set[str]) -> set[str]:
+        """Whose part "his", "her", "him" says: not the one spoken to's, nor the speaker's
+        when another has the part."""
+        return (wholes - addressee - speaker) or (wholes - addressee)
+
+    def raised_before(j: int, wholes: set[str]) -> tuple[set[str], int] | None:
+        """The whole a raised possessor names right before the preposition at ``j`` (the
+        verb's object: "hit Alex in the face", "bumped me on the arm", "grabbed him by the
+        hand"), and where."""
+        k = j - 1
+        if k < 0:
+            return None
+        if tokens[k] in ("me", "myself"):
+            return (speaker, k) if speaker else None
+        if tokens[k] in ("him", "her", "them"):
+            return third(wholes), k
+        owners = {root(n) for n in hits[k]}
+        return (owners, k) if owners and not owners & addressee else None
+
+    def possessor(i: int, wholes: set[str]) -> tuple[set[str] | None, int | None]:
+        """The wholes the possessor of the word at ``i`` names (None: not said), and the
+        position of a raised possessor."""
+        for j in range(i - 1, max(-1, i - 2 - MODIFIER_REACH), -1):
+            if j in genitive_at:
+                return genitive_at[j], None
+            word = tokens[j]
+            if word in POSSESSIVES:
+                if word == "my":
+                    return speaker, None
+                if word == "your":
+                    return addressee, None
+                if word in ("its", "our"):
+                    return None, None
+                return third(wholes), None
+            if word in DETERMINERS:
+                if j >= 1 and tokens[j - 1] in RAISED_POSSESSOR:
+                    raised = raised_before(j - 1, wholes)
+                    if raised is not None:
+                        return raised
+                return addressee, None
+            if word in CLAUSE_WORDS or word in PERSONAL_PRONOUNS or hits[j]:
+                return None, None
+        return None, None
+
+    kept: dict[str, tuple[float, int]] = {}  # element -> its strongest mention left, and where
+    lost: set[str] = set()
+    owned: dict[str, tuple[float, int]] = {}  # element -> the mention its possessor gives it, and where
+    raised_owners: set[int] = set()  # positions of raised possessors (modifiers of a part)
+    for i, named in enumerate(hits):
+        wholes = {root(n) for n in named}
+        if not any(things[n].part_of for n in named):
+            owner, raised_at = None, None
+        else:
+            owner, raised_at = possessor(i, wholes)
+        decides = owner is not None and len(wholes) > 1 and bool(owner & wholes)
+        if raised_at is not None and owner is not None and any(things[n].part_of in owner for n in named):
+            raised_owners.add(raised_at)
+        said = CIRCUMSTANCE_MENTION if i in circumstance else 1.0  # an exact word's mention
+        for n in named:
+            if not decides or root(n) in owner:
+                strength = PRONOUN_WEIGHT if tokens[i] in PERSONAL_PRONOUNS else 1.0
+                if strength > kept.get(n, (0.0, -1))[0]:
+                    kept[n] = (strength, i)
+                if decides and said > owned.get(n, (0.0, -1))[0]:
+                    owned[n] = (said, i)
+            else:
+                lost.add(n)
+    for name in lost:
+        strength, at = kept.get(name, (0.0, -1))
+        if values.get(name, 0.0) <= strength:
+            continue
+        values[name] = strength
+        if at >= 0:
+            positions[name] = at
+        else:
+            positions.pop(name, None)
+    for name, (said, at) in owned.items():
+        if values.get(name, 0.0) < said:
+            values[name] = said
+            positions[name] = at
+    for k in raised_owners:
+        for name in hits[k]:
+            if values.get(name, 0.0) > MODIFIER_WEIGHT and positions.get(name) == k and not things[name].part_of:
+                values[name] = MODIFIER_WEIGHT  # as "my face" is said of me
 
 
 def _modify_genitives(text: str, tokens: Sequence[str], values: dict[str, float], positions: dict[str, int],
