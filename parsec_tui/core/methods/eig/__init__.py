@@ -74,6 +74,7 @@ import logging
 import math
 import re
 from collections.abc import Sequence
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -177,8 +178,15 @@ class _PosteriorMethod(QueryMethod):
             return [(k, *c) for k, c in enumerate(clauses) if k != explained]
 
         found: list[Constraint] = []
-        order = self._whole_reading(state, model, explanation, search, clauses, wordnet, learned) \
+        reading = self._whole_reading(state, model, explanation, search, clauses, wordnet, learned) \
             if clauses and not in_force and not state.heard else None
+        order = reading.both() if reading is not None else None
+        if reading is not None:
+            # the first fix is searched for as any fix the sentence asks for, one or one of two
+            either = reading.either()
+            at = np.isfinite(either)
+            search.log_post = search.log_post.copy()
+            search.log_post[at] = either[at] + reading.norm
         if order is not None:
             parts = tuple(leaf_question(state, model.leaves[j], *values_for(model.constraints[j])) for j in order)
             # a part whose limit the failed run keeps is one a person would correct: asked alone
@@ -234,10 +242,9 @@ class _PosteriorMethod(QueryMethod):
 
 
     def _whole_reading(self, state: DialogueState, model: LeafModel, explanation: str, search: Search,
-                       clauses, wordnet, learned) -> tuple[int, int] | None:
-        """The sentence read as asking for two fixes at once, when that reading is more
-        likely than not: the two leaves (hypothesis indices, in the order the sentence says
-        them), or None.
+                       clauses, wordnet, learned) -> "Reading | None":
+        """The sentence read as one fix or as two (``Reading``), or None when it has no
+        reading as two.
 
         The hypotheses are the leaves (one fix, the sentence's words gathered for it) and
         the pairs of leaves that are different fixes (two), half the prior mass each: a
@@ -313,14 +320,7 @@ class _PosteriorMethod(QueryMethod):
         keys = [k for k in keys[:WHOLE_CANDIDATES] if self._asks_for_both(state, model, clauses, *k, wordnet)]
         if not keys:
             return None
-        total = np.logaddexp(np.logaddexp.reduce(single[np.isfinite(single)]),
-                             np.logaddexp.reduce(np.array([pair_scores[k] for k in keys])))
-        # asked when both parts are more likely right than not: a yes saves a question at
-        # least, a no costs one (the search then goes on as if it had not been asked)
-        top = keys[0]
-        if pair_scores[top] - total <= math.log(0.5):
-            return None
-        return order_of[top]
+        return Reading(single, {k: pair_scores[k] for k in keys}, {k: order_of[k] for k in keys}, float(norm))
 
     @staticmethod
     def _asks_for_both(state: DialogueState, model: LeafModel, clauses, i: int, j: int, wordnet) -> bool:
@@ -347,6 +347,43 @@ class _PosteriorMethod(QueryMethod):
             if in_force and not _says_anything(clause_ev):
                 continue  # the clause named a fix in force and nothing more: it is heard
             out.append((clause_ev, leaf_log_likelihood(model, state.domain, clause_ev)))
+        return out
+
+
+@dataclass(frozen=True)
+class Reading:
+    """The sentence read as one fix or as two (``_PosteriorMethod._whole_reading``): per
+    leaf log P(l) P(E | l), the prior normalised; per pair of leaves (hypothesis indices,
+    the lower first) the log score of the two being the sentence's fixes, on the same
+    scale (each kind of reading half the prior mass), and the order the sentence says them."""
+
+    single: np.ndarray
+    pairs: dict[tuple[int, int], float]
+    order: dict[tuple[int, int], tuple[int, int]]
+    norm: float  # what the prior was normalised by (the search's scale is single + norm)
+
+    def both(self) -> tuple[int, int] | None:
+        """The pair to ask as one question: when both parts are more likely right than not
+        (a yes saves a question at least, a no costs one; the search then goes on as if it
+        had not been asked), the two in the order said, else None."""
+        total = np.logaddexp(np.logaddexp.reduce(self.single[np.isfinite(self.single)]),
+                             np.logaddexp.reduce(np.array(list(self.pairs.values()))))
+        top = max(self.pairs, key=lambda k: self.pairs[k])
+        if self.pairs[top] - total <= math.log(0.5):
+            return None
+        return self.order[top]
+
+    def either(self) -> np.ndarray:
+        """Per leaf, log P(it is a fix the sentence asks for): its reading alone and every
+        pair it is in. A pair binds each fix's words to the clauses it is said in, so a
+        word of one clause ("you spilled the tea") does not speak for another's fix ("and
+        nearly hit Alex in the face") as it does when one fix gathers the whole sentence's
+        words; a fix said across the clauses ("the cup went too high and too fast": the cup
+        is the second clause's subject too) keeps its reading alone."""
+        out = self.single.copy()
+        for (i, j), score in self.pairs.items():
+            out[i] = np.logaddexp(out[i], score)
+            out[j] = np.logaddexp(out[j], score)
         return out
 
 
