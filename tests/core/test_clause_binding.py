@@ -51,3 +51,15 @@ def test_a_subject_said_once_is_the_next_clause_s_too(kitchen):
                           [("max_speed(cup, speed)", 0.3)], FAST)
     assert asked[0].node.constraint is not None and asked[0].node.constraint.key == "max_speed(cup, speed)"
     assert outcome.yes_no_questions == 1
+
+
+def test_a_further_clause_is_heard_with_the_fix_found_in_force(kitchen):
+    # found first: the arm kept from Alex's head; the further clause "you came much too near Alex's
+    # face, hold the mug upright" is heard with it in force, so its mug is the tilt's, not a
+    # distance of the mug from Alex's head
+    asked, outcome = _run(kitchen, "you tipped the coffee and you came much too near Alex's face, "
+                                   "hold the mug upright and back off from her",
+                          [("upright(cup, angle)", 20.0), ("min_distance(arm, alex_head, distance)", 0.3)], NEAR)
+    assert not any(q.node.constraint is not None and q.node.constraint.key.startswith("min_distance(cup")
+                   for q in asked)
+    assert {c.key for c in outcome.constraints} == {"upright(cup, angle)", "min_distance(arm, alex_head, distance)"}

@@ -217,6 +217,11 @@ class _PosteriorMethod(QueryMethod):
         refused = search.refused
         if self.multi:
             for _, clause_ev, clause_log in further(first):
+                # the clause heard with what is found in force, as a later round hears a
+                # sentence (``explained_by``): a piece of it that names only a fix found ("you
+                # got way too close to Alex's face, keep the cup upright") speaks for no other
+                clause_ev = explained_by(state, clause_ev.text, [*in_force, *found], learned)
+                clause_log = leaf_log_likelihood(model, state.domain, clause_ev)
                 more = clause_search(clause_ev, clause_log, found, refused)
                 if more is None:
                     continue
