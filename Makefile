@@ -7,7 +7,8 @@ STAMP := $(VENV)/.bootstrapped
 # Every shipped scenario (the paper's three first).
 SCENARIOS := scenarios/handoff.yaml scenarios/pouring.yaml scenarios/cleaning.yaml \
 	scenarios/bottle_to_sam.yaml scenarios/soup_low.yaml scenarios/under_shelf.yaml \
-	scenarios/tea_and_face.yaml scenarios/over_laptop.yaml scenarios/child_nearby.yaml
+	scenarios/tea_and_face.yaml scenarios/over_laptop.yaml scenarios/child_nearby.yaml \
+	scenarios/bowl_past_sam.yaml
 
 $(STAMP): pyproject.toml scripts/bootstrap.sh
 	bash scripts/bootstrap.sh

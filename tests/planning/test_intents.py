@@ -10,7 +10,8 @@ from parsec_tui.planning.spec import intent_constraint, load_planning_spec
 from parsec_tui.scenario import load_scenario
 from parsec_tui.yamlio import FileError
 
-NEW_SCENARIOS = ("bottle_to_sam", "soup_low", "under_shelf", "tea_and_face", "over_laptop", "child_nearby")
+NEW_SCENARIOS = ("bottle_to_sam", "soup_low", "under_shelf", "tea_and_face", "over_laptop", "child_nearby",
+                 "bowl_past_sam")
 
 
 def _spec_with(tmp_path, require: str):
@@ -95,10 +96,11 @@ def test_never_above_is_the_share_of_the_motion_over_the_object(problem):
     assert len(series) == len(fixed.samples["t"]) and set(series) <= {0.0, 1.0}
 
 
-def test_two_faults_need_both_constraints(problem):
-    """tea_and_face: each intended constraint alone leaves the other need unmet."""
-    scenario = load_scenario("tea_and_face")
-    p = problem("tea_and_face")
+@pytest.mark.parametrize("name", ["tea_and_face", "bowl_past_sam"])
+def test_two_faults_need_both_constraints(problem, name):
+    """A two-fault scenario: each intended constraint alone leaves the other need unmet."""
+    scenario = load_scenario(name)
+    p = problem(name)
     for c in scenario.intended:
         alone = p.plan([ActiveConstraint(c)], seed_from_last=False, remember=False)
         assert not alone.intent_ok
