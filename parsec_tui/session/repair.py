@@ -477,6 +477,10 @@ class RepairSession:
             return PlanStep(plan, baseline=False, repaired=False, kept=False, cancelled=True,
                             message="Planning was cancelled; the constraints stay and the last plan is kept.")
         changes, self._changes = tuple(self._changes), []
+        if infeasible(plan) and not changes and len(self._pending) > 1:
+            kept = self._keep_what_plans(progress=progress, cancelled=cancelled)
+            if kept is not None:
+                return kept
         if infeasible(plan):
             dropped = tuple(self._pending)
             restored = []
@@ -511,6 +515,45 @@ class RepairSession:
         self.record["repaired"] = bool(plan.success)
         message = self._changed_message(changes, plan) if changes else ""
         return PlanStep(plan, baseline=False, repaired=plan.success, kept=True, message=message, changed=changes)
+
+    def _keep_what_plans(self, *, progress: Progress | None, cancelled: Cancelled | None) -> PlanStep | None:
+        """A dialogue added several constraints at once ("keep the cup upright, and the arm
+        at least 30 cm from Alex") and they do not plan together: keep those that do, in the
+        order they were found, and take the rest back as the policy does a single one
+        (offering the nearest value it can when one is taken back). A person who asked for
+        two fixes and watched one of them fail still wants the other: taking both back made
+        them ask for both again. None when nothing plans (each fails even alone): the policy
+        takes them all back as before."""
+        pending = list(self._pending)
+        base = [a for a in self.active if a not in pending]
+        kept: list[ActiveConstraint] = []
+        for item in pending:
+            if cancelled is not None and cancelled():
+                return None
+            probe = self.planner.plan([*base, *kept, item], cancelled=cancelled, remember=False)
+            if not infeasible(probe):
+                kept.append(item)
+        if not kept:
+            return None
+        plan = self.planner.plan([*base, *kept], progress=progress, cancelled=cancelled)
+        if infeasible(plan):  # not the probe's plan after all: the policy as before
+            return None
+        dropped = tuple(a for a in pending if a not in kept)
+        for item in dropped:
+            self.active.remove(item)
+        self.log.write("dropped", constraints=[a.key for a in dropped])
+        self.last = plan
+        self._log_plan(plan, baseline=False)
+        self._pending.clear()
+        self.current = plan
+        self.record["repaired"] = bool(plan.success)
+        self.last_dropped = dropped
+        offer = self._nearest_offer(dropped, progress=progress, cancelled=cancelled)
+        if offer is None:
+            offer = self._cost_offer(dropped, progress=progress, cancelled=cancelled)
+        message = took_back_message(dropped, self.domain, advice=offer is None)
+        return PlanStep(plan, baseline=False, repaired=plan.success, kept=True, dropped=dropped, message=message,
+                        offer=offer)
 
     # ------------------------------------------------------------------ values in play
     def in_play(self) -> list[ActiveConstraint]:
