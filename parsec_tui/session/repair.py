@@ -124,6 +124,17 @@ def took_back_message(dropped: Sequence[ActiveConstraint], domain, advice: bool 
     return message
 
 
+def kept_some_message(kept: Sequence[ActiveConstraint], dropped: Sequence[ActiveConstraint], domain,
+                      advice: bool = True) -> str:
+    """The policy's wording when some of the constraints found at once plan and the rest do not."""
+    said = lambda items: " and ".join(a.constraint.render(domain) for a in items)  # noqa: E731
+    message = (f"I could not plan a motion that does its task and can {said([*kept, *dropped])} together, "
+               f"so I {said(kept)} and took {said(dropped)} back.")
+    if advice:
+        message += f" {ADVICE}"
+    return message
+
+
 ADVICE = "Say what went wrong in other words."  # after a constraint was taken back (a bound is offered as a cost)
 
 
@@ -542,6 +553,8 @@ class RepairSession:
         for item in dropped:
             self.active.remove(item)
         self.log.write("dropped", constraints=[a.key for a in dropped])
+        if self._entry is not None and self._entry.get("constraint") in {a.key for a in dropped}:
+            self._entry["dropped"] = True
         self.last = plan
         self._log_plan(plan, baseline=False)
         self._pending.clear()
@@ -551,7 +564,7 @@ class RepairSession:
         offer = self._nearest_offer(dropped, progress=progress, cancelled=cancelled)
         if offer is None:
             offer = self._cost_offer(dropped, progress=progress, cancelled=cancelled)
-        message = took_back_message(dropped, self.domain, advice=offer is None)
+        message = kept_some_message(kept, dropped, self.domain, advice=offer is None)
         return PlanStep(plan, baseline=False, repaired=plan.success, kept=True, dropped=dropped, message=message,
                         offer=offer)
 
@@ -1115,5 +1128,5 @@ def drive(session: RepairSession, responder: Responder, *, max_iterations: int =
 
 __all__ = ["GOAL_UNREACHABLE", "ROUNDS", "DialogueEnd", "PlanStep", "Planner", "Reason", "RepairOutcome", "RepairSession",
            "Responder",
-           "SimulatedResponder", "ValueChanged", "changed_back_message", "drive", "infeasible",
+           "SimulatedResponder", "ValueChanged", "changed_back_message", "drive", "infeasible", "kept_some_message",
            "took_back_message"]

@@ -51,4 +51,6 @@ def test_two_fixes_found_at_once_keep_the_one_that_plans():
     assert step.kept and [a.key for a in step.dropped] == [end.added[1].key]
     assert [a.key for a in session.active] == [end.added[0].key]  # the first found stays in force
     assert session.current is step.plan and session.current.constraints == [end.added[0].key]
-    assert "took it back" in step.message  # (before, both were taken back: the person asked for both again)
+    # (before, both were taken back: the person asked for both again)
+    kept, dropped = (a.constraint.render(domain) for a in end.added)
+    assert f"so I {kept} and took {dropped} back" in step.message

@@ -421,8 +421,13 @@ class RepairScreen(Screen[None]):
             self.plan_pane.set_status("idle", "planning cancelled: the plan shown is the one in force")
             self.say("note", f"{step.message} F5 plans again; ctrl+z takes the last constraint back.")
         elif step.dropped:
-            self.plan_pane.set_status("failed", f"that did not work: {self._why(step, summary)}")
-            self.say("robot", f"{sentence(self._why(step, summary))} {step.message}")
+            if step.kept:  # some of the constraints found at once plan: the plan in force has them
+                self.plan_pane.set_status("success" if step.repaired else "failed",
+                                          f"{'works now' if step.repaired else 'still failing'}: {summary.headline}")
+                self.say("robot", f"{step.message} {sentence(summary.headline)}")
+            else:
+                self.plan_pane.set_status("failed", f"that did not work: {self._why(step, summary)}")
+                self.say("robot", f"{sentence(self._why(step, summary))} {step.message}")
             if step.offer is not None and self.session is not None and self.session.question is step.offer:
                 # the nearest value the planner can do: the session's own yes/no question
                 self._show_question(step.offer)
