@@ -119,6 +119,8 @@ def summarize(plan: Plan, limits: Sequence[MetricLimit] = ()) -> PlanSummary:
     ordered = [name for name in checks if name in plan.metrics] + [n for n in plan.metrics if n not in checks]
     for name in ordered:
         view = metric_view(name, views)
+        if view.label in metrics:  # another name of what a check measures ("upright(cup)" and
+            continue  # the planner's own cup tilt): once, with the check's verdict
         value = float(plan.metrics[name])
         limit = checks.get(name)
         metrics[view.label] = MetricCell(fmt(value, view, _bound(limit)), None if limit is None else limit.holds(value))

@@ -21,3 +21,16 @@ def test_a_metric_just_short_of_its_limit_does_not_read_as_the_limit():
     assert met.metrics["closest to person"].text == "40 cm"
     assert met.headline == "closest to person 40 cm (≥ 40 cm)"
     assert summarize(_plan(0.52, True), [limit]).metrics["closest to person"].text == "52 cm"
+
+
+def test_a_metric_a_check_measures_under_another_name_is_shown_once_with_the_checks_verdict():
+    # tea_and_face: the intent checks "upright(cup)"; the planner also reports its own cup tilt,
+    # labelled alike. The unchecked one used to overwrite the row, losing the check's ✗.
+    views = {"upright(cup)": ("largest tilt of the cup", "°", 1.0, None),
+             "max_cup_tilt_deg": ("largest tilt of the cup", "°", 1.0, None)}
+    plan = SimpleNamespace(success=False, solver_success=True, fault=None, violations=["tilts"], samples={},
+                           metrics={"max_cup_tilt_deg": 63.0, "upright(cup)": 63.0, "duration_s": 1.0},
+                           metric_views=views)
+    summary = summarize(plan, [MetricLimit("upright(cup)", at_most=25.0)])
+    assert list(summary.metrics) == ["largest tilt of the cup", "duration"]
+    assert summary.metrics["largest tilt of the cup"].ok is False

@@ -74,6 +74,7 @@ class PlanPane(Vertical):
         bar.display = state == "planning"
         if state == "planning":
             bar.update(progress=0.0)
+        self._fit_plot()
 
     def set_progress(self, fraction: float) -> None:
         self.query_one("#plan-progress", ProgressBar).update(progress=max(0.0, min(1.0, fraction)))
@@ -83,6 +84,31 @@ class PlanPane(Vertical):
         self.before, self.now = before, now
         self._metrics()
         self._plot()
+        self._fit_plot()
+
+    PLOT_LINES = 6  # a plot lower than this shows no curve one can read
+
+    def _fit_plot(self) -> None:
+        """Hide the plot when what is above it leaves it too little room (80x24 with long
+        names), and show it again when there is room. Counted from what the pane shows, not
+        from its children's laid-out sizes, so one state always gives one screen."""
+        width, height = self.content_size
+        if width <= 0 or height <= 0:
+            return  # not laid out yet: on_resize comes
+        sized = self.styles.height
+        if sized is None or sized.is_auto:  # the pane grows to what it shows: the plot always has room
+            for name in ("#plan-plot", "#plan-key"):
+                self.query_one(name).set_class(False, "-no-room")
+            return
+        status = Text(STATUS_MARK.get(self.state, "") + self.status_text).wrap(self.app.console, width)
+        table = self.query_one("#plan-metrics", DataTable)
+        rows = sum(row.height for row in table.ordered_rows)
+        cap = table.styles.max_height
+        table_lines = 0 if not rows else min(1 + rows, int(cap.value) if cap is not None and cap.is_cells else 1 + rows)
+        above = len(status) + (1 if self.state == "planning" else 0) + table_lines
+        no_room = height - above - 1 < self.PLOT_LINES  # 1: the key line
+        for name in ("#plan-plot", "#plan-key"):
+            self.query_one(name).set_class(no_room, "-no-room")
 
     def reset(self) -> None:
         self.show(None, None)
@@ -93,10 +119,12 @@ class PlanPane(Vertical):
             self.compact = compact
             table = self.query_one("#plan-metrics", DataTable)
             table.clear(columns=True)
-            table.add_columns(*(("metric", "before", "now") if compact else ("metric", "before", "now", "needed")))
+            if not compact:
+                table.add_columns("metric", "before", "now", "needed")
             self._metrics()
         elif compact:
             self._metrics()  # the metric names are fitted to the width
+        self._fit_plot()
 
     def _metrics(self) -> None:
         table = self.query_one("#plan-metrics", DataTable)
@@ -109,21 +137,38 @@ class PlanPane(Vertical):
             limits.update(summary.limits)
             names += [name for name in summary.metrics if name not in names]
         rows = [(name, self._cell(self.before, name), self._cell(self.now, name)) for name in names]
-        name_width = self._name_width(rows) if self.compact else None
+        if self.compact:  # narrow: the name wraps in a column of its own width, the values stay whole
+            # every width given, none measured later (a table drawn before its idle update
+            # showed "12°" for "12° ✓")
+            before_width, now_width = self._value_widths(rows)
+            name_width = max(8, self.content_size.width - before_width - now_width - 2 * 3)  # 2 * 3: cell padding
+            table.clear(columns=True)
+            for header, width in (("metric", name_width), ("before", before_width), ("now", now_width)):
+                table.add_column(header, width=width)
         for name, before, now in rows:
-            label = Text(name)
-            if name_width is not None:  # narrow: the name gives way, the values stay whole
-                label.truncate(name_width, overflow="ellipsis")
-            cells = [label, before, now]
-            table.add_row(*(cells if self.compact else [*cells, limits.get(name, "")]))
+            if self.compact:
+                label = self._wrapped(name, name_width)
+                table.add_row(label, before, now, height=len(label.split()))
+            else:
+                table.add_row(Text(name), before, now, limits.get(name, ""))
         table.set_class(not names, "-empty")
 
-    def _name_width(self, rows: list[tuple[str, Text, Text]]) -> int:
-        """The widest metric name that leaves the before and now columns whole."""
-        values = sum(max([len(header), *(len(cells[i].plain) for cells in rows)])
+    NAME_LINES = 4  # a longer name ends in "…" on its last line
+
+    def _wrapped(self, name: str, width: int) -> Text:
+        lines = Text(name).wrap(self.app.console, width)
+        if len(lines) > self.NAME_LINES:
+            lines = lines[: self.NAME_LINES]
+            last = lines[-1]
+            last.append(" …")
+            last.truncate(width, overflow="ellipsis")
+        return Text("\n").join(lines)
+
+    @staticmethod
+    def _value_widths(rows: list[tuple[str, Text, Text]]) -> tuple[int, int]:
+        """The before and now columns' widths: their header or their widest value."""
+        return tuple(max([len(header), *(cells[i].cell_len for cells in rows)])  # type: ignore[return-value]
                      for i, header in ((1, "before"), (2, "now")))
-        padding = 2 * 3  # DataTable's cell padding, one column each side, three columns
-        return max(8, self.content_size.width - values - padding)
 
     @staticmethod
     def _cell(summary: PlanSummary | None, name: str) -> Text:
