@@ -39,7 +39,7 @@ scene:
 
 skill:
   kind: carry
-  start: {cup: [0.68, 0.45, 0.84]}          # the bowl's centre, just above one end of the table
+  start: {cup: [0.68, 0.45, 0.84]}          # the bowl's origin (its base's centre), just above one end of the table
   goal:                                     # ... carried to the other end
     cup: [0.68, -0.45, 0.84]
     tolerance: [0.03, 0.03, 0.03]

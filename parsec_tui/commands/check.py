@@ -1,6 +1,6 @@
 """Check a scenario the way its author needs: is the file right, does the trained skill fail its intent, does the intended fix repair it, and which candidate fixes can the planner satisfy?
 
-    parsec-tui check SCENARIO [--fixes N] [--no-fixes] [--jobs N] [--json]
+    parsec-tui check SCENARIO [--fixes N] [--no-fixes] [--jobs N] [--explanations FILE] [--json]
 
 Exit code 0 when the scenario is ready (valid, the baseline fails its intent, the
 intended constraints repair it), 1 when it is valid but not ready (said why), 2 for a
@@ -25,6 +25,9 @@ def add_parser(subparsers) -> None:
                    help="how many feasible candidate fixes to list (default 12)")
     p.add_argument("--no-fixes", action="store_true", help="skip the feasibility check of candidate fixes")
     p.add_argument("--jobs", type=int, default=1, help="processes for the feasibility check (default 1)")
+    p.add_argument("--explanations", metavar="FILE",
+                   help="the explanations file eval reads for it, to validate (default: "
+                        "explanations/<scenario name>.txt beside the scenario file, when there is one)")
     p.add_argument("--json", action="store_true", help="print one JSON record instead of text")
 
 
@@ -144,6 +147,7 @@ def run(args: argparse.Namespace) -> int:
                                           "mildest limit: the dialogue would steer away from it")
             elif key not in table:
                 say(f"  (the intended {key} is no candidate: the failed run does not break it)")
+    _explanations(args, scenario, record, say)
     for message in take_notices():
         note(message)
     record["ready"] = not record["problems"]
@@ -168,18 +172,31 @@ def _aside_measures(problem, scenario, plan, keys: list[str] | None = None) -> d
     else:
         speeds, distances = [], keys
     grounding = PlanGrounding(problem, plan, tabulate=False)
-    measured = {}
-    for key in speeds + distances:
-        try:
-            constraint = domain.constraint(key)
-            value = grounding.measured(constraint)
-        except (KeyError, ValueError):  # a domain without the predicate or the thing
-            continue
-        if value is not None:
-            measured[key] = (constraint, value)
+
+    def measure(keys: list[str]) -> dict[str, tuple]:
+        out = {}
+        for key in keys:
+            try:
+                constraint = domain.constraint(key)
+                value = grounding.measured(constraint)
+            except (KeyError, ValueError):  # a domain without the predicate or the thing
+                continue
+            if value is not None:
+                out[key] = (constraint, value)
+        return out
+
+    measured = measure(speeds + distances)
     if keys is None:
         nearest = sorted((k for k in measured if k not in speeds), key=lambda k: measured[k][1])[:ASIDE_NEAREST]
-        measured = {k: measured[k] for k in speeds + nearest if k in measured}
+        chosen = {k: measured[k] for k in speeds if k in measured}
+        for key in nearest:
+            chosen[key] = measured[key]
+            whole = measured[key][0].args[1]
+            # then that person's parts: "closest to Alex 11 cm" does not say whether it was
+            # his hands (where a handover is) or his head (a second fault)
+            chosen.update(measure([f"min_distance(arm, {name}, distance)" for name, value in domain.values.items()
+                                   if value.part_of == whole]))
+        measured = chosen
     return measured
 
 
@@ -222,6 +239,34 @@ def _each_needed(problem, scenario, record: dict, say) -> None:
         else:
             why = "; ".join(without.violations[without.constraint_violations:]) or without.fault or "it fails"
             say(f"  each fault needs its fix: without {problem.render(c)}, {why}")
+
+
+def _explanations(args, scenario, record: dict, say) -> None:
+    """The explanations file eval would read: its format and labels only (never what a method
+    asks of them: an author who writes them should not see that first)."""
+    from pathlib import Path
+
+    from parsec_tui.evaluation.corpus import load_corpus
+    from parsec_tui.evaluation.runner import default_corpus
+    from parsec_tui.yamlio import FileError
+
+    path = Path(args.explanations) if args.explanations else default_corpus(scenario.path, scenario.name)
+    if not args.explanations and not path.exists():
+        say(f"explanations: none at {path} (eval needs one; docs/SCENARIOS.md section 6)")
+        return
+    try:
+        corpus = load_corpus(path)
+    except FileError as exc:
+        record["problems"].append(f"the explanations file cannot be used by eval: {exc}")
+        return
+    counts = {q: sum(e.quality == q for e in corpus) for q in ("high", "low", None)}
+    record["explanations"] = {"path": str(path), "count": len(corpus), "high": counts["high"],
+                              "low": counts["low"], "unlabelled": counts[None]}
+    say(f"explanations: {path}: {len(corpus)} ({counts['high']} high, {counts['low']} low"
+        + (f", {counts[None]} unlabelled" if counts[None] else "") + ")")
+    if counts[None]:
+        record["warnings"].append(f"{counts[None]} explanation(s) in {path} have no 'high|' or 'low|' mark: eval "
+                                  "counts them only in its combined mean")
 
 
 def _finish(args, record: dict, say) -> int:

@@ -104,13 +104,28 @@ def test_check_shows_the_held_things_speed_and_what_the_arm_passes_nearest(capsy
     assert rc == 0
     measured = record["also_measured"]
     assert "max_speed(bowl, speed)" in measured and measured["max_speed(bowl, speed)"] > 0.3
-    distances = [k for k in measured if k.startswith("min_distance(arm, ")]
+    parts = {"alex_head", "alex_hands"}  # listed after Alex's own (the next test)
+    distances = [k for k in measured if k.startswith("min_distance(arm, ") and k.split(", ")[1] not in parts]
     assert 1 <= len(distances) <= 4
     assert [measured[k] for k in distances] == sorted(measured[k] for k in distances)
     main(["check", "soup_low", "--no-fixes"])
     out = capsys.readouterr().out
     assert "also measured (no check judges these): top speed of the bowl" in out
     assert "the robot arm passes" in out
+
+
+def test_a_person_the_arm_passes_near_is_followed_by_their_parts(capsys):
+    """'closest to Alex 18 cm' does not say whether it is the hands a handover reaches or the
+    head: each part's distance follows the person's, and none is nearer than the whole."""
+    rc = main(["check", "handoff", "--no-fixes", "--json"])
+    measured = json.loads(capsys.readouterr().out)["also_measured"]
+    keys = list(measured)
+    assert rc == 0
+    at = keys.index("min_distance(arm, alex, distance)")
+    following = keys[at + 1:at + 3]
+    assert sorted(following) == ["min_distance(arm, alex_hands, distance)", "min_distance(arm, alex_head, distance)"]
+    assert min(measured[k] for k in following) >= measured[keys[at]] - 1e-9
+    assert measured["min_distance(arm, alex_head, distance)"] > measured["min_distance(arm, alex_hands, distance)"]
 
 
 def test_a_thing_the_trained_arm_passes_through_is_a_warning_not_a_refusal(tmp_path, capsys):
@@ -142,3 +157,21 @@ def test_what_an_intent_check_measures_is_not_measured_again_aside(tmp_path, cap
     record = json.loads(capsys.readouterr().out)
     assert "max_speed(bowl, speed)" not in record["also_measured"]
     assert any(k.startswith("min_distance(arm, ") for k in record["also_measured"])
+
+
+def test_check_validates_the_explanations_file_eval_would_read(tmp_path, capsys):
+    """An author can check the explanations file's format without running eval (which shows
+    the questioner's results before the sentences are final): counts by mark, or the line."""
+    rc = main(["check", "soup_low", "--no-fixes", "--json"])
+    shipped = json.loads(capsys.readouterr().out)["explanations"]
+    assert rc == 0 and shipped["count"] == shipped["high"] + shipped["low"] > 0
+    bad = tmp_path / "said.txt"
+    bad.write_text("high| keep the bowl low\n\nmedium| it splashed\n")
+    rc = main(["check", "soup_low", "--no-fixes", "--explanations", str(bad), "--json"])
+    record = json.loads(capsys.readouterr().out)
+    assert rc == 1 and record["ready"] is False
+    assert any("said.txt, line 3" in p and "unknown quality label 'medium'" in p for p in record["problems"])
+    bad.write_text("high| keep the bowl low\nit splashed\n")
+    rc = main(["check", "soup_low", "--no-fixes", "--explanations", str(bad)])
+    out = capsys.readouterr().out
+    assert rc == 0 and "2 (1 high, 0 low, 1 unlabelled)" in out and "WARNING: 1 explanation(s)" in out
