@@ -1,13 +1,14 @@
 """Repair a scenario's skill end to end (Algorithm 1) without the TUI: plan, explain, ask, re-plan, verify.
 
-    parsec-tui run SCENARIO (--simulate | --script FILE) [--explanation TEXT] [--method M]
+    parsec-tui run SCENARIO [--simulate | --script FILE] [--explanation TEXT] [--method M]
                    [--mode bound|cost] [--feasibility auto|on|off] [--json] [--meshcat] [--html FILE]
 
 Plans the trained skill, shows how it fails, takes the explanation, runs the dialogue
 (answered by the simulated user or by the script), adds the constraint, re-plans,
 verifies, and loops until the skill works or the person gives up (one
 ``session.RepairSession``, as every driver). Exit code 0 when repaired, 1 when not,
-2 for bad input.
+2 for bad input. With neither --simulate nor --script: only the trained skill, planned and
+shown (with --html, its replay; --meshcat, in Meshcat), no dialogue; exit code 0.
 """
 
 from __future__ import annotations
@@ -23,7 +24,7 @@ def add_parser(subparsers) -> None:
     p = subparsers.add_parser("run", help="plan, explain, ask, re-plan and verify a scenario (no TUI)",
                               description=description(__doc__))
     p.add_argument("scenario", help="scenario file, or a name from scenarios/ (handoff, pouring, cleaning)")
-    who = p.add_mutually_exclusive_group(required=True)
+    who = p.add_mutually_exclusive_group()  # neither: only the trained skill, no dialogue
     who.add_argument("--simulate", action="store_true",
                      help="answer with a simulated user who wants the scenario's intended fix")
     who.add_argument("--script", metavar="FILE",
@@ -57,6 +58,8 @@ def run(args: argparse.Namespace) -> int:
 
     if args.explanation is not None and not args.explanation.strip():
         return fail("the explanation is empty; say in a few words what went wrong")
+    if args.explanation is not None and not (args.simulate or args.script):
+        return fail("--explanation needs --simulate or --script (who answers the questions)")
     if args.max_iterations < 1:
         return fail("--max-iterations must be at least 1")
     scenario = load_scenario(args.scenario)
@@ -80,17 +83,18 @@ def run(args: argparse.Namespace) -> int:
 
     planner = ScenarioPlanner.from_scenario(scenario)
     problem = planner.problem
-    if script is not None:
-        responder = ScriptResponder(script, args.explanation, scenario)
-    else:
-        responder = SimulatedResponder(scenario, args.explanation, mode=args.mode, seed=args.seed)
-
     viewer = None
     if args.meshcat or args.html:
         from parsec_tui.planning.viz import PlanViewer
 
         viewer = PlanViewer(problem)
         _say(args, f"Meshcat: {viewer.url}")
+    if not args.simulate and script is None:  # only the trained skill: what a scenario's author watches
+        return _trained_only(args, planner, scenario, viewer)
+    if script is not None:
+        responder = ScriptResponder(script, args.explanation, scenario)
+    else:
+        responder = SimulatedResponder(scenario, args.explanation, mode=args.mode, seed=args.seed)
 
     def on_event(kind: str, data: dict) -> None:
         if args.json:
@@ -159,15 +163,7 @@ def run(args: argparse.Namespace) -> int:
         plans = [("faulty", outcome.baseline)]
         if outcome.final is not outcome.baseline:
             plans.append(("repaired", outcome.final))
-        viewer.record(plans)
-        if args.html:
-            try:
-                path = viewer.write_html(args.html)
-            except OSError as exc:
-                fail(f"cannot write the replay to {args.html}: {exc.strerror}")
-            else:
-                record["html"] = str(path)
-                _say(args, f"replay written to {path}")
+        _show(args, viewer, plans, record)
     if args.json:
         print(json.dumps(record, indent=2, ensure_ascii=False))
     else:
@@ -175,9 +171,48 @@ def run(args: argparse.Namespace) -> int:
             print(f"\nrepaired: {describe_metrics(outcome.final.metrics, outcome.final.metric_views)}")
         else:
             print("\nnot repaired" + (f": {record.get('note')}" if record.get("note") else ""))
+    _hold_meshcat(args)
+    return 0 if record["repaired"] else 1
+
+
+def _trained_only(args, planner, scenario, viewer) -> int:
+    """Plan the trained skill and say how it does, as a dialogue's first step does."""
+    from parsec_tui.planning.planner import describe_metrics
+    from parsec_tui.session.repair import not_planned
+
+    plan = planner.plan([])
+    record = {"scenario": scenario.name, "trained": plan.to_json()}
+    if not args.json:
+        state = "works" if plan.success else "fails"
+        print(f"trained skill {state}: {describe_metrics(plan.metrics, plan.metric_views)}")
+        for words in plan.violations:
+            print(f"  - {words}")
+        if not_planned(plan):
+            print(f"  {plan.fault}")
+    if viewer is not None and plan.trajectory is not None:
+        _show(args, viewer, [("faulty" if not plan.success else "trained", plan)], record)
+    if args.json:
+        print(json.dumps(record, indent=2, ensure_ascii=False))
+    _hold_meshcat(args)
+    return 0
+
+
+def _show(args, viewer, plans, record: dict) -> None:
+    """The plans in Meshcat, and their replay in --html's file."""
+    viewer.record(plans)
+    if args.html:
+        try:
+            path = viewer.write_html(args.html)
+        except OSError as exc:
+            fail(f"cannot write the replay to {args.html}: {exc.strerror}")
+        else:
+            record["html"] = str(path)
+            _say(args, f"replay written to {path}")
+
+
+def _hold_meshcat(args) -> None:
     if args.meshcat and not args.json:
         try:
             input("Meshcat is showing the plans; press Enter to quit. ")
         except EOFError:
             pass
-    return 0 if record["repaired"] else 1

@@ -153,3 +153,14 @@ def test_a_skill_that_cannot_reach_its_goal_is_bad_input_and_runs_no_dialogue(tm
     output = captured.out + captured.err
     assert "robot:" not in output and "Should I" not in output  # no doomed dialogue
     assert "last good plan" not in output and "last plan that worked" not in output
+
+
+def test_run_without_a_responder_plans_and_shows_only_the_trained_skill(tmp_path, capsys):
+    """What a scenario's author watches: the trained failure, and its replay, with no dialogue."""
+    out = tmp_path / "trained.html"
+    rc = main(["run", "handoff", "--json", "--html", str(out)])
+    record = json.loads(capsys.readouterr().out)
+    assert rc == 0 and record["trained"]["success"] is False and "questions" not in record
+    assert out.stat().st_size > 0 and record["html"] == str(out)
+    assert main(["run", "handoff", "--explanation", "you spilled it"]) == 2
+    assert "--explanation needs --simulate or --script" in capsys.readouterr().err
