@@ -78,7 +78,7 @@ def run(args: argparse.Namespace) -> int:
     _say(args, f"{scenario.title}: loading the robot and the scene…")
     from parsec_tui.planning.planner import describe_metrics
     from parsec_tui.planning.scenario_planner import ScenarioPlanner
-    from parsec_tui.session.repair import RepairSession, SimulatedResponder, drive, not_planned
+    from parsec_tui.session.repair import RepairSession, SimulatedResponder, drive
     from parsec_tui.session.script import ScriptResponder
 
     planner = ScenarioPlanner.from_scenario(scenario)
@@ -100,13 +100,7 @@ def run(args: argparse.Namespace) -> int:
         if args.json:
             return
         if kind == "baseline":
-            plan = data["plan"]
-            state = "works" if plan.success else "fails"
-            print(f"trained skill {state}: {describe_metrics(plan.metrics, plan.metric_views)}")
-            for v in plan.violations:
-                print(f"  - {v}")
-            if not_planned(plan):
-                print(f"  {plan.fault}")
+            _say_trained(data["plan"])
         elif kind == "feasibility":
             print("re-planning every candidate constraint once, to learn which ones the robot can do "
                   "(20-60 s the first time for this scenario, then cached)…")
@@ -177,24 +171,27 @@ def run(args: argparse.Namespace) -> int:
 
 def _trained_only(args, planner, scenario, viewer) -> int:
     """Plan the trained skill and say how it does, as a dialogue's first step does."""
-    from parsec_tui.planning.planner import describe_metrics
-    from parsec_tui.session.repair import not_planned
-
     plan = planner.plan([])
     record = {"scenario": scenario.name, "trained": plan.to_json()}
     if not args.json:
-        state = "works" if plan.success else "fails"
-        print(f"trained skill {state}: {describe_metrics(plan.metrics, plan.metric_views)}")
-        for words in plan.violations:
-            print(f"  - {words}")
-        if not_planned(plan):
-            print(f"  {plan.fault}")
+        _say_trained(plan)
     if viewer is not None and plan.trajectory is not None:
         _show(args, viewer, [("faulty" if not plan.success else "trained", plan)], record)
     if args.json:
         print(json.dumps(record, indent=2, ensure_ascii=False))
     _hold_meshcat(args)
     return 0
+
+
+def _say_trained(plan) -> None:
+    from parsec_tui.planning.planner import describe_metrics
+    from parsec_tui.session.repair import not_planned
+
+    print(f"trained skill {'works' if plan.success else 'fails'}: {describe_metrics(plan.metrics, plan.metric_views)}")
+    for words in plan.violations:
+        print(f"  - {words}")
+    if not_planned(plan):
+        print(f"  {plan.fault}")
 
 
 def _show(args, viewer, plans, record: dict) -> None:
