@@ -123,7 +123,10 @@ def summarize(plan: Plan, limits: Sequence[MetricLimit] = ()) -> PlanSummary:
             continue  # the planner's own cup tilt): once, with the check's verdict
         value = float(plan.metrics[name])
         limit = checks.get(name)
-        metrics[view.label] = MetricCell(fmt(value, view, _bound(limit)), None if limit is None else limit.holds(value))
+        # a check with no number to meet ("above(bowl, plate)" during the placing: its value is
+        # the offset it measures) is judged by the planner, not by its value: no mark, never a false ✓
+        judged = limit is not None and _bound(limit) is not None
+        metrics[view.label] = MetricCell(fmt(value, view, _bound(limit)), limit.holds(value) if judged else None)
         if limit is not None:
             shown_limits[view.label] = limit_words(limit, views)
     # a fault is no motion at all (infeasible, cancelled, a planner fault), not a motion that fails

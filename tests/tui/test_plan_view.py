@@ -34,3 +34,13 @@ def test_a_metric_a_check_measures_under_another_name_is_shown_once_with_the_che
     summary = summarize(plan, [MetricLimit("upright(cup)", at_most=25.0)])
     assert list(summary.metrics) == ["largest tilt of the cup", "duration"]
     assert summary.metrics["largest tilt of the cup"].ok is False
+
+
+def test_a_check_with_no_number_to_meet_gets_no_mark_from_its_measured_value():
+    # bowl_past_sam: "above(bowl, plate)" during the placing failed with the bowl 32 cm off the
+    # plate's centre, and the row said "32 cm ✓": a limit with neither bound held for any value
+    views = {"above(bowl, plate)": ("the bowl off the centre of the plate", "cm", 100.0, None)}
+    plan = SimpleNamespace(success=False, solver_success=True, fault=None, violations=["not above"], samples={},
+                           metrics={"above(bowl, plate)": 0.32}, metric_views=views)
+    cell = summarize(plan, [MetricLimit("above(bowl, plate)")]).metrics["the bowl off the centre of the plate"]
+    assert (cell.text, cell.ok) == ("32 cm", None)
