@@ -129,7 +129,7 @@ def kept_some_message(kept: Sequence[ActiveConstraint], dropped: Sequence[Active
     """The policy's wording when some of the constraints found at once plan and the rest do not."""
     said = lambda items: " and ".join(a.constraint.render(domain) for a in items)  # noqa: E731
     message = (f"I could not plan a motion that does its task and can {said([*kept, *dropped])} together, "
-               f"so I {said(kept)} and took {said(dropped)} back.")
+               f"so I will {said(kept)}, and I took back: {said(dropped)}.")
     if advice:
         message += f" {ADVICE}"
     return message

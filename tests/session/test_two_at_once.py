@@ -53,4 +53,4 @@ def test_two_fixes_found_at_once_keep_the_one_that_plans():
     assert session.current is step.plan and session.current.constraints == [end.added[0].key]
     # (before, both were taken back: the person asked for both again)
     kept, dropped = (a.constraint.render(domain) for a in end.added)
-    assert f"so I {kept} and took {dropped} back" in step.message
+    assert f"so I will {kept}, and I took back: {dropped}." in step.message  # was "so I keep ... and took keep ... back"
