@@ -246,7 +246,7 @@ def _explanations(args, scenario, record: dict, say) -> None:
     asks of them: an author who writes them should not see that first)."""
     from pathlib import Path
 
-    from parsec_tui.evaluation.corpus import load_corpus
+    from parsec_tui.evaluation.corpus import QUALITIES, load_corpus
     from parsec_tui.evaluation.runner import default_corpus
     from parsec_tui.yamlio import FileError
 
@@ -259,7 +259,7 @@ def _explanations(args, scenario, record: dict, say) -> None:
     except FileError as exc:
         record["problems"].append(f"the explanations file cannot be used by eval: {exc}")
         return
-    counts = {q: sum(e.quality == q for e in corpus) for q in ("high", "low", None)}
+    counts = {q: sum(e.quality == q for e in corpus) for q in (*QUALITIES, None)}
     record["explanations"] = {"path": str(path), "count": len(corpus), "high": counts["high"],
                               "low": counts["low"], "unlabelled": counts[None]}
     say(f"explanations: {path}: {len(corpus)} ({counts['high']} high, {counts['low']} low"

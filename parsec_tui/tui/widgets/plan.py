@@ -95,18 +95,17 @@ class PlanPane(Vertical):
         width, height = self.content_size
         if width <= 0 or height <= 0:
             return  # not laid out yet: on_resize comes
-        sized = self.styles.height
-        if sized is None or sized.is_auto:  # the pane grows to what it shows: the plot always has room
-            for name in ("#plan-plot", "#plan-key"):
-                self.query_one(name).set_class(False, "-no-room")
-            return
-        status = Text(STATUS_MARK.get(self.state, "") + self.status_text).wrap(self.app.console, width)
-        table = self.query_one("#plan-metrics", DataTable)
-        rows = sum(row.height for row in table.ordered_rows)
-        cap = table.styles.max_height
-        table_lines = 0 if not rows else min(1 + rows, int(cap.value) if cap is not None and cap.is_cells else 1 + rows)
-        above = len(status) + (1 if self.state == "planning" else 0) + table_lines
-        no_room = height - above - 1 < self.PLOT_LINES  # 1: the key line
+        no_room = False
+        if self.styles.height is not None and not self.styles.height.is_auto:  # else it grows to what it shows
+            status = Text(STATUS_MARK.get(self.state, "") + self.status_text).wrap(self.app.console, width)
+            table = self.query_one("#plan-metrics", DataTable)
+            rows = sum(row.height for row in table.ordered_rows)
+            table_lines = 1 + rows if rows else 0  # its header and rows, up to its max-height
+            cap = table.styles.max_height
+            if cap is not None and cap.is_cells:
+                table_lines = min(table_lines, int(cap.value))
+            above = len(status) + (self.state == "planning") + table_lines  # the progress bar while planning
+            no_room = height - above - 1 < self.PLOT_LINES  # 1: the key line
         for name in ("#plan-plot", "#plan-key"):
             self.query_one(name).set_class(no_room, "-no-room")
 
@@ -147,22 +146,21 @@ class PlanPane(Vertical):
                 table.add_column(header, width=width)
         for name, before, now in rows:
             if self.compact:
-                label = self._wrapped(name, name_width)
-                table.add_row(label, before, now, height=len(label.split()))
+                lines = self._wrapped(name, name_width)
+                table.add_row(Text("\n").join(lines), before, now, height=len(lines))
             else:
                 table.add_row(Text(name), before, now, limits.get(name, ""))
         table.set_class(not names, "-empty")
 
     NAME_LINES = 4  # a longer name ends in "…" on its last line
 
-    def _wrapped(self, name: str, width: int) -> Text:
-        lines = Text(name).wrap(self.app.console, width)
+    def _wrapped(self, name: str, width: int) -> list[Text]:
+        lines = list(Text(name).wrap(self.app.console, width))
         if len(lines) > self.NAME_LINES:
             lines = lines[: self.NAME_LINES]
-            last = lines[-1]
-            last.append(" …")
-            last.truncate(width, overflow="ellipsis")
-        return Text("\n").join(lines)
+            lines[-1].append(" …")
+            lines[-1].truncate(width, overflow="ellipsis")
+        return lines
 
     @staticmethod
     def _value_widths(rows: list[tuple[str, Text, Text]]) -> tuple[int, int]:
