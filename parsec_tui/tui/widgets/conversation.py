@@ -51,6 +51,11 @@ class ConversationPane(VerticalScroll):
     def on_resize(self) -> None:
         self.call_after_refresh(self.follow)  # a narrower pane wraps longer: still the latest turn
 
+    def watch_virtual_size(self) -> None:
+        # The turns' height can change after the follow that came with them (a scrollbar that
+        # appears narrows them and they wrap longer; a turn's text is updated): still the latest.
+        self.call_after_refresh(self.follow)
+
     def clear_turns(self) -> None:
         self.turns.clear()
         self.remove_children()

@@ -136,6 +136,10 @@ class ParsecTreeView(Tree):
             self.call_after_refresh(self._reveal, view)
 
     def _reveal(self, view: TreeNode) -> None:
+        # The tree rebuilds its lines lazily (on idle, or when read), and move_cursor reads the
+        # node's line before that: run after a refresh but before the idle, it put the cursor
+        # on line 0 with the node's old line (-1). Reading last_line builds them first.
+        self.last_line
         self.move_cursor(view)
         self.scroll_to_node(view, animate=False)
 
