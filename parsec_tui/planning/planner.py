@@ -390,7 +390,7 @@ class PlanningProblem:
             elif plan.constraint_violations:  # a bound (costs are never violations)
                 plan.fault = ("The plan breaks a constraint between the points the planner checked: "
                               + "; ".join(plan.violations[:plan.constraint_violations])
-                              + ". Try a stricter value.")
+                              + ". " + self._between_points_advice(plan, active))
             elif not plan.intent_ok:
                 plan.fault = (f"The plan does not do what is needed ({self.intent.summary}): "
                               + "; ".join(plan.violations) + ".")
@@ -564,6 +564,22 @@ class PlanningProblem:
         return PlanResult(success, True, intent_ok, 0.0, verify_seconds, metrics, violations, [],
                           samples=samples, trajectory=trajectory, constraint_violations=constraint_violations,
                           metric_views=views, clearance=clearance, moments=moments, unmet_costs=unmet_costs)
+
+    def _between_points_advice(self, plan: PlanResult, active) -> str:
+        """What to try when the motion breaks a bound between the points the planner checked.
+        A stricter value gives a bound with a value margin; a clearance or a bound with no
+        value (above()) has none to give, and only more points (or more room) help: said so,
+        since "a stricter value" sent a scenario's author looking for a value above() lacks."""
+        own = plan.constraint_violations - (plan.clearance is not None)
+        bounds = [a.constraint for a in active if a.mode != "cost"]
+        advice = []
+        if own and any(c.lifted for c in bounds):
+            advice.append("a stricter value")
+        if plan.clearance is not None or (own and not all(c.lifted for c in bounds)):
+            advice.append(f"more points checked along the motion (the scenario's skill.constraint_samples, now "
+                          f"{self.skill.constraint_samples})" + (" or more room around the things to keep clear of"
+                                                                   if plan.clearance is not None else ""))
+        return "Try " + ", or ".join(advice) + "."
 
     def _clearance_words(self, q, clearance: float, at: float) -> str:
         """"at 2.1 s the cup came within 0.4 cm of the laptop (it must keep 1 cm clear)":

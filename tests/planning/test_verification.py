@@ -21,10 +21,34 @@ def test_dense_verifier_catches_a_violation_between_the_sampled_points(problem):
     assert not result.success and result.constraint_violations == 1
     assert "keep the cup upright" in result.violations[0] and "does not hold" in result.violations[0]
     assert "between the points" in result.fault
+    assert "Try a stricter value." in result.fault  # the tilt has a value a stricter one gives margin to
     # The tilt it found really is above 20 degrees, somewhere strictly between the samples.
     tilt = result.samples["cup_tilt_deg"]
     worst = max(range(len(tilt)), key=tilt.__getitem__)
     assert tilt[worst] > 20.0 and 0 < worst < len(tilt) - 1
+
+
+@pytest.mark.parametrize("values, clearance, expected", [
+    ((True,), None, "Try a stricter value."),
+    ((False,), None, "Try more points checked along the motion (the scenario's skill.constraint_samples, now 10)."),
+    ((True, False), None, "Try a stricter value, or more points checked along the motion"),
+    ((False,), 0.003, "Try more points checked along the motion (the scenario's skill.constraint_samples, now 10) "
+                      "or more room around the things to keep clear of."),
+])
+def test_a_bound_broken_between_the_points_gets_advice_it_can_follow(values, clearance, expected):
+    """above() has no value: "a stricter value" sent an author looking for one (session 11's
+    docs-only author, a clearance broken near a basin)."""
+    from types import SimpleNamespace
+
+    from parsec_tui.planning.planner import PlanningProblem, PlanResult
+
+    active = [SimpleNamespace(mode="bound", constraint=SimpleNamespace(lifted=(("distance", 0.3),) if v else ()))
+              for v in values]
+    broken = 1 + (clearance is not None)
+    plan = PlanResult(False, True, True, 0.0, 0.0, {}, ["..."] * broken, [], constraint_violations=broken,
+                      clearance=clearance)
+    problem = SimpleNamespace(skill=SimpleNamespace(constraint_samples=10))
+    assert PlanningProblem._between_points_advice(problem, plan, active).startswith(expected)
 
 
 def test_baseline_fails_its_intent_in_every_scenario(problem):
