@@ -499,13 +499,28 @@ def domain_files(path: str | Path) -> list[Path]:
         extends = _extends(path)
         if extends is None:
             break
-        path = path.parent / extends
+        path = shipped_or_beside(path, extends)
     return files
 
 
 # (file, modification time, size) -> the file it extends: the caches' keys ask at every
 # look-up, and parsing the kitchen domain to find that costs ~80 ms each time
 _EXTENDS: dict[tuple[str, int, int], str | None] = {}
+
+
+def shipped_domain(name: str) -> Path:
+    """A shipped domain file by its name ("kitchen.yaml")."""
+    from parsec_tui.resources import scenarios_dir
+
+    return scenarios_dir() / "domains" / name
+
+
+def shipped_or_beside(path: Path, name: str) -> Path:
+    """The file a domain at ``path`` extends: beside it, else the shipped one of that name, so
+    a domain kept outside the project extends ``kitchen.yaml`` as a shipped one does (as a
+    scenario's ``domain:`` falls back to the shipped scenarios/)."""
+    beside = path.parent / name
+    return beside if beside.is_file() or not shipped_domain(name).is_file() else shipped_domain(name)
 
 
 def _extends(path: Path) -> str | None:
@@ -544,9 +559,10 @@ def extended_doc(doc: Doc, path: Path, families: tuple[str, ...] | None = None, 
     base_name = data["extends"]
     if not isinstance(base_name, str) or not base_name.strip():
         raise doc.error("extends", "expected the path of the domain file this one extends")
-    base_path = path.parent / base_name
+    base_path = shipped_or_beside(path, base_name)
     if not base_path.is_file():
-        raise doc.error("extends", f"no domain file at '{base_name}' (looked for {base_path})")
+        raise doc.error("extends", f"no domain file at '{base_name}' (looked for {path.parent / base_name}, "
+                                   f"beside this file, and for {shipped_domain(base_name)}, the shipped domains)")
     if depth >= EXTENDS_DEPTH:
         raise doc.error("extends", f"domains extend each other more than {EXTENDS_DEPTH} deep (a loop?)")
     base = extended_doc(load_yaml(base_path), base_path, families, depth + 1)

@@ -297,3 +297,23 @@ def test_the_files_a_domain_extends_are_read_once_per_version_of_each(tmp_path, 
     os.utime(child, ns=(stat.st_atime_ns, stat.st_mtime_ns + 1_000_000))  # a new version, whatever the clock
     assert domain_module.domain_files(child) == [child, other]
     assert parsed == ["child.yaml", "base.yaml", "child.yaml", "other.yaml"]
+
+
+def test_a_domain_kept_outside_the_project_extends_the_shipped_kitchen_by_its_name(tmp_path):
+    """A docs-only author kept their scenarios outside the repo and could not tell how
+    ``extends: kitchen.yaml`` would be found: beside the file first, else the shipped one
+    (as a scenario's ``domain:`` is), and a name found nowhere says both places."""
+    from parsec_tui.core.domain import domain_files
+
+    mine = tmp_path / "laundry.yaml"
+    mine.write_text("extends: kitchen.yaml\nadd_values:\n  objects:\n    tub:\n"
+                    "      label: the tub\n      exact: [tub]\n      similar: [tub.n.02]\n")
+    domain = load_domain(mine)
+    assert "tub" in domain.values and "cup" in domain.values
+    assert domain_files(mine) == [mine, ROOT / "scenarios/domains/kitchen.yaml"]
+    (tmp_path / "kitchen.yaml").write_text("name: mine\n")  # one beside it comes first
+    assert domain_files(mine)[1] == tmp_path / "kitchen.yaml"
+    mine.write_text("extends: nowhere.yaml\n")
+    with pytest.raises(FileError) as error:
+        load_domain(mine)
+    assert "beside this file" in str(error.value) and "the shipped domains" in str(error.value)
