@@ -700,9 +700,75 @@ def find_quantities(text: str, default_unit: str | None = None) -> list[Quantity
                 text=match.group(), bound=bound, approximate=True, spoken_unit=match.group(),
             ))
     taken = [r.span for r in results]
+    results += _measure_phrases(text, taken)
+    taken = [r.span for r in results]
     results = _merge_comparatives(results, _relative_quantities(text, taken))
     results.sort(key=lambda r: r.span)
     return results
+
+
+# "a hand's width", "two fingers' breadth", "one hand length": a count, a noun, and a noun
+# of the dimension it measures along.
+_MEASURE_PHRASE = re.compile(r"\b(an?|one|two|three|four|five|six|seven|eight|nine)\s+([a-z]+?)(?:'s|s'|\u2019s|s)?"
+                             r"\s+([a-z]+)\b", re.I)
+
+
+def _measure_phrases(text: str, taken: list[tuple[int, int]]) -> list[Quantity]:
+    """Measures said as a thing's extent ("a hand's width above the table", "two fingers'
+    breadth"): English measures a length by a count of a thing of known size along one of
+    its dimensions. Read when the noun is a unit of length to pint ("hand" is 4 inches, the
+    horse measure named for the hand's breadth) and the noun after it names a dimension
+    (a sense under WordNet's ``magnitude.n.01``: width, breadth, length, height, depth).
+    Approximate, as "an arm's length" is: a hand is as wide as whose hand it is. Without
+    WordNet nothing is read this way; a noun alone ("give me a hand") is no measure."""
+    out: list[Quantity] = []
+    for m in _MEASURE_PHRASE.finditer(text):
+        if any(a < m.end() and m.start() < b for a, b in taken):
+            continue
+        unit, dimension = m.group(2).lower(), m.group(3).lower()
+        metres = _length_unit_size(unit)
+        if metres is None or not _names_dimension(dimension):
+            continue
+        count = _NUMERATORS[m.group(1).lower()]
+        bound = _bound_before(_bound_words_before(text, m.start())) or _bound_after(_words_after(text, m.end()))
+        out.append(Quantity(value=count * metres, lifted_type="distance", unit="m", span=m.span(),
+                            text=m.group(), bound=bound, approximate=True, spoken_unit=m.group()))
+    return out
+
+
+@lru_cache(maxsize=256)
+def _length_unit_size(word: str) -> float | None:
+    """One ``word`` in metres when pint reads it as a unit of length, else None."""
+    if len(word) < 3:
+        return None
+    registry = pint_registry()
+    try:
+        size = (1 * registry.parse_units(word)).to("m").magnitude
+    except Exception:  # noqa: BLE001 - not a unit of length pint knows
+        return None
+    return float(size)
+
+
+@lru_cache(maxsize=256)
+def _names_dimension(word: str) -> bool:
+    """Has noun ``word`` a sense under WordNet's ``magnitude.n.01`` (width, length, height)?"""
+    try:
+        from parsec_tui.core.wordnet_store import load_words
+
+        wordnet = load_words()
+        root = wordnet.synset("magnitude.n.01")
+        for sense in wordnet.synsets(word, "n"):
+            seen, frontier = set(), [sense]
+            while frontier:
+                s = frontier.pop()
+                if s == root:
+                    return True
+                if s.name() not in seen:
+                    seen.add(s.name())
+                    frontier.extend(s.hypernyms())
+    except Exception:  # noqa: BLE001 - no WordNet: no dimension is known
+        return False
+    return False
 
 
 _COMPOUND_GAP = re.compile(r"\s*(?:and\s+)?")  # not a comma: "1 m, 20 cm" may be a list

@@ -455,7 +455,9 @@ def evidence_from(state: DialogueState, text: str, scores: ElementScores | None 
         values[element] = v
         if index is not None:
             positions[element] = index
-    _read_possessors(text, tokens, values, positions, state.domain, state.scorer, circumstance)
+    measured_at = frozenset(i for q in quantities
+                            for i in range(len(words(text[:q.span[0]])), len(words(text[:q.span[1]]))))
+    _read_possessors(text, tokens, values, positions, state.domain, state.scorer, circumstance, measured_at)
     _modify_genitives(text, tokens, values, positions, state.domain)
     # Words this user taught in earlier sessions.
     for word in scores.unknown:
@@ -486,7 +488,8 @@ MODIFIER_REACH = 2  # words between a determiner and its noun ("the robot's big 
 
 
 def _read_possessors(text: str, tokens: Sequence[str], values: dict[str, float], positions: dict[str, int],
-                     domain: Domain, scorer, circumstance: frozenset[int] = frozenset()) -> None:
+                     domain: Domain, scorer, circumstance: frozenset[int] = frozenset(),
+                     measured_at: frozenset[int] = frozenset()) -> None:
     """Whose part a word for a part names. A word that exactly names parts of different
     wholes ("arm": the robot arm, Alex's arms; "hand": the robot's gripper, Alex's hands)
     names the part of the whole its possessor says: a genitive ("Alex's arm"), a possessive
@@ -515,7 +518,9 @@ def _read_possessors(text: str, tokens: Sequence[str], values: dict[str, float],
     def root(name: str) -> str:
         return things[name].part_of or name
 
-    hits = [[n for n, v in things.items() if forms(t) & v.exact] for t in tokens]
+    # a word inside a measure ("a hand's width") names a size, no part
+    hits = [[] if i in measured_at else [n for n, v in things.items() if forms(t) & v.exact]
+            for i, t in enumerate(tokens)]
     addressee = {root(n) for n, v in things.items() if "you" in v.exact}
     speaker = {root(n) for n, v in things.items() if {"my", "me"} & set(v.exact)}
     genitive_at = {}

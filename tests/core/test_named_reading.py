@@ -1,0 +1,47 @@
+"""Reading that explanations naming their fix depend on (session 11): a measure said as a
+thing's extent, a container named by what it holds, a place preposition read as its goal
+form. Each test fails without its mechanism.
+
+Sentences here are written for the tests, not taken from any corpus."""
+
+import pytest
+
+from parsec_tui.core.quantities import find_quantities
+from parsec_tui.core.methods.eig.evidence import evidence_from
+from parsec_tui.core.state import DialogueState
+
+from tests.core.test_bayesian_questioner import kitchen, run  # noqa: F401 - the fixture and the driver
+
+
+def _evidence(kitchen, text, grounding=None):
+    domain, tree, scorer = kitchen
+    state = DialogueState(tree, scorer.score(text), 0, scorer=scorer, grounding=grounding)
+    return evidence_from(state, text)
+
+
+# --------------------------------------------------------------------------- measure phrases
+
+@pytest.mark.parametrize("text, metres", [
+    ("leave a hand's width between the mug and the shelf", 0.1016),
+    ("two hands' width from the edge is fine", 0.2032),
+    ("one hand width away", 0.1016),
+])
+def test_a_count_of_a_unit_along_a_dimension_is_a_measure(text, metres):
+    found = [q for q in find_quantities(text) if q.lifted_type == "distance"]
+    assert len(found) == 1
+    assert found[0].value == pytest.approx(metres) and found[0].approximate
+
+
+@pytest.mark.parametrize("text", [
+    "give me a hand with the cup",  # a hand, no dimension
+    "a bowl's width from the edge",  # a bowl is no unit of length
+    "the hand's height",  # no count
+])
+def test_no_measure_without_a_unit_a_count_and_a_dimension(text):
+    assert not [q for q in find_quantities(text) if q.lifted_type == "distance"]
+
+
+def test_the_hand_of_a_measure_names_no_hand(kitchen):
+    ev = _evidence(kitchen, "keep the mug a hand's width from the bowl")
+    assert ev.values.get("gripper", 0.0) == 0.0 and ev.values.get("alex_hands", 0.0) == 0.0
+    assert [q.lifted_type for q in ev.quantities] == ["distance"]
