@@ -45,3 +45,44 @@ def test_the_hand_of_a_measure_names_no_hand(kitchen):
     ev = _evidence(kitchen, "keep the mug a hand's width from the bowl")
     assert ev.values.get("gripper", 0.0) == 0.0 and ev.values.get("alex_hands", 0.0) == 0.0
     assert [q.lifted_type for q in ev.quantities] == ["distance"]
+
+
+# --------------------------------------------------------------------------- contents for container
+
+class Holding:
+    """A failed plan whose robot holds ``held`` in its gripper (``carried_with``)."""
+
+    def __init__(self, held):
+        self.held = held
+
+    def carried_with(self, value):
+        group = {self.held, "gripper", "arm"}
+        return frozenset(group) if value in group else frozenset()
+
+    def violated(self, c):
+        return None
+
+    def measured(self, c):
+        return None
+
+    def preview(self, c):
+        return None
+
+
+def test_what_a_held_container_holds_names_it(kitchen):
+    text = "don't swing the porridge around so much"
+    assert _evidence(kitchen, text).values.get("bowl", 0.0) < 1.0  # no scene: "porridge" names nothing
+    assert _evidence(kitchen, text, Holding("bowl")).values["bowl"] == 1.0
+    # the cup is the container carried: the porridge is in it
+    ev = _evidence(kitchen, text, Holding("cup"))
+    assert ev.values["cup"] == 1.0 and ev.values.get("bowl", 0.0) < 1.0
+
+
+def test_contents_name_no_held_thing_that_is_no_container(kitchen):
+    ev = _evidence(kitchen, "don't swing the porridge around so much", Holding("book"))
+    assert ev.values.get("book", 0.0) < 1.0
+
+
+def test_a_word_that_is_no_food_or_liquid_names_no_container(kitchen):
+    ev = _evidence(kitchen, "you lifted it way up in the air", Holding("bowl"))
+    assert ev.values.get("bowl", 0.0) < 1.0  # air is a gas

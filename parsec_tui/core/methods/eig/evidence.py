@@ -466,6 +466,7 @@ def evidence_from(state: DialogueState, text: str, scores: ElementScores | None 
                 values[element] = weight
                 if word in tokens:
                     positions[element] = tokens.index(word)
+    _read_contents(state, scores.unknown, tokens, values, positions)
     domain = state.domain
     things_at = frozenset(positions[e] for e, v in values.items() if v > 0 and e in positions and (
         (e in domain.values and not domain.types[domain.values[e].type].lifted)
@@ -476,6 +477,78 @@ def evidence_from(state: DialogueState, text: str, scores: ElementScores | None 
     wordnet = state.scorer.wn if state.scorer is not None else None
     return Evidence(text, values, positions, function_scores, quantities, tuple(scores.unknown), negated,
                     described_quantities(text, quantities, wordnet))
+
+
+# What a vessel holds: WordNet's bowl.n.01 is "used chiefly for holding food or liquids",
+# vessel.n.03 "a container (especially for liquids)".
+CONTENTS = ("food.n.01", "food.n.02", "liquid.n.01", "liquid.n.03")
+CONTAINER = "container.n.01"
+
+
+def _read_contents(state: DialogueState, unknown: Sequence[str], tokens: Sequence[str],
+                   values: dict[str, float], positions: dict[str, int]) -> None:
+    """A word for what a container holds names the container the robot carries ("hoist the
+    soup", "the soup goes on the plate": the bowl of soup): English names a vessel by its
+    contents (metonymy), and what the robot carries is the one container whose contents
+    the person saw. Read for a word that names no element of its own (the domain's words
+    come first: "tea" is the cup's), whose most frequent noun sense is food or a liquid
+    (under ``CONTENTS`` in WordNet), when the failed plan's scene says what the robot holds
+    (the one thing of the domain's objects the motion carries: ``carried_with``) and that
+    thing is a container (one of its ``similar`` senses is under ``container.n.01``). It
+    is an exact mention of that thing. Without WordNet or a scene nothing is read this way."""
+    wordnet = state.scorer.wn if state.scorer is not None else None
+    if wordnet is None or state.grounding is None or not unknown:
+        return
+    said = [w for w in unknown if w in tokens and _names_contents(wordnet, w)]
+    if not said:
+        return
+    held = _held_container(state, wordnet)
+    if held is None or values.get(held, 0.0) >= 1.0:
+        return
+    values[held] = 1.0
+    positions[held] = tokens.index(said[0])
+
+
+@lru_cache(maxsize=4096)
+def _names_contents(wordnet, word: str) -> bool:
+    try:
+        senses = wordnet.synsets(word, "n")
+        return bool(senses) and _under(wordnet, senses[0], CONTENTS)
+    except Exception:  # noqa: BLE001 - no WordNet answer: no contents
+        return False
+
+
+def _under(wordnet, sense, roots: Sequence[str]) -> bool:
+    """Is ``sense`` one of ``roots`` or below one of them (WordNet's hypernyms)?"""
+    seen, frontier = set(), [sense]
+    while frontier:
+        s = frontier.pop()
+        if s.name() in roots:
+            return True
+        if s.name() not in seen:
+            seen.add(s.name())
+            frontier.extend(s.hypernyms())
+    return False
+
+
+def _held_container(state: DialogueState, wordnet) -> str | None:
+    """The one thing the failed motion carries that is not the robot's (the robot is the
+    type of the value "you" names), when it is a container; else None."""
+    from parsec_tui.core.grounding import carried_with
+
+    domain = state.domain
+    robot = {v.type for v in domain.values.values() if "you" in v.exact}
+    held = [name for name, v in domain.values.items() if v.type not in robot
+            and not domain.types[v.type].lifted and carried_with(state.grounding, name)]
+    if len(held) != 1:
+        return None
+    senses = []
+    for name in domain.values[held[0]].similar:
+        try:
+            senses.append(wordnet.synset(name))
+        except Exception:  # noqa: BLE001 - a plain lemma or a sense WordNet lacks
+            continue
+    return held[0] if any(_under(wordnet, s, (CONTAINER,)) for s in senses) else None
 
 
 GENITIVE = re.compile(r"\b([^\W\d_]+)['\u2019]s\b")  # "Alex's", "the kid’s"
