@@ -86,3 +86,24 @@ def test_contents_name_no_held_thing_that_is_no_container(kitchen):
 def test_a_word_that_is_no_food_or_liquid_names_no_container(kitchen):
     ev = _evidence(kitchen, "you lifted it way up in the air", Holding("bowl"))
     assert ev.values.get("bowl", 0.0) < 1.0  # air is a gas
+
+
+# --------------------------------------------------------------------------- a relation's ground
+
+def _above(kitchen, text):
+    domain = kitchen[0]
+    ev = _evidence(kitchen, text)
+    return max(ev.function_scores[i][0] for i, fn in enumerate(domain.functions) if fn.name == "above")
+
+
+@pytest.mark.parametrize("text", [
+    "keep the arm off Alex, you nearly bumped into him",  # a person's pronoun
+    "why did you swing the arm right into Alex?",  # a person named: no objection to above
+])
+def test_a_relation_preposition_with_a_person_ground_names_no_relation_of_objects(kitchen, text):
+    domain = kitchen[0]
+    ev = _evidence(kitchen, text)
+    above = [i for i, fn in enumerate(domain.functions) if fn.name == "above"]
+    assert all(ev.function_scores[i][0] == 0.0 for i in above)
+    assert not set(above) & ev.negated
+    assert _above(kitchen, "keep the cup over the bowl") == 1.0  # an object's ground still names it

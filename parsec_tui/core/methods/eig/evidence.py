@@ -184,7 +184,7 @@ def _explains(domain, constraint: Constraint, ev: Evidence) -> bool:
 
 def _function_scores(state: DialogueState, tokens: Sequence[str], things_at: frozenset[int] = frozenset(),
                      measures_end: frozenset[int] = frozenset(), complaint: frozenset[int] = frozenset(),
-                     circumstance: frozenset[int] = frozenset()
+                     circumstance: frozenset[int] = frozenset(), kinds_at: dict[int, frozenset[str]] | None = None
                      ) -> tuple[list[tuple[float, int | None]], frozenset[int]]:
     """v for each function variant from its own exact/similar words (the domain's
     ``functions[].exact/similar``, meant for methods beyond the paper), and the variants
@@ -211,10 +211,16 @@ def _function_scores(state: DialogueState, tokens: Sequence[str], things_at: fro
     the measure's direction, not a relation of its own.
 
     A word said in a clause that tells when ("when someone is that close to you",
-    ``circumstance``) is the situation, not the change asked for: at most a neutral mention."""
+    ``circumstance``) is the situation, not the change asked for: at most a neutral mention.
+
+    A relation's preposition names it only with a ground of a kind it relates (``kinds_at``:
+    the types named at each position; a person's pronoun is a person): "you almost knocked
+    into him", "swung the arm right into Sam" say where the arm went, a person, and name no
+    above(objects, objects)."""
     scorer = state.scorer
     domain = state.domain
     out, negated = [], set()
+    persons = person_kinds(domain) if kinds_at else frozenset()
     for k, fn in enumerate(domain.functions):
         best, where = 0.0, None
         hits = []
@@ -224,6 +230,10 @@ def _function_scores(state: DialogueState, tokens: Sequence[str], things_at: fro
             if v > 0.0 and relation and word in PREPOSITIONS and (
                     i in measures_end or (word not in LOCATIVE and not _ground_follows(tokens, i, things_at))):
                 v = 0.0
+            if v > 0.0 and relation and word in PREPOSITIONS and kinds_at:
+                ground = _ground_kinds(tokens, i, kinds_at, persons)
+                if ground and not ground & set(fn.params):
+                    v = 0.0
             if i in circumstance:
                 v = min(v, CIRCUMSTANCE_MENTION)
             if v > 0.0:
@@ -361,6 +371,32 @@ PREPOSITIONS = frozenset({"above", "over", "under", "below", "beneath", "underne
                           "between", "behind", "in", "upon", "within", "next"})
 
 
+# Pronouns that refer to a person (English's personal pronouns of the first person and the
+# gendered third: "him", "her"; "it", "them" may be things)
+PERSON_PRONOUNS = frozenset({"me", "him", "her", "us", "myself", "himself", "herself"})
+
+
+def person_kinds(domain: Domain) -> frozenset[str]:
+    """The types of persons: those the speaker is of (a value or type whose words hold "me")."""
+    return frozenset(name for name, t in domain.types.items() if not t.lifted and (
+        "me" in t.exact or any("me" in v.exact for v in domain.values.values() if v.type == name)))
+
+
+def _ground_kinds(tokens: Sequence[str], i: int, kinds_at: dict[int, frozenset[str]],
+                  persons: frozenset[str] = frozenset()) -> frozenset[str]:
+    """The types of the thing that heads the noun phrase after the preposition at ``i``
+    (the first thing named before another preposition or the clause's end; a pronoun of a
+    person is a person: ``persons``); empty when none is said."""
+    for j in range(i + 1, min(len(tokens), i + 1 + GROUND_REACH)):
+        if j in kinds_at:
+            return kinds_at[j]
+        if tokens[j] in PERSON_PRONOUNS:
+            return persons
+        if tokens[j] in PREPOSITIONS or tokens[j] in CLAUSE_WORDS or tokens[j] in ("to", "of", "from"):
+            break
+    return frozenset()
+
+
 def _ground_follows(tokens: Sequence[str], i: int, things_at: frozenset[int]) -> bool:
     return any(j in things_at or tokens[j] in GROUND_PRONOUNS
                for j in range(i + 1, min(len(tokens), i + 1 + GROUND_REACH)))
@@ -471,9 +507,13 @@ def evidence_from(state: DialogueState, text: str, scores: ElementScores | None 
     things_at = frozenset(positions[e] for e, v in values.items() if v > 0 and e in positions and (
         (e in domain.values and not domain.types[domain.values[e].type].lifted)
         or (e in domain.types and not domain.types[e].lifted)))
+    kinds_at: dict[int, frozenset[str]] = {}
+    for e, v in values.items():
+        if v > 0 and e in positions and e in domain.values and not domain.types[domain.values[e].type].lifted:
+            kinds_at[positions[e]] = kinds_at.get(positions[e], frozenset()) | {domain.values[e].type}
     function_scores, negated = _function_scores(
         state, tokens, things_at, _after_measures(state, text, tokens, quantities), complaint_positions(text),
-        circumstance)
+        circumstance, kinds_at)
     wordnet = state.scorer.wn if state.scorer is not None else None
     return Evidence(text, values, positions, function_scores, quantities, tuple(scores.unknown), negated,
                     described_quantities(text, quantities, wordnet))
