@@ -1,5 +1,6 @@
 """Feasibility-check benchmark:
-``python -m bench.feasibility_bench [SCENARIO ...] [--jobs N] [--ways check,tui-alone,tui] [--json FILE]``.
+``python -m bench.feasibility_bench [SCENARIO ...] [--jobs N] [--ways check,tui-alone,tui,typed0,typed]
+[--explanations N] [--tables DIR] [--json FILE]``.
 
 For each scenario, the check is run from nothing (an empty cache dir of its own), in up
 to three ways, one after the other in the same run:
@@ -13,7 +14,21 @@ to three ways, one after the other in the same run:
   before its planner process helped);
 - ``tui``: the same, and the TUI's planner process, loaded already, checks the likeliest
   candidates between its requests (``feasibility.CheckHelper``; its verdicts are read
-  with the check's, and the check takes them instead of planning them).
+  with the check's, and the check takes them instead of planning them);
+- ``typed0`` and ``typed``: what a person gets. As ``tui``, and the person explains what
+  went wrong in one of the scenario's corpus sentences (``scenarios/explanations``), each
+  in turn (``--explanations N``: N of them, spread evenly over the file, low and high
+  alike; default all), in a fresh run each: ``typed0`` sends it at once (t = 0 s: the
+  TUI queues it and starts the dialogue once its session is open and the trained plan
+  made, as a sentence typed ahead), ``typed`` when a person typing 40 words a minute
+  (``TYPING_CPS`` characters a second) has typed it. The dialogue (``RepairSession``
+  with the default method, in this process, on the planner process's evidence, as the
+  TUI's session step runs it) reads the sentence and tells the check what its posterior
+  ranks highest (its focus: ``RemoteGrounding.focus`` -> the planner process -> the
+  focus file the check's workers and the planner's helper read before each candidate).
+  The scorer (WordNet) is loaded before the clock starts (the TUI loads it once per
+  domain, beside the planner). A run stops at its first useful verdicts (its whole
+  check is not measured: the ``tui`` way's is the same work).
 
 and this measures, from the start (the scenario opening, for the tui ways):
 
@@ -21,6 +36,9 @@ and this measures, from the start (the scenario opening, for the tui ways):
 - first useful: every intended constraint's verdict readable (the one the person means,
   ranked high by what the failed plan shows);
 - whole: every candidate checked;
+- for the typed ways, also when the sentence was sent (typed at), when its first question
+  was there (asked), and how long after sending the person waited for first useful (0 when
+  the verdicts were there before);
 - idle estimate: the parent's CPU time plus the workers' CPU time spread over the cores
   (what "whole" would be on this machine idle; CPU seconds stretch less under load than
   wall seconds, but do stretch: caches are shared); for the tui ways, every process's CPU
@@ -51,7 +69,8 @@ import time
 from parsec_tui.scenario import load_scenario
 
 SCENARIOS = ("handoff", "pouring", "cleaning", "bottle_to_sam", "soup_low", "under_shelf", "tea_and_face",
-             "over_laptop", "child_nearby")
+             "over_laptop", "child_nearby", "bowl_past_sam")
+TYPING_CPS = 40 * 5 / 60  # 40 words a minute of 5 characters: a typing speed, in characters a second
 TARGET_FIRST_USEFUL_S, TARGET_WHOLE_S = 5.0, 30.0
 
 
@@ -239,26 +258,148 @@ def measure_tui(name: str, help_check: bool) -> dict:
             "load_before": round(load_before, 2), "load_after": round(os.getloadavg()[0], 2)}
 
 
+def corpus_sample(name: str, count: int | None) -> list:
+    """The scenario's corpus explanations, or ``count`` of them spread evenly over the file."""
+    from parsec_tui.evaluation.corpus import load_corpus
+    from parsec_tui.evaluation.runner import default_corpus
+
+    scenario = load_scenario(name)
+    explanations = load_corpus(default_corpus(scenario.path, scenario.name))
+    if count is None or count >= len(explanations):
+        return explanations
+    return [explanations[i * len(explanations) // count] for i in range(count)]
+
+
+def measure_typed(name: str, explanation, at: float | None, scorer) -> dict:
+    """A person explains (see the module docstring): ``at`` seconds after opening, or once
+    typed at ``TYPING_CPS`` (None)."""
+    from parsec_tui.planning import feasibility_cache
+    from parsec_tui.session.repair import RepairSession
+    from parsec_tui.tui.planner_process import ProcessPlanner
+    from parsec_tui.tui.planners import FeasibilityChecks
+
+    scenario = load_scenario(name)
+    intended = {c.key for c in scenario.intended}
+    folder = tempfile.mkdtemp(prefix="parsec-feasibility-bench-")
+    os.environ["PARSEC_CACHE_DIR"] = folder
+    os.environ.pop("PARSEC_NO_FEASIBILITY", None)
+    typed_at = len(explanation.text) / TYPING_CPS if at is None else at
+    load_before = os.getloadavg()[0]
+    seen: dict[str, float] = {}
+    failed: list[BaseException] = []
+    checks = FeasibilityChecks()
+    key = feasibility_cache.cache_key(scenario)  # before the clock: the TUI's start cache knows it already
+    paths = feasibility_cache.cache_path(scenario, key), feasibility_cache.helped_path(scenario, key)
+    cpu_before = _cpu_now()
+    started = time.perf_counter()
+    planner = ProcessPlanner(scenario, checks=checks, prefetch=True, help_check=True)
+    session = RepairSession(planner, scenario, seed=0, scorer=scorer)
+
+    stop = threading.Event()  # first useful came before the sentence: nothing is left to measure
+
+    def person() -> None:  # the TUI's session step: open, plan the trained skill, then the sentence
+        try:
+            session.start()
+            seen["planned"] = time.perf_counter() - started
+            if stop.wait(max(0.0, typed_at - (time.perf_counter() - started))):
+                return
+            seen["typed at"] = time.perf_counter() - started
+            session.explain(explanation.text)
+            seen["asked"] = time.perf_counter() - started
+        except BaseException as exc:  # noqa: BLE001 - said by the row
+            failed.append(exc)
+
+    thread = threading.Thread(target=person, daemon=True)
+    thread.start()
+    try:
+        changed = Changed()
+        found, helped = None, {}
+        while time.perf_counter() - started < 600 and not failed:
+            if changed(paths[0]):
+                found = feasibility_cache.load_check(scenario, key)
+            if changed(paths[1]):
+                helped = feasibility_cache.load_helped(scenario, key)
+            table = {**helped, **(found[0] if found else {})}
+            now = time.perf_counter() - started
+            if table:
+                seen.setdefault("first verdict", now)
+            if intended and all(k in table for k in intended):
+                seen["first useful"] = now
+                seen["useful idle estimate"] = useful_estimate(cpu_before)
+                break
+            if found is not None and found[1]:
+                break  # complete without every intended one (not a candidate)
+            time.sleep(0.05)
+        stop.set()
+        thread.join(timeout=120)  # its first question, for the row
+    finally:
+        planner.close()
+        checks.stop()
+    if failed:
+        raise failed[0]
+    useful = seen.get("first useful")
+    return {"scenario": name, "way": "typed0" if at == 0 else "typed", "line": explanation.line,
+            "quality": explanation.quality, "text": explanation.text, "candidates": 0,
+            "first_verdict_s": seen.get("first verdict"), "first_useful_s": useful,
+            "typed_at_s": round(seen.get("typed at", typed_at), 2), "asked_s": seen.get("asked"),
+            "waited_s": None if useful is None else round(max(0.0, useful - seen.get("typed at", typed_at)), 2),
+            "whole_s": None, "useful_idle_estimate_s": seen.get("useful idle estimate"),
+            "whole_idle_estimate_s": float("nan"),
+            "load_before": round(load_before, 2), "load_after": round(os.getloadavg()[0], 2)}
+
+
+def save_table(folder: str, name: str) -> None:
+    """The check's table the last ``measure`` made (its cache file), copied to ``folder``."""
+    import shutil
+
+    from parsec_tui.planning import feasibility_cache
+
+    os.makedirs(folder, exist_ok=True)
+    shutil.copy(feasibility_cache.cache_path(load_scenario(name)), os.path.join(folder, f"{name}.json"))
+
+
 def main(argv=None) -> int:
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     p.add_argument("scenarios", nargs="*", default=list(SCENARIOS))
     p.add_argument("--jobs", type=int, default=max(1, min(os.cpu_count() or 1, 4)))
     p.add_argument("--ways", default="check",
-                   help="check, tui-alone, tui (comma-separated, run in this order; see above)")
+                   help="check, tui-alone, tui, typed0, typed (comma-separated, run in this order; see above)")
+    p.add_argument("--explanations", type=int, metavar="N",
+                   help="the typed ways: N corpus explanations per scenario, spread evenly (default: all)")
+    p.add_argument("--tables", metavar="DIR", help="copy each check way's table (its cache file) to DIR/<scenario>.json")
     p.add_argument("--json", metavar="FILE")
     args = p.parse_args(argv)
     ways = [w.strip() for w in args.ways.split(",") if w.strip()]
-    if not set(ways) <= {"check", "tui-alone", "tui"}:
-        p.error("--ways takes check, tui-alone and tui")
+    if not set(ways) <= {"check", "tui-alone", "tui", "typed0", "typed"}:
+        p.error("--ways takes check, tui-alone, tui, typed0 and typed")
     rows = []
     print(f"{'scenario':14} {'way':9} {'cands':>5} {'first':>7} {'useful':>7} {'(idle)':>7} {'whole':>7} {'(idle)':>8}  load   "
           f"({args.jobs} workers for check; the TUI's default for the tui ways; {os.cpu_count()} cores)")
+    fmt = lambda v: "   n/a" if v is None else f"{v:6.1f}s"  # noqa: E731
+    scorers: dict = {}
     for name in args.scenarios:
         for way in ways:
+            if way in ("typed0", "typed"):
+                scenario = load_scenario(name)
+                if scenario.domain.name not in scorers:
+                    from parsec_tui.tui.app import real_scorer
+
+                    scorers[scenario.domain.name] = real_scorer(scenario)
+                for explanation in corpus_sample(name, args.explanations):
+                    row = measure_typed(name, explanation, 0.0 if way == "typed0" else None,
+                                        scorers[scenario.domain.name])
+                    rows.append(row)
+                    print(f"{name:14} {way:9} {'l' + str(row['line']):>5} {fmt(row['first_verdict_s'])} "
+                          f"{fmt(row['first_useful_s'])} {fmt(row.get('useful_idle_estimate_s'))}  typed at "
+                          f"{row['typed_at_s']:.1f}s, waited {fmt(row['waited_s'])}, asked {fmt(row['asked_s'])}  "
+                          f"{row['load_before']:.1f}->{row['load_after']:.1f}  {row['quality']}|{row['text'][:50]}",
+                          flush=True)
+                continue
             row = measure(name, args.jobs) if way == "check" else measure_tui(name, help_check=way == "tui")
+            if way == "check" and args.tables:
+                save_table(args.tables, name)
             row.setdefault("way", way)
             rows.append(row)
-            fmt = lambda v: "   n/a" if v is None else f"{v:6.1f}s"  # noqa: E731
             print(f"{name:14} {way:9} {row['candidates']:5d} {fmt(row['first_verdict_s'])} "
                   f"{fmt(row['first_useful_s'])} {fmt(row.get('useful_idle_estimate_s'))} {fmt(row['whole_s'])} "
                   f"{row['whole_idle_estimate_s']:7.1f}s  "
@@ -273,6 +414,18 @@ def main(argv=None) -> int:
             print(f"{way}: first useful median {statistics.median(useful):.1f} s, worst {max(useful):.1f} s "
                   f"(idle estimate median {statistics.median(useful_idle or [float('nan')]):.1f} s, worst "
                   f"{max(useful_idle or [float('nan')]):.1f} s; target <= {TARGET_FIRST_USEFUL_S:g} s idle)")
+        if way in ("typed0", "typed"):
+            for name in args.scenarios:
+                per = [r for r in mine if r["scenario"] == name]
+                got = [r["first_useful_s"] for r in per if r["first_useful_s"] is not None]
+                idle = [r["useful_idle_estimate_s"] for r in per if r.get("useful_idle_estimate_s") is not None]
+                waited = [r["waited_s"] for r in per if r["waited_s"] is not None]
+                if got:
+                    print(f"  {name:14} first useful median {statistics.median(got):.1f} s, worst {max(got):.1f} s "
+                          f"(idle median {statistics.median(idle or [float('nan')]):.1f}, worst "
+                          f"{max(idle or [float('nan')]):.1f}); waited after sending: median "
+                          f"{statistics.median(waited):.1f} s, worst {max(waited):.1f} s; "
+                          f"{len(per) - len(got)} of {len(per)} without")
         if wholes:
             print(f"{way}: whole check median {statistics.median(wholes):.1f} s, worst {max(wholes):.1f} s "
                   f"(idle estimate median {statistics.median(wholes_idle):.1f} s, worst {max(wholes_idle):.1f} s; "
