@@ -317,3 +317,45 @@ def save(scenario, table: dict[str, Verdict], complete: bool = True, skipped=(),
             tmp.unlink(missing_ok=True)
         return None
     return path
+
+
+REFRESH_S = 0.5  # a running check's file is read again at most this often
+
+
+class RunningCheck:
+    """A feasibility check another process is still making: its partial table, read from
+    the cache as it grows, and the focus it plans next."""
+
+    def __init__(self, scenario):
+        self.scenario = scenario
+        self._read_at = -1e9
+        self._last: tuple[dict, bool] = ({}, False)
+        self._key: str | None = None  # the check's cache key: read once (it reads the data files, ~0.04 s)
+
+    def table(self) -> tuple[dict, bool]:
+        import time
+
+        if time.monotonic() - self._read_at >= REFRESH_S:
+            self._read_at = time.monotonic()
+            if self._key is None:
+                self._key = cache_key(self.scenario)
+            key = self._key
+            found = load_check(self.scenario, key)
+            helped = load_helped(self.scenario, key) if found is None or not found[1] else {}
+            if found is not None or helped:  # the check's, and what a loaded planner made meanwhile
+                table, complete = (found[0], found[1]) if found is not None else ({}, False)
+                self._last = ({**helped, **table}, complete)
+        return self._last
+
+    def focus(self, keys) -> None:
+        write_focus(self.scenario, keys)
+
+    def feasible(self, constraint, domain) -> bool | None:
+        """``PlanGrounding.feasible`` of the plan the check is made for, read from its
+        files: None when ``constraint`` is not checked yet, or its value is one the
+        verdict does not cover."""
+        found = self.table()[0].get(constraint.key)
+        if found is None:
+            return None
+        lifted = constraint.lifted_types(domain) if domain is not None else []
+        return found.holds_for(constraint.value(lifted[0]) if len(lifted) == 1 else None)

@@ -14,43 +14,11 @@ import numpy as np
 
 from parsec_tui.core.domain import ActiveConstraint
 from parsec_tui.planning.constraints import EncodingError
+# a running check's partial table, read as it grows: Drake-free, so the TUI's process reads it too
+from parsec_tui.planning.feasibility_cache import REFRESH_S, RunningCheck  # noqa: F401
 from parsec_tui.planning.planner import PlanningProblem, PlanResult
 
 GROUNDING_SAMPLES = 60  # enough to find the worst state of a smooth 10-point spline; cheap to repeat
-REFRESH_S = 0.5  # a running check's file is read again at most this often
-
-
-class RunningCheck:
-    """A feasibility check another process is still making: its partial table, read from
-    the cache as it grows, and the focus it plans next."""
-
-    def __init__(self, scenario):
-        self.scenario = scenario
-        self._read_at = -1e9
-        self._last: tuple[dict, bool] = ({}, False)
-        self._key: str | None = None  # the check's cache key: read once (it reads the data files, ~0.04 s)
-
-    def table(self) -> tuple[dict, bool]:
-        import time
-
-        from parsec_tui.planning.feasibility_cache import cache_key, load_check, load_helped
-
-        if time.monotonic() - self._read_at >= REFRESH_S:
-            self._read_at = time.monotonic()
-            if self._key is None:
-                self._key = cache_key(self.scenario)
-            key = self._key
-            found = load_check(self.scenario, key)
-            helped = load_helped(self.scenario, key) if found is None or not found[1] else {}
-            if found is not None or helped:  # the check's, and what a loaded planner made meanwhile
-                table, complete = (found[0], found[1]) if found is not None else ({}, False)
-                self._last = ({**helped, **table}, complete)
-        return self._last
-
-    def focus(self, keys) -> None:
-        from parsec_tui.planning.feasibility_cache import write_focus
-
-        write_focus(self.scenario, keys)
 
 
 def planned_key(constraint: Any) -> str:

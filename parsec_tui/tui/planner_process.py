@@ -417,6 +417,10 @@ class ProcessPlanner:
         grounding_id, has_check, answers = value
         grounding = RemoteGrounding(self, grounding_id, handle.generation, bool(has_check))
         grounding.know(answers)
+        if running and not compute and getattr(self.scenario, "domain", None) is not None:
+            from parsec_tui.planning.feasibility_cache import RunningCheck
+
+            grounding.check = RunningCheck(self.scenario)  # its verdicts and focus: the files, read here
         return grounding
 
     def limits(self) -> tuple[MetricLimit, ...]:
@@ -517,6 +521,12 @@ class RemoteGrounding:
         self.asked = 0  # questions that went to the child (the rest were known)
         self.known_ahead = 0  # answers that came with the evidence
         self.settled = False  # known to have no check being made (the start cache's): a focus tells nothing
+        # a check being made for this plan (the one with nothing added): ``feasible`` and the
+        # focus go to its files from here, as the child's grounding reads and writes them
+        # (``feasibility_cache.RunningCheck``), not over the pipe: a first dialogue asks
+        # ``feasible`` of every leaf, ~450 requests, each stopping the child's candidate in
+        # progress, before it can say its focus
+        self.check = None
 
     def know(self, answers: Sequence[Answered]) -> None:
         """Settled answers the child sent with the evidence (the prefetched table)."""
@@ -554,6 +564,8 @@ class RemoteGrounding:
         return value if isinstance(value, bool) else None
 
     def feasible(self, constraint: Constraint) -> bool | None:
+        if self.check is not None:
+            return self.check.feasible(constraint, self.planner.scenario.domain)
         value = self._ask("feasible", constraint)
         return value if isinstance(value, bool) else None
 
@@ -583,7 +595,9 @@ class RemoteGrounding:
 
     def focus(self, constraints: list[Constraint]) -> None:
         """The candidates the dialogue looks at, best first (a running check plans them next)."""
-        if not self.settled:  # else no check reads it, and the child need not be asked (nor waited for)
+        if self.check is not None:
+            self.check.focus([c.key for c in constraints])
+        elif not self.settled:  # else no check reads it, and the child need not be asked (nor waited for)
             self.planner.tell_focus(self.generation, self.grounding_id, list(constraints))
 
 

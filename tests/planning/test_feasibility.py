@@ -254,9 +254,7 @@ def test_a_partial_check_says_what_it_has_not_checked_yet(pouring_check, tmp_pat
     assert g.feasible(scenario.domain.constraint("above(cup, bowl)")) is True
     g.focus([vase])  # the running check is told what the dialogue looks at
     assert feasibility_cache.read_focus(scenario) == ("above(cup, vase)",)
-    from parsec_tui.planning import grounding as grounding_module
-
-    monkeypatch.setattr(grounding_module, "REFRESH_S", 0.0)  # read the file again at once
+    monkeypatch.setattr(feasibility_cache, "REFRESH_S", 0.0)  # read the file again at once
     feasibility_cache.save(scenario, table, complete=True)  # the check finishes while the person reads
     assert g.feasible(vase) is False
 
@@ -375,11 +373,9 @@ def test_the_helper_and_the_check_plan_different_candidates_at_once(pouring_chec
 
 
 def test_a_running_checks_readers_see_the_helpers_verdicts(pouring_check, tmp_path, monkeypatch):
-    from parsec_tui.planning import grounding as grounding_module
-
     scenario, problem, baseline, table = pouring_check
     monkeypatch.setenv("PARSEC_CACHE_DIR", str(tmp_path))
-    monkeypatch.setattr(grounding_module, "REFRESH_S", 0.0)
+    monkeypatch.setattr(feasibility_cache, "REFRESH_S", 0.0)
     bowl, vase = (scenario.domain.constraint(k) for k in ("above(cup, bowl)", "above(cup, vase)"))
     feasibility_cache.save(scenario, {bowl.key: table[bowl.key]}, complete=False)
     feasibility_cache.save_helped(scenario, {vase.key: table[vase.key]})
@@ -391,11 +387,9 @@ def test_a_running_checks_readers_see_the_helpers_verdicts(pouring_check, tmp_pa
 
 
 def test_a_running_checks_reader_reads_the_cache_key_once(pouring_check, tmp_path, monkeypatch):
-    from parsec_tui.planning import grounding as grounding_module
-
     scenario, problem, baseline, table = pouring_check
     monkeypatch.setenv("PARSEC_CACHE_DIR", str(tmp_path))
-    monkeypatch.setattr(grounding_module, "REFRESH_S", 0.0)  # every read refreshes
+    monkeypatch.setattr(feasibility_cache, "REFRESH_S", 0.0)  # every read refreshes
     bowl, vase = (scenario.domain.constraint(k) for k in ("above(cup, bowl)", "above(cup, vase)"))
     feasibility_cache.save(scenario, {bowl.key: table[bowl.key]}, complete=False)
     g = feasibility.attach(problem, baseline, scenario, running=True)

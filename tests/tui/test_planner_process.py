@@ -232,6 +232,36 @@ def test_the_evidence_in_the_planner_process_answers_all_the_session_asks():
         planner.close()
 
 
+def test_a_running_checks_verdicts_and_focus_go_to_its_files_not_to_the_planner_process(tmp_path, monkeypatch):
+    """While the check is being made, a first dialogue asks ``feasible`` of every leaf (~450
+    requests, each stopping the planner process's candidate in progress) before it can say
+    its focus: both are read and written here, in the check's files, as the child's own
+    grounding would (the fake child's answers would differ: it says None, and never writes
+    the focus)."""
+    from parsec_tui.planning import feasibility_cache
+    from parsec_tui.scenario import load_scenario
+
+    monkeypatch.setenv("PARSEC_CACHE_DIR", str(tmp_path))
+    monkeypatch.setattr(feasibility_cache, "REFRESH_S", 0.0)
+    scenario = load_scenario(scenario_file("handoff"))
+    cup = scenario.domain.constraint("upright(cup, angle)")
+    verdict = feasibility_cache.Verdict(cup.key, False, cup.key, 62.0, None, 0.5, 20.0, "max")
+    planner = ProcessPlanner(scenario, child=evidence_child)
+    try:
+        evidence = planner.with_feasibility(planner.plan([]), compute=False, running=True)
+        assert evidence.feasible(cup) is None  # not checked yet
+        feasibility_cache.save(scenario, {cup.key: verdict}, complete=False)
+        asked = evidence.asked
+        assert evidence.feasible(cup.with_value("angle", 10.0)) is False  # stricter than an infeasible limit
+        assert evidence.feasible(cup.with_value("angle", 30.0)) is None  # milder: not covered
+        evidence.focus([cup])
+        assert feasibility_cache.read_focus(scenario) == (cup.key,)
+        assert evidence.asked == asked  # none of it went to the child
+        assert evidence.preview(cup) == "not checked yet"  # the child's: it measures
+    finally:
+        planner.close()
+
+
 @pytest.mark.slow
 def test_the_prefetched_plan_and_evidence_give_the_questions_run_asks(tmp_path, monkeypatch):
     """The TUI's planner process plans the trained skill and makes its evidence before it is
