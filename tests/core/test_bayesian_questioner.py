@@ -397,3 +397,33 @@ def assert_multi_finds_only(kitchen, text: str, key: str) -> None:
 def test_multi_reads_a_forbidden_contrast_as_part_of_what_was_found(kitchen):
     assert_multi_finds_only(kitchen, "keep the cup over the bowl when you pour, and not over the plate",
                             "above(cup, bowl)")
+
+
+def test_a_running_check_hears_what_the_sentence_names_before_the_failed_plan_is_weighed(kitchen):
+    """With a check being made, weighing the failed plan's evidence is hundreds of questions
+    to the planner process (the TUI's); the check is told what the words name first, then
+    the posterior's ranking. The dialogue asks what it asked before."""
+
+    class Watching(FakeGrounding):
+        def __init__(self, *args):
+            super().__init__(*args)
+            self.calls: list[str] = []
+            self.focused: list[list[str]] = []
+
+        def violated(self, c):
+            self.calls.append("evidence")
+            return super().violated(c)
+
+        def focus(self, constraints):
+            self.calls.append("focus")
+            self.focused.append([c.key for c in constraints])
+
+    violated = {"min_distance(arm, alex_head, distance)", "upright(cup, angle)"}
+    watching = Watching(violated)
+    text = "you got way too close to Alex's head"
+    outcome = run(kitchen, text, ["min_distance(arm, alex_head, distance)"], grounding=watching)
+    assert watching.calls[0] == "focus" and "evidence" in watching.calls  # before any evidence is asked
+    assert "min_distance(arm, alex_head, distance)" in watching.focused[0]
+    assert len(watching.focused) >= 2  # and the posterior's after it
+    plain = run(kitchen, text, ["min_distance(arm, alex_head, distance)"], grounding=FakeGrounding(violated))
+    assert (outcome.constraint.key, outcome.yes_no_questions) == (plain.constraint.key, plain.yes_no_questions)

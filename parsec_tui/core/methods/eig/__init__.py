@@ -122,13 +122,15 @@ class _PosteriorMethod(QueryMethod):
         # a later round (constraints in force): what is in force explains the words that named it
         in_force = [state.tree.by_key[k].constraint for k in sorted(state.excluded) if k in state.tree.by_key]
         ev = explained_by(state, explanation, in_force, learned, scores=state.scores)
+        words = leaf_log_likelihood(model, state.domain, ev)
+        _focus_on_words(state, model, words)
 
         def values_for(constraint: Constraint):
             return value_from_sentence(state, ev, constraint)
 
         ground, verdicts = grounding_log_likelihood(model, state, ev, values_for)
         prior = one_fix_prior(model, sensible_instance_prior(model, ground))
-        log_post = prior + leaf_log_likelihood(model, state.domain, ev)
+        log_post = prior + words
         # what is in force, and what it gives through a whole (the arm kept from Alex keeps it
         # from his head), is not asked for again
         given = _given_by(state.domain, model, in_force)
@@ -457,6 +459,22 @@ def _focus(state: DialogueState) -> None:
             focus([node.constraint for node, _ in state.leaf_ranking()[:FOCUS]])
         except Exception as exc:  # noqa: BLE001 - a focus that fails only leaves the check's order
             record(log, "grounding focus", exc)
+
+
+def _focus_on_words(state: DialogueState, model: LeafModel, words: np.ndarray) -> None:
+    """A first focus from the words alone, before the failed plan's evidence is weighed
+    (``_focus`` follows with the posterior): with a check still running, that evidence is
+    hundreds of questions to the planner process, and the check plans what the sentence
+    names meanwhile (a grounding with no check being made ignores it)."""
+    focus = getattr(state.grounding, "focus", None)
+    if not callable(focus):
+        return
+    score = words + one_fix_prior(model, sensible_instance_prior(model, np.zeros(len(model.constraints))))
+    top = np.argsort(-score, kind="stable")[:FOCUS]
+    try:
+        focus([model.constraints[j] for j in top])
+    except Exception as exc:  # noqa: BLE001 - a focus that fails only leaves the check's order
+        record(log, "grounding focus", exc)
 
 
 MAX_PIECES = 6  # a longer sentence is shared out between two fixes at its first pieces only
