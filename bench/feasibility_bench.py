@@ -28,7 +28,9 @@ to three ways, one after the other in the same run:
   focus file the check's workers and the planner's helper read before each candidate).
   The scorer (WordNet) is loaded before the clock starts (the TUI loads it once per
   domain, beside the planner). A run stops at its first useful verdicts (its whole
-  check is not measured: the ``tui`` way's is the same work).
+  check is not measured: the ``tui`` way's is the same work). ``--check-nice N`` starts
+  the TUI's check process at niceness N instead of the TUI's own (to measure what it costs
+  under load).
 
 and this measures, from the start (the scenario opening, for the tui ways):
 
@@ -36,8 +38,8 @@ and this measures, from the start (the scenario opening, for the tui ways):
 - first useful: every intended constraint's verdict readable (the one the person means,
   ranked high by what the failed plan shows);
 - whole: every candidate checked;
-- for the typed ways, also when the sentence was sent (typed at), when its first question
-  was there (asked), and how long after sending the person waited for first useful (0 when
+- for the typed ways, also when the sentence was sent (typed at), when the dialogue's focus
+  reached the check (focused: its file appeared), when its first question was there (asked), and how long after sending the person waited for first useful (0 when
   the verdicts were there before);
 - idle estimate: the parent's CPU time plus the workers' CPU time spread over the cores
   (what "whole" would be on this machine idle; CPU seconds stretch less under load than
@@ -290,6 +292,7 @@ def measure_typed(name: str, explanation, at: float | None, scorer) -> dict:
     checks = FeasibilityChecks()
     key = feasibility_cache.cache_key(scenario)  # before the clock: the TUI's start cache knows it already
     paths = feasibility_cache.cache_path(scenario, key), feasibility_cache.helped_path(scenario, key)
+    focus = feasibility_cache.focus_path(scenario, key)
     cpu_before = _cpu_now()
     started = time.perf_counter()
     planner = ProcessPlanner(scenario, checks=checks, prefetch=True, help_check=True)
@@ -323,6 +326,8 @@ def measure_typed(name: str, explanation, at: float | None, scorer) -> dict:
             now = time.perf_counter() - started
             if table:
                 seen.setdefault("first verdict", now)
+            if "focused" not in seen and os.path.exists(focus):
+                seen["focused"] = now  # the dialogue's focus reached the check
             if intended and all(k in table for k in intended):
                 seen["first useful"] = now
                 seen["useful idle estimate"] = useful_estimate(cpu_before)
@@ -341,7 +346,7 @@ def measure_typed(name: str, explanation, at: float | None, scorer) -> dict:
     return {"scenario": name, "way": "typed0" if at == 0 else "typed", "line": explanation.line,
             "quality": explanation.quality, "text": explanation.text, "candidates": 0,
             "first_verdict_s": seen.get("first verdict"), "first_useful_s": useful,
-            "typed_at_s": round(seen.get("typed at", typed_at), 2), "asked_s": seen.get("asked"),
+            "typed_at_s": round(seen.get("typed at", typed_at), 2), "asked_s": seen.get("asked"), "focused_s": seen.get("focused"),
             "waited_s": None if useful is None else round(max(0.0, useful - seen.get("typed at", typed_at)), 2),
             "whole_s": None, "useful_idle_estimate_s": seen.get("useful idle estimate"),
             "whole_idle_estimate_s": float("nan"),
@@ -367,8 +372,15 @@ def main(argv=None) -> int:
     p.add_argument("--explanations", type=int, metavar="N",
                    help="the typed ways: N corpus explanations per scenario, spread evenly (default: all)")
     p.add_argument("--tables", metavar="DIR", help="copy each check way's table (its cache file) to DIR/<scenario>.json")
+    p.add_argument("--check-nice", type=int, metavar="N",
+                   help="the tui and typed ways: start the TUI's check process at niceness N (default: the TUI's, "
+                        "tui.planners.CHECK_NICE)")
     p.add_argument("--json", metavar="FILE")
     args = p.parse_args(argv)
+    if args.check_nice is not None:
+        from parsec_tui.tui import planners
+
+        planners.CHECK_NICE = args.check_nice
     ways = [w.strip() for w in args.ways.split(",") if w.strip()]
     if not set(ways) <= {"check", "tui-alone", "tui", "typed0", "typed"}:
         p.error("--ways takes check, tui-alone, tui, typed0 and typed")
@@ -391,7 +403,8 @@ def main(argv=None) -> int:
                     rows.append(row)
                     print(f"{name:14} {way:9} {'l' + str(row['line']):>5} {fmt(row['first_verdict_s'])} "
                           f"{fmt(row['first_useful_s'])} {fmt(row.get('useful_idle_estimate_s'))}  typed at "
-                          f"{row['typed_at_s']:.1f}s, waited {fmt(row['waited_s'])}, asked {fmt(row['asked_s'])}  "
+                          f"{row['typed_at_s']:.1f}s, focused {fmt(row['focused_s'])}, asked {fmt(row['asked_s'])}, "
+                          f"waited {fmt(row['waited_s'])}  "
                           f"{row['load_before']:.1f}->{row['load_after']:.1f}  {row['quality']}|{row['text'][:50]}",
                           flush=True)
                 continue
