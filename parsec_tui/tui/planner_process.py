@@ -768,6 +768,12 @@ class Child:
         server.loop()
 
 
+# The helper starts a candidate only once no request has come for this long: a dialogue asks
+# its questions a few milliseconds apart, and each one would stop the candidate just started
+# (its work lost, and the question waiting for the solver to notice).
+HELP_QUIET_S = 0.25
+
+
 class Server:
     """The child's requests, answered one at a time; plans and their evidence kept by number."""
 
@@ -780,6 +786,7 @@ class Server:
         # (plan id, compute, live, running) -> (grounding id, has a check, answers): prefetched evidence
         self.evidence: dict[tuple[int, bool, bool, bool], tuple[int, bool, list[Answered]]] = {}
         self.helper: Helper | None = None  # checks candidates of a check being made, between requests
+        self.clock = time.monotonic  # how long the requests have been quiet (HELP_QUIET_S)
 
     def prefetch(self, candidates: Sequence[Constraint], *, running: bool, live: bool,
                  help: bool = False) -> Prefetched | None:
@@ -807,11 +814,19 @@ class Server:
         return baseline, has_check, answers, settled
 
     def loop(self) -> None:
+        answered = self.clock() - HELP_QUIET_S  # when the last request was answered
         while True:
             if self.helper is not None and self.child.requests.empty():
-                self._help()
-                continue
-            message = self.child.requests.get()
+                quiet = self.clock() - answered
+                if quiet >= HELP_QUIET_S:
+                    self._help()
+                    continue
+                try:  # a dialogue asking its questions: the next one comes before a candidate would end
+                    message = self.child.requests.get(timeout=HELP_QUIET_S - quiet)
+                except queue.Empty:
+                    continue
+            else:
+                message = self.child.requests.get()
             if message is None:
                 return
             what, request, *args = message
@@ -821,9 +836,11 @@ class Server:
                 record(log, f"planner process {what}", exc, logging.WARNING)
                 self.send_notices()
                 self.child.send(("error", request, describe(exc)))
+                answered = self.clock()
                 continue
             self.send_notices()  # before the result: the parent has them when the request ends
             self.child.send(("result", request, value))
+            answered = self.clock()
 
     def _help(self) -> None:
         """One candidate of the check being made, stopped as soon as a request comes."""

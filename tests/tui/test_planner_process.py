@@ -359,3 +359,51 @@ def test_the_planner_process_helps_a_check_between_requests_and_stops_for_one():
     child.requests.put(None)
     loop.join(300)
     assert not loop.is_alive() and helper.stopped == helper.steps == 3 and server.helper is None
+
+
+def test_the_planner_process_helps_only_once_the_requests_are_quiet():
+    """A dialogue asks its questions a few milliseconds apart: a candidate started between
+    two would be stopped by the next (its work lost, the question waiting for the solver).
+    The help starts once no request has come for HELP_QUIET_S (on the server's clock, here
+    a fake one that moves a tenth of that at each look)."""
+    import queue
+    import threading
+
+    from parsec_tui.scenario import load_scenario
+    from parsec_tui.tui.planner_process import HELP_QUIET_S, Server
+
+    from .fakes import FakePlanner
+
+    now = [0.0]
+
+    def clock():
+        now[0] += HELP_QUIET_S / 10
+        return now[0]
+
+    class Child:
+        def __init__(self):
+            self.requests = queue.SimpleQueue()
+            self.cancel = threading.Event()
+            self.sent = []
+
+        def send(self, message):
+            self.sent.append(message)
+            if message[0] == "result":
+                self.answered_at = now[0]
+
+    class Helper:
+        def step(self, cancelled=None):
+            self.quiet = now[0] - child.answered_at
+            child.requests.put(None)  # the end
+            return False
+
+    child = Child()
+    server = Server(FakePlanner(load_scenario(scenario_file("handoff"))), child)
+    server.clock = clock
+    server.helper = helper = Helper()
+    child.requests.put(("grounding", 1, 1))
+    loop = threading.Thread(target=server.loop, daemon=True)
+    loop.start()
+    loop.join(300)
+    assert not loop.is_alive() and [m[0] for m in child.sent] == ["result"]
+    assert helper.quiet >= HELP_QUIET_S  # not at once after the answer
