@@ -147,6 +147,27 @@ class Changed:
         return changed
 
 
+class Readable:
+    """What a dialogue can read of a running check, as it reads it: the check's table and
+    the TUI's helper's verdicts, each file parsed again only when it changed. A call gives
+    (every verdict readable, the check's ``load_check`` or None)."""
+
+    def __init__(self, scenario, key: str) -> None:
+        from parsec_tui.planning import feasibility_cache
+
+        self.scenario, self.key, self.cache = scenario, key, feasibility_cache
+        self.paths = feasibility_cache.cache_path(scenario, key), feasibility_cache.helped_path(scenario, key)
+        self.changed = Changed()
+        self.found, self.helped = None, {}
+
+    def __call__(self) -> tuple[dict, tuple | None]:
+        if self.changed(self.paths[0]):
+            self.found = self.cache.load_check(self.scenario, self.key)
+        if self.changed(self.paths[1]):
+            self.helped = self.cache.load_helped(self.scenario, self.key)
+        return {**self.helped, **(self.found[0] if self.found else {})}, self.found
+
+
 def measure(name: str, jobs: int) -> dict:
     from parsec_tui.planning import feasibility, feasibility_cache
 
@@ -222,15 +243,9 @@ def measure_tui(name: str, help_check: bool) -> dict:
         planner.plan([], seed_from_last=False)  # the session's first plan: the check starts once the child is up
         candidates = 0
         key = feasibility_cache.cache_key(scenario)  # once: the watch loop must not take the CPU it measures
-        paths = feasibility_cache.cache_path(scenario, key), feasibility_cache.helped_path(scenario, key)
-        changed = Changed()
-        found, helped = None, {}
+        reader = Readable(scenario, key)
         while time.perf_counter() - started < 3600:
-            if changed(paths[0]):
-                found = feasibility_cache.load_check(scenario, key)
-            if changed(paths[1]):
-                helped = feasibility_cache.load_helped(scenario, key)
-            table = {**helped, **(found[0] if found else {})}
+            table, found = reader()
             now = time.perf_counter() - started
             if table:
                 seen.setdefault("first verdict", now)
@@ -291,7 +306,6 @@ def measure_typed(name: str, explanation, at: float | None, scorer) -> dict:
     failed: list[BaseException] = []
     checks = FeasibilityChecks()
     key = feasibility_cache.cache_key(scenario)  # before the clock: the TUI's start cache knows it already
-    paths = feasibility_cache.cache_path(scenario, key), feasibility_cache.helped_path(scenario, key)
     focus = feasibility_cache.focus_path(scenario, key)
     cpu_before = _cpu_now()
     started = time.perf_counter()
@@ -315,14 +329,9 @@ def measure_typed(name: str, explanation, at: float | None, scorer) -> dict:
     thread = threading.Thread(target=person, daemon=True)
     thread.start()
     try:
-        changed = Changed()
-        found, helped = None, {}
+        reader = Readable(scenario, key)
         while time.perf_counter() - started < 600 and not failed:
-            if changed(paths[0]):
-                found = feasibility_cache.load_check(scenario, key)
-            if changed(paths[1]):
-                helped = feasibility_cache.load_helped(scenario, key)
-            table = {**helped, **(found[0] if found else {})}
+            table, found = reader()
             now = time.perf_counter() - started
             if table:
                 seen.setdefault("first verdict", now)

@@ -309,6 +309,21 @@ def test_the_prefetched_plan_and_evidence_give_the_questions_run_asks(tmp_path, 
             assert planner.carried["bottle"] == {"arm", "gripper", "bottle"} and planner.carried["elbow"] == {"elbow"}
 
 
+class FakeChild:
+    """The child's side of the pipe, for a ``Server`` run in a thread: its requests, what it sent."""
+
+    def __init__(self):
+        import queue
+        import threading
+
+        self.requests = queue.SimpleQueue()
+        self.cancel = threading.Event()
+        self.sent = []
+
+    def send(self, message):
+        self.sent.append(message)
+
+
 def test_the_planner_process_helps_a_check_between_requests_and_stops_for_one():
     """While a check is being made, the child checks candidates when it has no request; a
     request stops the candidate in progress (no verdict), is answered, and the help goes on."""
@@ -334,16 +349,7 @@ def test_the_planner_process_helps_a_check_between_requests_and_stops_for_one():
             self.inside.clear()
             return self.steps < 3
 
-    class Child:
-        def __init__(self):
-            self.requests = queue.SimpleQueue()
-            self.cancel = threading.Event()
-            self.sent = []
-
-        def send(self, message):
-            self.sent.append(message)
-
-    child = Child()
+    child = FakeChild()
     server = Server(FakePlanner(load_scenario(scenario_file("handoff"))), child)
     server.helper = helper = Helper()
     loop = threading.Thread(target=server.loop, daemon=True)
@@ -380,14 +386,9 @@ def test_the_planner_process_helps_only_once_the_requests_are_quiet():
         now[0] += HELP_QUIET_S / 10
         return now[0]
 
-    class Child:
-        def __init__(self):
-            self.requests = queue.SimpleQueue()
-            self.cancel = threading.Event()
-            self.sent = []
-
+    class Child(FakeChild):
         def send(self, message):
-            self.sent.append(message)
+            super().send(message)
             if message[0] == "result":
                 self.answered_at = now[0]
 
