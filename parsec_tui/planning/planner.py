@@ -78,6 +78,10 @@ class PlanResult:
     # a cost is preferred, not promised: one sentence per cost the motion does not fully meet
     # (never a violation: the plan is judged on its bounds and the intent)
     unmet_costs: list[str] = field(default_factory=list)
+    # the intent's checks (by metric name) the motion fails: the verdict of a check with no
+    # number to meet (above(bowl, plate) during the placing) is not readable from its value;
+    # None when the motion was not verified against the intent
+    failed_checks: list[str] | None = None
 
     def to_json(self) -> dict[str, Any]:
         return {
@@ -92,6 +96,7 @@ class PlanResult:
             "moments": [None if t is None else round(t, 3) for t in self.moments],
             "constraints": self.constraints,
             "unmet_costs": self.unmet_costs,
+            "failed_checks": self.failed_checks,
             "fault": self.fault,
         }
 
@@ -539,6 +544,7 @@ class PlanningProblem:
                 moments.append(float(at))
         constraint_violations = len(violations)
         intent_ok = True
+        failed_checks: list[str] = []
         views = {name: view for name, view in self.legacy_views().items() if name in metrics}
         for check in self.intent.checks if intent else ():
             if check.predicate:
@@ -551,6 +557,7 @@ class PlanningProblem:
                 ok = value is not None and check.holds(value)
             if not ok:
                 intent_ok = False
+                failed_checks.append(check.metric)
                 at = self._worst_moment(check, series, times, s_of)
                 words = self._intent_words(check, value)
                 violations.append(words if at is None else _with_moment(words, at))
@@ -563,7 +570,8 @@ class PlanningProblem:
         samples.update({k: [float(x) for x in v] for k, v in series.items()})
         return PlanResult(success, True, intent_ok, 0.0, verify_seconds, metrics, violations, [],
                           samples=samples, trajectory=trajectory, constraint_violations=constraint_violations,
-                          metric_views=views, clearance=clearance, moments=moments, unmet_costs=unmet_costs)
+                          metric_views=views, clearance=clearance, moments=moments, unmet_costs=unmet_costs,
+                          failed_checks=failed_checks)
 
     def _between_points_advice(self, plan: PlanResult, active) -> str:
         """What to try when the motion breaks a bound between the points the planner checked.

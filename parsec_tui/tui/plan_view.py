@@ -123,16 +123,27 @@ def summarize(plan: Plan, limits: Sequence[MetricLimit] = ()) -> PlanSummary:
             continue  # the planner's own cup tilt): once, with the check's verdict
         value = float(plan.metrics[name])
         limit = checks.get(name)
-        # a check with no number to meet ("above(bowl, plate)" during the placing: its value is
-        # the offset it measures) is judged by the planner, not by its value: no mark, never a false ✓
-        judged = limit is not None and _bound(limit) is not None
-        metrics[view.label] = MetricCell(fmt(value, view, _bound(limit)), limit.holds(value) if judged else None)
+        metrics[view.label] = MetricCell(fmt(value, view, _bound(limit)), _verdict(plan, name, value, limit))
         if limit is not None:
             shown_limits[view.label] = limit_words(limit, views)
     # a fault is no motion at all (infeasible, cancelled, a planner fault), not a motion that fails
     no_motion = not plan.success and not (plan.solver_success and violations)
     fault = (plan.fault or headline) if no_motion else None
     return PlanSummary(plan.success, headline, metrics, shown_limits, fault, _series(plan, limits, views))
+
+
+def _verdict(plan: Plan, name: str, value: float, limit: MetricLimit | None) -> bool | None:
+    """A check's mark: its number met or not; a check with no number to meet ("above(bowl,
+    plate)" during the placing: its value is the offset it measures) by the planner's verdict
+    on the motion (``failed_checks``), never by its value (that gave a false ✓); none unjudged."""
+    if limit is None:
+        return None
+    if _bound(limit) is not None:
+        return limit.holds(value)
+    failed = getattr(plan, "failed_checks", None)
+    if failed is None or not plan.solver_success:
+        return None
+    return name not in failed
 
 
 def _metric_words(metrics: Mapping[str, float], limits: Sequence[MetricLimit], views: Views) -> str:
@@ -142,7 +153,8 @@ def _metric_words(metrics: Mapping[str, float], limits: Sequence[MetricLimit], v
         if limit.metric in metrics:
             view = metric_view(limit.metric, views)
             value = float(metrics[limit.metric])
-            parts.append(f"{view.label} {fmt(value, view, _bound(limit))} ({limit_words(limit, views)})")
+            bound = limit_words(limit, views)  # none for a check with no number ("above(bowl, plate)")
+            parts.append(f"{view.label} {fmt(value, view, _bound(limit))}" + (f" ({bound})" if bound else ""))
     return ", ".join(parts)
 
 

@@ -953,4 +953,5 @@ def record_of(plan: Plan, handle: PlanHandle | None) -> PlanRecord:
                       clearance=getattr(plan, "clearance", None),
                       moments=list(getattr(plan, "moments", None) or []),
                       timed_out=bool(getattr(plan, "timed_out", False)),
-                      unmet_costs=list(getattr(plan, "unmet_costs", None) or []))
+                      unmet_costs=list(getattr(plan, "unmet_costs", None) or []),
+                      failed_checks=getattr(plan, "failed_checks", None))

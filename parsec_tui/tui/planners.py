@@ -68,6 +68,7 @@ class PlanRecord:
     clearance: float | None = None  # see PlanResult.clearance
     timed_out: bool = False  # see PlanResult.timed_out
     unmet_costs: list[str] = field(default_factory=list)  # see PlanResult.unmet_costs
+    failed_checks: list[str] | None = None  # see PlanResult.failed_checks (None: not said, e.g. an older record)
 
     @classmethod
     def failed(cls, active: Sequence[ActiveConstraint], fault: str) -> PlanRecord:
@@ -86,6 +87,7 @@ class PlanRecord:
             "moments": [None if t is None else round(t, 3) for t in self.moments],
             "constraints": self.constraints,
             "unmet_costs": self.unmet_costs,
+            "failed_checks": self.failed_checks,
             "fault": self.fault,
         }
 

@@ -43,4 +43,23 @@ def test_a_check_with_no_number_to_meet_gets_no_mark_from_its_measured_value():
     plan = SimpleNamespace(success=False, solver_success=True, fault=None, violations=["not above"], samples={},
                            metrics={"above(bowl, plate)": 0.32}, metric_views=views)
     cell = summarize(plan, [MetricLimit("above(bowl, plate)")]).metrics["the bowl off the centre of the plate"]
-    assert (cell.text, cell.ok) == ("32 cm", None)
+    assert (cell.text, cell.ok) == ("32 cm", None)  # a plan that does not say which checks failed
+
+
+def test_a_check_with_no_number_to_meet_is_marked_by_the_planners_verdict():
+    # the same check, from a plan that says which of the intent's checks the motion fails: the
+    # failed placing row gets its ✗ (it had no mark beside a verdict saying it failed), the
+    # repaired one its ✓, whatever offset it measures; no motion, no mark
+    views = {"above(bowl, plate)": ("the bowl off the centre of the plate", "cm", 100.0, None)}
+    label = "the bowl off the centre of the plate"
+
+    def plan(offset, failed, solved=True):
+        return SimpleNamespace(success=not failed, solver_success=solved, fault=None, violations=failed, samples={},
+                               metrics={"above(bowl, plate)": offset}, metric_views=views, failed_checks=failed)
+
+    check = [MetricLimit("above(bowl, plate)")]
+    assert summarize(plan(0.32, ["above(bowl, plate)"]), check).metrics[label].ok is False
+    repaired = summarize(plan(0.08, []), check)
+    assert repaired.metrics[label].ok is True
+    assert repaired.headline == "the bowl off the centre of the plate 8.0 cm"  # it said "8.0 cm ()"
+    assert summarize(plan(0.32, [], solved=False), check).metrics[label].ok is None
