@@ -146,6 +146,14 @@ def optional_feasible(grounding: Grounding, constraint: Constraint) -> bool | No
         return None
 
 
+def carries_check(grounding) -> bool:
+    """Does this evidence read a feasibility check, complete or still being made? A check
+    just started has no verdict yet (an empty table), and reading its table's truth said no:
+    the session then recorded the check unused and later rounds never read it, though the
+    first dialogue read its verdicts as they came (issue 14: 'used: false' three times of three)."""
+    return bool(getattr(grounding, "checking", False) or getattr(grounding, "feasibility", None))
+
+
 class CheckedAlone:
     """The evidence of the plan in force after a fix (a later round), with the feasibility
     check's verdicts on the trained skill: each candidate was re-planned alone there, and one

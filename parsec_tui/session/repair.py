@@ -39,7 +39,7 @@ from typing import TYPE_CHECKING, Any, Protocol
 from parsec_tui.core.dialogue import Dialogue, check_explanation, names_other_thing
 from parsec_tui.core.domain import MODES, ActiveConstraint
 from parsec_tui.core.feedback import FeedbackScorer
-from parsec_tui.core.grounding import CheckedAlone, Grounding
+from parsec_tui.core.grounding import CheckedAlone, Grounding, carries_check
 from parsec_tui.core.methods import DEFAULT_METHOD
 from parsec_tui.core.state import Lexicon
 from parsec_tui.core.tree import ParsecTree
@@ -324,7 +324,7 @@ class RepairSession:
     def _start_dialogue(self, text: str, mode: str, note: str | None = None) -> Question | DialogueEnd:
         evidence = self.evidence()
         if not self.active and self.feasibility_used is None:
-            self.feasibility_used = bool(getattr(evidence, "feasibility", None))
+            self.feasibility_used = carries_check(evidence)
             self.log.write("feasibility", used=self.feasibility_used)
         self._mode = mode
         self.dialogue = Dialogue(self.tree, self.scorer, text, self.method, seed=self.seed,

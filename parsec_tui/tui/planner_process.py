@@ -54,6 +54,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING, Protocol
 
+from parsec_tui.core.grounding import carries_check
 from parsec_tui.errors import PlanningFault, describe
 from parsec_tui.logs import record
 
@@ -804,7 +805,7 @@ class Server:
         if grounding_id is None:
             return None
         assert grounding_id == PREFETCHED_GROUNDING
-        has_check = bool(getattr(grounding, "feasibility", None))
+        has_check = carries_check(grounding)
         answers = table(grounding, candidates)
         self.evidence[(PREFETCHED_PLAN, False, live, running)] = (grounding_id, has_check, answers)
         settled = getattr(grounding, "check", None) is None
@@ -890,7 +891,7 @@ class Server:
         grounding = self.planner.with_feasibility(plan, compute=compute, live=live, running=running,
                                                   on_compute=lambda: self.child.send(("event", request)))
         kept = self._keep(grounding)
-        return None if kept is None else (kept, bool(getattr(grounding, "feasibility", None)), [])
+        return None if kept is None else (kept, carries_check(grounding), [])
 
     def do_ask(self, request: int, grounding_id: int, method: str,
                constraint: Constraint | str) -> tuple[object, bool]:

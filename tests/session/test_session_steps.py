@@ -120,3 +120,39 @@ def test_a_saved_session_replays_to_the_same_outcome_infeasible_constraint_inclu
     assert [i.get("dropped", False) for i in replayed["iterations"]] == [True, False]
     assert [(i["constraint"], i["yes_no_questions"], i["followups"]) for i in replayed["iterations"]] == \
         [(i["constraint"], i["yes_no_questions"], i["followups"]) for i in live["iterations"]]
+
+
+class StartedCheck:
+    """The evidence of a feasibility check just started: no verdict yet (an empty table)."""
+
+    checking = True
+    feasibility: dict = {}
+
+    def feasible(self, constraint):
+        return None
+
+
+class CheckingPlanner(RulePlanner):
+    def grounding(self, plan):
+        return object()  # the plan in force's evidence (nothing a tree-nlp dialogue reads)
+
+    def with_feasibility(self, baseline, *, compute, live=True, on_compute=None):
+        return StartedCheck()
+
+
+def test_a_check_still_without_verdicts_is_a_check_the_session_reads_in_later_rounds():
+    """A check just started had an empty table, read as 'no check': the session recorded it
+    unused (the log's 'used: false' at every fresh TUI open) and later rounds never read it."""
+    from parsec_tui.core.grounding import CheckedAlone, carries_check
+
+    assert carries_check(StartedCheck()) and not carries_check(None) and not carries_check(object())
+    scenario = load_scenario("pouring")
+    session = RepairSession(CheckingPlanner(scenario), scenario, method="tree-nlp")
+    session.start()
+    answer_all(session, session.explain("keep the cup upright"), wanting(scenario, INFEASIBLE, angle=10.0))
+    assert session.feasibility_used is True
+    session.replan()  # taken back (infeasible): the check's evidence again
+    answer_all(session, session.explain("pour it into the bowl"), SimulatedUser(scenario.domain, scenario.intended))
+    assert session.replan().kept and session.active
+    later = session.evidence()
+    assert isinstance(later, CheckedAlone) and later.feasible(scenario.intended[0]) is None
