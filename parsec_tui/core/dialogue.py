@@ -16,12 +16,13 @@ from __future__ import annotations
 
 from collections.abc import Iterable, Sequence
 
-from parsec_tui.core.answers import AnswerError, parse_answer, polarity, unsure_value
+from parsec_tui.core.answers import AnswerError, content_words, parse_answer, polarity, unsure_value
 from parsec_tui.errors import ExplanationError
 from parsec_tui.core.domain import Constraint, Domain
 from parsec_tui.core.feedback import ElementScores, FeedbackScorer
 from parsec_tui.core.grounding import Grounding
 from parsec_tui.core.methods import get_method
+from parsec_tui.core.quantities import find_quantities
 from parsec_tui.core.state import DialogueState, Lexicon
 from parsec_tui.core.text import MAX_ANSWER_CHARS, explanation_problem, quoted, words
 from parsec_tui.core.tree import ParsecTree
@@ -130,6 +131,13 @@ class Dialogue:
             if answer.kind != "value" or answer.value is None:
                 raise AnswerError(f"Please give a value, e.g. {value_example(self.question.unit)}.")
             self._check_value(self.question.lifted_type, answer.value)
+        elif answer.kind == "correction" and (kind := self._only_another_quantity(answer.text)):
+            # "30 cm" at "Should I keep the cup upright?": typed ahead for the value question
+            # of the fix before, or meant for another; no yes and no no, so no answer (read
+            # as a correction, it dropped the cup's question and steered to a distance)
+            value = f", or a value like {value_example(self.question.unit)}"
+            raise AnswerError(f"\"{quoted(answer.text)}\" is {kind}, and this question is not about one: "
+                              f"{self.question.text} Please answer yes, no or not sure{value}.")
         elif answer.kind == "correction" and not self._names_something(answer.text):
             # "banana" (or "no, the spoon") names nothing the robot knows: it is no
             # correction. With a "no" in it, it is a plain no; otherwise it is no answer.
@@ -201,6 +209,22 @@ class Dialogue:
         if proposed is None or scorer is None:
             return False
         return names_other_thing(text, proposed, self.domain, scorer)
+
+    def _only_another_quantity(self, text: str) -> str | None:
+        """'a distance' when ``text`` is nothing but a quantity ("30 cm") of a kind the question
+        does not ask, said with no yes or no; else None."""
+        if polarity(text) is not None or self.question.lifted_type is None:
+            return None  # at "Is it about the cup?" a distance still says what it is about
+        said = find_quantities(text)
+        if not said or any(q.lifted_type == self.question.lifted_type for q in said):
+            return None
+        rest = list(text)
+        for q in said:
+            rest[q.span[0]:q.span[1]] = " " * (q.span[1] - q.span[0])
+        if content_words("".join(rest)):
+            return None
+        kind = said[0].lifted_type
+        return f"{'an' if kind[0] in 'aeiou' else 'a'} {kind}"
 
     def _names_something(self, text: str) -> bool:
         """Does ``text`` name any element of the domain (exactly or through WordNet)?"""

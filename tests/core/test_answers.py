@@ -135,3 +135,27 @@ def test_returns_engine_answer():
     from parsec_tui.core.turns import Answer
 
     assert isinstance(parse_answer("yes", YES_NO), Answer)
+
+
+def test_a_quantity_of_another_kind_at_a_yes_no_question_is_no_answer_and_loses_the_question_not(kitchen):
+    """"30 cm" typed ahead at "Should I keep the cup upright?" (session 11, tea_and_face in the
+    TUI: the person expected the distance's value question) was read as a correction: the
+    cup's question was dropped and the dialogue steered to a distance. Now it is no answer:
+    said so, and the question stays open; "yes" then answers it. With a no ("no, 30 cm") it
+    is still a correction, and a value of the question's own kind still answers it."""
+    from tests.core.conftest import measured_dialogue
+
+    from parsec_tui.core.turns import YES_NO
+
+    dialogue = measured_dialogue(kitchen, "keep the cup upright")
+    question = dialogue.question
+    assert question.kind == YES_NO and question.proposed.key == "upright(cup, angle)"
+    with pytest.raises(AnswerError) as error:
+        dialogue.answer("30 cm")
+    assert "is a distance" in str(error.value) and question.text in str(error.value)
+    assert dialogue.question is question and not dialogue.state.turns
+    dialogue.answer("20 degrees")  # its own kind: yes, with that value
+    assert dialogue.outcome is not None and dialogue.outcome.constraint.key == "upright(cup, angle)"
+    other = measured_dialogue(kitchen, "keep the cup upright")
+    other.answer("no, 30 cm")
+    assert other.state.turns[-1][1].kind == "correction"
