@@ -753,22 +753,11 @@ def _length_unit_size(word: str) -> float | None:
 def _names_dimension(word: str) -> bool:
     """Has noun ``word`` a sense under WordNet's ``magnitude.n.01`` (width, length, height)?"""
     try:
-        from parsec_tui.core.wordnet_store import load_words
+        from parsec_tui.core.wordnet_store import is_under, load_words
 
-        wordnet = load_words()
-        root = wordnet.synset("magnitude.n.01")
-        for sense in wordnet.synsets(word, "n"):
-            seen, frontier = set(), [sense]
-            while frontier:
-                s = frontier.pop()
-                if s == root:
-                    return True
-                if s.name() not in seen:
-                    seen.add(s.name())
-                    frontier.extend(s.hypernyms())
+        return any(is_under(sense, ("magnitude.n.01",)) for sense in load_words().synsets(word, "n"))
     except Exception:  # noqa: BLE001 - no WordNet: no dimension is known
         return False
-    return False
 
 
 _COMPOUND_GAP = re.compile(r"\s*(?:and\s+)?")  # not a comma: "1 m, 20 cm" may be a list

@@ -562,3 +562,17 @@ def load_words():
             else:
                 _LOADED = store
         return _LOADED
+
+
+def is_under(sense, roots) -> bool:
+    """Is ``sense`` one of the synsets named ``roots`` or below one (WordNet's hypernyms)?
+    For a store's synsets and NLTK's alike."""
+    seen, frontier = set(), [sense]
+    while frontier:
+        s = frontier.pop()
+        if s.name() in roots:
+            return True
+        if s.name() not in seen:
+            seen.add(s.name())
+            frontier.extend(s.hypernyms())
+    return False

@@ -14,6 +14,7 @@ from parsec_tui.core.feedback import ElementScores, FeedbackScorer
 from parsec_tui.core.methods.eig.clauses import is_request
 from parsec_tui.core.quantities import Quantity, find_quantities
 from parsec_tui.core.state import DialogueState
+from parsec_tui.core.wordnet_store import is_under
 from parsec_tui.core.text import (CIRCUMSTANCE, CIRCUMSTANCE_END, CLAUSE_WORDS, DETERMINERS, EXPLAINED_CLAUSE_BREAK,
                                   PERSONAL_PRONOUNS, POSSESSIVES, QUANTITY_CLAUSE_BREAK, STOP_WORDS,
                                   expand_contractions, words)
@@ -553,22 +554,9 @@ def _read_contents(state: DialogueState, unknown: Sequence[str], tokens: Sequenc
 def _names_contents(wordnet, word: str) -> bool:
     try:
         senses = wordnet.synsets(word, "n")
-        return bool(senses) and _under(wordnet, senses[0], CONTENTS)
+        return bool(senses) and is_under(senses[0], CONTENTS)
     except Exception:  # noqa: BLE001 - no WordNet answer: no contents
         return False
-
-
-def _under(wordnet, sense, roots: Sequence[str]) -> bool:
-    """Is ``sense`` one of ``roots`` or below one of them (WordNet's hypernyms)?"""
-    seen, frontier = set(), [sense]
-    while frontier:
-        s = frontier.pop()
-        if s.name() in roots:
-            return True
-        if s.name() not in seen:
-            seen.add(s.name())
-            frontier.extend(s.hypernyms())
-    return False
 
 
 def _held_container(state: DialogueState, wordnet) -> str | None:
@@ -588,7 +576,7 @@ def _held_container(state: DialogueState, wordnet) -> str | None:
             senses.append(wordnet.synset(name))
         except Exception:  # noqa: BLE001 - a plain lemma or a sense WordNet lacks
             continue
-    return held[0] if any(_under(wordnet, s, (CONTAINER,)) for s in senses) else None
+    return held[0] if any(is_under(s, (CONTAINER,)) for s in senses) else None
 
 
 GENITIVE = re.compile(r"\b([^\W\d_]+)['\u2019]s\b")  # "Alex's", "the kid’s"
