@@ -315,10 +315,10 @@ def parse_answer(text: str, question: Question | None = None) -> Answer:
         other = [q for q in find_quantities(raw) if q.lifted_type != lifted]
         if other:
             raise AnswerError(
-                f"That sounds like {other[0].lifted_type}, but I asked for {_noun(lifted)}: "
+                f"That sounds like {other[0].lifted_type}, but I asked for {quantity_noun(lifted)}: "
                 f"say it like {spoken_example(lifted)}, or 'not sure'.")
         raise AnswerError(
-            f"I need {_noun(lifted)}: say it like {spoken_example(lifted)}, or 'not sure'.")
+            f"I need {quantity_noun(lifted)}: say it like {spoken_example(lifted)}, or 'not sure'.")
 
     # yes/no question. A bare 1 or 0 is the answer as a truth value, the first button
     # (Yes) or false, never a value in the shown unit: nobody asks a speed of 1 cm/s by
@@ -337,7 +337,7 @@ def parse_answer(text: str, question: Question | None = None) -> Answer:
     said = polarity(raw)
     if lifted and said != "unsure":
         change = _value_change(raw, question)
-        if change is not None and not (said == "no" and _other_content(raw)):
+        if change is not None and not (said == "no" and other_content(raw)):
             return _from_change(change, raw)
     content = correction_text(raw)
     if content and said in ("no", None):
@@ -384,7 +384,7 @@ def _whole_answer(raw: str, parts) -> Answer | None:
                           "second\", or say no and I will ask them one at a time.")
     changes = {i: change for i, part in enumerate(parts) if _question_attr(part, "lifted_type")
                and (change := _value_change(raw, part)) is not None}
-    if not changes or said == "no" and _other_content(raw):
+    if not changes or said == "no" and other_content(raw):
         return None
     kinds = [_question_attr(parts[i], "lifted_type") for i in changes]
     if len(set(kinds)) < len(kinds):
@@ -484,7 +484,7 @@ def unsure_value(question, step: float = PLAIN_STEP, text: str = "not sure") -> 
                 "say another value to change it.")
         return Answer("value", value, text, note=note)
     middle = display_round(lifted, math.sqrt(low * high))
-    note = (f"I will use {format_quantity(unit, middle)}, a middle value for {_noun(lifted)} limit; "
+    note = (f"I will use {format_quantity(unit, middle)}, a middle value for {quantity_noun(lifted)} limit; "
             "say another value to change it.")
     return Answer("value", middle, text, note=note)
 
@@ -494,7 +494,7 @@ then instead use say let lets put set change changed just make keep stay be go t
 is be would fine great perfect alright right sure""".split())
 
 
-def _other_content(raw: str) -> bool:
+def other_content(raw: str) -> bool:
     """Words beyond a value and its comparatives: "no, the bowl, 40 cm" has some."""
     rest = raw
     for q in find_quantities(raw, default_unit="cm"):
@@ -515,7 +515,7 @@ def correction_text_without_quantities(raw: str, quantity: Quantity) -> str:
     return " ".join(words)
 
 
-def _noun(lifted_type: str | None) -> str:
+def quantity_noun(lifted_type: str | None) -> str:
     return {"distance": "a distance", "angle": "an angle", "speed": "a speed"}.get(lifted_type or "", "a value")
 
 

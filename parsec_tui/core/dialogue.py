@@ -16,7 +16,7 @@ from __future__ import annotations
 
 from collections.abc import Iterable, Sequence
 
-from parsec_tui.core.answers import AnswerError, content_words, parse_answer, polarity, unsure_value
+from parsec_tui.core.answers import AnswerError, other_content, parse_answer, polarity, quantity_noun, unsure_value
 from parsec_tui.errors import ExplanationError
 from parsec_tui.core.domain import Constraint, Domain
 from parsec_tui.core.feedback import ElementScores, FeedbackScorer
@@ -216,15 +216,9 @@ class Dialogue:
         if polarity(text) is not None or self.question.lifted_type is None:
             return None  # at "Is it about the cup?" a distance still says what it is about
         said = find_quantities(text)
-        if not said or any(q.lifted_type == self.question.lifted_type for q in said):
+        if not said or any(q.lifted_type == self.question.lifted_type for q in said) or other_content(text):
             return None
-        rest = list(text)
-        for q in said:
-            rest[q.span[0]:q.span[1]] = " " * (q.span[1] - q.span[0])
-        if content_words("".join(rest)):
-            return None
-        kind = said[0].lifted_type
-        return f"{'an' if kind[0] in 'aeiou' else 'a'} {kind}"
+        return quantity_noun(said[0].lifted_type)
 
     def _names_something(self, text: str) -> bool:
         """Does ``text`` name any element of the domain (exactly or through WordNet)?"""
