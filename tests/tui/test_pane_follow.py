@@ -1,6 +1,7 @@
 """The tree pane shows the node in question and the conversation its latest turn, whatever
 order Textual's refreshes and idles come in (a snapshot test waited 300 s for either once,
-on a loaded machine). Each test makes the late order happen on purpose; none waits on time."""
+on a loaded machine). Each test makes the late order happen on purpose; the layout after it
+is waited for as a state (``wait_until``, a hang detector), never for a number of frames."""
 from __future__ import annotations
 
 from textual.app import App
@@ -8,6 +9,8 @@ from textual.app import App
 from parsec_tui.core.tree import Node
 from parsec_tui.tui.widgets.conversation import ConversationPane
 from parsec_tui.tui.widgets.parsec_tree import ParsecTreeView
+
+from .conftest import wait_until
 
 
 def deep_tree(width: int = 6, depth: int = 3) -> tuple[Node, Node]:
@@ -53,9 +56,13 @@ async def test_the_cursor_reaches_a_node_just_expanded_before_the_tree_rebuilt_i
         view = next(v for v in tree._views[id(leaf)])
         tree._reveal(view)  # what call_after_refresh runs, here before any idle rebuilt them
         assert tree.cursor_node is view
-        await pilot.pause()
+
+        def shown() -> bool:
+            height = tree.scrollable_content_region.height
+            return bool(height) and tree.scroll_y <= tree.cursor_line < tree.scroll_y + height
+
+        await wait_until(pilot, shown)
         assert tree.cursor_node is view
-        assert tree.scroll_y <= tree.cursor_line < tree.scroll_y + tree.scrollable_content_region.height
 
 
 async def test_the_conversation_stays_on_its_latest_turn_when_a_turn_grows_after_it_was_followed():
@@ -64,11 +71,9 @@ async def test_the_conversation_stays_on_its_latest_turn_when_a_turn_grows_after
         pane = app.query_one(ConversationPane)
         for i in range(12):
             pane.add("robot", f"turn {i}")
-        await pilot.pause()
-        await pilot.pause()
-        assert pane.max_scroll_y > 0 and pane.scroll_y == pane.max_scroll_y
+        await wait_until(pilot, lambda: pane.max_scroll_y > 0 and pane.scroll_y == pane.max_scroll_y)
+        before = pane.max_scroll_y
         last = pane.children[-1]
         last.update("a turn whose words now wrap over many lines of this narrow pane " * 3)
-        for _ in range(3):
-            await pilot.pause()
-        assert pane.scroll_y == pane.max_scroll_y  # no add(), no resize: the pane's size is the same
+        # no add(), no resize: the pane's size is the same, only its content grew
+        await wait_until(pilot, lambda: pane.max_scroll_y > before and pane.scroll_y == pane.max_scroll_y)
