@@ -158,7 +158,7 @@ class _PosteriorMethod(QueryMethod):
             likeliest = max((j for j, c in enumerate(model.constraints) if c.key not in done),
                             key=lambda j: clause_log[j], default=None)
             reading = model.constraints[likeliest] if likeliest is not None else None
-            if not _names_a_predicate(clause_ev) or not asks_for_more(state.domain, clause_ev, found, wordnet,
+            if not _names_a_relation(clause_ev) or not asks_for_more(state.domain, clause_ev, found, wordnet,
                                                                       reading):
                 return None
             clause_log = clause_log + prior
@@ -338,7 +338,7 @@ class _PosteriorMethod(QueryMethod):
         def asks(a: int, b: int) -> bool:
             first = model.constraints[a]
             explained = max(range(len(clauses)), key=lambda k: clauses[k][1][a] - clauses[k][1].max())
-            return any(k != explained and _names_a_predicate(clause_ev) and
+            return any(k != explained and _names_a_relation(clause_ev) and
                        asks_for_more(state.domain, clause_ev, [first], wordnet, model.constraints[b])
                        for k, (clause_ev, _) in enumerate(clauses))
         return asks(i, j) and asks(j, i)
@@ -539,6 +539,14 @@ def _says_anything(ev: Evidence) -> bool:
 def _names_a_predicate(ev: Evidence) -> bool:
     """A clause asks for its own constraint only if it names a relation or a quantity."""
     return any(v >= 0.99 for v, _ in ev.function_scores) or bool(ev.quantities) or bool(ev.negated)
+
+
+def _names_a_relation(ev: Evidence) -> bool:
+    """Does a further clause name a relation or a quantity (``_names_a_predicate``), or place
+    one thing against another with a relation word said of a ground its relation does not
+    relate (``Evidence.placed``: "why did you swing the arm right into Sam")? Such a clause
+    asks for something of the two things; which relation, the questions find."""
+    return _names_a_predicate(ev) or bool(ev.placed)
 
 
 

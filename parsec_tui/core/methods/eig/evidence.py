@@ -38,6 +38,10 @@ class Evidence:
     # indices into ``quantities`` of the ones that tell what the failed run did ("it was up
     # around half a metre"): a mention of their quantity, not the limit (``described_quantities``)
     described: frozenset[int] = frozenset()
+    # token positions of relation words said of a ground of a kind their relation does not
+    # relate ("swung the arm right into Sam": ``above`` relates objects): no mention of the
+    # relation, but the two things were placed against each other
+    placed: frozenset[int] = frozenset()
 
     def limits(self) -> list[Quantity]:
         """The quantities that may be the limit asked for (not those that describe the failure)."""
@@ -67,7 +71,10 @@ def explained_by(state: DialogueState, text: str, in_force: Sequence[Constraint]
     * a clause that names a constraint in force (its thing, its predicate or a quantity of
       its kind) and nothing else (no other thing, predicate or kind of quantity) is explained
       by it, all but its pronouns (they named none of the fix, and the next clause may share
-      them: "you tipped the mug and came way too close to Alex's face": you came);
+      them: "you tipped the mug and came way too close to Alex's face": you came); when every
+      clause is, the text says nothing more, its pronouns included (no clause is left to
+      share them: "keep your arm away from Sam, you almost knocked into him" with the arm
+      kept from Sam; "you" would still speak for the arm);
     * in a clause that names the whole pairing of one (every thing it relates, and its
       predicate or kind of quantity: "hand the tea over without tipping it") beside other
       words, the words of that pairing are explained, the others kept;
@@ -81,7 +88,7 @@ def explained_by(state: DialogueState, text: str, in_force: Sequence[Constraint]
         return evidence_from(state, text, scores, learned)
     domain = state.domain
     spans = clause_spans(text)
-    heard, changed = [], False
+    heard, changed, kept = [], False, 0
     at = 0
     for a, b in spans:
         heard.append(text[at:a])
@@ -94,6 +101,7 @@ def explained_by(state: DialogueState, text: str, in_force: Sequence[Constraint]
                                 in PERSONAL_PRONOUNS else " " * len(m.group(0)), clause))
             changed = True
             continue
+        kept += 1
         pairing = next((w for c in in_force if (w := _pairing_words(domain, c, pev)) is not None), None)
         if pairing is None:
             heard.append(clause)
@@ -112,7 +120,9 @@ def explained_by(state: DialogueState, text: str, in_force: Sequence[Constraint]
     if not changed:
         return evidence_from(state, text, scores, learned)
     heard_text = "".join(heard)
-    if not words(heard_text):  # every clause named the fix in force: the text says nothing more
+    if not kept or not words(heard_text):
+        # every clause named a fix in force: the text says nothing more (the pronouns an
+        # explained clause keeps are for a clause after it that says more; none does)
         return Evidence(text, {}, {}, [(0.0, None)] * len(domain.functions), [])
     return replace(evidence_from(state, heard_text, None, learned), text=text)
 
@@ -186,7 +196,7 @@ def _explains(domain, constraint: Constraint, ev: Evidence) -> bool:
 def _function_scores(state: DialogueState, tokens: Sequence[str], things_at: frozenset[int] = frozenset(),
                      measures_end: frozenset[int] = frozenset(), complaint: frozenset[int] = frozenset(),
                      circumstance: frozenset[int] = frozenset(), kinds_at: dict[int, frozenset[str]] | None = None
-                     ) -> tuple[list[tuple[float, int | None]], frozenset[int]]:
+                     ) -> tuple[list[tuple[float, int | None]], frozenset[int], frozenset[int]]:
     """v for each function variant from its own exact/similar words (the domain's
     ``functions[].exact/similar``, meant for methods beyond the paper), and the variants
     whose words all stand under a negation. ``things_at``: the token positions that name
@@ -217,10 +227,11 @@ def _function_scores(state: DialogueState, tokens: Sequence[str], things_at: fro
     A relation's preposition names it only with a ground of a kind it relates (``kinds_at``:
     the types named at each position; a person's pronoun is a person): "you almost knocked
     into him", "swung the arm right into Sam" say where the arm went, a person, and name no
-    above(objects, objects)."""
+    above(objects, objects). The word still places its figure against that ground (the
+    third set returned, its positions: ``Evidence.placed``)."""
     scorer = state.scorer
     domain = state.domain
-    out, negated = [], set()
+    out, negated, placed = [], set(), set()
     persons = person_kinds(domain) if kinds_at else frozenset()
     for k, fn in enumerate(domain.functions):
         best, where = 0.0, None
@@ -235,6 +246,7 @@ def _function_scores(state: DialogueState, tokens: Sequence[str], things_at: fro
                 ground = _ground_kinds(tokens, i, kinds_at, persons)
                 if ground and not ground & set(fn.params):
                     v = 0.0
+                    placed.add(i)
             if i in circumstance:
                 v = min(v, CIRCUMSTANCE_MENTION)
             if v > 0.0:
@@ -245,7 +257,7 @@ def _function_scores(state: DialogueState, tokens: Sequence[str], things_at: fro
             negated.add(k)
             best, where = 0.0, None
         out.append((best, where))
-    return out, frozenset(negated)
+    return out, frozenset(negated), frozenset(placed) - {where for _, where in out if where is not None}
 
 
 def vocative_position(text: str) -> int | None:
@@ -387,15 +399,16 @@ def _ground_kinds(tokens: Sequence[str], i: int, kinds_at: dict[int, frozenset[s
                   persons: frozenset[str] = frozenset()) -> frozenset[str]:
     """The types of the thing that heads the noun phrase after the preposition at ``i``
     (the first thing named before another preposition or the clause's end; a pronoun of a
-    person is a person: ``persons``); empty when none is said."""
+    person is a person: ``persons``, unless a thing is named after it in the phrase: "over her
+    laptop" is the laptop's); empty when none is said."""
+    pronoun = False
     for j in range(i + 1, min(len(tokens), i + 1 + GROUND_REACH)):
         if j in kinds_at:
             return kinds_at[j]
-        if tokens[j] in PERSON_PRONOUNS:
-            return persons
+        pronoun = pronoun or tokens[j] in PERSON_PRONOUNS
         if tokens[j] in PREPOSITIONS or tokens[j] in CLAUSE_WORDS or tokens[j] in ("to", "of", "from"):
             break
-    return frozenset()
+    return persons if pronoun else frozenset()
 
 
 def _ground_follows(tokens: Sequence[str], i: int, things_at: frozenset[int]) -> bool:
@@ -512,12 +525,12 @@ def evidence_from(state: DialogueState, text: str, scores: ElementScores | None 
     for e, v in values.items():
         if v > 0 and e in positions and e in domain.values and not domain.types[domain.values[e].type].lifted:
             kinds_at[positions[e]] = kinds_at.get(positions[e], frozenset()) | {domain.values[e].type}
-    function_scores, negated = _function_scores(
+    function_scores, negated, placed = _function_scores(
         state, tokens, things_at, _after_measures(state, text, tokens, quantities), complaint_positions(text),
         circumstance, kinds_at)
     wordnet = state.scorer.wn if state.scorer is not None else None
     return Evidence(text, values, positions, function_scores, quantities, tuple(scores.unknown), negated,
-                    described_quantities(text, quantities, wordnet))
+                    described_quantities(text, quantities, wordnet), placed)
 
 
 # What a vessel holds: WordNet's bowl.n.01 is "used chiefly for holding food or liquids",
