@@ -527,11 +527,17 @@ def _bound_before(words: list[str]) -> str | None:
         if any(w in NEGATORS | {"any"} for w in words[-5:-2]):
             direction = -direction
         return "min" if direction > 0 else "max"
-    if _ends_with(words, _MAX_BEFORE):
-        return "max"
-    if _ends_with(words, _MIN_BEFORE):
-        return "min"
-    return None
+    said = [(len(p.split()), bound) for phrases, bound in ((_MAX_BEFORE, "max"), (_MIN_BEFORE, "min"))
+            for p in phrases if _ends_with(words, (p,))]
+    if not said:
+        return None
+    length, bound = max(said, key=lambda s: s[0])  # "no more than", not "more than"
+    phrase, rest = words[len(words) - length:], words[:len(words) - length]
+    if phrase[0] not in NEGATORS and any(w in NEGATORS for w in rest):
+        # "don't come within a foot", "never more than 20 cm a second": a negation before
+        # the bound, in its phrase, turns it round
+        return "min" if bound == "max" else "max"
+    return bound
 
 
 def _bound_after(words: list[str]) -> str | None:

@@ -55,6 +55,12 @@ def test_absolute_values_in_si(text, kind, si):
     # a bound word is said with its quantity, not across a comma ("over" is the particle here)
     ("bring the cup over, ten centimetres a second is enough", "speed", None),
     ("a foot per second, tops", "speed", "max"),
+    # a negation before the bound, in its phrase, turns it round; one that is the phrase's own does not
+    ("the arm should not come within a foot of me", "distance", "min"),
+    ("never go over 20 degrees", "angle", "max"),
+    ("not under 30 cm", "distance", "min"),
+    ("not more than 20 degrees", "angle", "max"),
+    ("no, within 5 cm", "distance", "max"),
 ])
 def test_bounds(text, kind, bound):
     assert parse_quantity(text, kind).bound == bound

@@ -1,8 +1,10 @@
 """What a relation's ground is: a relation relates a ground of the kind it takes ("knocked
 into him" is no ``above``, whose ground is an object), and its word said of another kind of
 ground still places one thing against the other (a further clause that says so is
-searched); a sentence whose every clause a fix in force explains says nothing more, its
-pronouns included. Sentences here are written for the tests, not taken from any corpus."""
+searched); a word that bounds a quantity the other way round ("not within a foot") names no
+predicate of its plain bound; a sentence whose every clause a fix in force explains says
+nothing more, its pronouns included. Sentences here are written for the tests, not taken
+from any corpus."""
 
 from parsec_tui.core.dialogue import Dialogue
 from parsec_tui.core.methods.eig import _names_a_predicate, _names_a_relation
@@ -59,3 +61,17 @@ def test_a_further_clause_that_places_the_arm_against_a_person_is_searched(kitch
     while q is not None:
         q = dialogue.answer(person.respond(q))
     assert {c.key for c in dialogue.outcome.constraints} == {c.key for c in want}
+
+
+def test_a_bound_said_the_other_way_round_names_no_predicate_of_the_plain_one(kitchen):
+    domain = kitchen[0]
+    text = "and the arm should not come within a foot of Sam"
+    ev = evidence_from(_state(kitchen, text), text)
+    assert [(q.lifted_type, q.bound) for q in ev.quantities] == [("distance", "min")]
+    assert _names(domain, ev, "max_distance") == 0  # "within" is the bound's word here
+    text = "keep the cup within 10 cm of the bowl"
+    assert _names(domain, evidence_from(_state(kitchen, text), text), "max_distance") >= 0.99
+    # heard with the arm kept from Sam, the clause names nothing more
+    text = "the arm should not come within a foot of Sam"
+    heard = explained_by(_state(kitchen, text), text, [domain.constraint("min_distance(arm, sam, distance)")], {})
+    assert not any(v > 0 for v, _ in heard.function_scores) and not heard.quantities

@@ -11,6 +11,7 @@ from dataclasses import dataclass, replace
 
 from parsec_tui.core.domain import Constraint, Domain
 from parsec_tui.core.feedback import ElementScores, FeedbackScorer
+from parsec_tui.core.grounding import FAMILY_BOUND
 from parsec_tui.core.methods.eig.clauses import is_request
 from parsec_tui.core.quantities import Quantity, find_quantities
 from parsec_tui.core.state import DialogueState
@@ -195,7 +196,8 @@ def _explains(domain, constraint: Constraint, ev: Evidence) -> bool:
 
 def _function_scores(state: DialogueState, tokens: Sequence[str], things_at: frozenset[int] = frozenset(),
                      measures_end: frozenset[int] = frozenset(), complaint: frozenset[int] = frozenset(),
-                     circumstance: frozenset[int] = frozenset(), kinds_at: dict[int, frozenset[str]] | None = None
+                     circumstance: frozenset[int] = frozenset(), kinds_at: dict[int, frozenset[str]] | None = None,
+                     bounds_at: dict[int, str] | None = None
                      ) -> tuple[list[tuple[float, int | None]], frozenset[int], frozenset[int]]:
     """v for each function variant from its own exact/similar words (the domain's
     ``functions[].exact/similar``, meant for methods beyond the paper), and the variants
@@ -228,7 +230,12 @@ def _function_scores(state: DialogueState, tokens: Sequence[str], things_at: fro
     the types named at each position; a person's pronoun is a person): "you almost knocked
     into him", "swung the arm right into Sam" say where the arm went, a person, and name no
     above(objects, objects). The word still places its figure against that ground (the
-    third set returned, its positions: ``Evidence.placed``)."""
+    third set returned, its positions: ``Evidence.placed``).
+
+    A word that bounds a quantity said right after it (``bounds_at``: its position and the
+    bound the quantity reader gave, a negation before it read: "should not come within a
+    foot" is at least a foot) is that bound's word: it names no predicate of the other
+    bound ("within" is then no word of ``max_distance``)."""
     scorer = state.scorer
     domain = state.domain
     out, negated, placed = [], set(), set()
@@ -247,6 +254,9 @@ def _function_scores(state: DialogueState, tokens: Sequence[str], things_at: fro
                 if ground and not ground & set(fn.params):
                     v = 0.0
                     placed.add(i)
+            if v > 0.0 and not relation and bounds_at and i in bounds_at \
+                    and FAMILY_BOUND.get(fn.name, bounds_at[i]) != bounds_at[i]:
+                v = 0.0  # the quantity's bound, said the other way round
             if i in circumstance:
                 v = min(v, CIRCUMSTANCE_MENTION)
             if v > 0.0:
@@ -525,9 +535,14 @@ def evidence_from(state: DialogueState, text: str, scores: ElementScores | None 
     for e, v in values.items():
         if v > 0 and e in positions and e in domain.values and not domain.types[domain.values[e].type].lifted:
             kinds_at[positions[e]] = kinds_at.get(positions[e], frozenset()) | {domain.values[e].type}
+    bounds_at = {}
+    for q in quantities:
+        at = len(words(text[:q.span[0]])) - 1
+        if q.bound is not None and at >= 0 and tokens[at] in PREPOSITIONS:
+            bounds_at[at] = q.bound  # "within a foot", "under 20 degrees"
     function_scores, negated, placed = _function_scores(
         state, tokens, things_at, _after_measures(state, text, tokens, quantities), complaint_positions(text),
-        circumstance, kinds_at)
+        circumstance, kinds_at, bounds_at)
     wordnet = state.scorer.wn if state.scorer is not None else None
     return Evidence(text, values, positions, function_scores, quantities, tuple(scores.unknown), negated,
                     described_quantities(text, quantities, wordnet), placed)
