@@ -562,6 +562,8 @@ class PlanningProblem:
                 words = self._intent_words(check, value)
                 violations.append(words if at is None else _with_moment(words, at))
                 moments.append(at)
+        for name in self._restated(metrics):
+            del metrics[name], views[name]
         verify_seconds = time.perf_counter() - start
         # success is "the skill is repaired": unjudged without the intent, so never claimed then
         success = not violations and intent
@@ -668,6 +670,26 @@ class PlanningProblem:
                   "closest_to_person_m": f"closest to {self._label(scene.person)}",
                   "pour_offset_m": f"pour off the centre of {self._label(target)}" if target else None}
         return {name: (labels[name] or view[0], *view[1:]) for name, view in LEGACY_VIEWS.items()}
+
+    def _restated(self, metrics: dict[str, float]) -> list[str]:
+        """The first scenarios' metrics an intent check measures again: bowl_past_sam's
+        min_distance(arm, sam) over the whole motion is closest_to_person_m, and the plan pane
+        showed the one distance twice ("closest the robot arm comes to Sam", "closest to Sam").
+        Same predicate on the same things over the whole motion, and the same value."""
+        scene = self.spec.scene
+        same = {"max_cup_tilt_deg": ("upright", (scene.held,)),
+                "closest_to_person_m": ("min_distance", ("arm", scene.person))}
+        restated = []
+        for name, (family, args) in same.items():
+            for check in self.intent.checks:
+                if (check.predicate and name in metrics and check.metric in metrics
+                        and check.constraint.function.name == family
+                        and tuple(check.constraint.args[:len(args)]) == args
+                        and self.intent_segment(check) == (0.0, 1.0)
+                        and math.isclose(metrics[check.metric], metrics[name], abs_tol=1e-9)):
+                    restated.append(name)
+                    break
+        return restated
 
     def metric_view(self, check) -> tuple[str, str, float, str | None]:
         """(label, shown unit, factor from SI, series key) of a predicate intent's metric."""

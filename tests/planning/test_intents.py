@@ -174,3 +174,15 @@ def test_the_held_thing_and_the_hand_are_carried_together_and_either_speed_repai
         c = scenario.domain.constraint(f"max_speed({part}, speed)").with_value("speed", 0.25)
         result = p.plan([ActiveConstraint(c)], seed_from_last=False, remember=False)
         assert result.intent_ok is repairs, (part, result.violations)
+
+
+def test_a_first_metric_an_intent_check_restates_is_shown_once(problem):
+    # bowl_past_sam's min_distance(arm, sam) over the whole motion is closest_to_person_m: the
+    # plan pane showed one distance twice, "closest the robot arm comes to Sam" and "closest to Sam"
+    result = problem("bowl_past_sam").plan([], seed_from_last=False, remember=False)
+    assert "min_distance(arm, sam)" in result.metrics
+    assert "closest_to_person_m" not in result.metrics and "closest_to_person_m" not in result.metric_views
+    # a check on a part of the motion measures something else: both stay (pouring's tilt check is
+    # the first metric itself, and bottle_to_sam's person distance is no intent check)
+    other = problem("bottle_to_sam").plan([], seed_from_last=False, remember=False)
+    assert "closest_to_person_m" in other.metrics
