@@ -87,8 +87,9 @@ def run(args: argparse.Namespace) -> int:
     if args.meshcat or args.html:
         from parsec_tui.planning.viz import PlanViewer
 
-        viewer = PlanViewer(problem)
-        _say(args, f"Meshcat: {viewer.url}")
+        viewer = PlanViewer(problem, live=args.meshcat)
+        if args.meshcat:
+            _say(args, f"Meshcat: {viewer.url}")
     if not args.simulate and script is None:  # only the trained skill: what a scenario's author watches
         return _trained_only(args, planner, scenario, viewer)
     if script is not None:

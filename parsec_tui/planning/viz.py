@@ -6,13 +6,17 @@ The replay records the faulty and the repaired trajectory one after the other
 
 from __future__ import annotations
 
+import logging
 from pathlib import Path
 
 import numpy as np
 
 
 class PlanViewer:
-    def __init__(self, problem):
+    def __init__(self, problem, live: bool = True):
+        """``live``: the person watches in a browser. Without it (the HTML replay only) Drake
+        still serves, but its "Meshcat listening for connections at ..." line is not shown: a
+        ``run --html`` author read it as Meshcat started against the options."""
         from pydrake.geometry import Meshcat, MeshcatParams, MeshcatVisualizer, MeshcatVisualizerParams, Role
         from pydrake.systems.framework import DiagramBuilder
 
@@ -21,7 +25,14 @@ class PlanViewer:
         # never on every interface of the machine.
         params = MeshcatParams()
         params.host = "localhost"
-        self.meshcat = Meshcat(params)
+        drake_log = logging.getLogger("drake")  # pydrake passes this level on to Drake's C++ log
+        level = drake_log.level
+        if not live:
+            drake_log.setLevel(logging.WARNING)
+        try:
+            self.meshcat = Meshcat(params)
+        finally:
+            drake_log.setLevel(level)
         # A second diagram over the same scene, with a visualiser; the planning world stays untouched.
         from parsec_tui.planning.world import PlanningWorld
 

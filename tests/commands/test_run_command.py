@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import logging
 
 import pytest
 
@@ -164,3 +165,15 @@ def test_run_without_a_responder_plans_and_shows_only_the_trained_skill(tmp_path
     assert out.stat().st_size > 0 and record["html"] == str(out)
     assert main(["run", "handoff", "--explanation", "you spilled it"]) == 2
     assert "--explanation needs --simulate or --script" in capsys.readouterr().err
+
+
+def test_an_html_replay_alone_does_not_say_meshcat_listens(problem, caplog):
+    # `run --html FILE` printed Drake's "Meshcat listening for connections at ..." (seen by a
+    # docs-only author, session 12): read as Meshcat started though --meshcat was not given
+    from parsec_tui.planning.viz import PlanViewer
+
+    caplog.set_level(logging.INFO, logger="drake")
+    PlanViewer(problem("handoff"), live=False)
+    assert not any("listening" in r.getMessage() for r in caplog.records)
+    PlanViewer(problem("handoff"), live=True)
+    assert any("listening" in r.getMessage() for r in caplog.records)
