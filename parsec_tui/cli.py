@@ -44,7 +44,8 @@ def build_parser(load: set[str] | None = None) -> tuple[argparse.ArgumentParser,
     parser = argparse.ArgumentParser(
         prog="parsec-tui",
         description="Repair a robot skill by saying what went wrong. With no subcommand, "
-                    "opens the terminal app on the default scenario (handoff).",
+                    "opens the terminal app on the default scenario (handoff); "
+                    "`parsec-tui SCENARIO` opens it on another (a name or a file).",
     )
     parser.add_argument("--version", action="version", version=f"parsec-tui {version()}")
     parser.add_argument("--scenario", default=DEFAULT_SCENARIO,
@@ -65,10 +66,26 @@ def build_parser(load: set[str] | None = None) -> tuple[argparse.ArgumentParser,
     return parser, modules
 
 
+def scenario_as_option(argv: list[str]) -> list[str]:
+    """``parsec-tui bowl_past_sam`` (or ``parsec-tui my_scene.yaml``) opens the TUI on that
+    scenario, as ``--scenario`` does: argparse answered "invalid choice" and listed the
+    subcommands. A word that is neither a subcommand nor a scenario keeps argparse's error."""
+    if not argv or argv[0].startswith("-") or argv[0] in SUBCOMMANDS:
+        return argv
+    from parsec_tui.scenario import resolve_path
+    from parsec_tui.yamlio import FileError
+
+    try:
+        resolve_path(argv[0])
+    except FileError:
+        return argv
+    return ["--scenario", argv[0], *argv[1:]]
+
+
 def main(argv: list[str] | None = None) -> int:
     from parsec_tui import logs
 
-    argv = sys.argv[1:] if argv is None else list(argv)
+    argv = scenario_as_option(sys.argv[1:] if argv is None else list(argv))
     command = next((a for a in argv if a in SUBCOMMANDS), None)
     parser, modules = build_parser(None if command is None and {"-h", "--help"} & set(argv)
                                    else {command} - {None})
