@@ -252,7 +252,8 @@ class PlanGrounding:
         return model.named_quantity(label) if callable(label) else f"the {model.quantity}"
 
     def _measured_words(self, model, worst: float, violated: bool | None) -> str:
-        where = "during the action" if model.segment() != (0.0, 1.0) else "on the failed run"
+        action = getattr(self.problem.domain, "action", None) or "the action"  # "the placing"
+        where = f"during {action}" if model.segment() != (0.0, 1.0) else "on the failed run"
         words = {"max": "reaches", "min": "gets down to"}[model.worst]
         sentence = f"{where.capitalize()}, {self._named(model)} {words} {model.format(worst, beside=model.threshold())}"
         if violated is None:

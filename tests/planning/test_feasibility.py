@@ -447,3 +447,12 @@ def test_a_check_saves_under_the_key_it_read_once(pouring_check, tmp_path, monke
     path = feasibility_cache.save(scenario, table, complete=False, key=key)
     assert path == feasibility_cache.cache_path(scenario, key)
     assert feasibility_cache.load_check(scenario, key)[0] == table
+
+
+def test_a_preview_on_the_action_names_the_scenario_s_action(pouring_check):
+    # "During the action, the horizontal offset ..." (seen at 80x24 on bowl_past_sam, whose
+    # questions say "during the placing"): the preview is read beside those questions
+    scenario, problem, baseline, _ = pouring_check
+    arm = scenario.domain.constraint("above(arm, bowl)")
+    words = grounding_of(problem, baseline).preview(arm)
+    assert words.startswith(f"During {scenario.domain.action}, ") and scenario.domain.action != "the action"
