@@ -469,3 +469,38 @@ async def test_a_step_of_the_scenario_before_that_ends_after_ctrl_o_is_dropped()
         assert s.session is new_session and s.session.scenario.name == "pouring"
         assert s.planner is made["pouring"] and not made["pouring"].closed
         assert s.baseline is not None and s.phase == "explain"
+
+
+async def test_after_a_fix_that_still_fails_enter_alone_hears_the_explanation_again(tmp_path, data_dir):
+    # two faults said in one sentence: the first fix is found, the plan still fails, and the
+    # person had to type the sentence again for the dialogue to go on with the rest of it
+    from pathlib import Path
+
+    from parsec_tui.core.simulated_user import SimulatedUser
+    from parsec_tui.tui.app import ParsecApp
+
+    from .conftest import FIXTURES, asking_or_idle, cached_scorer
+
+    kitchen = Path(__file__).resolve().parents[2] / "scenarios" / "domains" / "kitchen.yaml"
+    text = (FIXTURES / "handoff.yaml").read_text().replace("domain: ../../../scenarios/domains/kitchen.yaml",
+                                                            f"domain: {kitchen}")
+    text = text.replace("example_explanation:", "  - constraint: min_distance(arm, alex, distance)\n"
+                                                "    values: {distance: 30 cm}\nexample_explanation:")
+    path = tmp_path / "two_faults.yaml"
+    path.write_text(text)
+    app = ParsecApp(path, planner_factory=lambda scenario: FakePlanner(scenario), scorer_factory=cached_scorer,
+                    data_dir=data_dir)
+    async with app.run_test(size=SIZE) as pilot:
+        said = "keep the cup upright"
+        await drive(app, pilot, said)
+        s = app.repair
+        assert s.phase == "explain" and len(s.active) == 1, texts(s)  # one fix in force, still failing
+        assert texts(s)[-1].endswith("(Enter alone goes on with what you said before.)")
+        assert s.answer_bar.input.placeholder == "Enter: use what you said"
+        await type_text(app, pilot, "")
+        await settle(app, pilot, until=asking_or_idle)
+        assert texts(s).count(said) == 2 and s.phase == "asking"
+        await answer_as(app, pilot, SimulatedUser(s.scenario.domain, s.scenario.intended))
+        assert s.phase == "done" and {a.key for a in s.active} == {c.key for c in s.scenario.intended}
+        # a new explanation is not offered again once the skill works
+        assert s.answer_bar.input.placeholder != "Enter: use what you said"

@@ -145,6 +145,10 @@ class RepairScreen(Screen[None]):
         self.current: PlanSummary | None = None  # the plan in force
         self.pending: deque[str] = deque()  # sent while the robot worked, used in order
         self.told_failure = False
+        self.said: str | None = None  # the last explanation a dialogue started from
+        # after a fix that still fails: Enter on an empty box hears that explanation again
+        # (two faults said at once: the person should not have to type it twice)
+        self.again: str | None = None
         self._why_back = "explain"  # the phase a "why?" with no question open returns to
         self.replan_when_open = False  # a constraint change came before the session was open
 
@@ -236,6 +240,8 @@ class RepairScreen(Screen[None]):
         phase = self.phase
         if phase == "asking" and self.question is not None:
             prompt = prompt_for(self.question)
+        elif phase == "explain" and self.again:
+            prompt = Prompt(phase, suggested=self.again)
         elif phase in ("explain", "done"):
             prompt = Prompt(phase)
         elif phase == "broken":
@@ -441,8 +447,10 @@ class RepairScreen(Screen[None]):
             self.say("robot", f"{_then(step.message)}Done: the skill works now. {sentence(summary.headline)}")
         else:
             self.plan_pane.set_status("failed", f"still failing: {summary.headline}")
+            self.again = self.said
+            more = " (Enter alone goes on with what you said before.)" if self.again else ""
             self.say("robot", f"{_then(step.message)}It still fails: {sentence(summary.headline, capital=False)} "
-                              "What else went wrong?")
+                              f"What else went wrong?{more}")
         if self.phase in ("planning", "thinking", "explain", "done"):
             self.phase = "done" if self.session is not None and self.session.repaired else "explain"
 
@@ -536,6 +544,7 @@ class RepairScreen(Screen[None]):
             self.say("error", f"I cannot read explanations: {sentence(self.scorer_error, capital=False)}")
             return
         assert session is not None and self.steps is not None
+        self.said, self.again = text, None
         self.phase = "thinking"
         self.tree_pane.tree_view.clear_marks()
 

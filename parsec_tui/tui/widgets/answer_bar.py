@@ -55,7 +55,8 @@ class Prompt:
     mode: str = "busy"  # explain | yes_no | value | choice | busy | done | off
     question: Question | None = None  # the pending question (speech listens for its answers)
     unit: str | None = None  # value questions: the SI unit
-    suggested: str | None = None  # value questions: a value read from the explanation ("30 cm")
+    suggested: str | None = None  # value questions: a value read from the explanation ("30 cm");
+    # explain: the last explanation, heard again on an empty Enter
     options: tuple[str, ...] = ()  # choice questions, numbered from 1
 
 
@@ -138,6 +139,8 @@ class AnswerBar(Vertical):
             box.placeholder = f"Enter or “yes” keeps {prompt.suggested}; or type another value"
         elif mode == "value":
             box.placeholder = VALUE_EXAMPLES.get(prompt.unit or "", PLACEHOLDERS["value"])
+        elif mode == "explain" and prompt.suggested:
+            box.placeholder = "Enter: use what you said"
         else:
             box.placeholder = PLACEHOLDERS.get(mode, "")
         # Focus after the class change has been laid out (a hidden widget cannot take focus).
@@ -226,6 +229,8 @@ class AnswerBar(Vertical):
         text = event.value.strip()
         if not text and self.mode == "value" and self.prompt.suggested:
             text = "yes"  # Enter on an empty box keeps the suggested value, as the placeholder says
+        if not text and self.mode == "explain" and self.prompt.suggested:
+            text = self.prompt.suggested  # the last explanation again, as the placeholder says
         if not text:
             event.input.value = ""  # only spaces: the box shows its hint again
             return
