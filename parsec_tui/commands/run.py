@@ -132,7 +132,13 @@ def run(args: argparse.Namespace) -> int:
         feasibility = script.feasibility  # replay as the session was: with the check (computed if needed) or not
     session = RepairSession(planner, scenario, method=args.method, seed=args.seed, feasibility=feasibility,
                             on_feasibility=lambda: on_event("feasibility", {}))  # the first time: 20-60 s
-    outcome = drive(session, responder, max_iterations=args.max_iterations, on_event=on_event)
+    until = None
+    if isinstance(responder, SimulatedResponder):
+        # the simulated person answers later rounds about what is still missing, as in eval
+        # (satisfied() tells them what is in force), and stops once the skill is repaired
+        def until(session: RepairSession) -> bool:
+            return responder.satisfied(session) or session.repaired
+    outcome = drive(session, responder, max_iterations=args.max_iterations, on_event=on_event, until=until)
     record = outcome.record
     from parsec_tui.core.wordnet_store import take_notices as wordnet_notices
     from parsec_tui.planning.feasibility_cache import take_notices

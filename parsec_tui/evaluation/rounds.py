@@ -222,7 +222,7 @@ def run_trial(scenario, tree, scorer, planner, explanation: str, method: str, *,
         for i, wanted in enumerate(user.intended):
             if not found_after[i] and any(user.fulfils(c, wanted) for c in active):
                 found_after[i] = responder.rounds
-        return not user.still_missing(active)  # the next round's answers are about what is missing
+        return responder.satisfied(session)  # the next round's answers are about what is missing
 
     session = RepairSession(planner.for_session(), scenario, method=method, seed=seed, feasibility=True,
                             live_previews=False, tree=tree, scorer=scorer)

@@ -997,6 +997,14 @@ class SimulatedResponder:
     def explanation(self, iteration: int, last: PlanResult) -> str | None:
         return self.text
 
+    def satisfied(self, session: "RepairSession") -> bool:
+        """The person's reason to stop (``drive``'s ``until``), asked after each round's
+        re-plan: every constraint they want is in force. From then on they answer about what
+        is still missing (``SimulatedUser.still_missing``), what they see still going wrong:
+        without it a second round was answered as if nothing were fixed ("Is it about the
+        robot arm and a distance?" yes, with the arm already kept from Sam)."""
+        return not self.user.still_missing([a.constraint for a in session.active])
+
     def answer(self, question: Question) -> Answer | None:
         return self.user.respond(question)
 

@@ -305,3 +305,22 @@ def test_nothing_planned_is_a_skill_to_repair_a_planning_fault_is_not():
     assert NotPlanned().trajectory is None and not not_planned(NotPlanned())
     assert not_planned(SimpleNamespace(trajectory=None, fault="The planner failed (no solver)."))
     assert not not_planned(SimpleNamespace(trajectory=object(), fault=None))
+
+
+def test_the_simulated_responder_hears_what_is_in_force_in_every_driver():
+    # `run --simulate` drove the same person without telling them what a re-plan fixed: the
+    # second round of a two-fault scenario was answered as if nothing were in force ("Is it
+    # about the robot arm and a distance?" yes, with the arm already kept from Sam)
+    from types import SimpleNamespace
+
+    from parsec_tui.core.domain import ActiveConstraint
+    from parsec_tui.session.repair import SimulatedResponder
+
+    scenario = load_scenario("tea_and_face")
+    upright, face = scenario.intended
+    responder = SimulatedResponder(scenario, "You spilled the tea and got too close to Alex's face.")
+    tree = ParsecTree.build(scenario.domain)
+    assert responder.user.wants(tree.leaf(upright.key))
+    assert not responder.satisfied(SimpleNamespace(active=[ActiveConstraint(upright)]))
+    assert not responder.user.wants(tree.leaf(upright.key)) and responder.user.wants(tree.leaf(face.key))
+    assert responder.satisfied(SimpleNamespace(active=[ActiveConstraint(upright), ActiveConstraint(face)]))
