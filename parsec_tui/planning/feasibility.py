@@ -70,7 +70,44 @@ def candidates(tree, grounding, domain) -> list:
     verdicts = [violation_probability(grounding, domain, c) for c in model.constraints]
     prior = sensible_instance_prior(model, violation_log_likelihood(verdicts))
     order = sorted(range(len(verdicts)), key=lambda j: (-prior[j], j))
-    return [model.constraints[j] for j in order if verdicts[j] is None or verdicts[j] > 0.0]
+    ranked = [model.constraints[j] for j in order if verdicts[j] is None or verdicts[j] > 0.0]
+    return parts_after_wholes(ranked, domain, grounding.problem.world.moves)
+
+
+def parts_after_wholes(ranked: list, domain, moves) -> list:
+    """``ranked`` with each leaf on a part of a still thing right after the same leaf on its
+    whole (min_distance(arm, alex_head) after min_distance(arm, alex)), for a function whose
+    bound on a whole holds for its parts (``whole_bounds_parts``). The dialogue asks about
+    the whole and then its part ("Should the robot arm stay away from Alex?", then about
+    his head), so the part's verdict is wanted next; by the prior alone, which puts a whole
+    before its parts and spreads each kind of fix over its instances, tea_and_face's
+    intended head distance came 79th of 160 (22nd now; no other shipped scenario's intended
+    fix moves by more than 2). A part of a thing the motion ``moves`` (the arm's gripper
+    and elbow) is left where the prior put it: it moves with its whole, and the arm's
+    distance is measured over its gripper too (moving those up as well put soup_low's and
+    under_shelf's fixes 4 and 10 places later)."""
+    from parsec_tui.core.domain import Constraint
+
+    def whole_of(c):
+        if not getattr(c.function, "whole_bounds_parts", False):
+            return None
+        args = tuple(domain.values[a].part_of if a in domain.values and domain.values[a].part_of
+                     and not moves(domain.values[a].part_of) else a for a in c.args)
+        return None if args == c.args else Constraint(c.function, args).key
+
+    keys = {c.key for c in ranked}
+    parts: dict[str, list] = {}
+    for c in ranked:
+        whole = whole_of(c)
+        if whole in keys:
+            parts.setdefault(whole, []).append(c)
+    moved = {c.key for group in parts.values() for c in group}
+    out = []
+    for c in ranked:
+        if c.key not in moved:
+            out.append(c)
+            out.extend(parts.get(c.key, ()))
+    return out
 
 
 def check_one(problem, grounding, domain, c, cancelled=None) -> Verdict | None:

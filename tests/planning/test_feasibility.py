@@ -456,3 +456,22 @@ def test_a_preview_on_the_action_names_the_scenario_s_action(pouring_check):
     arm = scenario.domain.constraint("above(arm, bowl)")
     words = grounding_of(problem, baseline).preview(arm)
     assert words.startswith(f"During {scenario.domain.action}, ") and scenario.domain.action != "the action"
+
+
+def test_a_still_thing_s_part_is_checked_right_after_its_whole():
+    # tea_and_face's intended min_distance(arm, alex_head) was checked 79th of 160: the prior
+    # puts a whole before its parts and every other kind's instances in between, while the
+    # dialogue asks about the head right after Alex
+    from parsec_tui.planning.feasibility import parts_after_wholes
+
+    domain = load_scenario("tea_and_face").domain
+    ranked = [domain.constraint(k) for k in ("min_distance(arm, alex, distance)", "upright(cup, angle)",
+                                             "min_distance(arm, alex_hands, distance)",
+                                             "min_distance(gripper, alex, distance)",
+                                             "min_distance(arm, alex_head, distance)")]
+    moves = {"arm", "gripper", "elbow", "cup"}.__contains__
+    assert [c.key for c in parts_after_wholes(ranked, domain, moves)] == [
+        "min_distance(arm, alex, distance)", "min_distance(arm, alex_hands, distance)",
+        "min_distance(arm, alex_head, distance)", "upright(cup, angle)",
+        "min_distance(gripper, alex, distance)"]  # the arm's own part stays where the prior put it
+    assert parts_after_wholes(ranked[1:], domain, moves) == ranked[1:]  # no whole checked: as ranked
