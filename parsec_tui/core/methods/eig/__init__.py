@@ -80,7 +80,7 @@ import numpy as np
 
 from parsec_tui.core.domain import Constraint, Domain
 from parsec_tui.core.methods.base import QueryMethod, Run
-from parsec_tui.core.methods.eig.evidence import Evidence, clause_spans, evidence_from, explained_by
+from parsec_tui.core.methods.eig.evidence import Evidence, _own_things, clause_spans, evidence_from, explained_by
 from parsec_tui.core.grounding import fix_classes, gives, giving_keys
 from parsec_tui.core.methods.eig.model import LeafModel, grounding_log_likelihood, leaf_log_likelihood, \
     one_fix_prior, sensible_instance_prior, with_fixes
@@ -334,12 +334,16 @@ class _PosteriorMethod(QueryMethod):
         """Is each of the two asked for beside the other, by a further clause than the one
         that best explains the other? ("the trajectory goes over the shelf; keep the cup
         below it": the report asks for nothing beside the request, so "above" and "below"
-        are no two fixes)"""
+        are no two fixes). A clause asks for the other when it names a relation or a quantity
+        (``_names_a_relation``), or every thing the other relates, two or more ("put the bowl
+        on the plate": "on" is no word of above, yet the clause is about the bowl and the
+        plate together; the sentence's pieces say which relation)."""
         def asks(a: int, b: int) -> bool:
-            first = model.constraints[a]
+            first, other = model.constraints[a], model.constraints[b]
             explained = max(range(len(clauses)), key=lambda k: clauses[k][1][a] - clauses[k][1].max())
-            return any(k != explained and _names_a_relation(clause_ev) and
-                       asks_for_more(state.domain, clause_ev, [first], wordnet, model.constraints[b])
+            return any(k != explained
+                       and (_names_a_relation(clause_ev) or _names_its_things(state.domain, clause_ev, other))
+                       and asks_for_more(state.domain, clause_ev, [first], wordnet, other)
                        for k, (clause_ev, _) in enumerate(clauses))
         return asks(i, j) and asks(j, i)
 
@@ -548,6 +552,13 @@ def _names_a_relation(ev: Evidence) -> bool:
     asks for something of the two things; which relation, the questions find."""
     return _names_a_predicate(ev) or bool(ev.placed)
 
+
+
+def _names_its_things(domain, ev: Evidence, constraint: Constraint) -> bool:
+    """Does a further clause name every thing ``constraint`` relates, two or more (a word for
+    each, the thing or a part or whole of it: "put the bowl on the plate")?"""
+    own = _own_things(domain, constraint)
+    return len(own) >= 2 and all(any(ev.values.get(e, 0.0) >= 0.99 for e in names) for names in own)
 
 
 def asks_for_more(domain, ev: Evidence, found: Sequence[Constraint], wordnet=None,
