@@ -107,3 +107,19 @@ def test_a_relation_preposition_with_a_person_ground_names_no_relation_of_object
     assert all(ev.function_scores[i][0] == 0.0 for i in above)
     assert not set(above) & ev.negated
     assert _above(kitchen, "keep the cup over the bowl") == 1.0  # an object's ground still names it
+
+
+# --------------------------------------------------------------------------- a verb before its object
+
+@pytest.mark.parametrize("text", [
+    "Hand the mug to Alex slowly",  # an imperative opens with it
+    "keep it level when you hand it over",  # after its subject
+])
+def test_a_word_said_as_a_verb_names_no_thing(kitchen, text):
+    ev = _evidence(kitchen, text)
+    assert ev.values.get("gripper", 0.0) == 0.0 and ev.values.get("alex_hands", 0.0) == 0.0
+
+
+def test_the_same_word_as_a_noun_still_names_its_thing(kitchen):
+    assert _evidence(kitchen, "keep your hand away from the mug").values["gripper"] == 1.0
+    assert _evidence(kitchen, "you bumped my hand").values["alex_hands"] == 1.0

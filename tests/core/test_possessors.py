@@ -38,8 +38,11 @@ def test_a_possessor_says_whose_part_it_is(kitchen):
 
 
 def test_a_verb_or_its_decides_nothing(kitchen):
-    v = _values(kitchen, "tilt it less as you hand it over")
+    v = _values(kitchen, "keep its hand still")
     assert v["gripper"] == pytest.approx(1.0) and v["alex_hands"] == pytest.approx(1.0)
+    # said as a verb before its object the word names no part at all (evidence.verb_positions)
+    v = _values(kitchen, "tilt it less as you hand it over")
+    assert "gripper" not in v and "alex_hands" not in v
 
 
 def test_a_raised_possessor_says_whose_part_and_the_part_is_meant(kitchen):

@@ -5,6 +5,7 @@ quantities in it."""
 from __future__ import annotations
 
 import re
+from collections import Counter
 from collections.abc import Sequence
 from functools import lru_cache
 from dataclasses import dataclass, replace
@@ -12,13 +13,13 @@ from dataclasses import dataclass, replace
 from parsec_tui.core.domain import Constraint, Domain
 from parsec_tui.core.feedback import ElementScores, FeedbackScorer
 from parsec_tui.core.grounding import FAMILY_BOUND
-from parsec_tui.core.methods.eig.clauses import is_request
+from parsec_tui.core.methods.eig.clauses import MODALS, is_request
 from parsec_tui.core.quantities import Quantity, find_quantities
 from parsec_tui.core.state import DialogueState
 from parsec_tui.core.wordnet_store import is_under
-from parsec_tui.core.text import (CIRCUMSTANCE, CIRCUMSTANCE_END, CLAUSE_WORDS, DETERMINERS, EXPLAINED_CLAUSE_BREAK,
-                                  PERSONAL_PRONOUNS, POSSESSIVES, QUANTITY_CLAUSE_BREAK, STOP_WORDS,
-                                  expand_contractions, words)
+from parsec_tui.core.text import (CIRCUMSTANCE, CIRCUMSTANCE_END, CLAUSE_PUNCTUATION, CLAUSE_WORDS, DETERMINERS,
+                                  EXPLAINED_CLAUSE_BREAK, OBJECT_PRONOUNS, PERSONAL_PRONOUNS, POSSESSIVES,
+                                  QUANTITY_CLAUSE_BREAK, STOP_WORDS, expand_contractions, words)
 
 PRONOUN_WEIGHT, MODIFIER_WEIGHT = 0.8, 0.3  # a pronoun is a weaker mention; "my coffee" a modifier
 
@@ -336,6 +337,43 @@ def locator_positions(tokens: Sequence[str], wordnet=None) -> frozenset[int]:
     return frozenset(out)
 
 
+# Who does what: the subject pronouns a verb follows ("you hand it", "we face it"), and
+# "to" of an infinitive ("to hand it over").
+SUBJECTS = frozenset({"i", "you", "we", "they", "he", "she", "to"})
+
+
+def verb_positions(tokens: Sequence[str], text: str, wordnet=None) -> frozenset[int]:
+    """Token positions of words said as verbs where the word may also name a thing ("Hand
+    the tea over", "while you hand it to me", "face it toward me"): English puts a verb
+    before its object (a determiner or an object pronoun next), opening an imperative
+    clause or after its subject pronoun, "to" or a modal. Read when WordNet has a verb
+    sense of the word; without WordNet nothing is read this way."""
+    if wordnet is None:
+        return frozenset()
+    plain = expand_contractions(text)
+    spans = [m.span() for m in re.finditer(r"[a-z]+", plain)]
+    out = set()
+    for i, token in enumerate(tokens[:-1]):
+        if tokens[i + 1] not in DETERMINERS and tokens[i + 1] not in OBJECT_PRONOUNS:
+            continue
+        opens = i == 0 or tokens[i - 1] in CLAUSE_WORDS or any(
+            c in CLAUSE_PUNCTUATION for c in plain[spans[i - 1][1]:spans[i][0]])
+        if not (opens or tokens[i - 1] in SUBJECTS or tokens[i - 1] in MODALS):
+            continue
+        if _has_verb_sense(wordnet, token):
+            out.add(i)
+    return frozenset(out)
+
+
+@lru_cache(maxsize=4096)
+def _has_verb_sense(wordnet, token: str) -> bool:
+    try:
+        base = wordnet.morphy(token, "v")
+        return base is not None and bool(wordnet.synsets(base, "v"))
+    except Exception:  # noqa: BLE001 - no WordNet answer: not a verb
+        return False
+
+
 @lru_cache(maxsize=4096)
 def _verb_form(wordnet, token: str) -> bool:
     try:
@@ -474,7 +512,12 @@ def evidence_from(state: DialogueState, text: str, scores: ElementScores | None 
     outside = text
     for q in quantities:
         outside = outside[:q.span[0]] + " " * (q.span[1] - q.span[0]) + outside[q.span[1]:]
-    outside_words = set(words(outside))
+    # a word said as a verb ("hand it over", "you hand it to me") names no thing either
+    verbs = verb_positions(tokens, text, state.scorer.wn if state.scorer is not None else None)
+    said_as_verb = Counter(tokens[k] for k in verbs)
+    outside_count = Counter(words(outside))
+    outside_words = set(outside_count)
+    thing_words = {w for w, n in outside_count.items() if n > said_as_verb.get(w, 0)}
     measured_types = {q.lifted_type for q in quantities}
     values: dict[str, float] = {}
     positions: dict[str, int] = {}
@@ -490,7 +533,7 @@ def evidence_from(state: DialogueState, text: str, scores: ElementScores | None 
         span = spans.get(word) if word is not None else None
         index = span[0] if span else (tokens.index(word) if word in tokens else None)
         said = tokens[span[0]:span[1]] if span else [word]
-        if word is not None and not all(w in outside_words for w in said) \
+        if word is not None and not all(w in thing_words for w in said) \
                 and element in state.domain.values \
                 and not state.domain.types[state.domain.values[element].type].lifted:
             v = 0.0
@@ -517,7 +560,7 @@ def evidence_from(state: DialogueState, text: str, scores: ElementScores | None 
             positions[element] = index
     measured_at = frozenset(i for q in quantities
                             for i in range(len(words(text[:q.span[0]])), len(words(text[:q.span[1]]))))
-    _read_possessors(text, tokens, values, positions, state.domain, state.scorer, circumstance, measured_at)
+    _read_possessors(text, tokens, values, positions, state.domain, state.scorer, circumstance, measured_at | verbs)
     _modify_genitives(text, tokens, values, positions, state.domain)
     # Words this user taught in earlier sessions.
     for word in scores.unknown:
@@ -629,7 +672,8 @@ def _read_possessors(text: str, tokens: Sequence[str], values: dict[str, float],
     preposition. Said with a determiner and no possessor ("the arm", "keep the hand away")
     it is the one spoken to's: English names a person's body part with its owner, and the
     robot is the one every request is made to and the doer of every motion, as "you" is
-    ("its arm" and a bare verb, "you hand it to me", decide nothing). The other wholes' parts
+    ("its arm" decides nothing; "you hand it to me" says a verb, which names no part:
+    ``verb_positions``). The other wholes' parts
     lose that word's mention (one word names one thing) unless another word of the sentence
     names them; the possessor's part keeps it even where the sentence's other words took it
     as a tie ("you bumped my arm": "you" is the robot's, the arm Alex's). A raised possessor
