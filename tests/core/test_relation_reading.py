@@ -200,6 +200,9 @@ def test_refusals_heard_leave_nothing_more_as_likely_as_before(kitchen):
     ("20 cm above the table is enough", [False]),
     ("it should have stayed under 15 cm", [False]),
     ("you came too close, farther was what I needed", [False]),  # relative: a change asked for
+    ("the boy is about a metre tall, so hold the mug lower", [True]),  # a size (a measure before an adjective)
+    ("the shelf is only 40 cm high", [True]),
+    ("keep the mug 20 cm high", [False]),  # a request: the limit
 ])
 def test_a_value_that_tells_what_the_failed_run_did_is_not_the_limit(kitchen, text, described):
     from parsec_tui.core.methods.eig.evidence import described_quantities

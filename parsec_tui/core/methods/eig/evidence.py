@@ -821,7 +821,8 @@ PAST_AUXILIARIES = frozenset({"was", "were", "had", "did", "been"})
 def described_quantities(text: str, quantities: Sequence[Quantity], wordnet=None) -> frozenset[int]:
     """The quantities that describe what the failed run did rather than ask for a limit:
     said in a clause that is no request (``clauses.is_request``: no modal, no imperative) and
-    tells of the past ("it was up around half a metre", "you came within 10 cm of me").
+    tells of the past ("it was up around half a metre", "you came within 10 cm of me") or
+    gives a size ("the kid is like a meter tall": ``_gives_a_size``).
     Such a value is what the robot did, not what the person wants: read as the limit it
     would be one the failed run already keeps ("within 50 cm" of a run that reached 45 cm).
     A relative quantity ("half that speed") always asks for a change. Without WordNet
@@ -835,9 +836,26 @@ def described_quantities(text: str, quantities: Sequence[Quantity], wordnet=None
         start = max((m.end() for m in QUANTITY_CLAUSE_BREAK.finditer(text, 0, q.span[0])), default=0)
         after = QUANTITY_CLAUSE_BREAK.search(text, q.span[1])
         clause = text[start:after.start() if after else len(text)]
-        if not is_request(clause, wordnet) and any(_past_form(wordnet, t) for t in words(clause)):
+        if not is_request(clause, wordnet) and (any(_past_form(wordnet, t) for t in words(clause))
+                                                or _gives_a_size(wordnet, text, q)):
             out.add(i)
     return frozenset(out)
+
+
+def _gives_a_size(wordnet, text: str, q: Quantity) -> bool:
+    """Is the quantity the degree of an adjective right after it ("a meter tall", "two feet
+    long", "40 cm high"): a measure phrase before a gradable adjective (one WordNet links to
+    the attribute it values: tall -> stature, wide -> width) says how big something is."""
+    after = words(text[q.span[1]:])
+    return bool(after) and _attribute_adjective(wordnet, after[0])
+
+
+@lru_cache(maxsize=4096)
+def _attribute_adjective(wordnet, token: str) -> bool:
+    try:
+        return any(s.attributes() for s in wordnet.synsets(token, "a"))
+    except Exception:  # noqa: BLE001 - no WordNet answer: no adjective
+        return False
 
 
 @lru_cache(maxsize=4096)
