@@ -7,7 +7,7 @@ Sentences here are written for the tests, not taken from any corpus."""
 import pytest
 
 from parsec_tui.core.quantities import find_quantities
-from parsec_tui.core.methods.eig.evidence import evidence_from
+from parsec_tui.core.methods.eig.evidence import evidence_from, goal_form
 from parsec_tui.core.state import DialogueState
 
 from tests.core.test_bayesian_questioner import kitchen, run  # noqa: F401 - the fixture and the driver
@@ -88,12 +88,33 @@ def test_a_word_that_is_no_food_or_liquid_names_no_container(kitchen):
     assert ev.values.get("bowl", 0.0) < 1.0  # air is a gas
 
 
-# --------------------------------------------------------------------------- a relation's ground
+# --------------------------------------------------------------------------- goal forms
+
+def test_goal_forms_come_from_the_closed_class():
+    assert goal_form("on") == "onto" and goal_form("in") == "into"
+    assert goal_form("over") is None and goal_form("plate") is None
+
 
 def _above(kitchen, text):
     domain = kitchen[0]
     ev = _evidence(kitchen, text)
     return max(ev.function_scores[i][0] for i, fn in enumerate(domain.functions) if fn.name == "above")
+
+
+def test_on_a_thing_names_the_relation_onto_names(kitchen):
+    assert _above(kitchen, "set the mug down on the plate this time") == 1.0
+    outcome = run(kitchen, "set the mug down on the plate this time", ["above(cup, plate)"], method="eig-multi")
+    assert outcome.constraint.key == "above(cup, plate)" and outcome.yes_no_questions <= 2
+
+
+@pytest.mark.parametrize("text", [
+    "keep the mug in front of the plate",  # a complex preposition of its own
+    "you bumped Alex on the hand",  # the ground is a person's part, not an object
+    "put it down on the way",  # no thing after it
+    "the mug was dripping on the plate",  # a report: where it happened, no goal asked for
+])
+def test_on_and_in_name_no_relation_without_an_object_ground(kitchen, text):
+    assert _above(kitchen, text) == 0.0
 
 
 @pytest.mark.parametrize("text", [

@@ -198,7 +198,7 @@ def _explains(domain, constraint: Constraint, ev: Evidence) -> bool:
 def _function_scores(state: DialogueState, tokens: Sequence[str], things_at: frozenset[int] = frozenset(),
                      measures_end: frozenset[int] = frozenset(), complaint: frozenset[int] = frozenset(),
                      circumstance: frozenset[int] = frozenset(), kinds_at: dict[int, frozenset[str]] | None = None,
-                     bounds_at: dict[int, str] | None = None
+                     bounds_at: dict[int, str] | None = None, asking: frozenset[int] | None = None
                      ) -> tuple[list[tuple[float, int | None]], frozenset[int], frozenset[int]]:
     """v for each function variant from its own exact/similar words (the domain's
     ``functions[].exact/similar``, meant for methods beyond the paper), and the variants
@@ -227,6 +227,15 @@ def _function_scores(state: DialogueState, tokens: Sequence[str], things_at: fro
     A word said in a clause that tells when ("when someone is that close to you",
     ``circumstance``) is the situation, not the change asked for: at most a neutral mention.
 
+    A place preposition names the relation its goal form names (``goal_form``: "on" is
+    "onto"'s, "in" is "into"'s: "put the bowl on the plate" asks for where "set it onto the
+    plate" does) when the ground right after it is a thing of a kind the relation relates
+    (``kinds_at``: the types named at each position); "in front of", "on top of" are
+    prepositions of their own (``_complex_preposition``); and only in a clause that asks for
+    something (``asking``: the token positions of clauses ``clauses.is_request`` reads as
+    requests): a report's "on" says where it happened ("the sponge was dripping on the
+    phone"), the goal of no placement.
+
     A relation's preposition names it only with a ground of a kind it relates (``kinds_at``:
     the types named at each position; a person's pronoun is a person): "you almost knocked
     into him", "swung the arm right into Sam" say where the arm went, a person, and name no
@@ -247,6 +256,10 @@ def _function_scores(state: DialogueState, tokens: Sequence[str], things_at: fro
         relation = not any(domain.types[t].lifted for t in fn.params)
         for i, word in enumerate(tokens):
             v = _function_word_score(scorer, fn, word)
+            if v == 0.0 and relation and kinds_at and (goal := goal_form(word)) is not None \
+                    and (asking is None or i in asking) and not _complex_preposition(tokens, i) \
+                    and _ground_kinds(tokens, i, kinds_at, persons) & set(fn.params):
+                v = _function_word_score(scorer, fn, goal)
             if v > 0.0 and relation and word in PREPOSITIONS and (
                     i in measures_end or (word not in LOCATIVE and not _ground_follows(tokens, i, things_at))):
                 v = 0.0
@@ -432,6 +445,32 @@ PREPOSITIONS = frozenset({"above", "over", "under", "below", "beneath", "underne
                           "between", "behind", "in", "upon", "within", "next"})
 
 
+def _request_positions(text: str, wordnet=None) -> frozenset[int]:
+    """Token positions of the clauses (``clause_spans``) that ask for something
+    (``clauses.is_request``: an imperative, a prohibition, a modal)."""
+    out: set[int] = set()
+    for a, b in clause_spans(text):
+        if is_request(text[a:b], wordnet):
+            start = len(words(text[:a]))
+            out.update(range(start, start + len(words(text[a:b]))))
+    return frozenset(out)
+
+
+def goal_form(word: str) -> str | None:
+    """The goal form of a place preposition: the compound of it and "to" when English has
+    one ("on" -> "onto", "in" -> "into"; Merriam-Webster's "onto": "to a position on"), read
+    from ``PREPOSITIONS`` (a closed class), not listed per word."""
+    goal = word + "to"
+    return goal if word in PREPOSITIONS and goal in PREPOSITIONS else None
+
+
+def _complex_preposition(tokens: Sequence[str], i: int) -> bool:
+    """Is ``tokens[i]`` the first word of a preposition, a bare noun and "of" ("in front
+    of", "on top of", "in place of"): a complex preposition with a meaning of its own?"""
+    return i + 2 < len(tokens) and tokens[i + 2] == "of" and tokens[i + 1] not in DETERMINERS \
+        and tokens[i + 1] not in POSSESSIVES
+
+
 # Pronouns that refer to a person (English's personal pronouns of the first person and the
 # gendered third: "him", "her"; "it", "them" may be things)
 PERSON_PRONOUNS = frozenset({"me", "him", "her", "us", "myself", "himself", "herself"})
@@ -585,7 +624,7 @@ def evidence_from(state: DialogueState, text: str, scores: ElementScores | None 
             bounds_at[at] = q.bound  # "within a foot", "under 20 degrees"
     function_scores, negated, placed = _function_scores(
         state, tokens, things_at, _after_measures(state, text, tokens, quantities), complaint_positions(text),
-        circumstance, kinds_at, bounds_at)
+        circumstance, kinds_at, bounds_at, _request_positions(text, state.scorer.wn if state.scorer is not None else None))
     wordnet = state.scorer.wn if state.scorer is not None else None
     return Evidence(text, values, positions, function_scores, quantities, tuple(scores.unknown), negated,
                     described_quantities(text, quantities, wordnet), placed)
