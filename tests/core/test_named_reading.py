@@ -144,3 +144,23 @@ def test_a_word_said_as_a_verb_names_no_thing(kitchen, text):
 def test_the_same_word_as_a_noun_still_names_its_thing(kitchen):
     assert _evidence(kitchen, "keep your hand away from the mug").values["gripper"] == 1.0
     assert _evidence(kitchen, "you bumped my hand").values["alex_hands"] == 1.0
+
+
+# --------------------------------------------------------------------------- a height's ground
+
+def test_a_height_with_no_ground_is_a_distance_from_the_surface_under_it(kitchen):
+    ev = _evidence(kitchen, "don't lift the mug up so high")
+    assert ev.values["distance"] == 1.0 and ev.values["table"] == pytest.approx(0.8)
+    ev = _evidence(kitchen, "Lower! you carried it up by your shoulder")  # its clause ends at the "!"
+    assert ev.values["table"] == pytest.approx(0.8)
+    ev = _evidence(kitchen, "the mug was far too high for her")  # "for her" is no ground of a height
+    assert ev.values["table"] == pytest.approx(0.8)
+
+
+@pytest.mark.parametrize("text", [
+    "keep the mug lower than the laptop",  # the comparison's own ground
+    "hold the mug low over the bowl",  # a ground after it
+    "the mug should stay far from the laptop",  # no height
+])
+def test_a_height_with_its_own_ground_names_no_surface(kitchen, text):
+    assert _evidence(kitchen, text).values.get("table", 0.0) == 0.0

@@ -16,6 +16,7 @@ from parsec_tui.core.grounding import FAMILY_BOUND
 from parsec_tui.core.methods.eig.clauses import MODALS, is_request
 from parsec_tui.core.quantities import Quantity, find_quantities
 from parsec_tui.core.state import DialogueState
+from parsec_tui.core.units import lifted_type_of
 from parsec_tui.core.wordnet_store import is_under
 from parsec_tui.core.text import (CIRCUMSTANCE, CIRCUMSTANCE_END, CLAUSE_PUNCTUATION, CLAUSE_WORDS, DETERMINERS,
                                   EXPLAINED_CLAUSE_BREAK, OBJECT_PRONOUNS, PERSONAL_PRONOUNS, POSSESSIVES,
@@ -609,6 +610,7 @@ def evidence_from(state: DialogueState, text: str, scores: ElementScores | None 
                 if word in tokens:
                     positions[element] = tokens.index(word)
     _read_contents(state, scores.unknown, tokens, values, positions)
+    _read_heights(state, text, tokens, values, positions)
     domain = state.domain
     things_at = frozenset(positions[e] for e, v in values.items() if v > 0 and e in positions and (
         (e in domain.values and not domain.types[domain.values[e].type].lifted)
@@ -628,6 +630,62 @@ def evidence_from(state: DialogueState, text: str, scores: ElementScores | None 
     wordnet = state.scorer.wn if state.scorer is not None else None
     return Evidence(text, values, positions, function_scores, quantities, tuple(scores.unknown), negated,
                     described_quantities(text, quantities, wordnet), placed)
+
+
+# What introduces a height's own ground right after it: a spatial preposition ("low over the bowl"),
+# a comparison ("lower than the shelf"), a source ("high off the table"); "too high for her" has none.
+HEIGHT_GROUND = PREPOSITIONS | {"than", "from", "off"}
+HEIGHT = "height.n.01"  # the attribute high.a.02 and low.a.02 value: "distance from the base of something to the top"
+SURFACE = "surface"  # what a height at a table is measured from (the domain's word for the thing)
+
+
+def _read_heights(state: DialogueState, text: str, tokens: Sequence[str], values: dict[str, float],
+                  positions: dict[str, int]) -> None:
+    """A height said with no ground ("don't lift it so high", "hold it lower"): an adjective
+    WordNet links to the attribute height (high, low, and their comparatives by morphy) is a
+    distance (the vertical one) from what the thing stands over, the surface under it: the
+    domain's value named "surface" (the table). The distance is named by it as a measure's
+    unit would be (the lifted type whose unit is a length), the surface as an understood
+    ground, no stronger than a pronoun. A ground said right after it in its clause by a
+    preposition or "than" ("lower than the shelf", "low over the bowl") is the height's own; without WordNet nothing is read this way."""
+    wordnet = state.scorer.wn if state.scorer is not None else None
+    if wordnet is None:
+        return
+    said = [i for i, t in enumerate(tokens) if t not in STOP_WORDS and _height_word(wordnet, t)]
+    if not said:
+        return
+    domain = state.domain
+    things = frozenset(positions[e] for e, v in values.items() if v > 0 and e in positions and (
+        (e in domain.values and not domain.types[domain.values[e].type].lifted)
+        or (e in domain.types and not domain.types[e].lifted)))
+    ends = sorted(len(words(text[:b])) for a, b in clause_spans(text))
+
+    def grounded(i: int) -> bool:  # its own ground in its clause ("low over the bowl", "lower than the shelf")
+        end = next((e for e in ends if e > i), len(tokens))
+        clause = tokens[:end]
+        return i + 1 < len(clause) and clause[i + 1] in HEIGHT_GROUND and _ground_follows(clause, i + 1, things)
+
+    said = [i for i in said if not grounded(i)]
+    if not said:
+        return
+    surface = [e for e, v in state.scorer.score(SURFACE).values.items()
+               if v >= 1.0 and e in domain.values and not domain.types[domain.values[e].type].lifted]
+    lengths = [name for name, t in domain.types.items() if t.lifted and lifted_type_of(t.unit) == "distance"]
+    if len(surface) != 1 or len(lengths) != 1:
+        return
+    for element, v in ((lengths[0], 1.0), (surface[0], PRONOUN_WEIGHT)):
+        if values.get(element, 0.0) < v:
+            values[element] = v
+            positions.setdefault(element, said[0])
+
+
+@lru_cache(maxsize=4096)
+def _height_word(wordnet, token: str) -> bool:
+    try:
+        base = wordnet.morphy(token, "a") or token
+        return any(a.name() == HEIGHT for s in wordnet.synsets(base, "a") for a in s.attributes())
+    except Exception:  # noqa: BLE001 - no WordNet answer: no height
+        return False
 
 
 # What a vessel holds: WordNet's bowl.n.01 is "used chiefly for holding food or liquids",
