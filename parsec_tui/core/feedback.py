@@ -26,6 +26,7 @@ from functools import lru_cache
 
 from parsec_tui.core.domain import ConstraintFunction, Domain, ParamType, ParamValue
 from parsec_tui.core import text
+from parsec_tui.core.pronunciations import every_pronunciation
 from parsec_tui.core.text import STOP_WORDS
 
 # Determiners a phrase match may step over, in the explanation or in the phrase: "held at
@@ -103,6 +104,7 @@ class FeedbackScorer:
         self._function_cache: dict[tuple[str, str], float] = {}
         self._forms_cache: dict[str, frozenset[str]] = {}
         self._top_cache: dict[str, tuple] = {}
+        self._spelling_cache: dict[str, str | None] = {}
 
     # ------------------------------------------------------------ WordNet plumbing
     @property
@@ -382,12 +384,54 @@ class FeedbackScorer:
                 out.update({e: v for e, v in pool.items() if v >= top - _TIE})
         return out
 
+    # ------------------------------------------------------------ spelling
+    def respell(self, explanation: str) -> str:
+        """``explanation`` with each misspelt domain word in the domain's spelling
+        (``respelt``): "keep it away from my fone" -> "... my phone". Word for word, so
+        token positions stay as they were."""
+        return re.sub(r"[A-Za-z]+", lambda m: self.respelt(m.group(0).lower()) or m.group(0), explanation)
+
+    def respelt(self, word: str) -> str | None:
+        """The domain word ``word`` misspells, or None. A misspelling is no word WordNet
+        knows, and no stop word, that is near one domain element's words only: spelt by its
+        sound (the CMU pronouncing dictionary says it as a domain word: "fone" as "phone",
+        "kidd" as "kid"), or, when the CMU dictionary does not know it either,
+        typed (the same first letter and one edit away, two from 9 letters, as a unit's
+        typo in ``quantities``: "sponeg", "laptp"); a name and an "s" is its genitive
+        ("Alexs laptop" -> "alex's laptop": plurals are WordNet's). A stop word the domain does not list that
+        is as near ("teh": "the", not "tea"), or words of two elements, leave it as it is."""
+        cached = self._spelling_cache.get(word)
+        if cached is not None or word in self._spelling_cache:
+            return cached
+        fixed = None
+        if word not in STOP_WORDS and word not in self._keep and len(word) > 1 and not self._english(word):
+            targets = self._keep | STOP_WORDS
+            said = every_pronunciation().get(word)
+            if said is not None:
+                near = [w for w in targets if said & every_pronunciation().get(w, frozenset())]
+            else:
+                near = [w for w in targets if _typo_of(word, w)]
+            named = {frozenset(e for e, words in self._exact.items() if w in words) for w in near}
+            if near and not set(near) & (STOP_WORDS - self._keep) and len(named) == 1:
+                fixed = min(near)
+                if word == fixed + "s":  # a genitive with no apostrophe ("Alexs laptop") is said as one
+                    fixed += "'s"
+        self._spelling_cache[word] = fixed
+        return fixed
+
+    def _english(self, word: str) -> bool:
+        try:
+            return bool(self.wn.synsets(word)) or any(self.wn._morphy(word, p) for p in "nvar")
+        except Exception:  # noqa: BLE001 - no WordNet: every word counts as English (no respelling)
+            return True
+
     def score(self, explanation: str) -> ElementScores:
-        """v for every element of D (cached per explanation)."""
+        """v for every element of D (cached per explanation); misspelt domain words are read
+        in their spelling (``respell``)."""
         cached = self._cache.get(explanation)
         if cached is not None:
             return cached
-        tokens = text.words(explanation)
+        tokens = text.words(self.respell(explanation))
         units: list[tuple[str, dict[str, float]]] = []  # (word or phrase, element -> v)
         covered: set[int] = set()
         phrases = self.find_phrases(tokens) if self.use_phrases and self._phrases else []
@@ -413,3 +457,10 @@ class FeedbackScorer:
                                tuple(" ".join(p) for _, _, p in phrases))
         self._cache[explanation] = result
         return result
+
+
+@lru_cache(maxsize=65536)
+def _typo_of(word: str, target: str) -> bool:
+    """Is ``word`` a typo of ``target``: the same first letter, one edit away (two from 9 letters)?"""
+    limit = 2 if len(word) >= 9 else 1
+    return word != target and word[0] == target[0] and text.edit_distance(word, target, limit) <= limit

@@ -29,7 +29,7 @@ import warnings
 from dataclasses import dataclass, field, replace
 from functools import lru_cache
 
-from parsec_tui.core.text import DETERMINERS, NEGATORS, OBJECT_PRONOUNS, PHRASE_BREAK
+from parsec_tui.core.text import DETERMINERS, NEGATORS, OBJECT_PRONOUNS, PHRASE_BREAK, edit_distance
 from parsec_tui.core.units import LIFTED_TYPES, SI_UNITS, pint_registry
 from parsec_tui.logs import record
 
@@ -352,21 +352,6 @@ def _spelling_targets(units) -> dict[str, str]:
     return words
 
 
-def _edit_distance(a: str, b: str, limit: int) -> int:
-    """Optimal-string-alignment distance (a transposition counts one), capped at limit+1."""
-    if abs(len(a) - len(b)) > limit:
-        return limit + 1
-    previous2, previous = None, list(range(len(b) + 1))
-    for i, ca in enumerate(a, 1):
-        current = [i] + [0] * len(b)
-        for j, cb in enumerate(b, 1):
-            current[j] = min(previous[j] + 1, current[j - 1] + 1, previous[j - 1] + (ca != cb))
-            if previous2 is not None and i > 1 and j > 1 and ca == b[j - 2] and a[i - 2] == cb:
-                current[j] = min(current[j], previous2[j - 2] + 1)
-        previous2, previous = previous, current
-    return min(previous[-1], limit + 1)
-
-
 def _english_base(word: str) -> str | None:
     """The WordNet base form of ``word`` ("tiles" -> "tile", "inchs" -> "inch"), or None
     when it is no English word or WordNet is unavailable."""
@@ -391,7 +376,7 @@ def _closest_unit_word(word: str) -> str | None:
     for candidate in vocabulary:
         if candidate[0] != word[0]:
             continue
-        d = _edit_distance(word, candidate, limit)
+        d = edit_distance(word, candidate, limit)
         if d < best_distance:
             best, best_distance = [candidate], d
         elif d == best_distance:

@@ -17,6 +17,7 @@ import tempfile
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
+from parsec_tui.core.pronunciations import cmudict_path, read_pronunciations
 from parsec_tui.logs import record
 
 from .corpus import answer_sentences, generate_sentences, shipped_sentences
@@ -37,25 +38,6 @@ SPELLING = {
 def normalise(text: str) -> str:
     """Lower-case words, one spelling each (the form the LM and the metrics use)."""
     return " ".join(SPELLING.get(w, w) for w in words_of(text))
-
-
-def cmudict_path() -> Path:
-    import pocketsphinx
-
-    return Path(pocketsphinx.get_model_path()) / "en-us" / "cmudict-en-us.dict"
-
-
-def read_pronunciations(words: set[str], path: Path | None = None) -> dict[str, list[str]]:
-    """Pronunciations (all variants) of ``words`` from the CMU dictionary: one pass, ~50 ms."""
-    path = path or cmudict_path()
-    out: dict[str, list[str]] = {}
-    with open(path, encoding="utf-8") as fh:
-        for line in fh:
-            head, _, phones = line.partition(" ")
-            word = head.split("(", 1)[0]
-            if word in words:
-                out.setdefault(word, []).append(phones.strip())
-    return out
 
 
 @dataclass

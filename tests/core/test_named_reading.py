@@ -164,3 +164,21 @@ def test_a_height_with_no_ground_is_a_distance_from_the_surface_under_it(kitchen
 ])
 def test_a_height_with_its_own_ground_names_no_surface(kitchen, text):
     assert _evidence(kitchen, text).values.get("table", 0.0) == 0.0
+
+
+# --------------------------------------------------------------------------- misspelt domain words
+
+@pytest.mark.parametrize("text, read", [
+    ("keep the sponge away from my fone", "keep the sponge away from my phone"),  # spelt by its sound (CMU)
+    ("the sponeg hit the laptp", "the sponge hit the laptop"),  # typed: no dictionary knows it
+    ("stay clear of Alexs laptop", "stay clear of alex's laptop"),  # a genitive with no apostrophe
+    ("nope, try again", "nope, try again"),  # a word the pronouncing dictionary knows, said as no domain word
+    ("keep teh cup lower", "keep teh cup lower"),  # as near a stop word ("the") as a domain word ("tea")
+])
+def test_a_misspelt_domain_word_is_read_in_its_spelling(kitchen, text, read):
+    assert kitchen[2].respell(text) == read
+
+
+def test_a_misspelt_thing_is_the_thing_meant(kitchen):
+    ev = _evidence(kitchen, "keep that rag away from my fone")
+    assert ev.values["phone"] == 1.0 and ev.values.get("alex", 0.0) < 0.5  # "my" says whose

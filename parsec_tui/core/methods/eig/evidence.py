@@ -538,7 +538,10 @@ def _function_word_score(scorer: FeedbackScorer | None, fn, word: str) -> float:
 
 def evidence_from(state: DialogueState, text: str, scores: ElementScores | None = None,
                   learned: dict[str, dict[str, float]] | None = None) -> Evidence:
-    """The evidence in ``text``; ``learned``: words the person taught (word -> element weights)."""
+    """The evidence in ``text``; ``learned``: words the person taught (word -> element weights).
+    A misspelt domain word is read in its spelling, as the scorer reads it (``FeedbackScorer.respell``)."""
+    if state.scorer is not None:
+        text = state.scorer.respell(text)
     if scores is None:
         if state.scorer is None:
             scores = ElementScores(text, {})
