@@ -26,7 +26,7 @@ from functools import lru_cache
 
 from parsec_tui.core.domain import ConstraintFunction, Domain, ParamType, ParamValue
 from parsec_tui.core import text
-from parsec_tui.core.pronunciations import every_pronunciation
+from parsec_tui.core.pronunciations import pronounced
 from parsec_tui.core.text import STOP_WORDS
 
 # Determiners a phrase match may step over, in the explanation or in the phrase: "held at
@@ -406,9 +406,9 @@ class FeedbackScorer:
         fixed = None
         if word not in STOP_WORDS and word not in self._keep and len(word) > 1 and not self._english(word):
             targets = self._keep | STOP_WORDS
-            said = every_pronunciation().get(word)
+            said = pronounced(word)
             if said is not None:
-                near = [w for w in targets if said & every_pronunciation().get(w, frozenset())]
+                near = [w for w in targets if said & (pronounced(w) or frozenset())]
             else:
                 near = [w for w in targets if _typo_of(word, w)]
             named = {frozenset(e for e, words in self._exact.items() if w in words) for w in near}

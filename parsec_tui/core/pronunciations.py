@@ -28,11 +28,22 @@ def read_pronunciations(words, path: Path | None = None) -> dict[str, list[str]]
 
 
 @lru_cache(maxsize=1)
-def every_pronunciation() -> dict[str, frozenset[tuple[str, ...]]]:
-    """Every word of the dictionary -> its pronunciations as phonemes, stress marks dropped
-    ("phone" and "fone": F OW N); empty when it cannot be read (no pocketsphinx)."""
+def _dictionary() -> dict[str, list[str]]:
+    """Every word of the dictionary -> its pronunciations as read (~0.3 s, ~35 MB, once);
+    empty when it cannot be read (no pocketsphinx)."""
     try:
-        return {w: frozenset(tuple(p.rstrip("012") for p in phones.split()) for phones in variants)
-                for w, variants in read_pronunciations(None).items()}
+        return read_pronunciations(None)
     except Exception:  # noqa: BLE001 - no dictionary: no word is known by its sound
         return {}
+
+
+@lru_cache(maxsize=None)
+def pronounced(word: str) -> frozenset[tuple[str, ...]] | None:
+    """``word``'s pronunciations as phonemes, stress marks dropped ("phone" and "fone": F OW
+    N); None when the dictionary does not know it. Each word is converted when first asked:
+    converting all 126,000 at once cost ~1.2 s and ~100 MB the first time a person typed a
+    word WordNet does not know."""
+    variants = _dictionary().get(word)
+    if variants is None:
+        return None
+    return frozenset(tuple(p.rstrip("012") for p in phones.split()) for phones in variants)
