@@ -686,9 +686,9 @@ def _read_heights(state: DialogueState, text: str, tokens: Sequence[str], values
 def _height_word(wordnet, token: str) -> bool:
     try:
         base = wordnet.morphy(token, "a") or token
-        return any(a.name() == HEIGHT for s in wordnet.synsets(base, "a") for a in s.attributes())
     except Exception:  # noqa: BLE001 - no WordNet answer: no height
         return False
+    return HEIGHT in _adjective_attributes(wordnet, base)
 
 
 # What a vessel holds: WordNet's bowl.n.01 is "used chiefly for holding food or liquids",
@@ -950,12 +950,18 @@ def _gives_a_size(wordnet, text: str, q: Quantity) -> bool:
     return bool(after) and _attribute_adjective(wordnet, after[0])
 
 
-@lru_cache(maxsize=4096)
 def _attribute_adjective(wordnet, token: str) -> bool:
+    return bool(_adjective_attributes(wordnet, token))
+
+
+@lru_cache(maxsize=4096)
+def _adjective_attributes(wordnet, word: str) -> frozenset[str]:
+    """The attributes WordNet says ``word``'s adjective senses value ("tall": stature.n.02,
+    "low": height.n.01): what a size (``_gives_a_size``) and a height (``_height_word``) read."""
     try:
-        return any(s.attributes() for s in wordnet.synsets(token, "a"))
-    except Exception:  # noqa: BLE001 - no WordNet answer: no adjective
-        return False
+        return frozenset(a.name() for s in wordnet.synsets(word, "a") for a in s.attributes())
+    except Exception:  # noqa: BLE001 - no WordNet answer: no attribute
+        return frozenset()
 
 
 @lru_cache(maxsize=4096)
