@@ -372,6 +372,11 @@ def save_table(folder: str, name: str) -> None:
     shutil.copy(feasibility_cache.cache_path(load_scenario(name)), os.path.join(folder, f"{name}.json"))
 
 
+def _present(rows: list, key: str) -> list:
+    """``key``'s values over ``rows``, those measured (a run that did not get there has None)."""
+    return [r[key] for r in rows if r.get(key) is not None]
+
+
 def main(argv=None) -> int:
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     p.add_argument("scenarios", nargs="*", default=list(SCENARIOS))
@@ -428,9 +433,8 @@ def main(argv=None) -> int:
                   f"{row['load_before']:.1f}->{row['load_after']:.1f}", flush=True)
     for way in ways:
         mine = [r for r in rows if r["way"] == way]
-        useful = [r["first_useful_s"] for r in mine if r["first_useful_s"] is not None]
-        wholes = [r["whole_s"] for r in mine if r["whole_s"] is not None]
-        useful_idle = [r["useful_idle_estimate_s"] for r in mine if r.get("useful_idle_estimate_s") is not None]
+        useful, useful_idle = _present(mine, "first_useful_s"), _present(mine, "useful_idle_estimate_s")
+        wholes = _present(mine, "whole_s")
         wholes_idle = [r["whole_idle_estimate_s"] for r in mine if r["whole_s"] is not None]
         if useful:
             print(f"{way}: first useful median {statistics.median(useful):.1f} s, worst {max(useful):.1f} s "
@@ -439,9 +443,8 @@ def main(argv=None) -> int:
         if way in ("typed0", "typed"):
             for name in args.scenarios:
                 per = [r for r in mine if r["scenario"] == name]
-                got = [r["first_useful_s"] for r in per if r["first_useful_s"] is not None]
-                idle = [r["useful_idle_estimate_s"] for r in per if r.get("useful_idle_estimate_s") is not None]
-                waited = [r["waited_s"] for r in per if r["waited_s"] is not None]
+                got, idle = _present(per, "first_useful_s"), _present(per, "useful_idle_estimate_s")
+                waited = _present(per, "waited_s")
                 if got:
                     print(f"  {name:14} first useful median {statistics.median(got):.1f} s, worst {max(got):.1f} s "
                           f"(idle median {statistics.median(idle or [float('nan')]):.1f}, worst "
