@@ -49,6 +49,15 @@ class Scenario:
     failure_summary: str = ""
 
 
+def _held(data: dict) -> str | None:
+    """The scene's held thing (``scene.held.object``) when the file names one: its words come
+    first in a symmetric predicate's (Domain.figure). The scene's own checks say what is wrong."""
+    scene = data.get("scene")
+    held = scene.get("held") if isinstance(scene, dict) else None
+    name = held.get("object") if isinstance(held, dict) else None
+    return name if isinstance(name, str) else None
+
+
 def _action_name(doc: Doc, skill, default: str) -> str:
     """``{action}`` in the domain's texts: skill.action_name, else a name for skill.kind."""
     if not isinstance(skill, dict):
@@ -158,7 +167,7 @@ def load_scenario(path: str | Path) -> Scenario:
             raise doc.error(key, "expected text")
         return value.strip()
 
-    domain = replace(domain, action=_action_name(doc, data.get("skill"), domain.action))
+    domain = replace(domain, action=_action_name(doc, data.get("skill"), domain.action), figure=_held(data))
     return Scenario(
         name=text("name"), title=text("title"), description=text("description"), domain=domain,
         intended=intended, example_explanation=text("example_explanation"), path=path, doc=doc,

@@ -145,7 +145,21 @@ class Constraint:
                 labels.append(format_quantity(t.unit or "", v) if v is not None else (t.phrase or t.noun))
             else:
                 labels.append(domain.values[arg].label)
+        things = [i for i, p in enumerate(self.function.params) if not domain.types[p].lifted]
+        for i, label in zip(things, self.in_words_order(domain, [labels[i] for i in things])):
+            labels[i] = label
         return labels
+
+    def in_words_order(self, domain: "Domain", things: list) -> list:
+        """``things`` (one per non-lifted argument, in argument order) in the order words name
+        them: a symmetric predicate names the scenario's held thing first (``Domain.figure``),
+        the thing that moves, wherever the domain's value order put it. Words only: the key and
+        the argument order stay the domain's."""
+        if (self.function.symmetric and domain.figure is not None and len(things) == 2
+                and [a for a, p in zip(self.args, self.function.params)
+                     if not domain.types[p].lifted][1:] == [domain.figure]):
+            return [things[1], things[0]]
+        return list(things)
 
     def question(self, domain: "Domain") -> str:
         return _capitalise(self.function.question.format(*self._labels(domain), action=domain.action))
@@ -202,6 +216,10 @@ class Domain:
     # What ``{action}`` says in a template: the scenario's name for its skill's main motion
     # ("the pour", "the carry"), so one domain serves pouring and carrying scenarios alike.
     action: str = DEFAULT_ACTION
+    # The scenario's held thing: a symmetric predicate's words name it first, as the thing that
+    # moves ("keep the sponge within 10 cm of the table", not "keep the table within 10 cm of
+    # the sponge"); the constraint, its key and its argument order stay the domain's.
+    figure: str | None = None
 
     def similar_error(self, element: str, message: str) -> FileError:
         """A FileError at the ``similar`` list of ``element`` (file, line, field when known)."""

@@ -63,6 +63,7 @@ class ConstraintModel:
     named = "the {q} of {0}"
     label = ""  # the plan table's label of an intent's metric ("closest {0} comes to {1}")
     measured = ""  # a bounded intent's measure as a sentence ("{0} comes within {v} of {1}")
+    overlap = ""  # the same for a negative distance, the depth the shapes overlap ("{0} goes {v} into {1}")
 
     def __init__(self, world: PlanningWorld, skill, constraint):
         self.world = world
@@ -234,6 +235,7 @@ class MinDistance(ConstraintModel):
     family, unit, worst, quantity = "min_distance", "m", "min", "closest distance"
     named = "the closest distance between {0} and {1}"
     label, measured = "closest {0} comes to {1}", "{0} comes within {v} of {1}"
+    overlap = "{0} goes {v} into {1}"
 
     def measure(self, q, v=None):
         if self.args[0] == self.args[1]:
@@ -264,6 +266,7 @@ class MaxDistance(ConstraintModel):
     family, unit, worst, quantity = "max_distance", "m", "max", "gap between them"
     named = "the gap between {0} and {1}"
     label, measured = "farthest {0} gets from {1}", "{0} gets {v} from {1}"
+    overlap = "{0} goes {v} into {1}"
 
     def measure(self, q, v=None):
         if self.args[0] == self.args[1]:

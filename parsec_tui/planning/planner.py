@@ -273,13 +273,15 @@ class PlanningProblem:
         goal_binding = kto.AddPathPositionConstraint(
             PositionConstraint(plant, plant.world_frame(), goal - tol, goal + tol, self.cup_frame, np.zeros(3),
                                world.plant_context), 1.0)
-        goal_binding.evaluator().set_description("the skill's goal (cup position at the end)")
+        # the held thing by its name: "cup" is only the file's key for it (a phone was called the cup)
+        held = self._label(self.spec.scene.held) if self.spec.scene.held else "the held thing"
+        goal_binding.evaluator().set_description(f"the skill's goal ({held}'s position at the end)")
         if skill.goal_tilt_deg is not None:
             t = math.radians(skill.goal_tilt_deg)
             b = kto.AddPathPositionConstraint(AngleBetweenVectorsConstraint(
                 plant, plant.world_frame(), np.array([0, 0, 1.0]), self.cup_frame, np.array([0, 0, 1.0]),
                 max(t - math.radians(10), 0.0), t + math.radians(10), world.plant_context), 1.0)
-            b.evaluator().set_description("the skill's goal (cup tilt at the end)")
+            b.evaluator().set_description(f"the skill's goal ({held}'s tilt at the end)")
         # Hard: the robot and the cup keep clear of the table (and whatever else the skill lists).
         if skill.keep_clear:
             ctx = world.distance_context(self.mover, skill.clear_of)
@@ -462,7 +464,22 @@ class PlanningProblem:
                 faults.append(f"It is impossible to {self.render(item.constraint)}: the skill starts where "
                               f"the {model.quantity} is {model.format(model.measure(self.q_start, zero_v))}, "
                               f"and its start is fixed.")
+            elif item.mode == "bound" and model.moves() and model.segment()[0] <= 0.0 \
+                    and not self._start_within_margin(model):
+                # The start keeps the bound but not the margin the planner aims inside it (MARGINS), and
+                # the planner holds that margin at s = 0 too: the solver can only fail, and its names
+                # then blame the clearance or the goal (a scenario's start raised 5 cm sent its author there).
+                faults.append(f"It is impossible to {self.render(item.constraint)}: the skill starts where "
+                              f"the {model.quantity} is {model.format(model.measure(self.q_start, zero_v))}, "
+                              f"too near the limit for the planner, which keeps a margin inside it from the "
+                              f"first moment, and its start is fixed.")
         return faults
+
+    def _start_within_margin(self, model) -> bool:
+        """Whether the fixed start meets the bound's planned terms at s = 0 (the value less the
+        planner's margin), as the solver must."""
+        return all(term.on_velocity or term.evaluator.CheckSatisfied(self.q_start, 1e-6)
+                   for term in model.terms([0.0]))
 
     def _solver_fault(self, result, kto, active: list[ActiveConstraint]) -> str:
         names = []
@@ -537,6 +554,8 @@ class PlanningProblem:
                 at = worst_time - times[0]
                 words = (f"at {_at(at)} the {model.quantity} reaches "
                          f"{model.format(worst_value, beside=model.threshold())}")
+                if worst_value < 0 and model.overlap:  # a negative distance: the shapes overlap
+                    words += f" (the two overlap by {model.format(-worst_value)})"
                 if item.mode == "cost":  # preferred, not promised: said, never a violation
                     unmet_costs.append(f"{self.render(item.constraint)} is a cost and not fully met: {words}")
                     continue
@@ -583,12 +602,13 @@ class PlanningProblem:
         own = plan.constraint_violations - (plan.clearance is not None)
         bounds = [a.constraint for a in active if a.mode != "cost"]
         advice = []
+        # more points first, for a bound with a value too: a motion that dips 1 cm under a 30 cm
+        # distance between the points dips as far under 32 cm, and 14 points instead of 10 held 30
+        advice.append(f"more points checked along the motion (the scenario's skill.constraint_samples, now "
+                      f"{self.skill.constraint_samples})" + (" or more room around the things to keep clear of"
+                                                               if plan.clearance is not None else ""))
         if own and any(c.lifted for c in bounds):
             advice.append("a stricter value")
-        if plan.clearance is not None or (own and not all(c.lifted for c in bounds)):
-            advice.append(f"more points checked along the motion (the scenario's skill.constraint_samples, now "
-                          f"{self.skill.constraint_samples})" + (" or more room around the things to keep clear of"
-                                                                   if plan.clearance is not None else ""))
         return "Try " + ", or ".join(advice) + "."
 
     def _clearance_words(self, q, clearance: float, at: float) -> str:
@@ -698,6 +718,8 @@ class PlanningProblem:
         constraint = check.constraint
         names = [self._label(a) for a, p in zip(constraint.args, constraint.function.params)
                  if not (self.domain is not None and self.domain.types[p].lifted)]
+        if self.domain is not None:  # the held thing first in a symmetric predicate's words
+            names = constraint.in_words_order(self.domain, names)
         family = constraint.function.name
         if check.never:
             return (f"share of the motion with {names[0]} {family} {names[1]}", "%", 100.0, check.metric)
@@ -714,7 +736,7 @@ class PlanningProblem:
         """A value's words ("the robot arm", "Alex"), as the plan's verdicts say it."""
         return self._label(value)
 
-    def _measured_sentence(self, check, shown: str, label: str) -> str:
+    def _measured_sentence(self, check, shown: str, label: str, overlap: bool = False) -> str:
         """A predicate intent's measure as a sentence ("the top speed of the robot arm is 147
         cm/s", "the robot arm comes within 12 cm of the child"): the plan's verdict, read first
         in the conversation, where the metric's table label ("top speed of the robot arm is")
@@ -722,7 +744,11 @@ class PlanningProblem:
         constraint = check.constraint
         names = [self._label(a) for a, p in zip(constraint.args, constraint.function.params)
                  if not (self.domain is not None and self.domain.types[p].lifted)]
-        form = self.model(constraint).measured
+        if self.domain is not None:  # the held thing first in a symmetric predicate's words
+            names = constraint.in_words_order(self.domain, names)
+        model = self.model(constraint)
+        # a negative distance is how deep the two overlap: "comes within -11 cm of the bottle" read as a typo
+        form = model.overlap if overlap and model.overlap else model.measured
         if not form or form.count("{") - 1 > len(names):
             return f"{label} is {shown}"
         return form.format(*names, v=shown)
@@ -739,7 +765,9 @@ class PlanningProblem:
                 return (f"{self.render(check.constraint)} does not hold "
                         f"({label} reaches {_shown(value, unit, factor)})")
             words = "at most" if check.at_most is not None else "at least"
-            return (f"{self._measured_sentence(check, _shown(value, unit, factor, beside=limit), label)} "
+            overlap = value < 0 and bool(self.model(check.constraint).overlap)
+            shown = _shown(-value, unit, factor) if overlap else _shown(value, unit, factor, beside=limit)
+            return (f"{self._measured_sentence(check, shown, label, overlap)} "
                     f"({words} {_shown(limit, unit, factor)} is acceptable)")
         if value is None:
             return f"{METRICS[check.metric]} could not be measured"

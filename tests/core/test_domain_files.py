@@ -274,6 +274,27 @@ def test_a_symmetric_constraint_written_in_either_order_is_the_trees_one_leaf(tm
     assert scenario.domain.constraint("min_distance(arm, sam, distance)").args == ("arm", "sam", "distance")
 
 
+def test_a_symmetric_constraint_names_the_held_thing_first_in_its_words_only(tmp_path):
+    """'keep the table within 10 cm of the sponge' read oddly to a docs-only author: the
+    thing that moves, the scene's held sponge, comes first in the words, while the leaf (its
+    key, its argument order, what questions and answers match) stays the domain's."""
+    path = tmp_path / "wipe.yaml"
+    path.write_text("name: wipe\ntitle: t\ndomain: domains/kitchen.yaml\nintended:\n"
+                    "  - constraint: max_distance(sponge, table, distance)\n    values: {distance: 10 cm}\n"
+                    "scene:\n  held: {object: sponge, model: sponge.sdf}\n")
+    scenario = load_scenario(path)
+    domain = scenario.domain
+    (intended,) = scenario.intended
+    assert intended.key == "max_distance(table, sponge, distance)"
+    assert intended.render(domain) == "keep the sponge within 10 cm of the table"
+    assert intended.question(domain) == "Should I keep the sponge close to the table?"
+    assert intended.followup(domain) == "How close should the sponge stay to the table, at most?"
+    # the other things of a symmetric predicate, and asymmetric ones, keep the domain's order
+    assert domain.constraint("min_distance(plate, bottle, distance)").render(domain).startswith("keep the plate")
+    arm = domain.constraint("min_distance(arm, sam, distance)")
+    assert arm.args == ("arm", "sam", "distance") and arm.question(domain).startswith("Should the robot arm")
+
+
 def test_the_files_a_domain_extends_are_read_once_per_version_of_each(tmp_path, monkeypatch):
     """The caches' keys ask which files decide a domain at every look-up; the kitchen
     domain took ~80 ms to parse for its ``extends`` each time. A file is parsed again only

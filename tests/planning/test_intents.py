@@ -143,6 +143,39 @@ def test_a_bound_the_fixed_start_breaks_is_infeasible_not_a_time_out(problem):
     assert "gave up" not in result.fault
 
 
+def test_a_bound_the_start_keeps_inside_the_planners_margin_is_infeasible_and_said_so(problem):
+    """soup_low's bowl starts 9 cm above the table: 'within 10 cm' holds there, but the
+    planner aims 2 cm inside the bound from the fixed start on, so no motion can meet it. The
+    solver's own names blamed the skill's clearance and goal (a docs-only author raised a start
+    5 cm and was sent looking at the clearance)."""
+    c = load_scenario("soup_low").domain.constraint("max_distance(bowl, table, distance)").with_value("distance", 0.10)
+    result = problem("soup_low").plan([ActiveConstraint(c)], seed_from_last=False, remember=False)
+    assert not result.success and result.fault.startswith("It is impossible to keep the bowl within 10 cm")
+    assert "too near the limit for the planner" in result.fault and "clearance" not in result.fault
+    # with room beyond the margin it plans as before
+    roomy = c.with_value("distance", 0.15)
+    assert problem("soup_low").plan([ActiveConstraint(roomy)], seed_from_last=False, remember=False).success
+
+
+def test_an_overlap_is_said_as_one_not_as_a_negative_distance(problem):
+    """'the bowl comes within -11 cm of the bottle' was read as a typo: a negative distance is
+    how deep the two shapes overlap."""
+    over = problem("over_laptop")
+    check = next(c for c in over.intent.checks if c.metric == "min_distance(cup, laptop)")
+    assert over._intent_words(check, -0.05).startswith("the cup goes 5.0 cm into the laptop (at least 15 cm")
+    assert over._intent_words(check, 0.05).startswith("the cup comes within 5.0 cm of the laptop")
+
+
+def test_the_goal_is_said_with_the_held_things_name(problem):
+    """A held phone's goal was said as 'the skill's goal (cup position at the end)': "cup" is
+    only the file's key for the held thing."""
+    p = problem("soup_low")
+    kto = p._build([], None)
+    said = {b.evaluator().get_description() for b in kto.prog().GetAllConstraints()}
+    assert "the skill's goal (the bowl's position at the end)" in said
+    assert not [d for d in said if "cup" in d]
+
+
 def test_a_broken_bound_is_never_worded_as_met(problem):
     # "at least 25 cm is acceptable" beside a measured 24.6 cm said "within 25 cm"
     cleaning = problem("cleaning")

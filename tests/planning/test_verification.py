@@ -21,7 +21,9 @@ def test_dense_verifier_catches_a_violation_between_the_sampled_points(problem):
     assert not result.success and result.constraint_violations == 1
     assert "keep the cup upright" in result.violations[0] and "does not hold" in result.violations[0]
     assert "between the points" in result.fault
-    assert "Try a stricter value." in result.fault  # the tilt has a value a stricter one gives margin to
+    # more points first (what repaired a docs-only author's 30 cm, where 32 cm dipped as far),
+    # then the value, which a person in the dialogue can change
+    assert "Try more points checked along the motion" in result.fault and "or a stricter value." in result.fault
     # The tilt it found really is above 20 degrees, somewhere strictly between the samples.
     tilt = result.samples["cup_tilt_deg"]
     worst = max(range(len(tilt)), key=tilt.__getitem__)
@@ -29,9 +31,11 @@ def test_dense_verifier_catches_a_violation_between_the_sampled_points(problem):
 
 
 @pytest.mark.parametrize("values, clearance, expected", [
-    ((True,), None, "Try a stricter value."),
+    ((True,), None, "Try more points checked along the motion (the scenario's skill.constraint_samples, now 10), "
+                    "or a stricter value."),
     ((False,), None, "Try more points checked along the motion (the scenario's skill.constraint_samples, now 10)."),
-    ((True, False), None, "Try a stricter value, or more points checked along the motion"),
+    ((True, False), None, "Try more points checked along the motion (the scenario's skill.constraint_samples, "
+                          "now 10), or a stricter value."),
     ((False,), 0.003, "Try more points checked along the motion (the scenario's skill.constraint_samples, now 10) "
                       "or more room around the things to keep clear of."),
 ])
