@@ -68,6 +68,13 @@ def run(args: argparse.Namespace) -> int:
     if aside:
         say("  also measured (no check judges these): "
             + ", ".join(_aside_words(problem, c, value) for c, value in aside.values()))
+    # the plan's own duration: duration.min slows a motion only once it exceeds the duration the
+    # optimiser chose (a docs-only author scaled by 1/min from a min the plan was already above)
+    duration = baseline.metrics.get("duration_s")
+    record["duration_s"] = duration
+    if duration is not None:
+        say(f"  the motion takes {duration:.1f} s (skill.duration min {problem.skill.duration_min:g}, "
+            f"max {problem.skill.duration_max:g})")
     # a thing the intent names is what the scenario is about (over_laptop's arm dips into the
     # laptop the cup must keep away from); any other thing the arm passes through is knocked over
     about = {a for c in intent.checks if c.predicate for a in c.constraint.args}
@@ -112,6 +119,9 @@ def run(args: argparse.Namespace) -> int:
             after = _aside_measures(problem, scenario, fix, keys=list(aside))
             changed = [_aside_words(problem, c, after[k][1], was=was) for k, (c, was) in aside.items()
                        if k in after and problem.model(c).format(after[k][1]) != problem.model(c).format(was)]
+            after_s = fix.metrics.get("duration_s")
+            if duration is not None and after_s is not None and f"{after_s:.1f}" != f"{duration:.1f}":
+                changed.append(f"the motion takes {duration:.1f} s -> {after_s:.1f} s")
             if changed:
                 say("  also changed: " + ", ".join(changed))
             if len(scenario.intended) > 1:

@@ -114,6 +114,19 @@ def test_check_shows_the_held_things_speed_and_what_the_arm_passes_nearest(capsy
     assert "the robot arm passes" in out
 
 
+def test_check_says_how_long_the_plan_takes_beside_duration_min(capsys):
+    """duration.min slows a motion only once it is more than the duration the optimiser
+    chose: check prints the plan's duration, the trained one and the fix's, so an author can
+    see which (a docs-only author scaled speeds by 1/min from a min the plan was above)."""
+    rc = main(["check", "cleaning", "--no-fixes", "--json"])
+    record = json.loads(capsys.readouterr().out)
+    assert rc == 0 and record["duration_s"] >= 1.0 - 1e-6
+    main(["check", "cleaning", "--no-fixes"])
+    out = capsys.readouterr().out
+    assert f"  the motion takes {record['duration_s']:.1f} s (skill.duration min 1, max 8)" in out
+    assert "also changed: " in out and "the motion takes 1.0 s -> " in out  # the intended fix's
+
+
 def test_a_person_the_arm_passes_near_is_followed_by_their_parts(capsys):
     """'closest to Alex 18 cm' does not say whether it is the hands a handover reaches or the
     head: each part's distance follows the person's, and none is nearer than the whole."""
