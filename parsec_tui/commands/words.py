@@ -49,9 +49,14 @@ def add_parser(sub) -> None:
 
 
 def _domain_file(path: Path):
-    """(file holding the domain, its text, the Domain). A scenario with a domain path leads
-    to that file; an inline domain is edited in the scenario file itself."""
-    from parsec_tui.core.domain import domain_from_doc
+    """(file holding the domain, its text, the Domain, the elements the file itself defines
+    or None for all). A scenario with a domain path leads to that file; an inline domain is
+    edited in the scenario file itself. A domain that extends another (``extends:
+    kitchen.yaml`` plus ``add_values``) is read merged, and its own elements are the values it
+    adds, found at ``add_values.TYPE.VALUE``: the base's words are the base file's."""
+    from dataclasses import replace
+
+    from parsec_tui.core.domain import domain_from_doc, extended_doc
     from parsec_tui.yamlio import parse_yaml
 
     text = read_text_file(path, "a domain file")
@@ -63,8 +68,13 @@ def _domain_file(path: Path):
             if not target.is_file():
                 raise doc.error("domain", f"no domain file at '{data['domain']}' (looked for {target})")
             return _domain_file(target)
-        return path, text, domain_from_doc(doc, "domain")
-    return path, text, domain_from_doc(doc)
+        return path, text, domain_from_doc(doc, "domain"), None
+    if isinstance(data, dict) and "extends" in data:
+        domain = domain_from_doc(extended_doc(doc, path))
+        added = {v: f"add_values.{t}.{v}.similar" for t, vals in (data.get("add_values") or {}).items()
+                 for v in (vals or {})}
+        return path, text, replace(domain, similar_fields={**domain.similar_fields, **added}), set(added)
+    return path, text, domain_from_doc(doc), None
 
 
 def _taught_domains(scenario: str | None):
@@ -122,19 +132,20 @@ def run(args: argparse.Namespace) -> int:
         return _taught(args)
     from parsec_tui.core.domain_words import DomainWordProposer, proposal_diff, proposed_text
 
-    path, text, domain = _domain_file(Path(args.domain))
+    path, text, domain, own = _domain_file(Path(args.domain))
     proposer = DomainWordProposer(domain)
+    elements = [el for el in domain.elements() if own is None or el.name in own]
     if args.words_command == "senses":
-        for el in domain.elements():
+        for el in elements:
             print(f"{el.name}:")
             for synset in proposer.seeds(el):
                 print(f"  {synset.name():28} {', '.join(l.name() for l in synset.lemmas())}: {synset.definition()}")
         return 0
-    unknown = [e for e in args.element if e not in {el.name for el in domain.elements()}]
+    unknown = [e for e in args.element if e not in {el.name for el in elements}]
     if unknown:
         raise FileError(path, f"no element named {', '.join(unknown)} "
-                              f"(elements: {', '.join(el.name for el in domain.elements())})")
-    groups = proposer.propose(text)
+                              f"(elements: {', '.join(el.name for el in elements)})")
+    groups = [g for g in proposer.propose(text) if own is None or g.element in own]
     if args.element:
         groups = [g for g in groups if g.element in args.element]
     accepted = sum(len(g.accepted) for g in groups)

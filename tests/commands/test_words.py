@@ -78,3 +78,22 @@ def test_bad_input_gets_one_line_not_a_traceback(tmp_path):
         assert result.returncode == 2, (args, result.stderr)
         assert "Traceback" not in result.stderr and len(result.stderr.strip().splitlines()) == 1
     assert "line 11" in _words("propose", str(path)).stderr  # the similar list of angle
+
+
+def test_a_domain_that_extends_the_kitchen_gets_the_words_of_what_it_adds(tmp_path):
+    """A docs-only author's own domain (extends: kitchen.yaml, add_values) was refused with
+    "unknown field 'extends'": senses and propose read it merged, and speak of the values it
+    adds only (the kitchen's words are the kitchen file's), written where they are."""
+    path = tmp_path / "laundry.yaml"
+    path.write_text("name: laundry\nextends: kitchen.yaml\nadd_values:\n  objects:\n"
+                    "    tub:\n      label: the tub\n      exact: [tub]\n      similar: [tub.n.01]\n")
+    senses = _words("senses", str(path))
+    assert senses.returncode == 0, senses.stderr
+    assert senses.stdout.startswith("tub:\n  bathtub.n.01") and "cup.n.01" not in senses.stdout
+    proposed = _words("propose", str(path))
+    assert proposed.returncode == 0, proposed.stderr
+    assert "+        bathtub," in proposed.stdout and "cup" not in proposed.stdout
+    assert _words("propose", str(path), "--write").returncode == 0
+    assert "bathtub" in load_domain(path).values["tub"].exact and "cup" in load_domain(path).values
+    again = _words("propose", str(path))
+    assert again.returncode == 0 and again.stdout == ""
