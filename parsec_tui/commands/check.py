@@ -54,6 +54,11 @@ def run(args: argparse.Namespace) -> int:
     record: dict = {"scenario": scenario.name, "path": str(scenario.path), "ready": False, "problems": [],
                     "warnings": []}
 
+    for human, thing, depth in _people_inside_things(problem):
+        record["warnings"].append(f"{problem.label(human)} and {problem.label(thing)} overlap by {depth * 100:.0f} cm "
+                                  f"(line {scenario.doc.line(f'scene.objects.{thing}.position')}): park a thing "
+                                  "on the floor away from people (a person stands beside it, not in it); every "
+                                  "distance to either reads through the other")
     baseline = problem.plan([])
     record["baseline"] = baseline.to_json()
     if baseline.trajectory is None:
@@ -210,6 +215,32 @@ def _aside_measures(problem, scenario, plan, keys: list[str] | None = None) -> d
     return measured
 
 
+def _people_inside_things(problem) -> list[tuple[str, str, float]]:
+    """(person, thing, depth) for each thing parked on the floor inside a person: the planner
+    refuses two things inside each other, but people are not compared with things there, so
+    a book parked on the floor under Sam's feet passed unseen. Things parked on the floor only
+    (FLOOR_M, PARKED_TOP_M): a seated person's hands over a table's edge reach into what stands
+    near it in most shipped scenes (Alex and the table 6 cm in under_shelf), which is meant."""
+    import numpy as np
+
+    from parsec_tui.planning.planner import OVERLAP_M
+
+    scene, world = problem.spec.scene, problem.world
+    q = np.zeros(world.nq)
+    found = []
+    for human in scene.humans:
+        for thing, placement in scene.objects.items():
+            if placement.position[2] > FLOOR_M or placement.position[2] + placement.height > PARKED_TOP_M:
+                continue  # on a table, or a table itself (a seated person's knees go under it)
+            try:
+                distance = world.signed_distance(human, thing, q)
+            except (RuntimeError, KeyError, ValueError):  # a pair Drake cannot measure: nothing to say
+                continue
+            if distance < -OVERLAP_M:
+                found.append((human, thing, -distance))
+    return found
+
+
 def _aside_words(problem, constraint, value: float, was: float | None = None) -> str:
     """'top speed of the cup 97 cm/s', 'the robot arm passes 14 cm from the bowl', 'the robot
     arm goes 5 cm into the vase'; with ``was``, the change from it: 'the robot arm passes 14 cm
@@ -229,6 +260,8 @@ def _aside_words(problem, constraint, value: float, was: float | None = None) ->
     return f"{first} passes {shown(value)} from {second}"
 
 
+FLOOR_M = 0.05  # a thing whose base is this low and whose top is under PARKED_TOP_M is parked
+PARKED_TOP_M = 0.5  # on the floor, out of the story's way (a table or a shelf stand is no such thing)
 ASIDE_NEAREST = 4  # the things the arm passes nearest: enough to see what is in its way, few enough to read
 
 

@@ -152,6 +152,21 @@ def test_a_thing_the_trained_arm_passes_through_is_a_warning_not_a_refusal(tmp_p
     assert "WARNING: the robot arm goes" in out and "into the vase" in out
 
 
+def test_a_thing_parked_on_the_floor_where_a_person_stands_is_a_warning(tmp_path, capsys):
+    """Things the story does not use are parked on the floor; one parked under Sam's feet
+    passed check unseen (only things were compared with things). Things on a table are not
+    compared: a seated person's hands reach over its edge in most shipped scenes."""
+    path = _copy(tmp_path, "bottle_to_sam", "book:   {model: book.sdf,   position: [1.15, 0.05, 0.75], yaw_deg: 20",
+                 "book:   {model: book.sdf,   position: [0.25, -0.95, 0.0], yaw_deg: 20")
+    rc = main(["check", str(path), "--no-fixes"])
+    out = capsys.readouterr().out
+    assert rc == 0
+    assert "WARNING: Sam and the book overlap by " in out
+    assert "cm (line 27): park a thing on the floor away from people" in out
+    main(["check", "under_shelf", "--no-fixes"])  # Alex's knees under the table, hands over it
+    assert "overlap by" not in capsys.readouterr().out
+
+
 def test_a_thing_the_intent_names_is_no_warning_when_the_arm_touches_it(capsys):
     """over_laptop's arm dips into the laptop its cup must keep away from: that is the fault
     the scenario is about, not a thing knocked over by accident."""
