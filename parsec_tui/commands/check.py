@@ -133,6 +133,11 @@ def run(args: argparse.Namespace) -> int:
                 _each_needed(problem, scenario, record, say)
         else:
             why = fix.fault or "; ".join(fix.violations)
+            if not fix.solver_success and not fix.timed_out and fix.trajectory is not None:
+                # the solver found nothing: more points give it another problem to solve, and
+                # did so for two docs-only authors (a bowl 15 cm from a candle, from a bottle)
+                why += (f" Try more points checked along the motion first (skill.constraint_samples, now "
+                        f"{problem.skill.constraint_samples}: 16, then 24), then more room.")
             record["problems"].append(f"the intended fix ({names}) does not repair it: {why}")
     else:
         record["problems"].append("no intended constraint: the simulated user and eval need one")

@@ -167,6 +167,30 @@ def test_a_thing_parked_on_the_floor_where_a_person_stands_is_a_warning(tmp_path
     assert "overlap by" not in capsys.readouterr().out
 
 
+def test_an_intended_fix_the_solver_cannot_find_says_to_try_more_points_first(monkeypatch, capsys):
+    """Two docs-only authors' intended distances got "I could not find a motion" at 10 points
+    and planned at 16 or 24 (dev7 salad_wine with the bottle at x 0.88): check says so."""
+    from dataclasses import replace
+
+    from parsec_tui.planning.planner import PlanningProblem
+
+    plan = PlanningProblem.plan
+
+    def solver_fails_with_a_constraint(self, active=(), **kw):
+        result = plan(self, active, **kw)
+        if not active:
+            return result
+        return replace(result, success=False, solver_success=False,
+                       fault="I could not find a motion that can keep the bowl within 15 cm of the table.")
+
+    monkeypatch.setattr(PlanningProblem, "plan", solver_fails_with_a_constraint)
+    rc = main(["check", "soup_low", "--no-fixes"])
+    out = capsys.readouterr().out
+    assert rc == 1
+    assert ("within 15 cm of the table. Try more points checked along the motion first "
+            "(skill.constraint_samples, now 10: 16, then 24), then more room.") in out
+
+
 def test_a_thing_the_intent_names_is_no_warning_when_the_arm_touches_it(capsys):
     """over_laptop's arm dips into the laptop its cup must keep away from: that is the fault
     the scenario is about, not a thing knocked over by accident."""
