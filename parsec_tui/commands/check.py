@@ -33,6 +33,7 @@ def add_parser(subparsers) -> None:
 
 def run(args: argparse.Namespace) -> int:
     from parsec_tui.core.domain import ActiveConstraint
+    from parsec_tui.core.feedback import FeedbackScorer
     from parsec_tui.core.tree import ParsecTree
     from parsec_tui.planning.feasibility_cache import take_notices
     from parsec_tui.planning.planner import PlanningProblem, describe_metrics
@@ -44,6 +45,7 @@ def run(args: argparse.Namespace) -> int:
         return fail("--fixes must be 0 or more")
     say = (lambda *a: None) if args.json else print
     scenario = load_scenario(args.scenario)  # FileError -> one line, exit 2 (the CLI)
+    FeedbackScorer(scenario.domain).check_words()  # a sense WordNet lacks: a FileError too
     tree = ParsecTree.build(scenario.domain)
     say(f"{scenario.path}: valid ({scenario.domain.name} domain, {len(tree.leaves)} candidate constraints)")
     problem = PlanningProblem.from_scenario(scenario)  # scene/skill/intent errors are FileErrors too

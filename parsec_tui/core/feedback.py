@@ -172,6 +172,13 @@ class FeedbackScorer:
             anchors.extend(self._anchors(s))
         return list(dict.fromkeys(anchors))
 
+    def check_words(self) -> None:
+        """Raise the FileError of the first ``similar`` word WordNet lacks, for every element
+        and function: ``check`` runs it before planning, so an author's misspelt sense is
+        named at once rather than when a dialogue first needs WordNet for it."""
+        for element in [*self.domain.elements(), *self.domain.functions]:
+            self.target_synsets(element)
+
     @lru_cache(maxsize=None)
     def word_synsets(self, word: str) -> tuple:
         """The synsets ``word`` is compared through (its most frequent senses)."""

@@ -8,6 +8,7 @@ documented in the comments of ``scenarios/handoff.yaml``.
 from __future__ import annotations
 
 import math
+from pathlib import Path
 from dataclasses import dataclass
 from typing import Any
 
@@ -222,13 +223,20 @@ _PACKAGE = "package://parsec_models/"
 
 
 def _model_url(r: _Reader, value: Any, where: str) -> str:
+    """A URL Drake can load: a URL as written; a path looked for beside the scenario file
+    first (so a scenario kept with its own model still works when its folder moves, as
+    ``domain:`` does), then among the project's ``models/``."""
     text = r.text(value, where)
     if "://" in text and not text.startswith(_PACKAGE):
         return text
     name = text.removeprefix(_PACKAGE)
+    if not text.startswith(_PACKAGE):
+        beside = (Path(r.doc.path).parent / name).resolve()
+        if beside.is_file():
+            return beside.as_uri()
     if not (MODELS_DIR / name).is_file():
         known = ", ".join(sorted(p.name for p in MODELS_DIR.glob("*.*") if p.suffix in (".sdf", ".urdf")))
-        raise r.err(where, f"no model file '{name}' in models/ (there are: {known})")
+        raise r.err(where, f"no model file '{name}' beside the scenario file or in models/ (there are: {known})")
     return _PACKAGE + name
 
 

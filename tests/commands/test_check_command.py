@@ -51,6 +51,23 @@ def test_a_bad_intent_is_one_line_naming_the_field_exit_2(tmp_path, capsys, old,
     assert str(path) in err and field in err
 
 
+def test_a_similar_word_wordnet_lacks_is_named_before_anything_is_planned(tmp_path, capsys):
+    # a docs-only author's misspelt sense ("flamez.n.07") passed check, and failed only
+    # once a dialogue first needed WordNet for that value
+    domain = (SCENARIOS / "domains/kitchen.yaml").read_text()
+    assert "similar: [cup.n.01," in domain
+    (tmp_path / "kitchen.yaml").write_text(domain.replace("similar: [cup.n.01,", "similar: [cupz.n.07,", 1))
+    text = (SCENARIOS / "handoff.yaml").read_text()
+    assert "domain: domains/kitchen.yaml" in text
+    path = tmp_path / "handoff.yaml"
+    path.write_text(text.replace("domain: domains/kitchen.yaml", "domain: kitchen.yaml"))
+    rc = main(["check", str(path), "--no-fixes"])
+    out, err = capsys.readouterr()
+    assert rc == 2 and "Traceback" not in err
+    assert "'cupz.n.07' is not a WordNet 3.0 synset" in err and "types.objects.values.cup.similar" in err
+    assert "trained skill" not in out  # nothing was planned
+
+
 def test_a_skill_the_solver_cannot_do_alone_is_not_ready_naming_skill_goal(tmp_path, capsys):
     """check says what `run` and the TUI refuse before any dialogue: a trained skill whose goal
     is out of reach is not ready (skill.goal, its line), not a skill that 'fails its intent,

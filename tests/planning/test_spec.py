@@ -32,7 +32,7 @@ def edited(tmp_path, old, new):
      "scene.objects", "'sponge' has no place in the scene"),
     # a model file that does not exist is named before Drake fails on it with a RuntimeError
     ("table:  {model: table.sdf,", "table:  {model: tabel.sdf,", "scene.objects.table.model",
-     "no model file 'tabel.sdf' in models/"),
+     "no model file 'tabel.sdf' beside the scenario file or in models/"),
     ("  robot: sawyer.urdf", "  robot: package://parsec_models/sawyer2.urdf", "scene.robot",
      "no model file 'sawyer2.urdf'"),
     # Values that no robot scene means: refused where they are written (reliability review)
@@ -51,6 +51,19 @@ def test_bad_fields_are_named_with_their_line(tmp_path, old, new, field, words):
         load_planning_spec(scenario.doc, scenario.domain)
     message = str(err.value)
     assert f"field '{field}'" in message and words in message and ", line " in message
+
+
+def test_a_model_path_is_looked_for_beside_the_scenario_file_first(tmp_path):
+    # a docs-only author's own candle could only be named by an absolute file:// URL, so
+    # the scenario broke when its folder moved; a path now works as `domain:` does
+    models = Path(__file__).resolve().parents[2] / "models"
+    (tmp_path / "things").mkdir()
+    (tmp_path / "things" / "my_table.sdf").write_text((models / "table.sdf").read_text())
+    scenario, _ = edited(tmp_path, "table:  {model: table.sdf,", "table:  {model: things/my_table.sdf,")
+    spec = load_planning_spec(scenario.doc, scenario.domain)
+    assert spec.scene.objects["table"].model == (tmp_path / "things" / "my_table.sdf").resolve().as_uri()
+    # a shipped model's name still means the shipped model when nothing is beside the file
+    assert spec.scene.objects["plate"].model == "package://parsec_models/plate.sdf"
 
 
 def test_objects_placed_inside_each_other_are_refused_at_their_line(tmp_path):
