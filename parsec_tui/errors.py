@@ -39,6 +39,11 @@ class FileError(ParsecError, ValueError):
         super().__init__(f"{where}: {message}")
 
 
+class NotAScenarioError(FileError):
+    """A domain file given where a scenario was expected (``eval dir/*.yaml`` with the
+    scenarios' own domain beside them): eval passes over it, saying so."""
+
+
 class AnswerError(ParsecError, ValueError):
     """The answer could not be read; the message is fit to show to the user."""
 

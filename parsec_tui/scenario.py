@@ -23,6 +23,7 @@ from pathlib import Path
 from parsec_tui.core.domain import PREDICATE_FAMILIES, Constraint, Domain, domain_from_doc, load_domain
 from parsec_tui.core.units import FILE_EXAMPLES, file_value
 from parsec_tui.resources import scenarios_dir
+from parsec_tui.errors import NotAScenarioError
 from parsec_tui.yamlio import Doc, FileError, load_yaml
 
 COMMON_FIELDS = {"name", "title", "description", "domain", "intended", "example_explanation",
@@ -79,6 +80,10 @@ def load_scenario(path: str | Path) -> Scenario:
     data = doc.data
     if not isinstance(data, dict):
         raise doc.error("", "a scenario must be a mapping of fields (name, title, domain, ...)")
+    domain_keys = set(data) & {"types", "functions", "extends", "add_values"}
+    if domain_keys and not set(data) & (PLANNING_FIELDS | {"domain", "intended"}):
+        raise NotAScenarioError(path, f"this is a domain file (it has '{sorted(domain_keys)[0]}'), not a "
+                                      "scenario; a scenario names it in its 'domain:' field")
     for key in data:
         if key not in COMMON_FIELDS | PLANNING_FIELDS:
             raise doc.error(key, f"unknown field '{key}' (expected: "

@@ -15,7 +15,7 @@ import sys
 from pathlib import Path
 
 from parsec_tui.commands.common import fail, method_problem, output_problem
-from parsec_tui.errors import FileError
+from parsec_tui.errors import FileError, NotAScenarioError
 
 DEFAULT_TRIALS = 100
 DEFAULT_SEED = 0
@@ -81,7 +81,13 @@ def build_tasks(scenario_args: list[str], explanations: str | None, sets: list[s
 
     tasks = []
     for arg in scenario_args:
-        scenario = load_scenario(arg)
+        try:
+            scenario = load_scenario(arg)
+        except NotAScenarioError as exc:
+            if len(scenario_args) == 1:
+                raise
+            print(f"skipped {exc}", file=sys.stderr)  # a domain beside its scenarios, from a glob
+            continue
         if not scenario.intended:
             raise FileError(scenario.path, "names no intended constraint, so there is nothing for the "
                                            "simulated user to want (add an 'intended' list)")
@@ -99,6 +105,8 @@ def build_tasks(scenario_args: list[str], explanations: str | None, sets: list[s
         for corpus, name in corpora:
             tasks.append(Task(str(scenario.path), name, scenario.title, tuple(c.key for c in scenario.intended),
                               tuple(load_corpus(corpus)), str(corpus)))
+    if not tasks:
+        raise ValueError("none of the files given is a scenario")
     names = [t.name for t in tasks]
     if len(set(names)) < len(names):
         raise ValueError(f"a scenario is given twice ({', '.join(names)})")

@@ -234,3 +234,22 @@ def test_a_skill_that_cannot_be_planned_is_evaluated_without_plan_evidence(monke
     monkeypatch.setattr(runner.log, "warning", lambda message, *args: said.append(message % args))
     assert isinstance(eval_planner(load_scenario("handoff"), grounding=True), Unplanned)
     assert len(said) == 1 and "cannot be planned" in said[0] and "no motion does the task" in said[0]
+
+
+def test_a_domain_file_among_the_scenarios_is_passed_over_saying_so(tmp_path, capsys):
+    # `eval mine/*.yaml` took a docs-only author's own domain, kept beside the scenarios, for
+    # a scenario and stopped at its 'extends' field
+    from parsec_tui.errors import NotAScenarioError
+    from parsec_tui.resources import scenarios_dir
+
+    domain = tmp_path / "dining.yaml"
+    domain.write_text("extends: kitchen.yaml\nadd_values: {objects: {candle: {label: the candle, "
+                      "exact: [candle], similar: [candle.n.01]}}}\n")
+    tasks = build_tasks([str(domain), "handoff"], None, [str(scenarios_dir() / "explanations")])
+    assert [t.name for t in tasks] == ["handoff (explanations)"]
+    err = capsys.readouterr().err
+    assert f"skipped {domain}" in err and "this is a domain file (it has 'add_values')" in err
+    with pytest.raises(NotAScenarioError, match="domain file .*'domain:' field"):
+        build_tasks([str(domain)], None)  # alone, it is the error it is
+    with pytest.raises(ValueError, match="none of the files given is a scenario"):
+        build_tasks([str(domain), str(domain)], None)
