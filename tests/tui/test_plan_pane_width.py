@@ -1,5 +1,5 @@
-"""At 80x24 the plan pane's before and now columns stay whole: a long metric name wraps in
-its own column, and past a few lines ends in "…"."""
+"""At 80x24 the plan pane's values stay whole, the plan in force's under the trained plan's in
+one column: a long metric name wraps in the rest of the width, and past a few lines ends in "…"."""
 from __future__ import annotations
 
 from textual.widgets import DataTable
@@ -23,8 +23,15 @@ async def test_before_and_now_fit_at_80_columns_and_long_names_wrap():
         assert pane.compact
         used = sum(column.get_render_width(table) for column in table.columns.values())
         assert used <= pane.content_size.width
-        names = {str(table.get_cell_at((row, 0))): table.ordered_rows[row].height for row in range(table.row_count)}
-        cut = next(name for name in names if name.startswith("closest distance"))
-        assert names[cut] == pane.NAME_LINES and cut.endswith("…")
-        assert "\n" in cut and "wrist" in cut  # wrapped, not cut at the first line
-        assert all(height == 1 for name, height in names.items() if "\n" not in name)
+        assert [str(c.label) for c in table.columns.values()] == ["metric", pane.STACKED_HEADER]
+        rows = [(str(table.get_cell_at((row, 0))), str(table.get_cell_at((row, 1))), table.ordered_rows[row].height)
+                for row in range(table.row_count)]
+        cut = next(row for row in rows if row[0].startswith("closest distance"))
+        assert cut[2] == pane.NAME_LINES and cut[0].endswith("…")
+        assert "\n" in cut[0] and "wrist" in cut[0]  # wrapped, not cut at the first line
+        # after a re-plan each value is the trained plan's, then the plan in force's under it
+        for name, value, height in rows:
+            before, now = value.split("\n")
+            assert now.startswith("→ ") and height == max(2, name.count("\n") + 1)
+        # the name keeps the width the values leave: at 80 columns more than the 8 cells of three columns
+        assert table.columns[next(iter(table.columns))].width > 12

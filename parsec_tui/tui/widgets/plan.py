@@ -136,19 +136,22 @@ class PlanPane(Vertical):
             limits.update(summary.limits)
             names += [name for name in summary.metrics if name not in names]
         rows = [(name, self._cell(self.before, name), self._cell(self.now, name)) for name in names]
-        if self.compact:  # narrow: the name wraps in a column of its own width, the values stay whole
-            # every width given, none measured later (a table drawn before its idle update
-            # showed "12°" for "12° ✓")
-            before_width, now_width = self._value_widths(rows)
-            name_width = max(8, self.content_size.width - before_width - now_width - 2 * 3)  # 2 * 3: cell padding
+        if self.compact:
+            # narrow: "now" goes under "before" in one column, so the name keeps the rest of
+            # the width (at 80x24 three columns left it 8 cells: "largest tilt of the paint …").
+            # Every width given, none measured later (a table drawn before its idle update
+            # showed "12°" for "12° ✓").
+            values = [self._stacked(before, now) for _, before, now in rows]
+            value_width = max([len(self.STACKED_HEADER), *(line.cell_len for v in values for line in v)])
+            name_width = max(8, self.content_size.width - value_width - 2 * 2)  # 2 * 2: cell padding
             table.clear(columns=True)
-            for header, width in (("metric", name_width), ("before", before_width), ("now", now_width)):
-                table.add_column(header, width=width)
-        for name, before, now in rows:
-            if self.compact:
+            table.add_column("metric", width=name_width)
+            table.add_column(self.STACKED_HEADER, width=value_width)
+            for (name, _, _), value in zip(rows, values):
                 lines = self._wrapped(name, name_width)
-                table.add_row(Text("\n").join(lines), before, now, height=len(lines))
-            else:
+                table.add_row(Text("\n").join(lines), Text("\n").join(value), height=max(len(lines), len(value)))
+        else:
+            for name, before, now in rows:
                 table.add_row(Text(name), before, now, limits.get(name, ""))
         table.set_class(not names, "-empty")
 
@@ -162,11 +165,13 @@ class PlanPane(Vertical):
             lines[-1].truncate(width, overflow="ellipsis")
         return lines
 
-    @staticmethod
-    def _value_widths(rows: list[tuple[str, Text, Text]]) -> tuple[int, int]:
-        """The before and now columns' widths: their header or their widest value."""
-        return tuple(max([len(header), *(cells[i].cell_len for cells in rows)])  # type: ignore[return-value]
-                     for i, header in ((1, "before"), (2, "now")))
+    STACKED_HEADER = "before → now"
+
+    def _stacked(self, before: Text, now: Text) -> list[Text]:
+        """A compact row's values: "before", then "→ now" under it once a re-plan is in force."""
+        if self.now is None or self.now is self.before:
+            return [before]
+        return [before, Text("→ ", style="dim") + now]
 
     @staticmethod
     def _cell(summary: PlanSummary | None, name: str) -> Text:
