@@ -95,7 +95,13 @@ def run(args: argparse.Namespace) -> int:
     if script is not None:
         responder = ScriptResponder(script, args.explanation, scenario)
     else:
-        responder = SimulatedResponder(scenario, args.explanation, mode=args.mode, seed=args.seed)
+        from parsec_tui.core.tree import ParsecTree
+        from parsec_tui.evaluation.rounds import same_fix_leaves
+
+        # the person eval simulates: yes also to a leaf the scene makes one fix with the
+        # intended one (the held tin's top speed for the arm's)
+        same_fix = same_fix_leaves(scenario, ParsecTree.build(scenario.domain), planner)
+        responder = SimulatedResponder(scenario, args.explanation, mode=args.mode, seed=args.seed, same_fix=same_fix)
 
     def on_event(kind: str, data: dict) -> None:
         if args.json:

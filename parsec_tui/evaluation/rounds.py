@@ -190,10 +190,11 @@ def same_fix_leaves(scenario, tree, planner) -> dict[str, list]:
     (``core.grounding.same_fix``: the held bottle's top speed when the fix is the arm's,
     measured at the hand that holds it). The simulated person wants them as the intended
     one ("Should I move the bottle more slowly?" is a yes) and "found" counts them. Empty
-    without a plan (``Unplanned``): only the intended leaf itself."""
+    without a plan (``Unplanned``): only the intended leaf itself. ``planner``: eval's
+    shared plans (``for_session``) or a session's own planner (``run --simulate``)."""
     from parsec_tui.core.grounding import same_fix
 
-    plans = planner.for_session()
+    plans = planner.for_session() if hasattr(planner, "for_session") else planner
     grounding = plans.grounding(plans.plan([], seed_from_last=False))  # the session's own failed run
     if grounding is None:
         return {}

@@ -24,6 +24,17 @@ def test_run_simulate_json_repairs_pouring(capsys):
     assert iteration["plan"]["success"] is True and iteration["plan"]["solve_seconds"] > 0
 
 
+def test_run_simulate_answers_as_eval_s_person_a_leaf_that_is_one_fix_with_the_intended(capsys):
+    # the held bottle's top speed is one fix with the arm's (measured at the hand): eval's
+    # simulated person says yes to it; run --simulate's said no and asked on
+    rc = main(["run", "bottle_to_sam", "--simulate", "--explanation", "move the bottle more slowly, 25 cm/s at most",
+               "--json"])
+    record = json.loads(capsys.readouterr().out)
+    assert rc == 0 and record["repaired"] is True
+    (iteration,) = record["iterations"]
+    assert iteration["constraint"] == "max_speed(bottle, speed)" and iteration["yes_no_questions"] == 1
+
+
 def test_run_writes_an_html_replay(tmp_path, capsys):
     out = tmp_path / "replay.html"
     rc = main(["run", "pouring", "--simulate", "--html", str(out)])
