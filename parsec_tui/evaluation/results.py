@@ -50,6 +50,7 @@ class MethodTable:
     rounds: np.ndarray | None = None  # explanations the simulated person gave (None: one each)
     first_questions: np.ndarray | None = None  # the first round's yes/no questions (the yardstick before)
     first_found: np.ndarray | None = None  # bool: the first round's first constraint was intended (the same)
+    repaired: np.ndarray | None = None  # bool: the plan in force at the end passes the intent (None: not measured)
 
     @property
     def all_questions(self) -> np.ndarray:
@@ -118,6 +119,10 @@ class ScenarioResult:
 
     def found_rate(self, method: str) -> float:
         return float(self.methods[method].found.mean())
+
+    def repaired_rate(self, method: str) -> float | None:
+        repaired = self.methods[method].repaired
+        return float(repaired.mean()) if repaired is not None and repaired.size else None
 
     def mean_followups(self, method: str) -> float:
         return float(self.methods[method].followups.mean())
@@ -226,6 +231,7 @@ def scenario_record(result: ScenarioResult) -> dict[str, Any]:
                 "quality": e.quality,
                 "mean_questions": _num(float(table.questions[i].mean())),
                 "found_rate": _num(float(table.found[i].mean())),
+                "repaired_rate": _num(float(table.repaired[i].mean())) if table.repaired is not None else None,
                 "mean_followups": _num(float(table.followups[i].mean())),
                 "mean_all_questions": _num(float(table.all_questions[i].mean())),
                 "mean_rounds": _num(float(table.rounds[i].mean()) if table.rounds is not None else 1.0),
@@ -242,6 +248,7 @@ def scenario_record(result: ScenarioResult) -> dict[str, Any]:
         methods[name] = {
             "mean_questions": _num(result.mean_questions(name)),
             "found_rate": _num(result.found_rate(name)),  # every intended constraint found
+            "repaired_rate": _num(result.repaired_rate(name)),  # the skill passes its intent at the end
             "mean_rounds": _num(result.mean_rounds(name)),
             "rounds": {n: _num(v) for n, v in result.rounds_share(name).items()},
             "first_round": {"mean_questions": _num(result.first_round(name)[0]),

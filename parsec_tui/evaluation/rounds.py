@@ -183,6 +183,9 @@ class TrialOutcome:
     first_questions: int  # the first round's yes/no questions
     first_found: bool  # the first round's first constraint is an intended one (the yardstick before)
     found_after: tuple[int, ...]  # per intended constraint: the round it was first in force (0: never)
+    # the plan in force at the end passes the scenario's intent: "found" asks only for the
+    # intended constraints, whatever their values ("more slowly" read as 1 m/s is found)
+    repaired: bool = False
 
 
 def same_fix_leaves(scenario, tree, planner) -> dict[str, list]:
@@ -235,4 +238,4 @@ def run_trial(scenario, tree, scorer, planner, explanation: str, method: str, *,
     in_first = responder.first if responder.first is not None else counts
     return TrialOutcome(counts[YES_NO], sum(n for k, n in counts.items() if k not in (YES_NO, CHOICE)),
                         counts[CHOICE], not user.missing(active), responder.rounds, in_first[YES_NO],
-                        first_found, tuple(found_after))
+                        first_found, tuple(found_after), session.repaired)

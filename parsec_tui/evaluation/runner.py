@@ -53,6 +53,7 @@ class UnitResult:
     rounds: dict[str, list[int]]  # explanations the simulated person gave
     first_questions: dict[str, list[int]]  # the first round's yes/no questions (the yardstick before)
     first_found: dict[str, list[bool]]  # the first round's first constraint is intended (the yardstick before)
+    repaired: dict[str, list[bool]]  # the plan in force at the end passes the intent
     scores: dict[str, float]  # the explanation's non-zero element scores v (III-C)
     ranking: dict  # the best-scored tree nodes (III-D) and where the intended leaf ranks
     seconds: float  # wall time inside the unit
@@ -171,7 +172,7 @@ def run_unit(task_index: int, task: Task, explanation_index: int, methods: Seque
     for method in methods:
         method_started = time.process_time()
         row: dict[str, list] = {k: [] for k in ("questions", "followups", "found", "choices", "rounds",
-                                                "first_questions", "first_found")}
+                                                "first_questions", "first_found", "repaired")}
         for trial in range(trials):
             outcome = run_trial(scenario, tree, scorer, planner, explanation, method, seed=seed + trial, noise=noise,
                                 limit=limit, where=f"method '{method}' on {task.name}", same_fix=same_fix)
@@ -183,7 +184,7 @@ def run_unit(task_index: int, task: Task, explanation_index: int, methods: Seque
     column = lambda k: {m: rows[m][k] for m in methods}  # noqa: E731
     return UnitResult(task_index, explanation_index, column("questions"), column("followups"), column("found"),
                       column("choices"), column("rounds"), column("first_questions"), column("first_found"),
-                      recognised, node_ranking(tree, scores.values, task.target),
+                      column("repaired"), recognised, node_ranking(tree, scores.values, task.target),
                       time.perf_counter() - started, time.process_time() - cpu_started, cpu_by_method,
                       planner.plans - plans_before, planner.seconds - plan_s_before)
 
@@ -307,8 +308,10 @@ def assemble(tasks: Sequence[Task], methods: Sequence[str], trials: int, seed: i
     for i, task in enumerate(tasks):
         n = len(task.explanations)
         shape = (n, trials)
-        fields = ("questions", "followups", "found", "choices", "rounds", "first_questions", "first_found")
-        arrays = {m: {k: np.zeros(shape, dtype=bool if k.endswith("found") else float) for k in fields}
+        fields = ("questions", "followups", "found", "choices", "rounds", "first_questions", "first_found",
+                  "repaired")
+        arrays = {m: {k: np.zeros(shape, dtype=bool if k.endswith("found") or k == "repaired" else float)
+                      for k in fields}
                   for m in methods}
         for unit in units:
             if unit.task != i:

@@ -50,7 +50,7 @@ def results_table(results: list[ScenarioResult]) -> Table:
     table = Table(title="Mean yes/no questions until every intended constraint is found (all rounds)",
                   box=box.SIMPLE_HEAD)
     for column, justify in (("task", "left"), ("method", "left"), ("combined", "right"),
-                            ("high", "right"), ("low", "right"), ("found", "right"), ("rounds", "right"),
+                            ("high", "right"), ("low", "right"), ("found", "right"), ("repaired", "right"), ("rounds", "right"),
                             ("follow-ups", "right"), ("all questions", "right"), ("all, low", "right")):
         table.add_column(column, justify=justify)
     for k, r in enumerate(results):
@@ -62,7 +62,8 @@ def results_table(results: list[ScenarioResult]) -> Table:
             table.add_row(r.scenario if i == 0 else "", f"[bold]{m}[/]" if m == best else m,
                           f"[bold]{combined}[/]" if m == best else combined,
                           cell(r.mean_questions(m, "high")), cell(r.mean_questions(m, "low")),
-                          f"{r.found_rate(m):.0%}", f"{r.mean_rounds(m):.2f}", f"{r.mean_followups(m):.2f}",
+                          f"{r.found_rate(m):.0%}",
+                          "–" if r.repaired_rate(m) is None else f"{r.repaired_rate(m):.0%}", f"{r.mean_rounds(m):.2f}", f"{r.mean_followups(m):.2f}",
                           cell(r.mean_all_questions(m)), cell(r.mean_all_questions(m, "low")),
                           end_section=i == len(r.methods) - 1 and k < len(results) - 1)
     return table

@@ -253,3 +253,17 @@ def test_a_domain_file_among_the_scenarios_is_passed_over_saying_so(tmp_path, ca
         build_tasks([str(domain)], None)  # alone, it is the error it is
     with pytest.raises(ValueError, match="none of the files given is a scenario"):
         build_tasks([str(domain), str(domain)], None)
+
+
+def test_repaired_is_measured_beside_found(tmp_path):
+    # found asks only for the intended constraint, whatever its value: "more slowly" read as
+    # a top speed a little under the failed run's (about 1 m/s) is found, and leaves the
+    # skill failing its intent (at most 30 cm/s); a sentence that says 25 cm/s repairs it
+    corpus = tmp_path / "bottle_to_sam.txt"
+    corpus.write_text("high|move the bottle more slowly\nhigh|move the bottle more slowly, 25 cm/s at most\n")
+    tasks = build_tasks(["bottle_to_sam"], str(corpus))
+    (result,), _ = run_study(tasks, ["eig-multi"], trials=1, seed=0, jobs=1, grounding=True)
+    table = result.methods["eig-multi"]
+    assert table.found.all()
+    assert table.repaired.tolist() == [[False], [True]]
+    assert result.repaired_rate("eig-multi") == 0.5
