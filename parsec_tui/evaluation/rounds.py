@@ -183,6 +183,9 @@ class TrialOutcome:
     first_questions: int  # the first round's yes/no questions
     first_found: bool  # the first round's first constraint is an intended one (the yardstick before)
     found_after: tuple[int, ...]  # per intended constraint: the round it was first in force (0: never)
+    # the plan in force at the end passes the scenario's intent: "found" asks only for the
+    # intended constraints, whatever their values ("more slowly" read as 1 m/s is found)
+    repaired: bool = False
 
 
 def same_fix_leaves(scenario, tree, planner) -> dict[str, list]:
@@ -190,10 +193,11 @@ def same_fix_leaves(scenario, tree, planner) -> dict[str, list]:
     (``core.grounding.same_fix``: the held bottle's top speed when the fix is the arm's,
     measured at the hand that holds it). The simulated person wants them as the intended
     one ("Should I move the bottle more slowly?" is a yes) and "found" counts them. Empty
-    without a plan (``Unplanned``): only the intended leaf itself."""
+    without a plan (``Unplanned``): only the intended leaf itself. ``planner``: eval's
+    shared plans (``for_session``) or a session's own planner (``run --simulate``)."""
     from parsec_tui.core.grounding import same_fix
 
-    plans = planner.for_session()
+    plans = planner.for_session() if hasattr(planner, "for_session") else planner
     grounding = plans.grounding(plans.plan([], seed_from_last=False))  # the session's own failed run
     if grounding is None:
         return {}
@@ -234,4 +238,4 @@ def run_trial(scenario, tree, scorer, planner, explanation: str, method: str, *,
     in_first = responder.first if responder.first is not None else counts
     return TrialOutcome(counts[YES_NO], sum(n for k, n in counts.items() if k not in (YES_NO, CHOICE)),
                         counts[CHOICE], not user.missing(active), responder.rounds, in_first[YES_NO],
-                        first_found, tuple(found_after))
+                        first_found, tuple(found_after), session.repaired)
