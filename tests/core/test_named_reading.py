@@ -182,3 +182,42 @@ def test_a_misspelt_domain_word_is_read_in_its_spelling(kitchen, text, read):
 def test_a_misspelt_thing_is_the_thing_meant(kitchen):
     ev = _evidence(kitchen, "keep that rag away from my fone")
     assert ev.values["phone"] == 1.0 and ev.values.get("alex", 0.0) < 0.5  # "my" says whose
+
+
+# --------------------------------------------------------------------------- what the robot did, told
+
+@pytest.mark.parametrize("text", [
+    "you carried the mug right above the bowl, stay clear of it",  # a past form with no other reading
+    "the coffee went all over the laptop",
+    "you lifted the mug over the laptop",  # after its subject, "lifted" is the verb, not the adjective
+])
+def test_a_relation_said_in_a_report_of_what_the_robot_did_names_no_relation(kitchen, text):
+    assert _above(kitchen, text) == 0.0
+
+
+@pytest.mark.parametrize("text", [
+    "keep the mug over the bowl",  # a request
+    "the mug goes over the bowl",  # no past form: how it should be
+    "it did not stay over the bowl",  # what the motion lacked: the fix
+    "why did you carry the mug over the bowl?",  # a why-question objects to it (negated), as before
+])
+def test_a_relation_outside_a_report_still_names_its_relation(kitchen, text):
+    domain = kitchen[0]
+    ev = _evidence(kitchen, text)
+    above = [i for i, fn in enumerate(domain.functions) if fn.name == "above"]
+    assert _above(kitchen, text) == 1.0 or set(above) & ev.negated
+
+
+def test_a_reported_relation_leaves_the_request_to_name_the_fix(kitchen):
+    outcome = run(kitchen, "You carried the mug right above the laptop, stay clear of it.",
+                  ["min_distance(cup, laptop, distance)"], method="eig-multi")
+    # no failed plan here: the questions only find which distance (above, read as asked for, cost 8)
+    assert outcome.constraint.key == "min_distance(cup, laptop, distance)" and outcome.yes_no_questions <= 3
+
+
+def test_a_quantity_after_a_subject_and_its_verb_tells_what_the_robot_did(kitchen):
+    # "raised" also reads as an adjective; after "you" it is the verb, so the half metre is
+    # what the robot did, not the limit asked for
+    ev = _evidence(kitchen, "You raised the bowl half a metre, carry it near the table.")
+    assert [q.lifted_type for q in ev.quantities] == ["distance"] and ev.described == frozenset({0})
+    assert not _evidence(kitchen, "keep the bowl half a metre from the laptop").described

@@ -80,7 +80,8 @@ import numpy as np
 
 from parsec_tui.core.domain import Constraint, Domain
 from parsec_tui.core.methods.base import QueryMethod, Run
-from parsec_tui.core.methods.eig.evidence import Evidence, _own_things, clause_spans, evidence_from, explained_by
+from parsec_tui.core.methods.eig.evidence import Evidence, _own_things, clause_spans, evidence_from, explained_by, \
+    is_report
 from parsec_tui.core.grounding import fix_classes, gives, giving_keys
 from parsec_tui.core.methods.eig.model import LeafModel, grounding_log_likelihood, leaf_log_likelihood, \
     one_fix_prior, sensible_instance_prior, with_fixes
@@ -334,15 +335,20 @@ class _PosteriorMethod(QueryMethod):
         """Is each of the two asked for beside the other, by a further clause than the one
         that best explains the other? ("the trajectory goes over the shelf; keep the cup
         below it": the report asks for nothing beside the request, so "above" and "below"
-        are no two fixes). A clause asks for the other when it names a relation or a quantity
-        (``_names_a_relation``), or every thing the other relates, two or more ("put the bowl
+        are no two fixes). A clause asks for the other when it names the other's predicate or
+        a quantity of its kind (``_names_its_predicate``: "keep it away from the bowl" asks
+        for a distance, not for the cup kept close to the bowl), places two things with a
+        relation word (``Evidence.placed``), or names every thing the other relates, two or more ("put the bowl
         on the plate": "on" is no word of above, yet the clause is about the bowl and the
-        plate together; the sentence's pieces say which relation)."""
+        plate together; the sentence's pieces say which relation), unless it only tells what
+        the robot did with them (``evidence.is_report``: "you carried the mug above the bowl")."""
         def asks(a: int, b: int) -> bool:
             first, other = model.constraints[a], model.constraints[b]
             explained = max(range(len(clauses)), key=lambda k: clauses[k][1][a] - clauses[k][1].max())
             return any(k != explained
-                       and (_names_a_relation(clause_ev) or _names_its_things(state.domain, clause_ev, other))
+                       and (_names_its_predicate(state.domain, clause_ev, other) or bool(clause_ev.placed)
+                            or (_names_its_things(state.domain, clause_ev, other)
+                                and not is_report(clause_ev.text, wordnet)))
                        and asks_for_more(state.domain, clause_ev, [first], wordnet, other)
                        for k, (clause_ev, _) in enumerate(clauses))
         return asks(i, j) and asks(j, i)
@@ -543,6 +549,21 @@ def _says_anything(ev: Evidence) -> bool:
 def _names_a_predicate(ev: Evidence) -> bool:
     """A clause asks for its own constraint only if it names a relation or a quantity."""
     return any(v >= 0.99 for v, _ in ev.function_scores) or bool(ev.quantities) or bool(ev.negated)
+
+
+def _names_its_predicate(domain, ev: Evidence, constraint: Constraint) -> bool:
+    """Does a clause name ``constraint``'s predicate: a word of its function's family, its
+    relation forbidden, or its kind of quantity (a word or a quantity of that kind) when no
+    word names another predicate of that kind ("away" names a minimum distance, not the
+    maximum one "distance" alone could be)?"""
+    name = constraint.function.name
+    lifted = set(constraint.lifted_types(domain))
+    named = {fn.name for fn, (v, _) in zip(domain.functions, ev.function_scores) if v >= 0.99}
+    if name in named or any(domain.functions[i].name == name for i in ev.negated):
+        return True
+    same_kind = {fn.name for fn in domain.functions if lifted & {t for t in fn.params if domain.types[t].lifted}}
+    kind_said = any(ev.values.get(t, 0.0) >= 0.99 for t in lifted) or any(q.lifted_type in lifted for q in ev.quantities)
+    return kind_said and not (named & same_kind)
 
 
 def _names_a_relation(ev: Evidence) -> bool:

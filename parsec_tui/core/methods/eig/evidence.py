@@ -199,7 +199,8 @@ def _explains(domain, constraint: Constraint, ev: Evidence) -> bool:
 def _function_scores(state: DialogueState, tokens: Sequence[str], things_at: frozenset[int] = frozenset(),
                      measures_end: frozenset[int] = frozenset(), complaint: frozenset[int] = frozenset(),
                      circumstance: frozenset[int] = frozenset(), kinds_at: dict[int, frozenset[str]] | None = None,
-                     bounds_at: dict[int, str] | None = None, asking: frozenset[int] | None = None
+                     bounds_at: dict[int, str] | None = None, asking: frozenset[int] | None = None,
+                     reports: frozenset[int] = frozenset()
                      ) -> tuple[list[tuple[float, int | None]], frozenset[int], frozenset[int]]:
     """v for each function variant from its own exact/similar words (the domain's
     ``functions[].exact/similar``, meant for methods beyond the paper), and the variants
@@ -220,6 +221,11 @@ def _function_scores(state: DialogueState, tokens: Sequence[str], things_at: fro
     its reading ("don't tilt the cup" still asks for upright(cup)): its leaf is the bound.
     A question asking why the robot did it ("why did you fly the mug over the computer?",
     positions in ``complaint``) objects to it the same way.
+
+    A relation's own word (an exact one) said in a clause that tells what the robot did
+    (``reports``: "you carried the mug right above the computer", "the tea went all over the
+    table") tells where the failed motion went, and asks for nothing: it names no relation
+    (the things it relates still are named).
 
     A preposition right after a measure ("15 cm above the table", "a few centimetres over
     it"; ``measures_end``: the token positions that follow a quantity or a unit word) is
@@ -274,6 +280,8 @@ def _function_scores(state: DialogueState, tokens: Sequence[str], things_at: fro
                 v = 0.0  # the quantity's bound, said the other way round
             if i in circumstance:
                 v = min(v, CIRCUMSTANCE_MENTION)
+            if v >= 0.99 and relation and i in reports and i not in complaint:
+                v = 0.0  # what the failed motion did, told: no request for it
             if v > 0.0:
                 hits.append(i)
             if v > best:
@@ -395,6 +403,35 @@ def _verb_form(wordnet, token: str) -> bool:
     except Exception:  # noqa: BLE001 - no WordNet answer: not a verb form
         return False
     return base is not None and base != token
+
+
+def report_positions(text: str, wordnet=None) -> frozenset[int]:
+    """Token positions inside a clause that tells what the robot did ("you carried the mug
+    right above the computer", "the tea went all over the table", "the cup went above that
+    shelf"): a clause that asks for nothing (``clauses.is_request``) and tells of the past
+    (``tells_the_past``), read as ``described_quantities`` reads a quantity's clause. A
+    relation said there is what the failed motion did, objected to as a why-question's is
+    (``complaint_positions``); from a negation or a contrast on ("it did not stay over the
+    bowl", "... instead of under it") the clause tells what the motion lacked, so nothing
+    there counts. Without WordNet nothing is read this way."""
+    if wordnet is None:
+        return frozenset()
+    out: set[int] = set()
+    at = 0
+    for m in list(QUANTITY_CLAUSE_BREAK.finditer(text)) + [None]:
+        end = m.start() if m is not None else len(text)
+        clause = text[at:end]
+        start = len(words(text[:at]))
+        at = m.end() if m is not None else at
+        tokens = words(clause)
+        if not tokens or not _tells_what_was_done(clause, wordnet):
+            continue
+        for i, token in enumerate(tokens):
+            if token in NEGATORS or token in CLAUSE_WORDS or token in ("than", "of") and i and tokens[i - 1] in (
+                    "rather", "instead"):
+                break
+            out.add(start + i)
+    return frozenset(out)
 
 
 def complaint_positions(text: str) -> frozenset[int]:
@@ -629,7 +666,8 @@ def evidence_from(state: DialogueState, text: str, scores: ElementScores | None 
             bounds_at[at] = q.bound  # "within a foot", "under 20 degrees"
     function_scores, negated, placed = _function_scores(
         state, tokens, things_at, _after_measures(state, text, tokens, quantities), complaint_positions(text),
-        circumstance, kinds_at, bounds_at, _request_positions(text, state.scorer.wn if state.scorer is not None else None))
+        circumstance, kinds_at, bounds_at, _request_positions(text, state.scorer.wn if state.scorer is not None else None),
+        report_positions(text, state.scorer.wn if state.scorer is not None else None))
     wordnet = state.scorer.wn if state.scorer is not None else None
     return Evidence(text, values, positions, function_scores, quantities, tuple(scores.unknown), negated,
                     described_quantities(text, quantities, wordnet), placed)
@@ -936,7 +974,7 @@ def described_quantities(text: str, quantities: Sequence[Quantity], wordnet=None
         start = max((m.end() for m in QUANTITY_CLAUSE_BREAK.finditer(text, 0, q.span[0])), default=0)
         after = QUANTITY_CLAUSE_BREAK.search(text, q.span[1])
         clause = text[start:after.start() if after else len(text)]
-        if not is_request(clause, wordnet) and (any(_past_form(wordnet, t) for t in words(clause))
+        if not is_request(clause, wordnet) and (tells_the_past(wordnet, words(clause))
                                                 or _gives_a_size(wordnet, text, q)):
             out.add(i)
     return frozenset(out)
@@ -962,6 +1000,67 @@ def _adjective_attributes(wordnet, word: str) -> frozenset[str]:
         return frozenset(a.name() for s in wordnet.synsets(word, "a") for a in s.attributes())
     except Exception:  # noqa: BLE001 - no WordNet answer: no attribute
         return frozenset()
+
+
+# The pronouns a finite verb follows as its subject ("you raised it", "it tipped"), and the
+# adverbs of degree that may stand between ("you nearly hit it", "you almost tipped it").
+SUBJECT_PRONOUNS = frozenset({"i", "you", "he", "she", "it", "we", "they"})
+
+
+def is_report(clause: str, wordnet=None) -> bool:
+    """Does the clause tell what the robot did, asking for nothing ("you carried the mug
+    above the bowl", "the tea went all over the table")? Each of its parts (cut as a
+    quantity's clause is, ``QUANTITY_CLAUSE_BREAK``: "you missed the plate, put the bowl on
+    it" asks) has no request (``clauses.is_request``) and a past form (``tells_the_past``).
+    Without WordNet no clause is."""
+    if wordnet is None:
+        return False
+    parts = [part for part in QUANTITY_CLAUSE_BREAK.split(clause) if words(part)]
+    return bool(parts) and all(_tells_what_was_done(part, wordnet) for part in parts)
+
+
+def _tells_what_was_done(part: str, wordnet) -> bool:
+    return not is_request(part, wordnet) and tells_the_past(wordnet, words(part))
+
+
+def tells_the_past(wordnet, tokens: Sequence[str]) -> bool:
+    """Does a clause of these tokens tell of the past? A past form by WordNet (``_past_form``:
+    was/were/had/did, or an inflected verb with no other reading: "went", "carried"), or an
+    inflected verb form right after a subject pronoun, an adverb between or not ("you raised
+    it", "you nearly lifted it", "it tipped"): after its subject a word that also reads as an
+    adjective ("raised", "lifted", "held") is the verb."""
+    for i, token in enumerate(tokens):
+        if _past_form(wordnet, token):
+            return True
+        before = [t for t in tokens[max(0, i - 2):i]]
+        if before and (before[-1] in SUBJECT_PRONOUNS or (
+                len(before) == 2 and before[0] in SUBJECT_PRONOUNS and _adverb_only(wordnet, before[1]))) \
+                and _inflected_verb(wordnet, token):
+            return True
+    return False
+
+
+@lru_cache(maxsize=4096)
+def _inflected_verb(wordnet, token: str) -> bool:
+    """An inflected verb form of another base, not a present or progressive one ("raised",
+    "held", "tipped"; not "moves", "going")."""
+    if token.endswith(("s", "ing")) or token in STOP_WORDS:
+        return False
+    try:
+        base = wordnet.morphy(token, "v")
+    except Exception:  # noqa: BLE001 - no WordNet answer: not a verb form
+        return False
+    return base is not None and base != token
+
+
+@lru_cache(maxsize=4096)
+def _adverb_only(wordnet, token: str) -> bool:
+    """A word WordNet reads only as an adverb ("nearly", "almost", "really")."""
+    try:
+        senses = wordnet.synsets(token)
+    except Exception:  # noqa: BLE001
+        return False
+    return bool(senses) and all(s.pos() == "r" for s in senses)
 
 
 @lru_cache(maxsize=4096)
