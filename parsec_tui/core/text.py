@@ -111,9 +111,11 @@ QUANTITY_CLAUSE_BREAK = re.compile(
     f"[{CLAUSE_PUNCTUATION}]|" + _any_word(COORDINATORS + ("because", "while", "when", "whenever", "if")), re.I)
 # A clause that says when (eig.evidence.circumstance_positions): from one of English's
 # subordinators of time (a closed class: "when you hand it to Sam", "while someone is that
-# close"; "as", "if" and "since" also compare, suppose or give reasons) to punctuation or
+# close", "before you let go of it", "until I take it"; "as", "if" and "since" also compare,
+# suppose or give reasons) to punctuation or
 # to a coordinator, "because" or "then".
-CIRCUMSTANCE = re.compile(_any_word(("when", "whenever", "while")) + f"[^{CLAUSE_PUNCTUATION}]*", re.I)
+CIRCUMSTANCE = re.compile(_any_word(("when", "whenever", "while", "before", "after", "until", "till"))
+                          + f"[^{CLAUSE_PUNCTUATION}]*", re.I)
 CIRCUMSTANCE_END = re.compile(_any_word(COORDINATORS + ("because", "then")), re.I)
 # A further request after the first (eig.further_clauses): only "and" (with or without a
 # comma before it), "and also", "as well as", "also", "plus" and ";" start one; "but", "so"

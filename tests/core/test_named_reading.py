@@ -221,3 +221,36 @@ def test_a_quantity_after_a_subject_and_its_verb_tells_what_the_robot_did(kitche
     ev = _evidence(kitchen, "You raised the bowl half a metre, carry it near the table.")
     assert [q.lifted_type for q in ev.quantities] == ["distance"] and ev.described == frozenset({0})
     assert not _evidence(kitchen, "keep the bowl half a metre from the laptop").described
+
+
+# --------------------------------------------------------------------------- a pronoun with no antecedent
+
+@pytest.mark.parametrize("text", [
+    "Move it onto the plate, you were a bit off.",
+    "can you set it down on the plate please",
+])
+def test_a_pronoun_before_any_thing_is_what_the_robot_carries(kitchen, text):
+    assert _evidence(kitchen, text).values.get("sponge", 0.0) == 0.0  # no scene: nothing to refer to
+    ev = _evidence(kitchen, text, Holding("sponge"))
+    assert ev.values["sponge"] == pytest.approx(0.8)
+
+
+@pytest.mark.parametrize("text", [
+    "keep the laptop dry, stay clear of it",  # a thing the domain names before it
+    "you nearly knocked the merlot over, stay further from it",  # a physical thing WordNet knows
+    "do it like the other time",  # the deed
+    "please never let it run like that",  # the one let run
+    "it went all over the plate",  # no request: "it" may be the robot itself
+])
+def test_a_pronoun_after_its_antecedent_or_a_deed_names_no_carried_thing(kitchen, text):
+    assert _evidence(kitchen, text, Holding("sponge")).values.get("sponge", 0.0) == 0.0
+
+
+# --------------------------------------------------------------------------- a clause that says when
+
+def test_a_clause_of_time_opened_by_before_or_until_is_the_situation(kitchen):
+    from parsec_tui.core.methods.eig.evidence import CIRCUMSTANCE_MENTION
+
+    for text in ("line the mug up over the bowl before you let go of it", "keep it level until you reach Alex"):
+        assert _evidence(kitchen, text).values["arm"] == pytest.approx(CIRCUMSTANCE_MENTION)  # "you" there
+    assert _evidence(kitchen, "line the mug up over the bowl, you let go of it").values["arm"] > CIRCUMSTANCE_MENTION

@@ -650,6 +650,7 @@ def evidence_from(state: DialogueState, text: str, scores: ElementScores | None 
                 if word in tokens:
                     positions[element] = tokens.index(word)
     _read_contents(state, scores.unknown, tokens, values, positions)
+    _read_unsaid_referent(state, text, tokens, values, positions)
     _read_heights(state, text, tokens, values, positions)
     domain = state.domain
     things_at = frozenset(positions[e] for e, v in values.items() if v > 0 and e in positions and (
@@ -768,17 +769,81 @@ def _names_contents(wordnet, word: str) -> bool:
         return False
 
 
-def _held_container(state: DialogueState, wordnet) -> str | None:
+# The pronouns of a thing (not of a person, not the robot's "you"), said as an object or a subject;
+# after a form of "do" the pronoun is what was done ("do it like the other video"), after "let"
+# the one let do the next verb ("never let it run like that"): no thing handled.
+THING_PRONOUNS = frozenset({"it", "them"})
+DOING = frozenset({"do", "does", "did", "doing", "done", "let"})
+
+
+def _read_unsaid_referent(state: DialogueState, text: str, tokens: Sequence[str], values: dict[str, float],
+                          positions: dict[str, int]) -> None:
+    """A thing's pronoun said in a request before any thing is named ("Move it onto the
+    charging mat", "hand it over more gently"): a request is made to the robot, "you", so its
+    "it" is a thing (in a report "it" may be the robot itself: "it swung right at me"); with no
+    antecedent in the sentence it refers to what the
+    person watched the robot handle, the one thing the failed motion carries (``_held_thing``),
+    at a pronoun's weight. A pronoun after a word for a thing refers to it (a thing the
+    domain names, "the laptop ... stay clear of it", or another physical thing by WordNet,
+    "the merlot ... it"); one after a form of "do" is the deed ("do it again"), one after "let"
+    the doer of the next verb ("let it run").
+    Without a scene nothing is read this way."""
+    if state.grounding is None:
+        return
+    wordnet = state.scorer.wn if state.scorer is not None else None
+    asking = _request_positions(text, wordnet) if wordnet is not None else frozenset()
+    said = [i for i, t in enumerate(tokens) if t in THING_PRONOUNS and i in asking
+            and not (i and tokens[i - 1] in DOING)]
+    if not said:
+        return
+    domain = state.domain
+    robot = {v.type for v in domain.values.values() if "you" in v.exact}
+    first = said[0]
+    named_before = any(at < first and v > 0.0 and e in domain.values and domain.values[e].type not in robot
+                       and not domain.types[domain.values[e].type].lifted
+                       for e, v in values.items() for at in [positions.get(e, len(tokens))])
+    if named_before or wordnet is None or any(_names_a_body(wordnet, t) for t in tokens[:first]
+                                              if t not in STOP_WORDS):
+        return  # its antecedent is said: a thing the domain knows, or another ("the merlot ... it")
+    held = _held_thing(state)
+    if held is None or values.get(held, 0.0) >= PRONOUN_WEIGHT:
+        return
+    values[held] = PRONOUN_WEIGHT
+    positions[held] = first
+
+
+@lru_cache(maxsize=4096)
+def _names_a_body(wordnet, token: str) -> bool:
+    """Is the most frequent noun sense of ``token`` a physical thing (under WordNet's
+    ``physical_entity.n.01``: "merlot", "bouquet"; not "way", "time")? What a pronoun may refer
+    back to."""
+    try:
+        senses = wordnet.synsets(token, "n")
+        return bool(senses) and is_under(senses[0], ("physical_entity.n.01",))
+    except Exception:  # noqa: BLE001 - no WordNet answer: no thing
+        return False
+
+
+def _held_thing(state: DialogueState) -> str | None:
     """The one thing the failed motion carries that is not the robot's (the robot is the
-    type of the value "you" names), when it is a container; else None."""
+    type of the value "you" names); None when there is none or more than one."""
     from parsec_tui.core.grounding import carried_with
 
     domain = state.domain
     robot = {v.type for v in domain.values.values() if "you" in v.exact}
     held = [name for name, v in domain.values.items() if v.type not in robot
             and not domain.types[v.type].lifted and carried_with(state.grounding, name)]
-    if len(held) != 1:
+    return held[0] if len(held) == 1 else None
+
+
+def _held_container(state: DialogueState, wordnet) -> str | None:
+    """The one thing the failed motion carries that is not the robot's (``_held_thing``),
+    when it is a container; else None."""
+    domain = state.domain
+    held = _held_thing(state)
+    if held is None:
         return None
+    held = [held]
     senses = []
     for name in domain.values[held[0]].similar:
         try:
