@@ -254,3 +254,23 @@ def test_a_clause_of_time_opened_by_before_or_until_is_the_situation(kitchen):
     for text in ("line the mug up over the bowl before you let go of it", "keep it level until you reach Alex"):
         assert _evidence(kitchen, text).values["arm"] == pytest.approx(CIRCUMSTANCE_MENTION)  # "you" there
     assert _evidence(kitchen, "line the mug up over the bowl, you let go of it").values["arm"] > CIRCUMSTANCE_MENTION
+
+
+# --------------------------------------------------------------------------- a request's object the domain lacks
+
+@pytest.mark.parametrize("text", [
+    "keep those tulips well back from her head",
+    "please line the gadget up over the plate",
+])
+def test_a_request_s_object_the_domain_lacks_is_what_the_robot_carries(kitchen, text):
+    assert _evidence(kitchen, text).values.get("vase", 0.0) == 0.0  # no scene: nothing handled
+    assert _evidence(kitchen, text, Holding("vase")).values["vase"] == pytest.approx(0.8)
+
+
+@pytest.mark.parametrize("text", [
+    "the tulips went right under my nose",  # no request
+    "keep the plate away from her head",  # a thing the domain names
+    "keep your distance from her head",  # no physical thing ("distance")
+])
+def test_no_carried_thing_from_a_report_a_known_object_or_no_thing(kitchen, text):
+    assert _evidence(kitchen, text, Holding("vase")).values.get("vase", 0.0) == 0.0

@@ -13,7 +13,7 @@ from dataclasses import dataclass, replace
 from parsec_tui.core.domain import Constraint, Domain
 from parsec_tui.core.feedback import ElementScores, FeedbackScorer
 from parsec_tui.core.grounding import FAMILY_BOUND
-from parsec_tui.core.methods.eig.clauses import MODALS, is_request
+from parsec_tui.core.methods.eig.clauses import MODALS, OPENERS, is_request
 from parsec_tui.core.quantities import Quantity, find_quantities
 from parsec_tui.core.state import DialogueState
 from parsec_tui.core.units import lifted_type_of
@@ -651,6 +651,7 @@ def evidence_from(state: DialogueState, text: str, scores: ElementScores | None 
                     positions[element] = tokens.index(word)
     _read_contents(state, scores.unknown, tokens, values, positions)
     _read_unsaid_referent(state, text, tokens, values, positions)
+    _read_handled_object(state, text, scores, values, positions)
     _read_heights(state, text, tokens, values, positions)
     domain = state.domain
     things_at = frozenset(positions[e] for e, v in values.items() if v > 0 and e in positions and (
@@ -810,6 +811,48 @@ def _read_unsaid_referent(state: DialogueState, text: str, tokens: Sequence[str]
         return
     values[held] = PRONOUN_WEIGHT
     positions[held] = first
+
+
+# What may come before a request's verb (with ``clauses.OPENERS``): its modal words and its subject.
+REQUEST_LEAD = MODALS | {"can", "could", "would", "will", "you", "to"}
+OBJECT_REACH = 2  # words between a request's verb and its object's noun ("keep those tulips", "line the cell up")
+
+
+def _read_handled_object(state: DialogueState, text: str, scores: ElementScores, values: dict[str, float],
+                         positions: dict[str, int]) -> None:
+    """A request's object named by a word that names no element ("keep those tulips well
+    back from her head", "line the cell up over the charger"): the thing a request asks the
+    robot to move is one it handles, and the failed motion carries one (``_held_thing``), so a
+    noun WordNet reads as a physical thing (``_names_a_body``), right after the request's
+    opening verb and a determiner, names it at a pronoun's weight (it may also be another
+    thing the domain lacks). Without WordNet or a scene nothing is read this way."""
+    wordnet = state.scorer.wn if state.scorer is not None else None
+    if wordnet is None or state.grounding is None:
+        return
+    # the words that name an element outright: the object is said by none of them
+    naming = {w for e, w in scores.evidence.items() if values.get(e, 0.0) >= 0.99}
+    held = _held_thing(state)
+    if held is None or values.get(held, 0.0) >= PRONOUN_WEIGHT:
+        return
+    for a, b in clause_spans(text):
+        clause = text[a:b]
+        if not is_request(clause, wordnet):
+            continue
+        tokens = words(clause)
+        start = len(words(text[:a]))
+        k = 0
+        while k < len(tokens) and (tokens[k] in OPENERS or tokens[k] in REQUEST_LEAD):
+            k += 1  # to the verb: "just", "please", "can you", "you need to" come first
+        if k + 2 >= len(tokens) or tokens[k + 1] not in DETERMINERS and tokens[k + 1] not in POSSESSIVES:
+            continue
+        for j in range(k + 2, min(len(tokens), k + 2 + OBJECT_REACH)):
+            token = tokens[j]
+            if token in STOP_WORDS or token in naming:
+                break  # the object is past, or a thing the domain names
+            if _names_a_body(wordnet, token):
+                values[held] = PRONOUN_WEIGHT
+                positions[held] = start + j
+                return
 
 
 @lru_cache(maxsize=4096)
