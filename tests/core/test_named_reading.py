@@ -182,3 +182,95 @@ def test_a_misspelt_domain_word_is_read_in_its_spelling(kitchen, text, read):
 def test_a_misspelt_thing_is_the_thing_meant(kitchen):
     ev = _evidence(kitchen, "keep that rag away from my fone")
     assert ev.values["phone"] == 1.0 and ev.values.get("alex", 0.0) < 0.5  # "my" says whose
+
+
+# --------------------------------------------------------------------------- what the robot did, told
+
+@pytest.mark.parametrize("text", [
+    "you carried the mug right above the bowl, stay clear of it",  # a past form with no other reading
+    "the coffee went all over the laptop",
+    "you lifted the mug over the laptop",  # after its subject, "lifted" is the verb, not the adjective
+])
+def test_a_relation_said_in_a_report_of_what_the_robot_did_names_no_relation(kitchen, text):
+    assert _above(kitchen, text) == 0.0
+
+
+@pytest.mark.parametrize("text", [
+    "keep the mug over the bowl",  # a request
+    "the mug goes over the bowl",  # no past form: how it should be
+    "it did not stay over the bowl",  # what the motion lacked: the fix
+    "why did you carry the mug over the bowl?",  # a why-question objects to it (negated), as before
+])
+def test_a_relation_outside_a_report_still_names_its_relation(kitchen, text):
+    domain = kitchen[0]
+    ev = _evidence(kitchen, text)
+    above = [i for i, fn in enumerate(domain.functions) if fn.name == "above"]
+    assert _above(kitchen, text) == 1.0 or set(above) & ev.negated
+
+
+def test_a_reported_relation_leaves_the_request_to_name_the_fix(kitchen):
+    outcome = run(kitchen, "You carried the mug right above the laptop, stay clear of it.",
+                  ["min_distance(cup, laptop, distance)"], method="eig-multi")
+    # no failed plan here: the questions only find which distance (above, read as asked for, cost 8)
+    assert outcome.constraint.key == "min_distance(cup, laptop, distance)" and outcome.yes_no_questions <= 3
+
+
+def test_a_quantity_after_a_subject_and_its_verb_tells_what_the_robot_did(kitchen):
+    # "raised" also reads as an adjective; after "you" it is the verb, so the half metre is
+    # what the robot did, not the limit asked for
+    ev = _evidence(kitchen, "You raised the bowl half a metre, carry it near the table.")
+    assert [q.lifted_type for q in ev.quantities] == ["distance"] and ev.described == frozenset({0})
+    assert not _evidence(kitchen, "keep the bowl half a metre from the laptop").described
+
+
+# --------------------------------------------------------------------------- a pronoun with no antecedent
+
+@pytest.mark.parametrize("text", [
+    "Move it onto the plate, you were a bit off.",
+    "can you set it down on the plate please",
+])
+def test_a_pronoun_before_any_thing_is_what_the_robot_carries(kitchen, text):
+    assert _evidence(kitchen, text).values.get("sponge", 0.0) == 0.0  # no scene: nothing to refer to
+    ev = _evidence(kitchen, text, Holding("sponge"))
+    assert ev.values["sponge"] == pytest.approx(0.8)
+
+
+@pytest.mark.parametrize("text", [
+    "keep the laptop dry, stay clear of it",  # a thing the domain names before it
+    "you nearly knocked the merlot over, stay further from it",  # a physical thing WordNet knows
+    "do it like the other time",  # the deed
+    "please never let it run like that",  # the one let run
+    "it went all over the plate",  # no request: "it" may be the robot itself
+])
+def test_a_pronoun_after_its_antecedent_or_a_deed_names_no_carried_thing(kitchen, text):
+    assert _evidence(kitchen, text, Holding("sponge")).values.get("sponge", 0.0) == 0.0
+
+
+# --------------------------------------------------------------------------- a clause that says when
+
+def test_a_clause_of_time_opened_by_before_or_until_is_the_situation(kitchen):
+    from parsec_tui.core.methods.eig.evidence import CIRCUMSTANCE_MENTION
+
+    for text in ("line the mug up over the bowl before you let go of it", "keep it level until you reach Alex"):
+        assert _evidence(kitchen, text).values["arm"] == pytest.approx(CIRCUMSTANCE_MENTION)  # "you" there
+    assert _evidence(kitchen, "line the mug up over the bowl, you let go of it").values["arm"] > CIRCUMSTANCE_MENTION
+
+
+# --------------------------------------------------------------------------- a request's object the domain lacks
+
+@pytest.mark.parametrize("text", [
+    "keep those tulips well back from her head",
+    "please line the gadget up over the plate",
+])
+def test_a_request_s_object_the_domain_lacks_is_what_the_robot_carries(kitchen, text):
+    assert _evidence(kitchen, text).values.get("vase", 0.0) == 0.0  # no scene: nothing handled
+    assert _evidence(kitchen, text, Holding("vase")).values["vase"] == pytest.approx(0.8)
+
+
+@pytest.mark.parametrize("text", [
+    "the tulips went right under my nose",  # no request
+    "keep the plate away from her head",  # a thing the domain names
+    "keep your distance from her head",  # no physical thing ("distance")
+])
+def test_no_carried_thing_from_a_report_a_known_object_or_no_thing(kitchen, text):
+    assert _evidence(kitchen, text, Holding("vase")).values.get("vase", 0.0) == 0.0
