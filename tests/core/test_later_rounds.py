@@ -178,3 +178,40 @@ def test_a_dialogue_s_answers_are_heard_by_the_next(kitchen):
     state.record(Question(YES_NO, "cup?", leaf_a), Answer.yes())
     state.record(Question(YES_NO, "not the cup, the bowl", leaf_b), Answer.correction("not the arm"))
     assert state.heard_answers() == [(leaf_a.id, "no"), (leaf_b.id, "no"), (leaf_a.id, "yes"), (leaf_b.id, "no")]
+
+
+class _PlanInForce:
+    """The plan in force in a later round: it breaks every leaf but ``kept``."""
+
+    def __init__(self, tree, kept=()):
+        self._kept = set(kept)
+
+    def violated(self, c):
+        return c.key not in self._kept
+
+    def measured(self, c):
+        return None
+
+
+@pytest.mark.parametrize("kept, asks_the_report", [(["above(cup, table)"], False), ([], True)])
+def test_a_report_of_what_the_plan_in_force_no_longer_does_tells_of_the_fix(kitchen, kept, asks_the_report):
+    # the tilt is in force; the report names the cup, "over" and the counter (the table).
+    # When the plan in force keeps the cup over the table, what the report tells no longer
+    # happens: it told how the repaired tilt showed, and the cup and the table are not asked
+    # about again; when the plan still breaks it, the report keeps its words
+    domain, tree, scorer = kitchen
+    text = "Hold the glass straight as you pass it, the coffee splashed all over the counter."
+    question = Dialogue(tree, scorer, text, "eig-multi", seed=0, exclude=["upright(cup, angle)"],
+                        grounding=_PlanInForce(tree, kept)).question
+    asked = set(question.proposed.args) if question.proposed is not None else set(question.node.params)
+    assert ({"cup", "table"} <= asked) == asks_the_report, question.text
+
+
+def test_a_request_is_never_heard_as_a_report_of_the_fix(kitchen):
+    # "keep the coffee over the counter" asks for it, whatever the plan in force does
+    domain, tree, scorer = kitchen
+    text = "Hold the glass straight as you pass it, and keep the coffee over the counter."
+    question = Dialogue(tree, scorer, text, "eig-multi", seed=0, exclude=["upright(cup, angle)"],
+                        grounding=_PlanInForce(tree, ["above(cup, table)"])).question
+    asked = set(question.proposed.args) if question.proposed is not None else set(question.node.params)
+    assert {"cup", "table"} & asked, question.text

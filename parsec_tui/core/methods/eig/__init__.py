@@ -81,7 +81,7 @@ import numpy as np
 from parsec_tui.core.domain import Constraint, Domain
 from parsec_tui.core.methods.base import QueryMethod, Run
 from parsec_tui.core.methods.eig.evidence import Evidence, _own_things, clause_spans, evidence_from, explained_by
-from parsec_tui.core.grounding import fix_classes, gives, giving_keys
+from parsec_tui.core.grounding import fix_classes, gives, giving_keys, violation_probability
 from parsec_tui.core.methods.eig.model import LeafModel, grounding_log_likelihood, leaf_log_likelihood, \
     one_fix_prior, sensible_instance_prior, with_fixes
 from parsec_tui.core.methods.eig.noticed import apply_choice, noticed_question
@@ -121,7 +121,8 @@ class _PosteriorMethod(QueryMethod):
         learned = state.lexicon.learned(state.domain) if state.lexicon is not None else {}
         # a later round (constraints in force): what is in force explains the words that named it
         in_force = [state.tree.by_key[k].constraint for k in sorted(state.excluded) if k in state.tree.by_key]
-        ev = explained_by(state, explanation, in_force, learned, scores=state.scores)
+        told = _told_of_the_fix(state, model, in_force)
+        ev = explained_by(state, explanation, in_force, learned, scores=state.scores, told=told)
         words = leaf_log_likelihood(model, state.domain, ev)
         _focus_on_words(state, model, words)
 
@@ -147,7 +148,7 @@ class _PosteriorMethod(QueryMethod):
             if noticed is not None:
                 answer = yield from state.pose(noticed)
                 apply_choice(state, search, noticed, answer)
-        clauses = self._clauses(state, model, explanation, in_force, learned) if self.multi else []
+        clauses = self._clauses(state, model, explanation, in_force, learned, told) if self.multi else []
         wordnet = state.scorer.wn if state.scorer is not None else None
 
         def clause_search(clause_ev: Evidence, clause_log: np.ndarray, found: Sequence[Constraint],
@@ -222,7 +223,7 @@ class _PosteriorMethod(QueryMethod):
                 # the clause heard with what is found in force, as a later round hears a
                 # sentence (``explained_by``): a piece of it that names only a fix found ("you
                 # got way too close to Alex's face, keep the cup upright") speaks for no other
-                clause_ev = explained_by(state, clause_ev.text, [*in_force, *found], learned)
+                clause_ev = explained_by(state, clause_ev.text, [*in_force, *found], learned, told=told)
                 clause_log = leaf_log_likelihood(model, state.domain, clause_ev)
                 more = clause_search(clause_ev, clause_log, found, refused)
                 if more is None:
@@ -349,12 +350,13 @@ class _PosteriorMethod(QueryMethod):
 
     @staticmethod
     def _clauses(state: DialogueState, model: LeafModel, explanation: str, in_force: Sequence[Constraint],
-                 learned) -> list[tuple[Evidence, np.ndarray]]:
+                 learned, told=None) -> list[tuple[Evidence, np.ndarray]]:
         """eig-multi's further clauses of the explanation, each with its evidence and
-        log P(clause | leaf); in a later round a clause that names only a fix in force is heard."""
+        log P(clause | leaf); in a later round a clause that names only a fix in force is heard,
+        and so is one that tells of the fault repaired (``told``, ``_told_of_the_fix``)."""
         out = []
         for clause in further_clauses(explanation):
-            clause_ev = explained_by(state, clause, in_force, learned)
+            clause_ev = explained_by(state, clause, in_force, learned, told=told)
             if in_force and not _says_anything(clause_ev):
                 continue  # the clause named a fix in force and nothing more: it is heard
             out.append((clause_ev, leaf_log_likelihood(model, state.domain, clause_ev)))
@@ -425,6 +427,46 @@ def _hear_earlier_answers(state: DialogueState, search: Search, in_force: Sequen
         key = search.key(node)
         search.asks[key] = search.asks.get(key, 0) + 1
         search.said[key] = "yes"
+
+
+def _told_of_the_fix(state: DialogueState, model: LeafModel, in_force: Sequence[Constraint]):
+    """In a later round, does a clause tell of the fault the fix in force repaired? A person
+    explains again because something still goes wrong; a clause that reports what went
+    wrong (no request, ``is_request``, naming a relation or a quantity: "the tea went all
+    over the table", "the water almost spilled") while what it reports is most likely no
+    longer so in the plan in force (its reading by its own words, the fixes in force and
+    what they give left out, weighed by ``violation_probability`` on that plan: the cup is
+    kept over the table, the still cup is not tipped) tells how the repaired fault showed,
+    not what is left, and is heard as one the fix in force explains (``explained_by``). A
+    report of what the plan in force still does ("you came way too close to Alex's face"
+    while the arm still passes his face) keeps its words. Returns the test for
+    ``explained_by``'s ``told``, or None outside a later round (or with no plan to read)."""
+    if not in_force or state.grounding is None:
+        return None
+    domain = state.domain
+    wordnet = state.scorer.wn if state.scorer is not None else None
+    prior = one_fix_prior(model, sensible_instance_prior(model, np.zeros(len(model.constraints))))
+    done = _one_fix_with(model, in_force) | _given_by(domain, model, in_force)
+    open_leaves = np.array([c.key not in done for c in model.constraints])
+    violation: dict[int, float | None] = {}
+
+    def told(text: str, ev: Evidence) -> bool:
+        if not _names_a_predicate(ev) or is_request(text, wordnet):
+            return False
+        log_p = np.where(open_leaves, prior + leaf_log_likelihood(model, domain, ev), -np.inf)
+        if not np.isfinite(log_p).any():
+            return False
+        p = np.exp(log_p - log_p.max())
+        mass = weight = 0.0
+        for j in np.argsort(-p)[:WHOLE_CANDIDATES]:
+            if j not in violation:
+                violation[j] = violation_probability(state.grounding, domain, model.constraints[j])
+            if violation[j] is not None:
+                mass += p[j] * violation[j]
+                weight += p[j]
+        return weight > 0 and mass / weight < 0.5
+
+    return told
 
 
 def _under(domain, node, constraint: Constraint) -> bool:

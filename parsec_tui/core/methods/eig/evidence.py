@@ -6,7 +6,7 @@ from __future__ import annotations
 
 import re
 from collections import Counter
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from functools import lru_cache
 from dataclasses import dataclass, replace
 
@@ -64,7 +64,8 @@ def clause_spans(text: str) -> list[tuple[int, int]]:
 
 def explained_by(state: DialogueState, text: str, in_force: Sequence[Constraint],
                  learned: dict[str, dict[str, float]] | None = None,
-                 scores: ElementScores | None = None) -> Evidence:
+                 scores: ElementScores | None = None,
+                 told: Callable[[str, Evidence], bool] | None = None) -> Evidence:
     """The evidence of ``text`` (``evidence_from(state, text, scores, learned)``) heard again
     once a fix is in force: a person explains
     again because something still goes wrong, and the words that named a constraint in force
@@ -81,6 +82,9 @@ def explained_by(state: DialogueState, text: str, in_force: Sequence[Constraint]
     * in a clause that names the whole pairing of one (every thing it relates, and its
       predicate or kind of quantity: "hand the tea over without tipping it") beside other
       words, the words of that pairing are explained, the others kept;
+    * a clause that ``told`` says tells of the fault repaired (a report of what went wrong
+      that the plan in force no longer does: ``eig._told_of_the_fix``) is heard as one a
+      fix in force explains;
     * every other clause keeps all its words, those of the fix's kind too: "now keep 10 cm
       from the vase" with a distance from the laptop in force names another distance, and
       "keep the cup away from Alex" with the cup's tilt fixed is about the cup again.
@@ -99,7 +103,7 @@ def explained_by(state: DialogueState, text: str, in_force: Sequence[Constraint]
         clause = text[a:b]
         plain = expand_contractions(clause)  # the tokens evidence_from reads, in place
         pev = evidence_from(state, plain, None, learned)
-        if any(_explains(domain, c, pev) for c in in_force):
+        if any(_explains(domain, c, pev) for c in in_force) or (told is not None and told(plain, pev)):
             heard.append(re.sub(r"[^\W\d_]+(?:'[^\W\d_]+)?|\S", lambda m: m.group(0) if m.group(0).lower()
                                 in PERSONAL_PRONOUNS else " " * len(m.group(0)), clause))
             changed = True
