@@ -320,6 +320,54 @@ def circumstance_positions(text: str) -> frozenset[int]:
     return frozenset(out)
 
 
+def _is_thing(domain: Domain, element: str) -> bool:
+    """Is ``element`` a thing (a discrete value, or a type of things), not a quantity?"""
+    if element in domain.values:
+        return not domain.types[domain.values[element].type].lifted
+    return element in domain.types and not domain.types[element].lifted
+
+
+def adjunct_positions(state: DialogueState, text: str, tokens: Sequence[str], verbs: frozenset[int],
+                      thing_words: set[str]) -> frozenset[int]:
+    """Token positions of a place phrase that says where a one-thing request holds ("you need
+    to go a lot slower with an open can of paint near a kid", "keep it upright across the
+    bench"): in a clause that asks for a predicate of one thing (a function with one thing
+    among its parameters: a top speed, a tilt), by a word not said as a verb ("slower",
+    "upright"; "tilt it over the bowl" says the action, its "over the bowl" the place asked
+    for), a preposition after that word with a thing after it (its ground, within
+    ``GROUND_REACH``) cannot relate that one thing to its ground: the predicate has no
+    second thing. It says where, as a when-clause does (``circumstance_positions``): the
+    preposition and its phrase up to its ground."""
+    scorer = state.scorer
+    if scorer is None:
+        return frozenset()
+    domain = state.domain
+    one_thing = [fn for fn in domain.functions if sum(not domain.types[t].lifted for t in fn.params) == 1]
+    if not one_thing:
+        return frozenset()
+    plain = expand_contractions(text)
+    ends = [len(words(plain[:b])) for _, b in clause_spans(plain)]
+    out: set[int] = set()
+    asked_at: int | None = None  # where the clause so far named a one-thing predicate
+    clause_end = ends.pop(0) if ends else len(tokens)
+    for i, token in enumerate(tokens):
+        while i >= clause_end and ends:
+            clause_end, asked_at = ends.pop(0), None
+        if asked_at is None and i not in verbs and any(
+                _function_word_score(scorer, fn, token) >= 0.99 for fn in one_thing):
+            asked_at = i
+            continue
+        if asked_at is None or token not in PREPOSITIONS:
+            continue
+        for j in range(i + 1, min(clause_end, i + 1 + GROUND_REACH)):
+            if tokens[j] in thing_words or tokens[j] in PERSON_PRONOUNS:
+                out.update(range(i, j + 1))
+                break
+            if tokens[j] in PREPOSITIONS or tokens[j] in CLAUSE_WORDS:
+                break
+    return frozenset(out)
+
+
 # Prepositions a noun phrase follows when it is a relation's other thing ("away from the child
 # standing by the table", "hand it to the person sitting there"): English's closed class.
 LOCATOR_AFTER = frozenset({"from", "to", "toward", "towards", "near", "past", "by", "beside", "with", "of"})
@@ -569,7 +617,8 @@ def evidence_from(state: DialogueState, text: str, scores: ElementScores | None 
     values: dict[str, float] = {}
     positions: dict[str, int] = {}
     circumstance = circumstance_positions(text) | locator_positions(
-        tokens, state.scorer.wn if state.scorer is not None else None)
+        tokens, state.scorer.wn if state.scorer is not None else None) | adjunct_positions(
+        state, text, tokens, verbs, {w for e, w in scores.evidence.items() if _is_thing(state.domain, e)})
     addressed = vocative_position(text)
     # a phrase that scored an element ("drinking glass", "keep clear") spans these tokens
     spans = {" ".join(p): (a, b) for a, b, p in state.scorer.find_phrases(tokens)} \

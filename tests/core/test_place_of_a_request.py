@@ -1,0 +1,60 @@
+"""Where a one-thing request holds (``evidence.adjunct_positions``).
+
+A top speed or a tilt bounds one thing: a place phrase said in the same clause after the
+word that asks for it ("go slower near the child") cannot relate that thing to a second
+one, and says where the request holds, as a when-clause does.
+
+Sentences here are written for the tests, not taken from any corpus."""
+
+from pathlib import Path
+
+import pytest
+
+from parsec_tui.core.dialogue import Dialogue
+from parsec_tui.core.domain import load_domain
+from parsec_tui.core.feedback import FeedbackScorer
+from parsec_tui.core.methods.eig.evidence import CIRCUMSTANCE_MENTION, evidence_from
+from parsec_tui.core.state import DialogueState
+from parsec_tui.core.tree import ParsecTree
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+@pytest.fixture(scope="module")
+def kitchen():
+    domain = load_domain(ROOT / "scenarios/domains/kitchen.yaml")
+    return domain, ParsecTree.build(domain), FeedbackScorer(domain)
+
+
+def _evidence(kitchen, text):
+    domain, tree, scorer = kitchen
+    state = DialogueState(tree, scorer.score(text), 0, (), None, scorer, None)
+    return evidence_from(state, text, state.scores, {})
+
+
+def _names(domain, ev, family):
+    return max(v for (v, _), fn in zip(ev.function_scores, domain.functions) if fn.name == family)
+
+
+def test_a_place_phrase_after_a_speed_asked_for_says_where(kitchen):
+    domain = kitchen[0]
+    ev = _evidence(kitchen, "you have to drive much slower with the hot coffee near the child")
+    assert ev.values["child"] == CIRCUMSTANCE_MENTION  # neither for nor against
+    assert _names(domain, ev, "min_distance") <= CIRCUMSTANCE_MENTION
+    assert _names(domain, ev, "max_speed") >= 0.99 and ev.values["cup"] >= 0.99
+    domain, tree, scorer = kitchen
+    question = Dialogue(tree, scorer, "you have to drive much slower with the hot coffee near the child",
+                        "eig", seed=0).question
+    asked = question.proposed.function.name if question.proposed is not None else None
+    assert asked == "max_speed" or "speed" in question.node.params, question.text
+
+
+@pytest.mark.parametrize("text, family, thing", [
+    ("tilt it over the bowl", "above", "bowl"),  # the tilt said as the action: the place is asked for
+    ("keep the coffee near the child", "min_distance", "child"),  # no one-thing request in the clause
+    ("go slower, and stay near the child", "min_distance", "child"),  # another clause
+])
+def test_a_place_phrase_of_its_own_still_names_its_relation(kitchen, text, family, thing):
+    domain = kitchen[0]
+    ev = _evidence(kitchen, text)
+    assert ev.values[thing] >= 0.99 and _names(domain, ev, family) >= 0.99
