@@ -525,6 +525,13 @@ def _bound_before(words: list[str]) -> str | None:
     return bound
 
 
+def bound_after_length(words: list[str]) -> int:
+    """How many of ``words`` (those right after a quantity) say its bound ("20 cm a second
+    tops", "a foot or more"): the words of the phrase ``_bound_after`` reads, 0 for none."""
+    joined = " ".join(words) + " "
+    return max((len(p.split()) for p in _MIN_AFTER + _MAX_AFTER if joined.startswith(p + " ")), default=0)
+
+
 def _bound_after(words: list[str]) -> str | None:
     if _starts_with(words, _MIN_AFTER):
         return "min"

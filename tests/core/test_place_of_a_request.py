@@ -1,8 +1,10 @@
-"""Where a one-thing request holds (``evidence.adjunct_positions``).
+"""Where a one-thing request holds, and the words that say a quantity's bound
+(``evidence.adjunct_positions``, ``evidence._bound_words_after``).
 
 A top speed or a tilt bounds one thing: a place phrase said in the same clause after the
 word that asks for it ("go slower near the child") cannot relate that thing to a second
-one, and says where the request holds, as a when-clause does.
+one, and says where the request holds, as a when-clause does. A word that says a
+quantity's bound after it ("20 cm a second tops") is the bound's, no relation word.
 
 Sentences here are written for the tests, not taken from any corpus."""
 
@@ -14,6 +16,7 @@ from parsec_tui.core.dialogue import Dialogue
 from parsec_tui.core.domain import load_domain
 from parsec_tui.core.feedback import FeedbackScorer
 from parsec_tui.core.methods.eig.evidence import CIRCUMSTANCE_MENTION, evidence_from
+from parsec_tui.core.quantities import bound_after_length
 from parsec_tui.core.state import DialogueState
 from parsec_tui.core.tree import ParsecTree
 
@@ -58,3 +61,12 @@ def test_a_place_phrase_of_its_own_still_names_its_relation(kitchen, text, famil
     domain = kitchen[0]
     ev = _evidence(kitchen, text)
     assert ev.values[thing] >= 0.99 and _names(domain, ev, family) >= 0.99
+
+
+def test_the_words_of_a_bound_after_its_quantity_name_no_relation(kitchen):
+    domain = kitchen[0]
+    ev = _evidence(kitchen, "move it at 20 cm a second tops")
+    assert [q.bound for q in ev.quantities] == ["max"]
+    assert _names(domain, ev, "above") == 0.0  # "tops" is the bound, not the "top" of above
+    assert _names(domain, _evidence(kitchen, "put it on top of the bowl"), "above") >= 0.99
+    assert bound_after_length(["or", "more", "from"]) == 2 and bound_after_length(["from", "me"]) == 0

@@ -14,7 +14,7 @@ from parsec_tui.core.domain import Constraint, Domain
 from parsec_tui.core.feedback import ElementScores, FeedbackScorer
 from parsec_tui.core.grounding import FAMILY_BOUND
 from parsec_tui.core.methods.eig.clauses import MODALS, is_request
-from parsec_tui.core.quantities import Quantity, find_quantities
+from parsec_tui.core.quantities import Quantity, bound_after_length, find_quantities
 from parsec_tui.core.state import DialogueState
 from parsec_tui.core.units import lifted_type_of
 from parsec_tui.core.wordnet_store import is_under
@@ -203,7 +203,8 @@ def _explains(domain, constraint: Constraint, ev: Evidence) -> bool:
 def _function_scores(state: DialogueState, tokens: Sequence[str], things_at: frozenset[int] = frozenset(),
                      measures_end: frozenset[int] = frozenset(), complaint: frozenset[int] = frozenset(),
                      circumstance: frozenset[int] = frozenset(), kinds_at: dict[int, frozenset[str]] | None = None,
-                     bounds_at: dict[int, str] | None = None, asking: frozenset[int] | None = None
+                     bounds_at: dict[int, str] | None = None, asking: frozenset[int] | None = None,
+                     bound_words: frozenset[int] = frozenset()
                      ) -> tuple[list[tuple[float, int | None]], frozenset[int], frozenset[int]]:
     """v for each function variant from its own exact/similar words (the domain's
     ``functions[].exact/similar``, meant for methods beyond the paper), and the variants
@@ -250,7 +251,9 @@ def _function_scores(state: DialogueState, tokens: Sequence[str], things_at: fro
     A word that bounds a quantity said right after it (``bounds_at``: its position and the
     bound the quantity reader gave, a negation before it read: "should not come within a
     foot" is at least a foot) is that bound's word: it names no predicate of the other
-    bound ("within" is then no word of ``max_distance``)."""
+    bound ("within" is then no word of ``max_distance``). The words that say a quantity's
+    bound after it (``bound_words``: "20 cm a second tops", "a foot or more") are that
+    bound's and name no predicate ("tops" is no "top" of ``above``)."""
     scorer = state.scorer
     domain = state.domain
     out, negated, placed = [], set(), set()
@@ -260,7 +263,7 @@ def _function_scores(state: DialogueState, tokens: Sequence[str], things_at: fro
         hits = []
         relation = not any(domain.types[t].lifted for t in fn.params)
         for i, word in enumerate(tokens):
-            v = _function_word_score(scorer, fn, word)
+            v = _function_word_score(scorer, fn, word) if i not in bound_words else 0.0
             if v == 0.0 and relation and kinds_at and (goal := goal_form(word)) is not None \
                     and (asking is None or i in asking) and not _complex_preposition(tokens, i) \
                     and _ground_kinds(tokens, i, kinds_at, persons) & set(fn.params):
@@ -656,6 +659,7 @@ def evidence_from(state: DialogueState, text: str, scores: ElementScores | None 
             positions[element] = index
     measured_at = frozenset(i for q in quantities
                             for i in range(len(words(text[:q.span[0]])), len(words(text[:q.span[1]]))))
+    bound_at = _bound_words_after(text, quantities)
     _read_possessors(text, tokens, values, positions, state.domain, state.scorer, circumstance, measured_at | verbs)
     _modify_genitives(text, tokens, values, positions, state.domain)
     # Words this user taught in earlier sessions.
@@ -682,7 +686,8 @@ def evidence_from(state: DialogueState, text: str, scores: ElementScores | None 
             bounds_at[at] = q.bound  # "within a foot", "under 20 degrees"
     function_scores, negated, placed = _function_scores(
         state, tokens, things_at, _after_measures(state, text, tokens, quantities), complaint_positions(text),
-        circumstance, kinds_at, bounds_at, _request_positions(text, state.scorer.wn if state.scorer is not None else None))
+        circumstance, kinds_at, bounds_at, _request_positions(text, state.scorer.wn if state.scorer is not None else None),
+        bound_at)
     wordnet = state.scorer.wn if state.scorer is not None else None
     return Evidence(text, values, positions, function_scores, quantities, tuple(scores.unknown), negated,
                     described_quantities(text, quantities, wordnet), placed)
@@ -1030,6 +1035,18 @@ def _past_form(wordnet, token: str) -> bool:
         return base is not None and base != token and all(s.pos() == "v" for s in wordnet.synsets(token))
     except Exception:  # noqa: BLE001 - no WordNet answer: not a past form
         return False
+
+
+def _bound_words_after(text: str, quantities) -> frozenset[int]:
+    """Token positions of the words that say a quantity's bound right after it ("20 cm a
+    second tops", "a foot or more": ``quantities.bound_after_length``)."""
+    out: set[int] = set()
+    for q in quantities:
+        if q.bound is None:
+            continue
+        at = len(words(text[:q.span[1]]))
+        out.update(range(at, at + bound_after_length(words(text[q.span[1]:])[:3])))
+    return frozenset(out)
 
 
 def _after_measures(state: DialogueState, text: str, tokens: Sequence[str], quantities) -> frozenset[int]:
