@@ -70,3 +70,22 @@ def test_the_words_of_a_bound_after_its_quantity_name_no_relation(kitchen):
     assert _names(domain, ev, "above") == 0.0  # "tops" is the bound, not the "top" of above
     assert _names(domain, _evidence(kitchen, "put it on top of the bowl"), "above") >= 0.99
     assert bound_after_length(["or", "more", "from"]) == 2 and bound_after_length(["from", "me"]) == 0
+
+
+def test_a_relation_word_names_its_relation_to_its_ground(kitchen):
+    # "beside the plate" says the bowl's place by the plate: a leaf that relates the bowl to
+    # another thing (the vase) is not named by it, and is no likelier than a fix whose
+    # predicate was not said at all; one that relates it to the plate is
+    from parsec_tui.core.methods.eig.model import LeafModel, leaf_log_likelihood
+    domain, tree, scorer = kitchen
+    ev = _evidence(kitchen, "the bowl ended up right beside the plate")
+    assert set(ev.grounds.values()) == {frozenset({"plate"})}
+    model = LeafModel.of(tree)
+    ll = dict(zip((c.key for c in model.constraints), leaf_log_likelihood(model, domain, ev)))
+    unsaid = ll["upright(bowl, angle)"]
+    assert ll["max_distance(bowl, plate, distance)"] > unsaid > ll["max_distance(bowl, vase, distance)"]
+    # a word with no thing after it ("stay close") names its relation to any ground
+    free = _evidence(kitchen, "the bowl should stay close")
+    assert not free.grounds
+    ll = dict(zip((c.key for c in model.constraints), leaf_log_likelihood(model, domain, free)))
+    assert ll["max_distance(bowl, vase, distance)"] > ll["upright(bowl, angle)"]

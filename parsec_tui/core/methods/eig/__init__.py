@@ -550,8 +550,10 @@ def joined_evidence(pieces: Sequence[Evidence], offsets: Sequence[int], group: S
     n_fn = len(pieces[group[0]].function_scores)
     fn = [(0.0, None)] * n_fn
     quantities, described, negated, said = [], set(), set(), set()
+    grounds: dict[int, frozenset[str]] = {}
     for k in group:
         ev, off = pieces[k], offsets[k]
+        grounds.update({at + off: ground for at, ground in ev.grounds.items()})
         for e, v in ev.values.items():
             if v > values.get(e, -1.0):
                 values[e] = v
@@ -566,7 +568,7 @@ def joined_evidence(pieces: Sequence[Evidence], offsets: Sequence[int], group: S
         quantities.extend(ev.quantities)
         negated |= set(ev.negated)
     return Evidence(" ".join(pieces[k].text for k in group), values, positions, fn, quantities,
-                    negated=frozenset(negated - said), described=frozenset(described))
+                    negated=frozenset(negated - said), described=frozenset(described), grounds=grounds)
 
 
 def further_clauses(explanation: str) -> list[str]:

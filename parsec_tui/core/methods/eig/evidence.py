@@ -8,7 +8,7 @@ import re
 from collections import Counter
 from collections.abc import Callable, Sequence
 from functools import lru_cache
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, field, replace
 
 from parsec_tui.core.domain import Constraint, Domain
 from parsec_tui.core.feedback import ElementScores, FeedbackScorer
@@ -45,6 +45,10 @@ class Evidence:
     # relate ("swung the arm right into Sam": ``above`` relates objects): no mention of the
     # relation, but the two things were placed against each other
     placed: frozenset[int] = frozenset()
+    # token position of a relation's or a distance's word -> the things named as its ground
+    # right after it ("beside the plate", "away from Sam"): the word names its relation to
+    # those (``relation_grounds``)
+    grounds: dict[int, frozenset[str]] = field(default_factory=dict)
 
     def limits(self) -> list[Quantity]:
         """The quantities that may be the limit asked for (not those that describe the failure)."""
@@ -690,7 +694,49 @@ def evidence_from(state: DialogueState, text: str, scores: ElementScores | None 
         bound_at)
     wordnet = state.scorer.wn if state.scorer is not None else None
     return Evidence(text, values, positions, function_scores, quantities, tuple(scores.unknown), negated,
-                    described_quantities(text, quantities, wordnet), placed)
+                    described_quantities(text, quantities, wordnet), placed,
+                    relation_grounds(domain, text, tokens, values, positions, function_scores))
+
+
+GROUND_LINKS = frozenset({"from", "to", "of"})  # "away from Sam", "close to the laptop", "clear of it"
+
+
+def relation_grounds(domain: Domain, text: str, tokens: Sequence[str], values: dict[str, float],
+                     positions: dict[str, int], function_scores: Sequence[tuple[float, int | None]]
+                     ) -> dict[int, frozenset[str]]:
+    """Per word that names a relation or a distance (a function's word, or a lifted type's
+    word of a function with two things), the things named as its ground right after it:
+    "beside the plate", "away from Sam", "close to Alex's face" (a word that is no
+    preposition takes its ground after "from", "to" or "of"), the first thing named within
+    ``GROUND_REACH`` in its clause, before another preposition, a clause word or a pronoun. English says a
+    relation with its ground: "drop the bowl beside the plate" names the bowl's place by the
+    plate, no closeness to the vase. Words with no thing named after them have no entry."""
+    at: dict[int, set[str]] = {}
+    for e, v in values.items():
+        if v >= 0.99 and e in positions and e in domain.values and not domain.types[domain.values[e].type].lifted:
+            at.setdefault(positions[e], set()).add(e)
+    if not at:
+        return {}
+    two_thing = [fn for fn in domain.functions if sum(not domain.types[t].lifted for t in fn.params) == 2]
+    words_at = {where for (v, where), fn in zip(function_scores, domain.functions)
+                if where is not None and v > CIRCUMSTANCE_MENTION and fn in two_thing}
+    words_at |= {positions[t] for fn in two_thing for t in fn.params if domain.types[t].lifted
+                 and values.get(t, 0.0) > CIRCUMSTANCE_MENTION and t in positions}
+    out: dict[int, frozenset[str]] = {}
+    ends = sorted({len(words(expand_contractions(text)[:b])) for _, b in clause_spans(expand_contractions(text))})
+    for i in words_at:
+        clause_end = next((e for e in ends if e > i), len(tokens))  # a ground is said in its clause
+        j = i + 1
+        if j < len(tokens) and tokens[i] not in PREPOSITIONS and tokens[j] in GROUND_LINKS:
+            j += 1
+        for k in range(j, min(clause_end, j + GROUND_REACH)):
+            if k in at:
+                out[i] = frozenset(at[k])
+                break
+            if tokens[k] in PREPOSITIONS or tokens[k] in CLAUSE_WORDS or tokens[k] in GROUND_LINKS \
+                    or tokens[k] in GROUND_PRONOUNS or tokens[k] in PERSON_PRONOUNS or tokens[k] == "with":
+                break
+    return out
 
 
 # What introduces a height's own ground right after it: a spatial preposition ("low over the bowl"),

@@ -308,6 +308,8 @@ def leaf_log_likelihood(model: LeafModel, domain: Domain, ev: Evidence) -> np.nd
                              else None)
                             for n, q in enumerate(ev.quantities)])
     out = np.array(base)[index.variant]
+    if ev.grounds:
+        out = out + _ground_terms(model, domain, ev, index, quantity_types)
     arg_logs = np.array([math.log(_ratio(max(ev.values.get(arg, 0.0), 0.5 * ev.values.get(tname, 0.0))))
                          for arg, tname in index.pairs] + [0.0])
     for k in range(index.slots.shape[1]):
@@ -326,6 +328,42 @@ def leaf_log_likelihood(model: LeafModel, domain: Domain, ev: Evidence) -> np.nd
         told = ~np.isnan(relation)
         ordered = index.ordered[told]
         out[ordered] = out[ordered] + _ORDER_LOG[score[told] + 2]
+    return out
+
+
+def _ground_terms(model: LeafModel, domain: Domain, ev: Evidence, index: "_LikelihoodIndex",
+                  quantity_types: set[str]) -> np.ndarray:
+    """Per leaf, what its predicate's mention loses when the word that named it was said
+    with a ground the leaf does not relate (``Evidence.grounds``: "drop the bowl beside the
+    plate" names no closeness of the bowl to the vase): that word is no mention of the
+    leaf's predicate, and the predicate keeps the mentions said without a ground or with
+    one of its own things (a part or whole of one counts). A quantity is a measure, said
+    with no ground. 0 where nothing changes."""
+    out = np.zeros(len(index.variant))
+    masks = index.__dict__.setdefault("_ground_masks", {})
+    for i, fn in enumerate(domain.functions):
+        v_fn, fn_pos = ev.function_scores[i]
+        lifted = [t for t in fn.params if domain.types[t].lifted]
+        sources = [(v_fn, fn_pos)] + [(ev.values.get(t, 0.0), ev.positions.get(t)) for t in lifted]
+        sources += [(1.0, None) for t in lifted if t in quantity_types]
+        v_pred = max(v for v, _ in sources)
+        bound = [(v, ev.grounds[p]) for v, p in sources if p in ev.grounds and v > 0]
+        if not bound:
+            continue
+        free = max([v for v, p in sources if p not in ev.grounds] or [0.0])
+        if free >= v_pred:
+            continue
+        v_leaf = np.full(len(index.variant), free)
+        for v, ground in bound:
+            key = (i, ground)
+            if key not in masks:
+                related = domain.related_things(set(ground))
+                masks[key] = np.array([index.variant[j] == i and bool(set(c.args) & related)
+                                       for j, c in enumerate(model.constraints)])
+            v_leaf = np.where(masks[key], np.maximum(v_leaf, v), v_leaf)
+        of_fn = index.variant == i
+        loss = np.log([_ratio(v) for v in v_leaf[of_fn]]) - math.log(_ratio(v_pred))
+        out[of_fn] = loss
     return out
 
 

@@ -5,13 +5,13 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable, Generator, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
 from parsec_tui.core.answers import correction_text, rejected_text
 from parsec_tui.core.domain import Constraint
-from parsec_tui.core.methods.eig.evidence import Evidence, evidence_from
+from parsec_tui.core.methods.eig.evidence import Evidence, _is_thing, evidence_from
 from parsec_tui.core.methods.eig.model import LeafModel, leaf_log_likelihood
 from parsec_tui.core.methods.eig.values import leaf_question
 from parsec_tui.core.quantities import Quantity
@@ -324,12 +324,32 @@ def correct(state: DialogueState, search: Search, node: Node, answer: Answer, re
         if single is not None and v >= 0.8:
             search.update(single, "yes")
     rejected = rejected_text(answer.text)
+    refused_things: set[str] = set()
     if rejected:
         for element, v in evidence_from(state, rejected).values.items():
             single = model.single.get(element)
             if single is not None and v >= 0.8:
                 search.update(single, "no")
+                refused_things.add(element)
+    _reground(state, search, refused_things, correction)
     search.add_evidence(correction)
+
+
+def _reground(state: DialogueState, search: Search, refused: set[str], correction: Evidence) -> None:
+    """"not the plate, the bowl" after "the cup should be over the plate": the thing the
+    correction names takes the refused one's place as the ground of the sentence's relation
+    word (``Evidence.grounds``), so "over" now names the cup over the bowl."""
+    named = frozenset(e for e, v in correction.values.items() if v >= 0.8 and _is_thing(state.domain, e))
+    if not refused or not named or not search.ev.grounds:
+        return
+    grounds = {at: (named if ground & refused else ground) for at, ground in search.ev.grounds.items()}
+    if grounds == search.ev.grounds:
+        return
+    domain = state.domain
+    regrounded = replace(search.ev, grounds=grounds)
+    search.log_post = search.log_post + (leaf_log_likelihood(search.model, domain, regrounded)
+                                         - leaf_log_likelihood(search.model, domain, search.ev))
+    search.ev = regrounded
 
 
 def ranking(search: Search) -> Callable[[], list[tuple[Node, float]]]:
