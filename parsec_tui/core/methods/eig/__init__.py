@@ -74,13 +74,14 @@ import logging
 import math
 import re
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
 from parsec_tui.core.domain import Constraint, Domain
 from parsec_tui.core.methods.base import QueryMethod, Run
-from parsec_tui.core.methods.eig.evidence import Evidence, _own_things, clause_spans, evidence_from, explained_by
+from parsec_tui.core.methods.eig.evidence import PRONOUN_WEIGHT, Evidence, _own_things, clause_spans, evidence_from, \
+    explained_by
 from parsec_tui.core.grounding import fix_classes, gives, giving_keys, violation_probability
 from parsec_tui.core.methods.eig.model import LeafModel, grounding_log_likelihood, leaf_log_likelihood, \
     one_fix_prior, sensible_instance_prior, with_fixes
@@ -90,7 +91,7 @@ from parsec_tui.core.methods.eig.search import ACCEPT, MAX_ASKS, USER_PRIOR, Sea
 from parsec_tui.core.methods.eig.values import leaf_question, value_from_sentence
 from parsec_tui.core.methods.eig.clauses import MODALS, OPENERS, is_request  # noqa: F401 - re-exported
 from parsec_tui.core.state import DialogueState
-from parsec_tui.core.text import FURTHER_REQUEST_BREAK, OBJECT_PRONOUNS, STOP_WORDS, words
+from parsec_tui.core.text import DETERMINERS, FURTHER_REQUEST_BREAK, OBJECT_PRONOUNS, POSSESSIVES, STOP_WORDS, words
 from parsec_tui.core.tree import covers
 from parsec_tui.core.turns import YES_NO, Question
 from parsec_tui.logs import record
@@ -279,7 +280,8 @@ class _PosteriorMethod(QueryMethod):
         spans = pieces_of(explanation)
         if len(spans) < 2:
             return None
-        pieces = [evidence_from(state, explanation[a:b], None, learned) for a, b in spans]
+        pieces = [_with_understood_subject(state, evidence_from(state, explanation[a:b], None, learned), wordnet)
+                  for a, b in spans]
         offsets = [len(words(explanation[:a])) for a, _ in spans]
         # the pieces the first-said fix is given (the first piece always): with the pair's
         # other order, every way of sharing the pieces out between the two, each alike
@@ -569,6 +571,44 @@ def joined_evidence(pieces: Sequence[Evidence], offsets: Sequence[int], group: S
         negated |= set(ev.negated)
     return Evidence(" ".join(pieces[k].text for k in group), values, positions, fn, quantities,
                     negated=frozenset(negated - said), described=frozenset(described), grounds=grounds)
+
+
+def _with_understood_subject(state: DialogueState, ev: Evidence, wordnet) -> Evidence:
+    """A piece that is an imperative with no object ("stop a foot away from Alex's head", "stay
+    at least 30 cm away from Sam") has the one spoken to as its subject, and so as the figure
+    of its relation: English's understood "you" (the domain's value whose words hold "you"),
+    no stronger a mention than "you" said (``evidence.PRONOUN_WEIGHT``). Read in the two-fix
+    reading's pieces, where a piece's figure is otherwise taken from another piece's thing
+    ("hold the cup straight, ..., and stop a foot away from Alex's head": the cup's distance)."""
+    if wordnet is None:
+        return ev
+    tokens = words(ev.text)
+    k = 0
+    while k < len(tokens) and tokens[k] in OPENERS:
+        k += 1
+    if k >= len(tokens) or not is_request(" ".join(tokens[k:k + 1]), wordnet) or tokens[k] in ("do", "never", "dont", "don"):
+        return ev
+    quantity_words = {i for q in ev.quantities
+                      for i in range(len(words(ev.text[:q.span[0]])), len(words(ev.text[:q.span[1]])))}
+    things_at = {at for e, at in ev.positions.items() if ev.values.get(e, 0.0) > 0 and (
+        e in state.domain.values or e in state.domain.types) and not _lifted(state.domain, e)}
+    after = k + 1
+    if after < len(tokens) and after not in quantity_words and (
+            tokens[after] in DETERMINERS or tokens[after] in OBJECT_PRONOUNS or tokens[after] in POSSESSIVES
+            or after in things_at):
+        return ev  # "keep the cup upright": the verb's object is the figure
+    addressee = next((name for name, value in state.domain.values.items() if "you" in value.exact), None)
+    if addressee is None or ev.values.get(addressee, 0.0) >= PRONOUN_WEIGHT:
+        return ev
+    values, positions = dict(ev.values), dict(ev.positions)
+    values[addressee] = PRONOUN_WEIGHT
+    positions[addressee] = k
+    return replace(ev, values=values, positions=positions)
+
+
+def _lifted(domain, element: str) -> bool:
+    kind = domain.types[domain.values[element].type] if element in domain.values else domain.types.get(element)
+    return kind is not None and kind.lifted
 
 
 def further_clauses(explanation: str) -> list[str]:
