@@ -78,13 +78,16 @@ def test_a_relation_word_names_its_relation_to_its_ground(kitchen):
     # predicate was not said at all; one that relates it to the plate is
     from parsec_tui.core.methods.eig.model import LeafModel, leaf_log_likelihood
     domain, tree, scorer = kitchen
-    ev = _evidence(kitchen, "the bowl ended up right beside the plate")
+    ev = _evidence(kitchen, "set the bowl down right beside the plate")
     assert set(ev.grounds.values()) == {frozenset({"plate"})}
     model = LeafModel.of(tree)
     ll = dict(zip((c.key for c in model.constraints), leaf_log_likelihood(model, domain, ev)))
     unsaid = ll["upright(bowl, angle)"]
     assert ll["max_distance(bowl, plate, distance)"] > unsaid > ll["max_distance(bowl, vase, distance)"]
-    # a word with no thing after it ("stay close") names its relation to any ground
+    # a report says where it went wrong, and the fix may relate another ground ("it went all
+    # over the table" when the bowl was meant); a word with no thing after it ("stay close")
+    # names its relation to any ground
+    assert not _evidence(kitchen, "the bowl ended up right beside the plate").grounds
     free = _evidence(kitchen, "the bowl should stay close")
     assert not free.grounds
     ll = dict(zip((c.key for c in model.constraints), leaf_log_likelihood(model, domain, free)))

@@ -553,9 +553,12 @@ def joined_evidence(pieces: Sequence[Evidence], offsets: Sequence[int], group: S
     fn = [(0.0, None)] * n_fn
     quantities, described, negated, said = [], set(), set(), set()
     grounds: dict[int, frozenset[str]] = {}
+    hits: list[list[tuple[int, float]]] = [[] for _ in range(n_fn)]
     for k in group:
         ev, off = pieces[k], offsets[k]
         grounds.update({at + off: ground for at, ground in ev.grounds.items()})
+        for i, words_of_fn in enumerate(ev.function_hits):
+            hits[i].extend((at + off, v) for at, v in words_of_fn)
         for e, v in ev.values.items():
             if v > values.get(e, -1.0):
                 values[e] = v
@@ -570,7 +573,8 @@ def joined_evidence(pieces: Sequence[Evidence], offsets: Sequence[int], group: S
         quantities.extend(ev.quantities)
         negated |= set(ev.negated)
     return Evidence(" ".join(pieces[k].text for k in group), values, positions, fn, quantities,
-                    negated=frozenset(negated - said), described=frozenset(described), grounds=grounds)
+                    negated=frozenset(negated - said), described=frozenset(described), grounds=grounds,
+                    function_hits=[tuple(h) for h in hits])
 
 
 def _with_understood_subject(state: DialogueState, ev: Evidence, wordnet) -> Evidence:

@@ -49,6 +49,9 @@ class Evidence:
     # right after it ("beside the plate", "away from Sam"): the word names its relation to
     # those (``relation_grounds``)
     grounds: dict[int, frozenset[str]] = field(default_factory=dict)
+    # per function variant, every (token position, v) of a word that names it (its best is in
+    # ``function_scores``): a relation said twice may be said with two grounds
+    function_hits: list[tuple[tuple[int, float], ...]] = field(default_factory=list)
 
     def limits(self) -> list[Quantity]:
         """The quantities that may be the limit asked for (not those that describe the failure)."""
@@ -209,7 +212,8 @@ def _function_scores(state: DialogueState, tokens: Sequence[str], things_at: fro
                      circumstance: frozenset[int] = frozenset(), kinds_at: dict[int, frozenset[str]] | None = None,
                      bounds_at: dict[int, str] | None = None, asking: frozenset[int] | None = None,
                      bound_words: frozenset[int] = frozenset()
-                     ) -> tuple[list[tuple[float, int | None]], frozenset[int], frozenset[int]]:
+                     ) -> tuple[list[tuple[float, int | None]], frozenset[int], frozenset[int],
+                                list[tuple[tuple[int, float], ...]]]:
     """v for each function variant from its own exact/similar words (the domain's
     ``functions[].exact/similar``, meant for methods beyond the paper), and the variants
     whose words all stand under a negation. ``things_at``: the token positions that name
@@ -260,11 +264,11 @@ def _function_scores(state: DialogueState, tokens: Sequence[str], things_at: fro
     bound's and name no predicate ("tops" is no "top" of ``above``)."""
     scorer = state.scorer
     domain = state.domain
-    out, negated, placed = [], set(), set()
+    out, negated, placed, all_hits = [], set(), set(), []
     persons = person_kinds(domain) if kinds_at else frozenset()
     for k, fn in enumerate(domain.functions):
         best, where = 0.0, None
-        hits = []
+        hits, said = [], []
         relation = not any(domain.types[t].lifted for t in fn.params)
         for i, word in enumerate(tokens):
             v = _function_word_score(scorer, fn, word) if i not in bound_words else 0.0
@@ -287,13 +291,15 @@ def _function_scores(state: DialogueState, tokens: Sequence[str], things_at: fro
                 v = min(v, CIRCUMSTANCE_MENTION)
             if v > 0.0:
                 hits.append(i)
+                said.append((i, v))
             if v > best:
                 best, where = v, i
         if relation and hits and all(negated_at(tokens, i) or i in complaint for i in hits):
             negated.add(k)
-            best, where = 0.0, None
+            best, where, said = 0.0, None, []
         out.append((best, where))
-    return out, frozenset(negated), frozenset(placed) - {where for _, where in out if where is not None}
+        all_hits.append(tuple(said))
+    return out, frozenset(negated), frozenset(placed) - {where for _, where in out if where is not None}, all_hits
 
 
 def vocative_position(text: str) -> int | None:
@@ -688,29 +694,33 @@ def evidence_from(state: DialogueState, text: str, scores: ElementScores | None 
         at = len(words(text[:q.span[0]])) - 1
         if q.bound is not None and at >= 0 and tokens[at] in PREPOSITIONS:
             bounds_at[at] = q.bound  # "within a foot", "under 20 degrees"
-    function_scores, negated, placed = _function_scores(
-        state, tokens, things_at, _after_measures(state, text, tokens, quantities), complaint_positions(text),
-        circumstance, kinds_at, bounds_at, _request_positions(text, state.scorer.wn if state.scorer is not None else None),
-        bound_at)
+    asking = _request_positions(text, state.scorer.wn if state.scorer is not None else None)
+    complaint = complaint_positions(text)
+    function_scores, negated, placed, hits = _function_scores(
+        state, tokens, things_at, _after_measures(state, text, tokens, quantities), complaint,
+        circumstance, kinds_at, bounds_at, asking, bound_at)
     wordnet = state.scorer.wn if state.scorer is not None else None
     return Evidence(text, values, positions, function_scores, quantities, tuple(scores.unknown), negated,
                     described_quantities(text, quantities, wordnet), placed,
-                    relation_grounds(domain, text, tokens, values, positions, function_scores))
+                    relation_grounds(domain, text, tokens, values, positions, hits, asking | complaint), hits)
 
 
 GROUND_LINKS = frozenset({"from", "to", "of"})  # "away from Sam", "close to the laptop", "clear of it"
 
 
 def relation_grounds(domain: Domain, text: str, tokens: Sequence[str], values: dict[str, float],
-                     positions: dict[str, int], function_scores: Sequence[tuple[float, int | None]]
-                     ) -> dict[int, frozenset[str]]:
+                     positions: dict[str, int], hits: Sequence[tuple[tuple[int, float], ...]],
+                     asking: frozenset[int]) -> dict[int, frozenset[str]]:
     """Per word that names a relation or a distance (a function's word, or a lifted type's
     word of a function with two things), the things named as its ground right after it:
     "beside the plate", "away from Sam", "close to Alex's face" (a word that is no
     preposition takes its ground after "from", "to" or "of"), the first thing named within
     ``GROUND_REACH`` in its clause, before another preposition, a clause word or a pronoun. English says a
     relation with its ground: "drop the bowl beside the plate" names the bowl's place by the
-    plate, no closeness to the vase. Words with no thing named after them have no entry."""
+    plate, no closeness to the vase. Read in clauses that ask for something (``asking``: a
+    request, or a question asking why it was done); a report's relation says where it went
+    wrong ("you poured onto the table", "it went all over the table"), and the fix may be the
+    same relation to another ground. Words with no thing named after them have no entry."""
     at: dict[int, set[str]] = {}
     for e, v in values.items():
         if v >= 0.99 and e in positions and e in domain.values and not domain.types[domain.values[e].type].lifted:
@@ -718,10 +728,13 @@ def relation_grounds(domain: Domain, text: str, tokens: Sequence[str], values: d
     if not at:
         return {}
     two_thing = [fn for fn in domain.functions if sum(not domain.types[t].lifted for t in fn.params) == 2]
-    words_at = {where for (v, where), fn in zip(function_scores, domain.functions)
-                if where is not None and v > CIRCUMSTANCE_MENTION and fn in two_thing}
+    words_at = {at for said, fn in zip(hits, domain.functions) if fn in two_thing
+                for at, v in said if v > CIRCUMSTANCE_MENTION}
     words_at |= {positions[t] for fn in two_thing for t in fn.params if domain.types[t].lifted
                  and values.get(t, 0.0) > CIRCUMSTANCE_MENTION and t in positions}
+    # in a clause that asks for something or asks why it was done; a report's relation says
+    # where it went wrong ("it went all over the table"), the fix's ground may be another
+    words_at &= asking
     out: dict[int, frozenset[str]] = {}
     ends = sorted({len(words(expand_contractions(text)[:b])) for _, b in clause_spans(expand_contractions(text))})
     for i in words_at:

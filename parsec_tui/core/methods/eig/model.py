@@ -344,7 +344,8 @@ def _ground_terms(model: LeafModel, domain: Domain, ev: Evidence, index: "_Likel
     for i, fn in enumerate(domain.functions):
         v_fn, fn_pos = ev.function_scores[i]
         lifted = [t for t in fn.params if domain.types[t].lifted]
-        sources = [(v_fn, fn_pos)] + [(ev.values.get(t, 0.0), ev.positions.get(t)) for t in lifted]
+        said = [(v, at) for at, v in ev.function_hits[i]] if i < len(ev.function_hits) else []
+        sources = (said or [(v_fn, fn_pos)]) + [(ev.values.get(t, 0.0), ev.positions.get(t)) for t in lifted]
         sources += [(1.0, None) for t in lifted if t in quantity_types]
         v_pred = max(v for v, _ in sources)
         bound = [(v, ev.grounds[p]) for v, p in sources if p in ev.grounds and v > 0]
