@@ -92,3 +92,15 @@ def test_a_relation_word_names_its_relation_to_its_ground(kitchen):
     assert not free.grounds
     ll = dict(zip((c.key for c in model.constraints), leaf_log_likelihood(model, domain, free)))
     assert ll["max_distance(bowl, vase, distance)"] > ll["upright(bowl, angle)"]
+
+
+def test_a_relation_said_twice_is_read_by_each_of_its_words(kitchen):
+    # "onto the plate or into the bowl": the cup over the bowl is named by "into", though the
+    # first word of above was said with the plate
+    from parsec_tui.core.methods.eig.model import LeafModel, leaf_log_likelihood
+    domain, tree, scorer = kitchen
+    ev = _evidence(kitchen, "pour it onto the plate or into the bowl")
+    assert set(ev.grounds.values()) == {frozenset({"plate"}), frozenset({"bowl"})}
+    model = LeafModel.of(tree)
+    ll = dict(zip((c.key for c in model.constraints), leaf_log_likelihood(model, domain, ev)))
+    assert ll["above(cup, bowl)"] == pytest.approx(ll["above(cup, plate)"])
