@@ -74,15 +74,15 @@ import logging
 import math
 import re
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
 from parsec_tui.core.domain import Constraint, Domain
 from parsec_tui.core.methods.base import QueryMethod, Run
-from parsec_tui.core.methods.eig.evidence import Evidence, _own_things, clause_spans, evidence_from, explained_by, \
-    is_report
-from parsec_tui.core.grounding import fix_classes, gives, giving_keys
+from parsec_tui.core.methods.eig.evidence import PRONOUN_WEIGHT, Evidence, _own_things, clause_spans, evidence_from, \
+    explained_by, is_report
+from parsec_tui.core.grounding import fix_classes, gives, giving_keys, violation_probability
 from parsec_tui.core.methods.eig.model import LeafModel, grounding_log_likelihood, leaf_log_likelihood, \
     one_fix_prior, sensible_instance_prior, with_fixes
 from parsec_tui.core.methods.eig.noticed import apply_choice, noticed_question
@@ -91,7 +91,7 @@ from parsec_tui.core.methods.eig.search import ACCEPT, MAX_ASKS, USER_PRIOR, Sea
 from parsec_tui.core.methods.eig.values import leaf_question, value_from_sentence
 from parsec_tui.core.methods.eig.clauses import MODALS, OPENERS, is_request  # noqa: F401 - re-exported
 from parsec_tui.core.state import DialogueState
-from parsec_tui.core.text import FURTHER_REQUEST_BREAK, OBJECT_PRONOUNS, STOP_WORDS, words
+from parsec_tui.core.text import DETERMINERS, FURTHER_REQUEST_BREAK, OBJECT_PRONOUNS, POSSESSIVES, STOP_WORDS, words
 from parsec_tui.core.tree import covers
 from parsec_tui.core.turns import YES_NO, Question
 from parsec_tui.logs import record
@@ -122,7 +122,8 @@ class _PosteriorMethod(QueryMethod):
         learned = state.lexicon.learned(state.domain) if state.lexicon is not None else {}
         # a later round (constraints in force): what is in force explains the words that named it
         in_force = [state.tree.by_key[k].constraint for k in sorted(state.excluded) if k in state.tree.by_key]
-        ev = explained_by(state, explanation, in_force, learned, scores=state.scores)
+        told = _told_of_the_fix(state, model, in_force)
+        ev = explained_by(state, explanation, in_force, learned, scores=state.scores, told=told)
         words = leaf_log_likelihood(model, state.domain, ev)
         _focus_on_words(state, model, words)
 
@@ -148,7 +149,7 @@ class _PosteriorMethod(QueryMethod):
             if noticed is not None:
                 answer = yield from state.pose(noticed)
                 apply_choice(state, search, noticed, answer)
-        clauses = self._clauses(state, model, explanation, in_force, learned) if self.multi else []
+        clauses = self._clauses(state, model, explanation, in_force, learned, told) if self.multi else []
         wordnet = state.scorer.wn if state.scorer is not None else None
 
         def clause_search(clause_ev: Evidence, clause_log: np.ndarray, found: Sequence[Constraint],
@@ -223,7 +224,7 @@ class _PosteriorMethod(QueryMethod):
                 # the clause heard with what is found in force, as a later round hears a
                 # sentence (``explained_by``): a piece of it that names only a fix found ("you
                 # got way too close to Alex's face, keep the cup upright") speaks for no other
-                clause_ev = explained_by(state, clause_ev.text, [*in_force, *found], learned)
+                clause_ev = explained_by(state, clause_ev.text, [*in_force, *found], learned, told=told)
                 clause_log = leaf_log_likelihood(model, state.domain, clause_ev)
                 more = clause_search(clause_ev, clause_log, found, refused)
                 if more is None:
@@ -279,7 +280,8 @@ class _PosteriorMethod(QueryMethod):
         spans = pieces_of(explanation)
         if len(spans) < 2:
             return None
-        pieces = [evidence_from(state, explanation[a:b], None, learned) for a, b in spans]
+        pieces = [_with_understood_subject(state, evidence_from(state, explanation[a:b], None, learned), wordnet)
+                  for a, b in spans]
         offsets = [len(words(explanation[:a])) for a, _ in spans]
         # the pieces the first-said fix is given (the first piece always): with the pair's
         # other order, every way of sharing the pieces out between the two, each alike
@@ -355,12 +357,13 @@ class _PosteriorMethod(QueryMethod):
 
     @staticmethod
     def _clauses(state: DialogueState, model: LeafModel, explanation: str, in_force: Sequence[Constraint],
-                 learned) -> list[tuple[Evidence, np.ndarray]]:
+                 learned, told=None) -> list[tuple[Evidence, np.ndarray]]:
         """eig-multi's further clauses of the explanation, each with its evidence and
-        log P(clause | leaf); in a later round a clause that names only a fix in force is heard."""
+        log P(clause | leaf); in a later round a clause that names only a fix in force is heard,
+        and so is one that tells of the fault repaired (``told``, ``_told_of_the_fix``)."""
         out = []
         for clause in further_clauses(explanation):
-            clause_ev = explained_by(state, clause, in_force, learned)
+            clause_ev = explained_by(state, clause, in_force, learned, told=told)
             if in_force and not _says_anything(clause_ev):
                 continue  # the clause named a fix in force and nothing more: it is heard
             out.append((clause_ev, leaf_log_likelihood(model, state.domain, clause_ev)))
@@ -431,6 +434,46 @@ def _hear_earlier_answers(state: DialogueState, search: Search, in_force: Sequen
         key = search.key(node)
         search.asks[key] = search.asks.get(key, 0) + 1
         search.said[key] = "yes"
+
+
+def _told_of_the_fix(state: DialogueState, model: LeafModel, in_force: Sequence[Constraint]):
+    """In a later round, does a clause tell of the fault the fix in force repaired? A person
+    explains again because something still goes wrong; a clause that reports what went
+    wrong (no request, ``is_request``, naming a relation or a quantity: "the tea went all
+    over the table", "the water almost spilled") while what it reports is most likely no
+    longer so in the plan in force (its reading by its own words, the fixes in force and
+    what they give left out, weighed by ``violation_probability`` on that plan: the cup is
+    kept over the table, the still cup is not tipped) tells how the repaired fault showed,
+    not what is left, and is heard as one the fix in force explains (``explained_by``). A
+    report of what the plan in force still does ("you came way too close to Alex's face"
+    while the arm still passes his face) keeps its words. Returns the test for
+    ``explained_by``'s ``told``, or None outside a later round (or with no plan to read)."""
+    if not in_force or state.grounding is None:
+        return None
+    domain = state.domain
+    wordnet = state.scorer.wn if state.scorer is not None else None
+    prior = one_fix_prior(model, sensible_instance_prior(model, np.zeros(len(model.constraints))))
+    done = _one_fix_with(model, in_force) | _given_by(domain, model, in_force)
+    open_leaves = np.array([c.key not in done for c in model.constraints])
+    violation: dict[int, float | None] = {}
+
+    def told(text: str, ev: Evidence) -> bool:
+        if not _names_a_predicate(ev) or is_request(text, wordnet):
+            return False
+        log_p = np.where(open_leaves, prior + leaf_log_likelihood(model, domain, ev), -np.inf)
+        if not np.isfinite(log_p).any():
+            return False
+        p = np.exp(log_p - log_p.max())
+        mass = weight = 0.0
+        for j in np.argsort(-p)[:WHOLE_CANDIDATES]:
+            if j not in violation:
+                violation[j] = violation_probability(state.grounding, domain, model.constraints[j])
+            if violation[j] is not None:
+                mass += p[j] * violation[j]
+                weight += p[j]
+        return weight > 0 and mass / weight < 0.5
+
+    return told
 
 
 def _under(domain, node, constraint: Constraint) -> bool:
@@ -514,8 +557,13 @@ def joined_evidence(pieces: Sequence[Evidence], offsets: Sequence[int], group: S
     n_fn = len(pieces[group[0]].function_scores)
     fn = [(0.0, None)] * n_fn
     quantities, described, negated, said = [], set(), set(), set()
+    grounds: dict[int, frozenset[str]] = {}
+    hits: list[list[tuple[int, float]]] = [[] for _ in range(n_fn)]
     for k in group:
         ev, off = pieces[k], offsets[k]
+        grounds.update({at + off: ground for at, ground in ev.grounds.items()})
+        for i, words_of_fn in enumerate(ev.function_hits):
+            hits[i].extend((at + off, v) for at, v in words_of_fn)
         for e, v in ev.values.items():
             if v > values.get(e, -1.0):
                 values[e] = v
@@ -530,7 +578,46 @@ def joined_evidence(pieces: Sequence[Evidence], offsets: Sequence[int], group: S
         quantities.extend(ev.quantities)
         negated |= set(ev.negated)
     return Evidence(" ".join(pieces[k].text for k in group), values, positions, fn, quantities,
-                    negated=frozenset(negated - said), described=frozenset(described))
+                    negated=frozenset(negated - said), described=frozenset(described), grounds=grounds,
+                    function_hits=[tuple(h) for h in hits])
+
+
+def _with_understood_subject(state: DialogueState, ev: Evidence, wordnet) -> Evidence:
+    """A piece that is an imperative with no object ("stop a foot away from Alex's head", "stay
+    at least 30 cm away from Sam") has the one spoken to as its subject, and so as the figure
+    of its relation: English's understood "you" (the domain's value whose words hold "you"),
+    no stronger a mention than "you" said (``evidence.PRONOUN_WEIGHT``). Read in the two-fix
+    reading's pieces, where a piece's figure is otherwise taken from another piece's thing
+    ("hold the cup straight, ..., and stop a foot away from Alex's head": the cup's distance)."""
+    if wordnet is None:
+        return ev
+    tokens = words(ev.text)
+    k = 0
+    while k < len(tokens) and tokens[k] in OPENERS:
+        k += 1
+    if k >= len(tokens) or not is_request(" ".join(tokens[k:k + 1]), wordnet) or tokens[k] in ("do", "never", "dont", "don"):
+        return ev
+    quantity_words = {i for q in ev.quantities
+                      for i in range(len(words(ev.text[:q.span[0]])), len(words(ev.text[:q.span[1]])))}
+    things_at = {at for e, at in ev.positions.items() if ev.values.get(e, 0.0) > 0 and (
+        e in state.domain.values or e in state.domain.types) and not _lifted(state.domain, e)}
+    after = k + 1
+    if after < len(tokens) and after not in quantity_words and (
+            tokens[after] in DETERMINERS or tokens[after] in OBJECT_PRONOUNS or tokens[after] in POSSESSIVES
+            or after in things_at):
+        return ev  # "keep the cup upright": the verb's object is the figure
+    addressee = next((name for name, value in state.domain.values.items() if "you" in value.exact), None)
+    if addressee is None or ev.values.get(addressee, 0.0) >= PRONOUN_WEIGHT:
+        return ev
+    values, positions = dict(ev.values), dict(ev.positions)
+    values[addressee] = PRONOUN_WEIGHT
+    positions[addressee] = k
+    return replace(ev, values=values, positions=positions)
+
+
+def _lifted(domain, element: str) -> bool:
+    kind = domain.types[domain.values[element].type] if element in domain.values else domain.types.get(element)
+    return kind is not None and kind.lifted
 
 
 def further_clauses(explanation: str) -> list[str]:

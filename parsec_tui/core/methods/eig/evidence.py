@@ -6,15 +6,15 @@ from __future__ import annotations
 
 import re
 from collections import Counter
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from functools import lru_cache
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, field, replace
 
 from parsec_tui.core.domain import Constraint, Domain
 from parsec_tui.core.feedback import ElementScores, FeedbackScorer
 from parsec_tui.core.grounding import FAMILY_BOUND
 from parsec_tui.core.methods.eig.clauses import MODALS, OPENERS, is_request
-from parsec_tui.core.quantities import Quantity, find_quantities
+from parsec_tui.core.quantities import Quantity, bound_after_length, find_quantities
 from parsec_tui.core.state import DialogueState
 from parsec_tui.core.units import lifted_type_of
 from parsec_tui.core.wordnet_store import is_under
@@ -45,6 +45,13 @@ class Evidence:
     # relate ("swung the arm right into Sam": ``above`` relates objects): no mention of the
     # relation, but the two things were placed against each other
     placed: frozenset[int] = frozenset()
+    # token position of a relation's or a distance's word -> the things named as its ground
+    # right after it ("beside the plate", "away from Sam"): the word names its relation to
+    # those (``relation_grounds``)
+    grounds: dict[int, frozenset[str]] = field(default_factory=dict)
+    # per function variant, every (token position, v) of a word that names it (its best is in
+    # ``function_scores``): a relation said twice may be said with two grounds
+    function_hits: list[tuple[tuple[int, float], ...]] = field(default_factory=list)
 
     def limits(self) -> list[Quantity]:
         """The quantities that may be the limit asked for (not those that describe the failure)."""
@@ -64,7 +71,8 @@ def clause_spans(text: str) -> list[tuple[int, int]]:
 
 def explained_by(state: DialogueState, text: str, in_force: Sequence[Constraint],
                  learned: dict[str, dict[str, float]] | None = None,
-                 scores: ElementScores | None = None) -> Evidence:
+                 scores: ElementScores | None = None,
+                 told: Callable[[str, Evidence], bool] | None = None) -> Evidence:
     """The evidence of ``text`` (``evidence_from(state, text, scores, learned)``) heard again
     once a fix is in force: a person explains
     again because something still goes wrong, and the words that named a constraint in force
@@ -81,6 +89,9 @@ def explained_by(state: DialogueState, text: str, in_force: Sequence[Constraint]
     * in a clause that names the whole pairing of one (every thing it relates, and its
       predicate or kind of quantity: "hand the tea over without tipping it") beside other
       words, the words of that pairing are explained, the others kept;
+    * a clause that ``told`` says tells of the fault repaired (a report of what went wrong
+      that the plan in force no longer does: ``eig._told_of_the_fix``) is heard as one a
+      fix in force explains;
     * every other clause keeps all its words, those of the fix's kind too: "now keep 10 cm
       from the vase" with a distance from the laptop in force names another distance, and
       "keep the cup away from Alex" with the cup's tilt fixed is about the cup again.
@@ -99,7 +110,7 @@ def explained_by(state: DialogueState, text: str, in_force: Sequence[Constraint]
         clause = text[a:b]
         plain = expand_contractions(clause)  # the tokens evidence_from reads, in place
         pev = evidence_from(state, plain, None, learned)
-        if any(_explains(domain, c, pev) for c in in_force):
+        if any(_explains(domain, c, pev) for c in in_force) or (told is not None and told(plain, pev)):
             heard.append(re.sub(r"[^\W\d_]+(?:'[^\W\d_]+)?|\S", lambda m: m.group(0) if m.group(0).lower()
                                 in PERSONAL_PRONOUNS else " " * len(m.group(0)), clause))
             changed = True
@@ -200,8 +211,9 @@ def _function_scores(state: DialogueState, tokens: Sequence[str], things_at: fro
                      measures_end: frozenset[int] = frozenset(), complaint: frozenset[int] = frozenset(),
                      circumstance: frozenset[int] = frozenset(), kinds_at: dict[int, frozenset[str]] | None = None,
                      bounds_at: dict[int, str] | None = None, asking: frozenset[int] | None = None,
-                     reports: frozenset[int] = frozenset()
-                     ) -> tuple[list[tuple[float, int | None]], frozenset[int], frozenset[int]]:
+                     bound_words: frozenset[int] = frozenset(), reports: frozenset[int] = frozenset()
+                     ) -> tuple[list[tuple[float, int | None]], frozenset[int], frozenset[int],
+                                list[tuple[tuple[int, float], ...]]]:
     """v for each function variant from its own exact/similar words (the domain's
     ``functions[].exact/similar``, meant for methods beyond the paper), and the variants
     whose words all stand under a negation. ``things_at``: the token positions that name
@@ -252,17 +264,19 @@ def _function_scores(state: DialogueState, tokens: Sequence[str], things_at: fro
     A word that bounds a quantity said right after it (``bounds_at``: its position and the
     bound the quantity reader gave, a negation before it read: "should not come within a
     foot" is at least a foot) is that bound's word: it names no predicate of the other
-    bound ("within" is then no word of ``max_distance``)."""
+    bound ("within" is then no word of ``max_distance``). The words that say a quantity's
+    bound after it (``bound_words``: "20 cm a second tops", "a foot or more") are that
+    bound's and name no predicate ("tops" is no "top" of ``above``)."""
     scorer = state.scorer
     domain = state.domain
-    out, negated, placed = [], set(), set()
+    out, negated, placed, all_hits = [], set(), set(), []
     persons = person_kinds(domain) if kinds_at else frozenset()
     for k, fn in enumerate(domain.functions):
         best, where = 0.0, None
-        hits = []
+        hits, said = [], []
         relation = not any(domain.types[t].lifted for t in fn.params)
         for i, word in enumerate(tokens):
-            v = _function_word_score(scorer, fn, word)
+            v = _function_word_score(scorer, fn, word) if i not in bound_words else 0.0
             if v == 0.0 and relation and kinds_at and (goal := goal_form(word)) is not None \
                     and (asking is None or i in asking) and not _complex_preposition(tokens, i) \
                     and _ground_kinds(tokens, i, kinds_at, persons) & set(fn.params):
@@ -284,13 +298,15 @@ def _function_scores(state: DialogueState, tokens: Sequence[str], things_at: fro
                 v = 0.0  # what the failed motion did, told: no request for it
             if v > 0.0:
                 hits.append(i)
+                said.append((i, v))
             if v > best:
                 best, where = v, i
         if relation and hits and all(negated_at(tokens, i) or i in complaint for i in hits):
             negated.add(k)
-            best, where = 0.0, None
+            best, where, said = 0.0, None, []
         out.append((best, where))
-    return out, frozenset(negated), frozenset(placed) - {where for _, where in out if where is not None}
+        all_hits.append(tuple(said))
+    return out, frozenset(negated), frozenset(placed) - {where for _, where in out if where is not None}, all_hits
 
 
 def vocative_position(text: str) -> int | None:
@@ -321,6 +337,54 @@ def circumstance_positions(text: str) -> frozenset[int]:
         clause = CIRCUMSTANCE_END.split(m.group(0))[0]
         start = len(words(text[:m.start()]))
         out.update(range(start + 1, start + len(words(clause))))
+    return frozenset(out)
+
+
+def _is_thing(domain: Domain, element: str) -> bool:
+    """Is ``element`` a thing (a discrete value, or a type of things), not a quantity?"""
+    if element in domain.values:
+        return not domain.types[domain.values[element].type].lifted
+    return element in domain.types and not domain.types[element].lifted
+
+
+def adjunct_positions(state: DialogueState, text: str, tokens: Sequence[str], verbs: frozenset[int],
+                      thing_words: set[str]) -> frozenset[int]:
+    """Token positions of a place phrase that says where a one-thing request holds ("you need
+    to go a lot slower with an open can of paint near a kid", "keep it upright across the
+    bench"): in a clause that asks for a predicate of one thing (a function with one thing
+    among its parameters: a top speed, a tilt), by a word not said as a verb ("slower",
+    "upright"; "tilt it over the bowl" says the action, its "over the bowl" the place asked
+    for), a preposition after that word with a thing after it (its ground, within
+    ``GROUND_REACH``) cannot relate that one thing to its ground: the predicate has no
+    second thing. It says where, as a when-clause does (``circumstance_positions``): the
+    preposition and its phrase up to its ground."""
+    scorer = state.scorer
+    if scorer is None:
+        return frozenset()
+    domain = state.domain
+    one_thing = [fn for fn in domain.functions if sum(not domain.types[t].lifted for t in fn.params) == 1]
+    if not one_thing:
+        return frozenset()
+    plain = expand_contractions(text)
+    ends = [len(words(plain[:b])) for _, b in clause_spans(plain)]
+    out: set[int] = set()
+    asked_at: int | None = None  # where the clause so far named a one-thing predicate
+    clause_end = ends.pop(0) if ends else len(tokens)
+    for i, token in enumerate(tokens):
+        while i >= clause_end and ends:
+            clause_end, asked_at = ends.pop(0), None
+        if asked_at is None and i not in verbs and any(
+                _function_word_score(scorer, fn, token) >= 0.99 for fn in one_thing):
+            asked_at = i
+            continue
+        if asked_at is None or token not in PREPOSITIONS:
+            continue
+        for j in range(i + 1, min(clause_end, i + 1 + GROUND_REACH)):
+            if tokens[j] in thing_words or tokens[j] in PERSON_PRONOUNS:
+                out.update(range(i, j + 1))
+                break
+            if tokens[j] in PREPOSITIONS or tokens[j] in CLAUSE_WORDS:
+                break
     return frozenset(out)
 
 
@@ -602,7 +666,8 @@ def evidence_from(state: DialogueState, text: str, scores: ElementScores | None 
     values: dict[str, float] = {}
     positions: dict[str, int] = {}
     circumstance = circumstance_positions(text) | locator_positions(
-        tokens, state.scorer.wn if state.scorer is not None else None)
+        tokens, state.scorer.wn if state.scorer is not None else None) | adjunct_positions(
+        state, text, tokens, verbs, {w for e, w in scores.evidence.items() if _is_thing(state.domain, e)})
     addressed = vocative_position(text)
     # a phrase that scored an element ("drinking glass", "keep clear") spans these tokens
     spans = {" ".join(p): (a, b) for a, b, p in state.scorer.find_phrases(tokens)} \
@@ -640,6 +705,7 @@ def evidence_from(state: DialogueState, text: str, scores: ElementScores | None 
             positions[element] = index
     measured_at = frozenset(i for q in quantities
                             for i in range(len(words(text[:q.span[0]])), len(words(text[:q.span[1]]))))
+    bound_at = _bound_words_after(text, quantities)
     _read_possessors(text, tokens, values, positions, state.domain, state.scorer, circumstance, measured_at | verbs)
     _modify_genitives(text, tokens, values, positions, state.domain)
     # Words this user taught in earlier sessions.
@@ -666,13 +732,63 @@ def evidence_from(state: DialogueState, text: str, scores: ElementScores | None 
         at = len(words(text[:q.span[0]])) - 1
         if q.bound is not None and at >= 0 and tokens[at] in PREPOSITIONS:
             bounds_at[at] = q.bound  # "within a foot", "under 20 degrees"
-    function_scores, negated, placed = _function_scores(
-        state, tokens, things_at, _after_measures(state, text, tokens, quantities), complaint_positions(text),
-        circumstance, kinds_at, bounds_at, _request_positions(text, state.scorer.wn if state.scorer is not None else None),
-        report_positions(text, state.scorer.wn if state.scorer is not None else None))
+    asking = _request_positions(text, state.scorer.wn if state.scorer is not None else None)
+    complaint = complaint_positions(text)
+    function_scores, negated, placed, hits = _function_scores(
+        state, tokens, things_at, _after_measures(state, text, tokens, quantities), complaint,
+        circumstance, kinds_at, bounds_at, asking, bound_words=bound_at,
+        reports=report_positions(text, state.scorer.wn if state.scorer is not None else None))
     wordnet = state.scorer.wn if state.scorer is not None else None
     return Evidence(text, values, positions, function_scores, quantities, tuple(scores.unknown), negated,
-                    described_quantities(text, quantities, wordnet), placed)
+                    described_quantities(text, quantities, wordnet), placed,
+                    relation_grounds(domain, text, tokens, values, positions, hits, asking | complaint), hits)
+
+
+GROUND_LINKS = frozenset({"from", "to", "of"})  # "away from Sam", "close to the laptop", "clear of it"
+
+
+def relation_grounds(domain: Domain, text: str, tokens: Sequence[str], values: dict[str, float],
+                     positions: dict[str, int], hits: Sequence[tuple[tuple[int, float], ...]],
+                     asking: frozenset[int]) -> dict[int, frozenset[str]]:
+    """Per word that names a relation or a distance (a function's word, or a lifted type's
+    word of a function with two things), the things named as its ground right after it:
+    "beside the plate", "away from Sam", "close to Alex's face" (a word that is no
+    preposition takes its ground after "from", "to" or "of"), the first thing named within
+    ``GROUND_REACH`` in its clause, before another preposition, a clause word or a pronoun. English says a
+    relation with its ground: "drop the bowl beside the plate" names the bowl's place by the
+    plate, no closeness to the vase. Read in clauses that ask for something (``asking``: a
+    request, or a question asking why it was done); a report's relation says where it went
+    wrong ("you poured onto the table", "it went all over the table"), and the fix may be the
+    same relation to another ground. Words with no thing named after them have no entry."""
+    at: dict[int, set[str]] = {}
+    for e, v in values.items():
+        if v >= 0.99 and e in positions and e in domain.values and not domain.types[domain.values[e].type].lifted:
+            at.setdefault(positions[e], set()).add(e)
+    if not at:
+        return {}
+    two_thing = [fn for fn in domain.functions if sum(not domain.types[t].lifted for t in fn.params) == 2]
+    words_at = {at for said, fn in zip(hits, domain.functions) if fn in two_thing
+                for at, v in said if v > CIRCUMSTANCE_MENTION}
+    words_at |= {positions[t] for fn in two_thing for t in fn.params if domain.types[t].lifted
+                 and values.get(t, 0.0) > CIRCUMSTANCE_MENTION and t in positions}
+    # in a clause that asks for something or asks why it was done; a report's relation says
+    # where it went wrong ("it went all over the table"), the fix's ground may be another
+    words_at &= asking
+    out: dict[int, frozenset[str]] = {}
+    ends = sorted({len(words(expand_contractions(text)[:b])) for _, b in clause_spans(expand_contractions(text))})
+    for i in words_at:
+        clause_end = next((e for e in ends if e > i), len(tokens))  # a ground is said in its clause
+        j = i + 1
+        if j < len(tokens) and tokens[i] not in PREPOSITIONS and tokens[j] in GROUND_LINKS:
+            j += 1
+        for k in range(j, min(clause_end, j + GROUND_REACH)):
+            if k in at:
+                out[i] = frozenset(at[k])
+                break
+            if tokens[k] in PREPOSITIONS or tokens[k] in CLAUSE_WORDS or tokens[k] in GROUND_LINKS \
+                    or tokens[k] in GROUND_PRONOUNS or tokens[k] in PERSON_PRONOUNS or tokens[k] == "with":
+                break
+    return out
 
 
 # What introduces a height's own ground right after it: a spatial preposition ("low over the bowl"),
@@ -1184,6 +1300,18 @@ def _past_form(wordnet, token: str) -> bool:
         return base is not None and base != token and all(s.pos() == "v" for s in wordnet.synsets(token))
     except Exception:  # noqa: BLE001 - no WordNet answer: not a past form
         return False
+
+
+def _bound_words_after(text: str, quantities) -> frozenset[int]:
+    """Token positions of the words that say a quantity's bound right after it ("20 cm a
+    second tops", "a foot or more": ``quantities.bound_after_length``)."""
+    out: set[int] = set()
+    for q in quantities:
+        if q.bound is None:
+            continue
+        at = len(words(text[:q.span[1]]))
+        out.update(range(at, at + bound_after_length(words(text[q.span[1]:])[:3])))
+    return frozenset(out)
 
 
 def _after_measures(state: DialogueState, text: str, tokens: Sequence[str], quantities) -> frozenset[int]:
