@@ -8,25 +8,12 @@ quantity's bound after it ("20 cm a second tops") is the bound's, no relation wo
 
 Sentences here are written for the tests, not taken from any corpus."""
 
-from pathlib import Path
-
 import pytest
 
 from parsec_tui.core.dialogue import Dialogue
-from parsec_tui.core.domain import load_domain
-from parsec_tui.core.feedback import FeedbackScorer
 from parsec_tui.core.methods.eig.evidence import CIRCUMSTANCE_MENTION, evidence_from
 from parsec_tui.core.quantities import bound_after_length
 from parsec_tui.core.state import DialogueState
-from parsec_tui.core.tree import ParsecTree
-
-ROOT = Path(__file__).resolve().parents[2]
-
-
-@pytest.fixture(scope="module")
-def kitchen():
-    domain = load_domain(ROOT / "scenarios/domains/kitchen.yaml")
-    return domain, ParsecTree.build(domain), FeedbackScorer(domain)
 
 
 def _evidence(kitchen, text):

@@ -4,25 +4,12 @@ whose arm is the figure, not the cup another piece named.
 
 Sentences here are written for the tests, not taken from any corpus."""
 
-from pathlib import Path
-
 import pytest
 
 from parsec_tui.core.dialogue import Dialogue
-from parsec_tui.core.domain import load_domain
-from parsec_tui.core.feedback import FeedbackScorer
 from parsec_tui.core.methods.eig import _with_understood_subject
 from parsec_tui.core.methods.eig.evidence import PRONOUN_WEIGHT, evidence_from
 from parsec_tui.core.state import DialogueState
-from parsec_tui.core.tree import ParsecTree
-
-ROOT = Path(__file__).resolve().parents[2]
-
-
-@pytest.fixture(scope="module")
-def kitchen():
-    domain = load_domain(ROOT / "scenarios/domains/kitchen.yaml")
-    return domain, ParsecTree.build(domain), FeedbackScorer(domain)
 
 
 @pytest.mark.parametrize("piece, addressed", [
