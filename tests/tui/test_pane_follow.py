@@ -77,3 +77,35 @@ async def test_the_conversation_stays_on_its_latest_turn_when_a_turn_grows_after
         last.update("a turn whose words now wrap over many lines of this narrow pane " * 3)
         # no add(), no resize: the pane's size is the same, only its content grew
         await wait_until(pilot, lambda: pane.max_scroll_y > before and pane.scroll_y == pane.max_scroll_y)
+
+
+class ShrinkingTreeApp(App):
+    CSS = "#above { height: 1; } #tree { height: 1fr; }"
+
+    def compose(self):
+        from textual.widgets import Static
+
+        yield Static("", id="above")
+        yield ParsecTreeView(id="tree")
+
+
+async def test_the_node_in_question_is_shown_again_when_the_tree_pane_shrinks_after_its_reveal():
+    # the tree pane's box of best candidates grows after the question came: the tree gets
+    # shorter, and the node revealed at its bottom line was left below the view for good
+    app = ShrinkingTreeApp()
+    async with app.run_test(size=(60, 24)) as pilot:
+        tree = app.query_one(ParsecTreeView)
+        root, leaf = deep_tree()
+        tree.load(root, lambda node: repr(node))
+        await pilot.pause()
+        tree.show_current(leaf)
+
+        def shown() -> bool:
+            height = tree.scrollable_content_region.height
+            return bool(height) and tree.scroll_y <= tree.cursor_line < tree.scroll_y + height
+
+        await wait_until(pilot, shown)
+        tall = tree.scrollable_content_region.height
+        app.query_one("#above").styles.height = 12
+        await wait_until(pilot, lambda: tree.scrollable_content_region.height < tall)
+        await wait_until(pilot, shown)

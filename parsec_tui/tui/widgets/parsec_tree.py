@@ -61,6 +61,7 @@ class ParsecTreeView(Tree):
         self.describe: Callable[[Node], str] = lambda node: str(node)
         self.marks: dict[int, str] = {}  # id(core node) -> yes | no | unsure
         self.current: Node | None = None
+        self._current_view: TreeNode | None = None  # where the node in question is shown (revealed again on resize)
         self._views: dict[int, list[TreeNode]] = {}  # id(core node) -> where it is shown (DAG)
         self._populated: set[int] = set()
 
@@ -69,6 +70,7 @@ class ParsecTreeView(Tree):
         self.describe = describe
         self.marks.clear()
         self.current = None
+        self._current_view = None
         self._views.clear()
         self._populated.clear()
         self.clear()
@@ -120,6 +122,7 @@ class ParsecTreeView(Tree):
 
     def show_current(self, core: Node | None) -> None:
         previous, self.current = self.current, core
+        self._current_view = None
         if previous is not None:
             self._relabel(previous)
         if core is None:
@@ -133,7 +136,15 @@ class ParsecTreeView(Tree):
         self._relabel(core)
         if view is not self.root:
             # Lines of just-expanded nodes exist only after the next layout.
+            self._current_view = view
             self.call_after_refresh(self._reveal, view)
+
+    def on_resize(self, event) -> None:
+        # A reveal made before the pane's height settled (the candidates box above it grew
+        # after the question came) left the node in question below the view, for good: a
+        # snapshot test waited on it five minutes under load. Each new size reveals it again.
+        if self._current_view is not None:
+            self.call_after_refresh(self._reveal, self._current_view)
 
     def _reveal(self, view: TreeNode) -> None:
         # The tree rebuilds its lines lazily (on idle, or when read), and move_cursor reads the
