@@ -33,6 +33,12 @@ def deep_tree(width: int = 6, depth: int = 3) -> tuple[Node, Node]:
     return root, leaf
 
 
+def cursor_shown(tree: ParsecTreeView) -> bool:
+    """The tree's cursor line is inside its view (a laid-out view: a height of 0 is not yet)."""
+    height = tree.scrollable_content_region.height
+    return bool(height) and tree.scroll_y <= tree.cursor_line < tree.scroll_y + height
+
+
 class TreeApp(App):
     def compose(self):
         yield ParsecTreeView(id="tree")
@@ -57,11 +63,7 @@ async def test_the_cursor_reaches_a_node_just_expanded_before_the_tree_rebuilt_i
         tree._reveal(view)  # what call_after_refresh runs, here before any idle rebuilt them
         assert tree.cursor_node is view
 
-        def shown() -> bool:
-            height = tree.scrollable_content_region.height
-            return bool(height) and tree.scroll_y <= tree.cursor_line < tree.scroll_y + height
-
-        await wait_until(pilot, shown)
+        await wait_until(pilot, lambda: cursor_shown(tree))
         assert tree.cursor_node is view
 
 
@@ -99,13 +101,8 @@ async def test_the_node_in_question_is_shown_again_when_the_tree_pane_shrinks_af
         tree.load(root, lambda node: repr(node))
         await pilot.pause()
         tree.show_current(leaf)
-
-        def shown() -> bool:
-            height = tree.scrollable_content_region.height
-            return bool(height) and tree.scroll_y <= tree.cursor_line < tree.scroll_y + height
-
-        await wait_until(pilot, shown)
+        await wait_until(pilot, lambda: cursor_shown(tree))
         tall = tree.scrollable_content_region.height
         app.query_one("#above").styles.height = 12
         await wait_until(pilot, lambda: tree.scrollable_content_region.height < tall)
-        await wait_until(pilot, shown)
+        await wait_until(pilot, lambda: cursor_shown(tree))
