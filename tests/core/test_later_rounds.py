@@ -215,3 +215,21 @@ def test_a_request_is_never_heard_as_a_report_of_the_fix(kitchen):
                         grounding=_PlanInForce(tree, ["above(cup, table)"])).question
     asked = set(question.proposed.args) if question.proposed is not None else set(question.node.params)
     assert {"cup", "table"} & asked, question.text
+
+
+def test_a_report_whose_relation_its_reading_takes_away_is_still_weighed_as_one_of_the_fix(kitchen):
+    # a report's relation word names no request ("the tea went all over the table": no
+    # above(cup, table) asked for), yet a later round's test of a report weighs what it tells:
+    # with the tilt in force and the cup kept over the table, it told of the repaired fault
+    from parsec_tui.core.methods.eig import _told_of_the_fix
+    from parsec_tui.core.methods.eig.model import LeafModel
+
+    domain, tree, scorer = kitchen
+    text = "the tea went all over the table"
+    state = DialogueState(tree, scorer.score(text), 0, ["upright(cup, angle)"],
+                          _PlanInForce(tree, ["above(cup, table)"]), scorer)
+    ev = evidence_from(state, text)
+    above = [i for i, fn in enumerate(domain.functions) if fn.name == "above"]
+    assert all(ev.function_scores[i][0] == 0.0 for i in above) and set(above) & set(ev.reported)
+    told = _told_of_the_fix(state, LeafModel.of(tree), [tree.by_key["upright(cup, angle)"].constraint])
+    assert told(text, ev)

@@ -458,6 +458,12 @@ def _told_of_the_fix(state: DialogueState, model: LeafModel, in_force: Sequence[
     violation: dict[int, float | None] = {}
 
     def told(text: str, ev: Evidence) -> bool:
+        if ev.reported:  # the report's own relation, which its reading otherwise takes away
+            scores = list(ev.function_scores)
+            for k, (v, at) in ev.reported.items():
+                if v > scores[k][0]:
+                    scores[k] = (v, at)
+            ev = replace(ev, function_scores=scores)
         if not _names_a_predicate(ev) or is_request(text, wordnet):
             return False
         log_p = np.where(open_leaves, prior + leaf_log_likelihood(model, domain, ev), -np.inf)

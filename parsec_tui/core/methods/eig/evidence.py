@@ -52,6 +52,10 @@ class Evidence:
     # per function variant, every (token position, v) of a word that names it (its best is in
     # ``function_scores``): a relation said twice may be said with two grounds
     function_hits: list[tuple[tuple[int, float], ...]] = field(default_factory=list)
+    # function variant -> (its score, position) where a report's relation word was read as no
+    # request ("the tea went all over the table": ``reports``): what a later round's test of a
+    # report (``eig._told_of_the_fix``) weighs, and nothing else
+    reported: dict[int, tuple[float, int]] = field(default_factory=dict)
 
     def limits(self) -> list[Quantity]:
         """The quantities that may be the limit asked for (not those that describe the failure)."""
@@ -213,7 +217,7 @@ def _function_scores(state: DialogueState, tokens: Sequence[str], things_at: fro
                      bounds_at: dict[int, str] | None = None, asking: frozenset[int] | None = None,
                      bound_words: frozenset[int] = frozenset(), reports: frozenset[int] = frozenset()
                      ) -> tuple[list[tuple[float, int | None]], frozenset[int], frozenset[int],
-                                list[tuple[tuple[int, float], ...]]]:
+                                list[tuple[tuple[int, float], ...]], dict[int, tuple[float, int]]]:
     """v for each function variant from its own exact/similar words (the domain's
     ``functions[].exact/similar``, meant for methods beyond the paper), and the variants
     whose words all stand under a negation. ``things_at``: the token positions that name
@@ -270,6 +274,7 @@ def _function_scores(state: DialogueState, tokens: Sequence[str], things_at: fro
     scorer = state.scorer
     domain = state.domain
     out, negated, placed, all_hits = [], set(), set(), []
+    reported: dict[int, tuple[float, int]] = {}
     persons = person_kinds(domain) if kinds_at else frozenset()
     for k, fn in enumerate(domain.functions):
         best, where = 0.0, None
@@ -295,6 +300,8 @@ def _function_scores(state: DialogueState, tokens: Sequence[str], things_at: fro
             if i in circumstance:
                 v = min(v, CIRCUMSTANCE_MENTION)
             if v >= 0.99 and relation and i in reports and i not in complaint:
+                if v > reported.get(k, (0.0, i))[0]:
+                    reported[k] = (v, i)
                 v = 0.0  # what the failed motion did, told: no request for it
             if v > 0.0:
                 hits.append(i)
@@ -306,7 +313,8 @@ def _function_scores(state: DialogueState, tokens: Sequence[str], things_at: fro
             best, where, said = 0.0, None, []
         out.append((best, where))
         all_hits.append(tuple(said))
-    return out, frozenset(negated), frozenset(placed) - {where for _, where in out if where is not None}, all_hits
+    return (out, frozenset(negated), frozenset(placed) - {where for _, where in out if where is not None}, all_hits,
+            reported)
 
 
 def vocative_position(text: str) -> int | None:
@@ -734,14 +742,15 @@ def evidence_from(state: DialogueState, text: str, scores: ElementScores | None 
             bounds_at[at] = q.bound  # "within a foot", "under 20 degrees"
     asking = _request_positions(text, state.scorer.wn if state.scorer is not None else None)
     complaint = complaint_positions(text)
-    function_scores, negated, placed, hits = _function_scores(
+    function_scores, negated, placed, hits, reported = _function_scores(
         state, tokens, things_at, _after_measures(state, text, tokens, quantities), complaint,
         circumstance, kinds_at, bounds_at, asking, bound_words=bound_at,
         reports=report_positions(text, state.scorer.wn if state.scorer is not None else None))
     wordnet = state.scorer.wn if state.scorer is not None else None
     return Evidence(text, values, positions, function_scores, quantities, tuple(scores.unknown), negated,
                     described_quantities(text, quantities, wordnet), placed,
-                    relation_grounds(domain, text, tokens, values, positions, hits, asking | complaint), hits)
+                    relation_grounds(domain, text, tokens, values, positions, hits, asking | complaint), hits,
+                    reported)
 
 
 GROUND_LINKS = frozenset({"from", "to", "of"})  # "away from Sam", "close to the laptop", "clear of it"
