@@ -92,15 +92,17 @@ def run(args: argparse.Namespace) -> int:
             _say(args, f"Meshcat: {viewer.url}")
     if not args.simulate and script is None:  # only the trained skill: what a scenario's author watches
         return _trained_only(args, planner, scenario, viewer)
+    from parsec_tui.core.tree import ParsecTree
+
+    tree = ParsecTree.build(scenario.domain)  # one tree, for the session and the simulated person
     if script is not None:
         responder = ScriptResponder(script, args.explanation, scenario)
     else:
-        from parsec_tui.core.tree import ParsecTree
         from parsec_tui.evaluation.rounds import same_fix_leaves
 
         # the person eval simulates: yes also to a leaf the scene makes one fix with the
         # intended one (the held tin's top speed for the arm's)
-        same_fix = same_fix_leaves(scenario, ParsecTree.build(scenario.domain), planner)
+        same_fix = same_fix_leaves(scenario, tree, planner)
         responder = SimulatedResponder(scenario, args.explanation, mode=args.mode, seed=args.seed, same_fix=same_fix)
 
     def on_event(kind: str, data: dict) -> None:
@@ -136,7 +138,7 @@ def run(args: argparse.Namespace) -> int:
     feasibility = {"auto": None, "on": True, "off": False}[args.feasibility]
     if args.feasibility == "auto" and script is not None and script.feasibility is not None:
         feasibility = script.feasibility  # replay as the session was: with the check (computed if needed) or not
-    session = RepairSession(planner, scenario, method=args.method, seed=args.seed, feasibility=feasibility,
+    session = RepairSession(planner, scenario, method=args.method, seed=args.seed, feasibility=feasibility, tree=tree,
                             on_feasibility=lambda: on_event("feasibility", {}))  # the first time: 20-60 s
     until = None
     if isinstance(responder, SimulatedResponder):
