@@ -43,6 +43,7 @@ from parsec_tui.planning.constraints import (
 )
 from parsec_tui.planning.spec import METRICS, CupPose, PlanningSpec, load_planning_spec
 from parsec_tui.planning.versions import PLANNER_VERSION  # declared there, without Drake
+from parsec_tui.planning.plan_json import plan_to_json
 from parsec_tui.planning.world import PlanningWorld
 
 log = logging.getLogger(__name__)
@@ -84,21 +85,7 @@ class PlanResult:
     failed_checks: list[str] | None = None
 
     def to_json(self) -> dict[str, Any]:
-        return {
-            "success": self.success,
-            "solver_success": self.solver_success,
-            "intent_ok": self.intent_ok,
-            "solve_seconds": round(self.solve_seconds, 4),
-            "verify_seconds": round(self.verify_seconds, 4),
-            "metrics": {k: round(v, 4) for k, v in self.metrics.items()},
-            "metric_labels": {k: view[0] for k, view in self.metric_views.items()},
-            "violations": self.violations,
-            "moments": [None if t is None else round(t, 3) for t in self.moments],
-            "constraints": self.constraints,
-            "unmet_costs": self.unmet_costs,
-            "failed_checks": self.failed_checks,
-            "fault": self.fault,
-        }
+        return plan_to_json(self)
 
 
 class Cancelled(Exception):

@@ -17,6 +17,7 @@ from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
 
 from parsec_tui.errors import PlannerUnavailable
+from parsec_tui.planning.plan_json import plan_to_json
 
 from .ports import Cancelled, MetricLimit, Progress
 
@@ -75,21 +76,7 @@ class PlanRecord:
         return cls(False, False, False, 0.0, 0.0, {}, [], [f"{a.key} [{a.mode}]" for a in active], fault=fault)
 
     def to_json(self) -> dict[str, object]:  # the same record as PlanResult.to_json
-        return {
-            "success": self.success,
-            "solver_success": self.solver_success,
-            "intent_ok": self.intent_ok,
-            "solve_seconds": round(self.solve_seconds, 4),
-            "verify_seconds": round(self.verify_seconds, 4),
-            "metrics": {k: round(v, 4) for k, v in self.metrics.items()},
-            "metric_labels": {k: view[0] for k, view in self.metric_views.items()},
-            "violations": self.violations,
-            "moments": [None if t is None else round(t, 3) for t in self.moments],
-            "constraints": self.constraints,
-            "unmet_costs": self.unmet_costs,
-            "failed_checks": self.failed_checks,
-            "fault": self.fault,
-        }
+        return plan_to_json(self)
 
 
 class UnavailablePlanner:
