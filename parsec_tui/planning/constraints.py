@@ -229,13 +229,9 @@ class Below(_Footprint, ConstraintModel):
         return self._position_box_terms(samples, lb, ub)
 
 
-class MinDistance(ConstraintModel):
-    """min_distance(a, b, distance): the signed distance between their geometries is at least distance."""
-
-    family, unit, worst, quantity = "min_distance", "m", "min", "closest distance"
-    named = "the closest distance between {0} and {1}"
-    label, measured = "closest {0} comes to {1}", "{0} comes within {v} of {1}"
-    overlap = "{0} goes {v} into {1}"
+class _Gap(ConstraintModel):
+    """What min_distance and max_distance both measure: the signed distance between the two
+    things' geometries (negative when they overlap), with the value in ``distance``."""
 
     def measure(self, q, v=None):
         if self.args[0] == self.args[1]:
@@ -248,6 +244,15 @@ class MinDistance(ConstraintModel):
     def moves(self):
         return self.world.moves(self.args[0]) or self.world.moves(self.args[1])
 
+
+class MinDistance(_Gap):
+    """min_distance(a, b, distance): the signed distance between their geometries is at least distance."""
+
+    family, unit, worst, quantity = "min_distance", "m", "min", "closest distance"
+    named = "the closest distance between {0} and {1}"
+    label, measured = "closest {0} comes to {1}", "{0} comes within {v} of {1}"
+    overlap = "{0} goes {v} into {1}"
+
     def terms(self, samples):
         ctx = self.world.distance_context(self.args[0], self.args[1])
         bound = self.threshold() + MARGINS["distance"]
@@ -256,7 +261,7 @@ class MinDistance(ConstraintModel):
                 for s in samples]
 
 
-class MaxDistance(ConstraintModel):
+class MaxDistance(_Gap):
     """max_distance(a, b, distance): the gap between their geometries stays at most distance.
 
     The gap, like min_distance's, is the signed distance between the two (what "keep the
@@ -267,17 +272,6 @@ class MaxDistance(ConstraintModel):
     named = "the gap between {0} and {1}"
     label, measured = "farthest {0} gets from {1}", "{0} gets {v} from {1}"
     overlap = "{0} goes {v} into {1}"
-
-    def measure(self, q, v=None):
-        if self.args[0] == self.args[1]:
-            return 0.0
-        return self.world.signed_distance(self.args[0], self.args[1], q)
-
-    def threshold(self):
-        return _lifted(self.constraint, "distance")
-
-    def moves(self):
-        return self.world.moves(self.args[0]) or self.world.moves(self.args[1])
 
     def terms(self, samples):
         limit = self.threshold() - MARGINS["distance"]
