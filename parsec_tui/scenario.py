@@ -48,6 +48,7 @@ class Scenario:
     path: Path
     doc: Doc = field(repr=False)
     failure_summary: str = ""
+    domain_path: Path | None = None  # the domain file (None: inline in the scenario)
 
 
 def _held(data: dict) -> str | None:
@@ -103,6 +104,7 @@ def load_scenario(path: str | Path) -> Scenario:
         if data[key] is None or (isinstance(data[key], str) and not data[key].strip()):
             raise doc.error(key, f"'{key}' is empty; it is required")
     domain_field = data["domain"]
+    domain_path = None
     if isinstance(domain_field, str):
         domain_path = path.parent / domain_field
         if not domain_path.is_file():
@@ -176,5 +178,5 @@ def load_scenario(path: str | Path) -> Scenario:
     return Scenario(
         name=text("name"), title=text("title"), description=text("description"), domain=domain,
         intended=intended, example_explanation=text("example_explanation"), path=path, doc=doc,
-        failure_summary=text("failure_summary"),
+        failure_summary=text("failure_summary"), domain_path=domain_path,
     )

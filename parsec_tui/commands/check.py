@@ -47,8 +47,10 @@ def run(args: argparse.Namespace) -> int:
     scenario = load_scenario(args.scenario)  # FileError -> one line, exit 2 (the CLI)
     FeedbackScorer(scenario.domain).check_words()  # a sense WordNet lacks: a FileError too
     tree = ParsecTree.build(scenario.domain)
+    # scene/skill/intent errors are FileErrors too: "valid" is said only once they are read (it
+    # was said first, and a missing model file's error came right after "valid")
+    problem = PlanningProblem.from_scenario(scenario)
     say(f"{scenario.path}: valid ({scenario.domain.name} domain, {len(tree.leaves)} candidate constraints)")
-    problem = PlanningProblem.from_scenario(scenario)  # scene/skill/intent errors are FileErrors too
     intent = problem.intent
     say(f"intent: {intent.summary}")
     for check in intent.checks:
@@ -66,7 +68,11 @@ def run(args: argparse.Namespace) -> int:
     if baseline.trajectory is None:
         record["problems"].append(f"the trained skill cannot be planned: {baseline.fault}")
         return _finish(args, record, say)
-    say(f"trained skill: {describe_metrics(baseline.metrics, baseline.metric_views)}")
+    # a solver that found no motion still leaves its last try, measured here for what it shows
+    # (where it ran into something); "trained skill:" then read as a run that was done
+    shown_as = "trained skill" if baseline.solver_success else \
+        "trained skill, the solver's last try (no motion it can do, see NOT READY)"
+    say(f"{shown_as}: {describe_metrics(baseline.metrics, baseline.metric_views)}")
     # what an intent check measures is said in its own line above, not again as an aside
     judged = {(c.constraint.function.name, c.constraint.args) for c in intent.checks if c.predicate}
     aside = {k: (c, v) for k, (c, v) in _aside_measures(problem, scenario, baseline).items()
@@ -87,8 +93,8 @@ def run(args: argparse.Namespace) -> int:
     about = {a for c in intent.checks if c.predicate for a in c.constraint.args}
     for constraint, value in aside.values():
         if value < 0 and constraint.function.name == "min_distance" and constraint.args[1] not in about:
-            record["warnings"].append(f"{_aside_words(problem, constraint, value)}: the trained motion passes "
-                                      "through it (a thing in the arm's way would be knocked over, a fault no "
+            record["warnings"].append(f"{_aside_words(problem, constraint, value)}: the trained motion runs "
+                                      "into it (a thing in the arm's way would be knocked over, a fault no "
                                       "check judges); move it out of the way, or make avoiding it part of the intent")
     if not baseline.solver_success:
         # what `run` and the TUI refuse before any dialogue (session.repair goal_unreachable): no
@@ -101,6 +107,9 @@ def run(args: argparse.Namespace) -> int:
             say(f"  - {words}")
         # the goal is the usual cause, but a start that only just clears the table can leave no
         # way out too: both lines, so an author does not move the goal three times in vain
+        near = problem.nearest_clear_of(baseline.trajectory)
+        if near is not None:  # the likelier cause first: said where it is
+            record["problems"].append(_pulled_into(problem, scenario, *near))
         record["problems"].append(f"line {scenario.doc.line('skill.goal')}, field 'skill.goal' (or skill.start, "
                                   f"line {scenario.doc.line('skill.start')}): {GOAL_UNREACHABLE} ({baseline.fault})")
         if any(t == 0.0 for t in baseline.moments[:broken]):
@@ -169,6 +178,7 @@ def run(args: argparse.Namespace) -> int:
                                           "mildest limit: the dialogue would steer away from it")
             elif key not in table:
                 say(f"  (the intended {key} is no candidate: the failed run does not break it)")
+    _new_words(scenario, record, say)
     _explanations(args, scenario, record, say)
     for message in take_notices():
         note(message)
@@ -222,6 +232,25 @@ def _aside_measures(problem, scenario, plan, keys: list[str] | None = None) -> d
     return measured
 
 
+def _pulled_into(problem, scenario, distance: float, mover: str, obj: str, at: float, share: float) -> str:
+    """The solver's last try came nearer a keep_clear object than the solver must keep: what
+    pulls it there is the demonstration (a waypoint) or the start or goal beside it."""
+    from parsec_tui.planning.constraints import MARGINS
+
+    skill, doc = problem.skill, scenario.doc
+    keep = skill.clearance + MARGINS["distance"] / 2
+    gap = f"within {distance * 100:.1f} cm of" if distance > 0 else f"{-distance * 100:.1f} cm into"
+    near = [("skill.start", 0.0), *((f"skill.demonstration.waypoints[{i}]", w.s)
+                                     for i, w in enumerate(skill.demonstration))]
+    field, s = min(near, key=lambda f: abs(f[1] - share))
+    what = "the start" if field == "skill.start" else f"the waypoint at s {s:g}"
+    return (f"line {doc.line(field)}, field '{field}': the solver's last try takes {problem.label(mover)} "
+            f"{gap} {problem.label(obj)} at {at:.1f} s (s {share:.2f}), and the skill must keep "
+            f"{keep * 100:.0f} cm clear of it (skill.keep_clear's {skill.clearance * 100:g} cm plus the "
+            f"planner's margin): {what}, the nearest pose the motion is pulled to, may pull it there; "
+            f"move it away from {problem.label(obj)}")
+
+
 def _people_inside_things(problem) -> list[tuple[str, str, float]]:
     """(person, thing, depth) for each thing parked on the floor inside a person: the planner
     refuses two things inside each other, but people are not compared with things there, so
@@ -254,17 +283,22 @@ def _aside_words(problem, constraint, value: float, was: float | None = None) ->
     from the bowl -> 1 cm', 'the robot arm goes 1 cm into the laptop -> passes 12 cm from it'."""
     first, second = (problem.label(a) for a in constraint.args[:2])
     shown = problem.model(constraint).format
-    if was is not None:
-        if constraint.function.name == "max_speed" or (was < 0) == (value < 0):
-            after = shown(abs(value))
-        else:
-            after = f"goes {shown(-value)} into it" if value < 0 else f"passes {shown(value)} from it"
-        return f"{_aside_words(problem, constraint, was)} -> {after}"
     if constraint.function.name == "max_speed":
-        return f"top speed of {first} {shown(value)}"
-    if value < 0:
-        return f"{first} goes {shown(-value)} into {second}"
-    return f"{first} passes {shown(value)} from {second}"
+        return f"top speed of {first} {shown(value) if was is None else f'{shown(was)} -> {shown(value)}'}"
+
+    def gap(v: float) -> tuple[str, str, str]:
+        """(verb, size, preposition): a gap that rounds to nothing either way is touching
+        (it read "goes 0 cm into it")."""
+        if shown(abs(v)) == shown(0.0):
+            return "touches", "", ""
+        return ("goes", shown(-v), "into") if v < 0 else ("passes", shown(v), "from")
+
+    verb, size, prep = gap(value)
+    if was is not None:
+        if gap(was)[0] == verb and size:
+            return f"{_aside_words(problem, constraint, was)} -> {size}"
+        return f"{_aside_words(problem, constraint, was)} -> {verb} {f'{size} {prep} ' if size else ''}it"
+    return f"{first} {verb} {f'{size} {prep} ' if size else ''}{second}"
 
 
 FLOOR_M = 0.05  # a thing whose base is this low and whose top is under PARKED_TOP_M is parked
@@ -289,6 +323,78 @@ def _each_needed(problem, scenario, record: dict, say) -> None:
         else:
             why = "; ".join(without.violations[without.constraint_violations:]) or without.fault or "it fails"
             say(f"  each fault needs its fix: without {problem.render(c)}, {why}")
+
+
+def _authors_values(scenario) -> list[str]:
+    """The values the scenario's own domain files define: what each file not shipped adds
+    (``add_values``), or every value of a domain of its own that extends none."""
+    from parsec_tui.core.domain import domain_files
+    from parsec_tui.resources import scenarios_dir
+    from parsec_tui.yamlio import load_yaml
+
+    if scenario.domain_path is None:
+        return []
+    shipped = (scenarios_dir() / "domains").resolve()
+    names: list[str] = []
+    for path in domain_files(scenario.domain_path):
+        if path.resolve().parent == shipped:
+            continue
+        data = load_yaml(path).data
+        if isinstance(data, dict) and "extends" in data:
+            names += [v for values in (data.get("add_values") or {}).values() for v in (values or {})]
+        else:
+            names += list(scenario.domain.values)
+    return [n for n in dict.fromkeys(names) if n in scenario.domain.values
+            and not scenario.domain.types[scenario.domain.values[n].type].lifted]
+
+
+def _new_words(scenario, record: dict, say) -> None:
+    """The words and WordNet senses of the values the author's domain adds, so that an author
+    who may run only ``check`` can read what each sense means (``words senses`` says the same),
+    and a word another value already has (a new person's "face" is Alex's head's too: the two
+    tie in every sentence with it) or one that is mostly no noun ("can", "stand": read in every
+    sentence they are in, whatever their role there)."""
+    from parsec_tui.core.feedback import FeedbackScorer
+    from parsec_tui.core.text import STOP_WORDS
+
+    names = _authors_values(scenario)
+    if not names:
+        return
+    from parsec_tui.core.domain_words import DomainWordProposer
+
+    domain = scenario.domain
+    scorer, proposer = FeedbackScorer(domain), DomainWordProposer(domain)
+    say("words of the values your domain adds (is each sense your thing? see docs/SCENARIOS.md section 2):")
+    record["words"] = {}
+    for name in names:
+        value = domain.values[name]
+        words = sorted(w.replace("_", " ") for w in value.exact)  # the value's name is one of them
+        senses = proposer.senses(value)
+        record["words"][name] = {"exact": words, "similar": [f"{n}: {d}" for n, d in senses]}
+        say(f"  {name} ({value.label}): {', '.join(words) or 'no exact words'}")
+        for sense, gloss in senses:
+            say(f"    {sense}: {gloss}")
+        shared: dict[str, list[str]] = {}
+        for other in domain.values.values():
+            if other.name != name and not domain.types[other.type].lifted:
+                for word in sorted(set(words) & {w.replace("_", " ") for w in other.exact}):
+                    shared.setdefault(other.label, []).append(word)
+        for label, common in shared.items():
+            alone = (f" (to name {value.label} alone, add a phrase with {domain.values[value.part_of].label}'s "
+                     f"word, such as '{domain.values[value.part_of].label.lower()}'s {common[0]}')"
+                     if value.part_of and not any(" " in w for w in value.exact) else
+                     "" if value.part_of else " (keep a word only if people say it of both)")
+            record["warnings"].append(f"{', '.join(repr(w) for w in common)} of {value.label} "
+                                      f"{'is' if len(common) == 1 else 'are'} {label}'s word{'s' * (len(common) > 1)} "
+                                      f"too: a sentence with {'it' if len(common) == 1 else 'one'} names both "
+                                      f"alike, and the questioner has to ask which{alone}")
+        loose = [w for w in words if " " not in w and (w in STOP_WORDS or (
+            (top := scorer.top_senses(w)) and top[0].pos() != "n"))]
+        if loose:
+            say(f"    note: {', '.join(repr(w) for w in loose)} {'is' if len(loose) == 1 else 'are'} more often "
+                "no noun (by WordNet's counts, or a stop word such as 'can'): a thing's word names it in every "
+                f"sentence it is in, as a verb too ('I can't stand it'); keep it in a phrase ('paint can') "
+                "if people would rarely say it of this thing")
 
 
 def _explanations(args, scenario, record: dict, say) -> None:

@@ -138,8 +138,8 @@ def run(args: argparse.Namespace) -> int:
     if args.words_command == "senses":
         for el in elements:
             print(f"{el.name}:")
-            for synset in proposer.seeds(el):
-                print(f"  {synset.name():28} {', '.join(l.name() for l in synset.lemmas())}: {synset.definition()}")
+            for name, meaning in proposer.senses(el):
+                print(f"  {name:28} {meaning}")
         return 0
     unknown = [e for e in args.element if e not in {el.name for el in elements}]
     if unknown:

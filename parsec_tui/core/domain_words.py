@@ -126,6 +126,29 @@ class DomainWordProposer:
                     out.append(senses[0])
         return list(dict.fromkeys(out))
 
+    def senses(self, element: ParamType | ParamValue) -> list[tuple[str, str]]:
+        """(name, what it means) for each of the element's N, as an author checks them: a sense
+        by its synset's name, lemmas and gloss ("pedestal.n.01" is WordNet's base.n.08, "base,
+        pedestal, stand: a support or foundation"); a plain word by its first sense; a word
+        WordNet lacks said so, not left out (``check`` refuses it; ``words senses`` used to skip it)."""
+        out = []
+        for name in element.similar:
+            if re.search(r"\.[nvasr]\.\d\d$", name):
+                try:
+                    synsets = [self.wn.synset(name)]
+                except Exception:  # NLTK raises WordNetError or ValueError
+                    out.append((name, "not a WordNet 3.0 synset: check the sense number"))
+                    continue
+            else:
+                synsets = self.wn.synsets(name)[:1]
+                if not synsets:
+                    out.append((name, "not a word WordNet knows: check the spelling, or move it to 'exact'"))
+                    continue
+            for synset in synsets:
+                shown = synset.name() if synset.name() == name else f"{name} = {synset.name()}"
+                out.append((shown, f"{', '.join(l.name() for l in synset.lemmas())}: {synset.definition()}"))
+        return out
+
     @lru_cache(maxsize=None)  # noqa: B019 - one proposer per command run
     def _adverbs_of(self) -> dict:
         """adjective lemma (synset, name) -> adverb lemmas whose pertainym it is."""

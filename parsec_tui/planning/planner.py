@@ -554,7 +554,8 @@ class PlanningProblem:
                 at = worst_time - times[0]
                 words = (f"at {_at(at)} the {model.quantity} reaches "
                          f"{model.format(worst_value, beside=model.threshold())}")
-                if worst_value < 0 and model.overlap:  # a negative distance: the shapes overlap
+                if worst_value < 0 and model.overlap and model.format(-worst_value) != model.format(0.0):
+                    # a negative distance: the shapes overlap (by more than rounds to nothing)
                     words += f" (the two overlap by {model.format(-worst_value)})"
                 if item.mode == "cost":  # preferred, not promised: said, never a violation
                     unmet_costs.append(f"{self.render(item.constraint)} is a cost and not fully met: {words}")
@@ -610,6 +611,30 @@ class PlanningProblem:
         if own and any(c.lifted for c in bounds):
             advice.append("a stricter value")
         return "Try " + ", or ".join(advice) + "."
+
+    def nearest_clear_of(self, trajectory) -> tuple[float, str, str, float, float] | None:
+        """Where ``trajectory`` comes nearest the skill's keep_clear objects within the distance the
+        solver must keep (the clearance plus half the distance margin, as ``_build`` asks):
+        (distance, mover, object, seconds from the start, share of the motion), or None when it
+        keeps that far everywhere. A solver that finds no motion for the trained skill leaves its
+        last try there when a waypoint pulls the arm into a keep_clear object (a docs-only author's
+        laptop, 1 cm away, was blamed on skill.goal)."""
+        if not self.skill.keep_clear or trajectory is None:
+            return None
+        limit = self.skill.clearance + MARGINS["distance"] / 2
+        times, qs, _ = self.sample(trajectory)
+        movers = ["arm"] + ([self.spec.scene.held] if self.spec.scene.held else [])
+        best = None
+        for t, q in zip(times, qs):
+            for mover in movers:
+                for obj in self.skill.keep_clear:
+                    d = self.world.nearest_within(mover, obj, q, limit)
+                    if d is not None and d < limit - 1e-4 and (best is None or d < best[0]):
+                        best = (d, mover, obj, float(t - times[0]))
+        if best is None:
+            return None
+        duration = times[-1] - times[0]
+        return (*best, best[3] / duration if duration > 0 else 0.0)
 
     def _clearance_words(self, q, clearance: float, at: float) -> str:
         """"at 2.1 s the cup came within 0.4 cm of the laptop (it must keep 1 cm clear)":

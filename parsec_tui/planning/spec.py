@@ -236,7 +236,13 @@ def _model_url(r: _Reader, value: Any, where: str) -> str:
             return beside.as_uri()
     if not (MODELS_DIR / name).is_file():
         known = ", ".join(sorted(p.name for p in MODELS_DIR.glob("*.*") if p.suffix in (".sdf", ".urdf")))
-        raise r.err(where, f"no model file '{name}' beside the scenario file or in models/ (there are: {known})")
+        folder = Path(r.doc.path).parent.resolve()
+        # a models/ folder of the author's own is not searched: its path must say models/ (a
+        # docs-only author read "in models/" as their own folder)
+        own = folder / "models" / name
+        hint = f" There is {own}: write 'model: models/{name}'." if own.is_file() else ""
+        raise r.err(where, f"no model file '{name}': a path is read from the scenario file's folder "
+                           f"({folder / name} is not there), then among the project's models ({known}).{hint}")
     return _PACKAGE + name
 
 

@@ -244,3 +244,116 @@ def test_check_validates_the_explanations_file_eval_would_read(tmp_path, capsys)
     rc = main(["check", "soup_low", "--no-fixes", "--explanations", str(bad)])
     out = capsys.readouterr().out
     assert rc == 0 and "2 (1 high, 0 low, 1 unlabelled)" in out and "WARNING: 1 explanation(s)" in out
+
+
+def test_a_model_in_the_authors_own_models_folder_is_named_with_the_path_to_write(tmp_path, capsys):
+    """`model: stand.sdf` with the file in a models/ folder beside the scenario is not found (a
+    path is read from the scenario's folder): the error says where it looked and what to write,
+    and nothing says "valid" before it (that line came first, the error glued after it)."""
+    (tmp_path / "models").mkdir()
+    (tmp_path / "models" / "stand.sdf").write_text((SCENARIOS.parent / "models" / "shelf.sdf").read_text())
+    path = _copy(tmp_path, "under_shelf", "model: shelf.sdf", "model: stand.sdf")
+    rc = main(["check", str(path), "--no-fixes"])
+    out, err = capsys.readouterr()
+    assert rc == 2 and "valid" not in out
+    assert f"({tmp_path.resolve() / 'stand.sdf'} is not there)" in err
+    assert f"There is {tmp_path.resolve() / 'models' / 'stand.sdf'}: write 'model: models/stand.sdf'." in err
+
+
+def test_a_gap_that_rounds_to_nothing_is_said_as_touching():
+    """'the robot arm goes 0 cm into it' read oddly to a docs-only author: it touches."""
+    from parsec_tui.commands.check import _aside_words
+    from parsec_tui.planning.planner import PlanningProblem
+    from parsec_tui.scenario import load_scenario
+
+    scenario = load_scenario("handoff")
+    problem = PlanningProblem.from_scenario(scenario)
+    c = scenario.domain.constraint("min_distance(arm, table, distance)")
+    assert _aside_words(problem, c, -0.002) == "the robot arm touches the table"
+    assert _aside_words(problem, c, 0.003) == "the robot arm touches the table"
+    assert _aside_words(problem, c, -0.05) == "the robot arm goes 5 cm into the table"
+    assert _aside_words(problem, c, 0.12, was=-0.05) == "the robot arm goes 5 cm into the table -> passes 12 cm from it"
+    assert _aside_words(problem, c, -0.002, was=-0.05) == "the robot arm goes 5 cm into the table -> touches it"
+    assert _aside_words(problem, c, 0.01, was=0.14) == "the robot arm passes 14 cm from the table -> 1 cm"
+
+
+def test_a_waypoint_that_pulls_the_arm_into_a_keep_clear_thing_is_named(monkeypatch, tmp_path, capsys):
+    """dev8's varnish_bench: a waypoint 4 cm too near the laptop (in keep_clear) left the solver
+    no motion for the trained skill, and check blamed only skill.goal, after measuring that last
+    try as "trained skill". Here a waypoint low over the bowl (kept clear) takes the arm to it,
+    and the solver is made to fail: the approach is named, with the waypoint nearest it."""
+    from dataclasses import replace
+
+    from parsec_tui.planning.planner import PlanningProblem
+
+    path = _copy(tmp_path, "bottle_to_sam", "{s: 0.5, cup: [0.7, -0.3, 1.05]}", "{s: 0.5, cup: [0.7, -0.3, 0.80]}")
+    path.write_text(path.read_text().replace("keep_clear: {objects: [table]", "keep_clear: {objects: [table, bowl]"))
+    plan = PlanningProblem.plan
+
+    def the_trained_skill_fails(self, active=(), **kw):
+        result = plan(self, active, **kw)
+        return result if active else replace(result, success=False, solver_success=False, fault="no motion")
+
+    monkeypatch.setattr(PlanningProblem, "plan", the_trained_skill_fails)
+    rc = main(["check", str(path), "--no-fixes"])
+    out = capsys.readouterr().out
+    line = next(i for i, l in enumerate(path.read_text().splitlines(), 1) if "{s: 0.5," in l)
+    assert rc == 1
+    assert "trained skill, the solver's last try (no motion it can do, see NOT READY):" in out
+    assert f"NOT READY: line {line}, field 'skill.demonstration.waypoints[0]': the solver's last try takes " in out
+    assert "of the bowl at " in out and "the waypoint at s 0.5" in out and "move it away from the bowl" in out
+    assert out.index("move it away from the bowl") < out.index("cannot reach its goal")
+
+
+def _with_grandma(tmp_path, head_words: str, similar: str = "[head.n.01]") -> Path:
+    (tmp_path / "grandma.yaml").write_text(f"""name: grandma-home
+extends: kitchen_shelf.yaml
+add_values:
+  humans:
+    grandma: {{label: Grandma, exact: [grandma, granny], similar: [grandma.n.01]}}
+    grandma_head: {{label: Grandma's head, part_of: grandma, exact: {head_words}, similar: {similar}}}
+  objects:
+    stand: {{label: the plant stand, exact: [stand, can, riser], similar: [pedestal.n.01, stool]}}
+""")
+    path = _copy(tmp_path, "under_shelf", "    child: {model: child.sdf,           position: [0.6, 1.4, 0.0], yaw_deg: -90}\n",
+                 "    child: {model: child.sdf,           position: [0.6, 1.4, 0.0], yaw_deg: -90}\n"
+                 "    grandma: {model: seated_person.sdf, position: [-0.9, 1.0, 0.0], yaw_deg: 0}\n")
+    text = path.read_text().replace(f"domain: {SCENARIOS}/domains/kitchen_shelf.yaml", "domain: grandma.yaml")
+    text = text.replace("    alex_hands: {person: alex, prefix: hand}\n",
+                        "    alex_hands: {person: alex, prefix: hand}\n    grandma_head: {person: grandma, prefix: head}\n")
+    shelf = (SCENARIOS.parent / "models" / "shelf.sdf").read_text()
+    (tmp_path / "stand.sdf").write_text(shelf.replace('<model name="shelf">', '<model name="stand">'))
+    text = text.replace("    sponge: {model: sponge.sdf,", "    stand: {model: stand.sdf, position: [-1.2, -1.0, 0.0], radius: 0.1, height: 0.03}\n"
+                        "    sponge: {model: sponge.sdf,")
+    path.write_text(text)
+    return path
+
+
+def test_the_words_and_senses_of_the_values_an_authors_domain_adds_are_listed(tmp_path, capsys):
+    """Authors allowed only `check` could not read what their WordNet senses mean (the guide
+    sent them to `words senses`); a new person's "head" and "face", Alex's head's words too,
+    tied in every sentence, and nothing said so; "can" and "stand" are read as the thing in
+    "can you ..." and "I can't stand it"."""
+    path = _with_grandma(tmp_path, "[head, face]")
+    rc = main(["check", str(path), "--no-fixes"])
+    out = capsys.readouterr().out
+    assert rc == 0, out
+    assert "words of the values your domain adds" in out
+    assert "  grandma_head (Grandma's head): face, grandma head, head\n" in out
+    assert "    pedestal.n.01 = base.n.08: base, pedestal, stand: a support or foundation\n" in out
+    assert "    stool = stool.n.01: stool: a simple seat without a back or arms\n" in out
+    assert ("WARNING: 'face', 'head' of Grandma's head are Alex's head's words too: a sentence with one names "
+            "both alike, and the questioner has to ask which (to name Grandma's head alone, add a phrase") in out
+    assert "note: 'can', 'stand' are more often no noun" in out
+    assert "the shelf" not in out.split("words of the values")[1].split("explanations")[0]  # shipped: not listed
+    main(["check", "under_shelf", "--no-fixes"])
+    assert "words of the values" not in capsys.readouterr().out
+
+
+def test_words_senses_says_a_similar_word_wordnet_lacks(tmp_path, capsys):
+    path = _with_grandma(tmp_path, "[grandma's face]", similar="[head.n.01, facez]")
+    rc = main(["words", "senses", str(tmp_path / "grandma.yaml")])
+    out = capsys.readouterr().out
+    assert rc == 0
+    assert "facez" in out and "not a word WordNet knows" in out
+    del path

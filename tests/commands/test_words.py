@@ -89,7 +89,7 @@ def test_a_domain_that_extends_the_kitchen_gets_the_words_of_what_it_adds(tmp_pa
                     "    tub:\n      label: the tub\n      exact: [tub]\n      similar: [tub.n.01]\n")
     senses = _words("senses", str(path))
     assert senses.returncode == 0, senses.stderr
-    assert senses.stdout.startswith("tub:\n  bathtub.n.01") and "cup.n.01" not in senses.stdout
+    assert senses.stdout.startswith("tub:\n  tub.n.01 = bathtub.n.01") and "cup.n.01" not in senses.stdout
     proposed = _words("propose", str(path))
     assert proposed.returncode == 0, proposed.stderr
     assert "+        bathtub," in proposed.stdout and "cup" not in proposed.stdout

@@ -32,7 +32,7 @@ def edited(tmp_path, old, new):
      "scene.objects", "'sponge' has no place in the scene"),
     # a model file that does not exist is named before Drake fails on it with a RuntimeError
     ("table:  {model: table.sdf,", "table:  {model: tabel.sdf,", "scene.objects.table.model",
-     "no model file 'tabel.sdf' beside the scenario file or in models/"),
+     "no model file 'tabel.sdf': a path is read from the scenario file's folder"),
     ("  robot: sawyer.urdf", "  robot: package://parsec_models/sawyer2.urdf", "scene.robot",
      "no model file 'sawyer2.urdf'"),
     # Values that no robot scene means: refused where they are written (reliability review)
