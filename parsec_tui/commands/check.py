@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import sys
 
 from parsec_tui.commands.common import description, fail, note
@@ -63,6 +64,11 @@ def run(args: argparse.Namespace) -> int:
                                   f"(line {scenario.doc.line(f'scene.objects.{thing}.position')}): park a thing "
                                   "on the floor away from people (a person stands beside it, not in it); every "
                                   "distance to either reads through the other")
+    for human, thing, depth in _bodies_inside_things(problem):
+        record["warnings"].append(f"{problem.label(human)}'s body and {problem.label(thing)} overlap by "
+                                  f"{depth * 100:.0f} cm (line {scenario.doc.line(f'scene.humans.{human}.position')}):"
+                                  " a person stands or sits beside a thing, not in it (a seated person's knees "
+                                  "go under a table top, the torso does not; docs/SCENARIOS.md section 2)")
     baseline = problem.plan([])
     record["baseline"] = baseline.to_json()
     if baseline.trajectory is None:
@@ -149,6 +155,14 @@ def run(args: argparse.Namespace) -> int:
                 # did so for two docs-only authors (a bowl 15 cm from a candle, from a bottle)
                 why += (f" Try more points checked along the motion first (skill.constraint_samples, now "
                         f"{problem.skill.constraint_samples}: 16, then 24), then more room.")
+            # below(a, b) holds over the whole motion; with b kept clear, the arm and hand above a
+            # must pass under b too: a thing hung low over the path leaves no motion however many
+            # points are checked (a docs-only author's lamp, 24 points in vain)
+            for c in scenario.intended:
+                if c.function.name == "below" and c.args[1] in problem.skill.keep_clear:
+                    why += (f" {problem.label(c.args[1]).capitalize()} is in skill.keep_clear, so the arm and "
+                            f"the hand above {problem.label(c.args[0])} must pass under it too: hang it higher, "
+                            "or take the path out from under it (docs/SCENARIOS.md section 4).")
             record["problems"].append(f"the intended fix ({names}) does not repair it: {why}")
     else:
         record["problems"].append("no intended constraint: the simulated user and eval need one")
@@ -228,6 +242,13 @@ def _aside_measures(problem, scenario, plan, keys: list[str] | None = None) -> d
             # his hands (where a handover is) or his head (a second fault)
             chosen.update(measure([f"min_distance(arm, {name}, distance)" for name, value in domain.values.items()
                                    if value.part_of == whole]))
+        # every other person too, however far: "closest to ..." is scene.person's alone, and an
+        # author could not see how near the arm came to a second person in the story
+        for human in sorted(scene.humans, key=lambda h: measured.get(f"min_distance(arm, {h}, distance)",
+                                                                     (None, math.inf))[1]):
+            key = f"min_distance(arm, {human}, distance)"
+            if human != scene.person and key in measured and key not in chosen:
+                chosen[key] = measured[key]
         measured = chosen
     return measured
 
@@ -275,6 +296,38 @@ def _people_inside_things(problem) -> list[tuple[str, str, float]]:
             if distance < -OVERLAP_M:
                 found.append((human, thing, -distance))
     return found
+
+
+def _bodies_inside_things(problem) -> list[tuple[str, str, float]]:
+    """(person, thing, depth) for each thing, the table too, that a person's torso or head is
+    inside: the person models name those shapes so (``torso``, ``head``), and their hands, arms
+    and a seated person's knees may reach over or under a table, which is meant. A person put
+    inside the table passed check unseen (only things parked on the floor were compared)."""
+    from parsec_tui.planning.planner import OVERLAP_M
+
+    scene, world = problem.spec.scene, problem.world
+    inspector = world.scene_graph.model_inspector()
+    query = world.scene_graph.get_query_output_port().Eval(
+        world.scene_graph.GetMyContextFromRoot(world.diagram_context))
+    found = []
+    for human in scene.humans:
+        try:
+            body = [g for g in world.geometries(human)
+                    if inspector.GetName(g).split("::")[-1].startswith(BODY_SHAPES)]
+        except (RuntimeError, KeyError, ValueError):
+            continue
+        for thing in scene.objects:
+            try:
+                distance = min((query.ComputeSignedDistancePairClosestPoints(a, b).distance
+                                for a in body for b in world.geometries(thing)), default=None)
+            except (RuntimeError, KeyError, ValueError):  # a pair Drake cannot measure: nothing to say
+                continue
+            if distance is not None and distance < -OVERLAP_M:
+                found.append((human, thing, -distance))
+    return found
+
+
+BODY_SHAPES = ("torso", "head")  # the person models' shapes that nothing stands in (docs/SCENARIOS.md)
 
 
 def _aside_words(problem, constraint, value: float, was: float | None = None) -> str:
@@ -388,13 +441,19 @@ def _new_words(scenario, record: dict, say) -> None:
                                       f"{'is' if len(common) == 1 else 'are'} {label}'s word{'s' * (len(common) > 1)} "
                                       f"too: a sentence with {'it' if len(common) == 1 else 'one'} names both "
                                       f"alike, and the questioner has to ask which{alone}")
-        loose = [w for w in words if " " not in w and (w in STOP_WORDS or (
-            (top := scorer.top_senses(w)) and top[0].pos() != "n"))]
-        if loose:
-            say(f"    note: {', '.join(repr(w) for w in loose)} {'is' if len(loose) == 1 else 'are'} more often "
-                "no noun (by WordNet's counts, or a stop word such as 'can'): a thing's word names it in every "
-                f"sentence it is in, as a verb too ('I can't stand it'); keep it in a phrase ('paint can') "
-                "if people would rarely say it of this thing")
+        for word in words:
+            if " " in word:
+                continue
+            top = scorer.top_senses(word)
+            why = ("a stop word" if word in STOP_WORDS else
+                   f"more often a {POS_WORDS.get(top[0].pos(), 'word of another kind')} than a noun "
+                   "(WordNet's counts)" if top and top[0].pos() != "n" else None)
+            if why:
+                say(f"    note: '{word}' is {why}: it names {value.label} in any sentence it is in, whatever "
+                    "its role there; a phrase with it names it only where the phrase is")
+
+
+POS_WORDS = {"v": "verb", "a": "adjective", "s": "adjective", "r": "adverb"}
 
 
 def _explanations(args, scenario, record: dict, say) -> None:

@@ -122,7 +122,8 @@ def test_check_shows_the_held_things_speed_and_what_the_arm_passes_nearest(capsy
     measured = record["also_measured"]
     assert "max_speed(bowl, speed)" in measured and measured["max_speed(bowl, speed)"] > 0.3
     parts = {"alex_head", "alex_hands"}  # listed after Alex's own (the next test)
-    distances = [k for k in measured if k.startswith("min_distance(arm, ") and k.split(", ")[1] not in parts]
+    people = {"alex", "sam", "child"}  # every other person follows, however far (a later test)
+    distances = [k for k in measured if k.startswith("min_distance(arm, ") and k.split(", ")[1] not in parts | people]
     assert 1 <= len(distances) <= 4
     assert [measured[k] for k in distances] == sorted(measured[k] for k in distances)
     main(["check", "soup_low", "--no-fixes"])
@@ -344,7 +345,8 @@ def test_the_words_and_senses_of_the_values_an_authors_domain_adds_are_listed(tm
     assert "    stool = stool.n.01: stool: a simple seat without a back or arms\n" in out
     assert ("WARNING: 'face', 'head' of Grandma's head are Alex's head's words too: a sentence with one names "
             "both alike, and the questioner has to ask which (to name Grandma's head alone, add a phrase") in out
-    assert "note: 'can', 'stand' are more often no noun" in out
+    assert "note: 'can' is a stop word: it names the plant stand in any sentence it is in" in out
+    assert "note: 'stand' is more often a verb than a noun (WordNet's counts)" in out
     assert "the shelf" not in out.split("words of the values")[1].split("explanations")[0]  # shipped: not listed
     main(["check", "under_shelf", "--no-fixes"])
     assert "words of the values" not in capsys.readouterr().out
@@ -357,3 +359,40 @@ def test_words_senses_says_a_similar_word_wordnet_lacks(tmp_path, capsys):
     assert rc == 0
     assert "facez" in out and "not a word WordNet knows" in out
     del path
+
+
+def test_every_other_person_in_the_scene_is_measured_aside(capsys):
+    """'closest to Sam' is scene.person's alone: an author could not see how near the arm came
+    to a second person (U12). Each other person follows the nearest things, however far."""
+    rc = main(["check", "bottle_to_sam", "--no-fixes", "--json"])
+    measured = json.loads(capsys.readouterr().out)["also_measured"]
+    assert rc == 0
+    assert "min_distance(arm, alex, distance)" in measured and "min_distance(arm, child, distance)" in measured
+    assert "min_distance(arm, sam, distance)" not in measured  # the trained skill's "closest to Sam"
+
+
+def test_a_below_fix_under_a_thing_kept_clear_says_the_arm_must_pass_under_it(tmp_path, capsys):
+    """below(cup, shelf) holds over the whole motion, and with the shelf in keep_clear the arm
+    above the cup must pass under it too: a shelf (a docs-only author's lamp) hung low over the
+    path leaves no motion at any number of points, which "try more points" did not say."""
+    path = _copy(tmp_path, "under_shelf", "shelf:  {model: shelf.sdf,  position: [1.15, 0.0, 1.04]",
+                 "shelf:  {model: shelf.sdf,  position: [1.15, 0.0, 0.98]")
+    rc = main(["check", str(path), "--no-fixes"])
+    out = capsys.readouterr().out
+    assert rc == 1
+    assert ("The shelf is in skill.keep_clear, so the arm and the hand above the cup must pass under it too: "
+            "hang it higher, or take the path out from under it") in out
+
+
+def test_a_person_whose_body_is_inside_the_table_is_a_warning(tmp_path, capsys):
+    """A person put inside the table passed check (U13): a torso or a head inside a thing is a
+    warning; a seated person's hands over the table and knees under it are not (under_shelf)."""
+    path = _copy(tmp_path, "under_shelf", "alex:  {model: seated_person.sdf,   position: [1.62, 0.6, 0.0]",
+                 "alex:  {model: seated_person.sdf,   position: [1.3, 0.6, 0.0]")
+    line = next(i for i, l in enumerate(path.read_text().splitlines(), 1) if l.strip().startswith("alex:"))
+    rc = main(["check", str(path), "--no-fixes"])
+    out = capsys.readouterr().out
+    assert rc == 0
+    assert f"WARNING: Alex's body and the table overlap by 10 cm (line {line}): a person stands or sits beside" in out
+    main(["check", "under_shelf", "--no-fixes"])
+    assert "body and" not in capsys.readouterr().out
