@@ -130,6 +130,12 @@ def run(args: argparse.Namespace) -> int:
     else:
         failed = baseline.violations[baseline.constraint_violations:]
         say("  fails its intent, as it should: " + "; ".join(failed))
+    if baseline.constraint_violations:
+        # the planner keeps keep_clear at skill.constraint_samples points; between them the trained
+        # motion may still run into a thing it lists (over_laptop's arm touches the laptop): said,
+        # as the intended fix and every re-plan must keep clear there
+        say("  between the points the planner checked, it breaks the skill's own keep_clear: "
+            + "; ".join(baseline.violations[:baseline.constraint_violations]))
 
     if scenario.intended:
         fix = problem.plan([ActiveConstraint(c) for c in scenario.intended], seed_from_last=False, remember=False)

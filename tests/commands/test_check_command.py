@@ -396,3 +396,13 @@ def test_a_person_whose_body_is_inside_the_table_is_a_warning(tmp_path, capsys):
     assert f"WARNING: Alex's body and the table overlap by 10 cm (line {line}): a person stands or sits beside" in out
     main(["check", "under_shelf", "--no-fixes"])
     assert "body and" not in capsys.readouterr().out
+
+
+def test_a_trained_run_that_breaks_its_own_keep_clear_between_the_points_says_so(capsys):
+    """over_laptop's trained arm touches the laptop it keeps clear of, between the points the
+    planner checked: it was in the JSON's violations and in no line of check's text."""
+    rc = main(["check", "over_laptop", "--no-fixes"])
+    out = capsys.readouterr().out
+    assert rc == 0
+    assert ("  between the points the planner checked, it breaks the skill's own keep_clear: at 0.8 s the robot "
+            "arm touched the laptop (it must keep 1 cm clear)") in out
