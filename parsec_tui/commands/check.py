@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import sys
 
 from parsec_tui.commands.common import description, fail, note
@@ -47,8 +48,10 @@ def run(args: argparse.Namespace) -> int:
     scenario = load_scenario(args.scenario)  # FileError -> one line, exit 2 (the CLI)
     FeedbackScorer(scenario.domain).check_words()  # a sense WordNet lacks: a FileError too
     tree = ParsecTree.build(scenario.domain)
+    # scene/skill/intent errors are FileErrors too: "valid" is said only once they are read (it
+    # was said first, and a missing model file's error came right after "valid")
+    problem = PlanningProblem.from_scenario(scenario)
     say(f"{scenario.path}: valid ({scenario.domain.name} domain, {len(tree.leaves)} candidate constraints)")
-    problem = PlanningProblem.from_scenario(scenario)  # scene/skill/intent errors are FileErrors too
     intent = problem.intent
     say(f"intent: {intent.summary}")
     for check in intent.checks:
@@ -61,12 +64,21 @@ def run(args: argparse.Namespace) -> int:
                                   f"(line {scenario.doc.line(f'scene.objects.{thing}.position')}): park a thing "
                                   "on the floor away from people (a person stands beside it, not in it); every "
                                   "distance to either reads through the other")
+    for human, thing, depth in _bodies_inside_things(problem):
+        record["warnings"].append(f"{problem.label(human)}'s body and {problem.label(thing)} overlap by "
+                                  f"{depth * 100:.0f} cm (line {scenario.doc.line(f'scene.humans.{human}.position')}):"
+                                  " a person stands or sits beside a thing, not in it (a seated person's knees "
+                                  "go under a table top, the torso does not; docs/SCENARIOS.md section 2)")
     baseline = problem.plan([])
     record["baseline"] = baseline.to_json()
     if baseline.trajectory is None:
         record["problems"].append(f"the trained skill cannot be planned: {baseline.fault}")
         return _finish(args, record, say)
-    say(f"trained skill: {describe_metrics(baseline.metrics, baseline.metric_views)}")
+    # a solver that found no motion still leaves its last try, measured here for what it shows
+    # (where it ran into something); "trained skill:" then read as a run that was done
+    shown_as = "trained skill" if baseline.solver_success else \
+        "trained skill, the solver's last try (no motion it can do, see NOT READY)"
+    say(f"{shown_as}: {describe_metrics(baseline.metrics, baseline.metric_views)}")
     # what an intent check measures is said in its own line above, not again as an aside
     judged = {(c.constraint.function.name, c.constraint.args) for c in intent.checks if c.predicate}
     aside = {k: (c, v) for k, (c, v) in _aside_measures(problem, scenario, baseline).items()
@@ -87,8 +99,8 @@ def run(args: argparse.Namespace) -> int:
     about = {a for c in intent.checks if c.predicate for a in c.constraint.args}
     for constraint, value in aside.values():
         if value < 0 and constraint.function.name == "min_distance" and constraint.args[1] not in about:
-            record["warnings"].append(f"{_aside_words(problem, constraint, value)}: the trained motion passes "
-                                      "through it (a thing in the arm's way would be knocked over, a fault no "
+            record["warnings"].append(f"{_aside_words(problem, constraint, value)}: the trained motion runs "
+                                      "into it (a thing in the arm's way would be knocked over, a fault no "
                                       "check judges); move it out of the way, or make avoiding it part of the intent")
     if not baseline.solver_success:
         # what `run` and the TUI refuse before any dialogue (session.repair goal_unreachable): no
@@ -101,6 +113,9 @@ def run(args: argparse.Namespace) -> int:
             say(f"  - {words}")
         # the goal is the usual cause, but a start that only just clears the table can leave no
         # way out too: both lines, so an author does not move the goal three times in vain
+        near = problem.nearest_clear_of(baseline.trajectory)
+        if near is not None:  # the likelier cause first: said where it is
+            record["problems"].append(_pulled_into(problem, scenario, *near))
         record["problems"].append(f"line {scenario.doc.line('skill.goal')}, field 'skill.goal' (or skill.start, "
                                   f"line {scenario.doc.line('skill.start')}): {GOAL_UNREACHABLE} ({baseline.fault})")
         if any(t == 0.0 for t in baseline.moments[:broken]):
@@ -115,6 +130,12 @@ def run(args: argparse.Namespace) -> int:
     else:
         failed = baseline.violations[baseline.constraint_violations:]
         say("  fails its intent, as it should: " + "; ".join(failed))
+    if baseline.constraint_violations:
+        # the planner keeps keep_clear at skill.constraint_samples points; between them the trained
+        # motion may still run into a thing it lists (over_laptop's arm touches the laptop): said,
+        # as the intended fix and every re-plan must keep clear there
+        say("  between the points the planner checked, it breaks the skill's own keep_clear: "
+            + "; ".join(baseline.violations[:baseline.constraint_violations]))
 
     if scenario.intended:
         fix = problem.plan([ActiveConstraint(c) for c in scenario.intended], seed_from_last=False, remember=False)
@@ -140,6 +161,14 @@ def run(args: argparse.Namespace) -> int:
                 # did so for two docs-only authors (a bowl 15 cm from a candle, from a bottle)
                 why += (f" Try more points checked along the motion first (skill.constraint_samples, now "
                         f"{problem.skill.constraint_samples}: 16, then 24), then more room.")
+            # below(a, b) holds over the whole motion; with b kept clear, the arm and hand above a
+            # must pass under b too: a thing hung low over the path leaves no motion however many
+            # points are checked (a docs-only author's lamp, 24 points in vain)
+            for c in scenario.intended:
+                if c.function.name == "below" and c.args[1] in problem.skill.keep_clear:
+                    why += (f" {problem.label(c.args[1]).capitalize()} is in skill.keep_clear, so the arm and "
+                            f"the hand above {problem.label(c.args[0])} must pass under it too: hang it higher, "
+                            "or take the path out from under it (docs/SCENARIOS.md section 4).")
             record["problems"].append(f"the intended fix ({names}) does not repair it: {why}")
     else:
         record["problems"].append("no intended constraint: the simulated user and eval need one")
@@ -169,6 +198,7 @@ def run(args: argparse.Namespace) -> int:
                                           "mildest limit: the dialogue would steer away from it")
             elif key not in table:
                 say(f"  (the intended {key} is no candidate: the failed run does not break it)")
+    _new_words(scenario, record, say)
     _explanations(args, scenario, record, say)
     for message in take_notices():
         note(message)
@@ -218,8 +248,34 @@ def _aside_measures(problem, scenario, plan, keys: list[str] | None = None) -> d
             # his hands (where a handover is) or his head (a second fault)
             chosen.update(measure([f"min_distance(arm, {name}, distance)" for name, value in domain.values.items()
                                    if value.part_of == whole]))
+        # every other person too, however far: "closest to ..." is scene.person's alone, and an
+        # author could not see how near the arm came to a second person in the story
+        for human in sorted(scene.humans, key=lambda h: measured.get(f"min_distance(arm, {h}, distance)",
+                                                                     (None, math.inf))[1]):
+            key = f"min_distance(arm, {human}, distance)"
+            if human != scene.person and key in measured and key not in chosen:
+                chosen[key] = measured[key]
         measured = chosen
     return measured
+
+
+def _pulled_into(problem, scenario, distance: float, mover: str, obj: str, at: float, share: float) -> str:
+    """The solver's last try came nearer a keep_clear object than the solver must keep: what
+    pulls it there is the demonstration (a waypoint) or the start or goal beside it."""
+    from parsec_tui.planning.constraints import MARGINS
+
+    skill, doc = problem.skill, scenario.doc
+    keep = skill.clearance + MARGINS["distance"] / 2
+    gap = f"within {distance * 100:.1f} cm of" if distance > 0 else f"{-distance * 100:.1f} cm into"
+    near = [("skill.start", 0.0), *((f"skill.demonstration.waypoints[{i}]", w.s)
+                                     for i, w in enumerate(skill.demonstration))]
+    field, s = min(near, key=lambda f: abs(f[1] - share))
+    what = "the start" if field == "skill.start" else f"the waypoint at s {s:g}"
+    return (f"line {doc.line(field)}, field '{field}': the solver's last try takes {problem.label(mover)} "
+            f"{gap} {problem.label(obj)} at {at:.1f} s (s {share:.2f}), and the skill must keep "
+            f"{keep * 100:.0f} cm clear of it (skill.keep_clear's {skill.clearance * 100:g} cm plus the "
+            f"planner's margin): {what}, the nearest pose the motion is pulled to, may pull it there; "
+            f"move it away from {problem.label(obj)}")
 
 
 def _people_inside_things(problem) -> list[tuple[str, str, float]]:
@@ -248,23 +304,60 @@ def _people_inside_things(problem) -> list[tuple[str, str, float]]:
     return found
 
 
+def _bodies_inside_things(problem) -> list[tuple[str, str, float]]:
+    """(person, thing, depth) for each thing, the table too, that a person's torso or head is
+    inside: the person models name those shapes so (``torso``, ``head``), and their hands, arms
+    and a seated person's knees may reach over or under a table, which is meant. A person put
+    inside the table passed check unseen (only things parked on the floor were compared)."""
+    from parsec_tui.planning.planner import OVERLAP_M
+
+    scene, world = problem.spec.scene, problem.world
+    inspector = world.scene_graph.model_inspector()
+    query = world.scene_graph.get_query_output_port().Eval(
+        world.scene_graph.GetMyContextFromRoot(world.diagram_context))
+    found = []
+    for human in scene.humans:
+        try:
+            body = [g for g in world.geometries(human)
+                    if inspector.GetName(g).split("::")[-1].startswith(BODY_SHAPES)]
+        except (RuntimeError, KeyError, ValueError):
+            continue
+        for thing in scene.objects:
+            try:
+                distance = min((query.ComputeSignedDistancePairClosestPoints(a, b).distance
+                                for a in body for b in world.geometries(thing)), default=None)
+            except (RuntimeError, KeyError, ValueError):  # a pair Drake cannot measure: nothing to say
+                continue
+            if distance is not None and distance < -OVERLAP_M:
+                found.append((human, thing, -distance))
+    return found
+
+
+BODY_SHAPES = ("torso", "head")  # the person models' shapes that nothing stands in (docs/SCENARIOS.md)
+
+
 def _aside_words(problem, constraint, value: float, was: float | None = None) -> str:
     """'top speed of the cup 97 cm/s', 'the robot arm passes 14 cm from the bowl', 'the robot
     arm goes 5 cm into the vase'; with ``was``, the change from it: 'the robot arm passes 14 cm
     from the bowl -> 1 cm', 'the robot arm goes 1 cm into the laptop -> passes 12 cm from it'."""
     first, second = (problem.label(a) for a in constraint.args[:2])
     shown = problem.model(constraint).format
-    if was is not None:
-        if constraint.function.name == "max_speed" or (was < 0) == (value < 0):
-            after = shown(abs(value))
-        else:
-            after = f"goes {shown(-value)} into it" if value < 0 else f"passes {shown(value)} from it"
-        return f"{_aside_words(problem, constraint, was)} -> {after}"
     if constraint.function.name == "max_speed":
-        return f"top speed of {first} {shown(value)}"
-    if value < 0:
-        return f"{first} goes {shown(-value)} into {second}"
-    return f"{first} passes {shown(value)} from {second}"
+        return f"top speed of {first} {shown(value) if was is None else f'{shown(was)} -> {shown(value)}'}"
+
+    def gap(v: float) -> tuple[str, str, str]:
+        """(verb, size, preposition): a gap that rounds to nothing either way is touching
+        (it read "goes 0 cm into it")."""
+        if shown(abs(v)) == shown(0.0):
+            return "touches", "", ""
+        return ("goes", shown(-v), "into") if v < 0 else ("passes", shown(v), "from")
+
+    verb, size, prep = gap(value)
+    if was is not None:
+        if gap(was)[0] == verb and size:
+            return f"{_aside_words(problem, constraint, was)} -> {size}"
+        return f"{_aside_words(problem, constraint, was)} -> {verb} {f'{size} {prep} ' if size else ''}it"
+    return f"{first} {verb} {f'{size} {prep} ' if size else ''}{second}"
 
 
 FLOOR_M = 0.05  # a thing whose base is this low and whose top is under PARKED_TOP_M is parked
@@ -289,6 +382,84 @@ def _each_needed(problem, scenario, record: dict, say) -> None:
         else:
             why = "; ".join(without.violations[without.constraint_violations:]) or without.fault or "it fails"
             say(f"  each fault needs its fix: without {problem.render(c)}, {why}")
+
+
+def _authors_values(scenario) -> list[str]:
+    """The values the scenario's own domain files define: what each file not shipped adds
+    (``add_values``), or every value of a domain of its own that extends none."""
+    from parsec_tui.core.domain import domain_files
+    from parsec_tui.resources import scenarios_dir
+    from parsec_tui.yamlio import load_yaml
+
+    if scenario.domain_path is None:
+        return []
+    shipped = (scenarios_dir() / "domains").resolve()
+    names: list[str] = []
+    for path in domain_files(scenario.domain_path):
+        if path.resolve().parent == shipped:
+            continue
+        data = load_yaml(path).data
+        if isinstance(data, dict) and "extends" in data:
+            names += [v for values in (data.get("add_values") or {}).values() for v in (values or {})]
+        else:
+            names += list(scenario.domain.values)
+    return [n for n in dict.fromkeys(names) if n in scenario.domain.values
+            and not scenario.domain.types[scenario.domain.values[n].type].lifted]
+
+
+def _new_words(scenario, record: dict, say) -> None:
+    """The words and WordNet senses of the values the author's domain adds, so that an author
+    who may run only ``check`` can read what each sense means (``words senses`` says the same),
+    and a word another value already has (a new person's "face" is Alex's head's too: the two
+    tie in every sentence with it) or one that is mostly no noun ("can", "stand": read in every
+    sentence they are in, whatever their role there)."""
+    from parsec_tui.core.feedback import FeedbackScorer
+    from parsec_tui.core.text import STOP_WORDS
+
+    names = _authors_values(scenario)
+    if not names:
+        return
+    from parsec_tui.core.domain_words import DomainWordProposer
+
+    domain = scenario.domain
+    scorer, proposer = FeedbackScorer(domain), DomainWordProposer(domain)
+    say("words of the values your domain adds (is each sense your thing? see docs/SCENARIOS.md section 2):")
+    record["words"] = {}
+    for name in names:
+        value = domain.values[name]
+        words = sorted(w.replace("_", " ") for w in value.exact)  # the value's name is one of them
+        senses = proposer.senses(value)
+        record["words"][name] = {"exact": words, "similar": [f"{n}: {d}" for n, d in senses]}
+        say(f"  {name} ({value.label}): {', '.join(words) or 'no exact words'}")
+        for sense, gloss in senses:
+            say(f"    {sense}: {gloss}")
+        shared: dict[str, list[str]] = {}
+        for other in domain.values.values():
+            if other.name != name and not domain.types[other.type].lifted:
+                for word in sorted(set(words) & {w.replace("_", " ") for w in other.exact}):
+                    shared.setdefault(other.label, []).append(word)
+        for label, common in shared.items():
+            alone = (f" (to name {value.label} alone, add a phrase with {domain.values[value.part_of].label}'s "
+                     f"word, such as '{domain.values[value.part_of].label.lower()}'s {common[0]}')"
+                     if value.part_of and not any(" " in w for w in value.exact) else
+                     "" if value.part_of else " (keep a word only if people say it of both)")
+            record["warnings"].append(f"{', '.join(repr(w) for w in common)} of {value.label} "
+                                      f"{'is' if len(common) == 1 else 'are'} {label}'s word{'s' * (len(common) > 1)} "
+                                      f"too: a sentence with {'it' if len(common) == 1 else 'one'} names both "
+                                      f"alike, and the questioner has to ask which{alone}")
+        for word in words:
+            if " " in word:
+                continue
+            top = scorer.top_senses(word)
+            why = ("a stop word" if word in STOP_WORDS else
+                   f"more often a {POS_WORDS.get(top[0].pos(), 'word of another kind')} than a noun "
+                   "(WordNet's counts)" if top and top[0].pos() != "n" else None)
+            if why:
+                say(f"    note: '{word}' is {why}: it names {value.label} in any sentence it is in, whatever "
+                    "its role there; a phrase with it names it only where the phrase is")
+
+
+POS_WORDS = {"v": "verb", "a": "adjective", "s": "adjective", "r": "adverb"}
 
 
 def _explanations(args, scenario, record: dict, say) -> None:
