@@ -274,3 +274,102 @@ def test_a_request_s_object_the_domain_lacks_is_what_the_robot_carries(kitchen, 
 ])
 def test_no_carried_thing_from_a_report_a_known_object_or_no_thing(kitchen, text):
     assert _evidence(kitchen, text, Holding("vase")).values.get("vase", 0.0) == 0.0
+
+
+# --------------------------------------------------------------------------- session 14
+
+def _fn(kitchen, text, name, grounding=None):
+    domain = kitchen[0]
+    ev = _evidence(kitchen, text, grounding)
+    return max(ev.function_scores[i][0] for i, fn in enumerate(domain.functions) if fn.name == name)
+
+
+@pytest.mark.parametrize("text", [
+    "keep the bowl gliding just above the table",
+    "hold the mug slightly over the plate",
+    "carry the bowl a little above the table",
+])
+def test_a_relation_said_with_a_small_margin_also_names_the_closeness(kitchen, text):
+    assert _fn(kitchen, text, "above") == 1.0
+    assert _fn(kitchen, text, "max_distance") == 1.0
+
+
+@pytest.mark.parametrize("text", ["keep the bowl above the table", "hold the mug right over the plate"])
+def test_a_relation_with_no_margin_names_no_closeness(kitchen, text):
+    assert _fn(kitchen, text, "above") == 1.0
+    assert _fn(kitchen, text, "max_distance") == 0.0
+
+
+def test_a_word_for_contents_of_a_container_not_carried_names_the_carried_container(kitchen):
+    text = "Water got all over the table, hold it straight."  # "water" is the kitchen's cup's word
+    assert _evidence(kitchen, text, Holding("bowl")).values["bowl"] == 1.0  # the bowl was carried
+    assert _evidence(kitchen, text).values.get("bowl", 0.0) == 0.0  # no scene: the cup's word
+    assert _evidence(kitchen, text, Holding("cup")).values.get("bowl", 0.0) == 0.0  # the cup was carried
+
+
+class Keeping:
+    """A failed plan that measured ``measured`` (constraint key -> SI value): a valued leaf is
+    violated when the measure breaks its limit, an unvalued one is judged by the limit prior."""
+
+    def __init__(self, measured):
+        self.measured_at = measured
+
+    def violated(self, c):
+        if not c.lifted or c.key not in self.measured_at:
+            return None
+        from parsec_tui.core.grounding import FAMILY_BOUND
+        ((_, limit),) = c.lifted
+        m = self.measured_at[c.key]
+        return m < limit if FAMILY_BOUND[c.function.name] == "min" else m > limit
+
+    def measured(self, c):
+        return self.measured_at.get(c.key)
+
+    def carried_with(self, value):
+        return frozenset()
+
+
+def _verdicts(kitchen, text, grounding):
+    from parsec_tui.core.methods.eig.model import LeafModel, grounding_log_likelihood
+    from parsec_tui.core.methods.eig.values import value_from_sentence
+
+    domain, tree, scorer = kitchen
+    state = DialogueState(tree, scorer.score(text), 0, scorer=scorer, grounding=grounding)
+    ev = evidence_from(state, text)
+    return grounding_log_likelihood(LeafModel.of(tree), state, ev, lambda c: value_from_sentence(state, ev, c))[1]
+
+
+def test_a_value_said_relative_to_the_failed_run_tells_no_leaf_apart(kitchen):
+    # "further" is a little past what the failed run measured, for every leaf: broken by it
+    # for all alike. The near miss (5 cm) stays likelier than the wide pass (60 cm).
+    near, wide = "min_distance(cup, bottle, distance)", "min_distance(cup, laptop, distance)"
+    verdicts = _verdicts(kitchen, "stay further from it", Keeping({near: 0.05, wide: 0.6}))
+    assert verdicts[near] > verdicts[wide]
+
+
+def test_a_number_with_no_bound_that_the_failed_run_keeps_may_tell_what_it_did(kitchen):
+    leaf = "max_distance(cup, table, distance)"
+    keeping = Keeping({leaf: 0.45})
+    # "half a metre up" with no bound: the run (45 cm) keeps it as a limit, so it may be what
+    # the run did, and the leaf keeps its unknown limit's verdict
+    said = _verdicts(kitchen, "no need to hoist the cup half a metre up, keep it by the table", keeping)[leaf]
+    assert said is not None and said > 0.0
+    # a bound said ("within") is a limit: the run keeps it, so it is no fix
+    assert _verdicts(kitchen, "keep the cup within half a metre of the table", keeping)[leaf] == 0.0
+
+
+@pytest.mark.parametrize("text", ["keep the cup far from him", "stay back from her"])
+def test_a_third_person_s_pronoun_with_no_antecedent_is_a_person(kitchen, text):
+    from parsec_tui.core.methods.eig.evidence import PRONOUN_WEIGHT
+
+    assert _evidence(kitchen, text).values.get("humans", 0.0) == pytest.approx(PRONOUN_WEIGHT)
+
+
+@pytest.mark.parametrize("text", [
+    "Sam is right there, keep the cup far from him",  # its antecedent is said
+    "keep the cup away from her head",  # a possessive
+])
+def test_a_person_s_pronoun_after_its_person_or_before_a_noun_is_no_new_person(kitchen, text):
+    from parsec_tui.core.methods.eig.evidence import PRONOUN_WEIGHT
+
+    assert _evidence(kitchen, text).values.get("humans", 0.0) < PRONOUN_WEIGHT

@@ -313,8 +313,57 @@ def _function_scores(state: DialogueState, tokens: Sequence[str], things_at: fro
             best, where, said = 0.0, None, []
         out.append((best, where))
         all_hits.append(tuple(said))
+    _read_margins(domain, scorer, tokens, out, all_hits, negated)
     return (out, frozenset(negated), frozenset(placed) - {where for _, where in out if where is not None}, all_hits,
             reported)
+
+
+# WordNet's adverbs of a small margin: "just above the table" (barely.r.01: "by a small
+# margin"), "slightly over it", "a little above it" (a_bit.r.01)
+MARGIN_SENSES = frozenset({"barely.r.01", "slightly.r.01", "a_bit.r.01"})
+
+
+def _small_margin(wordnet, tokens: Sequence[str], i: int) -> bool:
+    """Is the preposition at ``i`` said with an adverb of a small margin before it ("just
+    above", "slightly over", "a little above")?"""
+    if wordnet is None:
+        return False
+    said = [tokens[i - 1]] if i >= 1 else []
+    if i >= 2:
+        said.append(tokens[i - 2] + "_" + tokens[i - 1])
+    try:
+        return any(s.name() in MARGIN_SENSES for w in said for s in wordnet.synsets(w, "r"))
+    except Exception:  # noqa: BLE001 - no WordNet answer: no margin
+        return False
+
+
+def _read_margins(domain: Domain, scorer, tokens: Sequence[str], out: list, all_hits: list,
+                  negated: set[int]) -> None:
+    """A relation said with a small margin ("keep it skimming just above the table", "slightly
+    over the bowl") says how far too: the figure stays near its ground. So the relation's word
+    also names the closeness of the same things, the predicate with the relation's own things
+    and one quantity whose bound is a maximum (the kitchen's ``max_distance``), at the
+    relation's weight; the relation keeps its own."""
+    from parsec_tui.core.grounding import FAMILY_BOUND
+
+    wordnet = scorer.wn if scorer is not None else None
+    if wordnet is None:
+        return
+    for r, fn in enumerate(domain.functions):
+        if r in negated or any(domain.types[t].lifted for t in fn.params):
+            continue
+        margins = [(i, v) for i, v in all_hits[r] if tokens[i] in PREPOSITIONS and _small_margin(wordnet, tokens, i)]
+        if not margins:
+            continue
+        for k, near in enumerate(domain.functions):
+            things = [t for t in near.params if not domain.types[t].lifted]
+            if FAMILY_BOUND.get(near.name) != "max" or len(things) != len(near.params) - 1 \
+                    or things != list(fn.params):
+                continue
+            for i, v in margins:
+                all_hits[k] = tuple(sorted(set(all_hits[k]) | {(i, v)}))
+                if v > out[k][0]:
+                    out[k] = (v, i)
 
 
 def vocative_position(text: str) -> int | None:
@@ -726,6 +775,7 @@ def evidence_from(state: DialogueState, text: str, scores: ElementScores | None 
     _read_contents(state, scores.unknown, tokens, values, positions)
     _read_unsaid_referent(state, text, tokens, values, positions)
     _read_handled_object(state, text, scores, values, positions)
+    _read_person_pronoun(state, text, values, positions)
     _read_heights(state, text, tokens, values, positions)
     domain = state.domain
     things_at = frozenset(positions[e] for e, v in values.items() if v > 0 and e in positions and (
@@ -874,13 +924,22 @@ def _read_contents(state: DialogueState, unknown: Sequence[str], tokens: Sequenc
     thing is a container (one of its ``similar`` senses is under ``container.n.01``). It
     is an exact mention of that thing. Without WordNet or a scene nothing is read this way."""
     wordnet = state.scorer.wn if state.scorer is not None else None
-    if wordnet is None or state.grounding is None or not unknown:
+    if wordnet is None or state.grounding is None:
         return
     said = [w for w in unknown if w in tokens and _names_contents(wordnet, w)]
-    if not said:
-        return
     held = _held_container(state, wordnet)
-    if held is None or values.get(held, 0.0) >= 1.0:
+    if held is None:
+        return
+    if not said:
+        # a domain word for contents that names a container the motion does not carry ("water"
+        # is the kitchen's cup's, but the robot carried the fishbowl): what the person saw
+        # spill or slosh was in the container that moved
+        from parsec_tui.core.grounding import carried_with
+        said = [w for e, w in (state.scores.evidence.items() if state.scores is not None else ())
+                if e != held and e in state.domain.values and values.get(e, 0.0) > 0.0
+                and w in tokens and _names_contents(wordnet, w)
+                and not carried_with(state.grounding, e) and _is_container(state, wordnet, e)]
+    if not said or values.get(held, 0.0) >= 1.0:
         return
     values[held] = 1.0
     positions[held] = tokens.index(said[0])
@@ -980,6 +1039,57 @@ def _read_handled_object(state: DialogueState, text: str, scores: ElementScores,
                 return
 
 
+# A third person's object pronouns: "keep it away from him", "stay back from her".
+THIRD_PERSON_OBJECTS = frozenset({"him", "her"})
+
+
+def _read_person_pronoun(state: DialogueState, text: str, values: dict[str, float],
+                         positions: dict[str, int]) -> None:
+    """A third person's pronoun said before any person is named ("keep the cleaning stuff far
+    from him"): someone in the scene, a person, not the speaker ("me" is the speaker's word);
+    so it mentions the type of persons (``person_kinds``) at a pronoun's weight, and the
+    failed plan tells which of them. "her" before a word is a possessive ("her head"), read
+    elsewhere. The antecedent is looked for in the whole explanation as said (``state.scores``):
+    a piece of it, or a clause a fix in force blanked out, may leave it out. After a person's
+    word (exact: one of a person's, or a part of one's, ``exact`` words) the pronoun is that
+    person's, as before."""
+    domain = state.domain
+    kinds = person_kinds(domain)
+    scorer = state.scorer
+    if not kinds or scorer is None:
+        return
+    at = _unheralded_person_pronoun(text)
+    if at is None:
+        return
+    said = getattr(state.scores, "explanation", None) or text
+    first = _unheralded_person_pronoun(said)
+    if first is None:
+        return
+    person_words = set().union(*(v.exact for v in domain.values.values() if v.type in kinds),
+                               *(domain.types[k].exact for k in kinds))
+    if any(scorer.lemmas(w) & person_words for w in words(said[:first])):
+        return
+    i = len(words(text[:at]))
+    for kind in kinds:
+        if values.get(kind, 0.0) < PRONOUN_WEIGHT:
+            values[kind] = PRONOUN_WEIGHT
+            positions[kind] = i
+
+
+def _unheralded_person_pronoun(text: str) -> int | None:
+    """The character position of the first third person's object pronoun in ``text`` ("her"
+    only at the end or before a stop word), or None."""
+    for m in re.finditer(r"[^\W\d_]+(?:'[^\W\d_]+)?", text):
+        token = m.group(0).lower()
+        if token not in THIRD_PERSON_OBJECTS:
+            continue
+        after = words(text[m.end():])
+        if token == "her" and after and after[0] not in STOP_WORDS:
+            continue
+        return m.start()
+    return None
+
+
 @lru_cache(maxsize=4096)
 def _names_a_body(wordnet, token: str) -> bool:
     """Is the most frequent noun sense of ``token`` a physical thing (under WordNet's
@@ -1011,14 +1121,18 @@ def _held_container(state: DialogueState, wordnet) -> str | None:
     held = _held_thing(state)
     if held is None:
         return None
-    held = [held]
+    return held if _is_container(state, wordnet, held) else None
+
+
+def _is_container(state: DialogueState, wordnet, name: str) -> bool:
+    """Is one of the value's ``similar`` senses under ``container.n.01``?"""
     senses = []
-    for name in domain.values[held[0]].similar:
+    for sense in state.domain.values[name].similar:
         try:
-            senses.append(wordnet.synset(name))
+            senses.append(wordnet.synset(sense))
         except Exception:  # noqa: BLE001 - a plain lemma or a sense WordNet lacks
             continue
-    return held[0] if any(is_under(s, (CONTAINER,)) for s in senses) else None
+    return any(is_under(s, (CONTAINER,)) for s in senses)
 
 
 GENITIVE = re.compile(r"\b([^\W\d_]+)['\u2019]s\b")  # "Alex's", "the kid’s"
