@@ -373,3 +373,24 @@ def test_a_person_s_pronoun_after_its_person_or_before_a_noun_is_no_new_person(k
     from parsec_tui.core.methods.eig.evidence import PRONOUN_WEIGHT
 
     assert _evidence(kitchen, text).values.get("humans", 0.0) < PRONOUN_WEIGHT
+
+
+@pytest.mark.parametrize("text", [
+    "the mug went right by the shelf; keep the mug below the shelf bottom",
+    "past the shelf, then hold the mug under the shelf bottom",
+])
+def test_a_thing_named_twice_is_the_ground_where_it_is_said_again(text):
+    # the shelf's first word is before the relation, its second right after it ("bottom",
+    # a faint word of the robot's, comes later): the relation's ground is the shelf, a thing
+    # the objects' below relates
+    from parsec_tui.core.domain import load_domain
+    from parsec_tui.core.feedback import FeedbackScorer
+    from parsec_tui.core.tree import ParsecTree
+
+    from tests.core.conftest import REPO
+
+    domain = load_domain(REPO / "scenarios/domains/kitchen_shelf.yaml")
+    scorer = FeedbackScorer(domain)
+    state = DialogueState(ParsecTree.build(domain), scorer.score(text), 0, scorer=scorer)
+    ev = evidence_from(state, text)
+    assert [v for fn, (v, _) in zip(domain.functions, ev.function_scores) if fn.variant == "below(objects, objects)"] == [1.0]

@@ -778,13 +778,16 @@ def evidence_from(state: DialogueState, text: str, scores: ElementScores | None 
     _read_person_pronoun(state, text, values, positions)
     _read_heights(state, text, tokens, values, positions)
     domain = state.domain
-    things_at = frozenset(positions[e] for e, v in values.items() if v > 0 and e in positions and (
+    # a thing named twice ("over the shelf; ... below the shelf bottom") is named at both places
+    said_at = _said_at(tokens, values, positions, scores, spans)
+    things_at = frozenset(at for e, v in values.items() if v > 0 and e in positions and (
         (e in domain.values and not domain.types[domain.values[e].type].lifted)
-        or (e in domain.types and not domain.types[e].lifted)))
+        or (e in domain.types and not domain.types[e].lifted)) for at in said_at[e])
     kinds_at: dict[int, frozenset[str]] = {}
     for e, v in values.items():
         if v > 0 and e in positions and e in domain.values and not domain.types[domain.values[e].type].lifted:
-            kinds_at[positions[e]] = kinds_at.get(positions[e], frozenset()) | {domain.values[e].type}
+            for at in said_at[e]:
+                kinds_at[at] = kinds_at.get(at, frozenset()) | {domain.values[e].type}
     bounds_at = {}
     for q in quantities:
         at = len(words(text[:q.span[0]])) - 1
@@ -801,6 +804,22 @@ def evidence_from(state: DialogueState, text: str, scores: ElementScores | None 
                     described_quantities(text, quantities, wordnet), placed,
                     relation_grounds(domain, text, tokens, values, positions, hits, asking | complaint), hits,
                     reported)
+
+
+def _said_at(tokens: Sequence[str], values: dict[str, float], positions: dict[str, int],
+             scores: ElementScores, spans: dict[str, tuple[int, int]]) -> dict[str, list[int]]:
+    """Every position an element is said at: its first (``positions``) and each later one of
+    the word that named it, where that word is a single token (a phrase keeps its first)."""
+    out: dict[str, list[int]] = {}
+    for e in values:
+        if e not in positions:
+            continue
+        at = [positions[e]]
+        word = scores.evidence.get(e)
+        if word is not None and word not in spans and word == tokens[positions[e]]:
+            at += [i for i, t in enumerate(tokens) if t == word and i > positions[e]]
+        out[e] = at
+    return out
 
 
 GROUND_LINKS = frozenset({"from", "to", "of"})  # "away from Sam", "close to the laptop", "clear of it"
