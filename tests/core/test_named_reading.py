@@ -166,6 +166,23 @@ def test_a_height_with_its_own_ground_names_no_surface(kitchen, text):
     assert _evidence(kitchen, text).values.get("table", 0.0) == 0.0
 
 
+@pytest.mark.parametrize("text", [
+    "keep the mug low over the bowl",
+    "don't carry the mug so high above the laptop",
+])
+def test_a_height_by_a_preposition_is_a_distance_from_its_ground(kitchen, text):
+    # the preposition says which way the measure goes, as after "15 cm": no relation of its own
+    ev = _evidence(kitchen, text)
+    assert ev.values["distance"] == 1.0 and ev.values.get("table", 0.0) == 0.0
+    assert _above(kitchen, text) == 0.0
+
+
+def test_a_height_by_a_preposition_asks_for_the_distance_not_the_relation(kitchen):
+    outcome = run(kitchen, "keep the mug low over the table", ["max_distance(cup, table, distance)"])
+    assert outcome.constraint.key == "max_distance(cup, table, distance)"
+    assert outcome.yes_no_questions <= 3  # 8 when "over the table" was read as the cup above the table
+
+
 # --------------------------------------------------------------------------- misspelt domain words
 
 @pytest.mark.parametrize("text, read", [

@@ -726,7 +726,7 @@ def evidence_from(state: DialogueState, text: str, scores: ElementScores | None 
     _read_contents(state, scores.unknown, tokens, values, positions)
     _read_unsaid_referent(state, text, tokens, values, positions)
     _read_handled_object(state, text, scores, values, positions)
-    _read_heights(state, text, tokens, values, positions)
+    height_directions = _read_heights(state, text, tokens, values, positions)
     domain = state.domain
     things_at = frozenset(positions[e] for e, v in values.items() if v > 0 and e in positions and (
         (e in domain.values and not domain.types[domain.values[e].type].lifted)
@@ -743,7 +743,7 @@ def evidence_from(state: DialogueState, text: str, scores: ElementScores | None 
     asking = _request_positions(text, state.scorer.wn if state.scorer is not None else None)
     complaint = complaint_positions(text)
     function_scores, negated, placed, hits, reported = _function_scores(
-        state, tokens, things_at, _after_measures(state, text, tokens, quantities), complaint,
+        state, tokens, things_at, _after_measures(state, text, tokens, quantities) | height_directions, complaint,
         circumstance, kinds_at, bounds_at, asking, bound_words=bound_at,
         reports=report_positions(text, state.scorer.wn if state.scorer is not None else None))
     wordnet = state.scorer.wn if state.scorer is not None else None
@@ -808,20 +808,25 @@ SURFACE = "surface"  # what a height at a table is measured from (the domain's w
 
 
 def _read_heights(state: DialogueState, text: str, tokens: Sequence[str], values: dict[str, float],
-                  positions: dict[str, int]) -> None:
+                  positions: dict[str, int]) -> frozenset[int]:
     """A height said with no ground ("don't lift it so high", "hold it lower"): an adjective
     WordNet links to the attribute height (high, low, and their comparatives by morphy) is a
     distance (the vertical one) from what the thing stands over, the surface under it: the
     domain's value named "surface" (the table). The distance is named by it as a measure's
     unit would be (the lifted type whose unit is a length), the surface as an understood
     ground, no stronger than a pronoun. A ground said right after it in its clause by a
-    preposition or "than" ("lower than the shelf", "low over the bowl") is the height's own; without WordNet nothing is read this way."""
+    preposition or "than" ("lower than the shelf", "low over the bowl") is the height's own.
+    A height is a measure: by a spatial preposition ("keep the soup low over the table",
+    "high above the laptop") its ground is what the distance is from, and the preposition
+    says which way the measure goes, as after a quantity ("15 cm above the table",
+    ``_after_measures``): the distance is named and the preposition names no relation of its
+    own. Returns those prepositions' positions. Without WordNet nothing is read this way."""
     wordnet = state.scorer.wn if state.scorer is not None else None
     if wordnet is None:
-        return
+        return frozenset()
     said = [i for i, t in enumerate(tokens) if t not in STOP_WORDS and _height_word(wordnet, t)]
     if not said:
-        return
+        return frozenset()
     domain = state.domain
     things = frozenset(positions[e] for e, v in values.items() if v > 0 and e in positions and (
         (e in domain.values and not domain.types[domain.values[e].type].lifted)
@@ -833,18 +838,26 @@ def _read_heights(state: DialogueState, text: str, tokens: Sequence[str], values
         clause = tokens[:end]
         return i + 1 < len(clause) and clause[i + 1] in HEIGHT_GROUND and _ground_follows(clause, i + 1, things)
 
+    lengths = [name for name, t in domain.types.items() if t.lifted and lifted_type_of(t.unit) == "distance"]
+    if len(lengths) != 1:
+        return frozenset()
+    measured_from = [i for i in said if grounded(i) and tokens[i + 1] in PREPOSITIONS]
+    if measured_from and values.get(lengths[0], 0.0) < 1.0:  # "low over the table": a distance from it
+        values[lengths[0]] = 1.0
+        positions.setdefault(lengths[0], measured_from[0])
     said = [i for i in said if not grounded(i)]
+    directions = frozenset(i + 1 for i in measured_from)
     if not said:
-        return
+        return directions
     surface = [e for e, v in state.scorer.score(SURFACE).values.items()
                if v >= 1.0 and e in domain.values and not domain.types[domain.values[e].type].lifted]
-    lengths = [name for name, t in domain.types.items() if t.lifted and lifted_type_of(t.unit) == "distance"]
-    if len(surface) != 1 or len(lengths) != 1:
-        return
+    if len(surface) != 1:
+        return directions
     for element, v in ((lengths[0], 1.0), (surface[0], PRONOUN_WEIGHT)):
         if values.get(element, 0.0) < v:
             values[element] = v
             positions.setdefault(element, said[0])
+    return directions
 
 
 @lru_cache(maxsize=4096)
