@@ -288,6 +288,7 @@ def test_a_request_s_object_the_domain_lacks_is_what_the_robot_carries(kitchen, 
     "the tulips went right under my nose",  # no request
     "keep the plate away from her head",  # a thing the domain names
     "keep your distance from her head",  # no physical thing ("distance")
+    "respect my personal space",  # "personal" modifies the object, a space: no thing ("a personal" is an ad)
 ])
 def test_no_carried_thing_from_a_report_a_known_object_or_no_thing(kitchen, text):
     assert _evidence(kitchen, text, Holding("vase")).values.get("vase", 0.0) == 0.0

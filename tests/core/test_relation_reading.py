@@ -145,6 +145,10 @@ def test_a_locative_preposition_with_its_ground_understood_names_its_relation(ki
     ("just slide it across close to the table", True),
     ("do not raise it so high", True),
     ("it should remain beneath it", True),
+    ("place it on the riser", True),  # a verb before its object, though "place" is said more as a noun
+    ("place the mug there", True),
+    ("the place it went", False),
+    ("placed it beside the bowl", False),  # not its base form
     ("nearly clipped it", False),
     ("the trajectory goes over the shelf", False),
     ("you came down over it", False),
@@ -154,6 +158,12 @@ def test_a_clause_asks_for_something_or_tells_what_happened(kitchen, text, asks)
     from parsec_tui.core.methods.eig import is_request
 
     assert is_request(text, kitchen[2].wn) is asks
+
+
+def test_a_verb_before_its_object_asks_for_the_relation_its_place_preposition_names(kitchen):
+    outcome = run(kitchen, "Place the mug on the plate!", ["above(cup, plate)"], method="eig-multi")
+    assert outcome.constraint.key == "above(cup, plate)"
+    assert outcome.yes_no_questions == 1  # 3 when "place" was read as a noun: "on" said where, not onto
 
 
 def test_multi_offers_no_clause_that_only_reports_what_happened_to_the_things_found(kitchen):

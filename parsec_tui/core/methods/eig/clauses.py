@@ -6,7 +6,7 @@ from __future__ import annotations
 
 from functools import lru_cache
 
-from parsec_tui.core.text import words
+from parsec_tui.core.text import DETERMINERS, OBJECT_PRONOUNS, words
 
 
 # English's modal and desiderative words (a closed class): a clause with one asks for
@@ -23,8 +23,11 @@ def is_request(text: str, wordnet=None) -> bool:
     """Does the clause ask for something (an imperative, a prohibition, a modal) rather than
     tell what happened ("nearly clipped it", "the trajectory goes over the shelf")? An
     imperative opens with a verb in its base form, as WordNet knows it (a word whose verb
-    senses are used more than its noun senses: "stay", "keep", "slide", not "cup"). Without
-    WordNet every clause counts as a request (the reading before this rule)."""
+    senses are used more than its noun senses: "stay", "keep", "slide", not "cup"), or, as
+    English puts a verb before its object, one that has a verb sense in that form and a
+    determiner or an object pronoun next ("place it on the riser", "place the vase there":
+    "place" is said more often as a noun). Without WordNet every clause counts as a request
+    (the reading before this rule)."""
     tokens = words(text)
     if any(t in MODALS for t in tokens) or any(pair in MODAL_PAIRS for pair in zip(tokens, tokens[1:])):
         return True
@@ -37,7 +40,17 @@ def is_request(text: str, wordnet=None) -> bool:
         return True
     if wordnet is None:
         return True
+    if len(rest) > 1 and (rest[1] in DETERMINERS or rest[1] in OBJECT_PRONOUNS) and _verb_in_base_form(wordnet, rest[0]):
+        return True
     return _base_form_verb(wordnet, rest[0])
+
+
+@lru_cache(maxsize=4096)
+def _verb_in_base_form(wordnet, word: str) -> bool:
+    try:
+        return bool(wordnet.synsets(word, "v")) and wordnet.morphy(word, "v") == word
+    except Exception:  # noqa: BLE001 - no WordNet answer: no verb
+        return False
 
 
 @lru_cache(maxsize=4096)  # asked of every quantity's clause in every evidence_from

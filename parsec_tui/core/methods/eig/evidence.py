@@ -987,10 +987,20 @@ def _read_handled_object(state: DialogueState, text: str, scores: ElementScores,
             token = tokens[j]
             if token in STOP_WORDS or token in naming:
                 break  # the object is past, or a thing the domain names
+            if j + 1 < len(tokens) and tokens[j + 1] not in STOP_WORDS and _has_adjective_sense(wordnet, token):
+                continue  # an adjective before a noun modifies it ("my personal space": the space)
             if _names_a_body(wordnet, token):
                 values[held] = PRONOUN_WEIGHT
                 positions[held] = start + j
                 return
+
+
+@lru_cache(maxsize=4096)
+def _has_adjective_sense(wordnet, token: str) -> bool:
+    try:
+        return bool(wordnet.synsets(token, "a") or wordnet.synsets(token, "s"))
+    except Exception:  # noqa: BLE001 - no WordNet answer: no adjective
+        return False
 
 
 @lru_cache(maxsize=4096)
