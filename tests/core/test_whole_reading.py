@@ -200,3 +200,19 @@ def test_no_not_the_second_keeps_the_first_and_never_proposes_the_second_again(k
     assert not any(t.proposed is not None and t.proposed.key == second for t in asked), [t.text for t in asked]
     heard = dialogue.state.heard_answers()
     assert (whole.parts[0].node.id, "yes") in heard and (whole.parts[1].node.id, "no") in heard
+
+
+def test_the_whole_reading_is_asked_on_the_pairs_a_yes_to_it_answers(kitchen):
+    # the sentence's likeliest pair keeps the arm from Alex (0.45), the next from Alex's head
+    # (0.35), which the first gives through the whole: a yes to the first is a yes for 0.8
+    import math
+    import numpy as np
+
+    from parsec_tui.core.methods.eig import Reading
+
+    pairs = {(0, 1): math.log(0.45), (0, 2): math.log(0.35), (3, 4): math.log(0.15)}
+    single = np.array([math.log(0.05), -np.inf, -np.inf, -np.inf, -np.inf])
+    alone = Reading(single, pairs, {k: k for k in pairs}, 0.0)
+    assert alone.both() is None  # the pair by itself is no likelier than not
+    covers = {(0, 1): math.log(0.8), (0, 2): math.log(0.35), (3, 4): math.log(0.15)}
+    assert Reading(single, pairs, {k: k for k in pairs}, 0.0, covers).both() == (0, 1)

@@ -330,7 +330,20 @@ class _PosteriorMethod(QueryMethod):
         keys = [k for k in keys[:WHOLE_CANDIDATES] if self._asks_for_both(state, model, clauses, *k, wordnet)]
         if not keys:
             return None
-        return Reading(single, {k: pair_scores[k] for k in keys}, {k: order_of[k] for k in keys}, float(norm))
+        # what a person who wants a pair says yes to: the pair asked, or one it gives through
+        # its wholes or is one fix with, part by part ("keep the arm from Alex" is a yes for
+        # the arm kept from Alex's head), as a proposal is accepted (``Search.satisfied``)
+        def covered_by(asked: int) -> set[int]:
+            asked_key = model.constraints[asked].key
+            return {int(j) for j in cand if classes[int(j)] == classes[asked]
+                    or asked_key in giving_keys(state.domain, model.constraints[int(j)])}
+        covers = {}
+        for k in keys:
+            i, j = k
+            by_i, by_j = covered_by(i), covered_by(j)
+            covers[k] = float(np.logaddexp.reduce([pair_scores[m] for m in keys
+                                                   if (m[0] in by_i and m[1] in by_j) or (m[0] in by_j and m[1] in by_i)]))
+        return Reading(single, {k: pair_scores[k] for k in keys}, {k: order_of[k] for k in keys}, float(norm), covers)
 
     @staticmethod
     def _asks_for_both(state: DialogueState, model: LeafModel, clauses, i: int, j: int, wordnet) -> bool:
@@ -381,15 +394,19 @@ class Reading:
     pairs: dict[tuple[int, int], float]
     order: dict[tuple[int, int], tuple[int, int]]
     norm: float  # what the prior was normalised by (the search's scale is single + norm)
+    # per pair, the log score of the pairs a person says yes to it for (itself, and those it
+    # gives through a whole or is one fix with, part by part); None: the pair alone
+    covers: dict[tuple[int, int], float] | None = None
 
     def both(self) -> tuple[int, int] | None:
-        """The pair to ask as one question: when both parts are more likely right than not
-        (a yes saves a question at least, a no costs one; the search then goes on as if it
-        had not been asked), the two in the order said, else None."""
+        """The pair to ask as one question: when a yes to both parts is more likely than
+        not (a yes saves a question at least, a no costs one; the search then goes on as if
+        it had not been asked), the two in the order said, else None."""
         total = np.logaddexp(np.logaddexp.reduce(self.single[np.isfinite(self.single)]),
                              np.logaddexp.reduce(np.array(list(self.pairs.values()))))
         top = max(self.pairs, key=lambda k: self.pairs[k])
-        if self.pairs[top] - total <= math.log(0.5):
+        yes = self.covers[top] if self.covers is not None else self.pairs[top]
+        if yes - total <= math.log(0.5):
             return None
         return self.order[top]
 
