@@ -91,3 +91,18 @@ def test_a_relation_said_twice_is_read_by_each_of_its_words(kitchen):
     model = LeafModel.of(tree)
     ll = dict(zip((c.key for c in model.constraints), leaf_log_likelihood(model, domain, ev)))
     assert ll["above(cup, bowl)"] == pytest.approx(ll["above(cup, plate)"])
+
+
+def test_a_persons_pronoun_as_a_ground_is_a_person(kitchen):
+    # "away from him": the distance is from a person, whichever; a thing's distance (the
+    # arm from the plate) is not named by it, as "away from Sam" would not name it
+    from parsec_tui.core.methods.eig.model import LeafModel, leaf_log_likelihood
+    domain, tree, scorer = kitchen
+    ev = _evidence(kitchen, "keep the arm away from him")
+    assert {"sam", "alex"} <= set().union(*ev.grounds.values())
+    model = LeafModel.of(tree)
+    ll = dict(zip((c.key for c in model.constraints), leaf_log_likelihood(model, domain, ev)))
+    assert ll["min_distance(arm, sam, distance)"] > ll["min_distance(arm, plate, distance)"]
+    # a thing named after the pronoun is its possessor's: "her laptop" is no person
+    ev = _evidence(kitchen, "keep the arm away from her laptop")
+    assert "sam" not in set().union(*ev.grounds.values(), set())

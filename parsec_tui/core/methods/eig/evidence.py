@@ -768,11 +768,19 @@ def relation_grounds(domain: Domain, text: str, tokens: Sequence[str], values: d
     plate, no closeness to the vase. Read in clauses that ask for something (``asking``: a
     request, or a question asking why it was done); a report's relation says where it went
     wrong ("you poured onto the table", "it went all over the table"), and the fix may be the
-    same relation to another ground. Words with no thing named after them have no entry."""
+    same relation to another ground. A person's pronoun as the ground ("keep the arm away from
+    him", "stay clear of her") is a person, one of the domain's persons (``person_kinds``),
+    unless a thing is named right after it ("away from her laptop" is the laptop's). Words
+    with no thing named after them have no entry."""
     at: dict[int, set[str]] = {}
     for e, v in values.items():
         if v >= 0.99 and e in positions and e in domain.values and not domain.types[domain.values[e].type].lifted:
             at.setdefault(positions[e], set()).add(e)
+    kinds = person_kinds(domain)
+    persons = frozenset(name for name, value in domain.values.items() if value.type in kinds)
+    for k, token in enumerate(tokens):
+        if token in PERSON_PRONOUNS and k not in at and k + 1 not in at and persons:
+            at[k] = set(persons)  # "away from him": a person, which one the pronoun does not say
     if not at:
         return {}
     two_thing = [fn for fn in domain.functions if sum(not domain.types[t].lifted for t in fn.params) == 2]
