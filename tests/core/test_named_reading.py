@@ -108,10 +108,19 @@ def test_on_a_thing_names_the_relation_onto_names(kitchen):
 
 
 @pytest.mark.parametrize("text", [
+    "the mug goes on the plate",  # no request, no past form: how it should be
+    "the vase belongs up on the table, not beside it",
+])
+def test_on_in_a_clause_that_says_how_it_should_be_names_what_onto_names(kitchen, text):
+    assert _above(kitchen, text) == 1.0
+
+
+@pytest.mark.parametrize("text", [
     "keep the mug in front of the plate",  # a complex preposition of its own
     "you bumped Alex on the hand",  # the ground is a person's part, not an object
     "put it down on the way",  # no thing after it
     "the mug was dripping on the plate",  # a report: where it happened, no goal asked for
+    "it's lying on the plate, not on the mat",  # the progressive tells what is happening
 ])
 def test_on_and_in_name_no_relation_without_an_object_ground(kitchen, text):
     assert _above(kitchen, text) == 0.0
@@ -164,6 +173,23 @@ def test_a_height_with_no_ground_is_a_distance_from_the_surface_under_it(kitchen
 ])
 def test_a_height_with_its_own_ground_names_no_surface(kitchen, text):
     assert _evidence(kitchen, text).values.get("table", 0.0) == 0.0
+
+
+@pytest.mark.parametrize("text", [
+    "keep the mug low over the bowl",
+    "don't carry the mug so high above the laptop",
+])
+def test_a_height_by_a_preposition_is_a_distance_from_its_ground(kitchen, text):
+    # the preposition says which way the measure goes, as after "15 cm": no relation of its own
+    ev = _evidence(kitchen, text)
+    assert ev.values["distance"] == 1.0 and ev.values.get("table", 0.0) == 0.0
+    assert _above(kitchen, text) == 0.0
+
+
+def test_a_height_by_a_preposition_asks_for_the_distance_not_the_relation(kitchen):
+    outcome = run(kitchen, "keep the mug low over the table", ["max_distance(cup, table, distance)"])
+    assert outcome.constraint.key == "max_distance(cup, table, distance)"
+    assert outcome.yes_no_questions <= 3  # 8 when "over the table" was read as the cup above the table
 
 
 # --------------------------------------------------------------------------- misspelt domain words
@@ -271,6 +297,7 @@ def test_a_request_s_object_the_domain_lacks_is_what_the_robot_carries(kitchen, 
     "the tulips went right under my nose",  # no request
     "keep the plate away from her head",  # a thing the domain names
     "keep your distance from her head",  # no physical thing ("distance")
+    "respect my personal space",  # "personal" modifies the object, a space: no thing ("a personal" is an ad)
 ])
 def test_no_carried_thing_from_a_report_a_known_object_or_no_thing(kitchen, text):
     assert _evidence(kitchen, text, Holding("vase")).values.get("vase", 0.0) == 0.0

@@ -615,6 +615,36 @@ def _request_positions(text: str, wordnet=None) -> frozenset[int]:
     return frozenset(out)
 
 
+def _norm_positions(text: str, wordnet=None) -> frozenset[int]:
+    """Token positions of the clauses that tell how it should be: no request, no past form
+    (``tells_the_past``) and no verb's -ing form (the progressive tells what is happening: "it's
+    lying on the bare table"): "the soup goes on the plate", "the flowers belong up on the
+    stand". A place preposition's goal form is read there as in a request; a report's "on"
+    ("the sponge was dripping on the phone") still says where it happened. Without WordNet, none."""
+    if wordnet is None:
+        return frozenset()
+    out: set[int] = set()
+    for a, b in clause_spans(text):
+        clause = words(text[a:b])
+        if not is_request(text[a:b], wordnet) and not tells_the_past(wordnet, clause) \
+                and not any(_progressive(wordnet, t) for t in clause):
+            start = len(words(text[:a]))
+            out.update(range(start, start + len(clause)))
+    return frozenset(out)
+
+
+@lru_cache(maxsize=4096)
+def _progressive(wordnet, token: str) -> bool:
+    """Is ``token`` a verb's -ing form ("lying", "dripping")?"""
+    if not token.endswith("ing"):
+        return False
+    try:
+        base = wordnet.morphy(token, "v")
+    except Exception:  # noqa: BLE001 - no WordNet answer: no verb form
+        return False
+    return base is not None and base != token
+
+
 def goal_form(word: str) -> str | None:
     """The goal form of a place preposition: the compound of it and "to" when English has
     one ("on" -> "onto", "in" -> "into"; Merriam-Webster's "onto": "to a position on"), read
@@ -776,7 +806,7 @@ def evidence_from(state: DialogueState, text: str, scores: ElementScores | None 
     _read_unsaid_referent(state, text, tokens, values, positions)
     _read_handled_object(state, text, scores, values, positions)
     _read_person_pronoun(state, text, values, positions)
-    _read_heights(state, text, tokens, values, positions)
+    height_directions = _read_heights(state, text, tokens, values, positions)
     domain = state.domain
     # a thing named twice ("over the shelf; ... below the shelf bottom") is named at both places
     said_at = _said_at(tokens, values, positions, scores, spans)
@@ -796,9 +826,9 @@ def evidence_from(state: DialogueState, text: str, scores: ElementScores | None 
     asking = _request_positions(text, state.scorer.wn if state.scorer is not None else None)
     complaint = complaint_positions(text)
     function_scores, negated, placed, hits, reported = _function_scores(
-        state, tokens, things_at, _after_measures(state, text, tokens, quantities), complaint,
-        circumstance, kinds_at, bounds_at, asking, bound_words=bound_at,
-        reports=report_positions(text, state.scorer.wn if state.scorer is not None else None))
+        state, tokens, things_at, _after_measures(state, text, tokens, quantities) | height_directions, complaint,
+        circumstance, kinds_at, bounds_at, asking | _norm_positions(text, state.scorer.wn if state.scorer is not None else None),
+        bound_words=bound_at, reports=report_positions(text, state.scorer.wn if state.scorer is not None else None))
     wordnet = state.scorer.wn if state.scorer is not None else None
     return Evidence(text, values, positions, function_scores, quantities, tuple(scores.unknown), negated,
                     described_quantities(text, quantities, wordnet), placed,
@@ -837,11 +867,19 @@ def relation_grounds(domain: Domain, text: str, tokens: Sequence[str], values: d
     plate, no closeness to the vase. Read in clauses that ask for something (``asking``: a
     request, or a question asking why it was done); a report's relation says where it went
     wrong ("you poured onto the table", "it went all over the table"), and the fix may be the
-    same relation to another ground. Words with no thing named after them have no entry."""
+    same relation to another ground. A person's pronoun as the ground ("keep the arm away from
+    him", "stay clear of her") is a person, one of the domain's persons (``person_kinds``),
+    unless a thing is named right after it ("away from her laptop" is the laptop's). Words
+    with no thing named after them have no entry."""
     at: dict[int, set[str]] = {}
     for e, v in values.items():
         if v >= 0.99 and e in positions and e in domain.values and not domain.types[domain.values[e].type].lifted:
             at.setdefault(positions[e], set()).add(e)
+    kinds = person_kinds(domain)
+    persons = frozenset(name for name, value in domain.values.items() if value.type in kinds)
+    for k, token in enumerate(tokens):
+        if token in PERSON_PRONOUNS and k not in at and k + 1 not in at and persons:
+            at[k] = set(persons)  # "away from him": a person, which one the pronoun does not say
     if not at:
         return {}
     two_thing = [fn for fn in domain.functions if sum(not domain.types[t].lifted for t in fn.params) == 2]
@@ -877,20 +915,25 @@ SURFACE = "surface"  # what a height at a table is measured from (the domain's w
 
 
 def _read_heights(state: DialogueState, text: str, tokens: Sequence[str], values: dict[str, float],
-                  positions: dict[str, int]) -> None:
+                  positions: dict[str, int]) -> frozenset[int]:
     """A height said with no ground ("don't lift it so high", "hold it lower"): an adjective
     WordNet links to the attribute height (high, low, and their comparatives by morphy) is a
     distance (the vertical one) from what the thing stands over, the surface under it: the
     domain's value named "surface" (the table). The distance is named by it as a measure's
     unit would be (the lifted type whose unit is a length), the surface as an understood
     ground, no stronger than a pronoun. A ground said right after it in its clause by a
-    preposition or "than" ("lower than the shelf", "low over the bowl") is the height's own; without WordNet nothing is read this way."""
+    preposition or "than" ("lower than the shelf", "low over the bowl") is the height's own.
+    A height is a measure: by a spatial preposition ("keep the soup low over the table",
+    "high above the laptop") its ground is what the distance is from, and the preposition
+    says which way the measure goes, as after a quantity ("15 cm above the table",
+    ``_after_measures``): the distance is named and the preposition names no relation of its
+    own. Returns those prepositions' positions. Without WordNet nothing is read this way."""
     wordnet = state.scorer.wn if state.scorer is not None else None
     if wordnet is None:
-        return
+        return frozenset()
     said = [i for i, t in enumerate(tokens) if t not in STOP_WORDS and _height_word(wordnet, t)]
     if not said:
-        return
+        return frozenset()
     domain = state.domain
     things = frozenset(positions[e] for e, v in values.items() if v > 0 and e in positions and (
         (e in domain.values and not domain.types[domain.values[e].type].lifted)
@@ -902,18 +945,26 @@ def _read_heights(state: DialogueState, text: str, tokens: Sequence[str], values
         clause = tokens[:end]
         return i + 1 < len(clause) and clause[i + 1] in HEIGHT_GROUND and _ground_follows(clause, i + 1, things)
 
+    lengths = [name for name, t in domain.types.items() if t.lifted and lifted_type_of(t.unit) == "distance"]
+    if len(lengths) != 1:
+        return frozenset()
+    measured_from = [i for i in said if grounded(i) and tokens[i + 1] in PREPOSITIONS]
+    if measured_from and values.get(lengths[0], 0.0) < 1.0:  # "low over the table": a distance from it
+        values[lengths[0]] = 1.0
+        positions.setdefault(lengths[0], measured_from[0])
     said = [i for i in said if not grounded(i)]
+    directions = frozenset(i + 1 for i in measured_from)
     if not said:
-        return
+        return directions
     surface = [e for e, v in state.scorer.score(SURFACE).values.items()
                if v >= 1.0 and e in domain.values and not domain.types[domain.values[e].type].lifted]
-    lengths = [name for name, t in domain.types.items() if t.lifted and lifted_type_of(t.unit) == "distance"]
-    if len(surface) != 1 or len(lengths) != 1:
-        return
+    if len(surface) != 1:
+        return directions
     for element, v in ((lengths[0], 1.0), (surface[0], PRONOUN_WEIGHT)):
         if values.get(element, 0.0) < v:
             values[element] = v
             positions.setdefault(element, said[0])
+    return directions
 
 
 @lru_cache(maxsize=4096)
@@ -1052,6 +1103,8 @@ def _read_handled_object(state: DialogueState, text: str, scores: ElementScores,
             token = tokens[j]
             if token in STOP_WORDS or token in naming:
                 break  # the object is past, or a thing the domain names
+            if j + 1 < len(tokens) and tokens[j + 1] not in STOP_WORDS and _has_adjective_sense(wordnet, token):
+                continue  # an adjective before a noun modifies it ("my personal space": the space)
             if _names_a_body(wordnet, token):
                 values[held] = PRONOUN_WEIGHT
                 positions[held] = start + j
@@ -1107,6 +1160,14 @@ def _unheralded_person_pronoun(text: str) -> int | None:
             continue
         return m.start()
     return None
+
+
+@lru_cache(maxsize=4096)
+def _has_adjective_sense(wordnet, token: str) -> bool:
+    try:
+        return bool(wordnet.synsets(token, "a") or wordnet.synsets(token, "s"))
+    except Exception:  # noqa: BLE001 - no WordNet answer: no adjective
+        return False
 
 
 @lru_cache(maxsize=4096)
