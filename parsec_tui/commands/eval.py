@@ -49,6 +49,11 @@ def add_parser(subparsers) -> None:
                         "tree-nlp-paper ignore it); none: explanation and answers only")
     p.add_argument("--noise", type=float, default=0.0, metavar="P",
                    help="the simulated user answers wrongly with probability P (default 0)")
+    p.add_argument("--until", choices=("repaired", "found"), default="repaired",
+                   help="when the simulated person stops explaining: repaired (default: every intended "
+                        "constraint in force and the skill passes its intent; while it fails they go on, "
+                        "'Still too close.'), or found (the yardstick before session 14: once every intended "
+                        "constraint is in force, whatever its value)")
     p.add_argument("--jobs", type=int, default=None,
                    help="worker processes (default: the number of CPUs)")
     p.add_argument("--json", metavar="FILE", help="write the results as JSON")
@@ -179,7 +184,8 @@ def run(args: argparse.Namespace) -> int:
 
         with progress_bar(total, err_console, enabled=not args.quiet) as advance:
             results, timing = run_study(tasks, methods, args.trials, args.seed, jobs, advance,
-                                        grounding=grounded, noise=args.noise)
+                                        grounding=grounded, noise=args.noise,
+                                        found_is_enough=args.until == "found")
     except TrialError as exc:
         return fail(f"a dialogue misbehaved (a bug in the query method): {exc}")
 
@@ -219,6 +225,8 @@ def _reconstruct(args: argparse.Namespace, methods: list[str]) -> str:
              "--trials", str(args.trials), "--seed", str(args.seed), "--grounding", args.grounding]
     if args.noise:
         parts += ["--noise", str(args.noise)]
+    if args.until != "repaired":
+        parts += ["--until", args.until]
     if args.explanations:
         parts += ["--explanations", args.explanations]
     if args.sets:

@@ -143,7 +143,8 @@ def run(args: argparse.Namespace) -> int:
     until = None
     if isinstance(responder, SimulatedResponder):
         # the simulated person answers later rounds about what is still missing, as in eval
-        # (satisfied() tells them what is in force), and stops once the skill is repaired
+        # (satisfied() tells them what is in force, and what they still see: "Still too
+        # close."), and stops once the skill is repaired
         def until(session: RepairSession) -> bool:
             return responder.satisfied(session) or session.repaired
     outcome = drive(session, responder, max_iterations=args.max_iterations, on_event=on_event, until=until)

@@ -23,6 +23,15 @@ from parsec_tui.core.turns import CHOICE, VALUE, Answer, Question
 from parsec_tui.core.tree import Node, covers
 
 
+# "Still too ...": a quantity of this dimension (its SI unit) that breaks a minimum / a maximum.
+STILL_WRONG = {
+    ("m", "min"): "Still too close.", ("m", "max"): "Still too far.",
+    ("m/s", "min"): "Still too slow.", ("m/s", "max"): "Still too fast.",
+    ("deg", "max"): "It still tilts too much.", ("deg", "min"): "It still does not tilt enough.",
+    ("", "min"): "Still not enough.", ("", "max"): "Still too much.",
+}
+
+
 class SimulatedUser:
     def __init__(self, domain: Domain, intended: Constraint | Sequence[Constraint], *,
                  noise: float = 0.0, unsure: float = 0.0, seed: int | None = None,
@@ -60,6 +69,36 @@ class SimulatedUser:
         about what is fixed. Returns it (empty: nothing more is wanted)."""
         self._in_force = list(in_force)
         return self.missing(in_force)
+
+    def still_wrong(self, measured) -> str | None:
+        """What the person says in a later round when every constraint they want is in force
+        and the skill still fails its intent: the fault they still see, in the words a person
+        uses for a quantity that is still off ("Still too close.", "Still too fast."). It is
+        said of the first intended constraint whose value the plan in force does not keep
+        (``measured(constraint)``: the plan's worst value of its quantity, SI, or None): a
+        person who wanted 30 cm and sees 26 cm says "still too close", and a person whose
+        wish the plan keeps says nothing of it. The words are the quantity's dimension (its
+        type's SI unit: m, m/s, deg) and the side the value is off on, no more: they do not
+        say how much, which thing, or the value, since a person who watched says no more
+        than that. None: no intended value is broken (the fault is something the person
+        cannot put as "still too ..."; they say their first sentence again)."""
+        from parsec_tui.core.grounding import FAMILY_BOUND
+
+        for c in self.intended:
+            lifted = c.lifted_types(self.domain)
+            bound = FAMILY_BOUND.get(c.function.name)
+            if len(lifted) != 1 or bound is None or c.value(lifted[0]) is None:
+                continue
+            try:
+                value = measured(c)
+            except Exception:  # noqa: BLE001 - a planner fault: nothing seen of this one
+                value = None
+            wanted = c.value(lifted[0])
+            if value is None or (value >= wanted if bound == "min" else value <= wanted):
+                continue
+            unit = self.domain.types[lifted[0]].unit or ""
+            return STILL_WRONG.get((unit, bound), STILL_WRONG[("", bound)])
+        return None
 
     @property
     def wanted(self) -> list[Constraint]:

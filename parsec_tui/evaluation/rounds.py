@@ -148,8 +148,9 @@ class CountingResponder(SimulatedResponder):
     the session's offers included. More than ``limit`` in one round is a bug."""
 
     def __init__(self, scenario, explanation: str, *, noise: float, seed: int, limit: int, where: str,
-                 same_fix: dict | None = None):
-        super().__init__(scenario, explanation, noise=noise, seed=seed, same_fix=same_fix)
+                 same_fix: dict | None = None, found_is_enough: bool = False):
+        super().__init__(scenario, explanation, noise=noise, seed=seed, same_fix=same_fix,
+                         found_is_enough=found_is_enough)
         self.text = explanation  # as the corpus has it (SimulatedResponder strips)
         self.limit, self.where, self.seed = limit, where, seed
         self.counts: Counter[str] = Counter()
@@ -162,7 +163,7 @@ class CountingResponder(SimulatedResponder):
             self.first = Counter(self.counts)
         self.rounds += 1
         self._asked = 0
-        return self.text
+        return self.next_text(self.text)
 
     def answer(self, question: Question) -> Answer | None:
         self._asked += 1
@@ -206,11 +207,16 @@ def same_fix_leaves(scenario, tree, planner) -> dict[str, list]:
 
 
 def run_trial(scenario, tree, scorer, planner, explanation: str, method: str, *, seed: int, noise: float,
-              limit: int, rounds: int = ROUNDS, where: str = "", same_fix: dict | None = None) -> TrialOutcome:
+              limit: int, rounds: int = ROUNDS, where: str = "", same_fix: dict | None = None,
+              found_is_enough: bool = False) -> TrialOutcome:
     """One simulated person's repair session with ``method``, through ``session.repair.drive``;
-    ``same_fix``: ``same_fix_leaves`` of the scenario (the strict intended leaves when None)."""
+    ``same_fix``: ``same_fix_leaves`` of the scenario (the strict intended leaves when None).
+    The person goes on while an intended constraint is missing or the skill still fails its
+    intent (``SimulatedResponder.satisfied``); ``found_is_enough``: the yardstick before
+    session 14, which stopped once every intended constraint was in force, whatever its value."""
     responder = CountingResponder(scenario, explanation, noise=noise, seed=seed, limit=limit,
-                                  where=where or f"method '{method}' on {scenario.name}", same_fix=same_fix)
+                                  where=where or f"method '{method}' on {scenario.name}", same_fix=same_fix,
+                                  found_is_enough=found_is_enough)
     user = responder.user
     found_after = [0] * len(user.intended)
     first: list = []  # the first round's first constraint (None: it found nothing)

@@ -151,7 +151,7 @@ def _worker_context(path: str):
 
 
 def run_unit(task_index: int, task: Task, explanation_index: int, methods: Sequence[str],
-             trials: int, seed: int, noise: float = 0.0) -> UnitResult:
+             trials: int, seed: int, noise: float = 0.0, found_is_enough: bool = False) -> UnitResult:
     """Every method and trial on one explanation: each trial is one simulated person's
     repair session (``rounds.run_trial``), explaining again while an intended constraint
     is missing."""
@@ -175,7 +175,8 @@ def run_unit(task_index: int, task: Task, explanation_index: int, methods: Seque
                                                 "first_questions", "first_found", "repaired")}
         for trial in range(trials):
             outcome = run_trial(scenario, tree, scorer, planner, explanation, method, seed=seed + trial, noise=noise,
-                                limit=limit, where=f"method '{method}' on {task.name}", same_fix=same_fix)
+                                limit=limit, where=f"method '{method}' on {task.name}", same_fix=same_fix,
+                                found_is_enough=found_is_enough)
             for k in row:
                 row[k].append(getattr(outcome, k))
         rows[method] = row
@@ -249,7 +250,8 @@ def _setup_probe(_: int) -> float:
 
 def run_study(tasks: Sequence[Task], methods: Sequence[str], trials: int, seed: int, jobs: int,
               progress: Callable[[int], None] | None = None,
-              grounding: bool = False, noise: float = 0.0) -> tuple[list[ScenarioResult], RunTiming]:
+              grounding: bool = False, noise: float = 0.0,
+              found_is_enough: bool = False) -> tuple[list[ScenarioResult], RunTiming]:
     """Run everything; ``progress(n)`` is called with the dialogues just finished. With
     ``grounding`` every dialogue gets the failed plan's evidence, as in the TUI (nlp and
     tree-nlp order equal scores by it; tree and the -paper methods ignore it). ``noise``: the simulated user's chance of a wrong answer."""
@@ -268,7 +270,7 @@ def run_study(tasks: Sequence[Task], methods: Sequence[str], trials: int, seed: 
         init_worker(paths, grounding=grounding)
         setup_s = _setup_probe(0) if "error" in _WORKER else worker_setup_seconds()
         for i, task, k in units:
-            results.append(run_unit(i, task, k, methods, trials, seed, noise))
+            results.append(run_unit(i, task, k, methods, trials, seed, noise, found_is_enough))
             if progress:
                 progress(per_unit)
     else:
@@ -280,7 +282,7 @@ def run_study(tasks: Sequence[Task], methods: Sequence[str], trials: int, seed: 
             try:
                 # Start every worker (and load WordNet) before the timed part begins.
                 setup_s = max(pool.map(_setup_probe, range(jobs)))
-                pending = {pool.submit(run_unit, i, task, k, methods, trials, seed, noise) for i, task, k in units}
+                pending = {pool.submit(run_unit, i, task, k, methods, trials, seed, noise, found_is_enough) for i, task, k in units}
                 while pending:
                     done, pending = wait(pending, timeout=0.2, return_when=FIRST_EXCEPTION)
                     for future in done:

@@ -983,27 +983,49 @@ class SimulatedResponder:
     """A truthful simulated user who wants the scenario's intended constraints."""
 
     def __init__(self, scenario: Scenario, explanation: str | None = None, *, mode: str = "bound",
-                 noise: float = 0.0, seed: int | None = 0, same_fix: dict | None = None):
+                 noise: float = 0.0, seed: int | None = 0, same_fix: dict | None = None,
+                 found_is_enough: bool = False):
         from parsec_tui.core.simulated_user import SimulatedUser
 
         if not scenario.intended:
             raise FileError(scenario.path, "the scenario names no intended fix for the simulated user")
         self.user = SimulatedUser(scenario.domain, scenario.intended, noise=noise, seed=seed, same_fix=same_fix)
         self.text = (explanation or scenario.example_explanation or "").strip()
+        self.found_is_enough = found_is_enough  # the yardstick before session 14: stop once found
+        self._still_wrong: str | None = None
         if not self.text:
             raise FileError(scenario.path, "no explanation given and the scenario has no example_explanation")
         self._mode = mode
 
     def explanation(self, iteration: int, last: PlanResult) -> str | None:
-        return self.text
+        return self.next_text(self.text)
+
+    def next_text(self, first: str) -> str:
+        """A later round's words: "Still too close." when every constraint wanted is in force
+        and the plan still breaks a value wanted (``satisfied``), else the first sentence again."""
+        return self._still_wrong or first
 
     def satisfied(self, session: "RepairSession") -> bool:
         """The person's reason to stop (``drive``'s ``until``), asked after each round's
-        re-plan: every constraint they want is in force. From then on they answer about what
-        is still missing (``SimulatedUser.still_missing``), what they see still going wrong:
-        without it a second round was answered as if nothing were fixed ("Is it about the
-        robot arm and a distance?" yes, with the arm already kept from Sam)."""
-        return not self.user.still_missing([a.constraint for a in session.active])
+        re-plan: every constraint they want is in force, and the skill works (the plan in
+        force passes its intent; a plan of nothing, eval's ``--grounding none``, cannot be
+        seen to fail). A person whose skill still fails goes on, as a real person would, and
+        says what they still see (``SimulatedUser.still_wrong``: "Still too close.") when what
+        they asked for is in force at a value that does not do it. From then on they answer
+        about what is still missing (``SimulatedUser.still_missing``), what they see still
+        going wrong: without it a second round was answered as if nothing were fixed ("Is it
+        about the robot arm and a distance?" yes, with the arm already kept from Sam)."""
+        self._still_wrong = None
+        if self.user.still_missing([a.constraint for a in session.active]):
+            return False
+        current = getattr(session, "current", None)
+        if not self.found_is_enough and current is not None and current.trajectory is not None \
+                and not session.repaired:
+            measured = getattr(session.planner.grounding(current), "measured", None)
+            if callable(measured):  # what the person sees of the plan in force
+                self._still_wrong = self.user.still_wrong(measured)
+            return False
+        return True
 
     def answer(self, question: Question) -> Answer | None:
         return self.user.respond(question)

@@ -162,7 +162,7 @@ def test_later_rounds_read_the_plan_replanned_with_what_was_found_once_per_const
     cache = PlanCache(fake)
     for seed in (0, 1):  # two people with the same sentence find the same first constraint
         outcome = run_trial(scenario, tree, scorer, cache, "You spilled the tea.", method, seed=seed, noise=0.0,
-                            limit=2000)
+                            limit=2000, found_is_enough=True)  # a fake plan never passes an intent
         assert outcome.found and outcome.rounds == 2
     (excluded_1, evidence_1), (excluded_2, evidence_2) = seen[-2:]
     assert evidence_1 == ("failed run and check", ())  # round 1: the failed run and its feasibility check
@@ -284,7 +284,7 @@ def test_a_later_round_reads_the_plan_in_force_with_the_check_of_each_candidate_
     scenario = load_scenario("tea_and_face")
     tree, scorer = ParsecTree.build(scenario.domain), FeedbackScorer(scenario.domain)
     outcome = run_trial(scenario, tree, scorer, PlanCache(CheckingPlanner()), "You spilled the tea.", method, seed=0,
-                        noise=0.0, limit=2000)
+                        noise=0.0, limit=2000, found_is_enough=True)  # a fake plan never passes an intent
     assert outcome.rounds == 2
     (_, first), (excluded, later) = seen[-2:]
     upright_arm, speed, other = (tree.by_key[k].constraint for k in
@@ -324,3 +324,40 @@ def test_the_simulated_responder_hears_what_is_in_force_in_every_driver():
     assert not responder.satisfied(SimpleNamespace(active=[ActiveConstraint(upright)]))
     assert not responder.user.wants(tree.leaf(upright.key)) and responder.user.wants(tree.leaf(face.key))
     assert responder.satisfied(SimpleNamespace(active=[ActiveConstraint(upright), ActiveConstraint(face)]))
+
+
+def test_the_simulated_person_goes_on_while_the_skill_fails_and_says_what_they_see():
+    # found asks for the intended constraints whatever their values: a person who wanted the
+    # arm 30 cm from Alex's head and saw 27 cm was counted done, and eval stopped
+    from types import SimpleNamespace
+
+    from parsec_tui.core.domain import ActiveConstraint
+    from parsec_tui.session.repair import SimulatedResponder
+
+    class Seen:
+        def __init__(self, plan):
+            self.plan = plan
+
+        def measured(self, c):
+            return self.plan.head if c.function.name == "min_distance" else 10.0
+
+    scenario = load_scenario("tea_and_face")
+    upright, face = scenario.intended  # face: the arm at least 30 cm from Alex's head
+    in_force = [ActiveConstraint(upright), ActiveConstraint(face.with_value("distance", 0.26))]
+    seen = SimpleNamespace(head=0.27, trajectory="a motion", success=False)
+    session = SimpleNamespace(active=in_force, current=seen, repaired=False, planner=SimpleNamespace(grounding=Seen))
+    responder = SimulatedResponder(scenario, "You spilled the tea and got too close to Alex's face.")
+    assert not responder.satisfied(session)
+    assert responder.explanation(1, seen) == "Still too close."  # 27 cm seen, 30 cm wanted
+    # the yardstick before (eval --until found): found, whatever the value
+    before = SimulatedResponder(scenario, "You spilled the tea.", found_is_enough=True)
+    assert before.satisfied(session) and before.explanation(1, seen) == "You spilled the tea."
+    # every value wanted kept (the tilt 10 degrees, at most 20 wanted), yet the intent fails:
+    # nothing to say as "still too ...", so the first sentence again
+    session.current = SimpleNamespace(head=0.31, trajectory="a motion", success=False)
+    assert not responder.satisfied(session) and responder.explanation(2, seen).startswith("You spilled")
+    session.current, session.repaired = SimpleNamespace(head=0.31, trajectory="a motion", success=True), True
+    assert responder.satisfied(session)
+    # nothing planned (eval's --grounding none) cannot be seen to fail: found is enough
+    session.current, session.repaired = SimpleNamespace(head=None, trajectory=None, success=False), False
+    assert responder.satisfied(session)
