@@ -107,6 +107,7 @@ class ValueChange:
     base: float | None  # what a relative change was applied to (the value in force, or the measurement)
     how: str  # "said" | "multiple" | "offset" | "direction" | "default"
     words: str  # the words it was read from
+    chosen: bool = False  # the value is the robot's own pick for words that say no amount (the session's)
 
     @property
     def relative(self) -> bool:

@@ -163,6 +163,7 @@ class ValueChanged:
     before: float | None  # the old value, SI
     after: float  # the new value, SI
     how: str  # how the value was read or chosen, for the person ("40 cm, a bit less than 50 cm")
+    chosen: bool = False  # the robot picked the value for words that said no amount (``_past_in_force``)
 
 
 @dataclass(frozen=True)
@@ -214,9 +215,12 @@ class RepairSession:
     offer: Question | None = None  # the session's own question: the nearest value, or the fix as a cost
     _offer_for: ActiveConstraint | None = None
     _offer_kind: str = ""  # "nearest" (a value the planner can do), "cost" (the fix preferred, not promised),
-    # or "repeat" (the sentence that found the constraint in play said again: more of it?)
+    # "part" (the bound on a part of the whole, which planned no nearer), or "repeat" (the
+    # sentence that found the constraint in play said again: more of it?)
     _changes: list[ValueChanged] = field(default_factory=list)  # value changes since the last kept plan
     _offer_why: str = ""  # how the offer's value was found, for a "why?"
+    _offer_part: Any = None  # "part": the bound offered on a part of the whole taken back
+    _offer_declined: tuple[str, ...] = ()  # "part": the parts offered so far
     _offer_said: str = ""  # "repeat": the sentence said again, and its mode and value change
     _offer_mode: str = "bound"
     _offer_how: str = ""
@@ -318,7 +322,7 @@ class RepairSession:
             return self._repeat_offer(*in_play, text, mode)  # more of it, or something else? asked
         if in_play is not None:  # "ok, keep 30 cm from me then": the value, not a new search
             item, change = in_play
-            return self._apply_change(item, change.value, change.describe(), text)
+            return self._apply_change(item, change.value, change.describe(), text, chosen=change.chosen)
         return self._start_dialogue(text, mode)
 
     def _start_dialogue(self, text: str, mode: str, note: str | None = None) -> Question | DialogueEnd:
@@ -512,6 +516,11 @@ class RepairSession:
             if dropped:
                 removed = [a for a in dropped if all(r.key != a.key for r in restored)]  # not back at a value before
                 offer = self._nearest_offer(dropped, progress=progress, cancelled=cancelled)
+                if offer is not None and self._offer_kind == "nearest" and changes and all(
+                        c.chosen for c in changes) and {c.new.key for c in changes} == {a.key for a in dropped}:
+                    return self._take_nearest(changes, plan, progress=progress, cancelled=cancelled)
+                if offer is None:
+                    offer = self._part_offer(dropped, progress=progress, cancelled=cancelled)
                 if offer is None and len(removed) == len(dropped):
                     offer = self._cost_offer(removed, progress=progress, cancelled=cancelled)
             if dropped and changes:
@@ -526,6 +535,26 @@ class RepairSession:
         self.record["repaired"] = bool(plan.success)
         message = self._changed_message(changes, plan) if changes else ""
         return PlanStep(plan, baseline=False, repaired=plan.success, kept=True, message=message, changed=changes)
+
+    def _take_nearest(self, changes: Sequence[ValueChanged], failed: PlanResult, *, progress: Progress | None,
+                      cancelled: Cancelled | None) -> PlanStep:
+        """The value that failed was the robot's own pick for words that said no amount
+        ("Still too fast." read as 7 cm/s, ``_past_in_force``), and a nearer value plans: the
+        nearest is taken without asking, as the person asked for no amount the offer would
+        weaken ("I can move the robot arm no faster than 11 cm/s here; shall I?" was one more
+        question to the same wish), and the skill is re-planned with it."""
+        item, best = self._offer_for, self.offer.suggested
+        unit = self.domain.types[self._value_type(item.constraint)].unit or ""
+        self.log.write("nearest_taken", constraint=item.key, value=best)
+        self._close_offer()
+        self._apply_change(item, best, f"{format_quantity(unit, best)}, the nearest value I can do", "")
+        step = self.replan(progress=progress, cancelled=cancelled)
+        asked = " and ".join(c.new.constraint.render(self.domain) for c in changes)
+        said = (f"I could not plan a motion that does its task and can {asked}; the nearest I can do is "
+                f"{format_quantity(unit, best)}.")
+        return PlanStep(step.plan, baseline=False, repaired=step.repaired, kept=step.kept, cancelled=step.cancelled,
+                        dropped=step.dropped, message=" ".join(m for m in (said, step.message) if m),
+                        offer=step.offer, changed=step.changed)
 
     def _keep_what_plans(self, *, progress: Progress | None, cancelled: Cancelled | None) -> PlanStep | None:
         """A dialogue added several constraints at once ("keep the cup upright, and the arm
@@ -599,12 +628,22 @@ class RepairSession:
         ``polar=False``: a yes or no in it makes it an answer to the question, not a change."""
         if not polar and polarity(text) in ("yes", "no"):
             return None
-        for item in self.in_play()[:1]:  # the one in play: guessing among several would surprise
+        tried: set[str] = set()
+        for item in self.in_play():
+            # the one in play, or, when its kind of value reads no change ("Still too close."
+            # with a speed added last), the latest of the kind the words change: words of one
+            # dimension ("close" a distance) name which; guessing among several of one kind
+            # would surprise, so only the latest of each kind is read
             c = item.constraint
             lifted = self._value_type(c)
+            if lifted in tried:
+                continue
+            tried.add(lifted)
             change = read_value_change(text, lifted, current=c.value(lifted), measured=self._measured(c),
                                        bound=FAMILY_BOUND.get(c.function.name))
-            if change is None or names_other_thing(text, c, self.domain, self.scorer):
+            if change is None:
+                continue
+            if names_other_thing(text, c, self.domain, self.scorer):
                 return None
             if change.value is None or not change.value > 0:
                 return None
@@ -618,19 +657,55 @@ class RepairSession:
                 # more of it ("you came too close to me" after 3 m failed) cannot be a
                 # change to it, so the text is read as what it says, a new explanation.
                 return None
-            return item, change
+            return item, self._past_in_force(item, lifted, change)
         return None
+
+    def _past_in_force(self, item: ActiveConstraint, lifted: str, change):
+        """A plain direction that asks more of a value in force the plan keeps ("Still too
+        close." with the arm kept 14 cm from the child): the person has seen that value and
+        says it is not enough, and did not say by how much. All the robot knows is that the
+        limit they want lies past what the plan in force keeps and within the limits people
+        plausibly ask for (``THRESHOLD_RANGE``, the dialogue's prior, log-uniform), so the new
+        value halves that range (its median given what was seen: 14 cm kept -> 37 cm, with
+        1 m the farthest limit people ask for): a person then finds their limit in a round
+        or two, where the direction's own step (1.5 times) took a round for each half again.
+        A degree word ("a bit closer", "much farther") says how much, and is kept as read;
+        so is a change that asks less, or of a value the last plan could not keep."""
+        from parsec_tui.core.grounding import THRESHOLD_RANGE
+        from parsec_tui.core.value_changes import PLAIN_STEP, SMALL_STEP, ValueChange
+
+        c = item.constraint
+        current, bound = c.value(lifted), FAMILY_BOUND.get(c.function.name)
+        if (change.how != "direction" or item not in self.active or item in self.last_dropped
+                or lifted not in THRESHOLD_RANGE or current is None or not current > 0
+                or not self._tightens(c, lifted, change.value)):
+            return change
+        if max(change.value / current, current / change.value) < (SMALL_STEP + PLAIN_STEP) / 2:
+            return change  # "a bit": the person said how much
+        seen = self._measured(c)
+        kept = current if seen is None else (max(current, seen) if bound == "min" else min(current, seen))
+        low, high = THRESHOLD_RANGE[lifted]
+        end = high if bound == "min" else low
+        if not (kept < end if bound == "min" else kept > end):
+            return change
+        value = display_round(lifted, math.sqrt(kept * end))
+        if not self._tightens(c.with_value(lifted, change.value), lifted, value):
+            return change  # the step read asks as much already
+        return ValueChange(lifted, value, current, kept, "direction", change.words, chosen=True)
 
     def _found_by(self, text: str, item: ActiveConstraint) -> bool:
         """Was ``text`` (word for word) the explanation of an earlier dialogue of this session
         that found ``item``? Then the same sentence said again after the re-plan is
-        ambiguous (``_repeat_offer``)."""
+        ambiguous (``_repeat_offer``). Not when the last time it was said it was read as a
+        change of this constraint's value ("Still too close." tightened it): said again after
+        that re-plan, it asks for the same change again, which is not ambiguous."""
         said = words(text)
+        last = None
         for entry in self.record["iterations"]:
             found = {entry.get("constraint")} | set(entry.get("constraints") or ())
             if item.key in found and words(entry.get("explanation") or "") == said:
-                return True
-        return False
+                last = entry
+        return last is not None and "value_change" not in last
 
     @staticmethod
     def _tightens(constraint, lifted: str, value: float) -> bool:
@@ -653,7 +728,8 @@ class RepairSession:
         return self._apply_change(item, value, how or format_quantity(self.domain.types[lifted].unit or "", value),
                                   said)
 
-    def _apply_change(self, item: ActiveConstraint, value: float, how: str, said: str) -> DialogueEnd:
+    def _apply_change(self, item: ActiveConstraint, value: float, how: str, said: str,
+                      chosen: bool = False) -> DialogueEnd:
         lifted = self._value_type(item.constraint)
         why = self.domain.types[lifted].implausible(value)
         if why:
@@ -671,7 +747,7 @@ class RepairSession:
             old = None
         self.last_dropped = tuple(a for a in self.last_dropped if a.key != item.key)
         self._pending.append(new)
-        change = ValueChanged(old, new, before, value, how)
+        change = ValueChanged(old, new, before, value, how, chosen)
         self._changes.append(change)
         self.log.write("value_change", constraint=new.key, before=before, after=value, how=how,
                        text=new.constraint.render(self.domain))
@@ -731,28 +807,11 @@ class RepairSession:
         if not stricter(asked, measured):
             return None  # the kept plan already does it: the failure is something else
         others = [a for a in self.active if a.key != c.key]
-        good, bad = measured, asked
-        for i in range(NEAREST_PROBES):
-            if cancelled is not None and cancelled():
-                return None
-            if progress is not None:
-                progress(i / NEAREST_PROBES, "looking for the nearest value I can do")
-            probe = math.sqrt(good * bad)
-            plan = self.planner.plan([*others, ActiveConstraint(c.with_value(lifted, probe), item.mode)],
-                                     cancelled=cancelled, remember=False)
-            if infeasible(plan):
-                bad = probe
-            else:
-                good = probe
-        best = display_round(lifted, good)
-        step = display_round(lifted, 1e-9)  # one display step (1 cm, 1°, 1 cm/s)
-        if bound == "min" and best > good:
-            best = max(best - step, step)
-        elif bound == "max" and best < good:
-            best = best + step
-        if not stricter(best, measured) or abs(best - measured) < max(step, 0.05 * measured):
+        found = self._nearest_value(c, item.mode, others, measured, asked, progress=progress, cancelled=cancelled)
+        if found is None:
             self.log.write("nearest", constraint=c.key, asked=asked, found=None)
             return None
+        best, good, bad = found
         offered = c.with_value(lifted, best)
         self.log.write("nearest", constraint=c.key, asked=asked, found=best)
         unit = self.domain.types[lifted].unit or ""
@@ -766,6 +825,127 @@ class RepairSession:
                               self.tree.leaf(c.key), proposed=offered, lifted_type=lifted, unit=unit,
                               suggested=best, measured=measured, bound=bound)
         return self.offer
+
+    def _nearest_value(self, c, mode: str, others: Sequence[ActiveConstraint], measured: float, asked: float, *,
+                       progress: Progress | None, cancelled: Cancelled | None) -> tuple[float, float, float] | None:
+        """The value of ``c`` nearest ``asked`` that plans with ``others``, by bisection from
+        ``measured`` (what the plan in force keeps; NEAREST_PROBES plans, never remembered),
+        rounded to a display step on the side that plans: (that value, the last value that
+        planned, the last that did not). None when it is not a display step (or 5%) better
+        than ``measured``, or planning was cancelled."""
+        lifted = self._value_type(c)
+        bound = FAMILY_BOUND.get(c.function.name)
+        stricter = (lambda a, b: a > b) if bound == "min" else (lambda a, b: a < b)
+        good, bad = measured, asked
+        for i in range(NEAREST_PROBES):
+            if cancelled is not None and cancelled():
+                return None
+            if progress is not None:
+                progress(i / NEAREST_PROBES, "looking for the nearest value I can do")
+            probe = math.sqrt(good * bad)
+            plan = self.planner.plan([*others, ActiveConstraint(c.with_value(lifted, probe), mode)],
+                                     cancelled=cancelled, remember=False)
+            if infeasible(plan):
+                bad = probe
+            else:
+                good = probe
+        best = display_round(lifted, good)
+        step = display_round(lifted, 1e-9)  # one display step (1 cm, 1°, 1 cm/s)
+        if bound == "min" and best > good:
+            best = max(best - step, step)
+        elif bound == "max" and best < good:
+            best = best + step
+        if not stricter(best, measured) or abs(best - measured) < max(step, 0.05 * measured):
+            return None
+        return best, good, bad
+
+    def _part_offer(self, dropped: Sequence[ActiveConstraint], *, progress: Progress | None = None,
+                    cancelled: Cancelled | None = None, declined: Sequence[str] = ()) -> Question | None:
+        """The constraint taken back was on a whole and no nearer value of it plans ("Still
+        too close." with the robot arm kept 26 cm from Alex, 39 cm asked, and nothing between
+        planned): the same bound on one of its parts, as near the value asked as the planner
+        can do with what is in force ("Is it Alex's head? I can keep the robot arm at least
+        33 cm from Alex's head here; shall I?"). What is still too close to a whole is one of
+        its parts, and a part may be kept farther than the whole can be. The parts come the
+        nearest first on the plan in force (what is still too close is likeliest the part
+        the motion comes nearest to), one a question: a no offers the next (``declined``: the
+        parts refused). None for a constraint with no parts, or when no part plans nearer."""
+        from parsec_tui.core.grounding import giving_keys
+
+        if len(dropped) != 1:
+            return None
+        item = dropped[0]
+        c = item.constraint
+        lifted = self._value_type(c)
+        bound = FAMILY_BOUND.get(c.function.name)
+        asked = c.value(lifted) if lifted is not None else None
+        if asked is None or bound not in ("min", "max") or not c.function.whole_bounds_parts:
+            return None
+        stricter = (lambda a, b: a > b) if bound == "min" else (lambda a, b: a < b)
+        parts: list = []
+        for leaf in self.tree.leaves:
+            lc = leaf.constraint
+            if lc is None or lc.key == c.key or lc.key in declined or c.key not in giving_keys(self.domain, lc):
+                continue
+            if any(a.key == lc.key for a in self.active):
+                continue
+            measured = self._measured(lc)
+            if measured is not None and stricter(asked, measured):
+                # the nearest first as the person sees it (to a display step), then the parts
+                # of fewer of its things (the arm from Alex's head before the gripper from it)
+                shown = display_round(lifted, measured)
+                replaced = sum(a != b for a, b in zip(lc.args, c.args))
+                parts.append(((shown if bound == "min" else -shown), replaced, len(parts), lc, measured))
+        others = [a for a in self.active if a.key != c.key]  # the part in place of the whole
+        in_force = next((a for a in self.active if a.key == c.key), None)
+        for *_, part, measured in sorted(parts, key=lambda p: p[:3]):
+            found = self._nearest_value(part, item.mode, others, measured, asked,
+                                        progress=progress, cancelled=cancelled)
+            if found is None:
+                continue
+            best, good, bad = found
+            offered = part.with_value(lifted, best)
+            unit = self.domain.types[lifted].unit or ""
+            shown = lambda v: format_quantity(unit, v)  # noqa: E731
+            self.log.write("part_offer", constraint=c.key, part=part.key, asked=asked, found=best)
+            self._offer_why = (f"I could not plan a motion that can {c.render(self.domain)}, nor any value nearer "
+                               f"it than the one in force. What is still off may be one part of it: I planned "
+                               f"{NEAREST_PROBES} values for this part between the {shown(measured)} the plan in "
+                               f"force has and {shown(asked)}: {shown(good)} worked and {shown(bad)} did not.")
+            self._offer_for, self._offer_kind, self._offer_part = item, "part", offered
+            self._offer_declined = (*declined, part.key)
+            instead = f", in place of: {in_force.constraint.render(self.domain)}" if in_force is not None else ""
+            self.offer = Question(YES_NO, f"I can {offered.render(self.domain)} here{instead}. Shall I?",
+                                  self.tree.leaf(part.key), proposed=offered, lifted_type=lifted,
+                                  unit=self.domain.types[lifted].unit, suggested=best, measured=measured,
+                                  bound=bound)
+            return self.offer
+        self.log.write("part_offer", constraint=c.key, part=None, asked=asked)
+        return None
+
+    def _add_part(self, item: ActiveConstraint, part, said: str) -> DialogueEnd:
+        """The part offer taken: the bound on the part is added in place of the whole's (the
+        driver re-plans)."""
+        new = ActiveConstraint(part, item.mode)
+        replaced = [a for a in self.active if a.key == item.key]
+        for a in replaced:
+            self.active.remove(a)
+            if a in self._pending:
+                self._pending.remove(a)
+        if replaced:
+            self.log.write("remove_constraint", constraint=item.key)
+        self.active.append(new)
+        self._pending.append(new)
+        self.last_dropped = tuple(a for a in self.last_dropped if a.key != item.key)
+        rendered = part.render(self.domain)
+        self.log.write("constraint", constraint=new.key, text=rendered, mode=new.mode)
+        outcome = Outcome([part], 0, 0, [], self.method, said)
+        entry = {"explanation": said, "constraint": new.key, "rendered": rendered, "mode": new.mode,
+                 "values": dict(part.lifted), "yes_no_questions": 0, "followups": 0, "plan": None,
+                 "note": f"a part of {item.key}, which planned no nearer"}
+        self.record["iterations"].append(entry)
+        self._entry = entry
+        return DialogueEnd(outcome, (new,), entry, message=f"I will {rendered}.")
 
     def _cost_offer(self, dropped: Sequence[ActiveConstraint], lead: str = "", *,
                     progress: Progress | None = None, cancelled: Cancelled | None = None) -> Question | None:
@@ -855,6 +1035,18 @@ class RepairSession:
         if parsed.kind == "value" and parsed.value is not None and lifted is not None:
             unit = offer.unit or self.domain.types[lifted].unit or ""
             value, how = parsed.value, parsed.note or format_quantity(unit, parsed.value)
+        elif kind == "part" and parsed.kind != "value":
+            self.log.write("answer", text=text, kind=parsed.kind, value=None, question=offer.text)
+            part, declined = self._offer_part, self._offer_declined
+            self._close_offer()
+            if parsed.kind == "yes":
+                return self._add_part(item, part, text)
+            following = self._part_offer((item,), declined=declined)  # no: the next part
+            if following is not None:
+                return following
+            outcome = Outcome([], 0, 0, [(offer, parsed)], self.method, text)
+            entry = {"explanation": None, "constraint": None, "note": "the part offer was declined"}
+            return DialogueEnd(outcome, (), entry, message=f"Then I will not {part.render(self.domain)}. {ADVICE}")
         elif parsed.kind == "yes" and kind == "cost":
             self.log.write("answer", text=text, kind="yes", value=None, question=offer.text)
             self._close_offer()
@@ -881,7 +1073,10 @@ class RepairSession:
         why = self.domain.types[lifted].implausible(value)
         if why:
             raise AnswerError(f"{why[:1].upper()}{why[1:]}; say another value.")
+        part = self._offer_part
         self._close_offer()
+        if kind == "part":  # "no, 35 cm": the part at that value
+            return self._add_part(item, part.with_value(lifted, value), text)
         return self._apply_change(item, value, how, text)
 
     def _add_as_cost(self, item: ActiveConstraint, said: str) -> DialogueEnd:
@@ -905,6 +1100,7 @@ class RepairSession:
         self.offer = None
         self._offer_for = None
         self._offer_kind = ""
+        self._offer_part = None
 
     def decline_offer(self) -> None:
         """The person has nothing to say to the offer: the constraint stays taken back."""
