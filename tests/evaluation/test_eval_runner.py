@@ -262,8 +262,14 @@ def test_repaired_is_measured_beside_found(tmp_path):
     corpus = tmp_path / "bottle_to_sam.txt"
     corpus.write_text("high|move the bottle more slowly\nhigh|move the bottle more slowly, 25 cm/s at most\n")
     tasks = build_tasks(["bottle_to_sam"], str(corpus))
-    (result,), _ = run_study(tasks, ["eig-multi"], trials=1, seed=0, jobs=1, grounding=True)
+    # the yardstick before session 14: the person stops once found (eval --until found)
+    (result,), _ = run_study(tasks, ["eig-multi"], trials=1, seed=0, jobs=1, grounding=True, found_is_enough=True)
     table = result.methods["eig-multi"]
     assert table.found.all()
     assert table.repaired.tolist() == [[False], [True]]
     assert result.repaired_rate("eig-multi") == 0.5
+    # the default: a person whose skill still fails goes on ("Still too fast.") until it works
+    (result,), _ = run_study(tasks, ["eig-multi"], trials=1, seed=0, jobs=1, grounding=True)
+    table = result.methods["eig-multi"]
+    assert table.found.all() and table.repaired.all()
+    assert table.rounds.tolist()[0][0] > 1 and table.rounds.tolist()[1] == [1]
