@@ -108,19 +108,10 @@ def test_on_a_thing_names_the_relation_onto_names(kitchen):
 
 
 @pytest.mark.parametrize("text", [
-    "the mug goes on the plate",  # no request, no past form: how it should be
-    "the vase belongs up on the table, not beside it",
-])
-def test_on_in_a_clause_that_says_how_it_should_be_names_what_onto_names(kitchen, text):
-    assert _above(kitchen, text) == 1.0
-
-
-@pytest.mark.parametrize("text", [
     "keep the mug in front of the plate",  # a complex preposition of its own
     "you bumped Alex on the hand",  # the ground is a person's part, not an object
     "put it down on the way",  # no thing after it
     "the mug was dripping on the plate",  # a report: where it happened, no goal asked for
-    "it's lying on the plate, not on the mat",  # the progressive tells what is happening
 ])
 def test_on_and_in_name_no_relation_without_an_object_ground(kitchen, text):
     assert _above(kitchen, text) == 0.0

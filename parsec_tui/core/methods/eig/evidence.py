@@ -615,36 +615,6 @@ def _request_positions(text: str, wordnet=None) -> frozenset[int]:
     return frozenset(out)
 
 
-def _norm_positions(text: str, wordnet=None) -> frozenset[int]:
-    """Token positions of the clauses that tell how it should be: no request, no past form
-    (``tells_the_past``) and no verb's -ing form (the progressive tells what is happening: "it's
-    lying on the bare table"): "the soup goes on the plate", "the flowers belong up on the
-    stand". A place preposition's goal form is read there as in a request; a report's "on"
-    ("the sponge was dripping on the phone") still says where it happened. Without WordNet, none."""
-    if wordnet is None:
-        return frozenset()
-    out: set[int] = set()
-    for a, b in clause_spans(text):
-        clause = words(text[a:b])
-        if not is_request(text[a:b], wordnet) and not tells_the_past(wordnet, clause) \
-                and not any(_progressive(wordnet, t) for t in clause):
-            start = len(words(text[:a]))
-            out.update(range(start, start + len(clause)))
-    return frozenset(out)
-
-
-@lru_cache(maxsize=4096)
-def _progressive(wordnet, token: str) -> bool:
-    """Is ``token`` a verb's -ing form ("lying", "dripping")?"""
-    if not token.endswith("ing"):
-        return False
-    try:
-        base = wordnet.morphy(token, "v")
-    except Exception:  # noqa: BLE001 - no WordNet answer: no verb form
-        return False
-    return base is not None and base != token
-
-
 def goal_form(word: str) -> str | None:
     """The goal form of a place preposition: the compound of it and "to" when English has
     one ("on" -> "onto", "in" -> "into"; Merriam-Webster's "onto": "to a position on"), read
@@ -827,8 +797,8 @@ def evidence_from(state: DialogueState, text: str, scores: ElementScores | None 
     complaint = complaint_positions(text)
     function_scores, negated, placed, hits, reported = _function_scores(
         state, tokens, things_at, _after_measures(state, text, tokens, quantities) | height_directions, complaint,
-        circumstance, kinds_at, bounds_at, asking | _norm_positions(text, state.scorer.wn if state.scorer is not None else None),
-        bound_words=bound_at, reports=report_positions(text, state.scorer.wn if state.scorer is not None else None))
+        circumstance, kinds_at, bounds_at, asking, bound_words=bound_at,
+        reports=report_positions(text, state.scorer.wn if state.scorer is not None else None))
     wordnet = state.scorer.wn if state.scorer is not None else None
     return Evidence(text, values, positions, function_scores, quantities, tuple(scores.unknown), negated,
                     described_quantities(text, quantities, wordnet), placed,
