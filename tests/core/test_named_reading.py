@@ -325,57 +325,6 @@ def test_a_word_for_contents_of_a_container_not_carried_names_the_carried_contai
     assert _evidence(kitchen, text, Holding("cup")).values.get("bowl", 0.0) == 0.0  # the cup was carried
 
 
-class Keeping:
-    """A failed plan that measured ``measured`` (constraint key -> SI value): a valued leaf is
-    violated when the measure breaks its limit, an unvalued one is judged by the limit prior."""
-
-    def __init__(self, measured):
-        self.measured_at = measured
-
-    def violated(self, c):
-        if not c.lifted or c.key not in self.measured_at:
-            return None
-        from parsec_tui.core.grounding import FAMILY_BOUND
-        ((_, limit),) = c.lifted
-        m = self.measured_at[c.key]
-        return m < limit if FAMILY_BOUND[c.function.name] == "min" else m > limit
-
-    def measured(self, c):
-        return self.measured_at.get(c.key)
-
-    def carried_with(self, value):
-        return frozenset()
-
-
-def _verdicts(kitchen, text, grounding):
-    from parsec_tui.core.methods.eig.model import LeafModel, grounding_log_likelihood
-    from parsec_tui.core.methods.eig.values import value_from_sentence
-
-    domain, tree, scorer = kitchen
-    state = DialogueState(tree, scorer.score(text), 0, scorer=scorer, grounding=grounding)
-    ev = evidence_from(state, text)
-    return grounding_log_likelihood(LeafModel.of(tree), state, ev, lambda c: value_from_sentence(state, ev, c))[1]
-
-
-def test_a_value_said_relative_to_the_failed_run_tells_no_leaf_apart(kitchen):
-    # "further" is a little past what the failed run measured, for every leaf: broken by it
-    # for all alike. The near miss (5 cm) stays likelier than the wide pass (60 cm).
-    near, wide = "min_distance(cup, bottle, distance)", "min_distance(cup, laptop, distance)"
-    verdicts = _verdicts(kitchen, "stay further from it", Keeping({near: 0.05, wide: 0.6}))
-    assert verdicts[near] > verdicts[wide]
-
-
-def test_a_number_with_no_bound_that_the_failed_run_keeps_may_tell_what_it_did(kitchen):
-    leaf = "max_distance(cup, table, distance)"
-    keeping = Keeping({leaf: 0.45})
-    # "half a metre up" with no bound: the run (45 cm) keeps it as a limit, so it may be what
-    # the run did, and the leaf keeps its unknown limit's verdict
-    said = _verdicts(kitchen, "no need to hoist the cup half a metre up, keep it by the table", keeping)[leaf]
-    assert said is not None and said > 0.0
-    # a bound said ("within") is a limit: the run keeps it, so it is no fix
-    assert _verdicts(kitchen, "keep the cup within half a metre of the table", keeping)[leaf] == 0.0
-
-
 @pytest.mark.parametrize("text", ["keep the cup far from him", "stay back from her"])
 def test_a_third_person_s_pronoun_with_no_antecedent_is_a_person(kitchen, text):
     from parsec_tui.core.methods.eig.evidence import PRONOUN_WEIGHT

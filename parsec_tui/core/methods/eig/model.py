@@ -408,24 +408,9 @@ def grounding_log_likelihood(model: LeafModel, state: DialogueState, ev: Evidenc
     verdicts: dict[str, float | None] = {}
     if state.grounding is None:
         return out, verdicts
-    # with the sentence's values, once per leaf; not with a value said relative to the failed
-    # run ("stay further from it": a little past what it measured), which that run violates
-    # for every leaf alike, so it would tell none of them apart: such a leaf's limit is unknown
-    # A number said with no bound ("hoist the soup half a metre up") may be the limit or what the
-    # failed run did: a leaf the failed run already keeps at that value keeps its unknown limit's
-    # verdict (the person did not ask for what it already did)
-    valued = []
-    for c in model.constraints:
-        constraint, used = values_for(c)
-        if any(q.relative is not None for q in used.values()):
-            constraint = c
-        verdict = violation_probability(state.grounding, state.domain, constraint)
-        if constraint is not c and all(q.bound is None for q in used.values()):
-            unvalued = violation_probability(state.grounding, state.domain, c)
-            if unvalued is not None and (verdict is None or unvalued > verdict):
-                constraint, verdict = c, unvalued
-        valued.append(constraint)
-        verdicts[c.key] = verdict
+    valued = [values_for(c)[0] for c in model.constraints]  # with the sentence's values, once per leaf
+    for c, v in zip(model.constraints, valued):
+        verdicts[c.key] = violation_probability(state.grounding, state.domain, v)
     if not any(p is not None for p in verdicts.values()):
         return out, verdicts
     out = violation_log_likelihood([verdicts[c.key] for c in model.constraints])
