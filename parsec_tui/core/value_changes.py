@@ -316,6 +316,16 @@ def _factor(m: re.Match, normal: str) -> tuple[float, str] | None:
     return None
 
 
+def _names_other_dimension(normal: str, lifted_type: str) -> bool:
+    """Does the text name a quantity of another dimension than ``lifted_type`` (a noun or
+    verb of ``_QUANTITY_NOUNS``, "tilts" as "tilt") and none of its own? Then a word of no
+    dimension ("too much") is about that other quantity."""
+    def named(kind: str) -> bool:
+        nouns = _QUANTITY_NOUNS.get(kind, set())
+        return any(t in nouns or (t.endswith("s") and t[:-1] in nouns) for t in normal.split())
+    return not named(lifted_type) and any(named(kind) for kind in _QUANTITY_NOUNS if kind != lifted_type)
+
+
 def _direction(normal: str, lifted_type: str, bound: str | None) -> tuple[int, float, str] | None:
     """A direction (+1 larger / -1 smaller), its step and its words (docstring, 4)."""
     strict_sign = {"min": 1, "max": -1}.get(bound or "")
@@ -340,6 +350,8 @@ def _direction(normal: str, lifted_type: str, bound: str | None) -> tuple[int, f
         before_word = normal[:start].split()[-1:] or [""]
         if before_word[0] == "too" and word in _TOO:
             kind, sign = _TOO[word]
+            if kind is None and _names_other_dimension(normal, lifted_type):
+                continue  # "it still tilts too much": a tilt's "too much", not a distance's
             if kind is None or kind == lifted_type:
                 found.append((start, sign, _degree_factor(normal[:start - 4]), f"too {word}"))
             continue

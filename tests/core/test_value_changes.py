@@ -206,3 +206,13 @@ def test_a_bare_one_at_a_yes_no_question_is_yes(kitchen, reply, kind, value):
     assert answer.kind == kind
     if value is not None:
         assert answer.value == pytest.approx(value)
+
+
+def test_a_word_of_no_dimension_after_another_quantity_is_that_quantity_s():
+    # "It still tilts too much." with the cup's tilt and the arm's distance in force: the
+    # distance was loosened 28 -> 19 cm in the TUI (session 14); "too much" is the tilt's
+    assert read_value_change("it still tilts too much", "distance", current=0.28, bound="min") is None
+    tilt = read_value_change("it still tilts too much", "angle", current=42.0, bound="max")
+    assert tilt is not None and tilt.value < 42.0
+    # with no quantity named, "too much" still changes whatever value is in play
+    assert read_value_change("still too much", "distance", current=0.28, bound="min").value < 0.28
