@@ -737,11 +737,16 @@ class RepairSession:
         self._close_offer()
         new = ActiveConstraint(item.constraint.with_value(lifted, value), item.mode)
         before = item.constraint.value(lifted)
-        if item in self.active:
-            self.active[self.active.index(item)] = new
-            old = item
-            if item in self._pending:
-                self._pending.remove(item)
+        # taken back by the last plan, its value before may have stayed in force (a value
+        # change that did not plan): the new value replaces that one, never stands beside it
+        # (two tilt limits of the cup were in force at once after a nearest value was taken)
+        kept = item if item in self.active else next((a for a in self.active if a.key == item.key), None)
+        if kept is not None:
+            self.active[self.active.index(kept)] = new
+            old = kept
+            before = kept.constraint.value(lifted)
+            if kept in self._pending:
+                self._pending.remove(kept)
         else:  # taken back by the last plan: it comes back with the new value
             self.active.append(new)
             old = None

@@ -155,7 +155,6 @@ def test_words_of_one_dimension_change_the_latest_constraint_of_that_kind(scorer
     assert isinstance(end, DialogueEnd) and end.changed and end.changed[0].new.key == WHOLE
 
 
-
 def test_a_value_the_robot_picked_that_does_not_plan_takes_the_nearest_without_asking(scorer_for):
     # "Still too close." read as 39 cm, which the planner cannot do: the person asked for no
     # amount, so "I can keep ... 29 cm here; shall I?" was one more question to the same wish
@@ -166,6 +165,9 @@ def test_a_value_the_robot_picked_that_does_not_plan_takes_the_nearest_without_a
     assert step.kept and step.offer is None and s.offer is None
     assert "the nearest I can do" in step.message
     assert 0.2 < max(a.constraint.value("distance") for a in s.active) <= 0.30
+    # the nearest value replaces the value before, which stayed in force when 39 cm failed:
+    # two limits of the one constraint were in force at once (the TUI showed both)
+    assert [a.key for a in s.active].count(WHOLE) == 1
     # a value the person said is still offered, not taken
     s = session_with(scorer_for, 0.14, HandoverPlanner(whole_limit=0.30, head_limit=0.9))
     s.explain("Still too close, keep 40 cm.")
