@@ -4,31 +4,18 @@ policy, undo, the session log, and a replay of the saved script giving the same 
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
 
 from parsec_tui.core.simulated_user import SimulatedUser
 from parsec_tui.core.turns import Question
 from parsec_tui.scenario import load_scenario
 from parsec_tui.session.repair import DialogueEnd, PlanStep, RepairSession, drive
 from parsec_tui.session.script import ScriptResponder, parse_script, write_script
+from tests.session.fakes import FakePlan
 
 INFEASIBLE = "upright(cup, angle)"  # pouring tips the cup: no motion keeps it upright
 
 
-@dataclass
-class Plan:
-    success: bool
-    solver_success: bool = True
-    constraint_violations: int = 0
-    fault: str | None = None
-    trajectory: object = "a trajectory"
-    metrics: dict = field(default_factory=dict)
-    violations: list = field(default_factory=list)
-    constraints: list = field(default_factory=list)
-
-    def to_json(self) -> dict:
-        return {"success": self.success, "solver_success": self.solver_success, "fault": self.fault,
-                "constraints": self.constraints}
+Plan = FakePlan
 
 
 class RulePlanner:

@@ -7,7 +7,7 @@ from all of Alex (the hands take the cup), and 40 cm from Alex's head."""
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 import pytest
 
 from parsec_tui.core.domain import ActiveConstraint
@@ -15,26 +15,17 @@ from parsec_tui.core.turns import Question
 from parsec_tui.core.value_changes import display_round
 from parsec_tui.scenario import load_scenario
 from parsec_tui.session.repair import DialogueEnd, RepairSession
+from tests.session.fakes import FakePlan
 
 WHOLE, HEAD, HANDS = ("min_distance(arm, alex, distance)", "min_distance(arm, alex_head, distance)",
                       "min_distance(arm, alex_hands, distance)")
 SPEED = "max_speed(arm, speed)"
 
 
-@dataclass
-class Plan:
-    success: bool
+@dataclass(kw_only=True)
+class Plan(FakePlan):
     head: float
     hands: float
-    solver_success: bool = True
-    constraint_violations: int = 0
-    fault: str | None = None
-    trajectory: object = "a trajectory"
-    metrics: dict = field(default_factory=dict)
-    violations: list = field(default_factory=list)
-
-    def to_json(self) -> dict:
-        return {"success": self.success}
 
 
 class Measured:
@@ -65,9 +56,9 @@ class HandoverPlanner:
         value = lambda key: max([a.constraint.value("distance") for a in active if a.key == key] or [0.0])  # noqa: E731
         whole, head, hands = value(WHOLE), value(HEAD), value(HANDS)
         if max(whole, hands) > self.whole_limit or head > self.head_limit:
-            return Plan(False, 0.0, 0.0, solver_success=False, fault="I could not find a motion.")
+            return Plan(False, head=0.0, hands=0.0, solver_success=False, fault="I could not find a motion.")
         head_kept, hands_kept = max(head, whole, 0.20) + 0.01, max(hands, whole, 0.05) + 0.01
-        return Plan(head_kept >= 0.28, head_kept, hands_kept)
+        return Plan(head_kept >= 0.28, head=head_kept, hands=hands_kept)
 
     def grounding(self, plan):
         return Measured(plan)

@@ -5,33 +5,23 @@ without Drake: keeping the arm more than 38 cm from Alex is impossible here."""
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import pytest
 
 from parsec_tui.core.turns import Question
 from parsec_tui.scenario import load_scenario
 from parsec_tui.session.repair import DialogueEnd, RepairSession, SimulatedResponder, drive
+from tests.session.fakes import FakePlan
 
 KEY = "min_distance(arm, alex, distance)"
 LIMIT = 0.38  # the farthest the arm can stay from Alex and still do the handoff
 BASELINE_CLOSEST = 0.09
 
 
-@dataclass
-class Plan:
-    success: bool
+@dataclass(kw_only=True)
+class Plan(FakePlan):
     closest: float | None
-    solver_success: bool = True
-    constraint_violations: int = 0
-    fault: str | None = None
-    trajectory: object = "a trajectory"
-    metrics: dict = field(default_factory=dict)
-    violations: list = field(default_factory=list)
-    constraints: list = field(default_factory=list)
-
-    def to_json(self) -> dict:
-        return {"success": self.success, "closest": self.closest}
 
 
 class Measured:
@@ -66,11 +56,11 @@ class ClearancePlanner:
         wanted = [a.constraint.value("distance") for a in active if a.key == KEY and a.mode == "bound"]
         preferred = [a.constraint.value("distance") for a in active if a.key == KEY and a.mode == "cost"]
         if wanted and wanted[0] > LIMIT:
-            return Plan(False, None, solver_success=False, fault="I could not find a motion.")
+            return Plan(False, closest=None, solver_success=False, fault="I could not find a motion.")
         closest = max(wanted[0] + 0.01, BASELINE_CLOSEST) if wanted else BASELINE_CLOSEST
         if preferred:  # a cost: as near to it as the task allows, never infeasible
             closest = max(min(preferred[0], LIMIT), closest)
-        return Plan(closest >= 0.25, closest)
+        return Plan(closest >= 0.25, closest=closest)
 
     def grounding(self, plan):
         return Measured(plan.closest) if plan.closest is not None else None
@@ -326,7 +316,7 @@ class Offsets:
 class PouringPlanner(ClearancePlanner):
     def plan(self, active, *, progress=None, cancelled=None, seed_from_last=True, remember=True):
         above = any(a.constraint.function.name == "above" for a in active)
-        return Plan(above, 0.08 if above else 0.49)
+        return Plan(above, closest=0.08 if above else 0.49)
 
     def grounding(self, plan):
         return Offsets(plan.closest)
