@@ -39,6 +39,14 @@ def cursor_shown(tree: ParsecTreeView) -> bool:
     return bool(height) and tree.scroll_y <= tree.cursor_line < tree.scroll_y + height
 
 
+async def loaded_deep_tree(tree, pilot):
+    """``deep_tree`` loaded into ``tree``: its deepest leaf."""
+    root, leaf = deep_tree()
+    tree.load(root, lambda node: repr(node))
+    await pilot.pause()
+    return leaf
+
+
 class TreeApp(App):
     def compose(self):
         yield ParsecTreeView(id="tree")
@@ -55,9 +63,7 @@ async def test_the_cursor_reaches_a_node_just_expanded_before_the_tree_rebuilt_i
     app = TreeApp()
     async with app.run_test(size=(60, 12)) as pilot:
         tree = app.query_one(ParsecTreeView)
-        root, leaf = deep_tree()
-        tree.load(root, lambda node: repr(node))
-        await pilot.pause()
+        leaf = await loaded_deep_tree(tree, pilot)
         tree.show_current(leaf)  # expands the path: the tree's lines are stale until rebuilt
         view = next(v for v in tree._views[id(leaf)])
         tree._reveal(view)  # what call_after_refresh runs, here before any idle rebuilt them
@@ -97,9 +103,7 @@ async def test_the_node_in_question_is_shown_again_when_the_tree_pane_shrinks_af
     app = ShrinkingTreeApp()
     async with app.run_test(size=(60, 24)) as pilot:
         tree = app.query_one(ParsecTreeView)
-        root, leaf = deep_tree()
-        tree.load(root, lambda node: repr(node))
-        await pilot.pause()
+        leaf = await loaded_deep_tree(tree, pilot)
         tree.show_current(leaf)
         await wait_until(pilot, lambda: cursor_shown(tree))
         tall = tree.scrollable_content_region.height
