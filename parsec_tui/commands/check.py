@@ -69,6 +69,9 @@ def run(args: argparse.Namespace) -> int:
                                   f"{depth * 100:.0f} cm (line {scenario.doc.line(f'scene.humans.{human}.position')}):"
                                   " a person stands or sits beside a thing, not in it (a seated person's knees "
                                   "go under a table top, the torso does not; docs/SCENARIOS.md section 2)")
+    poured = _pour_judged_far_from_the_top(problem, scenario)
+    if poured:
+        record["warnings"].append(poured)
     baseline = problem.plan([])
     record["baseline"] = baseline.to_json()
     if baseline.trajectory is None:
@@ -98,7 +101,8 @@ def run(args: argparse.Namespace) -> int:
     # laptop the cup must keep away from); any other thing the arm passes through is knocked over
     about = {a for c in intent.checks if c.predicate for a in c.constraint.args}
     for constraint, value in aside.values():
-        if value < 0 and constraint.function.name == "min_distance" and constraint.args[1] not in about:
+        if (value < 0 and constraint.function.name == "min_distance" and constraint.args[0] == "arm"
+                and constraint.args[1] not in about):
             record["warnings"].append(f"{_aside_words(problem, constraint, value)}: the trained motion runs "
                                       "into it (a thing in the arm's way would be knocked over, a fault no "
                                       "check judges); move it out of the way, or make avoiding it part of the intent")
@@ -160,7 +164,8 @@ def run(args: argparse.Namespace) -> int:
                 # the solver found nothing: more points give it another problem to solve, and
                 # did so for two docs-only authors (a bowl 15 cm from a candle, from a bottle)
                 why += (f" Try more points checked along the motion first (skill.constraint_samples, now "
-                        f"{problem.skill.constraint_samples}: 16, then 24), then more room.")
+                        f"{problem.skill.constraint_samples}: {_more_points(problem.skill.constraint_samples)}), "
+                        "then more room.")
             # below(a, b) holds over the whole motion; with b kept clear, the arm and hand above a
             # must pass under b too: a thing hung low over the path leaves no motion however many
             # points are checked (a docs-only author's lamp, 24 points in vain)
@@ -204,6 +209,47 @@ def run(args: argparse.Namespace) -> int:
         note(message)
     record["ready"] = not record["problems"]
     return _finish(args, record, say)
+
+
+def _pour_judged_far_from_the_top(problem, scenario) -> str | None:
+    """A pour judged at the held thing's origin while its top, where the pour leaves it, is
+    farther from that point than the target's radius once tipped to the goal's tilt: a bottle's
+    origin is its base, 25 cm from its mouth, so above(bottle, pot) and the pour's metric held
+    6 cm from the pot's centre while the water left a bottle's length away (a docs-only author's
+    watering). Said for each target of above(held, target) in the intent or the intended fix,
+    and skill.target for the pour metric, when the goal gives a tilt."""
+    skill, scene = problem.skill, problem.spec.scene
+    if scene.held is None or not skill.goal_tilt_deg:
+        return None
+    targets = {c.args[1] for c in [*(k.constraint for k in problem.intent.checks if k.predicate),
+                                   *scenario.intended]
+               if c.function.name == "above" and c.args[0] == scene.held}
+    if skill.target is not None and any(k.metric == "pour_offset_m" for k in problem.intent.checks):
+        targets.add(skill.target)
+    top = problem.world.held_top()
+    if top is None:
+        return None
+    aside = top * abs(math.sin(math.radians(skill.goal_tilt_deg)))
+    far = sorted(t for t in targets if t in problem.world.footprints and aside > problem.world.footprints[t].radius)
+    if not far:
+        return None
+    radius = problem.world.footprints[far[0]].radius
+    return (f"above() and the pour's metric judge {problem.label(scene.held)} at its model's origin (its base "
+            f"for most models, a cup's centre); tipped {skill.goal_tilt_deg:g}° at the goal, its top, where a pour "
+            f"leaves it, is {top * 100:.0f} cm along its axis from there, {aside * 100:.0f} cm to the side, more than "
+            f"{problem.label(far[0])}'s radius ({radius * 100:g} cm): the check can pass while the pour lands outside "
+            "it. A held thing whose origin is near its top (the cup) pours where it is judged "
+            "(docs/SCENARIOS.md section 3)")
+
+
+def _more_points(now: int) -> str:
+    """The next values of skill.constraint_samples to try: 16, then 24, past the one the file
+    has (a docs-only author at 16 was told "now 16: 16, then 24"), then half as many again."""
+    steps = [n for n in MORE_POINTS if n > now] or [math.ceil(now * 1.5 / 4) * 4]
+    return ", then ".join(str(n) for n in steps)
+
+
+MORE_POINTS = (16, 24)  # what the guide's measured cases needed (docs/SCENARIOS.md section 2)
 
 
 def _aside_measures(problem, scenario, plan, keys: list[str] | None = None) -> dict[str, tuple]:
@@ -255,6 +301,18 @@ def _aside_measures(problem, scenario, plan, keys: list[str] | None = None) -> d
             key = f"min_distance(arm, {human}, distance)"
             if human != scene.person and key in measured and key not in chosen:
                 chosen[key] = measured[key]
+        # and the held thing's distance to each person: which of the arm and the thing it holds
+        # comes nearer cannot be read from the file, and an author saw only the arm's
+        # ("read both" meant writing a min_distance intent on the held thing to see it)
+        if scene.held is not None and scene.held in domain.values:
+            held = {}
+            for human in scene.humans:
+                try:
+                    key = domain.constraint(f"min_distance({scene.held}, {human}, distance)").key
+                except (KeyError, ValueError):  # a domain without the predicate or the person
+                    continue
+                held.update(measure([key]))
+            chosen.update(sorted(held.items(), key=lambda item: item[1][1]))
         measured = chosen
     return measured
 
@@ -341,6 +399,10 @@ def _aside_words(problem, constraint, value: float, was: float | None = None) ->
     arm goes 5 cm into the vase'; with ``was``, the change from it: 'the robot arm passes 14 cm
     from the bowl -> 1 cm', 'the robot arm goes 1 cm into the laptop -> passes 12 cm from it'."""
     first, second = (problem.label(a) for a in constraint.args[:2])
+    if constraint.function.name != "max_speed" and problem.domain is not None:
+        # the held thing first, wherever the domain's value order puts it ("the bottle passes
+        # 9 cm from Sam", not "Sam passes 9 cm from the bottle")
+        first, second = constraint.in_words_order(problem.domain, [first, second])
     shown = problem.model(constraint).format
     if constraint.function.name == "max_speed":
         return f"top speed of {first} {shown(value) if was is None else f'{shown(was)} -> {shown(value)}'}"
@@ -447,6 +509,7 @@ def _new_words(scenario, record: dict, say) -> None:
                                       f"{'is' if len(common) == 1 else 'are'} {label}'s word{'s' * (len(common) > 1)} "
                                       f"too: a sentence with {'it' if len(common) == 1 else 'one'} names both "
                                       f"alike, and the questioner has to ask which{alone}")
+        noted = False
         for word in words:
             if " " in word:
                 continue
@@ -455,8 +518,35 @@ def _new_words(scenario, record: dict, say) -> None:
                    f"more often a {POS_WORDS.get(top[0].pos(), 'word of another kind')} than a noun "
                    "(WordNet's counts)" if top and top[0].pos() != "n" else None)
             if why:
+                noted = True
                 say(f"    note: '{word}' is {why}: it names {value.label} in any sentence it is in, whatever "
                     "its role there; a phrase with it names it only where the phrase is")
+        if not noted and words:  # said, so that silence is not read as "not looked at"
+            say("    no note: none of its words is a stop word or more often no noun")
+        others = _others_parts_words(domain, value)
+        if others:
+            # a new person's "his hands", "her face" name the kitchen's Alex's parts, however far
+            # away Alex is parked: the words are Alex's parts' own, and an extending domain cannot
+            # take them (a docs-only author's Grandpa; only "head" and "face" were said)
+            say(f"    note: {' and '.join(others)}, in a sentence about {value.label} too (\"his hands\", \"her "
+                f"face\"): an extending domain cannot take a word from the domain it extends; give {value.label} a part "
+                "only if the story is about one, with phrases that have their word (docs/SCENARIOS.md section 2)")
+
+
+def _others_parts_words(domain, value) -> list[str]:
+    """For a new whole (a person the author's domain adds), the single words of the parts of
+    the other wholes of its type: "'face', 'head', ... name Alex's head". None for a part."""
+    if value.part_of:
+        return []
+    out = []
+    for part in domain.values.values():
+        whole = domain.values.get(part.part_of) if part.part_of else None
+        if whole is None or whole.name == value.name or whole.type != value.type:
+            continue
+        words = sorted(w for w in part.exact if "_" not in w and " " not in w)
+        if words:
+            out.append(f"{', '.join(repr(w) for w in words)} name {part.label}")
+    return [out[0], *(o.replace(" name ", " ", 1) for o in out[1:])] if out else out
 
 
 POS_WORDS = {"v": "verb", "a": "adjective", "s": "adjective", "r": "adverb"}

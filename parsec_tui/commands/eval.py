@@ -32,7 +32,7 @@ def add_parser(subparsers) -> None:
                    help="scenario file, or a name from scenarios/ (handoff, pouring, cleaning)")
     p.add_argument("--explanations", metavar="FILE",
                    help="explanations corpus for the (single) scenario; default "
-                        "scenarios/explanations/<scenario name>.txt")
+                        "explanations/<scenario name>.txt beside the scenario file")
     p.add_argument("--sets", nargs="+", metavar="DIR",
                    help="explanation folders, each with <scenario name>.txt: every scenario runs on "
                         "every folder in one study, as tasks named 'handoff (heldout)' "

@@ -811,7 +811,10 @@ class PlanningProblem:
     def metrics_from(self, series: dict[str, np.ndarray], s_of: np.ndarray) -> dict[str, float]:
         metrics = {"max_cup_tilt_deg": float(series["cup_tilt_deg"].max()),
                    "closest_to_person_m": float(series["distance_to_person_m"].min())}
-        if "offset_from_target_m" in series:
+        # the pour's own metric only for an intent that judges it: with skill.target set and an
+        # intent of above(bottle, pot), check printed "pour off the centre of the plant pot 57 cm"
+        # beside the intent's own "the bottle off the centre of the plant pot 57 cm"
+        if "offset_from_target_m" in series and any(c.metric == "pour_offset_m" for c in self.intent.checks):
             seg = self.skill.action_segment
             mask = (s_of >= seg[0] - 1e-9) & (s_of <= seg[1] + 1e-9)
             metrics["pour_offset_m"] = float(series["offset_from_target_m"][mask].max())

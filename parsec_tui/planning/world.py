@@ -126,6 +126,27 @@ class PlanningWorld:
         # 1e-17 noise alone moved SNOPT to another result on a shipped scenario
         return z if lowest is None or abs(lowest - z) < 1e-9 else lowest
 
+    def held_top(self) -> float | None:
+        """How far above its origin, along its own axis, the held thing's collision geometry
+        reaches (its top: a cup's 5 cm from its centre, a bottle's 25 cm from its base), or
+        None with nothing held or no geometry. Where a pour leaves it, tipped."""
+        from pydrake.geometry import CalcObb
+
+        if self.scene.held is None:
+            return None
+        inspector = self.scene_graph.model_inspector()
+        top = None
+        for body_index in self.plant.GetBodyIndices(self.instances[self.scene.held]):
+            for gid in self.plant.GetCollisionGeometriesForBody(self.plant.get_body(body_index)):
+                box = CalcObb(inspector.GetShape(gid))
+                if box is None:
+                    continue
+                X_BO = inspector.GetPoseInFrame(gid) @ box.pose()
+                corners = np.array([[sx, sy, sz] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)])
+                z = max(float((X_BO @ (c * box.half_width()))[2]) for c in corners)
+                top = z if top is None else max(top, z)
+        return top
+
     # --- what a value name stands for ---------------------------------------------------
 
     def moves(self, value: str) -> bool:

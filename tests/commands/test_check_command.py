@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import re
 from pathlib import Path
 
 import pytest
@@ -406,3 +407,68 @@ def test_a_trained_run_that_breaks_its_own_keep_clear_between_the_points_says_so
     assert rc == 0
     assert ("  between the points the planner checked, it breaks the skill's own keep_clear: at 0.8 s the robot "
             "arm touched the laptop (it must keep 1 cm clear)") in out
+
+
+def test_more_points_to_try_start_past_the_ones_the_file_has():
+    """A docs-only author at constraint_samples 16 was told "now 16: 16, then 24"."""
+    from parsec_tui.commands.check import _more_points
+
+    assert _more_points(10) == "16, then 24"
+    assert _more_points(16) == "24"
+    assert _more_points(24) == "36"
+
+
+def test_the_held_things_distance_to_each_person_is_measured_aside(capsys):
+    """Which of the arm and the thing it holds comes nearer a person cannot be read from the
+    file, and check showed the arm's alone ("read both" meant writing a temporary intent)."""
+    rc = main(["check", "bottle_to_sam", "--no-fixes", "--json"])
+    measured = json.loads(capsys.readouterr().out)["also_measured"]
+    assert rc == 0
+    assert {"min_distance(bottle, sam, distance)", "min_distance(bottle, alex, distance)",
+            "min_distance(bottle, child, distance)"} <= set(measured)
+    main(["check", "bottle_to_sam", "--no-fixes"])
+    out = capsys.readouterr().out
+    assert re.search(r"the bottle passes \d+ cm from Sam", out)
+
+
+def test_a_new_persons_words_say_no_note_and_whose_parts_the_part_words_name(tmp_path, capsys):
+    """Silence after a value's words read as "not looked at"; and a new person's "his hands"
+    names Alex's hands, which only "head" and "face" were said of."""
+    path = _with_grandma(tmp_path, "[grandma's face]")
+    rc = main(["check", str(path), "--no-fixes"])
+    out = capsys.readouterr().out
+    assert rc == 0, out
+    grandma = out.split("  grandma (Grandma): ")[1].split("\n  grandma_head")[0]
+    assert "    no note: none of its words is a stop word or more often no noun\n" in grandma
+    assert "'hand', 'hands'" in grandma and "name Alex's head and " in grandma and "Alex's hands, in a sentence" in grandma
+    head = out.split("  grandma_head (Grandma's head): ")[1].split("\n  stand")[0]
+    assert "name Alex's" not in head  # a part: its own words are the point
+
+
+def test_the_pour_metric_is_shown_only_for_an_intent_that_judges_it(tmp_path, capsys):
+    """With skill.target set and an intent of above(cup, bowl), check printed "pour off the
+    centre of the bowl" beside the intent's own offset (the same number)."""
+    path = _copy(tmp_path, "pouring", "    - {metric: pour_offset_m, at_most: 0.09}",
+                 '    - {holds: "above(cup, bowl)", during: action}')
+    rc = main(["check", str(path), "--no-fixes", "--json"])
+    record = json.loads(capsys.readouterr().out)
+    assert rc == 0 and "pour_offset_m" not in record["baseline"]["metrics"]
+    main(["check", "pouring", "--no-fixes", "--json"])
+    assert "pour_offset_m" in json.loads(capsys.readouterr().out)["baseline"]["metrics"]
+
+
+def test_a_pour_judged_at_a_base_far_from_the_mouth_is_a_warning(tmp_path, capsys):
+    """A tipped bottle's origin is its base, 25 cm from the mouth the water leaves: above() and
+    the pour metric held over the target while the pour could not (a docs-only author's
+    watering). The cup (origin at its centre, 5 cm from its top) pours where it is judged."""
+    path = _copy(tmp_path, "pouring", "held: {object: cup, model: cup.sdf}", "held: {object: bottle, model: bottle.sdf}")
+    text = path.read_text().replace(
+        "    bottle: {model: bottle.sdf, position: [0.5, -0.62, 0.75], radius: 0.035, height: 0.25}",
+        "    cup:    {model: cup.sdf,    position: [0.5, -0.62, 0.8], radius: 0.04, height: 0.1}")
+    path.write_text(text.replace("  - constraint: above(cup, bowl)", "  - constraint: above(bottle, bowl)"))
+    main(["check", str(path), "--no-fixes", "--json"])
+    warnings = json.loads(capsys.readouterr().out)["warnings"]
+    assert any("its top, where a pour leaves it, is 25 cm along its axis" in w and "the bowl's radius (9 cm)" in w
+               for w in warnings), warnings
+    main(["check", "pouring", "--no-fixes", "--json"])
+    assert not [w for w in json.loads(capsys.readouterr().out)["warnings"] if "pour leaves it" in w]
