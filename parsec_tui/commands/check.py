@@ -522,7 +522,7 @@ def _new_words(scenario, record: dict, say) -> None:
                 say(f"    note: '{word}' is {why}: it names {value.label} in any sentence it is in, whatever "
                     "its role there; a phrase with it names it only where the phrase is")
         if not noted and words:  # said, so that silence is not read as "not looked at"
-            say("    no note: none of its words is a stop word or more often no noun")
+            say("    its words: none is a stop word or more often no noun")
         others = _others_parts_words(domain, value)
         if others:
             # a new person's "his hands", "her face" name the kitchen's Alex's parts, however far

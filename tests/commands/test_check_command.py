@@ -439,7 +439,7 @@ def test_a_new_persons_words_say_no_note_and_whose_parts_the_part_words_name(tmp
     out = capsys.readouterr().out
     assert rc == 0, out
     grandma = out.split("  grandma (Grandma): ")[1].split("\n  grandma_head")[0]
-    assert "    no note: none of its words is a stop word or more often no noun\n" in grandma
+    assert "    its words: none is a stop word or more often no noun\n" in grandma
     assert "'hand', 'hands'" in grandma and "name Alex's head and " in grandma and "Alex's hands, in a sentence" in grandma
     head = out.split("  grandma_head (Grandma's head): ")[1].split("\n  stand")[0]
     assert "name Alex's" not in head  # a part: its own words are the point
