@@ -335,7 +335,28 @@ class FeedbackScorer:
             if v < self.threshold:
                 continue
             out[el.name] = v
+        if self.measure != "exact" and self.things_as_nouns and 1.0 not in out.values():
+            for name in self._parts_named(word):
+                out[name] = 1.0
         return out
+
+    def _parts_named(self, word: str) -> list[str]:
+        """The things ``word`` names as a whole named for its part: a noun no element has as
+        its word, one of whose most frequent senses has, by WordNet, a part that is a thing's
+        sense ("aim for the bookcase" in a scene whose shelf is a shelf.n.01, the bookcase's
+        part): in the scene the part is where the whole is. The part is then said as surely
+        as its own word says it, above what a sibling of the whole gets by Wu-Palmer (the
+        table, furniture as the bookcase is)."""
+        if self._targets is None:
+            self._targets = {el.name: self.target_synsets(el) for el in self.domain.elements()}
+        parts = set()
+        for synset in self.top_senses(word):
+            if synset.pos() == "n":
+                parts.update(synset.part_meronyms())
+        if not parts:
+            return []
+        return [el.name for el in self.domain.elements()
+                if el.name not in self._lifted and parts & set(self._targets.get(el.name, []))]
 
     def top_senses(self, word: str) -> tuple:
         """The word's ``max_senses`` most frequent senses over all its readings: each base

@@ -114,7 +114,8 @@ QUANTITY_CLAUSE_BREAK = re.compile(
 # close", "before you let go of it", "until I take it"; "as", "if" and "since" also compare,
 # suppose or give reasons) to punctuation or
 # to a coordinator, "because" or "then".
-CIRCUMSTANCE = re.compile(_any_word(("when", "whenever", "while", "before", "after", "until", "till"))
+TIME_SUBORDINATORS = ("when", "whenever", "while", "before", "after", "until", "till")
+CIRCUMSTANCE = re.compile(_any_word(TIME_SUBORDINATORS)
                           + f"[^{CLAUSE_PUNCTUATION}]*", re.I)
 CIRCUMSTANCE_END = re.compile(_any_word(COORDINATORS + ("because", "then")), re.I)
 # A further request after the first (eig.further_clauses): only "and" (with or without a

@@ -44,7 +44,7 @@ FORMAT = 1  # bump when what the file holds or how it is read changes
 _FILES = {"n": "noun", "v": "verb", "a": "adj", "r": "adv"}
 _POS_LIST = ("n", "v", "a", "r")  # NLTK's POS_LIST: what synsets(word) with no pos reads
 _POS_NUMBER = {"n": 1, "v": 2, "a": 3, "r": 4, "s": 5}
-SYNSET_POINTERS = ("@", "@i", "=", "&")  # hypernym, instance hypernym, attribute, similar to
+SYNSET_POINTERS = ("@", "@i", "=", "&", "%p")  # hypernym, instance hypernym, attribute, similar to, part meronym
 LEMMA_POINTERS = ("+", "\\")  # derivationally related form, pertainym
 _SOURCES = tuple(f"index.{f}" for f in _FILES.values()) + tuple(f"{f}.exc" for f in _FILES.values()) + \
     tuple(f"data.{f}" for f in _FILES.values()) + ("cntlist.rev",)
@@ -230,7 +230,7 @@ class StoreLemma:
 
 class StoreSynset:
     """A synset (NLTK's ``Synset`` for what the scorer asks: name, pos, lemmas, hypernyms,
-    instance hypernyms, attributes, similar-tos, max depth), parsed from its data line as
+    instance hypernyms, attributes, similar-tos, part meronyms, max depth), parsed from its data line as
     NLTK's ``_synset_from_pos_and_line`` does. Equal by name, like NLTK's, but never equal
     to an NLTK synset (a process may hold both)."""
 
@@ -295,6 +295,9 @@ class StoreSynset:
 
     def similar_tos(self) -> list[StoreSynset]:
         return self._related("&")
+
+    def part_meronyms(self) -> list[StoreSynset]:
+        return self._related("%p")
 
     def max_depth(self) -> int:
         """The longest hypernym path to a root (NLTK's ``max_depth``), without recursion."""
@@ -497,7 +500,8 @@ def _from_nltk(store: WordStore, synset) -> StoreSynset:
     lemmas = " ".join(f"{lemma.name()} {lemma._lex_id:x}" for lemma in synset.lemmas())
     pointers = []
     for symbol, related in (("@", synset.hypernyms()), ("@i", synset.instance_hypernyms()),
-                            ("=", synset.attributes()), ("&", synset.similar_tos())):
+                            ("=", synset.attributes()), ("&", synset.similar_tos()),
+                            ("%p", synset.part_meronyms())):
         pointers += [f"{symbol} {s.offset():08d} {s.pos()} 0000" for s in related]
     for i, lemma in enumerate(synset.lemmas(), 1):
         for symbol, related in (("+", lemma.derivationally_related_forms()), ("\\", lemma.pertainyms())):

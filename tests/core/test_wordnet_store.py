@@ -62,7 +62,7 @@ def test_every_sampled_synset_has_nltks_relations_counts_and_depth(store, nltk_r
         same = (ours.name() == theirs.name() and ours.pos() == theirs.pos()
                 and ours.max_depth() == theirs.max_depth()
                 and all(_names(getattr(ours, r)()) == _names(getattr(theirs, r)())
-                        for r in ("hypernyms", "instance_hypernyms", "attributes", "similar_tos"))
+                        for r in ("hypernyms", "instance_hypernyms", "attributes", "similar_tos", "part_meronyms"))
                 and [(lemma.name(), lemma.count()) for lemma in ours.lemmas()]
                 == [(lemma.name(), lemma.count()) for lemma in theirs.lemmas()]
                 and all(_lemma_names(a.derivationally_related_forms()) == _lemma_names(b.derivationally_related_forms())

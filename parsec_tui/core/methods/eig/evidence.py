@@ -18,7 +18,7 @@ from parsec_tui.core.quantities import Quantity, bound_after_length, find_quanti
 from parsec_tui.core.state import DialogueState
 from parsec_tui.core.units import lifted_type_of
 from parsec_tui.core.wordnet_store import is_under
-from parsec_tui.core.text import (CIRCUMSTANCE, CIRCUMSTANCE_END, CLAUSE_PUNCTUATION, CLAUSE_WORDS, DETERMINERS,
+from parsec_tui.core.text import (CIRCUMSTANCE, CIRCUMSTANCE_END, CLAUSE_PUNCTUATION, CLAUSE_WORDS, TIME_SUBORDINATORS, DETERMINERS,
                                   EXPLAINED_CLAUSE_BREAK, OBJECT_PRONOUNS, PERSONAL_PRONOUNS, POSSESSIVES,
                                   QUANTITY_CLAUSE_BREAK, STOP_WORDS, expand_contractions, words)
 
@@ -56,6 +56,10 @@ class Evidence:
     # request ("the tea went all over the table": ``reports``): what a later round's test of a
     # report (``eig._told_of_the_fix``) weighs, and nothing else
     reported: dict[int, tuple[float, int]] = field(default_factory=dict)
+    # function variant in ``negated`` -> the mention probability of the strongest word that
+    # negated it (missing: 1): a faint mention said under a negation ("not the empty air":
+    # "air" is a faint word of ``above``) turns the relation round only as faintly
+    negated_weight: dict[int, float] = field(default_factory=dict)
 
     def limits(self) -> list[Quantity]:
         """The quantities that may be the limit asked for (not those that describe the failure)."""
@@ -274,6 +278,7 @@ def _function_scores(state: DialogueState, tokens: Sequence[str], things_at: fro
     scorer = state.scorer
     domain = state.domain
     out, negated, placed, all_hits = [], set(), set(), []
+    negated_weight: dict[int, float] = {}
     reported: dict[int, tuple[float, int]] = {}
     persons = person_kinds(domain) if kinds_at else frozenset()
     for k, fn in enumerate(domain.functions):
@@ -310,12 +315,14 @@ def _function_scores(state: DialogueState, tokens: Sequence[str], things_at: fro
                 best, where = v, i
         if relation and hits and all(negated_at(tokens, i) or i in complaint for i in hits):
             negated.add(k)
+            if best < 1.0:
+                negated_weight[k] = best
             best, where, said = 0.0, None, []
         out.append((best, where))
         all_hits.append(tuple(said))
     _read_margins(domain, scorer, tokens, out, all_hits, negated)
     return (out, frozenset(negated), frozenset(placed) - {where for _, where in out if where is not None}, all_hits,
-            reported)
+            reported, negated_weight)
 
 
 # WordNet's adverbs of a small margin: "just above the table" (barely.r.01: "by a small
@@ -652,14 +659,31 @@ def _ground_kinds(tokens: Sequence[str], i: int, kinds_at: dict[int, frozenset[s
         if j in kinds_at:
             return kinds_at[j]
         pronoun = pronoun or tokens[j] in PERSON_PRONOUNS
-        if tokens[j] in PREPOSITIONS or tokens[j] in CLAUSE_WORDS or tokens[j] in ("to", "of", "from"):
+        if _ends_ground_phrase(tokens[j]):
             break
     return persons if pronoun else frozenset()
 
 
 def _ground_follows(tokens: Sequence[str], i: int, things_at: frozenset[int]) -> bool:
-    return any(j in things_at or tokens[j] in GROUND_PRONOUNS
-               for j in range(i + 1, min(len(tokens), i + 1 + GROUND_REACH)))
+    """Is a thing (or a pronoun of one) said after the preposition at ``i``, in its own
+    phrase: before another preposition, a clause word or the clause's end, as
+    ``_ground_kinds`` reads it ("line it up over the board before you let go": "you" is the
+    next clause's subject, no ground of "over")."""
+    for j in range(i + 1, min(len(tokens), i + 1 + GROUND_REACH)):
+        if j in things_at or tokens[j] in GROUND_PRONOUNS:
+            return True
+        if _ends_ground_phrase(tokens[j]):
+            return False
+    return False
+
+
+_GROUND_PHRASE_ENDS = frozenset(("to", "of", "from") + TIME_SUBORDINATORS)
+
+
+def _ends_ground_phrase(token: str) -> bool:
+    """Does ``token`` end the noun phrase after a preposition (another preposition, a clause
+    word, a subordinator of time that opens a clause of its own: "before you let go")?"""
+    return token in PREPOSITIONS or token in CLAUSE_WORDS or token in _GROUND_PHRASE_ENDS
 
 
 def _prohibits(tokens: Sequence[str], j: int) -> bool:
@@ -795,7 +819,7 @@ def evidence_from(state: DialogueState, text: str, scores: ElementScores | None 
             bounds_at[at] = q.bound  # "within a foot", "under 20 degrees"
     asking = _request_positions(text, state.scorer.wn if state.scorer is not None else None)
     complaint = complaint_positions(text)
-    function_scores, negated, placed, hits, reported = _function_scores(
+    function_scores, negated, placed, hits, reported, negated_weight = _function_scores(
         state, tokens, things_at, _after_measures(state, text, tokens, quantities) | height_directions, complaint,
         circumstance, kinds_at, bounds_at, asking, bound_words=bound_at,
         reports=report_positions(text, state.scorer.wn if state.scorer is not None else None))
@@ -803,7 +827,7 @@ def evidence_from(state: DialogueState, text: str, scores: ElementScores | None 
     return Evidence(text, values, positions, function_scores, quantities, tuple(scores.unknown), negated,
                     described_quantities(text, quantities, wordnet), placed,
                     relation_grounds(domain, text, tokens, values, positions, hits, asking | complaint), hits,
-                    reported)
+                    reported, negated_weight)
 
 
 def _said_at(tokens: Sequence[str], values: dict[str, float], positions: dict[str, int],

@@ -298,7 +298,9 @@ def leaf_log_likelihood(model: LeafModel, domain: Domain, ev: Evidence) -> np.nd
         # a negated relation ("don't carry it over the laptop") is what must not happen:
         # the person would name it that way if it were not the fix (φ) rather than if it
         # were (θ), the mention ratio turned round
-        base.append(math.log(_ratio(v_pred)) + (math.log(PHI / THETA) if i in ev.negated else 0.0))
+        # (as faintly as the word that said it: with probability w it was a mention)
+        w = ev.negated_weight.get(i, 1.0)
+        base.append(math.log(_ratio(v_pred)) + (math.log(w * PHI / THETA + (1.0 - w)) if i in ev.negated else 0.0))
         positions_of_relation.append(fn_pos)
         # the bound the sentence put on a quantity agrees with the predicate's bound? (not
         # for a quantity that tells what the failed run did: "you came within 10 cm of me")

@@ -1,0 +1,62 @@
+"""Where the carried thing should end up, said with words the domain does not list: a
+whole named for its part ("aim for the bookcase" where the scene's shelf is the bookcase's
+part by WordNet), a faint relation word under a negation ("not the empty air beside it":
+"air" is a faint word of ``above``) and a preposition's ground in its own phrase ("over the
+board before you let go": "you" opens the next clause). Sentences here are written for the
+tests, not taken from any corpus."""
+
+from pathlib import Path
+
+import pytest
+
+from parsec_tui.core.domain import load_domain
+from parsec_tui.core.feedback import FeedbackScorer
+from parsec_tui.core.methods.eig.evidence import _ground_follows, _ground_kinds, evidence_from
+from parsec_tui.core.methods.eig.model import LeafModel, leaf_log_likelihood
+from parsec_tui.core.state import DialogueState
+from parsec_tui.core.text import words
+from parsec_tui.core.tree import ParsecTree
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+@pytest.fixture(scope="module")
+def shelf_kitchen():
+    domain = load_domain(ROOT / "scenarios/domains/kitchen_shelf.yaml")
+    return domain, FeedbackScorer(domain)
+
+
+def test_a_whole_named_for_its_part_names_the_part(shelf_kitchen):
+    _, scorer = shelf_kitchen
+    s = scorer.score("aim for the bookcase")
+    assert s["shelf"] == 1.0 and s["table"] == 0.0  # not the table, furniture as a bookcase is
+    # a word an element has as its own keeps its reading
+    assert scorer.score("put it on the table")["table"] == 1.0
+    assert scorer.score("put it on the table")["shelf"] == 0.0
+
+
+def test_a_faint_word_under_a_negation_turns_its_relation_round_faintly(shelf_kitchen):
+    domain, scorer = shelf_kitchen
+    text = "aim for the bookcase, not the empty air beside it"
+    tree = ParsecTree.build(domain)
+    state = DialogueState(tree, scorer.score(text), 0, (), None, scorer, None)
+    ev = evidence_from(state, text)
+    above = next(i for i, fn in enumerate(domain.functions) if fn.name == "above" and fn.params == ("objects", "objects"))
+    assert above in ev.negated and 0.0 < ev.negated_weight[above] < 0.5
+    model = LeafModel.of(tree)
+    ll = leaf_log_likelihood(model, domain, ev)
+    at = {c.key: j for j, c in enumerate(model.constraints)}
+    # "air" is a faint mention: the relation the book is aimed by loses little against its
+    # opposite, which nothing names (the full turn-round is log(φ/θ) ≈ -3.1)
+    assert ll[at["above(book, shelf)"]] - ll[at["below(book, shelf)"]] > -1.0
+
+
+def test_a_prepositions_ground_is_in_its_own_phrase():
+    tokens = words("line it up over the board before you let go of it")
+    over = tokens.index("over")
+    you = tokens.index("you")
+    assert not _ground_follows(tokens, over, frozenset({you}))
+    assert not _ground_kinds(tokens, over, {you: frozenset({"robots"})})
+    tokens = words("hold it over the bowl before you let go")
+    bowl = tokens.index("bowl")
+    assert _ground_follows(tokens, tokens.index("over"), frozenset({bowl}))
