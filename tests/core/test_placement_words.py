@@ -60,3 +60,33 @@ def test_a_prepositions_ground_is_in_its_own_phrase():
     tokens = words("hold it over the bowl before you let go")
     bowl = tokens.index("bowl")
     assert _ground_follows(tokens, tokens.index("over"), frozenset({bowl}))
+
+
+@pytest.fixture(scope="module")
+def plain_kitchen():
+    domain = load_domain(ROOT / "scenarios/domains/kitchen.yaml")
+    return domain, ParsecTree.build(domain), FeedbackScorer(domain)
+
+
+def _evidence(kitchen, text):
+    domain, tree, scorer = kitchen
+    return evidence_from(DialogueState(tree, scorer.score(text), 0, (), None, scorer, None), text)
+
+
+def test_a_distance_from_where_the_action_was_tells_how_far_off_its_place_was(plain_kitchen):
+    domain, tree, _ = plain_kitchen
+    model = LeafModel.of(tree)
+    at = {c.key: j for j, c in enumerate(model.constraints)}
+    for text in ("the bowl is 30 cm further back than where you poured",
+                 "pour into the bowl, it is about 30cm from where you stopped"):
+        ev = _evidence(plain_kitchen, text)
+        assert ev.at_action == frozenset({0}) and 0 in ev.described, text
+        assert "distance" not in ev.values  # the unit is the measure's
+        # "further" belongs to the measure: no word of a distance between two things
+        assert not any(v > 0 for (v, _), fn in zip(ev.function_scores, domain.functions)
+                       if fn.name in ("min_distance", "max_distance")), text
+        ll = leaf_log_likelihood(model, domain, ev)
+        assert ll[at["above(cup, bowl)"]] > ll[at["min_distance(cup, bowl, distance)"]], text
+    # a distance between two things keeps its reading
+    ev = _evidence(plain_kitchen, "keep the cup 30 cm from the bowl")
+    assert not ev.at_action and ev.values.get("distance", 0) == 1.0

@@ -581,6 +581,7 @@ def joined_evidence(pieces: Sequence[Evidence], offsets: Sequence[int], group: S
     fn = [(0.0, None)] * n_fn
     quantities, described, negated, said = [], set(), set(), set()
     negated_weight: dict[int, float] = {}
+    at_action: set[int] = set()
     grounds: dict[int, frozenset[str]] = {}
     hits: list[list[tuple[int, float]]] = [[] for _ in range(n_fn)]
     for k in group:
@@ -599,6 +600,7 @@ def joined_evidence(pieces: Sequence[Evidence], offsets: Sequence[int], group: S
             if v > 0:
                 said.add(i)
         described |= {len(quantities) + n for n in ev.described}
+        at_action |= {len(quantities) + n for n in ev.at_action}
         quantities.extend(ev.quantities)
         for i in ev.negated:  # the strongest negation said of it in the group
             negated_weight[i] = max(negated_weight.get(i, 0.0) if i in negated else 0.0, ev.negated_weight.get(i, 1.0))
@@ -606,7 +608,8 @@ def joined_evidence(pieces: Sequence[Evidence], offsets: Sequence[int], group: S
     negated_weight = {i: w for i, w in negated_weight.items() if w < 1.0}
     return Evidence(" ".join(pieces[k].text for k in group), values, positions, fn, quantities,
                     negated=frozenset(negated - said), described=frozenset(described), grounds=grounds,
-                    function_hits=[tuple(h) for h in hits], negated_weight=negated_weight)
+                    function_hits=[tuple(h) for h in hits], negated_weight=negated_weight,
+                    at_action=frozenset(at_action))
 
 
 def _with_understood_subject(state: DialogueState, ev: Evidence, wordnet) -> Evidence:

@@ -60,6 +60,12 @@ class Evidence:
     # negated it (missing: 1): a faint mention said under a negation ("not the empty air":
     # "air" is a faint word of ``above``) turns the relation round only as faintly
     negated_weight: dict[int, float] = field(default_factory=dict)
+    # indices into ``quantities`` of the distances said from the place the action marks
+    # ("about 30cm from where you let go", "30 cm further back than where you poured":
+    # ``action_place_quantities``): how far the action's place was from where it should
+    # have been, told (they are in ``described`` too); a mention of the relations the domain
+    # holds during the action, not of a distance between two things
+    at_action: frozenset[int] = frozenset()
 
     def limits(self) -> list[Quantity]:
         """The quantities that may be the limit asked for (not those that describe the failure)."""
@@ -743,12 +749,14 @@ def evidence_from(state: DialogueState, text: str, scores: ElementScores | None 
     outside_count = Counter(words(outside))
     outside_words = set(outside_count)
     thing_words = {w for w, n in outside_count.items() if n > said_as_verb.get(w, 0)}
+    at_action, action_words, action_clause = action_place_quantities(text, quantities, state.domain)
     measured_types = {q.lifted_type for q in quantities}
     values: dict[str, float] = {}
     positions: dict[str, int] = {}
     circumstance = circumstance_positions(text) | locator_positions(
         tokens, state.scorer.wn if state.scorer is not None else None) | adjunct_positions(
-        state, text, tokens, verbs, {w for e, w in scores.evidence.items() if _is_thing(state.domain, e)})
+        state, text, tokens, verbs, {w for e, w in scores.evidence.items() if _is_thing(state.domain, e)}) \
+        | action_clause
     addressed = vocative_position(text)
     # a phrase that scored an element ("drinking glass", "keep clear") spans these tokens
     spans = {" ".join(p): (a, b) for a, b, p in state.scorer.find_phrases(tokens)} \
@@ -786,7 +794,7 @@ def evidence_from(state: DialogueState, text: str, scores: ElementScores | None 
             positions[element] = index
     measured_at = frozenset(i for q in quantities
                             for i in range(len(words(text[:q.span[0]])), len(words(text[:q.span[1]]))))
-    bound_at = _bound_words_after(text, quantities)
+    bound_at = _bound_words_after(text, quantities) | action_words
     _read_possessors(text, tokens, values, positions, state.domain, state.scorer, circumstance, measured_at | verbs)
     _modify_genitives(text, tokens, values, positions, state.domain)
     # Words this user taught in earlier sessions.
@@ -824,10 +832,17 @@ def evidence_from(state: DialogueState, text: str, scores: ElementScores | None 
         circumstance, kinds_at, bounds_at, asking, bound_words=bound_at,
         reports=report_positions(text, state.scorer.wn if state.scorer is not None else None))
     wordnet = state.scorer.wn if state.scorer is not None else None
+    # the unit of a distance said from the action's place ("30cm from where ...") is that
+    # measure's, as the measure itself is: no mention of its type's predicates either
+    inside = {i for n in at_action for i in range(len(words(text[:quantities[n].span[0]])),
+                                                   len(words(text[:quantities[n].span[1]])))}
+    for e in [e for e in values if e in domain.types and domain.types[e].lifted and positions.get(e) in inside]:
+        del values[e]
+        positions.pop(e, None)
     return Evidence(text, values, positions, function_scores, quantities, tuple(scores.unknown), negated,
-                    described_quantities(text, quantities, wordnet), placed,
+                    described_quantities(text, quantities, wordnet) | at_action, placed,
                     relation_grounds(domain, text, tokens, values, positions, hits, asking | complaint), hits,
-                    reported, negated_weight)
+                    reported, negated_weight, at_action)
 
 
 def _said_at(tokens: Sequence[str], values: dict[str, float], positions: dict[str, int],
@@ -1399,6 +1414,40 @@ def described_quantities(text: str, quantities: Sequence[Quantity], wordnet=None
                                                 or _gives_a_size(wordnet, text, q)):
             out.add(i)
     return frozenset(out)
+
+
+# "from where", "than where", "of where": a place told by the clause after "where"
+PLACE_LINKS = frozenset({"from", "than", "of"})
+ACTION_PLACE_REACH = 4  # "30 cm [further back than] where": the words between, the link's included
+
+
+def action_place_quantities(text: str, quantities: Sequence[Quantity], domain: Domain
+                            ) -> tuple[frozenset[int], frozenset[int], frozenset[int]]:
+    """The distances said from a place a clause tells ("about 30cm from where you let go",
+    "30 cm further back than where you poured"): English's "where" after "from", "than" or
+    "of" in the quantity's phrase opens a clause that says a place, here the place of the
+    action the person watched. Such a distance tells how far off that place was (what the
+    failed run did), no limit between two things. Returned: the quantities' indices, the
+    token positions of the words between each and its "where" (they belong to the measure
+    and name no predicate: "further", "away"), and those of the where-clause to its end
+    (it says where, as a when-clause says when: ``circumstance_positions``)."""
+    found, between, clause = set(), set(), set()
+    for n, q in enumerate(quantities):
+        t = domain.types.get(q.lifted_type)
+        if t is None or not t.unit or q.unit != t.unit:
+            continue
+        end = QUANTITY_CLAUSE_BREAK.search(text, q.span[1])
+        rest = text[q.span[1]:end.start() if end else len(text)]
+        after = words(rest)
+        k = next((k for k in range(1, min(len(after), ACTION_PLACE_REACH + 1))
+                  if after[k] == "where" and after[k - 1] in PLACE_LINKS), None)
+        if k is None:
+            continue
+        at = len(words(text[:q.span[1]]))
+        found.add(n)
+        between.update(range(at, at + k + 1))
+        clause.update(range(at + k + 1, at + len(after)))
+    return frozenset(found), frozenset(between), frozenset(clause)
 
 
 def _gives_a_size(wordnet, text: str, q: Quantity) -> bool:

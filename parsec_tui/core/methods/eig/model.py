@@ -279,6 +279,12 @@ class _LikelihoodIndex:
 _ORDER_LOG = np.array([math.log(ORDER_AGREEMENT ** (score / 2)) for score in range(-2, 3)])
 
 
+def _during_action(fn) -> bool:
+    """Does the domain hold ``fn`` during the skill's action ("Should {0} be above {1}
+    during {action}?")?"""
+    return "{action}" in fn.question or "{action}" in fn.render_template
+
+
 def leaf_log_likelihood(model: LeafModel, domain: Domain, ev: Evidence) -> np.ndarray:
     """log P(E | l) for every leaf, up to a constant.
 
@@ -288,13 +294,18 @@ def leaf_log_likelihood(model: LeafModel, domain: Domain, ev: Evidence) -> np.nd
     function variant and per (argument, type) pair, then gathered for every leaf, adding
     the terms in that order (the same floating-point sums as one leaf at a time)."""
     index = _LikelihoodIndex.of(model, domain)
-    quantity_types = {q.lifted_type for q in ev.quantities}
+    # a distance said from the place of the action ("30cm from where you let go") is a
+    # mention of the relations held during the action (their question or render says
+    # {action}), not of its type's predicates between two things
+    quantity_types = {q.lifted_type for n, q in enumerate(ev.quantities) if n not in ev.at_action}
+    at_action = bool(ev.at_action)
     base, positions_of_relation, bound_terms = [], [], []
     for i, fn in enumerate(domain.functions):
         v_fn, fn_pos = ev.function_scores[i]
         lifted = [t for t in fn.params if domain.types[t].lifted]
         v_pred = max([v_fn] + [ev.values.get(t, 0.0) for t in lifted]
-                     + [1.0 for t in lifted if t in quantity_types])
+                     + [1.0 for t in lifted if t in quantity_types]
+                     + [1.0 for _ in range(1) if at_action and _during_action(fn)])
         # a negated relation ("don't carry it over the laptop") is what must not happen:
         # the person would name it that way if it were not the fix (φ) rather than if it
         # were (θ), the mention ratio turned round
