@@ -346,7 +346,8 @@ class FeedbackScorer:
         sense ("aim for the bookcase" in a scene whose shelf is a shelf.n.01, the bookcase's
         part): in the scene the part is where the whole is. The part is then said as surely
         as its own word says it, above what a sibling of the whole gets by Wu-Palmer (the
-        table, furniture as the bookcase is)."""
+        table, furniture as the bookcase is). Only a thing's own sense counts (its first
+        ``similar``), and a part the domain has a whole for is named as that whole."""
         if self._targets is None:
             self._targets = {el.name: self.target_synsets(el) for el in self.domain.elements()}
         parts = set()
@@ -355,8 +356,19 @@ class FeedbackScorer:
                 parts.update(synset.part_meronyms())
         if not parts:
             return []
-        return [el.name for el in self.domain.elements()
-                if el.name not in self._lifted and parts & set(self._targets.get(el.name, []))]
+        out = []
+        for el in self.domain.elements():
+            # the sense the thing is (its first ``similar``), not one it resembles (the robot
+            # arm is a robot.n.01 before it is a human arm.n.01)
+            if el.name in self._lifted or not parts & set(self._targets.get(el.name, [])[:1]):
+                continue
+            # a part the domain gives a whole of is named with that whole ("my body": Alex,
+            # whose head and hands are the body's parts)
+            whole = getattr(el, "part_of", None)
+            name = whole if whole is not None and whole in self._exact else el.name
+            if name not in out:
+                out.append(name)
+        return out
 
     def top_senses(self, word: str) -> tuple:
         """The word's ``max_senses`` most frequent senses over all its readings: each base

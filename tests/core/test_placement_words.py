@@ -30,6 +30,11 @@ def test_a_whole_named_for_its_part_names_the_part(shelf_kitchen):
     _, scorer = shelf_kitchen
     s = scorer.score("aim for the bookcase")
     assert s["shelf"] == 1.0 and s["table"] == 0.0  # not the table, furniture as a bookcase is
+    # only a thing's own sense counts, and a part the domain has a whole for is named as
+    # that whole: a body's parts are Alex's head and hands (and arm.n.01, which the robot arm
+    # only resembles)
+    body = scorer.score("keep it away from my body")
+    assert body["alex"] == 1.0 and body["arm"] == 0.0 and body["alex_head"] == 0.0
     # a word an element has as its own keeps its reading
     assert scorer.score("put it on the table")["table"] == 1.0
     assert scorer.score("put it on the table")["shelf"] == 0.0
