@@ -92,6 +92,7 @@ def test_a_distance_from_where_the_action_was_tells_how_far_off_its_place_was(pl
                        if fn.name in ("min_distance", "max_distance")), text
         ll = leaf_log_likelihood(model, domain, ev)
         assert ll[at["above(cup, bowl)"]] > ll[at["min_distance(cup, bowl, distance)"]], text
-    # a distance between two things keeps its reading
-    ev = _evidence(plain_kitchen, "keep the cup 30 cm from the bowl")
-    assert not ev.at_action and ev.values.get("distance", 0) == 1.0
+    # a distance between two things keeps its reading, and so does one from another's place
+    for text in ("keep the cup 30 cm from the bowl", "keep the cup 30 cm from where Alex sits"):
+        ev = _evidence(plain_kitchen, text)
+        assert not ev.at_action and ev.values.get("distance", 0) == 1.0, text

@@ -1419,14 +1419,17 @@ def described_quantities(text: str, quantities: Sequence[Quantity], wordnet=None
 # "from where", "than where", "of where": a place told by the clause after "where"
 PLACE_LINKS = frozenset({"from", "than", "of"})
 ACTION_PLACE_REACH = 4  # "30 cm [further back than] where": the words between, the link's included
+# the where-clause tells the action's place when its subject is the one spoken to or the
+# thing it handled ("where you let go", "where it landed"); "where Alex sits" is Alex's place
+ACTION_SUBJECTS = frozenset({"you", "it"})
 
 
 def action_place_quantities(text: str, quantities: Sequence[Quantity], domain: Domain
                             ) -> tuple[frozenset[int], frozenset[int], frozenset[int]]:
     """The distances said from a place a clause tells ("about 30cm from where you let go",
     "30 cm further back than where you poured"): English's "where" after "from", "than" or
-    "of" in the quantity's phrase opens a clause that says a place, here the place of the
-    action the person watched. Such a distance tells how far off that place was (what the
+    "of" in the quantity's phrase opens a clause that says a place, the place of the action
+    the person watched when its subject is the robot or what it handled ("you", "it"). Such a distance tells how far off that place was (what the
     failed run did), no limit between two things. Returned: the quantities' indices, the
     token positions of the words between each and its "where" (they belong to the measure
     and name no predicate: "further", "away"), and those of the where-clause to its end
@@ -1439,8 +1442,8 @@ def action_place_quantities(text: str, quantities: Sequence[Quantity], domain: D
         end = QUANTITY_CLAUSE_BREAK.search(text, q.span[1])
         rest = text[q.span[1]:end.start() if end else len(text)]
         after = words(rest)
-        k = next((k for k in range(1, min(len(after), ACTION_PLACE_REACH + 1))
-                  if after[k] == "where" and after[k - 1] in PLACE_LINKS), None)
+        k = next((k for k in range(1, min(len(after) - 1, ACTION_PLACE_REACH + 1))
+                  if after[k] == "where" and after[k - 1] in PLACE_LINKS and after[k + 1] in ACTION_SUBJECTS), None)
         if k is None:
             continue
         at = len(words(text[:q.span[1]]))
