@@ -83,7 +83,8 @@ def test_a_distance_from_where_the_action_was_tells_how_far_off_its_place_was(pl
     model = LeafModel.of(tree)
     at = {c.key: j for j, c in enumerate(model.constraints)}
     for text in ("the bowl is 30 cm further back than where you poured",
-                 "pour into the bowl, it is about 30cm from where you stopped"):
+                 "pour into the bowl, it is about 30cm from where you stopped",
+                 "the bowl is 25cm further to the right than where you poured"):
         ev = _evidence(plain_kitchen, text)
         assert ev.at_action == frozenset({0}) and 0 in ev.described, text
         assert "distance" not in ev.values  # the unit is the measure's

@@ -1418,7 +1418,7 @@ def described_quantities(text: str, quantities: Sequence[Quantity], wordnet=None
 
 # "from where", "than where", "of where": a place told by the clause after "where"
 PLACE_LINKS = frozenset({"from", "than", "of"})
-ACTION_PLACE_REACH = 4  # "30 cm [further back than] where": the words between, the link's included
+ACTION_PLACE_REACH = 6  # "25 cm [further to the right than] where": the words between, the link's included
 # the where-clause tells the action's place when its subject is the one spoken to or the
 # thing it handled ("where you let go", "where it landed"); "where Alex sits" is Alex's place
 ACTION_SUBJECTS = frozenset({"you", "it"})
