@@ -54,6 +54,11 @@ def test_a_faint_word_under_a_negation_turns_its_relation_round_faintly(shelf_ki
     # "air" is a faint mention: the relation the book is aimed by loses little against its
     # opposite, which nothing names (the full turn-round is log(φ/θ) ≈ -3.1)
     assert ll[at["above(book, shelf)"]] - ll[at["below(book, shelf)"]] > -1.0
+    # nor is it a relation named: "not in the empty air" alone names no predicate
+    from parsec_tui.core.methods.eig import _names_a_predicate
+    text = "not in the empty air"
+    faint = evidence_from(DialogueState(tree, scorer.score(text), 0, (), None, scorer, None), text)
+    assert faint.negated and not faint.named_negated() and not _names_a_predicate(faint)
 
 
 def test_a_prepositions_ground_is_in_its_own_phrase():

@@ -665,7 +665,7 @@ def _says_anything(ev: Evidence) -> bool:
 
 def _names_a_predicate(ev: Evidence) -> bool:
     """A clause asks for its own constraint only if it names a relation or a quantity."""
-    return any(v >= 0.99 for v, _ in ev.function_scores) or bool(ev.quantities) or bool(ev.negated)
+    return any(v >= 0.99 for v, _ in ev.function_scores) or bool(ev.quantities) or bool(ev.named_negated())
 
 
 def _names_its_predicate(domain, ev: Evidence, constraint: Constraint) -> bool:
@@ -676,7 +676,7 @@ def _names_its_predicate(domain, ev: Evidence, constraint: Constraint) -> bool:
     name = constraint.function.name
     lifted = set(constraint.lifted_types(domain))
     named = {fn.name for fn, (v, _) in zip(domain.functions, ev.function_scores) if v >= 0.99}
-    if name in named or any(domain.functions[i].name == name for i in ev.negated):
+    if name in named or any(domain.functions[i].name == name for i in ev.named_negated()):
         return True
     same_kind = {fn.name for fn in domain.functions if lifted & {t for t in fn.params if domain.types[t].lifted}}
     kind_said = any(ev.values.get(t, 0.0) >= 0.99 for t in lifted) or any(q.lifted_type in lifted for q in ev.quantities)
@@ -713,7 +713,7 @@ def asks_for_more(domain, ev: Evidence, found: Sequence[Constraint], wordnet=Non
     tea and came too close to my face" are two faults."""
     names = {c.function.name for c in found} | {t for c in found for t in c.lifted_types(domain)}
     args = {a for c in found for a in c.args}
-    forbidden = {domain.functions[i].name for i in ev.negated}
+    forbidden = {domain.functions[i].name for i in ev.named_negated()}
     named = {fn.name for fn, (v, _) in zip(domain.functions, ev.function_scores) if v >= 0.99}
     if forbidden and forbidden <= names and not named and not ev.quantities:
         # "into the bowl and not onto the table": the found relation, forbidden elsewhere,
@@ -731,7 +731,7 @@ def asks_for_more(domain, ev: Evidence, found: Sequence[Constraint], wordnet=Non
         return False
     said = {fn.name for fn, (v, _) in zip(domain.functions, ev.function_scores) if v >= 0.99}
     said |= {q.lifted_type for q in ev.quantities}
-    said |= {domain.functions[i].name for i in ev.negated}
+    said |= {domain.functions[i].name for i in ev.named_negated()}
     return bool(said) and not (said & names)
 
 

@@ -67,6 +67,11 @@ class Evidence:
     # holds during the action, not of a distance between two things
     at_action: frozenset[int] = frozenset()
 
+    def named_negated(self) -> frozenset[int]:
+        """The negated relations said by a word that names them outright (as a predicate's
+        word is said when its score reaches 0.99): a faint word under a negation names none."""
+        return frozenset(i for i in self.negated if self.negated_weight.get(i, 1.0) >= 0.99)
+
     def limits(self) -> list[Quantity]:
         """The quantities that may be the limit asked for (not those that describe the failure)."""
         return [q for i, q in enumerate(self.quantities) if i not in self.described]
@@ -216,7 +221,7 @@ def _explains(domain, constraint: Constraint, ev: Evidence) -> bool:
             its_words |= set(range(len(words(ev.text[:q.span[0]])), len(words(ev.text[:q.span[1]]))))
     others = {fn.name for fn, (v, where) in zip(domain.functions, ev.function_scores)
               if fn.name != name and v > CIRCUMSTANCE_MENTION and where not in its_words}
-    negated = {domain.functions[i].name for i in ev.negated}
+    negated = {domain.functions[i].name for i in ev.negated if ev.negated_weight.get(i, 1.0) > CIRCUMSTANCE_MENTION}
     names_it = bool(things & own) or bool(said_at) or bool(lifted & own_lifted) or name in negated
     return names_it and things <= own and not others and not (negated - {name}) and lifted <= own_lifted
 
