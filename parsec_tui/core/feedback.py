@@ -352,8 +352,8 @@ class FeedbackScorer:
             self._targets = {el.name: self.target_synsets(el) for el in self.domain.elements()}
         parts = set()
         for synset in self.top_senses(word):
-            if synset.pos() == "n":
-                parts.update(synset.part_meronyms())
+            if synset.pos() == "n":  # a WordNet reader without meronyms reads no part
+                parts.update(getattr(synset, "part_meronyms", list)())
         if not parts:
             return []
         out = []
