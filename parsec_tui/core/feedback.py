@@ -335,6 +335,39 @@ class FeedbackScorer:
             if v < self.threshold:
                 continue
             out[el.name] = v
+        if self.measure != "exact" and self.things_as_nouns and 1.0 not in out.values():
+            for name in self._parts_named(word):
+                out[name] = 1.0
+        return out
+
+    def _parts_named(self, word: str) -> list[str]:
+        """The things ``word`` names as a whole named for its part: a noun no element has as
+        its word, one of whose most frequent senses has, by WordNet, a part that is a thing's
+        sense ("aim for the bookcase" in a scene whose shelf is a shelf.n.01, the bookcase's
+        part): in the scene the part is where the whole is. The part is then said as surely
+        as its own word says it, above what a sibling of the whole gets by Wu-Palmer (the
+        table, furniture as the bookcase is). Only a thing's own sense counts (its first
+        ``similar``), and a part the domain has a whole for is named as that whole."""
+        if self._targets is None:
+            self._targets = {el.name: self.target_synsets(el) for el in self.domain.elements()}
+        parts = set()
+        for synset in self.top_senses(word):
+            if synset.pos() == "n":  # a WordNet reader without meronyms reads no part
+                parts.update(getattr(synset, "part_meronyms", list)())
+        if not parts:
+            return []
+        out = []
+        for el in self.domain.elements():
+            # the sense the thing is (its first ``similar``), not one it resembles (the robot
+            # arm is a robot.n.01 before it is a human arm.n.01)
+            if el.name in self._lifted or not parts & set(self._targets.get(el.name, [])[:1]):
+                continue
+            # a part the domain gives a whole of is named with that whole ("my body": Alex,
+            # whose head and hands are the body's parts)
+            whole = getattr(el, "part_of", None)
+            name = whole if whole is not None and whole in self._exact else el.name
+            if name not in out:
+                out.append(name)
         return out
 
     def top_senses(self, word: str) -> tuple:

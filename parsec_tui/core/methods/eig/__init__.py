@@ -580,6 +580,8 @@ def joined_evidence(pieces: Sequence[Evidence], offsets: Sequence[int], group: S
     n_fn = len(pieces[group[0]].function_scores)
     fn = [(0.0, None)] * n_fn
     quantities, described, negated, said = [], set(), set(), set()
+    negated_weight: dict[int, float] = {}
+    at_action: set[int] = set()
     grounds: dict[int, frozenset[str]] = {}
     hits: list[list[tuple[int, float]]] = [[] for _ in range(n_fn)]
     for k in group:
@@ -598,11 +600,16 @@ def joined_evidence(pieces: Sequence[Evidence], offsets: Sequence[int], group: S
             if v > 0:
                 said.add(i)
         described |= {len(quantities) + n for n in ev.described}
+        at_action |= {len(quantities) + n for n in ev.at_action}
         quantities.extend(ev.quantities)
+        for i in ev.negated:  # the strongest negation said of it in the group
+            negated_weight[i] = max(negated_weight.get(i, 0.0) if i in negated else 0.0, ev.negated_weight.get(i, 1.0))
         negated |= set(ev.negated)
+    negated_weight = {i: w for i, w in negated_weight.items() if w < 1.0}
     return Evidence(" ".join(pieces[k].text for k in group), values, positions, fn, quantities,
                     negated=frozenset(negated - said), described=frozenset(described), grounds=grounds,
-                    function_hits=[tuple(h) for h in hits])
+                    function_hits=[tuple(h) for h in hits], negated_weight=negated_weight,
+                    at_action=frozenset(at_action))
 
 
 def _with_understood_subject(state: DialogueState, ev: Evidence, wordnet) -> Evidence:
@@ -658,7 +665,7 @@ def _says_anything(ev: Evidence) -> bool:
 
 def _names_a_predicate(ev: Evidence) -> bool:
     """A clause asks for its own constraint only if it names a relation or a quantity."""
-    return any(v >= 0.99 for v, _ in ev.function_scores) or bool(ev.quantities) or bool(ev.negated)
+    return any(v >= 0.99 for v, _ in ev.function_scores) or bool(ev.quantities) or bool(ev.named_negated())
 
 
 def _names_its_predicate(domain, ev: Evidence, constraint: Constraint) -> bool:
@@ -669,7 +676,7 @@ def _names_its_predicate(domain, ev: Evidence, constraint: Constraint) -> bool:
     name = constraint.function.name
     lifted = set(constraint.lifted_types(domain))
     named = {fn.name for fn, (v, _) in zip(domain.functions, ev.function_scores) if v >= 0.99}
-    if name in named or any(domain.functions[i].name == name for i in ev.negated):
+    if name in named or any(domain.functions[i].name == name for i in ev.named_negated()):
         return True
     same_kind = {fn.name for fn in domain.functions if lifted & {t for t in fn.params if domain.types[t].lifted}}
     kind_said = any(ev.values.get(t, 0.0) >= 0.99 for t in lifted) or any(q.lifted_type in lifted for q in ev.quantities)
@@ -706,7 +713,7 @@ def asks_for_more(domain, ev: Evidence, found: Sequence[Constraint], wordnet=Non
     tea and came too close to my face" are two faults."""
     names = {c.function.name for c in found} | {t for c in found for t in c.lifted_types(domain)}
     args = {a for c in found for a in c.args}
-    forbidden = {domain.functions[i].name for i in ev.negated}
+    forbidden = {domain.functions[i].name for i in ev.named_negated()}
     named = {fn.name for fn, (v, _) in zip(domain.functions, ev.function_scores) if v >= 0.99}
     if forbidden and forbidden <= names and not named and not ev.quantities:
         # "into the bowl and not onto the table": the found relation, forbidden elsewhere,
@@ -724,7 +731,7 @@ def asks_for_more(domain, ev: Evidence, found: Sequence[Constraint], wordnet=Non
         return False
     said = {fn.name for fn, (v, _) in zip(domain.functions, ev.function_scores) if v >= 0.99}
     said |= {q.lifted_type for q in ev.quantities}
-    said |= {domain.functions[i].name for i in ev.negated}
+    said |= {domain.functions[i].name for i in ev.named_negated()}
     return bool(said) and not (said & names)
 
 

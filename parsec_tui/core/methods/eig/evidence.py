@@ -18,7 +18,7 @@ from parsec_tui.core.quantities import Quantity, bound_after_length, find_quanti
 from parsec_tui.core.state import DialogueState
 from parsec_tui.core.units import lifted_type_of
 from parsec_tui.core.wordnet_store import is_under
-from parsec_tui.core.text import (CIRCUMSTANCE, CIRCUMSTANCE_END, CLAUSE_PUNCTUATION, CLAUSE_WORDS, DETERMINERS,
+from parsec_tui.core.text import (CIRCUMSTANCE, CIRCUMSTANCE_END, CLAUSE_PUNCTUATION, CLAUSE_WORDS, TIME_SUBORDINATORS, DETERMINERS,
                                   EXPLAINED_CLAUSE_BREAK, OBJECT_PRONOUNS, PERSONAL_PRONOUNS, POSSESSIVES,
                                   QUANTITY_CLAUSE_BREAK, STOP_WORDS, expand_contractions, words)
 
@@ -56,6 +56,21 @@ class Evidence:
     # request ("the tea went all over the table": ``reports``): what a later round's test of a
     # report (``eig._told_of_the_fix``) weighs, and nothing else
     reported: dict[int, tuple[float, int]] = field(default_factory=dict)
+    # function variant in ``negated`` -> the mention probability of the strongest word that
+    # negated it (missing: 1): a faint mention said under a negation ("not the empty air":
+    # "air" is a faint word of ``above``) turns the relation round only as faintly
+    negated_weight: dict[int, float] = field(default_factory=dict)
+    # indices into ``quantities`` of the distances said from the place the action marks
+    # ("about 30cm from where you let go", "30 cm further back than where you poured":
+    # ``action_place_quantities``): how far the action's place was from where it should
+    # have been, told (they are in ``described`` too); a mention of the relations the domain
+    # holds during the action, not of a distance between two things
+    at_action: frozenset[int] = frozenset()
+
+    def named_negated(self) -> frozenset[int]:
+        """The negated relations said by a word that names them outright (as a predicate's
+        word is said when its score reaches 0.99): a faint word under a negation names none."""
+        return frozenset(i for i in self.negated if self.negated_weight.get(i, 1.0) >= 0.99)
 
     def limits(self) -> list[Quantity]:
         """The quantities that may be the limit asked for (not those that describe the failure)."""
@@ -206,7 +221,7 @@ def _explains(domain, constraint: Constraint, ev: Evidence) -> bool:
             its_words |= set(range(len(words(ev.text[:q.span[0]])), len(words(ev.text[:q.span[1]]))))
     others = {fn.name for fn, (v, where) in zip(domain.functions, ev.function_scores)
               if fn.name != name and v > CIRCUMSTANCE_MENTION and where not in its_words}
-    negated = {domain.functions[i].name for i in ev.negated}
+    negated = {domain.functions[i].name for i in ev.negated if ev.negated_weight.get(i, 1.0) > CIRCUMSTANCE_MENTION}
     names_it = bool(things & own) or bool(said_at) or bool(lifted & own_lifted) or name in negated
     return names_it and things <= own and not others and not (negated - {name}) and lifted <= own_lifted
 
@@ -274,6 +289,7 @@ def _function_scores(state: DialogueState, tokens: Sequence[str], things_at: fro
     scorer = state.scorer
     domain = state.domain
     out, negated, placed, all_hits = [], set(), set(), []
+    negated_weight: dict[int, float] = {}
     reported: dict[int, tuple[float, int]] = {}
     persons = person_kinds(domain) if kinds_at else frozenset()
     for k, fn in enumerate(domain.functions):
@@ -310,12 +326,14 @@ def _function_scores(state: DialogueState, tokens: Sequence[str], things_at: fro
                 best, where = v, i
         if relation and hits and all(negated_at(tokens, i) or i in complaint for i in hits):
             negated.add(k)
+            if best < 1.0:
+                negated_weight[k] = best
             best, where, said = 0.0, None, []
         out.append((best, where))
         all_hits.append(tuple(said))
     _read_margins(domain, scorer, tokens, out, all_hits, negated)
     return (out, frozenset(negated), frozenset(placed) - {where for _, where in out if where is not None}, all_hits,
-            reported)
+            reported, negated_weight)
 
 
 # WordNet's adverbs of a small margin: "just above the table" (barely.r.01: "by a small
@@ -652,14 +670,31 @@ def _ground_kinds(tokens: Sequence[str], i: int, kinds_at: dict[int, frozenset[s
         if j in kinds_at:
             return kinds_at[j]
         pronoun = pronoun or tokens[j] in PERSON_PRONOUNS
-        if tokens[j] in PREPOSITIONS or tokens[j] in CLAUSE_WORDS or tokens[j] in ("to", "of", "from"):
+        if _ends_ground_phrase(tokens[j]):
             break
     return persons if pronoun else frozenset()
 
 
 def _ground_follows(tokens: Sequence[str], i: int, things_at: frozenset[int]) -> bool:
-    return any(j in things_at or tokens[j] in GROUND_PRONOUNS
-               for j in range(i + 1, min(len(tokens), i + 1 + GROUND_REACH)))
+    """Is a thing (or a pronoun of one) said after the preposition at ``i``, in its own
+    phrase: before another preposition, a clause word or the clause's end, as
+    ``_ground_kinds`` reads it ("line it up over the board before you let go": "you" is the
+    next clause's subject, no ground of "over")."""
+    for j in range(i + 1, min(len(tokens), i + 1 + GROUND_REACH)):
+        if j in things_at or tokens[j] in GROUND_PRONOUNS:
+            return True
+        if _ends_ground_phrase(tokens[j]):
+            return False
+    return False
+
+
+_GROUND_PHRASE_ENDS = frozenset(("to", "of", "from") + TIME_SUBORDINATORS)
+
+
+def _ends_ground_phrase(token: str) -> bool:
+    """Does ``token`` end the noun phrase after a preposition (another preposition, a clause
+    word, a subordinator of time that opens a clause of its own: "before you let go")?"""
+    return token in PREPOSITIONS or token in CLAUSE_WORDS or token in _GROUND_PHRASE_ENDS
 
 
 def _prohibits(tokens: Sequence[str], j: int) -> bool:
@@ -719,12 +754,14 @@ def evidence_from(state: DialogueState, text: str, scores: ElementScores | None 
     outside_count = Counter(words(outside))
     outside_words = set(outside_count)
     thing_words = {w for w, n in outside_count.items() if n > said_as_verb.get(w, 0)}
+    at_action, action_words, action_clause = action_place_quantities(text, quantities, state.domain)
     measured_types = {q.lifted_type for q in quantities}
     values: dict[str, float] = {}
     positions: dict[str, int] = {}
     circumstance = circumstance_positions(text) | locator_positions(
         tokens, state.scorer.wn if state.scorer is not None else None) | adjunct_positions(
-        state, text, tokens, verbs, {w for e, w in scores.evidence.items() if _is_thing(state.domain, e)})
+        state, text, tokens, verbs, {w for e, w in scores.evidence.items() if _is_thing(state.domain, e)}) \
+        | action_clause
     addressed = vocative_position(text)
     # a phrase that scored an element ("drinking glass", "keep clear") spans these tokens
     spans = {" ".join(p): (a, b) for a, b, p in state.scorer.find_phrases(tokens)} \
@@ -762,7 +799,7 @@ def evidence_from(state: DialogueState, text: str, scores: ElementScores | None 
             positions[element] = index
     measured_at = frozenset(i for q in quantities
                             for i in range(len(words(text[:q.span[0]])), len(words(text[:q.span[1]]))))
-    bound_at = _bound_words_after(text, quantities)
+    bound_at = _bound_words_after(text, quantities) | action_words
     _read_possessors(text, tokens, values, positions, state.domain, state.scorer, circumstance, measured_at | verbs)
     _modify_genitives(text, tokens, values, positions, state.domain)
     # Words this user taught in earlier sessions.
@@ -795,15 +832,22 @@ def evidence_from(state: DialogueState, text: str, scores: ElementScores | None 
             bounds_at[at] = q.bound  # "within a foot", "under 20 degrees"
     asking = _request_positions(text, state.scorer.wn if state.scorer is not None else None)
     complaint = complaint_positions(text)
-    function_scores, negated, placed, hits, reported = _function_scores(
+    function_scores, negated, placed, hits, reported, negated_weight = _function_scores(
         state, tokens, things_at, _after_measures(state, text, tokens, quantities) | height_directions, complaint,
         circumstance, kinds_at, bounds_at, asking, bound_words=bound_at,
         reports=report_positions(text, state.scorer.wn if state.scorer is not None else None))
     wordnet = state.scorer.wn if state.scorer is not None else None
+    # the unit of a distance said from the action's place ("30cm from where ...") is that
+    # measure's, as the measure itself is: no mention of its type's predicates either
+    inside = {i for n in at_action for i in range(len(words(text[:quantities[n].span[0]])),
+                                                   len(words(text[:quantities[n].span[1]])))}
+    for e in [e for e in values if e in domain.types and domain.types[e].lifted and positions.get(e) in inside]:
+        del values[e]
+        positions.pop(e, None)
     return Evidence(text, values, positions, function_scores, quantities, tuple(scores.unknown), negated,
-                    described_quantities(text, quantities, wordnet), placed,
+                    described_quantities(text, quantities, wordnet) | at_action, placed,
                     relation_grounds(domain, text, tokens, values, positions, hits, asking | complaint), hits,
-                    reported)
+                    reported, negated_weight, at_action)
 
 
 def _said_at(tokens: Sequence[str], values: dict[str, float], positions: dict[str, int],
@@ -1375,6 +1419,43 @@ def described_quantities(text: str, quantities: Sequence[Quantity], wordnet=None
                                                 or _gives_a_size(wordnet, text, q)):
             out.add(i)
     return frozenset(out)
+
+
+# "from where", "than where", "of where": a place told by the clause after "where"
+PLACE_LINKS = frozenset({"from", "than", "of"})
+ACTION_PLACE_REACH = 6  # "25 cm [further to the right than] where": the words between, the link's included
+# the where-clause tells the action's place when its subject is the one spoken to or the
+# thing it handled ("where you let go", "where it landed"); "where Alex sits" is Alex's place
+ACTION_SUBJECTS = frozenset({"you", "it"})
+
+
+def action_place_quantities(text: str, quantities: Sequence[Quantity], domain: Domain
+                            ) -> tuple[frozenset[int], frozenset[int], frozenset[int]]:
+    """The distances said from a place a clause tells ("about 30cm from where you let go",
+    "30 cm further back than where you poured"): English's "where" after "from", "than" or
+    "of" in the quantity's phrase opens a clause that says a place, the place of the action
+    the person watched when its subject is the robot or what it handled ("you", "it"). Such a distance tells how far off that place was (what the
+    failed run did), no limit between two things. Returned: the quantities' indices, the
+    token positions of the words between each and its "where" (they belong to the measure
+    and name no predicate: "further", "away"), and those of the where-clause to its end
+    (it says where, as a when-clause says when: ``circumstance_positions``)."""
+    found, between, clause = set(), set(), set()
+    for n, q in enumerate(quantities):
+        t = domain.types.get(q.lifted_type)
+        if t is None or not t.unit or q.unit != t.unit:
+            continue
+        end = QUANTITY_CLAUSE_BREAK.search(text, q.span[1])
+        rest = text[q.span[1]:end.start() if end else len(text)]
+        after = words(rest)
+        k = next((k for k in range(1, min(len(after) - 1, ACTION_PLACE_REACH + 1))
+                  if after[k] == "where" and after[k - 1] in PLACE_LINKS and after[k + 1] in ACTION_SUBJECTS), None)
+        if k is None:
+            continue
+        at = len(words(text[:q.span[1]]))
+        found.add(n)
+        between.update(range(at, at + k + 1))
+        clause.update(range(at + k + 1, at + len(after)))
+    return frozenset(found), frozenset(between), frozenset(clause)
 
 
 def _gives_a_size(wordnet, text: str, q: Quantity) -> bool:
