@@ -134,6 +134,48 @@ def violation_probability(grounding: Grounding, domain: Domain, constraint: Cons
     return 1.0 - below if bound == "min" else below
 
 
+def task_allowed(grounding: Grounding, domain: Domain, constraint: Constraint) -> tuple[float, float] | None:
+    """(P(the failed plan breaks the limit, and the task allows it), P(it keeps the limit, and
+    the task allows it)) for a leaf whose limit is still unknown (``THRESHOLD_RANGE``'s prior),
+    given where the task itself puts the held thing (optional ``grounding.at_ends(c)``: its
+    distance from another thing at the skill's start, at the failed run's end, and how far the
+    goal lets the end move; every motion that does the task shares them). A limit those break
+    asks for another task, not another motion: a maximum below what the start or the goal's
+    nearest point keeps ("keep the bottle within 40 cm of the plate" when it must end 97 cm
+    from it), a minimum above what the start or the goal's farthest point keeps (the planner
+    says which families the task places, ``planning.grounding.TASK_PLACED``). None where the
+    task fixes nothing (the arm's pose, a tilt, a speed), the leaf has a value, or nothing was
+    measured: ``violation_probability`` is then the whole evidence."""
+    at_ends = getattr(grounding, "at_ends", None)
+    lifted = constraint.lifted_types(domain)
+    bound = FAMILY_BOUND.get(constraint.function.name)
+    if not callable(at_ends) or len(lifted) != 1 or bound is None or lifted[0] not in THRESHOLD_RANGE:
+        return None
+    try:
+        if grounding.violated(constraint) is not None:
+            return None  # a limit the sentence gave: its own verdict
+        ends = at_ends(constraint)
+        measured = grounding.measured(constraint)
+    except Exception as exc:  # a planner fault: no evidence of the task's ends
+        record(log, f"at_ends({constraint.key})", exc, logging.WARNING)
+        return None
+    if not ends or len(ends) != 3 or measured is None or not all(math.isfinite(x) for x in (*ends, measured)):
+        return None
+    low, high = THRESHOLD_RANGE[lifted[0]]
+    span = math.log(high) - math.log(low)
+
+    def mass(a: float, b: float) -> float:  # the prior's mass of limits in [a, b]
+        a, b = min(max(a, low), high), min(max(b, low), high)
+        return max(math.log(b) - math.log(a), 0.0) / span
+
+    start, end, slack = ends
+    if bound == "min":  # allowed: limit <= what the start and the goal's farthest point keep; broken: > measured
+        edge = min(start, end + slack)
+        return mass(measured, edge), mass(low, min(measured, edge))
+    edge = max(start, end - slack)  # allowed: limit >= the start's and the goal's nearest point's; broken: < measured
+    return mass(edge, measured), mass(max(measured, edge), high)
+
+
 def optional_feasible(grounding: Grounding, constraint: Constraint) -> bool | None:
     """Optional ``grounding.feasible(c)``: could the robot still do its skill with c?"""
     feasible = getattr(grounding, "feasible", None)

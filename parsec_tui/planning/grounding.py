@@ -18,6 +18,13 @@ from parsec_tui.planning.constraints import EncodingError
 from parsec_tui.planning.feasibility_cache import REFRESH_S, RunningCheck  # noqa: F401
 from parsec_tui.planning.planner import PlanningProblem, PlanResult
 
+# The families whose limits the task's start and goal rule out for the held thing (``at_ends``):
+# keeping it within some distance of another thing, which the far end of the task may already
+# exceed. Not a minimum distance: the task's end near a thing is where the held thing is meant
+# to meet it (set down on the table, handed into Alex's hands), and a person's minimum is then
+# from another part of it (his head), which a whole's leaf stands for (``core.grounding.gives``)
+TASK_PLACED = ("max_distance",)
+
 GROUNDING_SAMPLES = 60  # enough to find the worst state of a smooth 10-point spline; cheap to repeat
 
 
@@ -62,6 +69,7 @@ class FailedPlanSamples:
     qs: np.ndarray
     vs: np.ndarray
     measured: dict[str, tuple[float, bool | None] | None] = field(default_factory=dict)
+    ends: dict[str, tuple[float, float, float] | None] = field(default_factory=dict)  # planned key -> ``at_ends``
 
 
 class PlanGrounding:
@@ -124,6 +132,29 @@ class PlanGrounding:
             return None if worst is None else (float(worst), (not ok) if has_value else None)
         except (EncodingError, KeyError, ValueError):
             return None
+
+    def at_ends(self, constraint: Any) -> tuple[float, float, float] | None:
+        """A distance of the held thing from things that stay put where the task itself puts
+        it, which every motion that does the task shares: (at the skill's start, at the failed
+        run's end, how far the goal lets the end move: its tolerance box's half-diagonal). None
+        for what the task leaves to the motion (the arm's pose, a tilt, a speed) or what cannot
+        be measured."""
+        key = planned_key(constraint)
+        if key not in self.sampled.ends:
+            ends = None
+            with self.problem.lock:
+                try:
+                    model = self.problem.model(constraint)
+                    world = self.problem.world
+                    moving = {a for a in model.args if world.moves(a)}
+                    if model.family in TASK_PLACED and moving and moving == {world.scene.held}:
+                        slack = float(np.linalg.norm(self.problem.skill.goal_tolerance))
+                        ends = (float(model.measure(self.sampled.qs[0], self.sampled.vs[0])),
+                                float(model.measure(self.sampled.qs[-1], self.sampled.vs[-1])), slack)
+                except (EncodingError, KeyError, ValueError):
+                    ends = None
+            self.sampled.ends[key] = ends
+        return self.sampled.ends[key]
 
     def violated(self, constraint: Any) -> bool | None:
         out = self._evaluate(constraint)

@@ -143,7 +143,7 @@ class Prefetch:
 # carries rigidly with each (the scene's, the same for every plan; the questioner weighs the
 # leaves it makes one fix as one hypothesis, as ``run``'s does).
 TABLE_METHODS = ("movable", "feasible")
-TABLE_MOVABLE = ("violated", "measured", "quantity", "noticed")
+TABLE_MOVABLE = ("violated", "measured", "quantity", "noticed", "at_ends")
 CARRIED = "carried_with"
 
 
@@ -580,6 +580,13 @@ class RemoteGrounding:
         value = self._ask("noticed", constraint)
         return value if isinstance(value, str) else None
 
+    def at_ends(self, constraint: Constraint) -> tuple[float, float, float] | None:
+        """Where the task itself puts the held thing (``PlanGrounding.at_ends``)."""
+        value = self._ask("at_ends", constraint)
+        if isinstance(value, (list, tuple)) and len(value) == 3 and all(isinstance(x, (int, float)) for x in value):
+            return tuple(float(x) for x in value)
+        return None
+
     def carried_with(self, value: str) -> frozenset[str]:
         """The values the motion carries rigidly with ``value`` (the held thing, the hand
         holding it: ``PlanningWorld.carried_with``). The scene's, so known once for all the
@@ -605,7 +612,8 @@ class RemoteGrounding:
 # ---------------------------------------------------------------------- the child's side
 
 # What a child's grounding answers about one constraint (RemoteGrounding's methods, focus apart).
-EVIDENCE_METHODS = ("violated", "measured", "preview", "movable", "feasible", "quantity", "noticed", CARRIED)
+EVIDENCE_METHODS = ("violated", "measured", "preview", "movable", "feasible", "quantity", "noticed", "at_ends",
+                    CARRIED)
 CHANGING = ("feasible", "preview")  # answers that change while a feasibility check is being made
 
 

@@ -12,7 +12,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from parsec_tui.core.domain import Constraint, Domain
-from parsec_tui.core.grounding import FAMILY_BOUND, giving_keys, optional_feasible, violation_probability
+from parsec_tui.core.grounding import FAMILY_BOUND, giving_keys, optional_feasible, task_allowed, violation_probability
 from parsec_tui.core.methods.eig.evidence import Evidence
 from parsec_tui.core.state import DialogueState
 from parsec_tui.core.tree import COMBO, ROOT, TYPE, Node, ParsecTree
@@ -381,10 +381,14 @@ def _order_factor(figure: int | None, ground: int | None, relation: int) -> floa
 # leaf whose value is still unknown is violated by the failed plan with the probability
 
 
-def violation_log_likelihood(verdicts: list[float | None]) -> np.ndarray:
+def violation_log_likelihood(verdicts: list[float | None],
+                              allowed: list[tuple[float, float] | None] | None = None) -> np.ndarray:
     """log P(G_l | l is the fix) / P(G_l | another leaf is), per leaf, from P(the failed plan
     violates l) (None: no evidence, 0): the fix is violated up to ε, relative to how often
-    the plan violates a leaf at all (q)."""
+    the plan violates a leaf at all (q). ``allowed`` (``core.grounding.task_allowed``, per
+    leaf or None): the fix's unknown limit is also one the task's own start and goal keep, up
+    to the same ε (a limit they break weighs ε): (P(broken and allowed), P(kept and allowed))
+    stand in for (p, 1 - p) for the fix; another leaf's limit says nothing of the task."""
     out = np.zeros(len(verdicts))
     judged = [p for p in verdicts if p is not None]
     if not judged:
@@ -393,7 +397,12 @@ def violation_log_likelihood(verdicts: list[float | None]) -> np.ndarray:
     for j, p in enumerate(verdicts):
         if p is None:
             continue
-        fix = (1 - EPSILON_GROUNDING) * p + EPSILON_GROUNDING * (1 - p)  # P(G_l | l is the fix)
+        broken, kept = p, 1 - p
+        both = allowed[j] if allowed is not None else None
+        if both is not None:  # a limit the task's ends break weighs ε
+            broken = both[0] + EPSILON_GROUNDING * max(p - both[0], 0.0)
+            kept = both[1] + EPSILON_GROUNDING * max(1 - p - both[1], 0.0)
+        fix = (1 - EPSILON_GROUNDING) * broken + EPSILON_GROUNDING * kept  # P(G_l | l is the fix)
         other = q * p + (1 - q) * (1 - p)  # P(G_l | some other leaf is)
         out[j] = math.log(fix / other)
     return out
@@ -413,7 +422,8 @@ def grounding_log_likelihood(model: LeafModel, state: DialogueState, ev: Evidenc
         verdicts[c.key] = violation_probability(state.grounding, state.domain, v)
     if not any(p is not None for p in verdicts.values()):
         return out, verdicts
-    out = violation_log_likelihood([verdicts[c.key] for c in model.constraints])
+    out = violation_log_likelihood([verdicts[c.key] for c in model.constraints],
+                                   [task_allowed(state.grounding, state.domain, v) for v in valued])
     # Re-planned with each candidate (PlanGrounding.feasible): the fix is one the robot can
     # satisfy while doing its skill, up to ε (a person may ask for the impossible; the
     # planner then says so). Same form as above, with r = the share of feasible leaves.
