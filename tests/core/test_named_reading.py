@@ -254,7 +254,9 @@ def test_a_pronoun_before_any_thing_is_what_the_robot_carries(kitchen, text):
 
 @pytest.mark.parametrize("text", [
     "keep the laptop dry, stay clear of it",  # a thing the domain names before it
-    "you nearly knocked the merlot over, stay further from it",  # a physical thing WordNet knows
+    # a physical thing WordNet knows ("you nearly knocked ..." would name the carried thing as
+    # the doer's load, ``_read_doer_and_load``: here the arm is the doer)
+    "the arm nearly knocked the merlot over, stay further from it",
     "do it like the other time",  # the deed
     "please never let it run like that",  # the one let run
     "it went all over the plate",  # no request: "it" may be the robot itself

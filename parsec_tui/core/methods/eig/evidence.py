@@ -776,6 +776,7 @@ def evidence_from(state: DialogueState, text: str, scores: ElementScores | None 
     _read_unsaid_referent(state, text, tokens, values, positions)
     _read_handled_object(state, text, scores, values, positions)
     _read_person_pronoun(state, text, values, positions)
+    _read_doer_and_load(state, text, tokens, values, positions)
     height_directions = _read_heights(state, text, tokens, values, positions)
     domain = state.domain
     # a thing named twice ("over the shelf; ... below the shelf bottom") is named at both places
@@ -1079,6 +1080,71 @@ def _read_handled_object(state: DialogueState, text: str, scores: ElementScores,
                 values[held] = PRONOUN_WEIGHT
                 positions[held] = start + j
                 return
+
+
+def _read_doer_and_load(state: DialogueState, text: str, tokens: Sequence[str], values: dict[str, float],
+                        positions: dict[str, int]) -> None:
+    """The robot's "you" as the subject of a clause that asks for nothing ("you brushed right
+    through the flowers", "you almost hit the lamp"): the one that did it is the robot with
+    what it carries, and what met the thing may be its arm or the held thing its hand moves
+    (``_held_thing``: the one thing the failed motion carries), so the held thing is named as
+    the robot is there, no more strongly. A request made to "you" asks the robot ("you should
+    go slower", "can you slow down"), and "your arm" names the arm: neither is read so. The
+    subject is "you" right before a verb (WordNet has a verb sense of it), an adverb of degree
+    between or not. Read only where the sentence as said names neither the held thing nor the
+    robot or a part of it by a noun ("you nearly hit Sam with your arm", "you got way too close
+    to her face, keep the cup upright": it says which did it, and a piece of it searched alone
+    must not read the other). Without WordNet or a scene nothing is read this way."""
+    wordnet = state.scorer.wn if state.scorer is not None else None
+    if wordnet is None or state.grounding is None or "you" not in tokens:
+        return
+    domain = state.domain
+    robot = [e for e, v in domain.values.items() if "you" in v.exact and values.get(e, 0.0) > 0.0]
+    held = _held_thing(state)
+    if len(robot) != 1 or held is None:
+        return
+    # the sentence as said, not only this piece of it: one that names the held thing, or the
+    # robot or a part of it by a noun ("with your arm", "keep the cup upright"), says which did it
+    said = state.scores
+    if said is not None and said.values.get(held, 0.0) > 0.0:
+        return
+    kind = domain.values[robot[0]].type
+    nouns = set().union(*(v.exact for v in domain.values.values() if v.type == kind)) - PERSONAL_PRONOUNS
+    if any(state.scorer.lemmas(w) & nouns for w in words(getattr(said, "explanation", None) or text)):
+        return
+    at = None
+    for a, b in clause_spans(text):
+        clause = text[a:b]
+        if is_request(clause, wordnet):
+            continue
+        part = words(clause)
+        start = len(words(text[:a]))
+        for i, token in enumerate(part):
+            if token != "you":
+                continue
+            k = i + 1
+            if k < len(part) and _adverb_only(wordnet, part[k]):
+                k += 1
+            if k < len(part) and part[k] not in STOP_WORDS and _has_verb_sense(wordnet, part[k]):
+                at = start + i
+                break
+        if at is not None:
+            break
+    if at is None:
+        return
+    v = values[robot[0]]
+    if values.get(held, 0.0) >= v:
+        return
+    values[held] = v
+    positions.setdefault(held, at)
+
+
+@lru_cache(maxsize=4096)
+def _has_verb_sense(wordnet, token: str) -> bool:
+    try:
+        return bool(wordnet.synsets(token, "v")) or bool(wordnet.morphy(token, "v"))
+    except Exception:  # noqa: BLE001 - no WordNet answer: no verb
+        return False
 
 
 # A third person's object pronouns: "keep it away from him", "stay back from her".
