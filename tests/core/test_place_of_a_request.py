@@ -106,3 +106,26 @@ def test_a_persons_pronoun_as_a_ground_is_a_person(kitchen):
     # a thing named after the pronoun is its possessor's: "her laptop" is no person
     ev = _evidence(kitchen, "keep the arm away from her laptop")
     assert "sam" not in set().union(*ev.grounds.values(), set())
+
+
+def test_a_relation_said_as_a_phrase_takes_its_ground_after_the_phrase(kitchen):
+    # "stay away from him": the phrase "stay away" (a word of the distance) is said with the
+    # same ground as its last word; its first word gave the distance to every leaf, the arm
+    # kept from the laptop too, and tea_and_face's "you spilled it, keep the cup level and
+    # stay away from him" did not ask "Both right?" (three questions where one does)
+    from parsec_tui.core.methods.eig.model import LeafModel, leaf_log_likelihood
+    domain, tree, scorer = kitchen
+    ev = _evidence(kitchen, "stay away from him")
+    assert len(ev.grounds) == 2 and all({"sam", "alex"} <= g for g in ev.grounds.values())
+    model = LeafModel.of(tree)
+    ll = dict(zip((c.key for c in model.constraints), leaf_log_likelihood(model, domain, ev)))
+    unsaid = ll["upright(arm, angle)"]
+    assert ll["min_distance(arm, alex, distance)"] > unsaid >= ll["min_distance(arm, laptop, distance)"]
+    assert set(_evidence(kitchen, "keep clear of the laptop").grounds.values()) == {frozenset({"laptop"})}
+
+
+def test_a_participle_after_an_unknown_ground_says_no_ground(kitchen):
+    # "away from the little one standing by the table": the ground is "the little one", no
+    # thing of the domain; "standing" (Sam's word in the kitchen) opens what is told of it
+    assert not _evidence(kitchen, "stay away from the little one standing by the table").grounds
+    assert set(_evidence(kitchen, "stay away from the standing guest").grounds.values()) == {frozenset({"sam"})}

@@ -722,6 +722,7 @@ def evidence_from(state: DialogueState, text: str, scores: ElementScores | None 
     measured_types = {q.lifted_type for q in quantities}
     values: dict[str, float] = {}
     positions: dict[str, int] = {}
+    phrase_last: dict[int, int] = {}  # a phrase's first token -> its last ("stay away", "keep clear")
     circumstance = circumstance_positions(text) | locator_positions(
         tokens, state.scorer.wn if state.scorer is not None else None) | adjunct_positions(
         state, text, tokens, verbs, {w for e, w in scores.evidence.items() if _is_thing(state.domain, e)})
@@ -760,6 +761,8 @@ def evidence_from(state: DialogueState, text: str, scores: ElementScores | None 
         values[element] = v
         if index is not None:
             positions[element] = index
+            if span:
+                phrase_last[index] = max(phrase_last.get(index, index), span[1] - 1)
     measured_at = frozenset(i for q in quantities
                             for i in range(len(words(text[:q.span[0]])), len(words(text[:q.span[1]]))))
     bound_at = _bound_words_after(text, quantities)
@@ -802,7 +805,8 @@ def evidence_from(state: DialogueState, text: str, scores: ElementScores | None 
     wordnet = state.scorer.wn if state.scorer is not None else None
     return Evidence(text, values, positions, function_scores, quantities, tuple(scores.unknown), negated,
                     described_quantities(text, quantities, wordnet), placed,
-                    relation_grounds(domain, text, tokens, values, positions, hits, asking | complaint), hits,
+                    relation_grounds(domain, text, tokens, values, positions, hits, asking | complaint,
+                                     phrase_last, wordnet), hits,
                     reported)
 
 
@@ -827,7 +831,8 @@ GROUND_LINKS = frozenset({"from", "to", "of"})  # "away from Sam", "close to the
 
 def relation_grounds(domain: Domain, text: str, tokens: Sequence[str], values: dict[str, float],
                      positions: dict[str, int], hits: Sequence[tuple[tuple[int, float], ...]],
-                     asking: frozenset[int]) -> dict[int, frozenset[str]]:
+                     asking: frozenset[int], phrase_last: dict[int, int] | None = None,
+                     wordnet=None) -> dict[int, frozenset[str]]:
     """Per word that names a relation or a distance (a function's word, or a lifted type's
     word of a function with two things), the things named as its ground right after it:
     "beside the plate", "away from Sam", "close to Alex's face" (a word that is no
@@ -840,7 +845,12 @@ def relation_grounds(domain: Domain, text: str, tokens: Sequence[str], values: d
     same relation to another ground. A person's pronoun as the ground ("keep the arm away from
     him", "stay clear of her") is a person, one of the domain's persons (``person_kinds``),
     unless a thing is named right after it ("away from her laptop" is the laptop's). Words
-    with no thing named after them have no entry."""
+    with no thing named after them have no entry. A word said as a phrase ("stay away from
+    him", "keep clear of her": ``phrase_last``, its first token to its last) takes its ground
+    after the phrase, as its last word does. A verb's -ing form after words that named no
+    thing ("away from the little one standing by the table") opens a clause that tells more of
+    the ground already said, which was no thing of the domain: the words after it are not the
+    ground (WordNet's base form of the verb tells the -ing form; without WordNet none is read)."""
     at: dict[int, set[str]] = {}
     for e, v in values.items():
         if v >= 0.99 and e in positions and e in domain.values and not domain.types[domain.values[e].type].lifted:
@@ -864,10 +874,14 @@ def relation_grounds(domain: Domain, text: str, tokens: Sequence[str], values: d
     ends = sorted({len(words(expand_contractions(text)[:b])) for _, b in clause_spans(expand_contractions(text))})
     for i in words_at:
         clause_end = next((e for e in ends if e > i), len(tokens))  # a ground is said in its clause
-        j = i + 1
-        if j < len(tokens) and tokens[i] not in PREPOSITIONS and tokens[j] in GROUND_LINKS:
+        last = (phrase_last or {}).get(i, i)
+        j = last + 1
+        if j < len(tokens) and tokens[last] not in PREPOSITIONS and tokens[j] in GROUND_LINKS:
             j += 1
         for k in range(j, min(clause_end, j + GROUND_REACH)):
+            if k > j and _participle(wordnet, tokens[k]) \
+                    and tokens[k - 1] not in DETERMINERS and tokens[k - 1] not in POSSESSIVES:
+                break
             if k in at:
                 out[i] = frozenset(at[k])
                 break
@@ -875,6 +889,17 @@ def relation_grounds(domain: Domain, text: str, tokens: Sequence[str], values: d
                     or tokens[k] in GROUND_PRONOUNS or tokens[k] in PERSON_PRONOUNS or tokens[k] == "with":
                 break
     return out
+
+
+def _participle(wordnet, token: str) -> bool:
+    """Is ``token`` a verb's -ing form ("standing", "sitting"), by WordNet's base form?"""
+    if wordnet is None or not token.endswith("ing"):
+        return False
+    try:
+        base = wordnet.morphy(token, "v")
+    except Exception:  # noqa: BLE001 - no WordNet answer: not read as one
+        return False
+    return base is not None and base != token
 
 
 # What introduces a height's own ground right after it: a spatial preposition ("low over the bowl"),
