@@ -459,34 +459,44 @@ def _from_change(change: ValueChange, raw: str) -> Answer:
 
 
 def unsure_value(question, step: float = PLAIN_STEP, text: str = "not sure") -> Answer | None:
-    """The value a person who leaves it to the robot gets ("not sure", "just a little"):
-    the failed run's measurement moved ``step`` times toward what the constraint asks;
-    without a measurement, the middle of the limits people plausibly ask for. The
-    answer's ``note`` says which."""
+    """The value a person who leaves it to the robot gets ("not sure", "just a little").
+
+    A plain "not sure" ("no idea, you decide"): the middle of the limits people plausibly
+    ask for past the failed run's measurement, on the side the constraint asks (the prior's
+    range, ``THRESHOLD_RANGE``: a larger minimum or a smaller maximum), its geometric middle
+    as the prior is log-uniform, so as likely too mild as too strict for the person. The
+    range's edge, taken before, is the mildest limit and too mild for everyone who wants
+    more: a tin carried at 1.3 m/s got 50 cm/s for "no idea, you decide" where 30 cm/s was
+    meant (dev8's varnish_bench), and the next round went on it. It is the same middle a
+    plain "farther" takes past a limit in force (``session.repair``), and a pick the planner
+    cannot do gives way to the nearest value it can, unasked (``Answer.chosen``). A degree
+    ("just a little", "a lot") moves the measurement ``step`` times toward what the
+    constraint asks. Without a measurement, the middle of the whole range. The answer's
+    ``note`` says which."""
     lifted = _question_attr(question, "lifted_type")
     if not lifted or lifted not in THRESHOLD_RANGE:
         return None
     measured, bound = _question_attr(question, "measured"), _question_attr(question, "bound")
     unit = SI_UNITS[lifted]
-    chosen = default_value(lifted, measured, bound, step, text)
     low, high = THRESHOLD_RANGE[lifted]
+    chosen = default_value(lifted, measured, bound, step, text)
     if chosen is not None:
+        seen = format_quantity(unit, measured)
+        past = (max(measured, low), high) if bound == "min" else (low, min(measured, high))
+        if step == PLAIN_STEP and past[0] < past[1]:
+            value = display_round(lifted, math.sqrt(past[0] * past[1]))
+            side = "above" if bound == "min" else "below"
+            note = (f"I will use {format_quantity(unit, value)}, the middle of the limits people usually ask "
+                    f"for {side} the {seen} the failed run measured; say another value to change it.")
+            return Answer("value", value, text, note=note, chosen=True)
         way = "more" if bound == "min" else "less"
-        value, beyond = chosen.value, ""
-        if step == PLAIN_STEP and not low <= value <= high:
-            # "not sure" leaves the limit to the robot: one people plausibly ask for (the
-            # prior's range, where the feasibility check checks an unknown limit), not the
-            # failed run's 1.5 m/s less a third, 1 m/s, which is no slowing anyone asks for
-            value = display_round(lifted, min(max(value, low), high))
-            beyond = f" (the {'smallest' if value == low else 'largest'} limit people usually ask for)"
-        note = (f"I will use {format_quantity(unit, value)}{beyond}, {'a little ' if step < PLAIN_STEP else ''}"
-                f"{way} than the {format_quantity(unit, measured)} the failed run measured; "
-                "say another value to change it.")
-        return Answer("value", value, text, note=note)
+        note = (f"I will use {format_quantity(unit, chosen.value)}, {'a little ' if step < PLAIN_STEP else ''}"
+                f"{way} than the {seen} the failed run measured; say another value to change it.")
+        return Answer("value", chosen.value, text, note=note, chosen=step == PLAIN_STEP)
     middle = display_round(lifted, math.sqrt(low * high))
     note = (f"I will use {format_quantity(unit, middle)}, a middle value for {quantity_noun(lifted)} limit; "
             "say another value to change it.")
-    return Answer("value", middle, text, note=note)
+    return Answer("value", middle, text, note=note, chosen=step == PLAIN_STEP)
 
 
 _VALUE_FILLERS = frozenset("""enough plenty fine good ok okay sufficient suffice suffices will do works work

@@ -94,6 +94,9 @@ class Answer:
     # second": "yes", "no", or "" for not said)
     part_values: tuple[float | None, ...] = ()
     verdicts: tuple[str, ...] = ()
+    # the value is the robot's own pick: the person left it to it ("no idea, you decide",
+    # ``answers.unsure_value``), so a nearer value the planner can do is theirs too
+    chosen: bool = False
 
     @classmethod
     def yes(cls, text: str = "yes") -> "Answer":

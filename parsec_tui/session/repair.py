@@ -37,7 +37,7 @@ from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any, Protocol
 
 from parsec_tui.core.dialogue import Dialogue, check_explanation, names_other_thing
-from parsec_tui.core.domain import MODES, ActiveConstraint
+from parsec_tui.core.domain import MODES, ActiveConstraint, Constraint
 from parsec_tui.core.feedback import FeedbackScorer
 from parsec_tui.core.grounding import CheckedAlone, Grounding, carries_check
 from parsec_tui.core.methods import DEFAULT_METHOD
@@ -226,6 +226,9 @@ class RepairSession:
     _offer_how: str = ""
     last_dropped: tuple[ActiveConstraint, ...] = ()  # what the last plan took back (the value in play)
     _heard: list[tuple[int, str]] = field(default_factory=list)  # the person's yes/no answers so far (node id, kind)
+    # the keys of the last dialogue's constraints whose value the person left to the robot
+    # ("no idea, you decide": ``Answer.chosen``)
+    _picked: frozenset[str] = frozenset()
 
     def __post_init__(self) -> None:
         self.tree = self.tree or ParsecTree.build(self.scenario.domain)
@@ -465,6 +468,8 @@ class RepairSession:
         entry["followups"] = state.followups if state else outcome.followups
         self.dialogue = None
         self.log.write("outcome", **outcome.to_json(self.domain))
+        self._picked = frozenset(q.proposed.key for q, a in outcome.turns if getattr(a, "chosen", False)
+                                 and getattr(q, "proposed", None) is not None)
         if not outcome.found:
             entry["note"] = "the dialogue found no constraint"
             return DialogueEnd(outcome, (), entry)
@@ -516,9 +521,12 @@ class RepairSession:
             if dropped:
                 removed = [a for a in dropped if all(r.key != a.key for r in restored)]  # not back at a value before
                 offer = self._nearest_offer(dropped, progress=progress, cancelled=cancelled)
-                if offer is not None and self._offer_kind == "nearest" and changes and all(
-                        c.chosen for c in changes) and {c.new.key for c in changes} == {a.key for a in dropped}:
-                    return self._take_nearest(changes, plan, progress=progress, cancelled=cancelled)
+                picked = (changes and all(c.chosen for c in changes)
+                          and {c.new.key for c in changes} == {a.key for a in dropped}) \
+                    or (not changes and all(a.key in self._picked for a in dropped))
+                if offer is not None and self._offer_kind == "nearest" and picked:
+                    asked = [c.new.constraint for c in changes] if changes else [a.constraint for a in dropped]
+                    return self._take_nearest(asked, plan, progress=progress, cancelled=cancelled)
                 if offer is None:
                     offer = self._part_offer(dropped, progress=progress, cancelled=cancelled)
                 if offer is None and len(removed) == len(dropped):
@@ -536,21 +544,24 @@ class RepairSession:
         message = self._changed_message(changes, plan) if changes else ""
         return PlanStep(plan, baseline=False, repaired=plan.success, kept=True, message=message, changed=changes)
 
-    def _take_nearest(self, changes: Sequence[ValueChanged], failed: PlanResult, *, progress: Progress | None,
-                      cancelled: Cancelled | None) -> PlanStep:
+    def _take_nearest(self, asked_for: Sequence[Constraint], failed: PlanResult, *, progress: Progress | None,
+                      cancelled: Cancelled | None, lead: str = "") -> PlanStep:
         """The value that failed was the robot's own pick for words that said no amount
-        ("Still too fast." read as 7 cm/s, ``_past_in_force``), and a nearer value plans: the
-        nearest is taken without asking, as the person asked for no amount the offer would
-        weaken ("I can move the robot arm no faster than 11 cm/s here; shall I?" was one more
-        question to the same wish), and the skill is re-planned with it."""
+        ("Still too fast." read as 7 cm/s, ``_past_in_force``; "no idea, you decide" to a
+        value question, ``Answer.chosen``), and a nearer value plans: the nearest is taken
+        without asking, as the person asked for no amount the offer would weaken ("I can move
+        the robot arm no faster than 11 cm/s here; shall I?" was one more question to the
+        same wish), and the skill is re-planned with it. ``lead``: the policy's words said
+        before it (``kept_some_message``: some of the constraints found at once planned)."""
         item, best = self._offer_for, self.offer.suggested
         unit = self.domain.types[self._value_type(item.constraint)].unit or ""
         self.log.write("nearest_taken", constraint=item.key, value=best)
         self._close_offer()
         self._apply_change(item, best, f"{format_quantity(unit, best)}, the nearest value I can do", "")
         step = self.replan(progress=progress, cancelled=cancelled)
-        asked = " and ".join(c.new.constraint.render(self.domain) for c in changes)
-        said = (f"I could not plan a motion that does its task and can {asked}; the nearest I can do is "
+        asked = " and ".join(c.render(self.domain) for c in asked_for)
+        said = (f"{lead} The nearest I can do is {format_quantity(unit, best)}." if lead else
+                f"I could not plan a motion that does its task and can {asked}; the nearest I can do is "
                 f"{format_quantity(unit, best)}.")
         return PlanStep(step.plan, baseline=False, repaired=step.repaired, kept=step.kept, cancelled=step.cancelled,
                         dropped=step.dropped, message=" ".join(m for m in (said, step.message) if m),
@@ -591,9 +602,15 @@ class RepairSession:
         self.record["repaired"] = bool(plan.success)
         self.last_dropped = dropped
         offer = self._nearest_offer(dropped, progress=progress, cancelled=cancelled)
+        message = kept_some_message(kept, dropped, self.domain, advice=offer is None)
+        if offer is not None and self._offer_kind == "nearest" and all(a.key in self._picked for a in dropped):
+            # the value taken back was the robot's own pick ("no idea, you decide"): the nearest it
+            # can do is taken without asking, as ``replan`` does for a single constraint
+            return self._take_nearest([a.constraint for a in dropped], plan, progress=progress, cancelled=cancelled,
+                                      lead=message)
         if offer is None:
             offer = self._cost_offer(dropped, progress=progress, cancelled=cancelled)
-        message = kept_some_message(kept, dropped, self.domain, advice=offer is None)
+            message = kept_some_message(kept, dropped, self.domain, advice=offer is None)
         return PlanStep(plan, baseline=False, repaired=plan.success, kept=True, dropped=dropped, message=message,
                         offer=offer)
 

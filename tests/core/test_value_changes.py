@@ -140,7 +140,8 @@ def test_a_value_change_that_names_something_else_is_a_correction(kitchen):
 
 
 @pytest.mark.parametrize("reply, value, note", [
-    ("not sure", 0.135, "more than the 9 cm the failed run measured"),
+    # the middle of the limits people ask for past the 9 cm (9 cm to 1 m, log-uniform)
+    ("not sure", 0.30, "the middle of the limits people usually ask for above the 9 cm the failed run measured"),
     ("just a little", 0.11, "a little more than the 9 cm"),
     ("a bit farther", 0.11, "a bit more than the 9 cm"),
     ("35 cm", 0.35, ""),
@@ -180,9 +181,10 @@ def test_a_fraction_of_a_unit_is_a_value_a_fraction_of_that_a_multiple(text, val
 
 
 @pytest.mark.parametrize("measured, reply, value, note", [
-    # bottle_to_sam's failed run: 1.51 m/s; 1.51 / 1.5 = 1.0 m/s is no limit anyone asks for
-    (1.51, "not sure", 0.5, "largest limit people usually ask for"),
-    (0.3, "not sure", 0.2, "less than the 30 cm/s"),  # inside the range: as before
+    # bottle_to_sam's failed run: 1.51 m/s; 1.51 / 1.5 = 1.0 m/s is no limit anyone asks for,
+    # and the range's edge, 50 cm/s, was too fast for everyone who wants it slower than that
+    (1.51, "not sure", 0.1, "the middle of the limits people usually ask for below the 1.51 m/s"),
+    (0.3, "not sure", 0.08, "below the 30 cm/s"),  # inside the range: its middle below what was measured
     (1.51, "just a little", 1.21, "a little less than the 1.51 m/s"),  # a degree says how much
 ])
 def test_not_sure_to_a_speed_leaves_a_limit_people_ask_for(kitchen, measured, reply, value, note):

@@ -164,3 +164,57 @@ def test_a_value_the_robot_picked_that_does_not_plan_takes_the_nearest_without_a
     s.explain("Still too close, keep 40 cm.")
     step = s.replan()
     assert step.offer is not None and "shall I?" in step.offer.text
+
+
+def test_a_value_left_to_the_robot_that_does_not_plan_takes_the_nearest_without_asking(scorer_for):
+    # "no idea, you decide" to "How far ...?": the robot picks the middle of the limits people
+    # ask for past what the failed run measured (24 cm past 6 cm); the planner can do 15 cm at
+    # most, and "I can keep ... 15 cm here; shall I?" asked the person again for an amount
+    # they had left to the robot
+    from parsec_tui.core.turns import VALUE
+
+    scenario = load_scenario("tea_and_face")
+    s = RepairSession(HandoverPlanner(whole_limit=0.15, head_limit=0.9), scenario, method="eig-multi",
+                      scorer=scorer_for(scenario))
+    s.start()
+    turn = s.explain("keep the robot arm away from Alex")
+    asked = []
+    while isinstance(turn, Question):
+        asked.append(turn.kind)
+        turn = s.answer("no idea, you decide" if turn.kind == VALUE else "yes")
+    assert VALUE in asked and isinstance(turn, DialogueEnd) and [a.key for a in turn.added] == [WHOLE]
+    assert turn.added[0].constraint.value("distance") == pytest.approx(0.24, abs=0.011)
+    step = s.replan()
+    assert step.kept and step.offer is None and s.offer is None
+    assert "the nearest I can do" in step.message
+    assert 0.06 < value_of(s, WHOLE) <= 0.15
+    # a value the person said is still offered, not taken
+    s = RepairSession(HandoverPlanner(whole_limit=0.15, head_limit=0.9), scenario, method="eig-multi",
+                      scorer=scorer_for(scenario))
+    s.start()
+    turn = s.explain("keep the robot arm away from Alex")
+    while isinstance(turn, Question):
+        turn = s.answer("24 cm" if turn.kind == VALUE else "yes")
+    step = s.replan()
+    assert step.offer is not None and "shall I?" in step.offer.text
+
+
+def test_a_value_left_to_the_robot_among_two_found_at_once_takes_the_nearest_without_asking(scorer_for):
+    # tea_and_face in the TUI: the cup upright at 20 degrees and the arm from Alex "no idea,
+    # you decide" (44 cm); together they did not plan, the upright one was kept, and the arm's
+    # nearest value was still asked ("I can keep the robot arm at least 25 cm from Alex here")
+    from parsec_tui.core.turns import VALUE
+
+    scenario = load_scenario("tea_and_face")
+    s = RepairSession(HandoverPlanner(whole_limit=0.15, head_limit=0.9), scenario, method="eig-multi",
+                      scorer=scorer_for(scenario))
+    s.start()
+    turn = s.explain("keep the cup upright, no more than 20 degrees, and keep the robot arm away from Alex")
+    while isinstance(turn, Question):
+        turn = s.answer("no idea, you decide" if turn.kind == VALUE else "yes")
+    assert isinstance(turn, DialogueEnd) and {a.key for a in turn.added} == {"upright(cup, angle)", WHOLE}
+    step = s.replan()
+    assert step.kept and step.offer is None and s.offer is None
+    assert "I took back" in step.message and "The nearest I can do is" in step.message
+    assert sorted(a.key for a in s.active) == sorted(["upright(cup, angle)", WHOLE])
+    assert 0.06 < value_of(s, WHOLE) <= 0.15
