@@ -8,9 +8,11 @@ the lemmas' derivations and pertainyms. NLTK's reader answers them after importi
 ``wordnet_index``'s cache), most of the TUI's wait for its first question.
 
 ``WordStore`` answers the same questions from an SQLite file made once from the corpus
-files NLTK reads (the lemma indexes, the exception lists, the data files, ``cntlist.rev``):
-one row per lemma form and per synset, looked up only when asked, so a start reads a few
-hundred rows. The answers are NLTK's (``tests/core/test_wordnet_store.py`` compares the
+files NLTK reads (the lemma indexes, the exception lists, ``cntlist.rev``): one row per
+lemma form, looked up only when asked, so a start reads a few hundred rows. A synset's data
+line is read from the corpus's own data file at its offset (WordNet's synset offset is the
+line's byte offset in ``data.<pos>``, as NLTK reads it), so the file holds no copy of them:
+making it is ~0.6 CPU s, not ~0.9 (the first question of a first start waits for it). The answers are NLTK's (``tests/core/test_wordnet_store.py`` compares the
 whole lemma index and exception lists, every sampled synset's relations and counts, and
 the scorer's scores on every sentence of the explanation corpora); its objects carry only
 what the scorer and questioner use. Anything else (``parsec-tui words``, definitions) uses
@@ -40,7 +42,7 @@ from parsec_tui.core.disk_cache import Notices
 
 log = logging.getLogger(__name__)
 
-FORMAT = 1  # bump when what the file holds or how it is read changes
+FORMAT = 2  # bump when what the file holds or how it is read changes (2: synsets read from the corpus)
 _FILES = {"n": "noun", "v": "verb", "a": "adj", "r": "adv"}
 _POS_LIST = ("n", "v", "a", "r")  # NLTK's POS_LIST: what synsets(word) with no pos reads
 _POS_NUMBER = {"n": 1, "v": 2, "a": 3, "r": 4, "s": 5}
@@ -108,21 +110,20 @@ def store_path(key: str) -> Path:
 def build(root: Path, path: Path, key: str) -> None:
     """Make the store of the corpus at ``root`` in ``path`` (written beside it and renamed
     into place: a reader never sees half a file). It holds the corpus lines as they are,
-    read when asked (~1.5 CPU s to make): each lemma's synset offsets per part of speech
-    (with the adjective satellites apart, as NLTK lists them), the exception lists, each
-    synset's data line without its gloss, and the SemCor counts by sense key."""
+    read when asked (~0.6 CPU s to make): each lemma's synset offsets per part of speech
+    (with the adjective satellites apart, as NLTK lists them), the exception lists, the
+    SemCor counts by sense key, and the corpus folder, whose data files the synsets are
+    read from (``WordStore.synset_from_pos_and_offset``)."""
     satellites = set()
-    synsets = []
+    n_synsets = 0
     for fpos, name in _FILES.items():
         with open(root / f"data.{name}", encoding="utf-8") as fp:
             for line in fp:
                 if line.startswith(" ") or not line.strip():
                     continue
-                columns = line.split("|", 1)[0].rstrip()
-                offset = int(columns[:8])
-                if fpos == "a" and columns.split(None, 3)[2] == "s":
-                    satellites.add(offset)
-                synsets.append((fpos, offset, columns))
+                n_synsets += 1
+                if fpos == "a" and line.split(None, 3)[2] == "s":
+                    satellites.add(int(line[:8]))
     lemmas = []
     for name in ("adj", "adv", "noun", "verb"):  # NLTK's order (a repeated line replaces the one before)
         with open(root / f"index.{name}", encoding="utf-8") as fp:
@@ -161,15 +162,14 @@ def build(root: Path, path: Path, key: str) -> None:
             CREATE TABLE meta (k TEXT PRIMARY KEY, v TEXT) WITHOUT ROWID;
             CREATE TABLE lemma (form TEXT, pos TEXT, offsets TEXT, PRIMARY KEY (form, pos)) WITHOUT ROWID;
             CREATE TABLE exception (form TEXT, pos TEXT, bases TEXT, PRIMARY KEY (form, pos)) WITHOUT ROWID;
-            CREATE TABLE synset (fpos TEXT, off INTEGER, line TEXT, PRIMARY KEY (fpos, off)) WITHOUT ROWID;
             CREATE TABLE count (sense TEXT PRIMARY KEY, n INTEGER) WITHOUT ROWID;
         """)
         db.executemany("INSERT OR REPLACE INTO lemma VALUES (?, ?, ?)", lemmas)
         db.executemany("INSERT OR REPLACE INTO exception VALUES (?, ?, ?)", exceptions)
-        db.executemany("INSERT INTO synset VALUES (?, ?, ?)", synsets)
         db.executemany("INSERT INTO count VALUES (?, ?)", counts.items())
         db.executemany("INSERT INTO meta VALUES (?, ?)", [
-            ("key", key), ("format", str(FORMAT)), ("synsets", str(len(synsets))), ("complete", "yes")])
+            ("key", key), ("format", str(FORMAT)), ("synsets", str(n_synsets)), ("root", str(root)),
+            ("complete", "yes")])
         db.commit()
     finally:
         db.close()
@@ -338,9 +338,12 @@ class WordStore:
         except sqlite3.Error as exc:
             self._db.close()
             raise StoreDamaged(f"it cannot be read: {exc}") from None
-        if meta.get("key") != key or meta.get("format") != str(FORMAT) or meta.get("complete") != "yes":
+        if meta.get("key") != key or meta.get("format") != str(FORMAT) or meta.get("complete") != "yes" \
+                or not meta.get("root"):
             self._db.close()
             raise StoreDamaged("it is not a complete store of this corpus")
+        self._root = Path(meta["root"])
+        self._data: dict[str, int] = {}  # fpos -> the open data file (read with pread: no shared offset)
         _OPEN.add(self)
 
     def _connect(self) -> sqlite3.Connection:
@@ -349,7 +352,7 @@ class WordStore:
         return sqlite3.connect(f"{uri}?mode=ro", uri=True, check_same_thread=False)
 
     def _after_fork(self) -> None:  # a forked child (eval's workers) opens its own connection
-        self._lock = threading.RLock()
+        self._lock = threading.RLock()  # the data files' descriptors are shared: pread moves no offset
         try:
             self._db = self._connect()
         except sqlite3.Error:
@@ -384,6 +387,38 @@ class WordStore:
         except sqlite3.Error as exc:
             self._damaged(str(exc))
             return None
+
+    def _data_line(self, fpos: str, offset: int) -> str | None:
+        """The data line of the synset at ``offset`` in ``data.<pos>`` without its gloss; None
+        once the file cannot answer (NLTK answers then)."""
+        if self._nltk is not None:
+            return None
+        try:
+            with self._lock:
+                fd = self._data.get(fpos)
+                if fd is None:
+                    fd = self._data[fpos] = os.open(self._root / f"data.{_FILES[fpos]}", os.O_RDONLY)
+            chunk = b""
+            while b"\n" not in chunk:
+                more = os.pread(fd, 4096, offset + len(chunk))
+                if not more:
+                    break
+                chunk += more
+            line = chunk.split(b"\n", 1)[0].decode("utf-8").split("|", 1)[0].rstrip()
+        except (OSError, UnicodeDecodeError) as exc:
+            self._damaged(f"the data file of {fpos}: {exc}")
+            return None
+        if not line[:8].isdigit() or int(line[:8]) != offset:
+            self._damaged(f"no synset {fpos} {offset}")
+            return None
+        return line
+
+    def __del__(self) -> None:
+        for fd in getattr(self, "_data", {}).values():
+            try:
+                os.close(fd)
+            except OSError:
+                pass
 
     def _offsets(self, form: str, pos: str) -> list[int]:
         return self._lemma(form).get(pos, [])
@@ -475,12 +510,7 @@ class WordStore:
         key = ("a" if pos == "s" else pos, int(offset))
         synset = self._synsets.get(key)
         if synset is None:
-            rows = self._rows("SELECT line FROM synset WHERE fpos = ? AND off = ?", key)
-            line = None
-            if rows:
-                line = str(rows[0][0])
-            elif rows is not None:
-                self._damaged(f"no synset {key[0]} {key[1]}")
+            line = self._data_line(*key)
             if line is not None:
                 try:
                     synset = StoreSynset(self, line)

@@ -126,7 +126,7 @@ def test_a_damaged_store_is_a_notice_and_nltk_answers(tmp_path, store, nltk_read
     path = tmp_path / "store.sqlite"
     path.write_bytes(store.path.read_bytes())
     db = sqlite3.connect(path)
-    db.execute("UPDATE synset SET line = 'garbage' WHERE fpos = 'n'")
+    db.execute("UPDATE meta SET v = ? WHERE k = 'root'", (str(tmp_path),))  # no data files there
     db.execute("UPDATE lemma SET offsets = 'x y' WHERE form = 'mug'")
     db.commit()
     db.close()
@@ -139,6 +139,35 @@ def test_a_damaged_store_is_a_notice_and_nltk_answers(tmp_path, store, nltk_read
     notices = wordnet_store.take_notices()
     assert len(notices) == 1 and "damaged" in notices[0]
     assert not path.exists()  # made again at the next start
+
+
+def test_a_synset_is_read_from_the_corpus_data_file_at_its_offset(tmp_path, store):
+    # the store holds no copy of the data lines (making it cost ~0.3 CPU s more, on the
+    # first start's way to its first question): a synset is its corpus line at its offset
+    assert "synset" not in {name for (name,) in sqlite3.connect(store.path).execute(
+        "SELECT name FROM sqlite_master WHERE type = 'table'")}
+    cup = store.synset("cup.n.01")
+    line = (wordnet_store.corpus_root() / "data.noun").read_bytes()[cup.offset():].split(b"\n", 1)[0]
+    assert line.decode().startswith(f"{cup.offset():08d} ") and " cup " in line.decode()
+
+
+def test_a_data_line_not_at_its_offset_is_a_notice_and_nltk_answers(tmp_path, store, nltk_reader):
+    root = wordnet_store.corpus_root()
+    copy = tmp_path / "wordnet"
+    copy.mkdir()
+    for name in ("data.noun", "data.verb", "data.adj", "data.adv"):
+        (copy / name).write_bytes(b"  garbage\n" * 1000 + (root / name).read_bytes())  # every offset moved
+    path = tmp_path / "store.sqlite"
+    path.write_bytes(store.path.read_bytes())
+    db = sqlite3.connect(path)
+    db.execute("UPDATE meta SET v = ? WHERE k = 'root'", (str(copy),))
+    db.commit()
+    db.close()
+    wordnet_store.take_notices()
+    moved = wordnet_store.WordStore(path, wordnet_store.source_key(root))
+    assert [s.name() for s in moved.synsets("mug")] == [s.name() for s in nltk_reader.synsets("mug")]
+    notices = wordnet_store.take_notices()
+    assert len(notices) == 1 and "damaged" in notices[0]
 
 
 def test_a_file_that_is_no_store_is_made_again(tmp_path):
