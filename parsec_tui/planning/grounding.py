@@ -241,7 +241,10 @@ class PlanGrounding:
                         "would likely make planning fail.")
         if after is not None:
             limit = model.threshold()
-            return (f"I re-planned with it: {self._named(model)} becomes {model.format(after, beside=limit)} "
+            # a clause, not a sentence: the question says it after "If I ...," ("If I keep the
+            # phone above the pad: I re-planned with it: the offset becomes 2 cm" read as two
+            # colons in a row)
+            return (f"{self._named(model)} becomes {model.format(after, beside=limit)} in the re-planned motion "
                     f"(it was {model.format(worst, beside=limit)}).")
         return self._measured_words(model, worst, violated)
 

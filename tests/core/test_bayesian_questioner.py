@@ -165,6 +165,15 @@ def test_preview_is_shown_in_the_question(kitchen):
     dialogue = Dialogue(tree, scorer, "robot arm, stay 30 cm away from me", "eig", grounding=grounding)
     assert "closest approach becomes 31 cm" in dialogue.question.text
     assert dialogue.question.text.startswith("If I keep the robot arm at least 30 cm from Alex")
+    # what the re-planned motion does is the clause the "if" leads to: "If I keep ...: I
+    # re-planned with it: the offset becomes 2 cm" read as two colons in a row
+    assert dialogue.question.text == ("If I keep the robot arm at least 30 cm from Alex, the closest approach "
+                                      "becomes 31 cm (it was 12 cm). Shall I?")
+    # a preview said as a sentence of its own follows a colon
+    grounding = FakeGrounding({"min_distance(arm, alex, distance)"}, preview="I have not checked it yet.")
+    dialogue = Dialogue(tree, scorer, "robot arm, stay 30 cm away from me", "eig", grounding=grounding)
+    assert dialogue.question.text == ("If I keep the robot arm at least 30 cm from Alex: I have not checked it "
+                                      "yet. Shall I?")
 
 
 def test_two_constraints_from_one_explanation(kitchen):

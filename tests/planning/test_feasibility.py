@@ -51,7 +51,7 @@ def test_the_dialogue_reads_the_check_and_shows_the_replanned_consequence(pourin
     vase = scenario.domain.constraint("above(cup, vase)")
     bowl = scenario.domain.constraint("above(cup, bowl)")
     assert screened.feasible(vase) is False and screened.feasible(bowl) is True
-    assert "becomes 8 cm (it was 49 cm)" in screened.preview(bowl)
+    assert "becomes 8 cm in the re-planned motion (it was 49 cm)" in screened.preview(bowl)
     assert "could not find a motion" in screened.preview(vase)
     # the preview names what it measures: it is read beside the plan's verdict ("the pour is
     # 49 cm from the centre of the bowl"), which is the cup's offset, not the arm's

@@ -92,7 +92,11 @@ def leaf_question(state: DialogueState, node: Node, constraint: Constraint,
             record(log, f"preview({constraint.key})", exc, logging.WARNING)
             preview = None
     if preview:
-        text = f"If I {constraint.render(domain)}: {preview.strip()} Shall I?"
+        preview = preview.strip()
+        # what the re-planned motion does is the clause the "if" leads to; a sentence of its
+        # own ("During the placing, ...", "I have not checked yet ...") follows a colon
+        joint = "," if preview[:1].islower() else ":"
+        text = f"If I {constraint.render(domain)}{joint} {preview} Shall I?"
     # the leaf's value type even when the sentence gave none: "20 degrees" answers it
     context = state.value_context(constraint)
     lifted = next(iter(used), None) or context.get("lifted_type")
