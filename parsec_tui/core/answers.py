@@ -275,9 +275,22 @@ _WHY = re.compile(r"\s*(?:but\s+|and\s+)?(?:why(?:\s+(?:do|did|would)\s+you\s+(?
                   r"|\s+(?:is|was)\s+(?:that|this)|\s+(?:that|this)(?:\s+question)?|\s+not)?|how\s+come|what\s+for)"
                   r"\s*[?!.]*\s*", re.I)
 
+# Asking what the question means ("what do you mean by offset?", "what does that mean",
+# "I don't understand"): no yes and no no. Read as an answer, its words were a correction
+# (a "no" to the proposal, and "offset" its new evidence: the phone's place on the pad was
+# dropped for the arm's).
+_MEANING = re.compile(r"\s*(?:sorry,?\s+|but\s+|and\s+)?(?:what\s+(?:do|did)\s+you\s+mean\b.*"
+                      r"|what\s+(?:does|do|did)\b.*\bmean\s*[?!.]*"
+                      r"|what(?:'s|\s+is)\s+(?:the\s+|an?\s+)?(?:meaning|point)\b.*"
+                      r"|i\s+(?:do\s*n[o']?t|dont)\s+(?:understand|get|follow)(?:\s+(?:it|that|this|you|the\s+question"
+                      r"|what\s+you\s+mean))?\s*[?!.]*"
+                      r"|(?:huh|what|pardon|come\s+again|sorry)\s*[?!.]*)\s*", re.I)
+
+
 def asks_why(text: str) -> bool:
-    """Is ``text`` a question about the question ("why?", "why do you ask")?"""
-    return bool(_WHY.fullmatch(text or ""))
+    """Is ``text`` a question about the question ("why?", "why do you ask", "what do you
+    mean by offset?")? The question stays, and why it is asked is said."""
+    return bool(_WHY.fullmatch(text or "") or _MEANING.fullmatch(text or ""))
 
 
 def parse_answer(text: str, question: Question | None = None) -> Answer:

@@ -16,9 +16,22 @@ def test_a_question_about_the_question_is_recognised(text):
     assert asks_why(text) and parse_answer(text).kind == "why"
 
 
-@pytest.mark.parametrize("text", ["why did you tilt the cup", "yes", "no, why would it", "the cup"])
+@pytest.mark.parametrize("text", ["why did you tilt the cup", "yes", "no, why would it", "the cup",
+                                  "what about the bowl?", "I don't understand why you tipped the cup"])
 def test_an_answer_or_an_explanation_is_no_why(text):
     assert not asks_why(text)
+
+
+@pytest.mark.parametrize("text", ["what do you mean by offset", "What does that mean?", "huh?", "sorry?",
+                                  "I don't understand", "i dont get it"])
+def test_asking_what_the_question_means_is_no_answer(kitchen, text):
+    # "what do you mean by offset" at "If I keep the phone above the charging pad ...,
+    # the horizontal offset ... Shall I?" was read as a correction: a no to the phone's
+    # place, and the next question proposed the arm's
+    assert asks_why(text) and parse_answer(text).kind == "why"
+    dialogue = start(kitchen, "you came too close to me")
+    q = dialogue.question
+    assert dialogue.answer(text) is q and dialogue.state.turns == []
 
 
 def test_why_names_the_words_the_belief_and_the_measurement(kitchen):
