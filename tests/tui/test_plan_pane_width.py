@@ -35,3 +35,22 @@ async def test_before_and_now_fit_at_80_columns_and_long_names_wrap():
             assert now.startswith("→ ") and height == max(2, name.count("\n") + 1)
         # the name keeps the width the values leave: at 80 columns more than the 8 cells of three columns
         assert table.columns[next(iter(table.columns))].width > 12
+
+
+async def test_a_table_taller_than_its_room_leaves_its_scrollbar_the_columns_it_takes():
+    # lamp_dinner at 80x24, four metrics with long names: the table scrolled, and its scrollbar
+    # covered the end of the values' column ("before → no")
+    app = make_app("handoff")
+    async with app.run_test(size=NARROW) as pilot:
+        await drive(app, pilot, "you spilled my coffee")
+        pane = app.repair.plan_pane
+        first = next(iter(pane.now.metrics))
+        for n in range(6):
+            pane.now.metrics.setdefault(f"the share of the motion with the bowl above the lamp, number {n}",
+                                        pane.now.metrics[first])
+        pane.show(pane.before, pane.now)
+        await pilot.pause()
+        table = pane.query_one("#plan-metrics", DataTable)
+        assert table.max_scroll_y > 0  # it scrolls
+        used = sum(column.get_render_width(table) for column in table.columns.values())
+        assert used + table.styles.scrollbar_size_vertical <= pane.content_size.width

@@ -144,6 +144,13 @@ class PlanPane(Vertical):
             values = [self._stacked(before, now) for _, before, now in rows]
             value_width = max([len(self.STACKED_HEADER), *(line.cell_len for v in values for line in v)])
             name_width = max(8, self.content_size.width - value_width - 2 * 2)  # 2 * 2: cell padding
+            # more lines than the table's max-height: its scrollbar takes columns off the last
+            # one ("before → no" at 80x24 on lamp_dinner's four metrics), so the names give them
+            cap = table.styles.max_height
+            lines = 1 + sum(max(len(self._wrapped(name, name_width)), len(value)) for (name, _, _), value
+                            in zip(rows, values))
+            if cap is not None and cap.is_cells and lines > int(cap.value):
+                name_width = max(8, name_width - table.styles.scrollbar_size_vertical)
             table.clear(columns=True)
             table.add_column("metric", width=name_width)
             table.add_column(self.STACKED_HEADER, width=value_width)
