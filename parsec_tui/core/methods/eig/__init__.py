@@ -164,9 +164,12 @@ class _PosteriorMethod(QueryMethod):
                                                                       reading):
                 return None
             clause_log = clause_log + prior
-            # "nothing more" starts as likely as all the clause's leaves together, and
-            # a clause gets a few questions at most: it is an offer, not a new search
-            more = Search(state, model, clause_ev, clause_log, none_log=float(np.logaddexp.reduce(clause_log)),
+            # "nothing more" is a priori as likely as all the clause's open leaves together when
+            # the clause asks for a predicate outright (else as likely as they are after its
+            # words), and a clause gets a few questions at most: it is an offer, not a new search
+            none_log = nothing_more_log(model, prior, done) if names_a_fix_outright(clause_ev, wordnet) \
+                else float(np.logaddexp.reduce(clause_log))
+            more = Search(state, model, clause_ev, clause_log, none_log=none_log,
                           exclude=done, found=list(found),
                           budget=CLAUSE_BUDGET, accept=self.accept, user_prior=np.array(self.user_prior),
                           max_asks=self.max_asks)
@@ -178,7 +181,7 @@ class _PosteriorMethod(QueryMethod):
             if not clauses:
                 return []
             j_first = next(j for j, c in enumerate(model.constraints) if c.key == first.key)
-            explained = max(range(len(clauses)), key=lambda k: clauses[k][1][j_first] - clauses[k][1].max())
+            explained = explaining_clause([log for _, log in clauses], j_first)
             return [(k, *c) for k, c in enumerate(clauses) if k != explained]
 
         found: list[Constraint] = []
@@ -505,6 +508,50 @@ def _under(domain, node, constraint: Constraint) -> bool:
     if node.constraint is not None:
         return gives(domain, node.constraint, constraint)
     return covers(node, constraint)
+
+
+def nothing_more_log(model: LeafModel, prior: np.ndarray, done: set[str]) -> float:
+    """The log score of a further clause's "nothing more" (it restates what is found, or asks
+    for nothing), on the scale of the clause search's leaves (log prior + log P(clause | leaf),
+    the likelihood relative to a clause whose every mention is spurious). A further clause is
+    a priori as likely to ask for one more fix as for nothing more: "nothing more" gets the
+    prior mass of the leaves the clause may still ask for together, and its own likelihood is
+    the spurious one (a ratio of 1), so the clause's words weigh as evidence between the two:
+    "... and way too fast" after a distance is found makes a speed likelier than nothing more,
+    a clause whose words say nothing of any open leaf leaves the two even. Until session 15
+    "nothing more" got the leaves' mass after the clause's words, so that however plainly a
+    clause named a fix it stayed at one half, and its search asked the kind ("is it about a
+    speed?") before proposing the fix.
+
+    Only for a clause that names a fix outright (``names_a_fix_outright``); any other keeps
+    "nothing more" as likely as the leaves after its words (``clause_search``)."""
+    open_leaves = np.array([c.key not in done for c in model.constraints], dtype=bool)
+    finite = open_leaves & np.isfinite(prior)
+    if not finite.any():
+        return float(np.logaddexp.reduce(prior[np.isfinite(prior)])) if np.isfinite(prior).any() else 0.0
+    return float(np.logaddexp.reduce(prior[finite]))
+
+
+def explaining_clause(clause_logs: Sequence[np.ndarray], j: int) -> int:
+    """Which clause explains leaf ``j`` best: the one where it comes nearest the clause's own
+    best reading, among the clauses whose words speak for it at all (log P(clause | leaf)
+    above a clause of spurious words, 0). A clause that names nothing of it ("..., and his
+    sleeve") has every leaf about as near its best, and was read as the one that explained
+    the fix found, which left the clause that asked for it to be searched again (session 15:
+    unseen10's "carry the bouquet level next time please, the water went all over the desk and
+    his sleve" 4 -> 3). With no clause for it, the nearest of all, as before."""
+    candidates = [k for k, log in enumerate(clause_logs) if log[j] > 0.0] or list(range(len(clause_logs)))
+    return max(candidates, key=lambda k: clause_logs[k][j] - clause_logs[k].max())
+
+
+def names_a_fix_outright(ev: Evidence, wordnet=None) -> bool:
+    """Does a further clause name a predicate (``_names_a_predicate``: a relation or quantity
+    word, a quantity, a relation forbidden) without telling what the robot did
+    (``evidence.is_report``)? "... and way too fast", "keep it away from the laptop" do; "his
+    sleeve" names things only, and "the water went all over the desk" is a report, which of
+    the fault found names the places it showed at: under "nothing more" their words are no
+    spurious mentions, so they are no evidence against it."""
+    return _names_a_predicate(ev) and not is_report(ev.text, wordnet)
 
 
 def _given_by(domain, model: LeafModel, found: Sequence[Constraint]) -> set[str]:

@@ -258,9 +258,13 @@ def run_search(state: DialogueState, search: Search, values_for: ValuesFor
     model = search.model
     while True:
         p, p_none = search.posterior()
-        # a clause gets ``budget`` questions while "nothing more" is still plausible;
-        # once the user has confirmed there is something, the search runs in full
-        limit = search.budget if p_none >= 0.2 else MAX_QUESTIONS
+        # a clause gets ``budget`` questions while "nothing more" is still plausible or the
+        # person has confirmed nothing in it (a clause whose words spread over many leaves
+        # keeps "nothing more" small and a "no" hardly moves it); once they have confirmed
+        # there is something, the search runs in full
+        confirmed = any(said == "yes" for said in search.said.values())
+        limit = search.budget if search.none_log is not None and (p_none >= 0.2 or not confirmed) \
+            else MAX_QUESTIONS
         if search.questions >= limit:
             break
         if p_none >= search.accept:
