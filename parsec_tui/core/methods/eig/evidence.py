@@ -230,7 +230,8 @@ def _function_scores(state: DialogueState, tokens: Sequence[str], things_at: fro
                      measures_end: frozenset[int] = frozenset(), complaint: frozenset[int] = frozenset(),
                      circumstance: frozenset[int] = frozenset(), kinds_at: dict[int, frozenset[str]] | None = None,
                      bounds_at: dict[int, str] | None = None, asking: frozenset[int] | None = None,
-                     bound_words: frozenset[int] = frozenset(), reports: frozenset[int] = frozenset()
+                     bound_words: frozenset[int] = frozenset(), reports: frozenset[int] = frozenset(),
+                     attributive: frozenset[int] = frozenset()
                      ) -> tuple[list[tuple[float, int | None]], frozenset[int], frozenset[int],
                                 list[tuple[tuple[int, float], ...]], dict[int, tuple[float, int]]]:
     """v for each function variant from its own exact/similar words (the domain's
@@ -285,7 +286,11 @@ def _function_scores(state: DialogueState, tokens: Sequence[str], things_at: fro
     foot" is at least a foot) is that bound's word: it names no predicate of the other
     bound ("within" is then no word of ``max_distance``). The words that say a quantity's
     bound after it (``bound_words``: "20 cm a second tops", "a foot or more") are that
-    bound's and name no predicate ("tops" is no "top" of ``above``)."""
+    bound's and name no predicate ("tops" is no "top" of ``above``).
+
+    A word said as an adjective before a noun that names nothing of the scene (``attributive``:
+    "next time", "keep a close eye on it") modifies that noun: it names no relation between
+    two things ("next" is "next to" only with its "to")."""
     scorer = state.scorer
     domain = state.domain
     out, negated, placed, all_hits = [], set(), set(), []
@@ -296,8 +301,11 @@ def _function_scores(state: DialogueState, tokens: Sequence[str], things_at: fro
         best, where = 0.0, None
         hits, said = [], []
         relation = not any(domain.types[t].lifted for t in fn.params)
+        two_things = sum(not domain.types[t].lifted for t in fn.params) >= 2
         for i, word in enumerate(tokens):
             v = _function_word_score(scorer, fn, word) if i not in bound_words else 0.0
+            if v > 0.0 and two_things and i in attributive:
+                v = 0.0  # "next time": the adjective of a noun, no relation of two things
             if v == 0.0 and relation and kinds_at and (goal := goal_form(word)) is not None \
                     and (asking is None or i in asking) and not _complex_preposition(tokens, i) \
                     and _ground_kinds(tokens, i, kinds_at, persons) & set(fn.params):
@@ -836,10 +844,19 @@ def evidence_from(state: DialogueState, text: str, scores: ElementScores | None 
             bounds_at[at] = q.bound  # "within a foot", "under 20 degrees"
     asking = _request_positions(text, state.scorer.wn if state.scorer is not None else None)
     complaint = complaint_positions(text)
+    attributive = attributive_positions(tokens, frozenset(at for e, v in values.items() if v > 0 for at in said_at.get(e, ())),
+                                        things_at, verbs, state.scorer.wn if state.scorer is not None else None)
+    for e in [e for e, v in values.items() if v > 0 and e in domain.types and domain.types[e].lifted]:
+        # a kind of quantity named only by such an adjective ("next time": no distance), when
+        # only relations of two things measure it
+        if said_at.get(e) and all(at in attributive for at in said_at[e]) and all(
+                sum(not domain.types[t].lifted for t in fn.params) >= 2 for fn in domain.functions if e in fn.params):
+            values[e] = 0.0
     function_scores, negated, placed, hits, reported, negated_weight = _function_scores(
         state, tokens, things_at, _after_measures(state, text, tokens, quantities) | height_directions, complaint,
         circumstance, kinds_at, bounds_at, asking, bound_words=bound_at,
-        reports=report_positions(text, state.scorer.wn if state.scorer is not None else None))
+        reports=report_positions(text, state.scorer.wn if state.scorer is not None else None),
+        attributive=attributive)
     wordnet = state.scorer.wn if state.scorer is not None else None
     # the unit of a distance said from the action's place ("30cm from where ...") is that
     # measure's, as the measure itself is: no mention of its type's predicates either
@@ -853,6 +870,43 @@ def evidence_from(state: DialogueState, text: str, scores: ElementScores | None 
                     relation_grounds(domain, text, tokens, values, positions, hits, asking | complaint,
                                      phrase_last, wordnet), hits,
                     reported, negated_weight, at_action)
+
+
+def attributive_positions(tokens: Sequence[str], named_at: frozenset[int], things_at: frozenset[int],
+                          verbs: frozenset[int] | set[int], wordnet) -> frozenset[int]:
+    """The positions of words said as an adjective of the noun right after them ("next time",
+    "a close eye"): a word WordNet has an adjective sense of, not said as a verb, before a word
+    that is said mostly as a noun (its noun senses used more than all its others, by WordNet's
+    counts) and names nothing of the scene (``named_at``). English puts an attributive
+    adjective right before its noun; a relation said of a thing has a preposition, a
+    determiner or the thing there ("next to the plate", "close to it", "near Alex")."""
+    if wordnet is None:
+        return frozenset()
+    out = set()
+    for i in range(len(tokens) - 1):
+        if i in verbs or i + 1 in named_at or i in things_at:
+            continue
+        if _adjective(wordnet, tokens[i]) and _mostly_noun(wordnet, tokens[i + 1]):
+            out.add(i)
+    return frozenset(out)
+
+
+@lru_cache(maxsize=4096)
+def _adjective(wordnet, word: str) -> bool:
+    try:
+        return bool(wordnet.synsets(word, "a"))
+    except Exception:  # noqa: BLE001 - no WordNet answer: no adjective
+        return False
+
+
+@lru_cache(maxsize=4096)
+def _mostly_noun(wordnet, word: str) -> bool:
+    try:
+        uses = {pos: sum(lemma.count() for s in wordnet.synsets(word, pos) for lemma in s.lemmas()
+                         if lemma.name().lower() == word) for pos in ("n", "v", "a", "r")}
+    except Exception:  # noqa: BLE001 - no WordNet answer: no noun
+        return False
+    return uses["n"] > uses["v"] + uses["a"] + uses["r"]
 
 
 def _said_at(tokens: Sequence[str], values: dict[str, float], positions: dict[str, int],
