@@ -166,6 +166,14 @@ def test_a_value_the_robot_picked_that_does_not_plan_takes_the_nearest_without_a
     assert step.offer is not None and "shall I?" in step.offer.text
 
 
+def capped_session(scorer_for, scenario):
+    """A started session on a planner that keeps the arm at most 15 cm from Alex."""
+    s = RepairSession(HandoverPlanner(whole_limit=0.15, head_limit=0.9), scenario, method="eig-multi",
+                      scorer=scorer_for(scenario))
+    s.start()
+    return s
+
+
 def test_a_value_left_to_the_robot_that_does_not_plan_takes_the_nearest_without_asking(scorer_for):
     # "no idea, you decide" to "How far ...?": the robot picks the middle of the limits people
     # ask for past what the failed run measured (24 cm past 6 cm); the planner can do 15 cm at
@@ -174,9 +182,7 @@ def test_a_value_left_to_the_robot_that_does_not_plan_takes_the_nearest_without_
     from parsec_tui.core.turns import VALUE
 
     scenario = load_scenario("tea_and_face")
-    s = RepairSession(HandoverPlanner(whole_limit=0.15, head_limit=0.9), scenario, method="eig-multi",
-                      scorer=scorer_for(scenario))
-    s.start()
+    s = capped_session(scorer_for, scenario)
     turn = s.explain("keep the robot arm away from Alex")
     asked = []
     while isinstance(turn, Question):
@@ -189,9 +195,7 @@ def test_a_value_left_to_the_robot_that_does_not_plan_takes_the_nearest_without_
     assert "the nearest I can do" in step.message
     assert 0.06 < value_of(s, WHOLE) <= 0.15
     # a value the person said is still offered, not taken
-    s = RepairSession(HandoverPlanner(whole_limit=0.15, head_limit=0.9), scenario, method="eig-multi",
-                      scorer=scorer_for(scenario))
-    s.start()
+    s = capped_session(scorer_for, scenario)
     turn = s.explain("keep the robot arm away from Alex")
     while isinstance(turn, Question):
         turn = s.answer("24 cm" if turn.kind == VALUE else "yes")
@@ -206,9 +210,7 @@ def test_a_value_left_to_the_robot_among_two_found_at_once_takes_the_nearest_wit
     from parsec_tui.core.turns import VALUE
 
     scenario = load_scenario("tea_and_face")
-    s = RepairSession(HandoverPlanner(whole_limit=0.15, head_limit=0.9), scenario, method="eig-multi",
-                      scorer=scorer_for(scenario))
-    s.start()
+    s = capped_session(scorer_for, scenario)
     turn = s.explain("keep the cup upright, no more than 20 degrees, and keep the robot arm away from Alex")
     while isinstance(turn, Question):
         turn = s.answer("no idea, you decide" if turn.kind == VALUE else "yes")

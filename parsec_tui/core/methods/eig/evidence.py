@@ -992,11 +992,14 @@ def relation_grounds(domain: Domain, text: str, tokens: Sequence[str], values: d
 
 def _participle(wordnet, token: str) -> bool:
     """Is ``token`` a verb's -ing form ("standing", "sitting"), by WordNet's base form?"""
-    if wordnet is None or not token.endswith("ing"):
-        return False
+    return wordnet is not None and token.endswith("ing") and _other_verb_base(wordnet, token)
+
+
+def _other_verb_base(wordnet, token: str) -> bool:
+    """Is ``token`` a form of a verb whose base is another word ("standing", "held"), by WordNet?"""
     try:
         base = wordnet.morphy(token, "v")
-    except Exception:  # noqa: BLE001 - no WordNet answer: not read as one
+    except Exception:  # noqa: BLE001 - no WordNet answer: not read as a verb form
         return False
     return base is not None and base != token
 
@@ -1667,13 +1670,7 @@ def tells_the_past(wordnet, tokens: Sequence[str]) -> bool:
 def _inflected_verb(wordnet, token: str) -> bool:
     """An inflected verb form of another base, not a present or progressive one ("raised",
     "held", "tipped"; not "moves", "going")."""
-    if token.endswith(("s", "ing")) or token in STOP_WORDS:
-        return False
-    try:
-        base = wordnet.morphy(token, "v")
-    except Exception:  # noqa: BLE001 - no WordNet answer: not a verb form
-        return False
-    return base is not None and base != token
+    return not token.endswith(("s", "ing")) and token not in STOP_WORDS and _other_verb_base(wordnet, token)
 
 
 @lru_cache(maxsize=4096)
