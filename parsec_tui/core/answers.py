@@ -279,9 +279,9 @@ _WHY = re.compile(r"\s*(?:but\s+|and\s+)?(?:why(?:\s+(?:do|did|would)\s+you\s+(?
 # "I don't understand"): no yes and no no. Read as an answer, its words were a correction
 # (a "no" to the proposal, and "offset" its new evidence: the phone's place on the pad was
 # dropped for the arm's).
-_MEANING = re.compile(r"\s*(?:sorry,?\s+|but\s+|and\s+)?(?:what\s+(?:do|did)\s+you\s+mean\b.*"
+_MEANING = re.compile(r"\s*(?:sorry,?\s+|but\s+|and\s+)?(?:what\s+(?:do|did)\s+you\s+mean\b[^.?!,;]*"
                       r"|what\s+(?:does|do|did)\b.*\bmean\s*[?!.]*"
-                      r"|what(?:'s|\s+is)\s+(?:the\s+|an?\s+)?(?:meaning|point)\b.*"
+                      r"|what(?:'s|\s+is)\s+(?:the\s+|an?\s+)?(?:meaning|point)\b[^.?!,;]*"
                       r"|i\s+(?:do\s*n[o']?t|dont)\s+(?:understand|get|follow)(?:\s+(?:it|that|this|you|the\s+question"
                       r"|what\s+you\s+mean))?\s*[?!.]*"
                       r"|(?:huh|what|pardon|come\s+again|sorry)\s*[?!.]*)\s*", re.I)

@@ -131,11 +131,11 @@ def build(root: Path, path: Path, key: str) -> None:
                 if line.startswith(" "):
                     continue
                 tokens = line.split()
-                lemma, pos, n_synsets, n_pointers = tokens[0], tokens[1], int(tokens[2]), int(tokens[3])
+                lemma, pos, n_senses, n_pointers = tokens[0], tokens[1], int(tokens[2]), int(tokens[3])
                 at = 4 + n_pointers
-                if int(tokens[at]) != n_synsets or n_synsets <= 0:
+                if int(tokens[at]) != n_senses or n_senses <= 0:
                     raise ValueError(f"index.{name}: '{lemma}': its sense counts disagree")
-                offsets = tokens[at + 2: at + 2 + n_synsets]
+                offsets = tokens[at + 2: at + 2 + n_senses]
                 lemmas.append((lemma, pos, " ".join(offsets)))
                 if pos == "a":
                     lemmas.append((lemma, "s", " ".join(o for o in offsets if int(o) in satellites)))

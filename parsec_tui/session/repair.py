@@ -557,6 +557,8 @@ class RepairSession:
         unit = self.domain.types[self._value_type(item.constraint)].unit or ""
         self.log.write("nearest_taken", constraint=item.key, value=best)
         self._close_offer()
+        # taken once: if the nearest fails on the real plan too, that is offered, not retaken
+        self._picked = self._picked - {item.key}
         self._apply_change(item, best, f"{format_quantity(unit, best)}, the nearest value I can do", "")
         step = self.replan(progress=progress, cancelled=cancelled)
         asked = " and ".join(c.render(self.domain) for c in asked_for)

@@ -40,7 +40,7 @@ if TYPE_CHECKING:
 
 log = logging.getLogger(__name__)
 
-START_VERSION = 4  # 3: plans say failed_checks; 4: a first metric an intent check restates is left out. Bump when what the prefetched evidence table holds changes (planner_process.table)
+START_VERSION = 5  # 3: plans say failed_checks; 4: a first metric an intent check restates is left out; 5: at_ends in the table, no pour metric an intent does not judge. Bump when what the prefetched evidence table holds changes (planner_process.table)
 
 Answered = tuple[str, str, tuple[tuple[str, float], ...], object]  # (method, constraint key, its values, answer)
 _NOTICES = Notices(log)  # a damaged start file, said once

@@ -32,3 +32,10 @@ def test_next_to_a_thing_still_names_it(kitchen):
 def test_an_adjective_of_a_quantity_keeps_its_kind(kitchen):
     _, said = _said(kitchen, "that was a fast motion, next time go slower")
     assert "max_speed" in said
+
+
+def test_a_preposition_with_an_unused_adjective_sense_still_names_its_relation(kitchen):
+    # "above" has an adjective sense WordNet's counts never saw used (0, against 41 as an
+    # adverb): "above waist height" is the preposition, and above is named
+    _, said = _said(kitchen, "hold the mug above waist height")
+    assert "above" in said

@@ -129,3 +129,9 @@ def test_a_participle_after_an_unknown_ground_says_no_ground(kitchen):
     # thing of the domain; "standing" (Sam's word in the kitchen) opens what is told of it
     assert not _evidence(kitchen, "stay away from the little one standing by the table").grounds
     assert set(_evidence(kitchen, "stay away from the standing guest").grounds.values()) == {frozenset({"sam"})}
+
+
+def test_a_participle_before_the_thing_it_tells_of_keeps_the_ground(kitchen):
+    # "over the big mixing bowl": "mixing" tells of the bowl named right after it (session 15's
+    # review: the -ing rule ended the search there, and no ground was read)
+    assert set(_evidence(kitchen, "hold the mug over the big mixing bowl").grounds.values()) == {frozenset({"bowl"})}

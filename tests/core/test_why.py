@@ -17,7 +17,9 @@ def test_a_question_about_the_question_is_recognised(text):
 
 
 @pytest.mark.parametrize("text", ["why did you tilt the cup", "yes", "no, why would it", "the cup",
-                                  "what about the bowl?", "I don't understand why you tipped the cup"])
+                                  "what about the bowl?", "I don't understand why you tipped the cup",
+                                  # a meaning question with an answer after it is that answer
+                                  "what did you mean? no, the cup", "what is the point, keep it 10 cm lower"])
 def test_an_answer_or_an_explanation_is_no_why(text):
     assert not asks_why(text)
 

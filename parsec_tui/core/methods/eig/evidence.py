@@ -233,7 +233,8 @@ def _function_scores(state: DialogueState, tokens: Sequence[str], things_at: fro
                      bound_words: frozenset[int] = frozenset(), reports: frozenset[int] = frozenset(),
                      attributive: frozenset[int] = frozenset()
                      ) -> tuple[list[tuple[float, int | None]], frozenset[int], frozenset[int],
-                                list[tuple[tuple[int, float], ...]], dict[int, tuple[float, int]]]:
+                                list[tuple[tuple[int, float], ...]], dict[int, tuple[float, int]],
+                                dict[int, float]]:
     """v for each function variant from its own exact/similar words (the domain's
     ``functions[].exact/similar``, meant for methods beyond the paper), and the variants
     whose words all stand under a negation. ``things_at``: the token positions that name
@@ -886,6 +887,8 @@ def attributive_positions(tokens: Sequence[str], named_at: frozenset[int], thing
     for i in range(len(tokens) - 1):
         if i in verbs or i + 1 in named_at or i in things_at:
             continue
+        if tokens[i] in PREPOSITIONS and not _mostly_adjective(wordnet, tokens[i]):
+            continue  # "above waist height": a preposition with an unused adjective sense
         if _adjective(wordnet, tokens[i]) and _mostly_noun(wordnet, tokens[i + 1]):
             out.add(i)
     return frozenset(out)
@@ -899,14 +902,24 @@ def _adjective(wordnet, word: str) -> bool:
         return False
 
 
-@lru_cache(maxsize=4096)
 def _mostly_noun(wordnet, word: str) -> bool:
+    return _mostly(wordnet, word, "n")
+
+
+def _mostly_adjective(wordnet, word: str) -> bool:
+    """"next" (31 uses as an adjective, 11 as an adverb), not "above" (0 and 41)."""
+    return _mostly(wordnet, word, "a")
+
+
+@lru_cache(maxsize=4096)
+def _mostly(wordnet, word: str, pos: str) -> bool:
+    """Are ``word``'s senses of ``pos`` used more than all its others (WordNet's SemCor counts)?"""
     try:
-        uses = {pos: sum(lemma.count() for s in wordnet.synsets(word, pos) for lemma in s.lemmas()
-                         if lemma.name().lower() == word) for pos in ("n", "v", "a", "r")}
-    except Exception:  # noqa: BLE001 - no WordNet answer: no noun
+        uses = {p: sum(lemma.count() for s in wordnet.synsets(word, p) for lemma in s.lemmas()
+                       if lemma.name().lower() == word) for p in ("n", "v", "a", "r")}
+    except Exception:  # noqa: BLE001 - no WordNet answer: not mostly anything
         return False
-    return uses["n"] > uses["v"] + uses["a"] + uses["r"]
+    return uses[pos] > sum(n for p, n in uses.items() if p != pos)
 
 
 def _said_at(tokens: Sequence[str], values: dict[str, float], positions: dict[str, int],
@@ -978,7 +991,7 @@ def relation_grounds(domain: Domain, text: str, tokens: Sequence[str], values: d
         if j < len(tokens) and tokens[last] not in PREPOSITIONS and tokens[j] in GROUND_LINKS:
             j += 1
         for k in range(j, min(clause_end, j + GROUND_REACH)):
-            if k > j and _participle(wordnet, tokens[k]) \
+            if k > j and k + 1 not in at and _participle(wordnet, tokens[k]) \
                     and tokens[k - 1] not in DETERMINERS and tokens[k - 1] not in POSSESSIVES:
                 break
             if k in at:
@@ -995,6 +1008,7 @@ def _participle(wordnet, token: str) -> bool:
     return wordnet is not None and token.endswith("ing") and _other_verb_base(wordnet, token)
 
 
+@lru_cache(maxsize=4096)
 def _other_verb_base(wordnet, token: str) -> bool:
     """Is ``token`` a form of a verb whose base is another word ("standing", "held"), by WordNet?"""
     try:
@@ -1572,8 +1586,9 @@ def described_quantities(text: str, quantities: Sequence[Quantity], wordnet=None
 # "from where", "than where", "of where": a place told by the clause after "where"
 PLACE_LINKS = frozenset({"from", "than", "of"})
 ACTION_PLACE_REACH = 6  # "25 cm [further to the right than] where": the words between, the link's included
-# the where-clause tells the action's place when its subject is the one spoken to or the
-# thing it handled ("where you let go", "where it landed"); "where Alex sits" is Alex's place
+# the where-clause tells the action's place when its subject is "you" or "it" ("where you let
+# go", "where it landed"); "where Alex sits" is Alex's place. A noun subject ("where the cup
+# landed") is not read as the action's place yet
 ACTION_SUBJECTS = frozenset({"you", "it"})
 
 
