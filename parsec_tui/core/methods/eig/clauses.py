@@ -58,8 +58,15 @@ def _base_form_verb(wordnet, word: str) -> bool:
     try:
         if not wordnet.synsets(word, "v") or wordnet.morphy(word, "v") != word:
             return False
-        uses = {pos: sum(lemma.count() for s in wordnet.synsets(word, pos) for lemma in s.lemmas()
-                         if lemma.name().lower() == word) for pos in ("v", "n")}
+        uses = pos_uses(wordnet, word)
     except Exception:  # noqa: BLE001 - no WordNet answer: read it as a request, as before
         return True
     return uses["v"] > uses["n"] or (uses["v"] == uses["n"] == 0 and not wordnet.synsets(word, "n"))
+
+
+@lru_cache(maxsize=4096)
+def pos_uses(wordnet, word: str) -> dict[str, int]:
+    """How often WordNet's SemCor counts saw ``word`` itself used as a noun, verb, adjective
+    and adverb ("next": 31 as an adjective, 11 as an adverb). Raises what WordNet raises."""
+    return {pos: sum(lemma.count() for s in wordnet.synsets(word, pos) for lemma in s.lemmas()
+                     if lemma.name().lower() == word) for pos in ("n", "v", "a", "r")}

@@ -13,7 +13,7 @@ from dataclasses import dataclass, field, replace
 from parsec_tui.core.domain import Constraint, Domain
 from parsec_tui.core.feedback import ElementScores, FeedbackScorer
 from parsec_tui.core.grounding import FAMILY_BOUND
-from parsec_tui.core.methods.eig.clauses import MODALS, OPENERS, is_request
+from parsec_tui.core.methods.eig.clauses import MODALS, OPENERS, is_request, pos_uses
 from parsec_tui.core.quantities import Quantity, bound_after_length, find_quantities
 from parsec_tui.core.state import DialogueState
 from parsec_tui.core.units import lifted_type_of
@@ -915,8 +915,7 @@ def _mostly_adjective(wordnet, word: str) -> bool:
 def _mostly(wordnet, word: str, pos: str) -> bool:
     """Are ``word``'s senses of ``pos`` used more than all its others (WordNet's SemCor counts)?"""
     try:
-        uses = {p: sum(lemma.count() for s in wordnet.synsets(word, p) for lemma in s.lemmas()
-                       if lemma.name().lower() == word) for p in ("n", "v", "a", "r")}
+        uses = pos_uses(wordnet, word)
     except Exception:  # noqa: BLE001 - no WordNet answer: not mostly anything
         return False
     return uses[pos] > sum(n for p, n in uses.items() if p != pos)
