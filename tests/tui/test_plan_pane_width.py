@@ -12,14 +12,8 @@ NARROW = (80, 24)
 async def test_before_and_now_fit_at_80_columns_and_long_names_wrap():
     app = make_app("handoff")
     async with app.run_test(size=NARROW) as pilot:
-        await drive(app, pilot, "you spilled my coffee")
-        pane = app.repair.plan_pane
-        first = next(iter(pane.now.metrics))
         wordy = "closest distance that the robot arm's wrist ever comes to the person's left shoulder"
-        pane.now.metrics.setdefault(wordy, pane.now.metrics[first])  # longer than four lines of the pane
-        pane.show(pane.before, pane.now)
-        await pilot.pause()
-        table = pane.query_one("#plan-metrics", DataTable)
+        pane, table = await _shown_with(app, pilot, [wordy])  # longer than four lines of the pane
         assert pane.compact
         used = sum(column.get_render_width(table) for column in table.columns.values())
         assert used <= pane.content_size.width
@@ -42,15 +36,21 @@ async def test_a_table_taller_than_its_room_leaves_its_scrollbar_the_columns_it_
     # covered the end of the values' column ("before → no")
     app = make_app("handoff")
     async with app.run_test(size=NARROW) as pilot:
-        await drive(app, pilot, "you spilled my coffee")
-        pane = app.repair.plan_pane
-        first = next(iter(pane.now.metrics))
-        for n in range(6):
-            pane.now.metrics.setdefault(f"the share of the motion with the bowl above the lamp, number {n}",
-                                        pane.now.metrics[first])
-        pane.show(pane.before, pane.now)
-        await pilot.pause()
-        table = pane.query_one("#plan-metrics", DataTable)
+        pane, table = await _shown_with(
+            app, pilot, [f"the share of the motion with the bowl above the lamp, number {n}" for n in range(6)])
         assert table.max_scroll_y > 0  # it scrolls
         used = sum(column.get_render_width(table) for column in table.columns.values())
         assert used + table.styles.scrollbar_size_vertical <= pane.content_size.width
+
+
+async def _shown_with(app, pilot, names):
+    """The plan pane and its metrics table after a re-plan, with ``names`` added as metrics of
+    the plan in force (each the value of its first metric)."""
+    await drive(app, pilot, "you spilled my coffee")
+    pane = app.repair.plan_pane
+    first = next(iter(pane.now.metrics))
+    for name in names:
+        pane.now.metrics.setdefault(name, pane.now.metrics[first])
+    pane.show(pane.before, pane.now)
+    await pilot.pause()
+    return pane, pane.query_one("#plan-metrics", DataTable)
